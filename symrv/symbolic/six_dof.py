@@ -1,0 +1,100 @@
+"""The full nonlinear six-degree-of-freedom model as explicit expressions.
+
+State ``x = (u, v, w, p, q, r)``: air-relative c.g. velocity and inertial
+angular velocity in body axes.  The right-hand side is assembled from
+:mod:`symrv.symbolic.rigid_body` and :mod:`symrv.symbolic.aero` without
+any approximation:
+
+1. ``alpha = w/V``, ``beta = v/V``, ``V = |v_b|``;
+2. ``dv_b/dt = F/m − ω × v_b`` (the forces do not depend on rates);
+3. ``alphadot = (wdot V − w Vdot)/V²`` and likewise ``betadot``, with
+   ``Vdot = v_b · dv_b/dt / V``;
+4. ``dω/dt = I⁻¹ (M − ω × I ω)`` with the moments of step 3.
+
+Gravity and attitude are not part of the angular-motion model (seeds 001,
+002, 004 neglect gravity); the trajectory simulator adds them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy as sp
+
+from symrv.symbolic.aero import aero_loads
+from symrv.symbolic.rigid_body import inertia_tensor, rotational_acceleration
+from symrv.symbolic.symbols import SYM
+
+__all__ = ["SixDOF", "parameter_symbols", "six_dof"]
+
+
+@dataclass(frozen=True)
+class SixDOF:
+    """Explicit 6-DOF right-hand side.
+
+    Attributes
+    ----------
+    state : tuple of sympy.Symbol
+        ``(u, v, w, p, q, r)``.
+    rhs : sympy.Matrix
+        Time derivatives of the state.
+    parameters : tuple of sympy.Symbol
+        Vehicle, aerodynamic and atmosphere symbols the right-hand side
+        depends on, in a fixed documented order.
+    """
+
+    state: tuple[sp.Symbol, ...]
+    rhs: sp.Matrix
+    parameters: tuple[sp.Symbol, ...]
+
+
+def parameter_symbols() -> tuple[sp.Symbol, ...]:
+    """Return the model's parameter symbols in their fixed order.
+
+    Returns
+    -------
+    tuple of sympy.Symbol
+        ``m, Ix, Iy, Iz, Jxy, Jxz, Jyz, y_cg, z_cg, d, S, rho`` followed by
+        the :class:`symrv.model.Aero` coefficients.
+    """
+    s = SYM
+    names = (
+        "m Ix Iy Iz Jxy Jxz Jyz y_cg z_cg d S rho "
+        "CA CY_beta CZ_alpha Cm_alpha Cn_beta Cm_q Cn_r Cm_alphadot Cn_betadot "
+        "Cm_p_beta Cn_p_alpha Cl_p Cl0 Cm0 Cn0 CY0 CZ0"
+    ).split()
+    return tuple(s[n] for n in names)
+
+
+@lru_cache(maxsize=1)
+def six_dof() -> SixDOF:
+    """Build the full nonlinear 6-DOF right-hand side (body axes, c.g.).
+
+    Thesis Eqs. 2-1..2-12 without the small-angle step: the same rigid
+    body and aerodynamic model from which every reduced equation of
+    :mod:`symrv.symbolic.reduce` is derived.
+
+    Returns
+    -------
+    SixDOF
+        State, right-hand side and parameter order.
+    """
+    s = SYM
+    vel = sp.Matrix([s.u, s.v, s.w])
+    omega = sp.Matrix([s.p, s.q, s.r])
+    V = sp.sqrt(s.u**2 + s.v**2 + s.w**2)
+    alpha, beta = s.w / V, s.v / V
+
+    # Forces depend on the state only, so the translational accelerations are explicit.
+    loads0 = aero_loads(alpha, beta, s.p, s.q, s.r, 0, 0, V, tagged=False)
+    vel_dot = loads0.force / s.m - omega.cross(vel)
+    Vdot = (vel.T * vel_dot)[0] / V
+    alphadot = (vel_dot[2] * V - s.w * Vdot) / V**2
+    betadot = (vel_dot[1] * V - s.v * Vdot) / V**2
+
+    loads = aero_loads(alpha, beta, s.p, s.q, s.r, alphadot, betadot, V, tagged=False)
+    inertia = inertia_tensor(s.Ix, s.Iy, s.Iz, s.Jxy, s.Jxz, s.Jyz)
+    omega_dot = rotational_acceleration(inertia, omega, loads.moment)
+    rhs = sp.Matrix([*vel_dot, *omega_dot])
+    return SixDOF(state=(s.u, s.v, s.w, s.p, s.q, s.r), rhs=rhs, parameters=parameter_symbols())

@@ -1,0 +1,188 @@
+"""Every symbol of the symbolic model, defined once, with its LaTeX and unit.
+
+The glossary is the single place where a physical quantity gets its SymPy
+symbol.  Modules ask for symbols by name (``SYM.Cm_alpha``) so that every
+derived expression speaks the same language, and :mod:`symrv.latex` prints
+them with the LaTeX given here.
+
+Conventions (seeds 001, 002, 004; ``../shared/API.md``)
+------------------------------------------------------
+* Body axes X (roll), Y, Z at the centre of gravity, parallel to the
+  geometric axes.  Rates p, q, r about X, Y, Z.
+* ``alpha = w/V`` and ``beta = v/V``: the components of the complex angle of
+  attack ``xi = beta + i alpha``.
+* Static stability: ``Cm_alpha < 0`` and ``Cn_beta > 0``.  Force slopes
+  ``CY_beta``, ``CZ_alpha`` are negative (``-CN_alpha`` for a symmetric body).
+* Products of inertia ``J = +∫xy dm``; the inertia tensor has ``-J`` off the
+  diagonal.
+* ``y_cg, z_cg``: position of the c.g. relative to the geometric axis.
+* Rate derivatives are per ``(q d / 2V)`` etc.
+
+Bookkeeping tags
+----------------
+The reductions of :mod:`symrv.symbolic.reduce` make "neglecting small terms"
+an explicit step.  Each small effect is multiplied by a tag symbol at the
+place where it enters the model; the truncation then keeps terms up to a
+stated total order in the tags and finally sets every tag to one.
+
+``eps``
+    Aerodynamic rate terms: the translational lift and drag-deceleration
+    terms ``q'S C/(mV)``, the damping and Magnus moments ``q'S d^2 C/(2VI)``
+    and the roll acceleration ``pdot``.  Small against the pitch frequency.
+``eta``
+    Asymmetries: ``Cm0, Cn0, CY0, CZ0, Cl0``, ``y_cg, z_cg``, ``Jxy, Jxz``.
+``sigma``
+    Small structural coupling ``Jyz`` (seed 004 keeps it to first order).
+``amp``
+    Amplitude of the angular motion (alpha, beta and their rates).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+__all__ = ["GLOSSARY", "SYM", "SymbolInfo", "latex_names", "tags"]
+
+
+@dataclass(frozen=True)
+class SymbolInfo:
+    """One entry of the glossary.
+
+    Parameters
+    ----------
+    name : str
+        Python name and SymPy symbol name.
+    latex : str
+        LaTeX used when printing derived equations.
+    unit : str
+        SI unit ("1" for dimensionless).
+    description : str
+        What the symbol means and where it comes from.
+    positive : bool
+        Whether the symbol is declared positive to SymPy.
+    real : bool
+        Whether the symbol is declared real to SymPy.
+    """
+
+    name: str
+    latex: str
+    unit: str
+    description: str
+    positive: bool = False
+    real: bool = True
+
+    def symbol(self) -> sp.Symbol:
+        """Return the SymPy symbol with the declared assumptions."""
+        if self.positive:
+            return sp.Symbol(self.name, positive=True)
+        return sp.Symbol(self.name, real=self.real)
+
+
+_ENTRIES: tuple[SymbolInfo, ...] = (
+    # --- mass properties -------------------------------------------------
+    SymbolInfo("m", "m", "kg", "vehicle mass", positive=True),
+    SymbolInfo("Ix", "I_X", "kg*m**2", "axial moment of inertia", positive=True),
+    SymbolInfo("Iy", "I_Y", "kg*m**2", "pitch moment of inertia", positive=True),
+    SymbolInfo("Iz", "I_Z", "kg*m**2", "yaw moment of inertia", positive=True),
+    SymbolInfo("I", "I", "kg*m**2", "lateral moment of inertia, I = I_Y = I_Z", positive=True),
+    SymbolInfo("Jxy", "J_{XY}", "kg*m**2", "product of inertia +∫xy dm"),
+    SymbolInfo("Jxz", "J_{XZ}", "kg*m**2", "product of inertia +∫xz dm"),
+    SymbolInfo("Jyz", "J_{YZ}", "kg*m**2", "product of inertia +∫yz dm"),
+    SymbolInfo("y_cg", "y_{cg}", "m", "c.g. position along +Y_g from the geometric axis"),
+    SymbolInfo("z_cg", "z_{cg}", "m", "c.g. position along +Z_g from the geometric axis"),
+    # --- geometry and flight condition ------------------------------------
+    SymbolInfo("d", "d", "m", "reference length (base diameter)", positive=True),
+    SymbolInfo("S", "S", "m**2", "reference area", positive=True),
+    SymbolInfo("rho", r"\rho", "kg/m**3", "air density", positive=True),
+    SymbolInfo("V", "V", "m/s", "air-relative speed of the c.g.", positive=True),
+    SymbolInfo("qbar", "q'", "Pa", "dynamic pressure rho V^2/2", positive=True),
+    # --- aerodynamic coefficients (Aero) ----------------------------------
+    SymbolInfo("CA", "C_A", "1", "axial-force coefficient"),
+    SymbolInfo("CY_beta", r"C_{Y_\beta}", "1/rad", "side-force slope (< 0)"),
+    SymbolInfo("CZ_alpha", r"C_{Z_\alpha}", "1/rad", "Z-force slope (< 0)"),
+    SymbolInfo("CN_alpha", r"C_{N_\alpha}", "1/rad", "normal-force slope (> 0)"),
+    SymbolInfo("Cm_alpha", r"C_{m_\alpha}", "1/rad", "pitch-moment slope (< 0 stable)"),
+    SymbolInfo("Cn_beta", r"C_{n_\beta}", "1/rad", "yaw-moment slope (> 0 stable)"),
+    SymbolInfo("Cm_q", r"C_{m_q}", "1/rad", "pitch damping per q d/2V"),
+    SymbolInfo("Cn_r", r"C_{n_r}", "1/rad", "yaw damping per r d/2V"),
+    SymbolInfo("Cm_alphadot", r"C_{m_{\dot\alpha}}", "1/rad", "pitch damping per alphadot d/2V"),
+    SymbolInfo("Cn_betadot", r"C_{n_{\dot\beta}}", "1/rad", "yaw damping per betadot d/2V"),
+    SymbolInfo("Cm_p_beta", r"C_{m_{p\beta}}", "1/rad**2", "Magnus pitch moment per (pd/2V) beta"),
+    SymbolInfo("Cn_p_alpha", r"C_{n_{p\alpha}}", "1/rad**2", "Magnus yaw moment per (pd/2V) alpha"),
+    SymbolInfo("Cl_p", r"C_{l_p}", "1/rad", "roll damping per p d/2V"),
+    SymbolInfo("Cl0", r"C_{l_0}", "1", "roll-moment asymmetry"),
+    SymbolInfo("Cm0", r"C_{m_0}", "1", "pitch-moment asymmetry at zero incidence"),
+    SymbolInfo("Cn0", r"C_{n_0}", "1", "yaw-moment asymmetry at zero incidence"),
+    SymbolInfo("CY0", r"C_{Y_0}", "1", "side-force asymmetry"),
+    SymbolInfo("CZ0", r"C_{Z_0}", "1", "Z-force asymmetry"),
+    # --- state ---------------------------------------------------------------
+    SymbolInfo("u", "u", "m/s", "body-axis velocity along X"),
+    SymbolInfo("v", "v", "m/s", "body-axis velocity along Y"),
+    SymbolInfo("w", "w", "m/s", "body-axis velocity along Z"),
+    SymbolInfo("p", "p", "rad/s", "roll rate"),
+    SymbolInfo("q", "q", "rad/s", "pitch rate"),
+    SymbolInfo("r", "r", "rad/s", "yaw rate"),
+    SymbolInfo("udot", r"\dot u", "m/s**2", "d u / d t"),
+    SymbolInfo("vdot", r"\dot v", "m/s**2", "d v / d t"),
+    SymbolInfo("wdot", r"\dot w", "m/s**2", "d w / d t"),
+    SymbolInfo("pdot", r"\dot p", "rad/s**2", "roll acceleration"),
+    SymbolInfo("qdot", r"\dot q", "rad/s**2", "pitch acceleration"),
+    SymbolInfo("rdot", r"\dot r", "rad/s**2", "yaw acceleration"),
+    SymbolInfo("alpha", r"\alpha", "rad", "angle of attack, w/V"),
+    SymbolInfo("beta", r"\beta", "rad", "sideslip angle, v/V"),
+    SymbolInfo("alphadot", r"\dot\alpha", "rad/s", "d alpha / d t"),
+    SymbolInfo("betadot", r"\dot\beta", "rad/s", "d beta / d t"),
+    SymbolInfo("alphaddot", r"\ddot\alpha", "rad/s**2", "d^2 alpha / d t^2"),
+    SymbolInfo("betaddot", r"\ddot\beta", "rad/s**2", "d^2 beta / d t^2"),
+    SymbolInfo("xi", r"\xi", "rad", "complex angle of attack beta + i alpha", real=False),
+    SymbolInfo("xidot", r"\dot\xi", "rad/s", "d xi / d t", real=False),
+    SymbolInfo("xiddot", r"\ddot\xi", "rad/s**2", "d^2 xi / d t^2", real=False),
+    SymbolInfo("xibar", r"\xi^*", "rad", "complex conjugate of xi", real=False),
+    SymbolInfo("xibardot", r"\dot\xi^*", "rad/s", "d xi* / d t", real=False),
+    SymbolInfo("xibarddot", r"\ddot\xi^*", "rad/s**2", "d^2 xi* / d t^2", real=False),
+    SymbolInfo("M_X", "M_X", "N*m", "external roll moment about the c.g."),
+    SymbolInfo("M_Y", "M_Y", "N*m", "external pitch moment about the c.g."),
+    SymbolInfo("M_Z", "M_Z", "N*m", "external yaw moment about the c.g."),
+    # --- bookkeeping tags ------------------------------------------------------
+    SymbolInfo("eps", r"\varepsilon", "1", "tag: aerodynamic rate terms"),
+    SymbolInfo("eta", r"\eta", "1", "tag: asymmetries"),
+    SymbolInfo("sigma", r"\sigma", "1", "tag: small product of inertia Jyz"),
+    SymbolInfo("amp", "a", "1", "tag: amplitude of the angular motion"),
+)
+
+GLOSSARY: dict[str, SymbolInfo] = {e.name: e for e in _ENTRIES}
+
+
+class _Symbols:
+    """Attribute access to the glossary's SymPy symbols (created once)."""
+
+    def __init__(self) -> None:
+        self._cache = {name: info.symbol() for name, info in GLOSSARY.items()}
+
+    def __getattr__(self, name: str) -> sp.Symbol:
+        try:
+            return self.__dict__["_cache"][name]
+        except KeyError:
+            raise AttributeError(f"no symbol {name!r} in the glossary") from None
+
+    def __getitem__(self, name: str) -> sp.Symbol:
+        return getattr(self, name)
+
+    def all(self) -> dict[str, sp.Symbol]:
+        """Return a copy of the name → symbol mapping."""
+        return dict(self._cache)
+
+
+SYM = _Symbols()
+
+
+def tags() -> tuple[sp.Symbol, sp.Symbol, sp.Symbol, sp.Symbol]:
+    """Return the bookkeeping tags ``(eps, eta, sigma, amp)``."""
+    return SYM.eps, SYM.eta, SYM.sigma, SYM.amp
+
+
+def latex_names() -> dict[sp.Symbol, str]:
+    """Return the symbol → LaTeX mapping for :func:`sympy.latex`."""
+    return {SYM[name]: info.latex for name, info in GLOSSARY.items()}
