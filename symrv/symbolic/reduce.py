@@ -75,7 +75,8 @@ def truncate(
 ) -> sp.Expr:
     """Keep the terms of ``expr`` whose tag exponents satisfy ``keep``.
 
-    This is the "neglect small terms" step made explicit: ``expr`` is
+    This is the "neglect small terms" step of seeds 001 (assumptions a-d),
+    002 (Eq. 2-20 ff.) and 004 (assumptions a-e) made explicit: ``expr`` is
     expanded as a polynomial in the bookkeeping tags, each monomial is kept
     or dropped by the rule, and the tags are then set to one.
 

@@ -108,7 +108,7 @@ def euler_residual(
 def rotational_acceleration(
     inertia: sp.Matrix, omega: sp.Matrix, moment: sp.Matrix
 ) -> sp.Matrix:
-    """Solve Euler's equations for ``ω̇ = I⁻¹ (M − ω × I ω)``.
+    """Solve Euler's equations (thesis Eqs. 2-4..2-6) for ``ω̇ = I⁻¹ (M − ω × I ω)``.
 
     Parameters
     ----------

@@ -179,10 +179,22 @@ SYM = _Symbols()
 
 
 def tags() -> tuple[sp.Symbol, sp.Symbol, sp.Symbol, sp.Symbol]:
-    """Return the bookkeeping tags ``(eps, eta, sigma, amp)``."""
+    """Return the bookkeeping tags ``(eps, eta, sigma, amp)`` (see the module, API.md).
+
+    Returns
+    -------
+    tuple of sympy.Symbol
+        The four tags.
+    """
     return SYM.eps, SYM.eta, SYM.sigma, SYM.amp
 
 
 def latex_names() -> dict[sp.Symbol, str]:
-    """Return the symbol → LaTeX mapping for :func:`sympy.latex`."""
+    """Return the symbol → LaTeX mapping for :func:`sympy.latex` (API.md names).
+
+    Returns
+    -------
+    dict
+        SymPy symbol → LaTeX string.
+    """
     return {SYM[name]: info.latex for name, info in GLOSSARY.items()}

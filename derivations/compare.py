@@ -1,4 +1,4 @@
-"""Shared comparison helpers for the test suite."""
+"""Comparison of derived expressions with reference forms (tests and reports)."""
 
 from __future__ import annotations
 
@@ -33,6 +33,31 @@ def random_points(
     return syms, values
 
 
+def max_relative_difference(
+    derived: sp.Expr,
+    reference: sp.Expr,
+    n: int = 200,
+    seed: int = 0,
+    fixed: dict[sp.Symbol, float] | None = None,
+) -> float:
+    """Largest relative difference of two expressions at ``n`` seeded random points.
+
+    Relative to the sum of the magnitudes of the derived expression's terms,
+    so that cancellation does not make the comparison vacuous.
+    """
+    fixed = fixed or {}
+    derived = sp.sympify(derived).subs(fixed)
+    reference = sp.sympify(reference).subs(fixed)
+    syms, values = random_points(derived.free_symbols | reference.free_symbols, n, seed)
+    fd = sp.lambdify(syms, derived, modules="numpy")
+    fr = sp.lambdify(syms, reference, modules="numpy")
+    a = np.broadcast_to(np.asarray(fd(*values), dtype=complex), (n,))
+    b = np.broadcast_to(np.asarray(fr(*values), dtype=complex), (n,))
+    scale = np.maximum(_term_scale(derived, syms, values), np.abs(a)) if syms else np.abs(a)
+    scale = np.maximum(scale, np.finfo(float).tiny)
+    return float(np.max(np.abs(a - b) / scale))
+
+
 def assert_equal_at_random_points(
     derived: sp.Expr,
     reference: sp.Expr,
@@ -46,25 +71,16 @@ def assert_equal_at_random_points(
     The tolerance is relative to the sum of the magnitudes of the derived
     expression's terms, so that cancellation does not make it vacuous.
     """
-    fixed = fixed or {}
-    derived = sp.sympify(derived).subs(fixed)
-    reference = sp.sympify(reference).subs(fixed)
-    syms, values = random_points(derived.free_symbols | reference.free_symbols, n, seed)
-    fd = sp.lambdify(syms, derived, modules="numpy")
-    fr = sp.lambdify(syms, reference, modules="numpy")
-    a = np.broadcast_to(np.asarray(fd(*values), dtype=complex), (n,))
-    b = np.broadcast_to(np.asarray(fr(*values), dtype=complex), (n,))
-    scale = np.maximum(_term_scale(derived, syms, values), np.abs(a)) if syms else np.abs(a)
-    scale = np.maximum(scale, np.finfo(float).tiny)
-    err = np.abs(a - b) / scale
-    worst = int(np.argmax(err))
-    assert err[worst] <= rtol, (
-        f"derived and reference differ by {err[worst]:.3e} (relative) at point {worst}: "
-        f"{a[worst]} vs {b[worst]}"
-    )
+    err = max_relative_difference(derived, reference, n, seed, fixed)
+    assert err <= rtol, f"derived and reference differ by {err:.3e} (relative), tolerance {rtol}"
+
+
+def symbolic_difference(derived: sp.Expr, reference: sp.Expr) -> sp.Expr:
+    """Return ``derived − reference`` simplified (zero when they are identical)."""
+    return sp.simplify(sp.together(sp.expand(derived - reference)))
 
 
 def assert_symbolically_equal(derived: sp.Expr, reference: sp.Expr) -> None:
-    """Assert ``derived − reference`` expands (after together) to zero."""
-    diff = sp.simplify(sp.together(sp.expand(derived - reference)))
+    """Assert ``derived − reference`` simplifies to zero."""
+    diff = symbolic_difference(derived, reference)
     assert diff == 0, f"difference does not vanish: {diff}"

@@ -24,9 +24,13 @@ def seed004_pair() -> dict[str, sp.Expr]:
     delta_alpha = s.Jxz / (Iz - Ix)
     delta_beta = s.Jxy / (Iy - Ix)
     return {
-        "A_alpha": -q * S / (m * U)
+        "A_alpha": -q
+        * S
+        / (m * U)
         * (s.CA + s.CZ_alpha + m * d**2 / (2 * Iy) * (s.Cm_q + s.Cm_alphadot)),
-        "A_beta": -q * S / (m * U)
+        "A_beta": -q
+        * S
+        / (m * U)
         * (s.CA + s.CY_beta + m * d**2 / (2 * Iz) * (s.Cn_r - s.Cn_betadot)),
         "B_alpha": -q * S * d / Iy * s.Cm_alpha - (Iz - Ix) / Iy * p**2,
         "B_beta": q * S * d / Iz * s.Cn_beta - (Iy - Ix) / Iz * p**2,
@@ -34,14 +38,22 @@ def seed004_pair() -> dict[str, sp.Expr]:
         "C_beta": Jyz / Iz,
         "D_alpha": p * (1 + (Iz - Ix) / Iy),
         "D_beta": -p * (1 + (Iy - Ix) / Iz),
-        "E_alpha": -p * q * S / U
+        "E_alpha": -p
+        * q
+        * S
+        / U
         * ((Iz - Ix) / (m * Iy) * (s.CA + s.CY_beta) + d**2 / (2 * Iy) * s.Cm_q)
         + Jyz / Iy * p**2,
-        "E_beta": p * q * S / U
+        "E_beta": p
+        * q
+        * S
+        / U
         * ((Iy - Ix) / (m * Iz) * (s.CA + s.CZ_alpha) + d**2 / (2 * Iz) * s.Cn_r)
         + Jyz / Iz * p**2,
-        "F_alpha": q * S * d / Iy * (s.Cm0 + s.CA * s.z_cg / d) - (Iz - Ix) / Iy * delta_alpha * p**2,
-        "F_beta": -q * S * d / Iz * (s.Cn0 - s.CA * s.y_cg / d) - (Iy - Ix) / Iz * delta_beta * p**2,
+        "F_alpha": q * S * d / Iy * (s.Cm0 + s.CA * s.z_cg / d)
+        - (Iz - Ix) / Iy * delta_alpha * p**2,
+        "F_beta": -q * S * d / Iz * (s.Cn0 - s.CA * s.y_cg / d)
+        - (Iy - Ix) / Iz * delta_beta * p**2,
     }
 
 
@@ -57,12 +69,16 @@ def seed001_complex() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     B = -(
         q * S * d / Iv * s.Cm_alpha
         + p**2 * (1 - Ix / Iv)
-        + I * p * q * S / V
+        + I
+        * p
+        * q
+        * S
+        / V
         * (1 / m * (1 - Ix / Iv) * (s.CA - CNa) + d**2 / (2 * Iv) * (s.Cm_q + s.Cm_p_beta))
     )
     delta_beta = s.Jxy / (Iv - Ix)
     delta_alpha = s.Jxz / (Iv - Ix)
-    C = -p**2 * (1 - Ix / Iv) * (delta_beta + I * delta_alpha) + I * q * S * d / Iv * (
+    C = -(p**2) * (1 - Ix / Iv) * (delta_beta + I * delta_alpha) + I * q * S * d / Iv * (
         (s.Cm0 + s.CA * s.z_cg / d) + I * (s.Cn0 - s.CA * s.y_cg / d)
     )
     return A, B, C

@@ -1,0 +1,263 @@
+"""Deterministic LaTeX of the derived equations.
+
+Every equation here is produced by :mod:`symrv.symbolic.reduce` at the
+moment the LaTeX is written; nothing is typed in.  The output depends only
+on the expressions, so re-running gives byte-identical files.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import sympy as sp
+
+from symrv.io import atomic_write_text
+from symrv.symbolic.symbols import SYM, latex_names
+
+__all__ = [
+    "DerivedEquation",
+    "derived_equations",
+    "document",
+    "expression_latex",
+    "write_document",
+]
+
+
+@dataclass(frozen=True)
+class DerivedEquation:
+    """One derived equation ready for printing.
+
+    Attributes
+    ----------
+    key : str
+        Stable identifier (also the LaTeX label).
+    title : str
+        What the equation is.
+    source : str
+        The paper and equation it reproduces.
+    lhs : sympy.Expr
+        Left-hand side.
+    rhs : sympy.Expr
+        Right-hand side, as derived.
+    """
+
+    key: str
+    title: str
+    source: str
+    lhs: sp.Expr
+    rhs: sp.Expr
+
+
+def _names() -> dict[sp.Symbol, str]:
+    names = latex_names()
+    names[sp.Symbol("beta_J", real=True)] = r"\beta_J"
+    names[sp.Symbol("alpha_J", real=True)] = r"\alpha_J"
+    return names
+
+
+def expression_latex(expr: sp.Expr) -> str:
+    """Return the LaTeX of ``expr`` with the glossary's symbol names.
+
+    Complex expressions are printed as real part plus ``i`` times the
+    imaginary part, each with common factors pulled out.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        Expression of glossary symbols.
+
+    Returns
+    -------
+    str
+        LaTeX (no surrounding math delimiters).
+    """
+    expr = sp.sympify(expr)
+    names = _names()
+    if expr.has(sp.I):
+        expanded = sp.expand(expr)
+        re_part = sp.factor_terms(expanded.subs(sp.I, 0))
+        im_part = sp.factor_terms(sp.expand((expanded - expanded.subs(sp.I, 0)) / sp.I))
+        parts = []
+        if re_part != 0:
+            parts.append(sp.latex(re_part, symbol_names=names))
+        if im_part != 0:
+            parts.append(r"i\left(" + sp.latex(im_part, symbol_names=names) + r"\right)")
+        return " + ".join(parts) if parts else "0"
+    return sp.latex(sp.factor_terms(expr), symbol_names=names)
+
+
+def _terms_latex(expr: sp.Expr) -> list[str]:
+    """LaTeX of the additive terms of ``expr`` with their signs."""
+    names = _names()
+    out = []
+    for term in sp.Add.make_args(sp.expand(expr)):
+        coeff, rest = term.as_coeff_Mul()
+        sign = "-" if coeff < 0 else "+"
+        out.append(f"{sign} {sp.latex(abs(coeff) * rest, symbol_names=names)}")
+    if out and out[0].startswith("+ "):
+        out[0] = out[0][2:]
+    return out
+
+
+def _aligned(lhs: sp.Expr, rhs: sp.Expr, per_line: int = 3) -> list[str]:
+    """An ``align*`` block with a few additive terms per line."""
+    rhs = sp.expand(sp.sympify(rhs))
+    re_part = rhs.subs(sp.I, 0)
+    im_part = sp.expand((rhs - re_part) / sp.I)
+    chunks = _terms_latex(re_part) if re_part != 0 else []
+    if im_part != 0:
+        im_terms = _terms_latex(im_part)
+        im_terms[0] = r"+ i\bigl(" + im_terms[0]
+        im_terms[-1] = im_terms[-1] + r"\bigr)"
+        chunks.extend(im_terms)
+    if not chunks:
+        chunks = ["0"]
+    rows = [" ".join(chunks[i : i + per_line]) for i in range(0, len(chunks), per_line)]
+    head = sp.latex(lhs, symbol_names=_names())
+    body = [f"{head} &= {rows[0]}"] + [f"&\\quad {row}" for row in rows[1:]]
+    return [r"\begin{align*}", " \\\\\n".join(body), r"\end{align*}"]
+
+
+def _pair_equations() -> list[DerivedEquation]:
+    from symrv.symbolic.reduce import pitch_yaw_equations
+
+    pair = pitch_yaw_equations()
+    out = []
+    for name, expr in pair.coefficients.items():
+        letter, axis = name.split("_")
+        sym = sp.Symbol(f"{letter}_{{\\{axis}}}")
+        out.append(
+            DerivedEquation(
+                key=f"pair-{name}",
+                title=f"Coupled pitch/yaw coefficient ${sp.latex(sym)}$",
+                source="seed 004 Eqs. 1-2",
+                lhs=sym,
+                rhs=expr,
+            )
+        )
+    return out
+
+
+def _complex_equations() -> list[DerivedEquation]:
+    from symrv.symbolic.reduce import (
+        complex_aoa_equation,
+        geometric_axis_equation,
+        principal_axis_equation,
+    )
+
+    out = []
+    groups = (
+        ("hc", complex_aoa_equation(), (r"\bar A", r"\bar B", r"\bar C"), "seed 001 Eq. 1"),
+        ("thesis-principal", principal_axis_equation(), ("E_P", "F_P", "G_P"), "thesis Eq. 2-20"),
+        ("thesis-geometric", geometric_axis_equation(), ("E", "F", "G"), "thesis Eq. 2-23"),
+    )
+    for prefix, eq, names, source in groups:
+        for label, expr in zip(names, (eq.A, eq.B, eq.C), strict=True):
+            out.append(
+                DerivedEquation(
+                    key=f"{prefix}-{label.replace(chr(92), '').replace(' ', '')}",
+                    title=f"Complex angle-of-attack coefficient ${label}$",
+                    source=source,
+                    lhs=sp.Symbol(label),
+                    rhs=expr,
+                )
+            )
+    return out
+
+
+def _roll_equations() -> list[DerivedEquation]:
+    from symrv.symbolic.reduce import roll_equation
+
+    roll = roll_equation()
+    return [
+        DerivedEquation(
+            key="roll-pdot",
+            title="Roll acceleration with products of inertia",
+            source="seed 001 Eq. 6",
+            lhs=SYM.pdot,
+            rhs=roll.pdot_generic,
+        ),
+        DerivedEquation(
+            key="roll-MX",
+            title="External roll moment about the c.g.",
+            source="thesis Eq. 2-10; seed 001 Eq. 6",
+            lhs=SYM.M_X,
+            rhs=roll.M_X,
+        ),
+    ]
+
+
+_SECTIONS: tuple[tuple[str, Callable[[], list[DerivedEquation]]], ...] = (
+    ("Coupled pitch and yaw equations", _pair_equations),
+    ("Complex angle-of-attack equations", _complex_equations),
+    ("Roll equation", _roll_equations),
+)
+
+
+def derived_equations() -> list[tuple[str, list[DerivedEquation]]]:
+    """Derive every equation symrv exports, grouped by section.
+
+    Returns
+    -------
+    list of (str, list of DerivedEquation)
+        Section title and its equations, in a fixed order.
+    """
+    return [(title, build()) for title, build in _SECTIONS]
+
+
+def document(sections: Sequence[tuple[str, Sequence[DerivedEquation]]] | None = None) -> str:
+    """Return a complete, compilable LaTeX document of the derived equations.
+
+    Parameters
+    ----------
+    sections : sequence, optional
+        Output of :func:`derived_equations` (derived afresh when omitted).
+
+    Returns
+    -------
+    str
+        The document source; deterministic for the same expressions.
+    """
+    sections = derived_equations() if sections is None else sections
+    lines = [
+        "% Autogenerated by symrv from its symbolic model - do not edit.",
+        r"\documentclass[10pt]{article}",
+        r"\usepackage{amsmath,amssymb}",
+        r"\usepackage[margin=2cm]{geometry}",
+        r"\allowdisplaybreaks",
+        r"\title{Equations derived by symrv}",
+        r"\date{}",
+        r"\begin{document}",
+        r"\maketitle",
+        "Every equation below is derived by symrv from one symbolic 6-DOF rigid-body",
+        "model with its aerodynamic and asymmetry terms; the reduction and its",
+        "truncation rule are stated in the symrv.symbolic.reduce documentation.",
+        "",
+    ]
+    for title, eqs in sections:
+        lines.append(rf"\section{{{title}}}")
+        for eq in eqs:
+            lines.append(rf"\paragraph{{{eq.title}}} ({eq.source})")
+            lines.extend(_aligned(eq.lhs, eq.rhs))
+            lines.append("")
+    lines.append(r"\end{document}")
+    return "\n".join(lines) + "\n"
+
+
+def write_document(path: str | os.PathLike[str]) -> Path:
+    """Derive all equations and write the LaTeX document atomically.
+
+    Parameters
+    ----------
+    path : path-like
+        Destination ``.tex`` file.
+
+    Returns
+    -------
+    pathlib.Path
+        The written file.
+    """
+    return atomic_write_text(path, document())
