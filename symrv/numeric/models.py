@@ -1,0 +1,241 @@
+"""Compiled functions of the symbolic model, evaluated for a vehicle.
+
+Built once (cached), evaluated many times:
+
+* :func:`six_dof_function` — the full nonlinear 6-DOF right-hand side of
+  :mod:`symrv.symbolic.six_dof` as a CasADi ``Function`` of the state and
+  the parameter vector;
+* :func:`angle_state_function` — the same equations written in the
+  incidence state ``z = (α, β, q, r)`` at frozen speed ``V`` and roll rate
+  ``p`` (the roll degree of freedom frozen): ``ż = g(z; V, p, θ)``.  Its
+  CasADi Jacobian is the numerical linearisation every reduced equation is
+  checked against;
+* :func:`pair_state_matrix` — the first-order form of a derived coupled
+  pitch/yaw pair (seed 004 Eqs. 1–2) in ``(α, β, α̇, β̇)``.
+
+Parameter values come from a :class:`symrv.model.Vehicle` and a density via
+:func:`parameter_values`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from functools import lru_cache
+
+import casadi
+import numpy as np
+import sympy as sp
+
+from symrv.model import Vehicle
+from symrv.numeric.bridge import to_casadi, to_sx
+from symrv.symbolic.six_dof import parameter_symbols, six_dof
+from symrv.symbolic.symbols import SYM
+
+__all__ = [
+    "angle_state_function",
+    "angle_state_jacobian",
+    "pair_state_matrix",
+    "parameter_values",
+    "parameter_vector",
+    "six_dof_function",
+]
+
+
+def parameter_values(vehicle: Vehicle, density: float) -> dict[sp.Symbol, float]:
+    """Map the model's parameter symbols to the vehicle's numbers (SI).
+
+    The data model of API.md; besides the 6-DOF parameters the map holds
+    ``CN_alpha`` and, for equal lateral inertias, ``I`` (the symbols of the
+    symmetric forms, seed 001).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle; its aerodynamic ``None`` defaults are already resolved.
+    density : float
+        Air density, kg/m³.
+
+    Returns
+    -------
+    dict
+        Symbol → value.
+    """
+    s = SYM
+    a = vehicle.aero
+    values = {
+        s.m: vehicle.mass,
+        s.Ix: vehicle.Ix,
+        s.Iy: vehicle.Iy,
+        s.Iz: vehicle.Iz,
+        s.Jxy: vehicle.Jxy,
+        s.Jxz: vehicle.Jxz,
+        s.Jyz: vehicle.Jyz,
+        s.y_cg: vehicle.y_cg,
+        s.z_cg: vehicle.z_cg,
+        s.d: vehicle.d,
+        s.S: vehicle.S,
+        s.rho: float(density),
+        s.CN_alpha: a.CN_alpha,
+    }
+    for name in (
+        "CA CY_beta CZ_alpha Cm_alpha Cn_beta Cm_q Cn_r Cm_alphadot Cn_betadot "
+        "Cm_p_beta Cn_p_alpha Cl_p Cl0 Cm0 Cn0 CY0 CZ0"
+    ).split():
+        values[s[name]] = float(getattr(a, name))
+    if vehicle.Iy == vehicle.Iz:
+        values[s.I] = vehicle.Iy
+    return values
+
+
+def parameter_vector(vehicle: Vehicle, density: float) -> np.ndarray:
+    """Return the parameter vector in the order of ``parameter_symbols`` (API.md model).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (API.md data model).
+    density : float
+        Air density, kg/m³.
+
+    Returns
+    -------
+    numpy.ndarray
+        Parameter values.
+    """
+    values = parameter_values(vehicle, density)
+    return np.array([values[sym] for sym in parameter_symbols()], dtype=float)
+
+
+@lru_cache(maxsize=1)
+def six_dof_function() -> casadi.Function:
+    """Compile the full 6-DOF right-hand side (thesis Eqs. 2-1..2-12, exact).
+
+    Returns
+    -------
+    casadi.Function
+        ``xdot = f(x, theta)`` with inputs ``x`` (u, v, w, p, q, r) and
+        ``theta`` (:func:`~symrv.symbolic.six_dof.parameter_symbols` order).
+    """
+    model = six_dof()
+    return to_casadi(
+        {"xdot": model.rhs},
+        {"x": list(model.state), "theta": list(model.parameters)},
+        name="six_dof",
+    )
+
+
+@lru_cache(maxsize=1)
+def angle_state_function() -> casadi.Function:
+    """The 6-DOF in the incidence state ``(α, β, q, r)`` at frozen ``V`` and ``p``.
+
+    ``u = V sqrt(1 − α² − β²)``, ``v = Vβ``, ``w = Vα`` (``α = w/V``,
+    ``β = v/V`` exactly, as in seeds 001/004); ``α̇ = (ẇV − wV̇)/V²`` and
+    ``β̇ = (v̇V − vV̇)/V²`` with ``V̇ = v·v̇/V`` from the full 6-DOF; ``q̇, ṙ``
+    from Euler's equations.  ``V`` and ``p`` are parameters: the speed
+    changes slowly (its rate still enters ``α̇, β̇``) and the roll degree of
+    freedom is frozen.
+
+    Returns
+    -------
+    casadi.Function
+        ``zdot = g(z, V, p, theta)``.
+    """
+    f = six_dof_function()
+    z = casadi.SX.sym("z", 4)
+    V = casadi.SX.sym("V")
+    p = casadi.SX.sym("p")
+    theta = casadi.SX.sym("theta", f.size1_in(1))
+    alpha, beta, q, r = z[0], z[1], z[2], z[3]
+    u = V * casadi.sqrt(1 - alpha**2 - beta**2)
+    v, w = V * beta, V * alpha
+    x = casadi.vertcat(u, v, w, p, q, r)
+    xdot = f(x, theta)
+    udot, vdot, wdot = xdot[0], xdot[1], xdot[2]
+    Vdot = (u * udot + v * vdot + w * wdot) / V
+    alphadot = (wdot * V - w * Vdot) / V**2
+    betadot = (vdot * V - v * Vdot) / V**2
+    zdot = casadi.vertcat(alphadot, betadot, xdot[4], xdot[5])
+    return casadi.Function(
+        "angle_state", [z, V, p, theta], [zdot], ["z", "V", "p", "theta"], ["zdot"]
+    )
+
+
+def angle_state_jacobian(
+    vehicle: Vehicle, velocity: float, density: float, roll_rate: float, z0=(0.0, 0.0, 0.0, 0.0)
+) -> np.ndarray:
+    """Numerical linearisation of the full 6-DOF in ``(α, β, q, r)``.
+
+    The exact CasADi Jacobian of :func:`angle_state_function` at ``z0``.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle.
+    velocity, density, roll_rate : float
+        Frozen speed (m/s), density (kg/m³) and roll rate (rad/s).
+    z0 : sequence of 4 floats, optional
+        Linearisation point (default: zero incidence and rates).
+
+    Returns
+    -------
+    numpy.ndarray
+        The 4×4 matrix ``∂ż/∂z``.
+    """
+    g = angle_state_function()
+    z = casadi.SX.sym("z", 4)
+    V, p = casadi.SX.sym("V"), casadi.SX.sym("p")
+    theta = casadi.SX.sym("theta", g.size1_in(3))
+    jac = casadi.Function(
+        "angle_state_jacobian", [z, V, p, theta], [casadi.jacobian(g(z, V, p, theta), z)]
+    )
+    return np.array(
+        jac(np.asarray(z0, float), velocity, roll_rate, parameter_vector(vehicle, density))
+    )
+
+
+def pair_state_matrix(
+    coefficients: Mapping[str, sp.Expr], values: Mapping[sp.Symbol, float]
+) -> np.ndarray:
+    """First-order form of the coupled pitch/yaw pair (seed 004 Eqs. 1–2).
+
+    With ``x = (α, β, α̇, β̇)``: ``ẋ = [[0, I], [−M⁻¹K, −M⁻¹C]] x`` where
+    ``M = [[1, C_α], [C_β, 1]]``, ``C = [[A_α, D_α], [D_β, A_β]]`` and
+    ``K = [[B_α, E_α], [E_β, B_β]]``.
+
+    Parameters
+    ----------
+    coefficients : mapping
+        ``A_alpha`` … ``E_beta`` as SymPy expressions (forcing unused).
+    values : mapping
+        Symbol → number for every free symbol of the coefficients.
+
+    Returns
+    -------
+    numpy.ndarray
+        The 4×4 state matrix.
+    """
+    names = [f"{k}_{ax}" for ax in ("alpha", "beta") for k in "ABCDE"]
+    exprs = [sp.sympify(coefficients[n]) for n in names]
+    syms = sorted(set().union(*(e.free_symbols for e in exprs)), key=str)
+    missing = [x for x in syms if x not in values]
+    if missing:
+        raise ValueError(f"no value given for {', '.join(map(str, missing))}")
+    sx = casadi.SX.sym("x", len(syms))
+    fn = casadi.Function(
+        "pair",
+        [sx],
+        [
+            casadi.vertcat(
+                *[
+                    to_sx(e, dict(zip(syms, [sx[i] for i in range(len(syms))], strict=True)))
+                    for e in exprs
+                ]
+            )
+        ],
+    )
+    c = dict(zip(names, np.array(fn([values[x] for x in syms])).ravel(), strict=True))
+    M = np.array([[1.0, c["C_alpha"]], [c["C_beta"], 1.0]])
+    C = np.array([[c["A_alpha"], c["D_alpha"]], [c["D_beta"], c["A_beta"]]])
+    K = np.array([[c["B_alpha"], c["E_alpha"]], [c["E_beta"], c["B_beta"]]])
+    Minv = np.linalg.inv(M)
+    return np.block([[np.zeros((2, 2)), np.eye(2)], [-Minv @ K, -Minv @ C]])
