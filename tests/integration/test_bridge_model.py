@@ -1,0 +1,61 @@
+"""The bridge on the model's own expressions.
+
+Every exported derived expression, converted to CasADi, agrees with
+``sympy.lambdify`` at random points to 1e-12 relative; the CasADi Jacobian of
+the full 6-DOF right-hand side agrees with SymPy's symbolic Jacobian.
+"""
+
+from __future__ import annotations
+
+import casadi
+import numpy as np
+import pytest
+import sympy as sp
+
+from derivations.compare import random_points
+from symrv import latex
+from symrv.numeric.bridge import split_complex, to_casadi
+from symrv.symbolic.six_dof import six_dof
+
+
+def _exported():
+    for _, eqs in latex.derived_equations():
+        yield from eqs
+
+
+EXPORTED = list(_exported())
+
+
+@pytest.mark.parametrize("eq", EXPORTED, ids=[e.key for e in EXPORTED])
+def test_bridge_matches_lambdify_on_every_exported_expression(eq):
+    re, im = split_complex(eq.rhs)
+    syms, values = random_points(eq.rhs.free_symbols, n=200, seed=len(eq.key))
+    f = to_casadi({"re": re, "im": im}, {"x": syms}, name="exported")
+    out = f(x=values)
+    got = np.array(out["re"]).ravel() + 1j * np.array(out["im"]).ravel()
+    ref = np.broadcast_to(sp.lambdify(syms, eq.rhs, modules="numpy")(*values), got.shape)
+    scale = np.maximum(np.abs(ref), 1e-300)
+    assert np.max(np.abs(got - ref) / scale) <= 1e-12
+
+
+def test_bridge_jacobian_of_six_dof_matches_sympy():
+    model = six_dof()
+    x = list(model.state)
+    theta = list(model.parameters)
+    f = to_casadi({"xdot": model.rhs}, {"x": x, "theta": theta}, name="six_dof_rhs")
+    xs, ts = casadi.SX.sym("x", len(x)), casadi.SX.sym("t", len(theta))
+    jac = casadi.Function("six_dof_jac", [xs, ts], [casadi.jacobian(f(xs, ts), xs)])
+    J_sym = model.rhs.jacobian(x)
+    J_np = sp.lambdify([x, theta], J_sym, modules="numpy", cse=True)
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        state = np.array([rng.uniform(2000, 6000), *rng.uniform(-300, 300, 2),
+                          *rng.uniform(-20, 20, 3)])
+        params = rng.uniform(0.5, 2.0, len(theta))
+        for k, sym in enumerate(theta):  # signed coefficients and asymmetries
+            if not sym.is_positive:
+                params[k] = rng.uniform(-2.0, 2.0)
+        params[theta.index(model.parameters[1])] = rng.uniform(0.1, 0.5)  # Ix
+        a = np.array(jac(state, params))
+        b = np.array(J_np(state, params), dtype=float)
+        assert np.allclose(a, b, rtol=1e-10, atol=1e-12 * np.max(np.abs(b)))
