@@ -1,0 +1,316 @@
+"""Atmosphere models: air density (and temperature, speed of sound) versus altitude.
+
+Models (SI: altitude in m, density in kg/m³):
+
+``"us1976"``
+    U.S. Standard Atmosphere 1976 (NOAA/NASA/USAF, 1976), evaluated with the
+    ``ambiance`` package, which implements the ICAO Standard Atmosphere 1993
+    (Doc 7488/3) extended to 80 km; below 80 km geopotential altitude the
+    two standards share their defining temperature profile and constants,
+    and the tables agree to their printed five figures. Valid range:
+    geometric altitude −5 004 m to 81 020 m (geopotential −5 km to 80 km);
+    outside it a :class:`ValueError` is raised. Altitudes are **geometric**;
+    convert geopotential altitudes with :func:`geometric_altitude`. (The
+    1962 U.S. Standard Atmosphere used by Glover 1965 coincides with the
+    1976 one below 51 km.)
+
+``"exponential"``
+    ρ = ρ0 exp(−h/H) with the thesis's values (App. B, Eq. B-1:
+    ρ* = 0.0027 exp(−0.000045 Z) slug/ft³, Z in ft), i.e.
+    ρ0 = 0.0027 slug/ft³ = 1.39152 kg/m³ and H = 1/0.000045 ft = 6773.33 m,
+    converted with the exact foot (0.3048 m) and slug (lbf·s²/ft). Custom
+    values: :class:`ExponentialAtmosphere`.
+
+Every function accepts a scalar or a NumPy array of altitudes and returns a
+float or an array of the same shape.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    "EXPONENTIAL_RHO0",
+    "EXPONENTIAL_SCALE_HEIGHT",
+    "US1976_ALTITUDE_RANGE",
+    "ExponentialAtmosphere",
+    "density",
+    "geometric_altitude",
+    "geopotential_altitude",
+    "names",
+    "pressure",
+    "speed_of_sound",
+    "temperature",
+]
+
+_FT = 0.3048  # m, exact
+_SLUG = 0.45359237 * 9.80665 / _FT  # kg, exact: 1 lbf·s²/ft
+
+#: Sea-level density of the thesis's exponential atmosphere (App. B), kg/m³.
+EXPONENTIAL_RHO0 = 0.0027 * _SLUG / _FT**3
+#: Scale height of the thesis's exponential atmosphere (App. B), m.
+EXPONENTIAL_SCALE_HEIGHT = _FT / 0.000045
+
+#: Geometric-altitude range of the ``"us1976"`` model, m (geopotential −5 km … 80 km).
+US1976_ALTITUDE_RANGE = (-5004.0, 81020.0)
+
+#: Effective Earth radius r0 of the U.S. Standard Atmosphere 1976 (Eq. 18), m.
+_EARTH_RADIUS = 6356766.0
+
+_MODELS = ("exponential", "us1976")
+
+
+def names() -> list[str]:
+    """Names of the built-in atmosphere models.
+
+    Returns
+    -------
+    list of str
+        ``["exponential", "us1976"]``.
+    """
+    return list(_MODELS)
+
+
+@dataclass(frozen=True)
+class ExponentialAtmosphere:
+    """Isothermal exponential atmosphere ρ = ρ0 exp(−h/H).
+
+    The defaults are the thesis's values (App. B, Eq. B-1).
+
+    Parameters
+    ----------
+    rho0 : float
+        Density at h = 0, kg/m³ (> 0).
+    scale_height : float
+        Scale height H, m (> 0).
+    """
+
+    rho0: float = EXPONENTIAL_RHO0
+    scale_height: float = EXPONENTIAL_SCALE_HEIGHT
+
+    def __post_init__(self) -> None:
+        for name in ("rho0", "scale_height"):
+            value = getattr(self, name)
+            ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+            if not ok or not math.isfinite(value) or value <= 0.0:
+                unit = "kg/m³" if name == "rho0" else "m"
+                raise ValueError(
+                    f"ExponentialAtmosphere.{name} = {value!r}: expected a positive finite "
+                    f"number ({unit})"
+                )
+            object.__setattr__(self, name, float(value))
+
+    def density(self, h: float | np.ndarray) -> float | np.ndarray:
+        """Density at altitude ``h`` (m), kg/m³.
+
+        Parameters
+        ----------
+        h : float or numpy.ndarray
+            Altitude, m (any finite value).
+
+        Returns
+        -------
+        float or numpy.ndarray
+        """
+        arr, scalar = _heights(h)
+        return _out(self.rho0 * np.exp(-arr / self.scale_height), scalar)
+
+
+def _heights(h: float | np.ndarray) -> tuple[np.ndarray, bool]:
+    if isinstance(h, (bool, np.bool_)):
+        raise ValueError(f"altitude h = {h!r}: expected a number or an array of numbers (m)")
+    try:
+        arr = np.asarray(h, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"altitude h = {h!r}: expected a number or an array of numbers (m)"
+        ) from None
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"altitude h = {h!r}: expected finite numbers (m)")
+    return arr, arr.ndim == 0
+
+
+def _out(values: np.ndarray, scalar: bool) -> float | np.ndarray:
+    return float(values.reshape(())) if scalar else values
+
+
+def _model(model: str | ExponentialAtmosphere) -> str | ExponentialAtmosphere:
+    if isinstance(model, ExponentialAtmosphere):
+        return model
+    if isinstance(model, str):
+        key = model.strip().lower()
+        if key in _MODELS:
+            return key
+        close = difflib.get_close_matches(key, _MODELS, n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+    else:
+        hint = ""
+    raise ValueError(
+        f"atmosphere model = {model!r}: expected one of {', '.join(map(repr, _MODELS))} "
+        f"or an ExponentialAtmosphere{hint}"
+    )
+
+
+def _us1976(h: float | np.ndarray):  # -> tuple[ambiance.Atmosphere, tuple, bool]
+    arr, scalar = _heights(h)
+    lo, hi = US1976_ALTITUDE_RANGE
+    bad = (arr < lo) | (arr > hi)
+    if np.any(bad):
+        first = float(np.atleast_1d(arr)[np.atleast_1d(bad)][0])
+        raise ValueError(
+            f"altitude h = {first!r} m is outside the range of atmosphere model 'us1976': "
+            f"expected a geometric altitude from {lo:g} m to {hi:g} m (geopotential −5 km to "
+            "80 km, the extent of the ICAO 1993 / U.S. 1976 tables implemented by 'ambiance')"
+        )
+    from ambiance import Atmosphere  # lazy: imports scipy
+
+    flat = np.atleast_1d(arr).ravel()
+    return Atmosphere(flat), arr.shape, scalar
+
+
+def _shaped(values: np.ndarray, shape: tuple[int, ...], scalar: bool) -> float | np.ndarray:
+    values = np.asarray(values, dtype=float).reshape(shape)
+    return _out(values, scalar)
+
+
+def density(
+    h: float | np.ndarray, model: str | ExponentialAtmosphere = "us1976"
+) -> float | np.ndarray:
+    """Air density at geometric altitude ``h``.
+
+    Parameters
+    ----------
+    h : float or numpy.ndarray
+        Geometric altitude, m.
+    model : str or ExponentialAtmosphere
+        ``"us1976"`` (U.S. Standard Atmosphere 1976), ``"exponential"``
+        (thesis App. B, Eq. B-1) or an :class:`ExponentialAtmosphere`.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Density, kg/m³, with the shape of ``h``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown model, a non-finite altitude, or an altitude outside
+        the ``"us1976"`` range (:data:`US1976_ALTITUDE_RANGE`).
+    """
+    m = _model(model)
+    if isinstance(m, ExponentialAtmosphere):
+        return m.density(h)
+    if m == "exponential":
+        return ExponentialAtmosphere().density(h)
+    atm, shape, scalar = _us1976(h)
+    return _shaped(atm.density, shape, scalar)
+
+
+def _us1976_only(model: str | ExponentialAtmosphere, quantity: str) -> None:
+    m = _model(model)
+    if m != "us1976":
+        raise ValueError(
+            f"atmosphere model = {model!r} defines density only: {quantity} needs model 'us1976'"
+        )
+
+
+def temperature(h: float | np.ndarray, model: str = "us1976") -> float | np.ndarray:
+    """Air temperature at geometric altitude ``h`` (U.S. Standard Atmosphere 1976).
+
+    Parameters
+    ----------
+    h : float or numpy.ndarray
+        Geometric altitude, m.
+    model : str
+        Only ``"us1976"`` defines a temperature.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Temperature, K.
+    """
+    _us1976_only(model, "temperature")
+    atm, shape, scalar = _us1976(h)
+    return _shaped(atm.temperature, shape, scalar)
+
+
+def pressure(h: float | np.ndarray, model: str = "us1976") -> float | np.ndarray:
+    """Air pressure at geometric altitude ``h`` (U.S. Standard Atmosphere 1976).
+
+    Parameters
+    ----------
+    h : float or numpy.ndarray
+        Geometric altitude, m.
+    model : str
+        Only ``"us1976"`` defines a pressure.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Pressure, Pa.
+    """
+    _us1976_only(model, "pressure")
+    atm, shape, scalar = _us1976(h)
+    return _shaped(atm.pressure, shape, scalar)
+
+
+def speed_of_sound(h: float | np.ndarray, model: str = "us1976") -> float | np.ndarray:
+    """Speed of sound at geometric altitude ``h`` (U.S. Standard Atmosphere 1976).
+
+    Parameters
+    ----------
+    h : float or numpy.ndarray
+        Geometric altitude, m.
+    model : str
+        Only ``"us1976"`` defines a speed of sound.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Speed of sound (γ = 1.4), m/s.
+    """
+    _us1976_only(model, "speed of sound")
+    atm, shape, scalar = _us1976(h)
+    return _shaped(atm.speed_of_sound, shape, scalar)
+
+
+def geopotential_altitude(h: float | np.ndarray) -> float | np.ndarray:
+    """Geopotential altitude H = r0 h / (r0 + h) of geometric altitude ``h``.
+
+    U.S. Standard Atmosphere 1976, Eq. 18, r0 = 6 356 766 m.
+
+    Parameters
+    ----------
+    h : float or numpy.ndarray
+        Geometric altitude, m.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Geopotential altitude, m′.
+    """
+    arr, scalar = _heights(h)
+    return _out(_EARTH_RADIUS * arr / (_EARTH_RADIUS + arr), scalar)
+
+
+def geometric_altitude(H: float | np.ndarray) -> float | np.ndarray:
+    """Geometric altitude h = r0 H / (r0 − H) of geopotential altitude ``H``.
+
+    Inverse of :func:`geopotential_altitude`.
+
+    Parameters
+    ----------
+    H : float or numpy.ndarray
+        Geopotential altitude, m′.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Geometric altitude, m.
+    """
+    arr, scalar = _heights(H)
+    return _out(_EARTH_RADIUS * arr / (_EARTH_RADIUS - arr), scalar)

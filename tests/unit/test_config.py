@@ -1,0 +1,416 @@
+"""Unit tests of symrv.config: TOML vehicle files, units, validation errors."""
+
+from __future__ import annotations
+
+import math
+import pickle
+import textwrap
+from pathlib import Path
+
+import pytest
+
+import symrv
+from symrv import vehicles
+from symrv.config import (
+    ConfigError,
+    load_vehicle,
+    load_vehicle_data,
+    parse_quantity,
+    vehicle_from_mapping,
+)
+
+# Exact unit definitions (NIST SP 811): used to write the SI file independently of pint.
+FT = 0.3048
+LB = 0.45359237
+SLUG = LB * 9.80665 / FT
+
+ENGLISH = """\
+name = "demo"
+source = "unit test"
+
+[mass_properties]
+mass = "2.5 slug"
+Ix = "0.2 slug*ft**2"
+Iy = "1.9 slug ft^2"
+Iz = "1.95 slug*ft**2"
+Jxy = "0.001 slug*ft**2"
+Jxz = "-0.002 slug*ft**2"
+Jyz = "0.0005 slug*ft**2"
+y_cg = "0.01 ft"
+z_cg = "-0.005 ft"
+
+[geometry]
+d = "1.25 ft"
+S = "1.3 ft**2"
+length = "3.5 ft"
+half_angle = "10 deg"
+x_cg = "2.2 ft"
+
+[aero]
+CA = 0.06
+CN_alpha = "0.031 /deg"
+Cm_alpha = "-0.3 /rad"
+Cm_q = -1.8
+Cm0 = 0.001
+Cn_beta = "0.0061 1/deg"
+"""
+
+
+def _si_text() -> str:
+    deg = math.pi / 180.0
+    return textwrap.dedent(
+        f"""\
+        name = "demo"
+        source = "unit test"
+
+        [mass_properties]
+        mass = {2.5 * SLUG!r}
+        Ix = {0.2 * SLUG * FT**2!r}
+        Iy = {1.9 * SLUG * FT**2!r}
+        Iz = {1.95 * SLUG * FT**2!r}
+        Jxy = {0.001 * SLUG * FT**2!r}
+        Jxz = {-0.002 * SLUG * FT**2!r}
+        Jyz = {0.0005 * SLUG * FT**2!r}
+        y_cg = {0.01 * FT!r}
+        z_cg = {-0.005 * FT!r}
+
+        [geometry]
+        d = {1.25 * FT!r}
+        S = {1.3 * FT**2!r}
+        length = {3.5 * FT!r}
+        half_angle = {10 * deg!r}
+        x_cg = {2.2 * FT!r}
+
+        [aero]
+        CA = 0.06
+        CN_alpha = {0.031 / deg!r}
+        Cm_alpha = -0.3
+        Cm_q = -1.8
+        Cm0 = 0.001
+        Cn_beta = {0.0061 / deg!r}
+        """
+    )
+
+
+def _write(tmp_path: Path, text: str, name: str = "vehicle.toml") -> Path:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def _rel_equal(a: float, b: float, rel: float = 1e-12) -> bool:
+    return a == b or abs(a - b) <= rel * max(abs(a), abs(b))
+
+
+def test_si_and_english_files_give_identical_vehicles(tmp_path):
+    english = load_vehicle_data(_write(tmp_path, ENGLISH, "english.toml"))
+    si = load_vehicle_data(_write(tmp_path, _si_text(), "si.toml"))
+    ve, vs = english.vehicle.to_dict(), si.vehicle.to_dict()
+    for key in ve:
+        if key == "aero":
+            for name, value in ve["aero"].items():
+                assert _rel_equal(value, vs["aero"][name]), name
+        elif key == "name":
+            assert ve[key] == vs[key]
+        else:
+            assert _rel_equal(ve[key], vs[key]), key
+    for key, value in english.geometry.items():
+        assert _rel_equal(value, si.geometry[key]), key
+    # the derived yaw-plane values follow the pitch-plane ones in both files
+    assert english.vehicle.aero.CY_beta == -english.vehicle.aero.CN_alpha
+
+
+def test_english_values_in_si(tmp_path):
+    v = load_vehicle(_write(tmp_path, ENGLISH))
+    assert v.mass == pytest.approx(2.5 * 14.593902937206364, rel=1e-12)
+    assert v.d == pytest.approx(0.381, rel=1e-12)
+    assert v.aero.CN_alpha == pytest.approx(0.031 * 180.0 / math.pi, rel=1e-12)
+    assert v.aero.Cm_alpha == -0.3
+    assert v.Jxz < 0.0 and v.z_cg < 0.0
+
+
+@pytest.mark.parametrize(
+    ("value", "kind", "expected"),
+    [
+        (1.5, "length", 1.5),
+        (2, "mass", 2.0),
+        ("1.25 ft", "length", 0.381),
+        ("1.25ft", "length", 0.381),
+        ("  3 in ", "length", 0.0762),
+        ("1e-3 kg", "mass", 1e-3),
+        ("10 deg", "angle", math.radians(10.0)),
+        ("0.2", "angle", 0.2),
+        ("0.0122 /deg", "per_radian", 0.0122 * 180.0 / math.pi),
+        ("0.7 /rad", "per_radian", 0.7),
+        ("0.7 1/rad", "per_radian", 0.7),
+        ("0.07", "coefficient", 0.07),
+        ("0.54 slug*ft**2", "inertia", 0.54 * SLUG * FT**2),
+        ("1 lb*ft^2", "inertia", LB * FT**2),
+        ("855.3 ft**2", "area", 855.3 * FT**2),
+        ("1 (ft)**2", "area", FT**2),
+    ],
+)
+def test_parse_quantity(value, kind, expected):
+    assert parse_quantity(value, kind) == pytest.approx(expected, rel=1e-12)
+
+
+# ------------------------------------------------------------------ bad input
+
+GOOD_MASS = "[mass_properties]\nmass = 30.0\nIx = 0.3\nIy = 3.0\nIz = 3.0\n"
+GOOD_GEOMETRY = "[geometry]\nd = 0.4\n"
+GOOD_AERO = "[aero]\nCA = 0.06\n"
+
+
+def _document(mass=GOOD_MASS, geometry=GOOD_GEOMETRY, aero=GOOD_AERO, top='name = "bad"\n'):
+    return top + "\n" + mass + "\n" + geometry + "\n" + aero
+
+
+BAD_CASES = {
+    # id: (document, key, value text, expectation fragment)
+    "missing required key": (
+        _document(mass="[mass_properties]\nmass = 30.0\nIx = 0.3\nIy = 3.0\n"),
+        "mass_properties.Iz",
+        "None",
+        "missing",
+    ),
+    "missing reference length": (
+        _document(geometry="[geometry]\nS = 0.1\n"),
+        "geometry.d",
+        "None",
+        "missing",
+    ),
+    "missing table": (
+        'name = "bad"\n' + GOOD_MASS + GOOD_GEOMETRY,
+        "aero",
+        "None",
+        "the [aero] table",
+    ),
+    "unknown aero key": (
+        _document(aero="[aero]\nCm_alfa = -0.3\n"),
+        "aero.Cm_alfa",
+        "-0.3",
+        "did you mean 'Cm_alpha'?",
+    ),
+    "unknown mass key, case": (
+        _document(mass=GOOD_MASS + "ix = 0.3\n"),
+        "mass_properties.ix",
+        "0.3",
+        "did you mean 'Ix'?",
+    ),
+    "unknown top-level key": (
+        _document(top='name = "bad"\nsorce = "x"\n'),
+        "sorce",
+        "'x'",
+        "did you mean 'source'?",
+    ),
+    "wrong unit": (
+        _document(geometry='[geometry]\nd = "3 kg"\n'),
+        "geometry.d",
+        "'3 kg'",
+        "a length",
+    ),
+    "wrong unit for inertia": (
+        _document(mass=GOOD_MASS.replace("Ix = 0.3", 'Ix = "0.3 kg*m"')),
+        "mass_properties.Ix",
+        "'0.3 kg*m'",
+        "mass·length²",
+    ),
+    "angle unit on a constant coefficient": (
+        _document(aero='[aero]\nCm0 = "0.001 /rad"\n'),
+        "aero.Cm0",
+        "'0.001 /rad'",
+        "dimensionless coefficient",
+    ),
+    "angle unit on a slope": (
+        _document(aero='[aero]\nCN_alpha = "1.8 deg"\n'),
+        "aero.CN_alpha",
+        "'1.8 deg'",
+        "per-radian",
+    ),
+    "negative mass": (
+        _document(mass=GOOD_MASS.replace("mass = 30.0", 'mass = "-3 kg"')),
+        "mass_properties.mass",
+        "'-3 kg'",
+        "positive",
+    ),
+    "negative inertia": (
+        _document(mass=GOOD_MASS.replace("Iy = 3.0", "Iy = -3.0")),
+        "mass_properties.Iy",
+        "-3.0",
+        "positive",
+    ),
+    "zero reference length": (
+        _document(geometry='[geometry]\nd = "0 ft"\n'),
+        "geometry.d",
+        "'0 ft'",
+        "positive",
+    ),
+    "triangle inequality": (
+        _document(mass=GOOD_MASS.replace("Ix = 0.3", "Ix = 6.5")),
+        "mass_properties.Ix",
+        "6.5",
+        "Ix ≤ Iy + Iz",
+    ),
+    "non-numeric text": (
+        _document(mass=GOOD_MASS.replace("mass = 30.0", 'mass = "heavy"')),
+        "mass_properties.mass",
+        "'heavy'",
+        "a mass",
+    ),
+    "number without unit for a length": (
+        _document(geometry='[geometry]\nd = "0.4"\n'),
+        "geometry.d",
+        "'0.4'",
+        "needs a unit",
+    ),
+    "code in a unit string": (
+        _document(geometry="[geometry]\nd = \"1 __import__('os').system('true')\"\n"),
+        "geometry.d",
+        "__import__",
+        "not a plain 'number unit' quantity",
+    ),
+    "expression instead of a number": (
+        _document(geometry='[geometry]\nd = "2*0.2 m"\n'),
+        "geometry.d",
+        "'2*0.2 m'",
+        "a length",
+    ),
+    "statement separator": (
+        _document(geometry='[geometry]\nd = "1 ft; 2 ft"\n'),
+        "geometry.d",
+        "'1 ft; 2 ft'",
+        "not a plain",
+    ),
+    "unknown unit": (
+        _document(geometry='[geometry]\nd = "1 furlongz"\n'),
+        "geometry.d",
+        "'1 furlongz'",
+        "not a known unit",
+    ),
+    "bool given as number": (
+        _document(aero="[aero]\nCA = true\n"),
+        "aero.CA",
+        "True",
+        "boolean",
+    ),
+    "nan": (
+        _document(aero="[aero]\nCm_q = nan\n"),
+        "aero.Cm_q",
+        "nan",
+        "finite",
+    ),
+    "array instead of number": (
+        _document(aero="[aero]\nCA = [0.1, 0.2]\n"),
+        "aero.CA",
+        "[0.1, 0.2]",
+        "coefficient",
+    ),
+    "note not a string": (
+        _document() + "\n[notes]\nmass = 3\n",
+        "notes.mass",
+        "3",
+        "a string",
+    ),
+    "extra not a plain number": (
+        _document() + '\n[extra]\nCM_pi2 = "0.07"\n',
+        "extra.CM_pi2",
+        "'0.07'",
+        "plain finite",
+    ),
+    "name missing": (
+        _document(top=""),
+        "name",
+        "None",
+        "non-empty string",
+    ),
+    "half angle out of range": (
+        _document(geometry='[geometry]\nd = 0.4\nhalf_angle = "95 deg"\n'),
+        "geometry.half_angle",
+        "'95 deg'",
+        "between 0 and 90 deg",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD_CASES), ids=list(BAD_CASES))
+def test_bad_input_raises_config_error_naming_everything(tmp_path, case):
+    document, key, value_text, expectation = BAD_CASES[case]
+    path = _write(tmp_path, document, "bad_vehicle.toml")
+    with pytest.raises(ConfigError) as info:
+        load_vehicle(path)
+    err = info.value
+    message = str(err)
+    assert "bad_vehicle.toml" in message and "bad_vehicle.toml" in err.path
+    assert err.key == key and key in message
+    assert value_text in message
+    assert expectation in message and expectation in err.expected
+    assert isinstance(err, ValueError)
+
+
+def test_toml_syntax_error(tmp_path):
+    path = _write(tmp_path, 'name = "x"\n[aero\nCA = 1\n', "broken.toml")
+    with pytest.raises(ConfigError) as info:
+        load_vehicle(path)
+    assert info.value.key == "(syntax)" and "broken.toml" in str(info.value)
+    assert "valid TOML" in str(info.value)
+
+
+def test_missing_file_and_unknown_catalogue_name(tmp_path):
+    with pytest.raises(ConfigError, match="existing TOML file"):
+        load_vehicle(tmp_path / "nope.toml")
+    with pytest.raises(ConfigError) as info:
+        load_vehicle("rvrtx")
+    assert "did you mean 'rvrtv'?" in str(info.value)
+    for name in vehicles.names():
+        assert name in str(info.value)
+
+
+def test_vehicle_from_mapping_uses_source_label():
+    data = {
+        "name": "m",
+        "mass_properties": {"mass": 1.0, "Ix": 0.1, "Iy": 1.0, "Iz": 1.0},
+        "geometry": {"d": "10 cm"},
+        "aero": {"CN_alpha": 2.0},
+    }
+    v = vehicle_from_mapping(data, "inline-data")
+    assert v.d == pytest.approx(0.1, rel=1e-12) and v.aero.CZ_alpha == -2.0 and v.name == "m"
+    data["aero"] = {"CA": "x"}
+    with pytest.raises(ConfigError) as info:
+        vehicle_from_mapping(data, "inline-data")
+    assert info.value.path == "inline-data" and info.value.key == "aero.CA"
+
+
+def test_config_error_attributes_and_pickle():
+    err = ConfigError("f.toml", "geometry.d", "3 kg", "a length")
+    assert (err.path, err.key, err.value, err.expected) == (
+        "f.toml",
+        "geometry.d",
+        "3 kg",
+        "a length",
+    )
+    again = pickle.loads(pickle.dumps(err))
+    assert str(again) == str(err)
+
+
+def test_public_names_from_package():
+    assert symrv.ConfigError is ConfigError
+    assert symrv.load_vehicle is load_vehicle
+    assert isinstance(symrv.load_vehicle("rvrtv"), symrv.Vehicle)
+
+
+def test_notes_and_extra_are_returned(tmp_path):
+    text = _document() + '\n[notes]\nmass = "guessed"\n\n[extra]\nCM_pi2 = 0.071\nn = 3\n'
+    data = load_vehicle_data(_write(tmp_path, text))
+    assert data.notes == {"mass": "guessed"}
+    assert data.extra == {"CM_pi2": 0.071, "n": 3.0}
+    assert data.name == "bad" and data.source == ""
+    with pytest.raises(TypeError):
+        data.extra["x"] = 1.0  # type: ignore[index]
+
+
+def test_catalogue_path_helpers():
+    names = vehicles.names()
+    assert names == sorted(names)
+    assert vehicles.path("rvrtv").name == "rvrtv.toml"
+    with pytest.raises(ValueError, match="rvrtv"):
+        vehicles.path("rvrtx")
