@@ -23,7 +23,7 @@ _EXPORTS: dict[str, str] = {
     "load_vehicle": "symrv.config",
 }
 
-__all__ = ["ConfigError", "Aero", "FlightCondition", "Vehicle", "load_vehicle", "__version__"]
+__all__ = ["Aero", "ConfigError", "FlightCondition", "Vehicle", "__version__", "load_vehicle"]
 
 
 def __getattr__(name: str) -> Any:
