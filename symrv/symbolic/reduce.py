@@ -51,6 +51,7 @@ __all__ = [
     "complex_aoa_equation",
     "geometric_axis_equation",
     "kinematic_rates",
+    "kinematic_relations",
     "linearised_pitch_yaw",
     "pitch_yaw_equations",
     "principal_axis_equation",
@@ -173,6 +174,32 @@ def kinematic_rates(drag: bool = True) -> KinematicRates:
     if len(sol) != 1:
         raise RuntimeError("the lateral force equations did not give one solution for q, r")
     return KinematicRates(q=sol[0][q], r=sol[0][r], Vdot=Vdot, alpha=alpha, beta=beta, p=p)
+
+
+@lru_cache(maxsize=4)
+def kinematic_relations(drag: bool = True) -> tuple[sp.Expr, sp.Expr]:
+    """Linearised rates ``q(α, β, α̇, β̇)`` and ``r(...)`` with the paper's truncation.
+
+    Seed 004: ``α̇ = q − pβ + (q'S/mU)(C_A + C_Zα)α`` and ``β̇ = −r + pα +
+    (q'S/mU)(C_A + C_Yβ)β``, solved for ``q`` and ``r``: step 1 linearised in
+    amplitude, first order in the rate tag, no asymmetry.
+
+    Parameters
+    ----------
+    drag : bool, optional
+        Keep the drag deceleration.
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        ``(q, r)`` in the glossary symbols, ``ρ`` written through ``q'``.
+    """
+    kin = kinematic_rates(drag)
+    out = []
+    for rate in (kin.q, kin.r):
+        _, lin = _linearise(_to_symbols(rate, kin))
+        out.append(_present(truncate(lin, _keep_first_order)))
+    return out[0], out[1]
 
 
 # ---------------------------------------------------------------------------
