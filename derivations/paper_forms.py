@@ -172,3 +172,118 @@ def thesis_roll_principal() -> sp.Expr:
         + s.Cl0
     )
     return rhs / Ixp
+
+
+# ---------------------------------------------------------------------------
+# Seed 004: characteristic quartic and its solution (H4-EQ-7..45)
+# ---------------------------------------------------------------------------
+def _pair_syms():
+    names = [f"{k}_{ax}" for ax in ("alpha", "beta") for k in "ABCDEF"]
+    return {n: sp.Symbol(n) for n in names}
+
+
+def seed004_quartic() -> dict[str, sp.Expr]:
+    """Seed 004 Eq. 7 (H4-EQ-7 [T/R]) in the pair coefficients."""
+    P = _pair_syms()
+    Aa, Ab, Ba, Bb = P["A_alpha"], P["A_beta"], P["B_alpha"], P["B_beta"]
+    Da, Db, Ea, Eb = P["D_alpha"], P["D_beta"], P["E_alpha"], P["E_beta"]
+    return {
+        "c": Aa + Ab,
+        "f": Ba + Bb + Aa * Ab - Da * Db,
+        "k": Aa * Bb + Ab * Ba - Da * Eb - Db * Ea,
+        "l": Ba * Bb - Ea * Eb,
+    }
+
+
+def seed004_depressed(c, f, k, ell) -> dict[str, sp.Expr]:
+    """Seed 004 Eq. 20 (H4-EQ-20 [R])."""
+    q = c / 4
+    return {
+        "Lambda": f - 6 * q**2,
+        "Q": 8 * q**3 - 2 * f * q + k,
+        "Gamma": ell - k * q + f * q**2 - 3 * q**4,
+    }
+
+
+def seed004_roots(c, Lam, Q, Gam) -> dict[str, sp.Expr]:
+    """Seed 004 Eqs. 27-30 (H4-EQ-27..30 [R])."""
+    disc = sp.sqrt(Lam**2 - 4 * Gam)
+    return {
+        "lambda_f": -c / 4 + Q / (2 * disc),
+        "lambda_s": -c / 4 - Q / (2 * disc),
+        "omega_f2": Lam / 2 + disc / 2,
+        "omega_s2": Lam / 2 - disc / 2,
+    }
+
+
+def seed004_factored() -> dict[str, sp.Expr]:
+    """Seed 004 Eqs. 31-34 (H4-EQ-31..34 [R])."""
+    P = _pair_syms()
+    Aa, Ab, Ba, Bb = P["A_alpha"], P["A_beta"], P["B_alpha"], P["B_beta"]
+    Da, Db, Ea, Eb = P["D_alpha"], P["D_beta"], P["E_alpha"], P["E_beta"]
+    domega = sp.sqrt(-Da * Db) / 2
+    omega_A = -((Ba - Bb) ** 2) / (16 * domega**2)
+    omega_0 = sp.sqrt((Ba + Bb) / 2 - Da * Db / 4 - omega_A)
+    lambda_0 = -(Aa + Ab) / 4
+    dlambda = (-Da * Db * (Aa + Ab) + 2 * (Da * Eb + Db * Ea)) / (16 * omega_0 * domega)
+    lambda_A = -(Ba - Bb) * (Ab - Aa) / (16 * omega_0 * domega)
+    return {
+        "lambda_0": lambda_0,
+        "dlambda": dlambda,
+        "lambda_A": lambda_A,
+        "omega_0": omega_0,
+        "domega": domega,
+        "omega_A": omega_A,
+        "lambda_f": lambda_0 - dlambda - lambda_A,
+        "lambda_s": lambda_0 + dlambda + lambda_A,
+        "omega_f": sp.sqrt((omega_0 + domega) ** 2 + omega_A),
+        "omega_s": sp.sqrt((omega_0 - domega) ** 2 + omega_A),
+    }
+
+
+def seed004_static_boundary(lam, G, mup, muy) -> tuple[sp.Expr, list[sp.Expr]]:
+    """Seed 004 Eqs. 40-41 (H4-EQ-40 [T/R], H4-EQ-41 [R])."""
+    a = G**2 - G * mup * muy + 1
+    quartic = lam**4 - a / G**2 * lam**2 + 1 / G**2
+    roots = [
+        (a - sp.sqrt(a**2 - 4 * G**2)) / (2 * G**2),
+        (a + sp.sqrt(a**2 - 4 * G**2)) / (2 * G**2),
+    ]
+    return quartic, roots
+
+
+def seed004_critical() -> dict[str, sp.Expr]:
+    """Seed 004 Eqs. 12, 15-18 (H4-EQ-12..18), magnitudes (p > 0), no Magnus terms."""
+    rho, S, d, m = s.rho, s.S, s.d, s.m
+    Ix, Iy, Iz = s.Ix, s.Iy, s.Iz
+    mu_p = (
+        -sp.sqrt(rho)
+        * S
+        * ((s.CA + s.CY_beta) / (2 * m) + d**2 / 4 * s.Cm_q / (Iz - Ix))
+        / sp.sqrt(-s.Cm_alpha * S * d / (2 * (Iz - Ix)))
+    )
+    mu_y = (
+        -sp.sqrt(rho)
+        * S
+        * ((s.CA + s.CZ_alpha) / (2 * m) + d**2 / 4 * s.Cn_r / (Iy - Ix))
+        / sp.sqrt(s.Cn_beta * S * d / (2 * (Iy - Ix)))
+    )
+    return {
+        "p_crp": sp.sqrt(-s.Cm_alpha * s.qbar * S * d / (Iz - Ix)),
+        "p_cry": sp.sqrt(s.Cn_beta * s.qbar * S * d / (Iy - Ix)),
+        "G": sp.sqrt(-s.Cm_alpha * (Iy - Ix) / (s.Cn_beta * (Iz - Ix))),
+        "mu_p": mu_p,
+        "mu_y": mu_y,
+    }
+
+
+#: Seed 004 Table 1 (G = 1.15): altitude (ft), analytic λ_s, ω_s, numerical λ_s, ω_s.
+SEED004_TABLE1 = (
+    (200e3, -0.0043350, 13.039, -0.0043350, 13.039),
+    (150e3, -0.036301, 4.1384, -0.036301, 4.1381),
+    (100e3, -0.29503, -19.794, -0.29503, -19.791),
+    (75e3, -0.79642, -41.770, -0.79642, -41.691),
+    (50e3, -1.8792, -64.432, -1.8792, -64.400),
+    (25e3, -3.0028, -59.446, -3.0028, -59.354),
+    (5e3, -2.0765, -17.256, -2.0765, -17.068),
+)

@@ -78,16 +78,23 @@ def quartic_in_pair_coefficients(inertia_coupling: bool = True) -> dict[str, sp.
     P = pair_symbols()
     mm = m_sym
     C_a, C_b = (P["C_alpha"], P["C_beta"]) if inertia_coupling else (0, 0)
-    M = sp.Matrix([
-        [mm**2 + P["A_alpha"] * mm + P["B_alpha"], C_a * mm**2 + P["D_alpha"] * mm + P["E_alpha"]],
-        [C_b * mm**2 + P["D_beta"] * mm + P["E_beta"], mm**2 + P["A_beta"] * mm + P["B_beta"]],
-    ])
+    M = sp.Matrix(
+        [
+            [
+                mm**2 + P["A_alpha"] * mm + P["B_alpha"],
+                C_a * mm**2 + P["D_alpha"] * mm + P["E_alpha"],
+            ],
+            [C_b * mm**2 + P["D_beta"] * mm + P["E_beta"], mm**2 + P["A_beta"] * mm + P["B_beta"]],
+        ]
+    )
     poly = sp.Poly(sp.expand(M.det()), mm)
     coeffs = poly.all_coeffs()
     lead = coeffs[0]
     names = ("c", "f", "k", "l")
-    return {n: sp.simplify(c / lead) if inertia_coupling else sp.expand(c / lead)
-            for n, c in zip(names, coeffs[1:], strict=True)}
+    return {
+        n: sp.simplify(c / lead) if inertia_coupling else sp.expand(c / lead)
+        for n, c in zip(names, coeffs[1:], strict=True)
+    }
 
 
 @lru_cache(maxsize=2)
@@ -141,8 +148,14 @@ def _symbolic_model() -> SymbolicLinearModel:
     q_lin, r_lin = kinematic_relations()
     # T maps (α, β, α̇, β̇) to (α, β, q, r).
     x2 = (s.alpha, s.beta, s.alphadot, s.betadot)
-    T = sp.Matrix([[1, 0, 0, 0], [0, 1, 0, 0],
-                   [sp.diff(q_lin, v) for v in x2], [sp.diff(r_lin, v) for v in x2]])
+    T = sp.Matrix(
+        [
+            [1, 0, 0, 0],
+            [0, 1, 0, 0],
+            [sp.diff(q_lin, v) for v in x2],
+            [sp.diff(r_lin, v) for v in x2],
+        ]
+    )
     Mmat = sp.Matrix([[1, pair["C_alpha"]], [pair["C_beta"], 1]])
     Cmat = sp.Matrix([[pair["A_alpha"], pair["D_alpha"]], [pair["D_beta"], pair["A_beta"]]])
     Kmat = sp.Matrix([[pair["B_alpha"], pair["E_alpha"]], [pair["E_beta"], pair["B_beta"]]])
@@ -263,8 +276,12 @@ class LinearModel:
         import control
 
         return control.ss(
-            self.A, self.B, np.eye(4), np.zeros((4, 2)),
-            inputs=["F_alpha", "F_beta"], outputs=list(self.state_names),
+            self.A,
+            self.B,
+            np.eye(4),
+            np.zeros((4, 2)),
+            inputs=["F_alpha", "F_beta"],
+            outputs=list(self.state_names),
             states=list(self.state_names),
         )
 

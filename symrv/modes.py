@@ -1,0 +1,497 @@
+"""Damping rates and frequencies of the rotating vectors (seed 004, Eqs. 8–45).
+
+Derived here from the characteristic quartic of :mod:`symrv.linear`:
+
+* the depressed quartic ``z⁴ + Λz² + Qz + Γ`` by the substitution
+  ``m = z − c/4`` (Eqs. 19–20), done by the code;
+* the first-order perturbation of its roots in ``Q`` (aerodynamic damping
+  secondary, Eq. 26): ``λ_{f,s} = −c/4 ± Q/(2(Λ² − 4Γ)^½)``,
+  ``ω_{f,s}² = Λ/2 ± ½(Λ² − 4Γ)^½`` (Eqs. 27–30), by implicit
+  differentiation of the quartic;
+* the factored forms ``λ_0, Δλ, λ_A, ω_0, Δω, ω_A`` (Eqs. 31–34) as the
+  same quantities with ``Λ, Q, Γ`` written in the pair coefficients and
+  truncated to first order in the damping terms (``A`` and ``E``
+  coefficients);
+* the critical roll rates, frequency ratio and damping ratios (Eqs. 12–18)
+  and the identities ``B_α = (I_Z − I_X)/I_Y p_crp² (1 − λ_p²)`` etc.
+  (Eqs. 8–11) that tie them to the derived coefficients;
+* the static-instability boundary ``ℓ = 0`` as a quartic in ``λ_p``
+  (Eqs. 40–42).
+
+Numerically, :func:`epicyclic_modes` returns the fast and slow modes either
+from the exact quartic roots or from the closed-form approximations.
+Frequencies are signed as in seed 004 Eqs. 44–45: the fast vector turns in
+the positive (roll) sense, the slow one in the positive sense below
+resonance and the negative sense above it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Literal
+
+import numpy as np
+import sympy as sp
+
+from symrv.linear import linear_model, pair_symbols, quartic_in_pair_coefficients
+from symrv.model import FlightCondition, Vehicle
+from symrv.symbolic.symbols import SYM
+
+__all__ = [
+    "CriticalFrequencies",
+    "Modes",
+    "approximate_modes_symbolic",
+    "critical_frequencies",
+    "critical_parameters",
+    "depressed_quartic",
+    "epicyclic_modes",
+    "perturbation_roots",
+    "static_boundary",
+]
+
+_z, _c, _f, _k, _l = sp.symbols("z c f k l")
+_Lam, _Q, _Gam = sp.symbols("Lambda Q Gamma")
+
+
+@lru_cache(maxsize=1)
+def depressed_quartic() -> dict[str, sp.Expr]:
+    """Derive seed 004 Eq. 20: ``Λ``, ``Q``, ``Γ`` from ``c, f, k, ℓ``.
+
+    The substitution ``m = z − c/4`` (Eq. 19) in ``m⁴ + c m³ + f m² + k m +
+    ℓ`` is carried out and the result collected in ``z``.
+
+    Returns
+    -------
+    dict
+        ``Lambda``, ``Q``, ``Gamma`` (and ``cubic``, the ``z³`` coefficient,
+        which vanishes identically) in the symbols ``c, f, k, l``.
+    """
+    m = _z - _c / 4
+    poly = sp.Poly(sp.expand(m**4 + _c * m**3 + _f * m**2 + _k * m + _l), _z)
+    coeffs = dict(zip(range(4, -1, -1), poly.all_coeffs(), strict=True))
+    return {"cubic": coeffs[3], "Lambda": coeffs[2], "Q": coeffs[1], "Gamma": coeffs[0]}
+
+
+@lru_cache(maxsize=1)
+def perturbation_roots() -> dict[str, sp.Expr]:
+    """Derive seed 004 Eqs. 26–30: first-order roots of the depressed quartic in ``Q``.
+
+    At ``Q = 0`` the roots are ``z = ±iω`` with ``ω² = Λ/2 ± ½(Λ² − 4Γ)^½``;
+    the first-order shift is ``dz/dQ = −(∂P/∂Q)/(∂P/∂z)`` at those roots.
+
+    Returns
+    -------
+    dict
+        ``lambda_f``, ``lambda_s`` (damping rates, in ``c, Λ, Q, Γ``) and
+        ``omega_f2``, ``omega_s2`` (squared frequencies, in ``Λ, Γ``).
+    """
+    P = _z**4 + _Lam * _z**2 + _Q * _z + _Gam
+    disc = sp.sqrt(_Lam**2 - 4 * _Gam)
+    out: dict[str, sp.Expr] = {}
+    for label, sign in (("f", 1), ("s", -1)):
+        w2 = _Lam / 2 + sign * disc / 2
+        dz = sp.cancel(-sp.diff(P, _Q) / sp.diff(P, _z)).subs(_Q, 0)  # rational in z²
+        shift = sp.simplify(sp.cancel(dz).subs(_z**2, -w2).subs(_z, sp.I * sp.sqrt(w2)))
+        out[f"lambda_{label}"] = -_c / 4 + shift * _Q
+        out[f"omega_{label}2"] = w2
+    return out
+
+
+@lru_cache(maxsize=1)
+def approximate_modes_symbolic() -> dict[str, sp.Expr]:
+    """Derive the factored approximations of seed 004 Eqs. 31–34.
+
+    ``Λ, Q, Γ`` of :func:`depressed_quartic` are written in the pair
+    coefficients (seed 004 Eq. 7, ``C_α = C_β = 0``) and truncated to first
+    order in the damping terms (tag on ``A_α, A_β, E_α, E_β``).  With
+    ``Δω = ½(−D_α D_β)^½`` and ``ω_A = −(B_α − B_β)²/(16Δω²)``, the
+    truncated ``Λ² − 4Γ`` equals ``(4ω_0Δω)²`` where ``ω_0² = (B_α + B_β)/2
+    − D_αD_β/4 − ω_A``; the damping and frequency expressions follow.
+
+    Returns
+    -------
+    dict
+        ``lambda_0``, ``dlambda``, ``lambda_A``, ``omega_0``, ``domega``,
+        ``omega_A`` and ``lambda_f``, ``lambda_s``, ``omega_f``, ``omega_s``
+        (signed, Eqs. 44–45 convention: ``omega_s`` from ``ω_0 − Δω``) in
+        the pair symbols; plus ``Q1`` and ``disc0`` (the truncated ``Q`` and
+        ``Λ² − 4Γ``) for checking.
+    """
+    P = pair_symbols()
+    tau = sp.Symbol("tau")  # damping tag
+    small = {P[n]: tau * P[n] for n in ("A_alpha", "A_beta", "E_alpha", "E_beta")}
+    quartic = {k: v.xreplace(small) for k, v in quartic_in_pair_coefficients(False).items()}
+    dq = depressed_quartic()
+    sub = {_c: quartic["c"], _f: quartic["f"], _k: quartic["k"], _l: quartic["l"]}
+    Lam = sp.expand(dq["Lambda"].xreplace(sub))
+    Q = sp.expand(dq["Q"].xreplace(sub))
+    Gam = sp.expand(dq["Gamma"].xreplace(sub))
+
+    def order(expr: sp.Expr, n: int) -> sp.Expr:
+        return sp.expand(sp.series(expr, tau, 0, n + 1).removeO().subs(tau, 1))
+
+    Lam0, Gam0 = order(Lam, 0), order(Gam, 0)
+    Q1 = order(Q, 1)
+    disc0 = sp.expand(Lam0**2 - 4 * Gam0)
+    Ba, Bb, Da, Db = (P[n] for n in ("B_alpha", "B_beta", "D_alpha", "D_beta"))
+    domega = sp.sqrt(-Da * Db) / 2
+    omega_A = -((Ba - Bb) ** 2) / (16 * domega**2)
+    omega_0 = sp.sqrt((Ba + Bb) / 2 - Da * Db / 4 - omega_A)
+    lambda_0 = sp.expand(order(-quartic["c"] / 4, 1))
+    # λ_s = λ_0 − Q/(2√disc) with √disc = 4 ω_0 Δω; split Q into the roll-rate part
+    # (Δλ) and the unsymmetrical part (λ_A).
+    Q_A = sp.expand(Q1 - Q1.xreplace({Ba: (Ba + Bb) / 2, Bb: (Ba + Bb) / 2}))
+    dlambda = -(Q1 - Q_A) / (8 * omega_0 * domega)
+    lambda_A = -Q_A / (8 * omega_0 * domega)
+    return {
+        "lambda_0": lambda_0,
+        "dlambda": dlambda,
+        "lambda_A": lambda_A,
+        "omega_0": omega_0,
+        "domega": domega,
+        "omega_A": omega_A,
+        "lambda_f": lambda_0 - dlambda - lambda_A,
+        "lambda_s": lambda_0 + dlambda + lambda_A,
+        "omega_f": sp.sqrt((omega_0 + domega) ** 2 + omega_A),
+        "omega_s": sp.sqrt((omega_0 - domega) ** 2 + omega_A),
+        "Q1": Q1,
+        "disc0": disc0,
+    }
+
+
+def critical_parameters() -> dict[str, sp.Expr]:
+    """Critical roll rates, frequency ratio and damping ratios of seed 004 Eqs. 12–18.
+
+    ``p_crp = [−C_mα q'Sd/(I_Z − I_X)]^½``, ``p_cry = [C_nβ q'Sd/(I_Y −
+    I_X)]^½`` (sign of ``p`` taken by the caller), ``G = p_crp/p_cry``,
+    ``λ_p = p/p_crp``, ``λ_y = p/p_cry``; the damping ratios ``μ_p``,
+    ``μ_y`` are defined by ``E_α = p (I_Z − I_X)/I_Y p_crp μ_p`` and ``E_β =
+    −p (I_Y − I_X)/I_Z p_cry μ_y`` (Eqs. 10–11), i.e. they are read off the
+    derived ``E`` coefficients, Magnus terms included; without Magnus terms
+    they reduce to Eqs. 17–18.
+
+    Returns
+    -------
+    dict
+        ``p_crp``, ``p_cry``, ``G``, ``lambda_p``, ``lambda_y``, ``mu_p``,
+        ``mu_y`` in the glossary symbols (``J_YZ = 0``).
+    """
+    from symrv.symbolic.reduce import pitch_yaw_equations
+
+    s = SYM
+    pair = pitch_yaw_equations().coefficients
+    p_crp = sp.sqrt(-s.Cm_alpha * s.qbar * s.S * s.d / (s.Iz - s.Ix))
+    p_cry = sp.sqrt(s.Cn_beta * s.qbar * s.S * s.d / (s.Iy - s.Ix))
+    no_jyz = {s.Jyz: 0}
+    mu_p = sp.simplify(pair["E_alpha"].subs(no_jyz) / (s.p * (s.Iz - s.Ix) / s.Iy * p_crp))
+    mu_y = sp.simplify(-pair["E_beta"].subs(no_jyz) / (s.p * (s.Iy - s.Ix) / s.Iz * p_cry))
+    return {
+        "p_crp": p_crp,
+        "p_cry": p_cry,
+        "G": sp.sqrt(-s.Cm_alpha * (s.Iy - s.Ix) / (s.Cn_beta * (s.Iz - s.Ix))),
+        "lambda_p": s.p / p_crp,
+        "lambda_y": s.p / p_cry,
+        "mu_p": mu_p,
+        "mu_y": mu_y,
+    }
+
+
+@lru_cache(maxsize=1)
+def static_boundary() -> dict[str, sp.Expr]:
+    """Derive the static-instability boundary of seed 004 Eqs. 40–42.
+
+    Write the derived ``B_α, B_β, E_α, E_β`` through ``λ_p``, ``G``,
+    ``μ_p``, ``μ_y`` (Eqs. 8–11, with ``p_cry = p_crp/G``, ``p = λ_p
+    p_crp``); then ``ℓ = B_αB_β − E_αE_β`` is a positive factor times a
+    quartic in ``λ_p`` whose roots in ``λ_p²`` are the boundary.
+
+    Returns
+    -------
+    dict
+        ``quartic`` (the polynomial in ``lambda_p`` of Eq. 40, monic),
+        ``roots`` (the two ``λ_p²`` of Eq. 41), ``band_condition``
+        (``2G/(G² − Gμ_pμ_y + 1)``, Eq. 42: real roots iff ≤ 1), and the
+        symbols ``lambda_p, G, mu_p, mu_y``.
+    """
+    lam, G, mup, muy, pcr, kp, ky = sp.symbols("lambda_p G mu_p mu_y p_crp k_p k_y", positive=True)
+    # k_p = (I_Z − I_X)/I_Y and k_y = (I_Y − I_X)/I_Z; p = λ_p p_crp; p_cry = p_crp/G.
+    p = lam * pcr
+    pcy = pcr / G
+    B_a = kp * pcr**2 * (1 - lam**2)
+    B_b = ky * pcy**2 * (1 - (G * lam) ** 2)
+    E_a = p * kp * pcr * mup
+    E_b = -p * ky * pcy * muy
+    ell = sp.expand(B_a * B_b - E_a * E_b)
+    factor = kp * ky * pcr**4 / G**2
+    poly = sp.Poly(sp.expand(ell / factor * G**2 / G**2), lam)
+    monic = sp.expand(poly.as_expr() / poly.LC())
+    x = sp.Symbol("x", positive=True)
+    roots = sp.solve(sp.expand(monic.subs(lam**2, x)).subs(lam, sp.sqrt(x)), x)
+    return {
+        "ell_over_factor": sp.expand(ell / factor),
+        "quartic": monic,
+        "roots": roots,
+        "band_condition": 2 * G / (G**2 - G * mup * muy + 1),
+        "lambda_p": lam,
+        "G": G,
+        "mu_p": mup,
+        "mu_y": muy,
+    }
+
+
+@dataclass(frozen=True)
+class Modes:
+    """Damping rates and signed circular frequencies of the fast and slow modes.
+
+    Seed 004 Eqs. 27–34, 44–45 (1/s and rad/s).
+
+    Attributes
+    ----------
+    lambda_f, omega_f : float
+        Fast mode damping rate and frequency (ω_f > 0).
+    lambda_s, omega_s : float
+        Slow mode damping rate and signed frequency (> 0 below resonance,
+        < 0 above; 0 with a real root pair between the resonances).
+    method : str
+        ``"exact"`` or ``"approx"``.
+    terms : dict
+        For ``"approx"``: ``lambda_0, dlambda, lambda_A, omega_0, domega,
+        omega_A``; for ``"exact"``: the four roots.
+    """
+
+    lambda_f: float
+    omega_f: float
+    lambda_s: float
+    omega_s: float
+    method: str
+    terms: dict[str, complex]
+
+
+@lru_cache(maxsize=1)
+def _approx_function():
+    from symrv.numeric.bridge import to_casadi
+
+    sym = approximate_modes_symbolic()
+    P = pair_symbols()
+    names = ("lambda_0", "dlambda", "lambda_A", "omega_0", "domega", "omega_A")
+    inputs = [
+        P[n]
+        for n in (
+            "A_alpha",
+            "A_beta",
+            "B_alpha",
+            "B_beta",
+            "D_alpha",
+            "D_beta",
+            "E_alpha",
+            "E_beta",
+        )
+    ]
+    return to_casadi({n: sym[n] for n in names}, {"pair": inputs}, name="approx_modes"), names
+
+
+def _rotation_sense(vec: np.ndarray) -> float:
+    """+1 if the mode's ξ = β + iα turns positively (co-rotating part dominates)."""
+    va, vb = vec[0], vec[1]
+    return 1.0 if abs(vb + 1j * va) >= abs(vb - 1j * va) else -1.0
+
+
+def epicyclic_modes(
+    vehicle: Vehicle,
+    condition: FlightCondition,
+    method: Literal["exact", "approx"] = "exact",
+) -> Modes:
+    """Fast and slow mode damping rates and frequencies (seed 004 Eqs. 27–34).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle.
+    condition : FlightCondition
+        Frozen speed, density and roll rate.
+    method : {"exact", "approx"}
+        ``"exact"``: from the roots of the characteristic quartic (the
+        eigenvalues of :func:`symrv.linear.linear_model`), the slow pair
+        being the one of smaller ``|ω|``; the rotation sense of each pair
+        from its eigenvector.  ``"approx"``: the seed's closed forms
+        (Eqs. 31–34) with the signed slow frequency of Eq. 45,
+        ``sign(ω_0 − Δω)``.
+
+    Returns
+    -------
+    Modes
+        ``lambda_f, omega_f, lambda_s, omega_s``.
+    """
+    lm = linear_model(vehicle, condition)
+    if method == "approx":
+        f, names = _approx_function()
+        c = lm.coefficients
+        out = f(
+            pair=[
+                c[n]
+                for n in (
+                    "A_alpha",
+                    "A_beta",
+                    "B_alpha",
+                    "B_beta",
+                    "D_alpha",
+                    "D_beta",
+                    "E_alpha",
+                    "E_beta",
+                )
+            ]
+        )
+        t = {n: float(out[n]) for n in names}
+        sgn = 1.0 if t["omega_0"] >= t["domega"] else -1.0
+        omega_f2 = (t["omega_0"] + t["domega"]) ** 2 + t["omega_A"]
+        omega_s2 = (t["omega_0"] - t["domega"]) ** 2 + t["omega_A"]
+        if omega_s2 < 0:
+            # between the resonances: a real root pair λ_s ± |ω_s| (seed 004 Eq. 43)
+            omega_s = 0.0
+        else:
+            omega_s = sgn * np.sqrt(omega_s2)
+        return Modes(
+            lambda_f=t["lambda_0"] - t["dlambda"] - t["lambda_A"],
+            omega_f=float(np.sqrt(omega_f2)),
+            lambda_s=t["lambda_0"] + t["dlambda"] + t["lambda_A"],
+            omega_s=float(omega_s),
+            method="approx",
+            terms={**t, "omega_s2": omega_s2},
+        )
+    if method != "exact":
+        raise ValueError(f"method must be 'exact' or 'approx', got {method!r}")
+    ev, vec = np.linalg.eig(lm.A)
+    # Seed 004's signs (Eqs. 44-45), relative to the roll direction: ω_f > 0 always;
+    # ω_s = Im of the slow root of the complex ξ = β + iα motion times sign(p), which is
+    # > 0 below resonance and < 0 above.  The fast vector turns against ξ's positive sense.
+    roll_sense = 1.0 if condition.roll_rate >= 0 else -1.0
+    upper = [i for i in range(4) if ev[i].imag > 0]
+    if len(upper) == 2:
+        fast, slow = sorted(upper, key=lambda i: -abs(ev[i].imag))
+        lam_f, w_f = ev[fast].real, abs(ev[fast].imag)
+        lam_s = ev[slow].real
+        if condition.roll_rate == 0:
+            w_s = abs(ev[slow].imag)  # planar modes: no rotation sense (ω_0 ± 0)
+        else:
+            w_s = abs(ev[slow].imag) * _rotation_sense(vec[:, slow]) * roll_sense
+    else:
+        # one complex pair (fast) and two real roots (slow pair between the resonances)
+        reals = sorted(x.real for x in ev if x.imag == 0)
+        if len(upper) != 1 or len(reals) != 2:
+            raise ValueError(f"characteristic roots not of the fast/slow form: {ev}")
+        fast = upper[0]
+        lam_f, w_f = ev[fast].real, abs(ev[fast].imag)
+        lam_s, w_s = 0.5 * (reals[0] + reals[1]), 0.0
+    return Modes(
+        lambda_f=float(lam_f),
+        omega_f=float(w_f),
+        lambda_s=float(lam_s),
+        omega_s=float(w_s),
+        method="exact",
+        terms={f"m{j + 1}": complex(x) for j, x in enumerate(ev)},
+    )
+
+
+@dataclass(frozen=True)
+class CriticalFrequencies:
+    """Critical roll rates and ratios of seed 004 Eqs. 12–18 at one condition.
+
+    Attributes
+    ----------
+    p_crp, p_cry : float
+        Pitch and yaw critical roll rates, rad/s, with the sign of ``p``.
+    G : float
+        Critical frequency ratio ``p_crp/p_cry``.
+    lambda_p, lambda_y : float
+        Roll-rate ratios ``p/p_crp``, ``p/p_cry`` (≥ 0).
+    mu_p, mu_y : float
+        Damping ratios (sign of ``p`` outside the bracket, Eqs. 17–18).
+    """
+
+    p_crp: float
+    p_cry: float
+    G: float
+    lambda_p: float
+    lambda_y: float
+    mu_p: float
+    mu_y: float
+
+
+@lru_cache(maxsize=1)
+def _critical_function():
+    from symrv.numeric.bridge import to_casadi
+    from symrv.symbolic.six_dof import parameter_symbols
+
+    s = SYM
+    cp = critical_parameters()
+    # Magnitudes: the caller attaches sign(p) to p_cr and μ (Eqs. 15-18).
+    outputs = {
+        "p_crp": cp["p_crp"],
+        "p_cry": cp["p_cry"],
+        "mu_p_abs": cp["mu_p"],
+        "mu_y_abs": cp["mu_y"],
+    }
+    inputs = {"theta": list(parameter_symbols()), "flight": [s.qbar, s.V, s.p]}
+    return to_casadi(outputs, inputs, name="critical_frequencies")
+
+
+def critical_frequencies(vehicle: Vehicle, condition: FlightCondition) -> CriticalFrequencies:
+    """Evaluate seed 004 Eqs. 12–18 (``p_crp``, ``p_cry``, ``G``, ``λ``, ``μ``).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (``J_YZ`` is ignored, as in the seed's definitions).
+    condition : FlightCondition
+        Speed, density and roll rate.
+
+    Returns
+    -------
+    CriticalFrequencies
+        The seed's ratios.
+
+    Raises
+    ------
+    ValueError
+        For a statically unstable vehicle (``C_mα ≥ 0`` or ``C_nβ ≤ 0``) or
+        inertias with ``I_Z ≤ I_X`` or ``I_Y ≤ I_X``: the critical roll rates
+        are then imaginary and the roll-rate ratios undefined.
+    """
+    from symrv.numeric.models import parameter_vector
+
+    a = vehicle.aero
+    problems = []
+    if not a.Cm_alpha < 0:
+        problems.append(f"Cm_alpha = {a.Cm_alpha} (needs < 0)")
+    if not a.Cn_beta > 0:
+        problems.append(f"Cn_beta = {a.Cn_beta} (needs > 0)")
+    if not vehicle.Iz > vehicle.Ix or not vehicle.Iy > vehicle.Ix:
+        problems.append(f"Ix = {vehicle.Ix} must be below Iy = {vehicle.Iy} and Iz = {vehicle.Iz}")
+    if problems:
+        raise ValueError(
+            "critical roll rates p_crp, p_cry (seed 004 Eqs. 15-16) are imaginary for a "
+            "statically unstable vehicle: " + "; ".join(problems)
+        )
+    if condition.density == 0:
+        raise ValueError("critical roll rates vanish in vacuum (density 0): λ is undefined")
+    out = _critical_function()(
+        theta=parameter_vector(vehicle, condition.density),
+        flight=[condition.dynamic_pressure, condition.velocity, condition.roll_rate],
+    )
+    sign = -1.0 if condition.roll_rate < 0 else 1.0
+    p_crp = sign * float(out["p_crp"])
+    p_cry = sign * float(out["p_cry"])
+    p = condition.roll_rate
+    # μ was read off E_α = p k_p p_crp μ_p with |p_crp|: multiply by sign(p) for Eqs. 17-18.
+    mu_p = sign * float(out["mu_p_abs"])
+    mu_y = sign * float(out["mu_y_abs"])
+    return CriticalFrequencies(
+        p_crp=p_crp,
+        p_cry=p_cry,
+        G=p_crp / p_cry,
+        lambda_p=p / p_crp,
+        lambda_y=p / p_cry,
+        mu_p=mu_p,
+        mu_y=mu_y,
+    )
