@@ -24,7 +24,11 @@ from symrv.io import atomic_write_text
 __all__ = ["DERIVATIONS", "Erratum", "ReportContext", "ReportItem", "build_report"]
 
 #: Derivation modules run by the report, in order.
-DERIVATIONS: tuple[str, ...] = ("derivations.reductions", "derivations.linearisation")
+DERIVATIONS: tuple[str, ...] = (
+    "derivations.reductions",
+    "derivations.linearisation",
+    "derivations.seed004_stability",
+)
 
 
 @dataclass(frozen=True)
