@@ -334,3 +334,27 @@ def test_critical_frequencies_refuse_a_statically_unstable_vehicle():
     cond = symrv.FlightCondition.from_altitude(30000.0, 5000.0, 18.85)
     with pytest.raises(ValueError, match="imaginary"):
         modes.critical_frequencies(rv, cond)
+
+
+def test_symmetric_limit_of_the_approximations_is_nelson():
+    """X-4: symmetric pair ⇒ λ_A = ω_A = 0, ω_{f,s} = ω_0 ± Δω (Nelson, body axes)."""
+    a = modes.approximate_modes_symbolic()
+    pair = pair_symbols()
+    Dp = sp.Symbol("Dp", positive=True)
+    Bp = sp.Symbol("Bp", positive=True)
+    sym = {
+        pair["B_beta"]: Bp,
+        pair["B_alpha"]: Bp,
+        pair["A_beta"]: pair["A_alpha"],
+        pair["D_alpha"]: Dp,
+        pair["D_beta"]: -Dp,
+        pair["E_beta"]: -pair["E_alpha"],
+    }
+    assert sp.simplify(a["lambda_A"].xreplace(sym)) == 0
+    assert sp.simplify(a["omega_A"].xreplace(sym)) == 0
+    w0, dw = a["omega_0"].xreplace(sym), a["domega"].xreplace(sym)
+    assert sp.simplify(a["omega_f"].xreplace(sym) - (w0 + dw)) == 0
+    # Nelson's slow/fast damping: λ_{f,s} = −A/2 ∓ (A D − 2E)/(4 ω_0) for the symmetric pair
+    A, E = pair["A_alpha"], pair["E_alpha"]
+    nelson_s = -A / 2 + (A * Dp - 2 * E) / (4 * w0)
+    assert sp.simplify(a["lambda_s"].xreplace(sym) - nelson_s) == 0
