@@ -287,3 +287,47 @@ SEED004_TABLE1 = (
     (25e3, -3.0028, -59.446, -3.0028, -59.354),
     (5e3, -2.0765, -17.256, -2.0765, -17.068),
 )
+
+
+# ---------------------------------------------------------------------------
+# Quasi-steady trim (HC-EQ-2..7, TH-EQ-3-1, H4 Ref. 7)
+# ---------------------------------------------------------------------------
+def seed001_trim_ratio(lam, mu, aTR, bTR, dA, dB) -> sp.Expr:
+    """Seed 001 Eqs. 3-4, complex: [(β_TR − λ²δ_β) + i(α_TR − λ²δ_α)]/[(1−λ²) + iμλ]."""
+    return ((bTR - lam**2 * dB) + I * (aTR - lam**2 * dA)) / ((1 - lam**2) + I * mu * lam)
+
+
+def seed001_trim_magnitude(lam, mu, aTR, bTR, dA, dB) -> sp.Expr:
+    """Seed 001 Eq. 3."""
+    return sp.sqrt(
+        ((bTR - lam**2 * dB) ** 2 + (aTR - lam**2 * dA) ** 2)
+        / ((1 - lam**2) ** 2 + (mu * lam) ** 2)
+    )
+
+
+#: HC-EQ-7 [D] sample values at μ = 0.1: λ, aero trim/δ, inertia trim/δ, phase (deg).
+SEED001_FIG3_SAMPLES = (
+    (0.5, 1.3304, 0.3326, 3.81),
+    (0.9, 4.7565, 3.8528, 25.35),
+    (1.0, 10.0, 10.0, 90.0),
+    (1.1, 4.2182, 5.1041, 152.35),
+    (2.0, 0.3326, 1.3304, 176.19),
+)
+
+
+def thesis_particular_solution(lam, mu_t, Cno, Cmo, Cxo, dY, dZ, CMt, bJ, aJ):
+    """Thesis Eq. 3-1 (R terms deleted): (β, α) with A, B, C, D of the thesis (δY, δZ per d)."""
+    A = (Cno + Cxo * dY) / CMt - lam**2 * bJ + bJ
+    B = (-Cmo + Cxo * dZ) / CMt - lam**2 * aJ + aJ
+    C = 1 - lam**2
+    D = mu_t * lam
+    return (A * C + B * D) / (C**2 + D**2), (B * C - A * D) / (C**2 + D**2)
+
+
+def thesis_mu() -> sp.Expr:
+    """Thesis Eq. 3-1 μ = p_cr[d(C_Mpθ + C_Mθ̇)/(2V C_Mθ) − (I − I_x)C_Nθ/(m d V C_Mθ)], p > 0."""
+    p_cr = sp.sqrt(-s.Cm_alpha * s.qbar * s.S * s.d / (s.I - s.Ix))
+    return p_cr * (
+        s.d * (s.Cm_p_beta + s.Cm_q) / (2 * s.V * s.Cm_alpha)
+        - (s.I - s.Ix) * s.CN_alpha / (s.m * s.d * s.V * s.Cm_alpha)
+    )

@@ -32,6 +32,7 @@ from symrv.symbolic.six_dof import parameter_symbols, six_dof
 from symrv.symbolic.symbols import SYM
 
 __all__ = [
+    "angle_state_equilibrium",
     "angle_state_function",
     "angle_state_jacobian",
     "pair_state_matrix",
@@ -239,3 +240,54 @@ def pair_state_matrix(
     K = np.array([[c["B_alpha"], c["E_alpha"]], [c["E_beta"], c["B_beta"]]])
     Minv = np.linalg.inv(M)
     return np.block([[np.zeros((2, 2)), np.eye(2)], [-Minv @ K, -Minv @ C]])
+
+
+def angle_state_equilibrium(
+    vehicle: Vehicle,
+    velocity: float,
+    density: float,
+    roll_rate: float,
+    z0=(0.0, 0.0, 0.0, 0.0),
+    *,
+    tol: float = 1e-14,
+) -> np.ndarray:
+    """Trim of the full nonlinear 6-DOF at frozen ``V`` and ``p``: ``g(z) = 0``.
+
+    The quasi-steady trim of seeds 001/004 without any small-angle or
+    truncation step: Newton's method (CasADi ``rootfinder``, exact
+    Jacobian) on :func:`angle_state_function`.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (its asymmetries produce the trim).
+    velocity, density, roll_rate : float
+        Frozen speed (m/s), density (kg/m³) and roll rate (rad/s).
+    z0 : sequence of 4 floats, optional
+        Initial guess ``(α, β, q, r)``.
+    tol : float, optional
+        Residual tolerance.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(α_T, β_T, q_T, r_T)``.
+
+    Raises
+    ------
+    RuntimeError
+        If Newton's method does not converge.
+    """
+    g = angle_state_function()
+    z = casadi.SX.sym("z", 4)
+    par = casadi.SX.sym("par", 2 + g.size1_in(3))
+    res = casadi.Function("trim_residual", [z, par], [g(z, par[0], par[1], par[2:])])
+    solver = casadi.rootfinder(
+        "trim_newton", "newton", res, {"abstol": tol, "max_iter": 50, "error_on_fail": True}
+    )
+    values = np.concatenate([[velocity, roll_rate], parameter_vector(vehicle, density)])
+    try:
+        sol = solver(np.asarray(z0, float), values)
+    except RuntimeError as exc:
+        raise RuntimeError(f"6-DOF trim did not converge from z0 = {tuple(z0)}: {exc}") from exc
+    return np.array(sol).ravel()
