@@ -331,3 +331,40 @@ def thesis_mu() -> sp.Expr:
         s.d * (s.Cm_p_beta + s.Cm_q) / (2 * s.V * s.Cm_alpha)
         - (s.I - s.Ix) * s.CN_alpha / (s.m * s.d * s.V * s.Cm_alpha)
     )
+
+
+def thesis_roll_ratio(lam, pcr_rate):
+    """Thesis Eq. 3-2 (TH-EQ-3-2), δY, δZ per unit d, in the glossary symbols (p > 0)."""
+    QS = s.qbar * s.S
+    p_cr = sp.sqrt(-s.Cm_alpha * QS * s.d / (s.I - s.Ix))
+    Ixp = s.Ix / (QS * s.d)
+    dY, dZ = -s.y_cg / s.d, -s.z_cg / s.d
+    CN = s.CN_alpha
+    torque = (dZ * (CN * s.beta - s.CY0) - dY * (CN * s.alpha - s.CZ0)) / (Ixp * p_cr)
+    return torque + (lam * s.Cl_p * s.d / (2 * s.V) + s.Cl0 / p_cr) / Ixp - lam * pcr_rate
+
+
+def thesis_trim_derivatives(lam, mu, A0, B0, bJ, aJ, printed: bool = False):
+    """Thesis Eq. 3-4 trim derivatives with A = A0 − λ²β_J, B = B0 − λ²α_J, C = 1−λ², D = μλ.
+
+    ``printed=True`` returns the OCR's labels and sign (its "∂α/∂λ" is ∂β/∂λ and its
+    "∂β/∂λ" has +2λβ_J D); the default is the corrected pair (EQUATIONS.md TH-EQ-3-3/3-4).
+    Returns (∂α/∂λ, ∂β/∂λ).
+    """
+    A = A0 - lam**2 * bJ
+    B = B0 - lam**2 * aJ
+    C = 1 - lam**2
+    D = mu * lam
+    S2 = C**2 + D**2
+    first = (
+        -(2 * lam * A - mu * B + 2 * lam * bJ * C + 2 * lam * aJ * D) / S2
+        + (A * C + B * D) * (4 * lam * C - 2 * mu * D) / S2**2
+    )
+    second_sign = 1 if printed else -1
+    second = (
+        -(2 * lam * B + mu * A + 2 * lam * aJ * C + second_sign * 2 * lam * bJ * D) / S2
+        + (B * C - A * D) * (4 * lam * C - 2 * mu * D) / S2**2
+    )
+    if printed:
+        return first, second  # printed labels: first is called ∂α/∂λ
+    return second, first
