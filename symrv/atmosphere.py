@@ -37,6 +37,7 @@ __all__ = [
     "EXPONENTIAL_RHO0",
     "EXPONENTIAL_SCALE_HEIGHT",
     "US1976_ALTITUDE_RANGE",
+    "US1976_LAYER_BOUNDARIES",
     "ExponentialAtmosphere",
     "density",
     "geometric_altitude",
@@ -45,6 +46,7 @@ __all__ = [
     "pressure",
     "speed_of_sound",
     "temperature",
+    "us1976_kinks",
 ]
 
 _FT = 0.3048  # m, exact
@@ -314,3 +316,19 @@ def geometric_altitude(H: float | np.ndarray) -> float | np.ndarray:
     """
     arr, scalar = _heights(H)
     return _out(_EARTH_RADIUS * arr / (_EARTH_RADIUS - arr), scalar)
+
+
+#: Geopotential altitudes (m) where the US 1976 temperature gradient changes
+#: (Table 4 of the standard); the density has a kink there.
+US1976_LAYER_BOUNDARIES: tuple[float, ...] = (11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0)
+
+
+def us1976_kinks() -> np.ndarray:
+    """Geometric altitudes (m) of :data:`US1976_LAYER_BOUNDARIES`.
+
+    Returns
+    -------
+    numpy.ndarray
+        The six break altitudes, geometric.
+    """
+    return np.asarray(geometric_altitude(np.array(US1976_LAYER_BOUNDARIES)), dtype=float)

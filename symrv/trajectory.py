@@ -21,10 +21,6 @@ from symrv.model import FlightCondition, Vehicle
 
 __all__ = ["StraightEntry"]
 
-#: Geometric altitudes (m) of the US 1976 temperature-gradient breaks, where the
-#: density has a kink; the quadrature splits there.
-_LAYER_BOUNDARIES = (11019.1, 20063.1, 32161.9, 47350.1, 51412.5, 71802.0)
-
 
 @dataclass(frozen=True)
 class StraightEntry:
@@ -73,7 +69,7 @@ class StraightEntry:
         """
         from scipy.integrate import quad
 
-        from symrv.atmosphere import density
+        from symrv.atmosphere import density, us1976_kinks
 
         h = np.atleast_1d(np.asarray(altitude, dtype=float))
         v = self.vehicle
@@ -81,7 +77,7 @@ class StraightEntry:
         out = np.empty_like(h)
         for i, hi in enumerate(h):
             lo, hi_ = sorted((hi, self.altitude0))
-            kinks = [b for b in _LAYER_BOUNDARIES if lo < b < hi_]
+            kinks = [b for b in us1976_kinks() if lo < b < hi_]
             integral, _ = quad(
                 lambda x: float(density(x, self.atmosphere)),
                 lo,

@@ -1,0 +1,309 @@
+"""Quasi-steady roll histories and their check by a 3-angular-DOF integration.
+
+Seed 001's method behind its Figs. 6–7: the quasi-steady trim (Eqs. 3–4)
+fed into the roll equation (Eq. 6) along a point-mass trajectory, which is
+then integrated for the roll rate alone.  To check it, the same vehicle's
+full rigid-body rotational equations (three angular degrees of freedom: α,
+β, p, q, r) are integrated along the same trajectory ``V(t)``, ``q'(t)``.
+
+Both use the straight entry of :mod:`symrv.trajectory` (constant flight-path
+angle, no gravity: ``ḣ = V sin γ``, ``V̇ = −C_A q'S/m``), integrated
+together with the angular states by CasADi's CVODES.
+
+Quasi-steady roll equation (derived): with the trim ``ξ_T = β_T + iα_T``
+of :func:`symrv.trim.trim_symbolic`, the trim rates ``q_T, r_T`` from the
+derived kinematics (``α̇ = β̇ = 0``) and the steady transverse moments
+``M_Y = −(I − I_X) p r_T``, ``M_Z = (I − I_X) p q_T`` (Euler with ``q̇ = ṙ
+= 0``), seed 001 Eq. 6 gives ``ṗ(p, q', V)``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import casadi
+import numpy as np
+import sympy as sp
+
+from symrv.model import Vehicle
+from symrv.symbolic.symbols import SYM
+
+__all__ = [
+    "RollHistory",
+    "density_expression",
+    "quasi_steady_pdot",
+    "roll_history_quasi_steady",
+    "roll_history_three_dof",
+]
+
+
+@dataclass(frozen=True)
+class RollHistory:
+    """Roll-rate history along a straight entry.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Time, s.
+    altitude, velocity, p : numpy.ndarray
+        Altitude (m), speed (m/s), roll rate (rad/s).
+    p_cr : numpy.ndarray
+        Critical roll rate ``[−C_mα q'Sd/(I − I_X)]^½`` (rad/s, positive).
+    alpha, beta : numpy.ndarray
+        Incidence (rad): the quasi-steady trim, or the integrated angles.
+    method : str
+        ``"quasi-steady"`` or ``"3-DOF"``.
+    """
+
+    t: np.ndarray
+    altitude: np.ndarray
+    velocity: np.ndarray
+    p: np.ndarray
+    p_cr: np.ndarray
+    alpha: np.ndarray
+    beta: np.ndarray
+    method: str
+
+
+@lru_cache(maxsize=4)
+def _us1976_log_density():
+    from symrv.atmosphere import density, us1976_kinks
+
+    # 10 m spacing plus the layer breaks as nodes, so the kinks are reproduced exactly
+    h = np.union1d(np.linspace(-1000.0, 81000.0, 8201), us1976_kinks())
+    return casadi.interpolant("log_rho_us1976", "linear", [h], np.log(density(h, "us1976")))
+
+
+def density_expression(h: casadi.SX | casadi.MX, atmosphere: str = "us1976"):
+    """Air density as a CasADi expression of the altitude ``h`` (m).
+
+    ``"exponential"``: the thesis's App. B model ρ = ρ0 exp(−h/H);
+    ``"us1976"``: ln ρ interpolated linearly on a 10 m grid of the US 1976
+    table (relative error below 5e-6, tested against :mod:`symrv.atmosphere`;
+    a cubic spline would overshoot at the temperature-gradient breaks).
+
+    Parameters
+    ----------
+    h : casadi.SX or casadi.MX
+        Altitude, m.
+    atmosphere : str
+        ``"us1976"`` or ``"exponential"``.
+
+    Returns
+    -------
+    casadi expression
+        Density, kg/m³.
+    """
+    if atmosphere == "exponential":
+        from symrv.atmosphere import ExponentialAtmosphere
+
+        ex = ExponentialAtmosphere()
+        return ex.rho0 * casadi.exp(-h / ex.scale_height)
+    if atmosphere == "us1976":
+        return casadi.exp(_us1976_log_density()(h))
+    raise ValueError(f"unknown atmosphere {atmosphere!r}; valid: 'us1976', 'exponential'")
+
+
+@lru_cache(maxsize=1)
+def quasi_steady_pdot() -> sp.Expr:
+    """Derive ``ṗ(p, q', V)`` of seed 001 Eq. 6 at the quasi-steady trim.
+
+    Returns
+    -------
+    sympy.Expr
+        Roll acceleration in the glossary symbols (symmetric vehicle,
+        ``I = I_Y = I_Z``), including the inertial roll torques of the
+        products of inertia.
+    """
+    from symrv.symbolic.aero import symmetric_substitutions
+    from symrv.symbolic.reduce import kinematic_relations, roll_equation
+    from symrv.trim import trim_symbolic
+
+    s = SYM
+    xi = trim_symbolic()
+    beta_T, alpha_T = xi.as_real_imag()
+    q_lin, r_lin = kinematic_relations()
+    sym = dict(symmetric_substitutions())
+    trim_state = {s.alpha: alpha_T, s.beta: beta_T, s.alphadot: 0, s.betadot: 0}
+    q_T = q_lin.xreplace(sym).xreplace(trim_state)
+    r_T = r_lin.xreplace(sym).xreplace(trim_state)
+    roll = roll_equation()
+    M_X = roll.M_X.xreplace(sym).xreplace({s.alpha: alpha_T, s.beta: beta_T})
+    steady = {
+        s.M_X: M_X,
+        s.M_Y: -(s.I - s.Ix) * s.p * r_T,
+        s.M_Z: (s.I - s.Ix) * s.p * q_T,
+        s.q: q_T,
+        s.r: r_T,
+    }
+    return roll.pdot_generic.xreplace(steady)
+
+
+@lru_cache(maxsize=1)
+def _qs_function() -> casadi.Function:
+    from symrv.numeric.bridge import to_casadi
+    from symrv.symbolic.six_dof import parameter_symbols
+    from symrv.trim import trim_symbolic
+
+    s = SYM
+    beta_T, alpha_T = trim_symbolic().as_real_imag()
+    inputs = {"theta": [*parameter_symbols(), s.I, s.CN_alpha], "flight": [s.qbar, s.V, s.p]}
+    return to_casadi(
+        {"pdot": quasi_steady_pdot(), "alpha": alpha_T, "beta": beta_T}, inputs, name="qs_roll"
+    )
+
+
+def _theta(vehicle: Vehicle) -> np.ndarray:
+    from symrv.numeric.models import parameter_vector
+
+    if vehicle.Iy != vehicle.Iz:
+        raise ValueError("the quasi-steady roll theory (seed 001) needs I_Y = I_Z")
+    return np.concatenate([parameter_vector(vehicle, 1.0), [vehicle.Iy, vehicle.aero.CN_alpha]])
+
+
+def _integrate(rhs, x, p, x0, pv, t, tol):
+    dae = {"x": x, "p": p, "ode": rhs}
+    opts = {"abstol": tol * 1e-3, "reltol": tol, "max_num_steps": 200000}
+    F = casadi.integrator("roll_history", "cvodes", dae, 0.0, t, opts)
+    return np.array(F(x0=x0, p=pv)["xf"])
+
+
+def roll_history_quasi_steady(
+    vehicle: Vehicle,
+    p0: float,
+    t: np.ndarray,
+    *,
+    velocity0: float,
+    gamma: float,
+    altitude0: float,
+    atmosphere: str = "us1976",
+    tol: float = 1e-10,
+) -> RollHistory:
+    """Integrate the quasi-steady roll equation along a straight entry (seed 001 Figs. 6–7).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Symmetric vehicle with asymmetries.
+    p0 : float
+        Initial roll rate, rad/s.
+    t : numpy.ndarray
+        Output times (first 0), s.
+    velocity0, gamma, altitude0 : float
+        Entry speed (m/s), flight-path angle (rad, < 0) and altitude (m).
+    atmosphere : str, optional
+        ``"us1976"`` or ``"exponential"``.
+    tol : float, optional
+        Relative tolerance of CVODES.
+
+    Returns
+    -------
+    RollHistory
+        The history, with the trim angles along it.
+    """
+    f = _qs_function()
+    theta = _theta(vehicle)
+    x = casadi.SX.sym("x", 3)  # h, V, p
+    th = casadi.SX.sym("theta", theta.size)
+    h, V, p = x[0], x[1], x[2]
+    rho = density_expression(h, atmosphere)
+    qbar = 0.5 * rho * V**2
+    out = f(casadi.vertcat(th[:11], rho, th[12:]), casadi.vertcat(qbar, V, p))
+    Vdot = -vehicle.aero.CA * qbar * vehicle.S / vehicle.mass
+    rhs = casadi.vertcat(V * np.sin(gamma), Vdot, out[0])
+    t = np.asarray(t, dtype=float)
+    xs = _integrate(rhs, x, th, [altitude0, velocity0, p0], theta, t[1:], tol)
+    xs = np.hstack([np.array([[altitude0], [velocity0], [p0]]), xs])
+    trim = casadi.Function("qs_trim", [x, th], [out[1], out[2], qbar])
+    a, b, qb = (np.array(v).ravel() for v in trim.map(t.size)(xs, theta))
+    p_cr = np.sqrt(-vehicle.aero.Cm_alpha * qb * vehicle.S * vehicle.d / (vehicle.Iy - vehicle.Ix))
+    return RollHistory(
+        t=t,
+        altitude=xs[0],
+        velocity=xs[1],
+        p=xs[2],
+        p_cr=p_cr,
+        alpha=a,
+        beta=b,
+        method="quasi-steady",
+    )
+
+
+def roll_history_three_dof(
+    vehicle: Vehicle,
+    p0: float,
+    t: np.ndarray,
+    *,
+    velocity0: float,
+    gamma: float,
+    altitude0: float,
+    atmosphere: str = "us1976",
+    initial_angles: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0),
+    tol: float = 1e-10,
+) -> RollHistory:
+    """Integrate the rigid body's three angular degrees of freedom along a straight entry.
+
+    The full nonlinear rotational equations of :mod:`symrv.symbolic.six_dof`
+    in the state ``(α, β, p, q, r)`` with the speed and density of the
+    point-mass trajectory (seed 001 verification; its wind-tunnel 3-DOF
+    integrations).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (any inertia tensor and asymmetries).
+    p0 : float
+        Initial roll rate, rad/s.
+    t : numpy.ndarray
+        Output times (first 0), s.
+    velocity0, gamma, altitude0 : float
+        Entry speed (m/s), flight-path angle (rad, < 0) and altitude (m).
+    atmosphere : str, optional
+        ``"us1976"`` or ``"exponential"``.
+    initial_angles : tuple, optional
+        ``(α, β, q, r)`` at ``t = 0`` (seed 001 starts all at zero).
+    tol : float, optional
+        Relative tolerance of CVODES.
+
+    Returns
+    -------
+    RollHistory
+        The history with the integrated incidence.
+    """
+    from symrv.numeric.models import parameter_vector, six_dof_function
+
+    f6 = six_dof_function()
+    theta = parameter_vector(vehicle, 1.0)
+    x = casadi.SX.sym("x", 7)  # h, V, alpha, beta, p, q, r
+    th = casadi.SX.sym("theta", theta.size)
+    h, V, alpha, beta, p, q, r = (x[i] for i in range(7))
+    rho = density_expression(h, atmosphere)
+    u = V * casadi.sqrt(1 - alpha**2 - beta**2)
+    v, w = V * beta, V * alpha
+    xdot = f6(casadi.vertcat(u, v, w, p, q, r), casadi.vertcat(th[:11], rho, th[12:]))
+    Vdot_body = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
+    alphadot = (xdot[2] * V - w * Vdot_body) / V**2
+    betadot = (xdot[1] * V - v * Vdot_body) / V**2
+    qbar = 0.5 * rho * V**2
+    Vdot = -vehicle.aero.CA * qbar * vehicle.S / vehicle.mass
+    rhs = casadi.vertcat(V * np.sin(gamma), Vdot, alphadot, betadot, xdot[3], xdot[4], xdot[5])
+    a0, b0, q0, r0 = initial_angles
+    x0 = [altitude0, velocity0, a0, b0, p0, q0, r0]
+    t = np.asarray(t, dtype=float)
+    xs = np.hstack([np.array(x0)[:, None], _integrate(rhs, x, th, x0, theta, t[1:], tol)])
+    rho_f = casadi.Function("rho_h", [x], [rho])
+    rho_t = np.array(rho_f.map(t.size)(xs)).ravel()
+    qb = 0.5 * rho_t * xs[1] ** 2
+    Ilat = 0.5 * (vehicle.Iy + vehicle.Iz)
+    p_cr = np.sqrt(-vehicle.aero.Cm_alpha * qb * vehicle.S * vehicle.d / (Ilat - vehicle.Ix))
+    return RollHistory(
+        t=t,
+        altitude=xs[0],
+        velocity=xs[1],
+        p=xs[4],
+        p_cr=p_cr,
+        alpha=xs[2],
+        beta=xs[3],
+        method="3-DOF",
+    )
