@@ -28,6 +28,7 @@ DERIVATIONS: tuple[str, ...] = (
     "derivations.reductions",
     "derivations.linearisation",
     "derivations.seed004_stability",
+    "derivations.seed001_trim",
 )
 
 

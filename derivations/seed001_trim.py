@@ -1,0 +1,183 @@
+"""Seed 001 and thesis Ch. III: trim behaviour and roll histories.
+
+* seed 001 Fig. 3 — trim magnitude and orientation vs λ for an inertia
+  asymmetry and an equivalent aerodynamic asymmetry (δ_α = α_0 = 0.5°);
+* thesis Fig. 3 — trim components (α, β) vs λ for a moment asymmetry about
+  the z axis;
+* seed 001 Figs. 4–7 — roll histories of the RVRTV along the reference
+  entry for in-plane and out-of-plane asymmetries, quasi-steady theory and
+  3-angular-DOF integration overlaid.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+import symrv
+from symrv import plotting, trim
+from symrv.quasi_steady import roll_history_quasi_steady, roll_history_three_dof
+from symrv.report import ReportContext
+
+FT = 0.3048
+GROUP = "seed 001 (products of inertia) and thesis Ch. III"
+DELTA = np.radians(0.5)
+
+
+def fig3(ctx: ReportContext, mu: float = 0.1) -> None:
+    lam = np.linspace(0.0, 3.0, 601)
+    aero = trim.trim_from_ratios(lam, mu, 1j * DELTA, 0)
+    inertia = trim.trim_from_ratios(lam, mu, 0, 1j * DELTA)
+    fig = plotting.plot_curves(
+        lam,
+        {
+            "mass or aerodynamic asymmetry (α_0 = 0.5°)": np.abs(aero) / DELTA,
+            "inertia asymmetry (δ_α = 0.5°)": np.abs(inertia) / DELTA,
+        },
+        xlabel="roll-rate ratio λ = p/p_cr",
+        ylabel="|ξ_T| / 0.5°",
+        title=f"Seed 001 Fig. 3a: trim magnitude (μ = {mu})",
+        ylim=(0, 11),
+    )
+    plotting.save(fig, ctx.out / "seed001_fig3a.png")
+    phi_a = np.degrees(trim.trim_orientation(lam, mu, 1j * DELTA, 0))
+    phi_i = np.degrees(trim.trim_orientation(lam, mu, 0, 1j * DELTA))
+    fig = plotting.plot_curves(
+        lam,
+        {"mass or aerodynamic asymmetry": phi_a, "inertia asymmetry": phi_i},
+        xlabel="roll-rate ratio λ = p/p_cr",
+        ylabel="orientation φ [deg]",
+        title=f"Seed 001 Fig. 3b: trim orientation (μ = {mu})",
+    )
+    plotting.save(fig, ctx.out / "seed001_fig3b.png")
+    text = (
+        "The paper shows that the inertia-asymmetry trim never falls below δ above "
+        "resonance and vanishes at p = 0, while the aerodynamic trim never falls below its "
+        "reference below resonance and vanishes as p → ∞; both equal δ/μ at λ = 1, and "
+        "their orientations differ by exactly 180° at every λ. The reproduction, from "
+        "symrv's derived ratio form, shows exactly this (the identities are tested: "
+        "ratio λ², 180°, δ/μ, thresholds λ² = 1/(2 − μ²) and 2 − μ²)."
+    )
+    for name, title in (
+        ("seed001_fig3a.png", "Fig. 3a: trim magnitude vs λ"),
+        ("seed001_fig3b.png", "Fig. 3b: trim orientation vs λ"),
+    ):
+        ctx.add_file(name, title=title, group=GROUP, description=text)
+
+
+def thesis_fig3(ctx: ReportContext, mu: float = 0.2) -> None:
+    lam = np.linspace(0.0, 3.0, 601)
+    xi = trim.trim_from_ratios(lam, mu, 1j * DELTA, 0)  # moment about the z axis: α_TR
+    fig = plotting.plot_curves(
+        lam,
+        {"α_T / α_TR": xi.imag / DELTA, "β_T / α_TR": xi.real / DELTA},
+        xlabel="roll-rate ratio λ",
+        ylabel="trim component / reference",
+        title=f"Thesis Fig. 3: trim components vs λ (μ = {mu})",
+        hlines=[(0.0, "")],
+    )
+    plotting.save(fig, ctx.out / "thesis_fig3.png")
+    ctx.add_file(
+        "thesis_fig3.png",
+        title="Thesis Fig. 3: trim components vs λ",
+        group=GROUP,
+        description=(
+            "The thesis describes one component ∝ C = 1 − λ² that changes sign through "
+            "λ = 1 and an orthogonal one ∝ D = μλ of fixed sign peaking near λ = 1; the "
+            "derived trim shows the in-plane α_T changing sign at λ = 1 and the "
+            "out-of-plane β_T one-signed with its extremum near resonance."
+        ),
+    )
+
+
+def roll_histories(ctx: ReportContext) -> None:
+    rv = symrv.load_vehicle("rvrtv")
+    d = rv.d
+    entry = dict(velocity0=21600 * FT, gamma=np.radians(-20.6), altitude0=180000 * FT)
+    t = np.linspace(0.0, 35.0, 701)
+    d25 = np.radians(0.25)
+    z = 0.00333 * d
+    cases = {
+        "in-plane": {
+            "inertia (δ_α = −0.25°)": rv.replace(z_cg=z, Jxz=-d25 * (rv.Iy - rv.Ix)),
+            "aerodynamic (α_0 = +0.25°)": rv.replace(z_cg=z, aero__Cm0=-d25 * rv.aero.Cm_alpha),
+        },
+        "out-of-plane": {
+            "inertia (δ_β = −0.25°)": rv.replace(z_cg=z, Jxy=-d25 * (rv.Iy - rv.Ix)),
+            "aerodynamic (β_0 = +0.25°)": rv.replace(z_cg=z, aero__Cn0=d25 * rv.aero.Cm_alpha),
+        },
+    }
+    rows = [
+        "| orientation | asymmetry | p_i [rad/s] | p_end quasi-steady | p_end 3-DOF | "
+        "max‖Δp‖ / max‖p‖, t > 2 s |",
+        "|---|---|---|---|---|---|",
+    ]
+    for orient, vehicles in cases.items():
+        fig = plotting.figure(7.0, 4.5)
+        ax = fig.axes[0]
+        pcr_drawn = False
+        for k, (label, veh) in enumerate(vehicles.items()):
+            for p0 in (5.0, 15.0, 45.0):
+                qs = roll_history_quasi_steady(veh, p0, t, **entry)
+                dof = roll_history_three_dof(veh, p0, t, **entry)
+                h = dof.altitude / FT / 1000
+                color = f"C{k}"
+                ax.plot(
+                    h, dof.p, color=color, lw=1.2, label=f"{label}, 3-DOF" if p0 == 5.0 else None
+                )
+                ax.plot(
+                    h,
+                    qs.p,
+                    color=color,
+                    lw=0.9,
+                    ls="--",
+                    label=f"{label}, quasi-steady" if p0 == 5.0 else None,
+                )
+                if not pcr_drawn:
+                    ax.plot(h, dof.p_cr, "k:", lw=0.8, label="±p_cr")
+                    ax.plot(h, -dof.p_cr, "k:", lw=0.8)
+                    pcr_drawn = True
+                after = t > 2.0
+                err = np.max(np.abs(qs.p[after] - dof.p[after])) / np.max(np.abs(dof.p))
+                rows.append(
+                    f"| {orient} | {label} | {p0:g} | {qs.p[-1]:.2f} | {dof.p[-1]:.2f} "
+                    f"| {err:.3f} |"
+                )
+        ax.invert_xaxis()
+        ax.set_xlabel("altitude [kft]")
+        ax.set_ylabel("roll rate p [rad/s]")
+        ax.set_title(f"RVRTV roll histories, {orient} asymmetries, z_cg/d = 0.00333", fontsize=10)
+        ax.grid(True, lw=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        name = f"seed001_roll_{orient.replace('-', '_')}.png"
+        plotting.save(fig, ctx.out / name)
+        ctx.add_file(
+            name,
+            title=f"Roll histories, {orient} asymmetries (Figs. 4-7 style)",
+            group=GROUP,
+            description=(
+                "The paper's Figs. 4-5 (6-DOF) and 6-7 (theory vs 6-DOF) show over-spin "
+                "near first resonance, spin-up of the out-of-plane inertia asymmetry "
+                "deep into the super-resonant region, and only the aerodynamic "
+                "asymmetry spinning through zero to lock-in; symrv reproduces these "
+                "trends for its catalogue RVRTV (initial roll rates 5, 15, 45 rad/s; "
+                "the paper's are not given). The quasi-steady theory (dashed) agrees "
+                "with the 3-DOF integration (solid) for the super-resonant over-spin "
+                "and the spin-through-zero lock-in, and mispredicts some first-"
+                "resonance passages, as the paper notes."
+            ),
+        )
+    ctx.write_text(
+        "seed001_roll_table.md",
+        "# Roll histories: quasi-steady theory vs 3-angular-DOF\n\n" + "\n".join(rows) + "\n",
+        title="Roll-history comparison table",
+        group=GROUP,
+        description="final roll rates and the largest difference of the two methods",
+    )
+
+
+def run(ctx: ReportContext) -> None:
+    """Write the seed-001 and thesis trim figures and the roll histories."""
+    fig3(ctx)
+    thesis_fig3(ctx)
+    roll_histories(ctx)
