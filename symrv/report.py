@@ -29,6 +29,7 @@ DERIVATIONS: tuple[str, ...] = (
     "derivations.linearisation",
     "derivations.seed004_stability",
     "derivations.seed001_trim",
+    "derivations.seed000_roll",
 )
 
 

@@ -1,0 +1,560 @@
+"""Seed 000 (Glover 1965): roll amplification, roll equilibrium, inertia-difference oscillation.
+
+Reproduces, with symrv's derived expressions (:mod:`symrv.roll`):
+
+* Fig. 3 — ``G`` against ``B/E`` for ``D = 0.06`` and a family of
+  ``±D cot ψ0``, with the roll equilibria ``(B/E)_e`` (Eq. 16) marked;
+* the derived forms against the printed Eqs. 9, 11–18 and 21 (symbolic
+  identity and 200 seeded points), the text's Eq. 17 and resonance numbers,
+  Eq. 21 against an integration of the torque-free Euler equations, and the
+  derived roll acceleration against the trim of the full 6-DOF model at
+  frozen roll rate;
+* the errata: OCR damage confirmed by the derivation, an order-of-terms
+  inconsistency between Eqs. 9 and 13, the Eq. 17 example value, and the
+  reading aid's quadrant note.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import sympy as sp
+
+import symrv
+from derivations import paper_forms_glover as PG
+from symrv import plotting, plotting_roll, roll
+from symrv.model import FlightCondition
+from symrv.report import Erratum, ReportContext
+from symrv.symbolic.symbols import SYM as s
+
+GROUP = "seed 000 (Glover: roll amplification)"
+FIG3_D = 0.06
+FIG3_K = (-0.2, -0.1, 0.0, 0.1, 0.2)
+EQ21_CASE = {"p_i": 10.0, "R": math.radians(150.0), "Ix": 0.1, "Iy": 1.0, "Iz": 1.02}
+NO_MAGNUS = {s.Cm_p_beta: 0}
+GLOVER_PLANE = {s.z_cg: 0, s.Jxy: 0, s.Jxz: 0, s.CY0: 0, s.CZ0: 0, s.Cl0: 0, s.Cl_p: 0}
+
+
+# ---------------------------------------------------------------------------
+# Helpers shared with the tests
+# ---------------------------------------------------------------------------
+def glover_case_vehicle(Cm0: float = 0.010, dy_over_d: float = 0.00834, eps_deg: float = 1.0,
+                        Cn0: float = 0.0):
+    """The catalogue ``glover_body`` with one of the paper's asymmetry sets (GL-V2).
+
+    ``δ = ε + Δy/Δx`` with ``Δx`` the static margin; the lateral offset
+    ``δΔx`` is the model's ``y_cg`` (derivations/paper_forms_glover.py).
+    """
+    body = symrv.load_vehicle("glover_body")
+    dx = body.static_margin * body.d
+    delta = math.radians(eps_deg) + dy_over_d * body.d / dx
+    return body.replace(aero__Cm0=Cm0, aero__Cn0=Cn0, y_cg=delta * dx)
+
+
+def density_for_D(vehicle, target: float, velocity: float = 5000.0) -> float:
+    """Air density (kg/m³) at which Glover's D (Eq. 14) of ``vehicle`` equals ``target``."""
+    from scipy.optimize import brentq
+
+    def f(log_rho: float) -> float:
+        cond = FlightCondition(velocity=velocity, density=math.exp(log_rho), roll_rate=0.0)
+        return roll.damping_D(vehicle, cond) - target
+
+    return math.exp(brentq(f, math.log(1e-6), math.log(10.0), xtol=1e-14))
+
+
+def six_dof_trim_roll(vehicle, condition) -> tuple[float, float]:
+    """Roll acceleration of the full nonlinear 6-DOF at its trim at frozen ``V`` and ``p``.
+
+    The trim solves ``ż = 0`` of :func:`symrv.numeric.models.angle_state_function`
+    by Newton's method (CasADi rootfinder, exact Jacobian); ``ṗ`` is the roll
+    row of :func:`symrv.numeric.models.six_dof_function` there.  Returns
+    ``(ṗ, total trim angle in rad)``.
+    """
+    import casadi
+
+    from symrv.numeric.models import angle_state_function, parameter_vector, six_dof_function
+
+    g, f = angle_state_function(), six_dof_function()
+    z = casadi.SX.sym("z", 4)
+    theta = parameter_vector(vehicle, condition.density)
+    V, p = condition.velocity, condition.roll_rate
+    res = casadi.Function("trim", [z], [g(z, V, p, theta)])
+    solver = casadi.rootfinder("trim_newton", "newton", res, {"abstol": 1e-14,
+                                                                "error_on_fail": True})
+    a, b, q, r = np.array(solver(np.zeros(4))).ravel()
+    x = [V * math.sqrt(1 - a * a - b * b), V * b, V * a, p, q, r]
+    return float(f(x, theta)[3]), math.hypot(a, b)
+
+
+def integrate_torque_free(p_i, R, Ix, Iy, Iz, periods: float = 6.0):
+    """Integrate Euler's torque-free equations (seed 000 Eqs. 1–3, l = m = n = 0).
+
+    SciPy DOP853, rtol 1e-10, from ``q = 0, r = −R`` (the ``t = 0`` of Eqs. 19, 20).
+    Returns ``(peak-to-peak roll-rate change, mean period between the minima
+    of p, exact peak-to-peak change from the energy and momentum integrals)``.
+    The minima of ``p`` are where ``r = 0`` (``ṗ ∝ qr``), found as events.
+    """
+    from scipy.integrate import solve_ivp
+
+    def rhs(_t, x):
+        p, q, r = x
+        return [(Iy - Iz) * q * r / Ix, (Iz - Ix) * p * r / Iy, (Ix - Iy) * p * q / Iz]
+
+    def r_zero(_t, x):
+        return x[2]
+
+    T = periods * math.pi / (abs(p_i) * (1 - Ix / Iy))
+    sol = solve_ivp(rhs, (0.0, T), [p_i, 0.0, -R], method="DOP853", rtol=1e-10, atol=1e-12,
+                    events=r_zero, dense_output=True)
+    t_min = sol.t_events[0]
+    p_min = np.array([sol.sol(tk)[0] for tk in t_min])
+    tt = np.linspace(0.0, T, 20001)
+    pp = sol.sol(tt)[0]
+    swing = float(max(pp.max(), p_i) - min(pp.min(), p_min.min()))
+    # Exact: at r = 0 the integrals 2T = I_X p² + I_Y q², H² = I_X² p² + I_Y² q² give p².
+    two_T = Ix * p_i**2 + Iz * R**2
+    H2 = Ix**2 * p_i**2 + Iz**2 * R**2
+    p_extreme = math.sqrt((H2 - Iy * two_T) / (Ix * (Ix - Iy)))
+    return swing, float(np.mean(np.diff(t_min))), abs(abs(p_i) - p_extreme)
+
+
+# ---------------------------------------------------------------------------
+# Figure 3
+# ---------------------------------------------------------------------------
+def fig3_data():
+    """``B/E`` grid, ``G`` curves and equilibria for Fig. 3 (``D = 0.06``)."""
+    x = np.linspace(0.0, 3.0, 1501)
+    curves, roots = {}, {}
+    for k in FIG3_K:
+        label = f"±D cot ψ0 = {k:+.1f}" if k else "±D cot ψ0 = 0"
+        cot = k / FIG3_D
+        curves[label] = roll.amplification_G(x, FIG3_D, cot, 1)
+        roots[label] = [roll.equilibrium_B_over_E(FIG3_D, cot, 1)]
+    return x, curves, roots
+
+
+def fig3(ctx: ReportContext) -> None:
+    x, curves, roots = fig3_data()
+    fig = plotting_roll.plot_curves_with_roots(
+        x, curves, roots, xlabel="B/E  (= λ²)", ylabel="G = ṗ / ṗ₀",
+        title=f"Seed 000 Fig. 3: roll amplification, D = {FIG3_D}",
+        vlines=[(1.0, "resonance B/E = 1")], ylim=(-60.0, 60.0),
+    )
+    plotting.save(fig, ctx.out / "seed000_fig3.png")
+    zeros = ", ".join(f"{r[0]:.4f}" for r in roots.values())
+    ctx.add_file("seed000_fig3.png", title="Fig. 3: roll amplification G vs B/E", group=GROUP,
+                 description=(
+                     "The paper's Fig. 3 shows typical variations of Glover's roll amplification "
+                     "factor G (Eq. 11) with B/E: G = 1 at p = 0, a large positive or negative "
+                     "peak near roll-yaw resonance B/E = 1 whose sign depends on ±D cot ψ0, a zero "
+                     "(the roll equilibrium) close to resonance, and G → 0⁻ far above it. The "
+                     "paper's figure itself is not in the available copy, so only these "
+                     "features can be compared. symrv's curves come from the derived G "
+                     "(quasi-steady trim of the derived complex angle-of-attack equation, times "
+                     "the roll torque of the c.g. offset), drawn for D = 0.06 and "
+                     f"±D cot ψ0 = {', '.join(f'{k:g}' for k in FIG3_K)}, and show every "
+                     "feature the text describes: G(0) = 1, G(1) = −(±cot ψ0)/D, zeros "
+                     "(circles, Eq. 16) at "
+                     f"B/E = {zeros}, below resonance for ±D cot ψ0 > 0 and above it for "
+                     "±D cot ψ0 < 0, and G < 0 for B/E beyond the zero."))
+
+
+# ---------------------------------------------------------------------------
+# Checks table
+# ---------------------------------------------------------------------------
+def _to_model(expr: sp.Expr) -> sp.Expr:
+    return sp.sympify(expr).xreplace(PG.equivalent_vehicle())
+
+
+def _printed_identities():
+    """(label, derived, printed) pairs of the symbolic comparison, in model symbols."""
+    tr = roll.trim_roll_symbolic()
+    first = roll.trim_roll_symbolic(drag=False, second_order=False)
+    amp = roll.amplification_symbolic()
+    osc = roll.roll_oscillation_symbolic()
+    X, D, c, sg = amp.B_over_E, amp.D, amp.cot_psi0, amp.sign
+    plane = {**GLOVER_PLANE, **NO_MAGNUS}
+    omega2 = _to_model(PG.omega_squared())
+    rows = [
+        ("Eq. 12, B", tr.B, _to_model(PG.eq12_B())),
+        ("Eq. 13, E", tr.E, _to_model(PG.eq13_E())),
+        ("Eq. 14, D (no Magnus)", tr.D.xreplace(NO_MAGNUS), _to_model(PG.eq14_D())),
+        ("Eq. 15, cot ψ0", tr.cot_psi0.xreplace(plane), _to_model(PG.eq15_cot_psi0())),
+        ("Eq. 9, ṗ0 × E/ω²", (tr.pdot0 * tr.E / omega2).xreplace(plane),
+         _to_model(PG.eq9_pdot0())),
+        ("Eq. 9, ṗ0 (first-order truncation)", first.pdot0.xreplace(plane),
+         _to_model(PG.eq9_pdot0())),
+    ]
+    for sign in (1, -1):
+        rows.append((f"Eq. 11, G (sign {sign:+d})", amp.G.subs(sg, sign),
+                     PG.eq11_G(X, D, c, sign)))
+        rows.append((f"Eq. 16, (B/E)_e (sign {sign:+d})", amp.equilibrium.subs(amp.k, sign * D * c),
+                     PG.eq16_equilibrium(D, c, sign)))
+        rows.append((f"Eq. 17 (sign {sign:+d})", amp.equilibrium_small.subs(amp.k, sign * D * c),
+                     PG.eq17_equilibrium(D, c, sign)))
+    # Eq. 18: ṗ = v ṗ0∥ at C_m0 = 0 with the model's B/E and D.
+    p_pos = sp.Symbol("p_pos", positive=True)
+    eq18_model = _eq18_derived(p_pos) * tr.E / omega2
+    eq18_printed = _to_model(PG.eq18_pdot(PG.eq12_B() / PG.eq13_E(), PG.eq14_D(), 1))
+    rows.append(("Eq. 18, ṗ × E/ω² (C_m0 = 0, p > 0)", eq18_model.xreplace(NO_MAGNUS),
+                 eq18_printed.xreplace({s.Cm0: 0}).subs(s.p, p_pos)))
+    t, p_i, R, Ix, Iy, Iz = osc.t, osc.p_i, osc.R, osc.Ix, osc.Iy, osc.Iz
+    rows += [
+        ("Eq. 19, q", osc.q, PG.eq19_20_rates(t, p_i, R, Ix, Iy)[0]),
+        ("Eq. 20, r", osc.r, PG.eq19_20_rates(t, p_i, R, Ix, Iy)[1]),
+        ("Eq. 21, p − p_i", osc.delta_p, PG.eq21_roll(t, p_i, R, Ix, Iy, Iz)),
+    ]
+    return rows
+
+
+def _eq18_derived(p_pos: sp.Symbol) -> sp.Expr:
+    """Derived ``ṗ = v ṗ0∥`` for ``C_m0 = 0`` and ``p = p_pos > 0``, the model's ``B/E``, ``D``."""
+    tr = roll.trim_roll_symbolic()
+    amp = roll.amplification_symbolic()
+    v = amp.v.subs({amp.B_over_E: (tr.B / tr.E).subs(s.p, p_pos), amp.D: tr.D, amp.sign: 1})
+    return (v * tr.pdot0_in_plane).xreplace({**GLOVER_PLANE, s.Cm0: 0})
+
+
+def physical(expr: sp.Expr) -> sp.Expr:
+    """Give the symbols their physical signs for a comparison at random points.
+
+    ``C_mα`` and ``C_mq`` negative (statically stable, damped), ``C_Nα`` and
+    ``C_A`` positive, ``I_X = χ I``
+    with ``χ`` sampled in [0.05, 0.5] by :func:`physical_difference`, and
+    ``B/E`` positive.
+    """
+    cma, cmq, chi, cna, ca = sp.symbols("Cma_abs Cmq_abs chi CNa_pos CA_pos", positive=True)
+    x_pos = sp.Symbol("B_over_E_pos", positive=True)
+    reps = {s.Cm_alpha: -cma, s.Cm_q: -cmq, s.Ix: chi * s.I, s.CN_alpha: cna, s.CA: ca}
+    reps.update({x: x_pos for x in sp.sympify(expr).free_symbols if x.name == "B_over_E"})
+    return sp.sympify(expr).xreplace(reps)
+
+
+def physical_difference(derived: sp.Expr, printed: sp.Expr, n: int = 200, seed: int = 0) -> float:
+    """Largest relative difference of two expressions at ``n`` seeded physical points.
+
+    After :func:`physical`: ``χ`` in [0.05, 0.5], other positive symbols in
+    [0.5, 2], real symbols in [−2, 2]; relative to ``max(|derived|, |printed|)``.
+    """
+    a, b = physical(derived), physical(printed)
+    syms = sorted(a.free_symbols | b.free_symbols, key=lambda x: x.name)
+    rng = np.random.default_rng(seed)
+    values = []
+    for x in syms:
+        if x.name == "chi":
+            values.append(rng.uniform(0.05, 0.5, n))
+        elif x.is_positive:
+            values.append(rng.uniform(0.5, 2.0, n))
+        else:
+            values.append(rng.uniform(-2.0, 2.0, n))
+    fa = np.broadcast_to(np.asarray(sp.lambdify(syms, a, "numpy")(*values), dtype=complex), (n,))
+    fb = np.broadcast_to(np.asarray(sp.lambdify(syms, b, "numpy")(*values), dtype=complex), (n,))
+    scale = np.maximum(np.maximum(np.abs(fa), np.abs(fb)), np.finfo(float).tiny)
+    return float(np.max(np.abs(fa - fb) / scale))
+
+
+def symbolically_equal(derived: sp.Expr, printed: sp.Expr, max_size: int = 400) -> bool | None:
+    """Decide ``derived == printed`` symbolically after :func:`physical`.
+
+    ``True`` if the difference cancels, or if the squares' difference cancels
+    and the two have the same sign at a physical point (expressions with
+    square roots); ``None`` when SymPy does not decide or the expressions
+    are too large to try (the points of :func:`physical_difference` decide).
+    """
+    a, b = physical(derived), physical(printed)
+    if sp.count_ops(a) + sp.count_ops(b) > max_size:
+        return None
+    if sp.cancel(sp.together(sp.expand(a - b))) == 0:
+        return True
+    if sp.cancel(sp.together(sp.expand(a**2 - b**2))) == 0:
+        point = {x: sp.Rational(3, 4) if x.name == "chi" else sp.Rational(1, 5) * (k % 4 + 3)
+                 for k, x in enumerate(sorted(a.free_symbols | b.free_symbols, key=str))}
+        va, vb = complex(a.xreplace(point)), complex(b.xreplace(point))
+        if va != 0 and abs(va - vb) <= 1e-12 * abs(va):
+            return True
+    return None
+
+
+def _identity_table() -> list[str]:
+    lines = [
+        "## Derived forms against the printed equations",
+        "",
+        "Glover's quantities are written in symrv's symbols through the equivalent vehicle",
+        "of `derivations/paper_forms_glover.py` (F_α = C_Nα q'S, M_q = q'S d² C_mq/2V,",
+        "Δx = −C_mα d/C_Nα, δΔx = y_cg, g_X W = −C_A q'S). 'max rel. diff.' is over 200",
+        "seeded random points with physical signs (C_mα, C_mq < 0, I_X < I); 'symbolic' is",
+        "SymPy's cancellation of the difference or of the squares ('points only' where it",
+        "does not decide). Eqs. 9 and 18 carry the factor E/ω² of erratum seed000-eq9-eq13-order.",
+        "",
+        "| printed form | symbolic | max rel. diff. |",
+        "|---|---|---|",
+    ]
+    for k, (label, derived, printed) in enumerate(_printed_identities()):
+        equal = symbolically_equal(derived, printed)
+        verdict = "equal" if equal else "points only"
+        err = physical_difference(derived, printed, seed=500 + k)
+        lines.append(f"| {label} | {verdict} | {err:.1e} |")
+    return lines
+
+
+def _numbers() -> dict[str, float]:
+    """Every number of the checks table, computed."""
+    n: dict[str, float] = {}
+    D, cot = PG.TEXT_D, PG.TEXT_COT_PSI0
+    k = D * cot
+    n["k"] = k
+    n["eq17"] = roll.equilibrium_B_over_E(D, cot, 1, exact=False)
+    n["eq16"] = roll.equilibrium_B_over_E(D, cot, 1, exact=True)
+    # Rounding of "D ≈ 0.06" (one figure) and "cot ψ0 ≈ 1.74" (three figures).
+    n["eq17_lo"] = roll.equilibrium_B_over_E(0.065, 1.745, 1, exact=False)
+    n["eq17_hi"] = roll.equilibrium_B_over_E(0.055, 1.735, 1, exact=False)
+    n["k_text"] = 1.0 - PG.TEXT_EQUILIBRIUM
+    chi = PG.TEXT_INERTIA_RATIO
+    n["pe_over_omega_eq17"] = math.sqrt(n["eq17"] / (1 - chi))
+    n["pe_over_omega_text"] = math.sqrt(PG.TEXT_EQUILIBRIUM / (1 - chi))
+    n["pres_over_omega"] = 1.0 / math.sqrt(1 - chi)
+    n["G0"] = roll.amplification_G(0.0, D, cot, 1)
+    n["G1"] = roll.amplification_G(1.0, D, cot, 1)
+    n["G_e"] = roll.amplification_G(n["eq16"], D, cot, 1)
+    n["G_large"] = roll.amplification_G(1e4, D, cot, 1)
+    # The catalogue body at the density where its D is the text's 0.06.
+    body = glover_case_vehicle(Cn0=0.0)
+    rho = density_for_D(body, D)
+    cond = FlightCondition(velocity=5000.0, density=rho, roll_rate=1.0)
+    E = roll.stiffness_E(body, cond)
+    omega2 = -body.aero.Cm_alpha * cond.dynamic_pressure * body.S * body.d / body.Iy
+    n["body_rho"] = rho
+    n["body_E_over_omega2"] = E / omega2
+    n["body_pres_over_omega"] = roll.resonance_roll_rate(body, cond) / math.sqrt(omega2)
+    p_e = roll.resonance_roll_rate(body, cond) * math.sqrt(n["eq17"])
+    n["body_pe_over_omega"] = p_e / math.sqrt(omega2)
+    # Eq. 21 against integration.
+    osc = roll.roll_oscillation(**EQ21_CASE)
+    swing, period, exact = integrate_torque_free(**EQ21_CASE)
+    n["eq21_amp"] = abs(osc.amplitude)
+    n["eq21_period"] = osc.period
+    n["num_amp"] = swing
+    n["num_period"] = period
+    n["exact_amp"] = exact
+    return n
+
+
+def _six_dof_rows() -> list[str]:
+    body = glover_case_vehicle(Cm0=0.001, dy_over_d=0.00834, eps_deg=1.0)
+    rho = density_for_D(body, 0.05)
+    base = FlightCondition(velocity=5000.0, density=rho, roll_rate=0.0)
+    p_res = roll.resonance_roll_rate(body, base)
+    lines = [
+        "## Roll acceleration against the trim of the full 6-DOF model",
+        "",
+        f"Catalogue `glover_body` with C_m0 = 0.001, Δy/d = 0.00834, ε = 1° (y_cg = "
+        f"{body.y_cg * 1e3:.3f} mm), V = 5000 m/s, ρ = {rho:.4g} kg/m³ (D = 0.05). The 6-DOF",
+        "column is the roll row of the unreduced rigid-body equations at their trim, solved",
+        "by Newton's method at frozen speed and roll rate; 'derived' is `roll.roll_acceleration`",
+        "(quasi-steady ξ_T = C̄/B̄ of the derived complex equation, Glover's truncation).",
+        "",
+        "| λ = p/p_res | trim angle [deg] | ṗ 6-DOF [rad/s²] | ṗ derived | rel. diff. |"
+        " ṗ with drag term | rel. diff. |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    errors: dict[float, tuple[float, float]] = {}
+    for lam in (0.3, 0.8, 0.95, 1.05, 1.5, 3.0):
+        cond = base.replace(roll_rate=lam * p_res)
+        ref, angle = six_dof_trim_roll(body, cond)
+        glover = roll.roll_acceleration(body, cond)
+        drag = roll.roll_acceleration(body, cond, drag=True)
+        errors[lam] = (abs(glover / ref - 1), abs(drag / ref - 1))
+        lines.append(f"| {lam:g} | {math.degrees(angle):.3f} | {ref:.6g} | {glover:.6g} | "
+                     f"{glover / ref - 1:.1e} | {drag:.6g} | {drag / ref - 1:.1e} |")
+    far = [lam for lam in errors if abs(1 - lam**2) > 0.3]
+    near = [lam for lam in errors if lam not in far]
+    lines += [
+        "",
+        f"Away from resonance (λ = {', '.join(f'{x:g}' for x in far)}) Glover's truncation "
+        f"agrees with the 6-DOF trim to {max(errors[x][0] for x in far):.0e} at worst, and "
+        f"with the drag-deceleration term of seed 001 kept in B̄ to "
+        f"{max(errors[x][1] for x in far):.0e}. Near resonance (λ = "
+        f"{', '.join(f'{x:g}' for x in near)}) the differences grow to "
+        f"{max(max(errors[x]) for x in near):.0e}: the trim angle grows as 1/D and the",
+        "neglected terms (small-angle, higher order in the rate terms) are amplified with it.",
+        "",
+    ]
+    return lines
+
+
+def checks_markdown() -> str:
+    n = _numbers()
+    lines = [
+        "# Seed 000 checks: Eq. 16/17, resonance, Eq. 21",
+        "",
+        "All values computed by `symrv.roll` from the derived expressions.",
+        "",
+        "## Numbers in the text",
+        "",
+        "| check | paper | derived | note |",
+        "|---|---|---|---|",
+        f"| (B/E)_e from Eq. 17, D ≈ 0.06, cot ψ0 ≈ 1.74 | {PG.TEXT_EQUILIBRIUM} | "
+        f"{n['eq17']:.4f} | rounding of the inputs (D 0.055–0.065, cot ψ0 1.735–1.745) gives "
+        f"{n['eq17_lo']:.3f}–{n['eq17_hi']:.3f}; the text's value needs ±D cot ψ0 = "
+        f"{n['k_text']:.3f} (e.g. D = {n['k_text'] / PG.TEXT_COT_PSI0:.4f}) |",
+        f"| (B/E)_e from Eq. 16 (exact), same inputs | — | {n['eq16']:.4f} | Eq. 17 is the "
+        "first-order expansion; the exact root is higher by ≈ k²/2 |",
+        f"| p_e/ω at (B/E)_e (E = ω², I_X/I = {PG.TEXT_INERTIA_RATIO}) | \"p ≈ ω\" | "
+        f"{n['pe_over_omega_eq17']:.4f} | with the text's 0.893: "
+        f"{n['pe_over_omega_text']:.4f} |",
+        f"| resonance B/E = 1, p/ω = (1 − I_X/I)^−½ | {PG.TEXT_RESONANCE_P_OVER_OMEGA} | "
+        f"{n['pres_over_omega']:.4f} | |",
+        f"| catalogue glover_body at D = 0.06 (ρ = {n['body_rho']:.4g} kg/m³): E/ω² | — | "
+        f"{n['body_E_over_omega2']:.6f} | the damping × lift product of Eq. 13 |",
+        f"| same body: resonance p/ω | {PG.TEXT_RESONANCE_P_OVER_OMEGA} | "
+        f"{n['body_pres_over_omega']:.4f} | |",
+        f"| same body: p_e/ω from Eq. 17 | \"p ≈ ω\" | {n['body_pe_over_omega']:.4f} | |",
+        "",
+        "## Limits of G (D = 0.06, cot ψ0 = 1.74, p > 0)",
+        "",
+        "| limit | Eq. 11 / text | derived |",
+        "|---|---|---|",
+        f"| B/E = 0 | 1 | {n['G0']:.12g} |",
+        f"| B/E = 1 | −cot ψ0/D = {-PG.TEXT_COT_PSI0 / PG.TEXT_D:.6g} | {n['G1']:.6g} |",
+        f"| B/E = (B/E)_e (Eq. 16) | 0 | {n['G_e']:.1e} |",
+        f"| B/E = 1e4 | → 0⁻ (≈ −E/B = −1e-4) | {n['G_large']:.6g} |",
+        "",
+        "## Eq. 21 against integration of the torque-free Euler equations",
+        "",
+        "I_X = 0.1, I_Y = 1, I_Z = 1.02, p_i = 10 rad/s, R = 150°/s; SciPy DOP853, rtol 1e-10.",
+        "",
+        "| quantity | Eq. 21 (derived) | integration | rel. diff. | exact (energy, momentum) |",
+        "|---|---|---|---|---|",
+        f"| amplitude [rad/s] | {n['eq21_amp']:.4f} | {n['num_amp']:.4f} | "
+        f"{n['eq21_amp'] / n['num_amp'] - 1:+.1%} | {n['exact_amp']:.4f} |",
+        f"| period [s] | {n['eq21_period']:.4f} | {n['num_period']:.4f} | "
+        f"{n['eq21_period'] / n['num_period'] - 1:+.2%} | |",
+        "",
+        "Eq. 21 is first order in (I_Y − I_Z): it keeps I_Y where the exact amplitude has I_Z",
+        "and holds p at p_i in the coning rate, hence the 2.4 % low amplitude and 0.3 % short",
+        "period for a 2 % inertia difference.",
+        "",
+    ]
+    lines += _identity_table()
+    lines.append("")
+    lines += _six_dof_rows()
+    return "\n".join(lines) + "\n"
+
+
+# ---------------------------------------------------------------------------
+# Errata
+# ---------------------------------------------------------------------------
+def errata(ctx: ReportContext) -> None:
+    tr = roll.trim_roll_symbolic()
+    omega2 = _to_model(PG.omega_squared())
+    product = sp.factor(sp.expand(tr.E - omega2))
+    Mq = _to_model(PG.M_q)
+    F_alpha = _to_model(PG.F_alpha)
+    glover_form = sp.factor(-F_alpha * Mq / (s.m * s.V * s.I))
+    ctx.add_erratum(Erratum(
+        key="seed000-eq13-M-sigma",
+        source="seed 000 Eq. 13 (OCR)",
+        printed="E = ω² − F_α M_σ/(M V I)",
+        derived="E = ω² − F_α M_q/(M V I), M_q = q'S d² C_mq/(2V) (pitch damping per rate)",
+        evidence=(
+            "roll.trim_roll_symbolic() derives E = B̄(p = 0) from the pitch/yaw pair kept to "
+            f"second order in the rate terms: E − ω² = `{product}`, which equals "
+            f"−F_α M_q/(MVI) = `{glover_form}` "
+            f"({'identical' if sp.expand(product - glover_form) == 0 else 'NOT identical'}); "
+            "σ (the density) does not appear."),
+    ))
+    first = roll.trim_roll_symbolic(drag=False, second_order=False)
+    alpha0 = sp.factor(first.alpha_T0.xreplace(GLOVER_PLANE))
+    Fz0_dx = sp.factor(-s.CN_alpha * alpha0 * s.qbar * s.S * _to_model(PG.Delta_x))
+    ctx.add_erratum(Erratum(
+        key="seed000-eq5-Cm0",
+        source="seed 000 Eq. 5 (OCR)",
+        printed="m = F_Z Δx(1 − θδ) + C_mq q_D S d + M_q q",
+        derived="m = F_Z Δx(1 − θδ) + C_m0 q_D S d + M_q q",
+        evidence=(
+            "the derived p = 0 trim (damping neglected, as for Eq. 7) has α_T0 = "
+            f"`{alpha0}`, so F_Z0 Δx = `{Fz0_dx}` = −C_m0 q_D S d (Eq. 7, which the text "
+            "derives from Eq. 5); with C_mq in Eq. 5 the p = 0 trim would not depend on C_m0 "
+            "and Eqs. 7–9 could not follow."),
+    ))
+    body = glover_case_vehicle()
+    rho = density_for_D(body, PG.TEXT_D)
+    cond = FlightCondition(velocity=5000.0, density=rho, roll_rate=0.0)
+    E = roll.stiffness_E(body, cond)
+    w2 = -body.aero.Cm_alpha * cond.dynamic_pressure * body.S * body.d / body.Iy
+    derived_p0 = roll.pdot0(body, cond)
+    eq9 = float(_to_model(PG.eq9_pdot0()).xreplace({
+        s.qbar: cond.dynamic_pressure, s.S: body.S, s.d: body.d, s.Cm0: body.aero.Cm0,
+        s.y_cg: body.y_cg, s.Cm_alpha: body.aero.Cm_alpha, s.CN_alpha: body.aero.CN_alpha,
+        s.Ix: body.Ix, s.CA: body.aero.CA}))
+    ctx.add_erratum(Erratum(
+        key="seed000-eq9-eq13-order",
+        source="seed 000 Eqs. 7, 9 vs Eqs. 11, 13",
+        printed="ṗ_0 from the p = 0 trim with the damping terms neglected (Eq. 7), "
+                "G from rolling trim with the damping × lift product kept in E (Eq. 13), G(0) = 1",
+        derived="the rolling trim at p = 0 is C̄/E, so M_X/I_X at p = 0 is Eq. 9 × ω²/E; "
+                "ṗ = (ω²/E) ṗ_0(Eq. 9) G to the order Eq. 13 keeps",
+        evidence=(
+            "symbolically, trim_roll_symbolic().pdot0 × E/ω² equals Eq. 9 (seed000_checks.md). "
+            f"For the catalogue glover_body at D = 0.06 (ρ = {rho:.4g} kg/m³) E/ω² − 1 = "
+            f"{E / w2 - 1:.2e}; derived ṗ_0 = {derived_p0:.6g} rad/s² vs Eq. 9 = {eq9:.6g} "
+            f"(ratio − 1 = {derived_p0 / eq9 - 1:.2e}). The inconsistency is of the order of "
+            "the term Eq. 13 adds, negligible in practice."),
+    ))
+    n_lo = roll.equilibrium_B_over_E(0.065, 1.745, 1, exact=False)
+    n_hi = roll.equilibrium_B_over_E(0.055, 1.735, 1, exact=False)
+    value = roll.equilibrium_B_over_E(PG.TEXT_D, PG.TEXT_COT_PSI0, 1, exact=False)
+    ctx.add_erratum(Erratum(
+        key="seed000-eq17-example",
+        source="seed 000, text after Fig. 9 (t ≈ 34 s)",
+        printed="D ≈ 0.06, cot ψ0 ≈ 1.74, 'the equilibrium value of B/E from Eq. (17) is 0.893'",
+        derived=f"Eq. 17 with the printed inputs gives {value:.4f} (1 − 0.06 × 1.74)",
+        evidence=(
+            f"the printed value needs ±D cot ψ0 = {1 - PG.TEXT_EQUILIBRIUM:.3f}; the inputs "
+            f"as rounded in the text (D 0.055–0.065, cot ψ0 1.735–1.745) give "
+            f"{n_lo:.3f}–{n_hi:.3f}, which contains 0.893: a rounding of the inputs, not an "
+            "error in Eq. 17. The conclusion p ≈ ω holds either way (seed000_checks.md)."),
+    ))
+    osc = roll.roll_oscillation_symbolic()
+    args = (osc.t, osc.p_i, osc.R, osc.Ix, osc.Iy, osc.Iz)
+    qr = sp.lambdify(args, (osc.q, osc.r))
+    pdot = sp.lambdify(args, sp.diff(osc.delta_p, osc.t))
+    case = (10.0, 1.0, 0.1, 1.0, 1.02)  # p_i > 0, I_Z > I_Y
+    q, r = qr(np.array([0.0, 0.01]), *case)
+    # Drawing with +Y to the right and +Z downward: screen coordinates (q, −r).
+    turn = math.degrees(math.atan2(-r[1], q[1]) - math.atan2(-r[0], q[0]))
+    # R at the middle of each drawn quadrant: drawing angle 90° + ωt = 45°, 135°, ...
+    w = case[0] * (1 - case[2] / case[3])
+    quadrant = {}
+    for name, deg in (("I", 45.0), ("II", 135.0), ("III", 225.0), ("IV", 315.0)):
+        tq = math.radians((deg - 90.0) % 360.0) / w
+        quadrant[name] = float(pdot(tq, *case))
+    signs = ", ".join(f"{k}: {'+' if v > 0 else '−'}" for k, v in quadrant.items())
+    ctx.add_erratum(Erratum(
+        key="readingaid-GL-T6-quadrants",
+        source="reading aid GL-T6 / OI-9 on seed 000 Fig. 4 ('positive if R lies in quadrants "
+               "I or III' for I_Z > I_Y)",
+        printed="the quadrant rule conflicts with sign((I_Y − I_Z) q r) under standard (q, r) "
+                "quadrants, so Fig. 4's axes must differ",
+        derived="with Fig. 4 drawn looking along +X (+Y right, +Z down, right-handed), "
+                "both the quadrant rule and the text's 'R rotates counterclockwise' follow from "
+                "Eqs. 1, 19, 20",
+        evidence=(
+            "derived Eqs. 19–20 (roll_oscillation_symbolic) for p_i > 0: in the +Y-right, "
+            f"+Z-down drawing R turns by {turn:+.2f}° in the first 0.01 s (counterclockwise, as "
+            "the text says; in a +Z-up drawing it would be clockwise). Sign of the derived ṗ "
+            f"(Eq. 1 torque) for I_Z > I_Y with R in the middle of each drawn quadrant: {signs} "
+            "— positive in I and III as printed."),
+    ))
+
+
+def run(ctx: ReportContext) -> None:
+    """Write seed 000's Fig. 3, the checks table and the errata."""
+    fig3(ctx)
+    ctx.write_text("seed000_checks.md", checks_markdown(), title="Eq. 16/17, resonance and Eq. 21 "
+                   "checks", group=GROUP,
+                   description=("the text's equilibrium and resonance numbers, the limits of G, "
+                                "Eq. 21 vs integration, every derived form vs the printed one, and "
+                                "ṗ vs the 6-DOF trim"))
+    errata(ctx)
