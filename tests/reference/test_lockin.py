@@ -138,3 +138,24 @@ def test_torque_scales_as_sqrt_q():
 def test_refuses_unstable_vehicle():
     with pytest.raises(ValueError, match="imaginary"):
         lockin.roll_ratio_rate(_vehicle(aero__Cm_alpha=0.01), COND, 0.5)
+
+
+@pytest.mark.parametrize("asym", [
+    {"z_cg": 0.002, "aero__Cn0": 0.001},
+    {"z_cg": 0.002, "aero__Cn0": 0.001, "aero__Cm0": 0.0005},
+    {"y_cg": -0.001, "aero__Cm0": 0.001, "aero__Cn0": -0.0004},
+])
+def test_glover_equilibrium_equals_thesis_lock_in_at_frozen_q(asym):
+    """X-14: with q' frozen (ṗ_cr = 0) the thesis's λ̇ = 0 equilibrium is Glover's G = 0
+    roll equilibrium (B/E)_e for the same asymmetry.  Without drag deceleration the two
+    differ only by Glover's damping × lift product in E (relative size ε² ≈ 1e-3)."""
+    from symrv import roll
+
+    vehicle = _vehicle(**asym).replace(aero__CA=0.0)
+    eqs = lockin.lock_in_equilibria(vehicle, COND)
+    assert eqs, "no lock-in equilibrium"
+    from symrv.trim import trim_ratios
+
+    p_cr = trim_ratios(vehicle, COND.replace(roll_rate=1.0)).p_cr
+    p_glover = roll.equilibrium_roll_rate(vehicle, COND.replace(roll_rate=eqs[0].lam * p_cr))
+    assert eqs[0].lam * p_cr == pytest.approx(p_glover, rel=2e-3)
