@@ -148,7 +148,7 @@ def test_refuses_unstable_vehicle():
 def test_glover_equilibrium_equals_thesis_lock_in_at_frozen_q(asym):
     """X-14: with q' frozen (ṗ_cr = 0) the thesis's λ̇ = 0 equilibrium is Glover's G = 0
     roll equilibrium (B/E)_e for the same asymmetry.  Without drag deceleration the two
-    differ only by Glover's damping × lift product in E (relative size ε² ≈ 1e-3)."""
+    differ only by Glover's damping × lift product in E (O(ε²); 3e-5 here)."""
     from symrv import roll
 
     vehicle = _vehicle(**asym).replace(aero__CA=0.0)
@@ -158,4 +158,4 @@ def test_glover_equilibrium_equals_thesis_lock_in_at_frozen_q(asym):
 
     p_cr = trim_ratios(vehicle, COND.replace(roll_rate=1.0)).p_cr
     p_glover = roll.equilibrium_roll_rate(vehicle, COND.replace(roll_rate=eqs[0].lam * p_cr))
-    assert eqs[0].lam * p_cr == pytest.approx(p_glover, rel=2e-3)
+    assert eqs[0].lam * p_cr == pytest.approx(p_glover, rel=2e-4)  # measured 3e-5
