@@ -227,3 +227,31 @@ def test_trim_ratios_refuse_unstable_and_unsymmetric():
         trim.trim_ratios(symrv.load_vehicle("rvrtv").replace(aero__Cm_alpha=0.01), cond)
     with pytest.raises(ValueError, match="I_Y = I_Z"):
         trim.trim_ratios(symrv.load_vehicle("rvrtv").replace(Iz=2.7), cond)
+
+
+def test_thesis_principal_axis_formulation_equals_seed001_products_of_inertia():
+    """X-1/X-2: the thesis says Hodapp & Clark's products-of-inertia formulation is the same as
+    its principal-axis one.  A geometrically symmetric body with principal axes tilted by θ_J:
+    seed 001 (geometric axes, J_XY = (I − I_X)β_J, J_XZ = (I − I_X)α_J) and the thesis
+    (principal-axis trim coefficients of the tilted body, C_no = −C_Mθ β_J, C_mo = C_Mθ α_J,
+    C_yo + iC_zo = −C_Nθ θ_J, then θ = θ_P + θ_J, Eq. 2-23) give the same trim.  The thesis
+    deletes the O(ε η) rate terms ("R terms") that seed 001's C̄ never has, so the identity is
+    exact for the stiffness and gyroscopic terms: compared with the damping and lift rates off
+    (no C_A: the thesis has no drag deceleration)."""
+    beta_J, alpha_J = R.principal_axis_angles()
+    rates_off = {s.CA: 0, s.Cm_q: 0, s.Cm_p_beta: 0, s.Cm_alphadot: 0, s.CN_alpha: 0, s.pdot: 0}
+    hc = trim.trim_symbolic().subs({
+        s.Jxy: (s.I - s.Ix) * beta_J, s.Jxz: (s.I - s.Ix) * alpha_J,
+        s.Cm0: 0, s.Cn0: 0, s.y_cg: 0, s.z_cg: 0,
+    }).subs(rates_off)
+    eq = R.geometric_axis_equation()
+    principal_trim = {s.Cn0: -s.Cm_alpha * beta_J, s.Cm0: s.Cm_alpha * alpha_J,
+                      s.CY0: 0, s.CZ0: 0, s.y_cg: 0, s.z_cg: 0}
+    thesis = (eq.C.subs(principal_trim) / eq.B).subs(rates_off)
+    region = {s.Cm_alpha: -sp.Symbol("mCma", positive=True),
+              s.I: s.Ix + sp.Symbol("dI", positive=True)}
+    assert_symbolically_equal(hc.subs(region), thesis.subs(region))
+    assert_equal_at_random_points(hc.subs(region), thesis.subs(region), seed=12)
+    # and the reference values: zero at p = 0, θ_J as p → ∞ (X-2 (b))
+    assert sp.simplify(hc.subs(s.p, 0)) == 0
+    assert sp.simplify(sp.limit(hc.subs(region), s.p, sp.oo) - (beta_J + sp.I * alpha_J)) == 0
