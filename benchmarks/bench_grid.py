@@ -3,7 +3,12 @@
 Builds a Routh/Hurwitz-criteria-like set of 12 outputs (about 160 scalar
 operations) of 6 parameters, evaluates it at 10⁶ random points with each
 method in one run, checks that they agree, and prints the time per point and
-the ratios. Run with ``python benchmarks/bench_grid.py [--points N]``.
+the ratios against plain and cse lambdify. GridEvaluator runs with its
+block-vectorised C back end (``"c"``), its per-point C back end
+(``"c-scalar"``) and its NumPy back end; these measurements are interleaved
+so that all see the same machine load. Every input is an array here, so the
+block back end has nothing to hoist. Run with
+``python -m benchmarks.bench_grid [--points N]``.
 """
 
 from __future__ import annotations
@@ -69,6 +74,29 @@ def best_of(fn: Callable[[], object], repeats: int) -> float:
     return best
 
 
+def best_interleaved(
+    fns: dict[str, Callable[[], object]], repeats: int
+) -> tuple[dict[str, float], dict[str, float]]:
+    """Best wall time of each function over ``repeats`` rounds, one call of each per round.
+
+    Also returns, for that best call, the process CPU time over the wall time:
+    the number of cores the call actually had (other work on a shared machine
+    takes cores from a multi-threaded call). OpenMP's threads spin for a
+    moment after a parallel call, which can lift the figure slightly above the
+    thread count.
+    """
+    best = dict.fromkeys(fns, np.inf)
+    cores = dict.fromkeys(fns, 0.0)
+    for _ in range(repeats):
+        for label, fn in fns.items():
+            t0, c0 = time.perf_counter(), time.process_time()
+            fn()
+            wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+            if wall < best[label]:
+                best[label], cores[label] = wall, cpu / wall
+    return best, cores
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=1_000_000)
@@ -96,16 +124,12 @@ def main(argv: list[str] | None = None) -> int:
     )
 
     results: dict[str, float] = {}
-
-    # 1. sympy.lambdify + NumPy (plain, and with common sub-expressions extracted).
     exprs = list(outputs.values())
-    for label, cse in (("lambdify+NumPy", False), ("lambdify+NumPy (cse)", True)):
-        fn = sp.lambdify(symbols, exprs, modules="numpy", cse=cse)
-        fn(*arrays)
-        results[label] = best_of(lambda fn=fn: fn(*arrays), args.repeats) / n
-    reference = np.array(sp.lambdify(symbols, exprs, modules="numpy", cse=True)(*arrays))
+    plain = sp.lambdify(symbols, exprs, modules="numpy", cse=False)
+    with_cse = sp.lambdify(symbols, exprs, modules="numpy", cse=True)
+    reference = np.array(with_cse(*arrays))
 
-    # 2. CasADi Function.map over the points (NumPy <-> DM conversion included).
+    # CasADi Function.map over the points (NumPy <-> DM conversion included): slow, twice.
     fmap = f.map(n, "thread", threads)
     rows = [a.reshape(1, -1) for a in arrays]
 
@@ -113,53 +137,84 @@ def main(argv: list[str] | None = None) -> int:
         return [np.asarray(r).ravel() for r in fmap(*rows)]
 
     mapped = np.array(run_map())
-    results["CasADi Function.map"] = best_of(run_map, 2) / n
+    map_time = best_of(run_map, 2)
 
-    # 3. GridEvaluator, C back end (cold compile into a fresh cache, then warm load).
+    # GridEvaluator: cold compile into a fresh cache, then warm load, per C back end.
     with tempfile.TemporaryDirectory() as cache:
-        t0 = time.perf_counter()
-        grid = GridEvaluator(outputs, symbols, backend="c", cache_dir=cache)
-        cold = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        GridEvaluator(outputs, symbols, backend="c", cache_dir=cache)
-        warm = time.perf_counter() - t0
-        out = grid(values)
-        results["GridEvaluator C"] = best_of(lambda: grid(values), args.repeats) / n
-        compiled = np.array([out[name] for name in outputs])
+        cold: dict[str, float] = {}
+        warm: dict[str, float] = {}
+        grids: dict[str, GridEvaluator] = {}
+        for backend in ("c", "c-scalar"):
+            t0 = time.perf_counter()
+            grids[backend] = GridEvaluator(outputs, symbols, backend=backend, cache_dir=cache)
+            cold[backend] = time.perf_counter() - t0
+            t0 = time.perf_counter()
+            GridEvaluator(outputs, symbols, backend=backend, cache_dir=cache)
+            warm[backend] = time.perf_counter() - t0
+        ones = {
+            b: GridEvaluator(outputs, symbols, backend=b, cache_dir=cache, threads=1)
+            for b in ("c", "c-scalar")
+        }
+        numpy_grid = GridEvaluator(outputs, symbols, backend="numpy")
         buffers = {name: np.empty(n) for name in outputs}
-        results["GridEvaluator C, out= reused"] = (
-            best_of(lambda: grid.evaluate(values, out=buffers), args.repeats) / n
-        )
-        grid1 = GridEvaluator(outputs, symbols, backend="c", cache_dir=cache, threads=1)
-        results["GridEvaluator C, 1 thread"] = best_of(lambda: grid1(values), args.repeats) / n
-
-    numpy_grid = GridEvaluator(outputs, symbols, backend="numpy")
-    results["GridEvaluator numpy"] = best_of(lambda: numpy_grid(values), args.repeats) / n
+        block, scalar = grids["c"], grids["c-scalar"]
+        methods: dict[str, Callable[[], object]] = {
+            "lambdify+NumPy": lambda: plain(*arrays),
+            "lambdify+NumPy (cse)": lambda: with_cse(*arrays),
+            "GridEvaluator C block": lambda: block(values),
+            "GridEvaluator C block, out=": lambda: block.evaluate(values, out=buffers),
+            "GridEvaluator C block, 1 thr": lambda: ones["c"](values),
+            "GridEvaluator C per point": lambda: scalar(values),
+            "GridEvaluator C per pt, out=": lambda: scalar.evaluate(values, out=buffers),
+            "GridEvaluator C per pt, 1 thr": lambda: ones["c-scalar"](values),
+            "GridEvaluator numpy": lambda: numpy_grid(values),
+        }
+        for fn in methods.values():
+            fn()
+        results, cores = best_interleaved(methods, args.repeats)
+        cores["CasADi Function.map"] = float("nan")
+        results["CasADi Function.map"] = map_time
+        out_block = block(values)
+        out_scalar = scalar(values)
+        compiled = np.array([out_block[name] for name in outputs])
+        per_point = np.array([out_scalar[name] for name in outputs])
 
     # Relative differences; the largest come from rounding in sums that cancel
     # (H2 = a3 a2 - a1 near a stability boundary), the median is at ulp level.
     scale = np.maximum(np.abs(reference), np.finfo(float).tiny)
     rel_c = np.abs(compiled - reference) / scale
     rel_map = np.abs(mapped - reference) / scale
+    identical = np.array_equal(compiled, per_point, equal_nan=True)
 
     base = results["lambdify+NumPy"]
-    print(f"{'method':<30}{'ns/point':>10}{'vs lambdify':>14}")
+    base_cse = results["lambdify+NumPy (cse)"]
+    print(f"{'method':<32}{'ns/point':>10}{'vs lambdify':>13}{'vs cse':>9}{'CPU/wall':>10}")
     for label, seconds in results.items():
-        print(f"{label:<30}{seconds * 1e9:>10.1f}{base / seconds:>13.2f}x")
+        print(
+            f"{label:<32}{seconds * 1e9 / n:>10.1f}{base / seconds:>12.2f}x"
+            f"{base_cse / seconds:>8.2f}x{cores[label]:>10.2f}"
+        )
     print(
-        f"\nGridEvaluator compile (cold) {cold:.2f} s, load from cache (warm) {warm * 1e3:.1f} ms;"
-        f" OpenMP: {grid.openmp}, threads: {grid.threads}"
+        f"\nGridEvaluator compile (cold) block {cold['c']:.2f} s, per point "
+        f"{cold['c-scalar']:.2f} s; load from cache (warm) block {warm['c'] * 1e3:.1f} ms, "
+        f"per point {warm['c-scalar'] * 1e3:.1f} ms; OpenMP: {block.openmp}, "
+        f"threads: {block.threads}, block kernel clone: {block.simd}"
     )
     print(
         f"relative difference vs lambdify (max / median): C {rel_c.max():.1e} / "
-        f"{np.median(rel_c):.1e}, Function.map {rel_map.max():.1e} / {np.median(rel_map):.1e}"
+        f"{np.median(rel_c):.1e}, Function.map {rel_map.max():.1e} / {np.median(rel_map):.1e};"
+        f" block vs per-point C: {'bit-identical' if identical else 'DIFFERENT'}"
     )
-    ratio = results["GridEvaluator numpy"] / results["GridEvaluator C"]
+    ratio = results["GridEvaluator numpy"] / results["GridEvaluator C block"]
     verdict = "meets" if ratio >= TARGET_RATIO else "BELOW"
     print(
         f"GridEvaluator c vs numpy back end: {ratio:.1f}x "
         f"({verdict} the {TARGET_RATIO:.0f}x target); with out= reused: "
-        f"{results['GridEvaluator numpy'] / results['GridEvaluator C, out= reused']:.1f}x"
+        f"{results['GridEvaluator numpy'] / results['GridEvaluator C block, out=']:.1f}x; "
+        f"block vs per point: "
+        f"{results['GridEvaluator C per point'] / results['GridEvaluator C block']:.1f}x, "
+        f"out= reused "
+        f"{results['GridEvaluator C per pt, out='] / results['GridEvaluator C block, out=']:.1f}x"
     )
     return 1 if args.check and ratio < TARGET_RATIO else 0
 

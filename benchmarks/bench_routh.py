@@ -4,9 +4,12 @@ The four first-column Routh elements of seed 004's quartic (Eq. 39: c,
 θ₁ = f − k/c, ψ₁ = k − cℓ/θ₁, θ₂ = ℓ), derived by symrv for the RVRTV with
 G = 1.15 and every parameter but the roll rate p and the dynamic pressure q'
 fixed, are evaluated on a 1000 × 1000 grid by symrv's compiled grid
-evaluator and by vectorised ``sympy.lambdify`` + NumPy (with common
-sub-expression elimination, the faster lambdify variant), in one run.
-Prints both times, the ratio and the agreement. Target: ≥ 5× faster.
+evaluator, block-vectorised (``backend="c"``) and per point
+(``backend="c-scalar"``), and by vectorised ``sympy.lambdify`` + NumPy (with
+common sub-expression elimination, the faster lambdify variant), in one run,
+the measurements interleaved so that all methods see the same machine load.
+Prints the times, the ratios and the agreement. Target: block C ≥ 5× faster
+than lambdify + NumPy (cse).
 Run: ``python -m benchmarks.bench_routh [--points 1000]``.
 """
 
@@ -17,7 +20,9 @@ import os
 import platform
 import tempfile
 import time
+from collections.abc import Callable
 
+import casadi
 import numpy as np
 import sympy as sp
 
@@ -53,46 +58,125 @@ def criteria() -> tuple[dict[str, sp.Expr], dict[sp.Symbol, float]]:
     return exprs, {k: v for k, v in vals.items() if k in used}
 
 
-def best(fn, repeats: int) -> float:
-    out = np.inf
+def best_interleaved(
+    fns: dict[str, Callable[[], object]], repeats: int
+) -> tuple[dict[str, float], dict[str, float]]:
+    """Best wall time of each function over ``repeats`` rounds, one call of each per round.
+
+    Also returns, for that best call, the process CPU time over the wall time:
+    the number of cores the call actually had (other work on a shared machine
+    takes cores from a multi-threaded call). OpenMP's threads spin for a
+    moment after a parallel call, which can lift the figure slightly above the
+    thread count.
+    """
+    best = dict.fromkeys(fns, np.inf)
+    cores = dict.fromkeys(fns, 0.0)
     for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        out = min(out, time.perf_counter() - t0)
-    return out
+        for label, fn in fns.items():
+            t0, c0 = time.perf_counter(), time.process_time()
+            fn()
+            wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+            if wall < best[label]:
+                best[label], cores[label] = wall, cpu / wall
+    return best, cores
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=1000, help="grid points per axis")
-    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--check", action="store_true", help="exit 1 if below the target")
     args = parser.parse_args(argv)
     exprs, fixed = criteria()
     ops = sum(sp.count_ops(e) for e in exprs.values())
     P, Q = np.meshgrid(np.linspace(0.0, 60.0, args.points), np.linspace(10.0, 4e5, args.points))
+    n = P.size
     others = sorted((k for k in fixed if k not in (s.p, s.qbar)), key=str)
     inputs = {"p": s.p, "qbar": s.qbar, **{str(k): k for k in others}}
-    scalars = {str(k): fixed[k] for k in others}
+    values = {"p": P, "qbar": Q, **{str(k): fixed[k] for k in others}}
+    threads = os.cpu_count() or 1
+
+    lam = sp.lambdify([s.p, s.qbar, *others], list(exprs.values()), modules="numpy", cse=True)
+    args_np = [fixed[k] for k in others]
     with tempfile.TemporaryDirectory() as cache:
-        grid = GridEvaluator(exprs, inputs, cache_dir=cache)
-        lam = sp.lambdify([s.p, s.qbar, *others], list(exprs.values()), modules="numpy", cse=True)
-        args_np = [fixed[k] for k in others]
-        t_grid = best(lambda: grid(p=P, qbar=Q, **scalars), args.repeats)
-        t_np = best(lambda: lam(P, Q, *args_np), args.repeats)
-        got = grid(p=P, qbar=Q, **scalars)
+        compile_time = {}
+        evaluators = {}
+        for backend in ("c-scalar", "c"):
+            t0 = time.perf_counter()
+            evaluators[backend] = GridEvaluator(exprs, inputs, backend=backend, cache_dir=cache)
+            evaluators[backend](values)  # the block back end compiles its (p, q') variant here
+            compile_time[backend] = time.perf_counter() - t0
+        single = {
+            b: GridEvaluator(exprs, inputs, backend=b, cache_dir=cache, threads=1)
+            for b in ("c-scalar", "c")
+        }
+        for evaluator in single.values():
+            evaluator(values)
+        block, scalar = evaluators["c"], evaluators["c-scalar"]
+        buffers = {name: np.empty(P.shape) for name in exprs}
+        methods: dict[str, Callable[[], object]] = {
+            "lambdify + NumPy (cse)": lambda: lam(P, Q, *args_np),
+            f"C per point, {threads} threads": lambda: scalar(values),
+            f"C block, {threads} threads": lambda: block(values),
+            f"C block, {threads} threads, out= reused": lambda: block.evaluate(values, out=buffers),
+            "C per point, 1 thread": lambda: single["c-scalar"](values),
+            "C block, 1 thread": lambda: single["c"](values),
+        }
+        times, cores = best_interleaved(methods, args.repeats)
+        got, want = block(values), scalar(values)
         ref = lam(P, Q, *args_np)
-    worst = max(
-        float(np.max(np.abs(got[n] - r) / np.maximum(np.abs(r), 1e-300)))
-        for n, r in zip(exprs, ref, strict=True)
+
+    identical = all(np.array_equal(got[k], want[k], equal_nan=True) for k in exprs)
+    rel = np.concatenate(
+        [
+            (np.abs(got[k] - r) / np.maximum(np.abs(r), 1e-300)).ravel()
+            for k, r in zip(exprs, ref, strict=True)
+        ]
     )
-    n = P.size
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores; grid {args.points}², "
-          f"{len(exprs)} criteria, {ops} operations (sympy count)")
-    print(f"symrv GridEvaluator ({grid.backend}): {t_grid:.3f} s ({1e9 * t_grid / n:.1f} ns/point)")
-    print(f"lambdify + NumPy (cse):       {t_np:.3f} s ({1e9 * t_np / n:.1f} ns/point)")
-    print(f"ratio: {t_np / t_grid:.1f}x (target {TARGET:g}x); largest relative difference "
-          f"{worst:.1e}")
-    return 0
+    # The largest differences sit where a criterion changes sign (a stability
+    # boundary): there it is a difference of nearly equal terms, and lambdify's
+    # differently ordered arithmetic rounds otherwise.
+    worst_name, worst_at = divmod(int(np.argmax(rel)), n)
+    worst_ref = np.asarray(ref[worst_name]).ravel()
+    worst_scale = float(np.median(np.abs(worst_ref)))
+    f = block.function
+    n_div = sum(f.instruction_id(i) == casadi.OP_DIV for i in range(f.n_instructions()))
+    n_ops = f.n_instructions() - f.n_in() - f.n_out()
+
+    print(
+        f"machine: {platform.machine()}, {threads} cores, block kernel clone: {block.simd}; "
+        f"grid {args.points}², {len(exprs)} criteria, {ops} operations (sympy count), "
+        f"{n_ops} CasADi operations ({n_div} divisions) of 2 grid inputs and "
+        f"{len(others)} fixed parameters"
+    )
+    base = times["lambdify + NumPy (cse)"]
+    print(f"{'method':<36}{'ns/point':>10}{'vs lambdify (cse)':>20}{'CPU/wall':>10}")
+    for label, seconds in times.items():
+        print(f"{label:<36}{1e9 * seconds / n:>10.1f}{base / seconds:>19.1f}x{cores[label]:>10.2f}")
+    print(
+        f"compile (cold, incl. first call): per point {compile_time['c-scalar']:.2f} s, "
+        f"block {compile_time['c']:.2f} s (unspecialised + (p, q') variant)"
+    )
+    print(
+        f"block vs per-point C: {'bit-identical' if identical else 'DIFFERENT'}; "
+        f"vs lambdify: median relative difference {np.median(rel):.1e}, largest "
+        f"{rel.max():.1e} (output {list(exprs)[worst_name]}, where |value| is "
+        f"{abs(worst_ref[worst_at]) / worst_scale:.1e} of its median: a sign change)"
+    )
+    t_block = times[f"C block, {threads} threads"]
+    if threads > 1 and cores[f"C block, {threads} threads"] < 0.75 * threads:
+        print(
+            f"note: the {threads}-thread runs had {cores[f'C block, {threads} threads']:.1f} "
+            f"cores (CPU/wall): other work held the rest; the 1-thread rows compare one "
+            f"core with NumPy's one"
+        )
+    ratio = base / t_block
+    verdict = "meets" if ratio >= TARGET else "BELOW"
+    print(
+        f"block C vs lambdify + NumPy (cse): {ratio:.1f}x ({verdict} the {TARGET:g}x target); "
+        f"vs per-point C: {times[f'C per point, {threads} threads'] / t_block:.1f}x"
+    )
+    return 1 if args.check and ratio < TARGET else 0
 
 
 if __name__ == "__main__":
