@@ -61,6 +61,7 @@ import sympy
 
 __all__ = [
     "RouthArray",
+    "epicyclic_modes",
     "hurwitz_conditions",
     "is_stable",
     "quartic_roots",
@@ -1285,3 +1286,30 @@ def quartic_roots(coeffs: Sequence[Any]) -> np.ndarray:
     roots = np.array([complex(math.ldexp(x.real, e) + 0.0, math.ldexp(x.imag, e) + 0.0) for x in w])
     order = sorted(range(4), key=lambda i: (-abs(roots[i]), -roots[i].imag, roots[i].real))
     return roots[order]
+
+
+# --------------------------------------------------------------------------- modes
+
+
+def epicyclic_modes(vehicle: Any, condition: Any, method: str = "exact") -> Any:
+    """Fast and slow mode damping rates and frequencies (seed 004 Eqs. 27–34, 44–45).
+
+    The API.md entry point; the derivation lives in :mod:`symrv.modes`.
+
+    Parameters
+    ----------
+    vehicle : symrv.Vehicle
+        The vehicle.
+    condition : symrv.FlightCondition
+        Frozen speed, density and roll rate.
+    method : {"exact", "approx"}
+        Roots of the characteristic quartic, or the seed's closed forms.
+
+    Returns
+    -------
+    symrv.modes.Modes
+        ``lambda_f, omega_f, lambda_s, omega_s`` (1/s, rad/s).
+    """
+    from symrv.modes import epicyclic_modes as _modes
+
+    return _modes(vehicle, condition, method)

@@ -358,3 +358,18 @@ def test_symmetric_limit_of_the_approximations_is_nelson():
     A, E = pair["A_alpha"], pair["E_alpha"]
     nelson_s = -A / 2 + (A * Dp - 2 * E) / (4 * w0)
     assert sp.simplify(a["lambda_s"].xreplace(sym) - nelson_s) == 0
+
+
+def test_stability_entry_point_is_the_modes_function():
+    """API.md: symrv.stability.epicyclic_modes gives the same modes as symrv.modes."""
+    from symrv import stability
+
+    vehicle, h, V, p = CASES["rvrtv-G1.15"]
+    cond = symrv.FlightCondition.from_altitude(h, V, p)
+    for method in ("exact", "approx"):
+        a = stability.epicyclic_modes(vehicle, cond, method)
+        b = modes.epicyclic_modes(vehicle, cond, method)
+        assert (a.lambda_f, a.omega_f, a.lambda_s, a.omega_s) == (
+            b.lambda_f, b.omega_f, b.lambda_s, b.omega_s)
+    with pytest.raises(ValueError, match="method"):
+        stability.epicyclic_modes(vehicle, cond, "guess")
