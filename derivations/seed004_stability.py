@@ -162,6 +162,28 @@ def errata(ctx: ReportContext) -> None:
             "change between 150,000 and 100,000 ft (first resonance) agree, so the table uses "
             "the opposite sign convention. symrv follows the text (Eq. 45)."),
     ))
+    cond25 = traj.condition(25e3 * FT, 18.85)
+    ex = modes.epicyclic_modes(vehicle, cond25, "exact")
+    ap = modes.epicyclic_modes(vehicle, cond25, "approx")
+    err = abs(ap.omega_f / ex.omega_f - 1)
+    law = 0.5 * (ex.lambda_f / ex.omega_f) ** 2
+    # the paper's own Table 1 at 25,000 ft: λ_s ≈ λ_f = −3.0028, ω_s = −59.446 (its sign);
+    # ω_f = |ω_s| + 2Δω with Δω ≈ p(1 − I_X/2I) ≈ 18.85·0.95
+    wf_paper = 59.446 + 2 * 18.85 * 0.95
+    law_paper = 0.5 * (3.0028 / wf_paper) ** 2
+    ctx.add_erratum(Erratum(
+        key="seed004-omega-f-accuracy",
+        source="seed 004, Numerical Analysis: ω_f 'accurate to within 0.04 % over the complete "
+               "altitude range' of Table 1",
+        printed="|Δω_f/ω_f| ≤ 0.04 % down to 5,000 ft",
+        derived="|Δω_f/ω_f| ≈ ½(λ_f/ω_f)²: Eq. 33 drops the damping term (A_αA_β − 6(c/4)²) "
+                "of Λ; ≤ 0.04 % only where (λ_f/ω_f)² < 8e-4",
+        evidence=(
+            f"RVRTV (catalogue) at 25,000 ft: measured {err:.2e}, law {law:.2e}; with the "
+            f"paper's own Table 1 values at 25,000 ft (λ = −3.0028, ω_f ≈ {wf_paper:.1f}) the "
+            f"law gives {law_paper:.2e} > 4e-4. symrv's test pins 0.04 % down to 50,000 ft and "
+            "the error law below."),
+    ))
     ctx.add_erratum(Erratum(
         key="seed004-G-definition",
         source="seed 004, Numerical Analysis: 'G = 1.15 (C_nβ = −1.3 C_mα)'",
