@@ -14,7 +14,8 @@ Quasi-steady roll equation (derived): with the trim ``ξ_T = β_T + iα_T``
 of :func:`symrv.trim.trim_symbolic`, the trim rates ``q_T, r_T`` from the
 derived kinematics (``α̇ = β̇ = 0``) and the steady transverse moments
 ``M_Y = −(I − I_X) p r_T``, ``M_Z = (I − I_X) p q_T`` (Euler with ``q̇ = ṙ
-= 0``), seed 001 Eq. 6 gives ``ṗ(p, q', V)``.
+= 0``), seed 001 Eq. 6 gives ``ṗ(p, q', V)``
+(:func:`symrv.roll.quasi_steady_pdot`).
 """
 
 from __future__ import annotations
@@ -24,7 +25,6 @@ from functools import lru_cache
 
 import casadi
 import numpy as np
-import sympy as sp
 
 from symrv.model import Vehicle
 from symrv.symbolic.symbols import SYM
@@ -32,7 +32,6 @@ from symrv.symbolic.symbols import SYM
 __all__ = [
     "RollHistory",
     "density_expression",
-    "quasi_steady_pdot",
     "roll_history_quasi_steady",
     "roll_history_three_dof",
 ]
@@ -106,43 +105,9 @@ def density_expression(h: casadi.SX | casadi.MX, atmosphere: str = "us1976"):
 
 
 @lru_cache(maxsize=1)
-def quasi_steady_pdot() -> sp.Expr:
-    """Derive ``ṗ(p, q', V)`` of seed 001 Eq. 6 at the quasi-steady trim.
-
-    Returns
-    -------
-    sympy.Expr
-        Roll acceleration in the glossary symbols (symmetric vehicle,
-        ``I = I_Y = I_Z``), including the inertial roll torques of the
-        products of inertia.
-    """
-    from symrv.symbolic.aero import symmetric_substitutions
-    from symrv.symbolic.reduce import kinematic_relations, roll_equation
-    from symrv.trim import trim_symbolic
-
-    s = SYM
-    xi = trim_symbolic()
-    beta_T, alpha_T = xi.as_real_imag()
-    q_lin, r_lin = kinematic_relations()
-    sym = dict(symmetric_substitutions())
-    trim_state = {s.alpha: alpha_T, s.beta: beta_T, s.alphadot: 0, s.betadot: 0}
-    q_T = q_lin.xreplace(sym).xreplace(trim_state)
-    r_T = r_lin.xreplace(sym).xreplace(trim_state)
-    roll = roll_equation()
-    M_X = roll.M_X.xreplace(sym).xreplace({s.alpha: alpha_T, s.beta: beta_T})
-    steady = {
-        s.M_X: M_X,
-        s.M_Y: -(s.I - s.Ix) * s.p * r_T,
-        s.M_Z: (s.I - s.Ix) * s.p * q_T,
-        s.q: q_T,
-        s.r: r_T,
-    }
-    return roll.pdot_generic.xreplace(steady)
-
-
-@lru_cache(maxsize=1)
 def _qs_function() -> casadi.Function:
     from symrv.numeric.bridge import to_casadi
+    from symrv.roll import quasi_steady_pdot
     from symrv.symbolic.six_dof import parameter_symbols
     from symrv.trim import trim_symbolic
 

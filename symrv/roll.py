@@ -81,6 +81,7 @@ __all__ = [
     "equilibrium_roll_rate",
     "pdot0",
     "pdot0_in_plane",
+    "quasi_steady_pdot",
     "resonance_roll_rate",
     "roll_acceleration",
     "roll_oscillation",
@@ -1246,3 +1247,42 @@ def roll_oscillation(p_i: float, R: float, Ix: float, Iy: float, Iz: float) -> R
         p_i=float(p_i), R=float(R), Ix=float(Ix), Iy=float(Iy), Iz=float(Iz),
         amplitude=float(amplitude), period=float(period),
     )
+
+
+@lru_cache(maxsize=1)
+def quasi_steady_pdot() -> sp.Expr:
+    """Derive ``ṗ(p, q', V)`` of seed 001 Eq. 6 at the quasi-steady trim.
+
+    The trim ``ξ_T`` of :func:`symrv.trim.trim_symbolic`, the trim rates from the
+    derived kinematics (``α̇ = β̇ = 0``) and the steady transverse moments
+    ``M_Y = −(I − I_X) p r_T``, ``M_Z = (I − I_X) p q_T`` (Euler, ``q̇ = ṙ = 0``).
+
+    Returns
+    -------
+    sympy.Expr
+        Roll acceleration in the glossary symbols (symmetric vehicle,
+        ``I = I_Y = I_Z``), including the inertial roll torques of the
+        products of inertia.
+    """
+    from symrv.symbolic.aero import symmetric_substitutions
+    from symrv.symbolic.reduce import kinematic_relations, roll_equation
+    from symrv.trim import trim_symbolic
+
+    s = SYM
+    xi = trim_symbolic()
+    beta_T, alpha_T = xi.as_real_imag()
+    q_lin, r_lin = kinematic_relations()
+    sym = dict(symmetric_substitutions())
+    trim_state = {s.alpha: alpha_T, s.beta: beta_T, s.alphadot: 0, s.betadot: 0}
+    q_T = q_lin.xreplace(sym).xreplace(trim_state)
+    r_T = r_lin.xreplace(sym).xreplace(trim_state)
+    roll = roll_equation()
+    M_X = roll.M_X.xreplace(sym).xreplace({s.alpha: alpha_T, s.beta: beta_T})
+    steady = {
+        s.M_X: M_X,
+        s.M_Y: -(s.I - s.Ix) * s.p * r_T,
+        s.M_Z: (s.I - s.Ix) * s.p * q_T,
+        s.q: q_T,
+        s.r: r_T,
+    }
+    return roll.pdot_generic.xreplace(steady)

@@ -21,15 +21,18 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import casadi
 import numpy as np
-import sympy as sp
 
 from symrv.model import Vehicle
 from symrv.numeric.bridge import to_casadi, to_sx
 from symrv.symbolic.six_dof import parameter_symbols, six_dof
 from symrv.symbolic.symbols import SYM
+
+if TYPE_CHECKING:  # SymPy is used through the bridge only
+    import sympy as sp
 
 __all__ = [
     "angle_state_equilibrium",
@@ -216,7 +219,7 @@ def pair_state_matrix(
         The 4×4 state matrix.
     """
     names = [f"{k}_{ax}" for ax in ("alpha", "beta") for k in "ABCDE"]
-    exprs = [sp.sympify(coefficients[n]) for n in names]
+    exprs = [coefficients[n] for n in names]
     syms = sorted(set().union(*(e.free_symbols for e in exprs)), key=str)
     missing = [x for x in syms if x not in values]
     if missing:
