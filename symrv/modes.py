@@ -268,6 +268,10 @@ class Modes:
     terms: dict[str, complex]
 
 
+#: Pair coefficients the closed-form approximations depend on (seed 004 Eqs. 31-34).
+_APPROX_INPUTS = tuple(f"{k}_{ax}" for k in "ABDE" for ax in ("alpha", "beta"))
+
+
 @lru_cache(maxsize=1)
 def _approx_function():
     from symrv.numeric.bridge import to_casadi
@@ -275,19 +279,7 @@ def _approx_function():
     sym = approximate_modes_symbolic()
     P = pair_symbols()
     names = ("lambda_0", "dlambda", "lambda_A", "omega_0", "domega", "omega_A")
-    inputs = [
-        P[n]
-        for n in (
-            "A_alpha",
-            "A_beta",
-            "B_alpha",
-            "B_beta",
-            "D_alpha",
-            "D_beta",
-            "E_alpha",
-            "E_beta",
-        )
-    ]
+    inputs = [P[n] for n in _APPROX_INPUTS]
     return to_casadi({n: sym[n] for n in names}, {"pair": inputs}, name="approx_modes"), names
 
 
@@ -327,21 +319,7 @@ def epicyclic_modes(
     if method == "approx":
         f, names = _approx_function()
         c = lm.coefficients
-        out = f(
-            pair=[
-                c[n]
-                for n in (
-                    "A_alpha",
-                    "A_beta",
-                    "B_alpha",
-                    "B_beta",
-                    "D_alpha",
-                    "D_beta",
-                    "E_alpha",
-                    "E_beta",
-                )
-            ]
-        )
+        out = f(pair=[c[n] for n in _APPROX_INPUTS])
         t = {n: float(out[n]) for n in names}
         sgn = 1.0 if t["omega_0"] >= t["domega"] else -1.0
         omega_f2 = (t["omega_0"] + t["domega"]) ** 2 + t["omega_A"]
