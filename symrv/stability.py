@@ -991,16 +991,68 @@ def _horner(w: complex, coeffs: Sequence[float]) -> tuple[complex, complex]:
     return p, dp
 
 
+def _bairstow(coeffs: Sequence[float], u: float, v: float) -> tuple[float, float]:
+    """At most two Bairstow steps refining the real factor x² + u x + v of ``coeffs``.
+
+    Newton's method on the remainder of the division of the monic polynomial
+    by the factor; it converges quadratically to the factor even when its two
+    roots coincide (where Newton's method on single roots slows down). A step
+    is kept only when it lowers the remainder.
+    """
+    a = [1.0, *coeffs]
+    n = len(a) - 1
+
+    def divide(u: float, v: float) -> tuple[list[float], list[float], float]:
+        b = [0.0] * (n + 1)
+        c = [0.0] * (n + 1)
+        for j in range(n + 1):
+            b[j] = a[j] - u * (b[j - 1] if j >= 1 else 0.0) - v * (b[j - 2] if j >= 2 else 0.0)
+        for j in range(n):
+            c[j] = b[j] - u * (c[j - 1] if j >= 1 else 0.0) - v * (c[j - 2] if j >= 2 else 0.0)
+        size = sum(abs(x) for x in a)
+        return b, c, (abs(b[n - 1]) + abs(b[n])) / size
+
+    b, c, res = divide(u, v)
+    for _ in range(2):
+        if res == 0.0:
+            break
+        det = c[n - 2] * c[n - 2] - c[n - 3] * c[n - 1]
+        if det == 0.0:
+            break
+        du = (b[n - 1] * c[n - 2] - b[n] * c[n - 3]) / det
+        dv = (b[n] * c[n - 2] - b[n - 1] * c[n - 1]) / det
+        b2, c2, res2 = divide(u + du, v + dv)
+        if not res2 < res:
+            break
+        u, v, b, c, res = u + du, v + dv, b2, c2, res2
+    return u, v
+
+
 def _polish(roots: list[complex], coeffs: Sequence[float]) -> list[complex]:
     """At most two guarded Newton steps per root on the monic polynomial ``coeffs``.
 
     A step is kept only when it lowers |P| and is shorter than half the
     distance to the nearest other root; conjugate pairs stay exactly
     conjugate (the upper root is polished, the lower one is its conjugate).
+    Two roots closer than 10⁻⁵ of their size that form a real quadratic
+    factor (two real roots, or a conjugate pair) are refined together as that
+    factor by Bairstow's method (:func:`_bairstow`) instead.
     """
     n = len(roots)
     out = list(roots)
     done = [False] * n
+    for i in range(n):
+        for j in range(i + 1, n):
+            x, y = out[i], out[j]
+            real_pair = x.imag == 0.0 and y.imag == 0.0
+            conjugate_pair = x.imag != 0.0 and y == x.conjugate()
+            if done[i] or done[j] or not (real_pair or conjugate_pair):
+                continue
+            if abs(x - y) > 1e-5 * max(abs(x), abs(y)) or n < 3:
+                continue
+            u, v = _bairstow(coeffs, -(x + y).real, (x * y).real)
+            out[i], out[j] = _quadratic_roots(u, v)
+            done[i] = done[j] = True
     for i in range(n):
         if done[i]:
             continue
@@ -1074,13 +1126,19 @@ def _splices(
     decreasing modulus, ``small`` (from the reversed form, accurate for the
     small roots) by increasing modulus. A splice takes the j largest roots of
     ``large`` and the i smallest of ``small``; when i + j < n the one or two
-    roots in between follow by deflation: the remaining factor
-    x² + αx + β has α = a1 + Σ(selected), β = (−1)^n a_n / Π(selected)
-    (one root: x = (−1)^n a_n / Π(selected)). Splices that would separate a
-    conjugate pair are skipped.
+    roots in between (accurate in neither form when the roots span more than
+    about 1/eps) follow by deflation with Vieta's formulas. For a remaining
+    pair x² − σx + π next to chosen roots with sum S and product P (quartic):
+    π = ℓ/P and σ from whichever of e1 = S + σ, e2 = P + Sσ + π or
+    e3 = Pσ + Sπ is free of cancellation (all three are offered; the caller
+    keeps the best set). A single remaining root is (−1)^n a_n / Π(chosen)
+    or −a1 − Σ(chosen). Splices that would separate a conjugate pair are
+    skipped.
     """
     n = len(coeffs)
     a1, an = coeffs[0], coeffs[-1]
+    # elementary symmetric functions of all the roots
+    e = [(-1) ** (j + 1) * coeffs[j] for j in range(n)]
     out = []
     for j in range(1, n):
         for i in range(1, n - j + 1):
@@ -1095,15 +1153,22 @@ def _splices(
             if len(chosen) == n:
                 out.append(chosen)
                 continue
+            total = sum(chosen).real
             prod = math.prod(chosen).real
             if prod == 0.0:
                 continue
-            rest = (-1) ** n * an / prod
             if len(chosen) == n - 1:
-                out.append([*chosen, complex(rest)])
-            else:
-                alpha = a1 + sum(chosen).real
-                out.append([*chosen, *_quadratic_roots(alpha, rest)])
+                out.append([*chosen, complex((-1) ** n * an / prod)])
+                out.append([*chosen, complex(-a1 - total)])
+                continue
+            # n == 4, two chosen roots: the remaining factor x² − σx + π
+            pi_ = an / prod
+            sigmas = [e[0] - total, (e[2] - total * pi_) / prod]
+            if total != 0.0:
+                sigmas.append((e[1] - prod - pi_) / total)
+            for sigma in sigmas:
+                if math.isfinite(sigma):
+                    out.append([*chosen, *_quadratic_roots(-sigma, pi_)])
     return out
 
 
@@ -1126,9 +1191,7 @@ def _reversed_roots(coeffs: tuple[float, ...]) -> list[complex]:
         num = coeffs[n - 2 - i] if i < n - 1 else 1.0
         m_num, e_num = math.frexp(num)
         parts.append((m_num / m_an, e_num - e_an))
-    logs = [
-        (math.log2(abs(m)) + e) / (i + 1) for i, (m, e) in enumerate(parts) if m != 0.0
-    ]
+    logs = [(math.log2(abs(m)) + e) / (i + 1) for i, (m, e) in enumerate(parts) if m != 0.0]
     g = round(max(logs))
     scaled = tuple(math.ldexp(m, e - g * (i + 1)) for i, (m, e) in enumerate(parts))
     inv = sorted(_ferrari(*(scaled + (0.0,) * (4 - n))), key=abs, reverse=True)[:n]
@@ -1226,21 +1289,29 @@ def quartic_roots(coeffs: Sequence[Any]) -> np.ndarray:
       a biquadratic in :math:`z^2`.
     - Of the quadratic constants β, γ (β + γ = Λ + a, βγ = Γ) the one without
       cancellation is computed directly and the other as Γ divided by it;
-      each quadratic is solved by the cancellation-free formula.
-    - The shift c/4 swamps roots much smaller than c: the same closed form is
-      applied to the reversed quartic :math:`\ell w^4 + k w^3 + f w^2 + c w + 1`
-      (roots 1/m), accurate for the small roots, and the large roots of the
-      direct form are spliced with the small roots of the reversed one (any
-      roots in between by deflation). Of these candidate sets the one that
+      when a ≈ −Λ, :math:`h = (\Lambda + a)/2` is taken from
+      :math:`h^2 = \Gamma + Q^2/(4a)` instead. Each quadratic is solved by the
+      cancellation-free formula.
+    - The shift c/4 swamps roots much smaller than c. The same closed form is
+      therefore also applied to the reversed quartic
+      :math:`\ell w^4 + k w^3 + f w^2 + c w + 1` (roots 1/m, scaled without
+      overflow), which is accurate for the small roots, and the large roots of
+      the direct form are spliced with the small roots of the reversed one;
+      roots in between (when the roots span more than about 1/eps) follow by
+      deflation with Vieta's formulas. Of these candidate sets the one that
       reproduces the coefficients best (componentwise backward error of
       Vieta's formulas) is returned.
     - Exact zero roots (ℓ = 0, …) are split off exactly; the rest is solved as
       above (a cubic as the quartic x·cubic).
-    - Finally every root gets at most two Newton steps on the original
+    - Polishing: every root gets at most two Newton steps on the original
       (scaled) quartic, kept only when they reduce the residual and stay well
-      inside the distance to the nearest other root; this removes the last
-      round-off, the closed form having already found the roots. Conjugate
-      pairs stay exactly conjugate.
+      inside the distance to the nearest other root; two roots closer than
+      10⁻⁵ of their size that form a real quadratic factor get at most two
+      Bairstow steps on that factor instead (Newton's method slows down at a
+      double root, Bairstow's does not). This removes round-off only: the
+      closed form has already found the roots (without polishing they agree
+      with numpy.roots to better than 1e-12 of the largest root on
+      well-separated roots). Conjugate pairs stay exactly conjugate.
 
     Repeated roots are found to the accuracy the coefficients allow (about
     :math:`\epsilon^{1/j}` relative for a j-fold root, as for any method).
