@@ -25,6 +25,7 @@ import casadi
 import numpy as np
 import sympy as sp
 
+from benchmarks.timing import best_interleaved
 from symrv.numeric.bridge import to_casadi
 from symrv.numeric.functions import GridEvaluator
 
@@ -72,29 +73,6 @@ def best_of(fn: Callable[[], object], repeats: int) -> float:
         fn()
         best = min(best, time.perf_counter() - t0)
     return best
-
-
-def best_interleaved(
-    fns: dict[str, Callable[[], object]], repeats: int
-) -> tuple[dict[str, float], dict[str, float]]:
-    """Best wall time of each function over ``repeats`` rounds, one call of each per round.
-
-    Also returns, for that best call, the process CPU time over the wall time:
-    the number of cores the call actually had (other work on a shared machine
-    takes cores from a multi-threaded call). OpenMP's threads spin for a
-    moment after a parallel call, which can lift the figure slightly above the
-    thread count.
-    """
-    best = dict.fromkeys(fns, np.inf)
-    cores = dict.fromkeys(fns, 0.0)
-    for _ in range(repeats):
-        for label, fn in fns.items():
-            t0, c0 = time.perf_counter(), time.process_time()
-            fn()
-            wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-            if wall < best[label]:
-                best[label], cores[label] = wall, cpu / wall
-    return best, cores
 
 
 def main(argv: list[str] | None = None) -> int:

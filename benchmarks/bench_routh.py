@@ -27,6 +27,7 @@ import numpy as np
 import sympy as sp
 
 import symrv
+from benchmarks.timing import best_interleaved
 from symrv.linear import characteristic_quartic
 from symrv.numeric.functions import GridEvaluator
 from symrv.numeric.models import parameter_values
@@ -56,29 +57,6 @@ def criteria() -> tuple[dict[str, sp.Expr], dict[sp.Symbol, float]]:
     exprs = {n: sp.sympify(e) for n, e in zip(names, first[1:], strict=True)}
     used = set().union(*(e.free_symbols for e in exprs.values()))
     return exprs, {k: v for k, v in vals.items() if k in used}
-
-
-def best_interleaved(
-    fns: dict[str, Callable[[], object]], repeats: int
-) -> tuple[dict[str, float], dict[str, float]]:
-    """Best wall time of each function over ``repeats`` rounds, one call of each per round.
-
-    Also returns, for that best call, the process CPU time over the wall time:
-    the number of cores the call actually had (other work on a shared machine
-    takes cores from a multi-threaded call). OpenMP's threads spin for a
-    moment after a parallel call, which can lift the figure slightly above the
-    thread count.
-    """
-    best = dict.fromkeys(fns, np.inf)
-    cores = dict.fromkeys(fns, 0.0)
-    for _ in range(repeats):
-        for label, fn in fns.items():
-            t0, c0 = time.perf_counter(), time.process_time()
-            fn()
-            wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-            if wall < best[label]:
-                best[label], cores[label] = wall, cpu / wall
-    return best, cores
 
 
 def main(argv: list[str] | None = None) -> int:
