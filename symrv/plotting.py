@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["figure", "plot_curves", "plot_region_map", "save"]
+__all__ = ["figure", "plot_curves", "plot_region_map", "plot_trajectory", "save"]
 
 
 def figure(width: float = 6.0, height: float = 4.0) -> Any:
@@ -142,6 +142,49 @@ def plot_region_map(
     if title:
         ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8, loc="upper right")
+    fig.tight_layout()
+    return fig
+
+
+def plot_trajectory(t: np.ndarray, states: Mapping[str, np.ndarray], *, title: str = "") -> Any:
+    """Three stacked panels of a simulated trajectory against time.
+
+    Total angle of attack (deg); roll rate with ``±p_cr`` (rad/s); altitude
+    (km) where it is known.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Time, s.
+    states : mapping
+        Named histories (``total_alpha``, ``p``, ``p_cr``, ``altitude``).
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6.0, 6.5), dpi=120)
+    axes = fig.subplots(3, 1, sharex=True)
+    axes[0].plot(t, np.degrees(states["total_alpha"]), "k-", lw=0.8)
+    axes[0].set_ylabel("total angle of attack, deg")
+    axes[1].plot(t, states["p"], "k-", lw=1.0, label="p")
+    if np.any(np.isfinite(states["p_cr"])):
+        axes[1].plot(t, states["p_cr"], "b--", lw=0.8, label="±p_cr")
+        axes[1].plot(t, -states["p_cr"], "b--", lw=0.8)
+    axes[1].set_ylabel("roll rate, rad/s")
+    axes[1].legend(fontsize=8, loc="best")
+    h = states["altitude"]
+    if np.any(np.isfinite(h)):
+        axes[2].plot(t, h / 1000.0, "k-", lw=1.0)
+    axes[2].set_ylabel("altitude, km")
+    axes[2].set_xlabel("time, s")
+    if title:
+        axes[0].set_title(title, fontsize=10)
     fig.tight_layout()
     return fig
 

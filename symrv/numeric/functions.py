@@ -93,6 +93,7 @@ __all__ = [
     "CompilationError",
     "GridEvaluator",
     "UnsupportedOperationError",
+    "compile_cached",
     "default_cache_dir",
     "find_c_compiler",
 ]
@@ -791,13 +792,44 @@ class _CompiledKernel:
             self.simd = {2: "avx2", 1: "baseline"}.get(self.library.symrv_grid_simd(), "default")
 
 
-def _load_or_compile(
-    source: str, compiler: str, cache_dir: Path, attempts: Sequence[Sequence[str]]
-) -> tuple[_CompiledKernel, bool]:
-    """Load the cached library of ``source``, else compile it (first flag set that works).
+def compile_cached(
+    source: str,
+    compiler: str,
+    cache_dir: Path,
+    attempts: Sequence[Sequence[str]],
+    *,
+    prefix: str = "grid",
+    loader: Any = None,
+) -> tuple[Any, bool]:
+    """Load the cached shared library of ``source``, else compile it (first flag set that works).
 
-    Returns the loaded kernel and whether the compiler ran.
+    Parameters
+    ----------
+    source : str
+        C source.
+    compiler : str
+        Compiler path (:func:`find_c_compiler`).
+    cache_dir : pathlib.Path
+        Cache directory; libraries are named ``{prefix}-{sha256}.so`` after
+        the source, compiler identity and flags, written atomically.
+    attempts : sequence of flag lists
+        Flag sets tried in order.
+    prefix : str, optional
+        File-name prefix.
+    loader : callable, optional
+        ``loader(path)`` loads the library (default :class:`ctypes.CDLL`).
+
+    Returns
+    -------
+    tuple
+        The loaded library and whether the compiler ran.
+
+    Raises
+    ------
+    CompilationError
+        If every flag set fails.
     """
+    load = loader or (lambda path: ctypes.CDLL(str(path)))
     cache_dir.mkdir(parents=True, exist_ok=True)
     identity = _compiler_identity(compiler)
     keyed = []
@@ -805,12 +837,12 @@ def _load_or_compile(
         digest = hashlib.sha256(
             "\0".join([source, identity, " ".join(flags), " ".join(_LIBS)]).encode()
         ).hexdigest()
-        keyed.append((flags, cache_dir / f"grid-{digest}.so"))
+        keyed.append((flags, cache_dir / f"{prefix}-{digest}.so"))
     # A library built earlier with any of the flag sets is reused as is.
     for _, target in keyed:
         if target.exists():
             try:
-                return _CompiledKernel(target), False
+                return load(target), False
             except OSError:
                 break  # unreadable or damaged: rebuild below
     errors = []
@@ -822,8 +854,15 @@ def _load_or_compile(
         except CompilationError as exc:
             errors.append(str(exc))
             continue
-        return _CompiledKernel(target), True
+        return load(target), True
     raise CompilationError("\n\n".join(errors))
+
+
+def _load_or_compile(
+    source: str, compiler: str, cache_dir: Path, attempts: Sequence[Sequence[str]]
+) -> tuple[_CompiledKernel, bool]:
+    """Load the cached grid library of ``source``, else compile it."""
+    return compile_cached(source, compiler, cache_dir, attempts, loader=_CompiledKernel)
 
 
 def _build_scalar_library(

@@ -26,7 +26,7 @@ from symrv.symbolic.aero import aero_loads
 from symrv.symbolic.rigid_body import inertia_tensor, rotational_acceleration
 from symrv.symbolic.symbols import SYM
 
-__all__ = ["SixDOF", "parameter_symbols", "six_dof"]
+__all__ = ["SixDOF", "body_dynamics", "parameter_symbols", "six_dof"]
 
 
 @dataclass(frozen=True)
@@ -67,6 +67,51 @@ def parameter_symbols() -> tuple[sp.Symbol, ...]:
     return tuple(s[n] for n in names)
 
 
+def body_dynamics(
+    vel: sp.Matrix, omega: sp.Matrix, extra_acceleration: sp.Matrix | None = None
+) -> tuple[sp.Matrix, sp.Matrix]:
+    """Translational and rotational accelerations of the rigid body in body axes.
+
+    Thesis Eqs. 2-1..2-12 solved exactly for the rates: ``dv_b/dt = F/m +
+    a_extra − ω × v_b`` and ``dω/dt = I⁻¹ (M − ω × I ω)``, with the
+    ``α̇``, ``β̇`` of the damping moments taken from the first equation
+    (``α = w/V``, ``β = v/V``).
+
+    Parameters
+    ----------
+    vel, omega : sympy.Matrix
+        Air-relative c.g. velocity ``(u, v, w)`` and angular velocity
+        ``(p, q, r)`` in body axes.
+    extra_acceleration : sympy.Matrix, optional
+        A non-aerodynamic specific force in body axes (gravity), which also
+        changes ``α̇`` and ``β̇``.
+
+    Returns
+    -------
+    tuple of sympy.Matrix
+        ``(dv_b/dt, dω/dt)``.
+    """
+    s = SYM
+    u, v, w = vel
+    p, q, r = omega
+    V = sp.sqrt(u**2 + v**2 + w**2)
+    alpha, beta = w / V, v / V
+
+    # Forces depend on the state only, so the translational accelerations are explicit.
+    loads0 = aero_loads(alpha, beta, p, q, r, 0, 0, V, tagged=False)
+    vel_dot = loads0.force / s.m - omega.cross(vel)
+    if extra_acceleration is not None:
+        vel_dot = vel_dot + extra_acceleration
+    Vdot = (vel.T * vel_dot)[0] / V
+    alphadot = (vel_dot[2] * V - w * Vdot) / V**2
+    betadot = (vel_dot[1] * V - v * Vdot) / V**2
+
+    loads = aero_loads(alpha, beta, p, q, r, alphadot, betadot, V, tagged=False)
+    inertia = inertia_tensor(s.Ix, s.Iy, s.Iz, s.Jxy, s.Jxz, s.Jyz)
+    omega_dot = rotational_acceleration(inertia, omega, loads.moment)
+    return vel_dot, omega_dot
+
+
 @lru_cache(maxsize=1)
 def six_dof() -> SixDOF:
     """Build the full nonlinear 6-DOF right-hand side (body axes, c.g.).
@@ -83,18 +128,6 @@ def six_dof() -> SixDOF:
     s = SYM
     vel = sp.Matrix([s.u, s.v, s.w])
     omega = sp.Matrix([s.p, s.q, s.r])
-    V = sp.sqrt(s.u**2 + s.v**2 + s.w**2)
-    alpha, beta = s.w / V, s.v / V
-
-    # Forces depend on the state only, so the translational accelerations are explicit.
-    loads0 = aero_loads(alpha, beta, s.p, s.q, s.r, 0, 0, V, tagged=False)
-    vel_dot = loads0.force / s.m - omega.cross(vel)
-    Vdot = (vel.T * vel_dot)[0] / V
-    alphadot = (vel_dot[2] * V - s.w * Vdot) / V**2
-    betadot = (vel_dot[1] * V - s.v * Vdot) / V**2
-
-    loads = aero_loads(alpha, beta, s.p, s.q, s.r, alphadot, betadot, V, tagged=False)
-    inertia = inertia_tensor(s.Ix, s.Iy, s.Iz, s.Jxy, s.Jxz, s.Jyz)
-    omega_dot = rotational_acceleration(inertia, omega, loads.moment)
+    vel_dot, omega_dot = body_dynamics(vel, omega)
     rhs = sp.Matrix([*vel_dot, *omega_dot])
     return SixDOF(state=(s.u, s.v, s.w, s.p, s.q, s.r), rhs=rhs, parameters=parameter_symbols())

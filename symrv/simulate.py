@@ -1,0 +1,1006 @@
+"""Verification simulator: the full nonlinear equations integrated by CasADi.
+
+Every seed checks its theory against a six-degree-of-freedom integration;
+:func:`six_dof` is that integration for any :class:`~symrv.model.Vehicle`.
+The right-hand sides are the symbolic models of
+:mod:`symrv.symbolic.flight` (13 states: position, attitude quaternion,
+body velocity and rates) and :mod:`symrv.symbolic.six_dof`, compiled
+through :mod:`symrv.numeric.bridge`; CasADi's SUNDIALS (CVODES, IDAS) or
+fixed-step (``rk``, ``collocation``) integrators solve them.
+
+Trajectory modes (``mode=``)
+----------------------------
+``"full"``
+    Translation and rotation with attitude by quaternion, optional gravity
+    on a flat or spherical non-rotating Earth (``earth=``), density from the
+    altitude.
+``"straight"``
+    The seeds' reference entry (thesis App. B, seed 004 §V): constant
+    flight-path angle, no gravity, ``ḣ = V sin γ``, ``V̇ = −C_A q'S/m``;
+    the angular states ``(α, β, p, q, r)`` obey the full rigid-body
+    equations along it.
+``"prescribed"``
+    A prescribed dynamic-pressure (and speed) history ``q'(t)``, ``V(t)``
+    (seed 000's trajectory runs); angular states ``(α, β, p, q, r)``.
+``"frozen"``
+    Frozen ``V``, ``q'`` and roll rate ``p``; states ``(α, β, q, r)`` —
+    the conditions of the quasi-steady theory.
+
+In the angle modes ``u = V (1 − α² − β²)^½``, ``v = Vβ``, ``w = Vα``
+exactly, as in the seeds (``α = w/V``, ``β = v/V``).
+
+Integration runs in chunks of output intervals on one compiled,
+time-scaled integrator (``dx/ds = T f(x, t₀ + sT)``), so that events can be
+checked between chunks and located by a secant search, and so that an
+integrator failure still returns everything computed before it
+(:class:`IntegrationError`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+import casadi
+import numpy as np
+
+from symrv.model import Vehicle
+
+__all__ = [
+    "ATMOSPHERES",
+    "EARTH_MODELS",
+    "INTEGRATORS",
+    "MODES",
+    "InitialState",
+    "IntegrationError",
+    "Trajectory",
+    "six_dof",
+]
+
+MODES = ("full", "straight", "prescribed", "frozen")
+EARTH_MODELS = ("none", "flat", "spherical")
+INTEGRATORS = ("cvodes", "idas", "rk", "collocation", "extrapolation")
+ATMOSPHERES = ("us1976", "exponential")
+
+#: Standard gravity (m/s²), the flat Earth's ``g0``.
+G0 = 9.80665
+#: Earth's gravitational parameter (m³/s², WGS 84).
+MU_EARTH = 3.986004418e14
+#: Mean Earth radius (m), the spherical Earth's altitude datum.
+R_EARTH = 6.371e6
+#: Highest altitude of the US 1976 table (m).
+_US1976_TOP = 81000.0
+
+_STATE_NAMES = {
+    "full": ("x", "y", "z", "e0", "e1", "e2", "e3", "u", "v", "w", "p", "q", "r"),
+    "straight": ("altitude", "velocity", "alpha", "beta", "p", "q", "r"),
+    "prescribed": ("alpha", "beta", "p", "q", "r"),
+    "frozen": ("alpha", "beta", "q", "r"),
+}
+
+
+class IntegrationError(RuntimeError):
+    """The integrator failed; the partial trajectory is kept.
+
+    Attributes
+    ----------
+    t : float
+        Last time reached, s.
+    state : dict
+        Integrated state at ``t`` (name → value).
+    trajectory : Trajectory
+        Everything computed up to ``t``.
+    """
+
+    def __init__(self, message: str, t: float, state: dict[str, float], trajectory: Trajectory):
+        self.t = t
+        self.state = state
+        self.trajectory = trajectory
+        super().__init__(message)
+
+
+def _finite(owner: str, name: str, value: Any, unit: str) -> float:
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{owner}.{name} = {value!r}: expected a real number in {unit}") from None
+    if isinstance(value, bool) or not math.isfinite(x):
+        raise ValueError(f"{owner}.{name} = {value!r}: expected a finite real number in {unit}")
+    return x
+
+
+@dataclass(frozen=True)
+class InitialState:
+    """Initial flight state (SI, radians).
+
+    Parameters
+    ----------
+    altitude : float
+        Altitude above the datum, m (≥ 0).
+    velocity : float
+        Air-relative speed, m/s (> 0).
+    flight_path_angle : float, optional
+        γ, positive climbing (re-entry: negative), rad.
+    heading : float, optional
+        Azimuth of the velocity from north, rad (``"full"`` mode).
+    alpha, beta : float, optional
+        Incidence ``w/V`` and ``v/V``; ``α² + β² < 1``.
+    p, q, r : float, optional
+        Body rates, rad/s.
+    bank : float, optional
+        Rotation of the body about the velocity vector, rad (``"full"``).
+    """
+
+    altitude: float
+    velocity: float
+    flight_path_angle: float = 0.0
+    heading: float = 0.0
+    alpha: float = 0.0
+    beta: float = 0.0
+    p: float = 0.0
+    q: float = 0.0
+    r: float = 0.0
+    bank: float = 0.0
+
+    def __post_init__(self) -> None:
+        units = {"altitude": "m", "velocity": "m/s", "p": "rad/s", "q": "rad/s", "r": "rad/s"}
+        for name in self.__dataclass_fields__:
+            value = _finite("InitialState", name, getattr(self, name), units.get(name, "rad"))
+            object.__setattr__(self, name, value)
+        if self.altitude < 0:
+            raise ValueError(
+                f"InitialState.altitude = {self.altitude!r}: expected an altitude ≥ 0 m"
+            )
+        if self.velocity <= 0:
+            raise ValueError(f"InitialState.velocity = {self.velocity!r}: expected a speed > 0 m/s")
+        if self.alpha**2 + self.beta**2 >= 1:
+            raise ValueError(
+                f"InitialState.alpha, beta = {self.alpha!r}, {self.beta!r}: expected "
+                "alpha² + beta² < 1 (alpha = w/V, beta = v/V)"
+            )
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A simulated trajectory.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Output times, s.
+    states : dict of str to numpy.ndarray
+        Named histories: ``alpha`` (w/V), ``beta`` (v/V),
+        ``total_alpha`` (angle between the velocity and the body axis),
+        ``p``, ``q``, ``r``, ``altitude``, ``velocity``,
+        ``dynamic_pressure``, ``p_cr`` (critical roll rate
+        ``[−C_mα q'Sd/(I − I_X)]^½``, NaN where statically unstable),
+        ``lambda`` (``p/p_cr``), ``density``; ``"full"`` mode adds the
+        position, quaternion and its norm, ``flight_path_angle`` and (flat
+        Earth) the Euler angles ``psi, theta, phi``.
+    mode : str
+        The trajectory mode.
+    termination : str
+        ``"t_end"``, ``"altitude"`` or ``"divergence"``.
+    state_names : tuple of str
+        Names of the integrated states (columns of :attr:`x`).
+    x : numpy.ndarray
+        Integrated states, shape ``(len(t), n)``.
+    """
+
+    t: np.ndarray
+    states: dict[str, np.ndarray]
+    mode: str
+    termination: str
+    state_names: tuple[str, ...]
+    x: np.ndarray = field(repr=False)
+
+    @property
+    def final(self) -> dict[str, float]:
+        """The named states at the last time."""
+        return {k: float(v[-1]) for k, v in self.states.items()}
+
+    def to_csv(self, path: str | Path) -> Path:
+        """Write ``t`` and every named state as CSV (SI units), atomically.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            Output file.
+
+        Returns
+        -------
+        pathlib.Path
+            The written file.
+        """
+        from symrv.io import atomic_write_text
+
+        names = ["t", *self.states]
+        columns = [self.t, *self.states.values()]
+        lines = [",".join(names)]
+        lines += [",".join(repr(float(c[i])) for c in columns) for i in range(self.t.size)]
+        return atomic_write_text(path, "\n".join(lines) + "\n")
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready summary: mode, termination, final state, extremes."""
+        s = self.states
+        return {
+            "mode": self.mode,
+            "termination": self.termination,
+            "t_final": float(self.t[-1]),
+            "final": self.final,
+            "max_total_alpha": float(np.nanmax(s["total_alpha"])),
+            "p_min": float(np.nanmin(s["p"])),
+            "p_max": float(np.nanmax(s["p"])),
+        }
+
+    def plot(self, path: str | Path | None = None) -> Any:
+        """Plot total angle of attack, roll rate with ±p_cr, and altitude against time.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path, optional
+            Save the figure there (PNG) as well.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            The figure.
+        """
+        from symrv.plotting import plot_trajectory, save
+
+        fig = plot_trajectory(self.t, self.states, title=self.mode)
+        if path is not None:
+            save(fig, path)
+        return fig
+
+
+# ---------------------------------------------------------------------------
+# compiled right-hand sides
+# ---------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Model:
+    """A compiled mode: ``ode(x, theta, t)`` and ``outputs(x, theta, t)``."""
+
+    ode: casadi.Function
+    outputs: casadi.Function
+    output_names: tuple[str, ...]
+    n_theta: int
+    compiled: dict[str, Any] = field(default_factory=dict, compare=False, repr=False)
+
+    def extrapolation(self) -> Any:
+        """The compiled extrapolation integrator of :attr:`ode` (built once)."""
+        if "extrapolation" not in self.compiled:
+            from symrv.numeric.extrapolation import ExtrapolationIntegrator
+
+            self.compiled["extrapolation"] = ExtrapolationIntegrator(self.ode)
+        return self.compiled["extrapolation"]
+
+
+def _density(h, atmosphere: str, rho_param):
+    from symrv.quasi_steady import density_expression
+
+    if atmosphere == "constant":
+        return rho_param
+    return density_expression(h, atmosphere)
+
+
+def _critical(theta, qbar, p, V):
+    """``p_cr`` and ``λ`` from the parameter vector (Iy, Iz, Ix, Cm_alpha, S, d)."""
+    Ix, Iy, Iz, d, S, Cm_alpha = theta[1], theta[2], theta[3], theta[9], theta[10], theta[15]
+    p_cr2 = -Cm_alpha * qbar * S * d / ((Iy + Iz) / 2 - Ix)
+    p_cr = casadi.if_else(p_cr2 > 0, casadi.sqrt(casadi.fmax(p_cr2, 0)), np.nan)
+    return p_cr, p / p_cr
+
+
+def _outputs(names_values: Mapping[str, Any], x, theta, t) -> tuple[casadi.Function, tuple]:
+    names = tuple(names_values)
+    fn = casadi.Function("outputs", [x, theta, t], [casadi.vertcat(*names_values.values())])
+    return fn, names
+
+
+@lru_cache(maxsize=8)
+def _full_model(earth: str, atmosphere: str) -> _Model:
+    from symrv.numeric.bridge import to_casadi
+    from symrv.symbolic.flight import flight_equations
+
+    eq = flight_equations(earth)
+    f = to_casadi(
+        {"xdot": eq.rhs, "h": eq.altitude},
+        {"x": list(eq.state), "theta": list(eq.parameters)},
+        name=f"flight_{earth}",
+    )
+    x = casadi.SX.sym("x", len(eq.state))
+    theta = casadi.SX.sym("theta", len(eq.parameters))
+    t = casadi.SX.sym("t")
+    h = f(x, theta)[1]
+    rho = _density(h, atmosphere, theta[11])
+    th = casadi.vertcat(theta[:11], rho, theta[12:])
+    xdot = f(x, th)[0]
+    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
+
+    pos, e, vel, w = x[0:3], x[3:7], x[7:10], x[10:13]
+    V = casadi.norm_2(vel)
+    qbar = 0.5 * rho * V**2
+    p_cr, lam = _critical(theta, qbar, w[0], V)
+    n2 = casadi.sumsqr(e)
+    e0, e1, e2, e3 = (e[i] / casadi.sqrt(n2) for i in range(4))
+    C = casadi.vertcat(
+        casadi.horzcat(e0**2 + e1**2 - e2**2 - e3**2, 2 * (e1 * e2 - e0 * e3),
+                       2 * (e1 * e3 + e0 * e2)),
+        casadi.horzcat(2 * (e1 * e2 + e0 * e3), e0**2 - e1**2 + e2**2 - e3**2,
+                       2 * (e2 * e3 - e0 * e1)),
+        casadi.horzcat(2 * (e1 * e3 - e0 * e2), 2 * (e2 * e3 + e0 * e1),
+                       e0**2 - e1**2 - e2**2 + e3**2),
+    )
+    vE = C @ vel
+    if earth == "spherical":
+        gamma = casadi.asin(casadi.dot(pos, vE) / (casadi.norm_2(pos) * V))
+    else:
+        gamma = casadi.asin(-vE[2] / V)
+    out: dict[str, Any] = {
+        "alpha": vel[2] / V,
+        "beta": vel[1] / V,
+        "total_alpha": casadi.acos(casadi.fmin(vel[0] / V, 1)),
+        "p": w[0],
+        "q": w[1],
+        "r": w[2],
+        "altitude": h,
+        "velocity": V,
+        "dynamic_pressure": qbar,
+        "density": rho,
+        "p_cr": p_cr,
+        "lambda": lam,
+        "flight_path_angle": gamma,
+        "x": pos[0],
+        "y": pos[1],
+        "z": pos[2],
+        "e0": x[3],
+        "e1": x[4],
+        "e2": x[5],
+        "e3": x[6],
+        "quaternion_norm": casadi.sqrt(n2),
+        "u": vel[0],
+        "v": vel[1],
+        "w": vel[2],
+    }
+    if earth != "spherical":
+        out["psi"] = casadi.atan2(C[1, 0], C[0, 0])
+        out["theta"] = casadi.asin(casadi.fmin(casadi.fmax(-C[2, 0], -1), 1))
+        out["phi"] = casadi.atan2(C[2, 1], C[2, 2])
+    fn, names = _outputs(out, x, theta, t)
+    return _Model(ode, fn, names, len(eq.parameters))
+
+
+def _angle_rhs(alpha, beta, p, q, r, V, rho, theta6):
+    """Full rigid-body rates in the angle state at speed ``V`` and density ``rho``."""
+    from symrv.numeric.models import six_dof_function
+
+    f6 = six_dof_function()
+    u = V * casadi.sqrt(1 - alpha**2 - beta**2)
+    v, w = V * beta, V * alpha
+    th = casadi.vertcat(theta6[:11], rho, theta6[12:])
+    xdot = f6(casadi.vertcat(u, v, w, p, q, r), th)
+    Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
+    alphadot = (xdot[2] * V - w * Vdot) / V**2
+    betadot = (xdot[1] * V - v * Vdot) / V**2
+    return alphadot, betadot, xdot[3], xdot[4], xdot[5]
+
+
+def _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta):
+    qbar = 0.5 * rho * V**2
+    p_cr, lam = _critical(theta, qbar, p, V)
+    return {
+        "alpha": alpha,
+        "beta": beta,
+        "total_alpha": casadi.asin(casadi.fmin(casadi.sqrt(alpha**2 + beta**2), 1)),
+        "p": p,
+        "q": q,
+        "r": r,
+        "altitude": h,
+        "velocity": V,
+        "dynamic_pressure": qbar,
+        "density": rho,
+        "p_cr": p_cr,
+        "lambda": lam,
+    }
+
+
+@lru_cache(maxsize=4)
+def _straight_model(atmosphere: str) -> _Model:
+    # theta = vehicle parameters (29) + flight-path angle gamma
+    x = casadi.SX.sym("x", 7)
+    theta = casadi.SX.sym("theta", 30)
+    t = casadi.SX.sym("t")
+    h, V, alpha, beta, p, q, r = (x[i] for i in range(7))
+    rho = _density(h, atmosphere, theta[11])
+    gamma, CA, m, S = theta[29], theta[12], theta[0], theta[10]
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta)
+    Vdot = -CA * 0.5 * rho * V**2 * S / m
+    xdot = casadi.vertcat(V * casadi.sin(gamma), Vdot, *rates)
+    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
+    fn, names = _outputs(_angle_outputs(alpha, beta, p, q, r, h, V, rho, theta), x, theta, t)
+    return _Model(ode, fn, names, 30)
+
+
+@lru_cache(maxsize=4)
+def _frozen_model() -> _Model:
+    # theta = vehicle parameters with rho (29) + V, p, altitude
+    x = casadi.SX.sym("x", 4)
+    theta = casadi.SX.sym("theta", 32)
+    t = casadi.SX.sym("t")
+    alpha, beta, q, r = (x[i] for i in range(4))
+    V, p, h, rho = theta[29], theta[30], theta[31], theta[11]
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta)
+    xdot = casadi.vertcat(rates[0], rates[1], rates[3], rates[4])
+    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
+    fn, names = _outputs(_angle_outputs(alpha, beta, p, q, r, h, V, rho, theta), x, theta, t)
+    return _Model(ode, fn, names, 32)
+
+
+def _prescribed_model(t_table: np.ndarray, qbar_table: np.ndarray, V_table: np.ndarray) -> _Model:
+    x = casadi.SX.sym("x", 5)
+    theta = casadi.SX.sym("theta", 29)
+    t = casadi.SX.sym("t")
+    alpha, beta, p, q, r = (x[i] for i in range(5))
+    qbar_of_t = casadi.interpolant("qbar_t", "linear", [t_table], qbar_table)
+    V_of_t = casadi.interpolant("V_t", "linear", [t_table], V_table)
+    V = V_of_t(t)
+    rho = 2 * qbar_of_t(t) / V**2
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta)
+    xdot = casadi.vertcat(*rates)
+    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
+    out = _angle_outputs(alpha, beta, p, q, r, casadi.SX(np.nan), V, rho, theta)
+    fn, names = _outputs(out, x, theta, t)
+    return _Model(ode, fn, names, 29)
+
+
+# ---------------------------------------------------------------------------
+# initial states
+# ---------------------------------------------------------------------------
+
+
+def _rx(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def _ry(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def _rz(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def body_velocity(initial: InitialState) -> np.ndarray:
+    """Body-axis velocity ``(u, v, w)`` of an initial state (``α = w/V``, ``β = v/V``).
+
+    Parameters
+    ----------
+    initial : InitialState
+        The state.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``V ((1 − α² − β²)^½, β, α)``.
+    """
+    a, b, V = initial.alpha, initial.beta, initial.velocity
+    return V * np.array([math.sqrt(1 - a * a - b * b), b, a])
+
+
+def body_to_ned(initial: InitialState) -> np.ndarray:
+    """Rotation matrix body → local north-east-down axes of an initial state.
+
+    The wind axes are the velocity direction ``(χ, γ)`` banked by ``bank``
+    (yaw–pitch–roll ``R_z(χ) R_y(γ) R_x(bank)``); the body axes are turned
+    from them by the aerodynamic angles ``atan2(w, u)`` and ``asin(v/V)``.
+
+    Parameters
+    ----------
+    initial : InitialState
+        The state.
+
+    Returns
+    -------
+    numpy.ndarray
+        3×3 matrix ``C`` with ``v_NED = C v_b``.
+    """
+    u, v, w = body_velocity(initial)
+    V = initial.velocity
+    a, b = math.atan2(w, u), math.asin(v / V)
+    ca, sa, cb, sb = math.cos(a), math.sin(a), math.cos(b), math.sin(b)
+    wind_to_body = np.array(
+        [[ca * cb, -ca * sb, -sa], [sb, cb, 0.0], [sa * cb, -sa * sb, ca]]
+    )
+    wind_to_ned = _rz(initial.heading) @ _ry(initial.flight_path_angle) @ _rx(initial.bank)
+    return wind_to_ned @ wind_to_body.T
+
+
+def quaternion_from_matrix(C: np.ndarray) -> np.ndarray:
+    """Unit quaternion (scalar first, ``e0 ≥ 0``) of a rotation matrix (Shepperd's method).
+
+    Parameters
+    ----------
+    C : numpy.ndarray
+        3×3 rotation matrix.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(e0, e1, e2, e3)``.
+    """
+    tr = np.trace(C)
+    cands = np.array([tr, C[0, 0], C[1, 1], C[2, 2]])
+    k = int(np.argmax(cands))
+    if k == 0:
+        e0 = 0.5 * math.sqrt(1 + tr)
+        e = [e0, (C[2, 1] - C[1, 2]) / (4 * e0), (C[0, 2] - C[2, 0]) / (4 * e0),
+             (C[1, 0] - C[0, 1]) / (4 * e0)]
+    elif k == 1:
+        e1 = 0.5 * math.sqrt(1 + 2 * C[0, 0] - tr)
+        e = [(C[2, 1] - C[1, 2]) / (4 * e1), e1, (C[0, 1] + C[1, 0]) / (4 * e1),
+             (C[0, 2] + C[2, 0]) / (4 * e1)]
+    elif k == 2:
+        e2 = 0.5 * math.sqrt(1 + 2 * C[1, 1] - tr)
+        e = [(C[0, 2] - C[2, 0]) / (4 * e2), (C[0, 1] + C[1, 0]) / (4 * e2), e2,
+             (C[1, 2] + C[2, 1]) / (4 * e2)]
+    else:
+        e3 = 0.5 * math.sqrt(1 + 2 * C[2, 2] - tr)
+        e = [(C[1, 0] - C[0, 1]) / (4 * e3), (C[0, 2] + C[2, 0]) / (4 * e3),
+             (C[1, 2] + C[2, 1]) / (4 * e3), e3]
+    e = np.array(e)
+    return e if e[0] >= 0 else -e
+
+
+#: Earth-centred axes of the local NED frame at the initial point (equator, lon 0).
+_NED_TO_ECI = np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])
+
+
+def _full_initial(initial: InitialState, earth: str) -> np.ndarray:
+    C = body_to_ned(initial)
+    if earth == "spherical":
+        pos = np.array([R_EARTH + initial.altitude, 0.0, 0.0])
+        C = _NED_TO_ECI @ C
+    else:
+        pos = np.array([0.0, 0.0, -initial.altitude])
+    return np.concatenate(
+        [pos, quaternion_from_matrix(C), body_velocity(initial), [initial.p, initial.q, initial.r]]
+    )
+
+
+# ---------------------------------------------------------------------------
+# integration driver
+# ---------------------------------------------------------------------------
+
+
+def _solver_options(integrator: str, method: str, rtol: float, atol: float,
+                    steps_per_output: int, extra: Mapping[str, Any] | None) -> dict[str, Any]:
+    if integrator in ("cvodes", "idas"):
+        opts: dict[str, Any] = {"abstol": atol, "reltol": rtol, "max_num_steps": 10**7}
+        if integrator == "cvodes":
+            if method == "adams":
+                opts["linear_multistep_method"] = "adams"
+                opts["nonlinear_solver_iteration"] = "functional"
+            else:
+                opts["linear_multistep_method"] = "bdf"
+                opts["nonlinear_solver_iteration"] = "newton"
+    else:
+        opts = {"number_of_finite_elements": int(steps_per_output)}
+        if integrator == "collocation":
+            opts["interpolation_order"] = 4
+            opts["rootfinder"] = "fast_newton"
+    opts.update(extra or {})
+    return opts
+
+
+class _StepError(RuntimeError):
+    """An integration call that stopped early, with what it completed."""
+
+    def __init__(self, message: str, block: np.ndarray, t: float, x: np.ndarray) -> None:
+        super().__init__(message)
+        self.block = block
+        self.t = t
+        self.x = x
+
+
+class _Stepper:
+    """Integrate chunks of equal output intervals with one compiled integrator.
+
+    CasADi integrators are built once per chunk length on the time-scaled
+    equation ``dx/ds = T f(x, θ, t₀ + sT)``, ``s ∈ [0, 1]``; the compiled
+    extrapolation integrator takes the output times directly.
+    """
+
+    def __init__(self, model: _Model, integrator: str, opts: dict[str, Any],
+                 rtol: float, atol: float) -> None:
+        self._integrator = integrator
+        self._rtol, self._atol = rtol, atol
+        self._cache: dict[int, casadi.Function] = {}
+        self._h = 0.0
+        if integrator == "extrapolation":
+            self._compiled = model.extrapolation()
+            return
+        n = model.ode.size1_in(0)
+        self._x = casadi.SX.sym("x", n)
+        self._par = casadi.SX.sym("par", model.n_theta + 2)
+        s = casadi.SX.sym("s")
+        th, t0, T = self._par[: model.n_theta], self._par[model.n_theta], self._par[-1]
+        self._ode = T * model.ode(self._x, th, t0 + s * T)
+        self._s = s
+        self._opts = opts
+
+    def function(self, k: int) -> casadi.Function:
+        """The CasADi integrator with ``k`` equal output intervals over ``s ∈ [0, 1]``."""
+        if k not in self._cache:
+            dae = {"x": self._x, "p": self._par, "t": self._s, "ode": self._ode}
+            grid = np.linspace(0.0, 1.0, k + 1)[1:]
+            self._cache[k] = casadi.integrator(
+                f"six_dof_{k}", self._integrator, dae, 0.0, grid, self._opts
+            )
+        return self._cache[k]
+
+    def run(self, x0: np.ndarray, theta: np.ndarray, t0: float, dt: float, k: int) -> np.ndarray:
+        """States at ``t0 + dt, …, t0 + k dt`` (rows); :class:`_StepError` if it stops early."""
+        if self._integrator == "extrapolation":
+            t_out = t0 + dt * np.arange(1, k + 1)
+            res = self._compiled.integrate(x0, theta, t0, t_out, rtol=self._rtol,
+                                           atol=self._atol, h0=self._h)
+            if res.status:
+                raise _StepError(res.message, res.x, res.t_reached, res.x_reached)
+            return res.x
+        out = self.function(k)(x0=x0, p=np.concatenate([theta, [t0, k * dt]]))["xf"]
+        return np.array(out).T
+
+
+def _locate(stepper: _Stepper, g: Callable[[np.ndarray], float], x0: np.ndarray,
+            theta: np.ndarray, t0: float, dt: float) -> tuple[float, np.ndarray]:
+    """Time in ``(t0, t0 + dt]`` where ``g`` crosses zero (Illinois secant)."""
+    a, ga, xa = 0.0, g(x0), x0
+    b = dt
+    xb = stepper.run(x0, theta, t0, dt, 1)[0]
+    gb = g(xb)
+    side = 0
+    for _ in range(60):
+        c = b - gb * (b - a) / (gb - ga)
+        if not a < c < b:
+            c = 0.5 * (a + b)
+        xc = stepper.run(x0, theta, t0, c, 1)[0]
+        gc = g(xc)
+        if gc * gb < 0:
+            a, ga, xa = b, gb, xb
+            side = 0
+        else:
+            ga = ga / 2 if side == 1 else ga
+            side = 1
+        b, gb, xb = c, gc, xc
+        if abs(gb) < 1e-12 * (1 + abs(ga)) or abs(b - a) < 1e-12 * (1 + abs(t0)):
+            break
+    del xa
+    return t0 + b, xb
+
+
+def _check_positive(name: str, value: Any) -> float:
+    x = _finite("six_dof", name, value, "")
+    if x <= 0:
+        raise ValueError(f"six_dof: {name} = {value!r}: expected a number > 0")
+    return x
+
+
+def six_dof(
+    vehicle: Vehicle,
+    initial: InitialState,
+    t_end: float,
+    *,
+    mode: str = "full",
+    atmosphere: str | float = "us1976",
+    earth: str = "flat",
+    integrator: str = "cvodes",
+    method: str = "adams",
+    rtol: float = 1e-10,
+    atol: float = 1e-10,
+    n_out: int = 1001,
+    chunk: int = 100,
+    steps_per_output: int = 20,
+    stop_altitude: float | None = 0.0,
+    max_total_alpha: float | None = math.radians(80.0),
+    dynamic_pressure: tuple[Sequence[float], Sequence[float]] | None = None,
+    velocity_history: Sequence[float] | None = None,
+    quaternion_gain: float = 1.0,
+    integrator_options: Mapping[str, Any] | None = None,
+) -> Trajectory:
+    """Integrate the full nonlinear rigid-body equations of a vehicle.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (full inertia tensor, c.g. offset, all ``Aero`` terms).
+    initial : InitialState
+        Initial state.  ``"straight"`` keeps ``flight_path_angle`` constant;
+        ``"frozen"`` holds ``velocity``, ``p`` and the density at
+        ``altitude``; ``"prescribed"`` uses only the angles and rates.
+    t_end : float
+        Final time, s (> 0).
+    mode : str, optional
+        ``"full"`` (default), ``"straight"``, ``"prescribed"`` or
+        ``"frozen"`` (module docstring).
+    atmosphere : str or float, optional
+        ``"us1976"`` (default, 0–81 km), ``"exponential"`` (the thesis's
+        ρ0 exp(−h/H)) or a constant density in kg/m³ (0 for vacuum).
+    earth : str, optional
+        ``"flat"`` (uniform gravity, default), ``"spherical"`` (inverse
+        square, non-rotating) or ``"none"`` (no gravity); ``"full"`` only.
+    integrator : str, optional
+        ``"cvodes"`` (default), ``"idas"``, ``"rk"`` or ``"collocation"``.
+    method : str, optional
+        CVODES multistep method: ``"adams"`` (default; functional iteration,
+        suits the non-stiff oscillatory motion) or ``"bdf"`` (Newton).
+    rtol, atol : float, optional
+        Relative and absolute tolerances of the variable-step integrators.
+    n_out : int, optional
+        Number of equally spaced output times over ``[0, t_end]``.
+    chunk : int, optional
+        Output intervals per integrator call (events are checked between
+        calls).
+    steps_per_output : int, optional
+        Steps per output interval of ``"rk"`` and ``"collocation"``.
+    stop_altitude : float or None, optional
+        Stop when the altitude falls to this value, m (``"full"`` and
+        ``"straight"``; ``None``: never).
+    max_total_alpha : float or None, optional
+        Stop when the total angle of attack exceeds this bound, rad
+        (divergence; default 80°, where the linear aerodynamics is long
+        meaningless).
+    dynamic_pressure : (times, values), optional
+        ``"prescribed"`` mode: the history ``q'(t)`` (s, Pa), linearly
+        interpolated.
+    velocity_history : sequence of float, optional
+        ``"prescribed"`` mode: ``V`` at the same times (default: constant
+        ``initial.velocity``).
+    quaternion_gain : float, optional
+        Norm-control gain ``k_q`` (1/s) of the quaternion equation.
+    integrator_options : mapping, optional
+        Extra CasADi integrator options.
+
+    Returns
+    -------
+    Trajectory
+        The integrated trajectory.
+
+    Raises
+    ------
+    ValueError
+        For an invalid argument, before any integration.
+    IntegrationError
+        If the integrator fails; it carries the time, state and partial
+        trajectory reached.
+    """
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"six_dof: vehicle must be a symrv.Vehicle, got {type(vehicle).__name__}")
+    if not isinstance(initial, InitialState):
+        raise TypeError(
+            f"six_dof: initial must be a symrv.simulate.InitialState, got {type(initial).__name__}"
+        )
+    for name, value, valid in (
+        ("mode", mode, MODES),
+        ("earth", earth, EARTH_MODELS),
+        ("integrator", integrator, INTEGRATORS),
+        ("method", method, ("adams", "bdf")),
+    ):
+        if value not in valid:
+            raise ValueError(f"six_dof: {name} = {value!r}: expected one of {', '.join(valid)}")
+    t_end = _check_positive("t_end", t_end)
+    rtol = _check_positive("rtol", rtol)
+    atol = _check_positive("atol", atol)
+    k_q = _check_positive("quaternion_gain", quaternion_gain)
+    for name, value in (("n_out", n_out), ("chunk", chunk), ("steps_per_output", steps_per_output)):
+        if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
+            raise ValueError(f"six_dof: {name} = {value!r}: expected a positive integer")
+    if n_out < 2:
+        raise ValueError(f"six_dof: n_out = {n_out!r}: expected at least 2 output times")
+    if max_total_alpha is not None:
+        max_total_alpha = _check_positive("max_total_alpha", max_total_alpha)
+    if stop_altitude is not None:
+        stop_altitude = _finite("six_dof", "stop_altitude", stop_altitude, "m")
+
+    if isinstance(atmosphere, str):
+        if atmosphere not in ATMOSPHERES:
+            raise ValueError(
+                f"six_dof: atmosphere = {atmosphere!r}: expected one of "
+                f"{', '.join(ATMOSPHERES)} or a constant density in kg/m³"
+            )
+        if atmosphere == "us1976" and initial.altitude > _US1976_TOP and mode != "prescribed":
+            raise ValueError(
+                f"InitialState.altitude = {initial.altitude!r}: the us1976 atmosphere ends at "
+                f"{_US1976_TOP:.0f} m; use atmosphere='exponential' above it"
+            )
+        atm_key, rho_value = atmosphere, 1.0
+    else:
+        rho_value = _finite("six_dof", "atmosphere", atmosphere, "kg/m³")
+        if rho_value < 0:
+            raise ValueError(f"six_dof: atmosphere = {atmosphere!r}: expected a density ≥ 0 kg/m³")
+        atm_key = "constant"
+
+    from symrv.numeric.models import parameter_vector
+
+    theta6 = parameter_vector(vehicle, rho_value)
+    if mode == "full":
+        model = _full_model(earth, atm_key)
+        constants = {"spherical": [MU_EARTH, R_EARTH], "flat": [G0], "none": []}[earth]
+        theta = np.concatenate([theta6, constants, [k_q]])
+        x0 = _full_initial(initial, earth)
+    elif mode == "straight":
+        model = _straight_model(atm_key)
+        theta = np.concatenate([theta6, [initial.flight_path_angle]])
+        i = initial
+        x0 = np.array([i.altitude, i.velocity, i.alpha, i.beta, i.p, i.q, i.r])
+    elif mode == "frozen":
+        if atm_key != "constant":
+            from symrv.atmosphere import density
+
+            theta6[11] = float(density(initial.altitude, atm_key))
+        model = _frozen_model()
+        theta = np.concatenate([theta6, [initial.velocity, initial.p, initial.altitude]])
+        x0 = np.array([initial.alpha, initial.beta, initial.q, initial.r])
+    else:
+        model = _prescribed_model(*_prescribed_tables(dynamic_pressure, velocity_history,
+                                                      initial.velocity, t_end))
+        theta = theta6
+        x0 = np.array([initial.alpha, initial.beta, initial.p, initial.q, initial.r])
+    if mode != "prescribed" and dynamic_pressure is not None:
+        raise ValueError("six_dof: dynamic_pressure is only used with mode='prescribed'")
+
+    opts = _solver_options(integrator, method, rtol, atol, steps_per_output, integrator_options)
+    stepper = _Stepper(model, integrator, opts, rtol, atol)
+    out_names = model.output_names
+    i_alpha_t = out_names.index("total_alpha")
+    i_h = out_names.index("altitude")
+
+    def outputs(xs: np.ndarray, ts: np.ndarray) -> np.ndarray:
+        return np.array(model.outputs.map(len(ts))(xs.T, theta, ts)).T
+
+    def events(row: np.ndarray) -> list[tuple[str, float]]:
+        g = []
+        if stop_altitude is not None and mode in ("full", "straight"):
+            g.append(("altitude", row[i_h] - stop_altitude))
+        if max_total_alpha is not None:
+            g.append(("divergence", max_total_alpha - row[i_alpha_t]))
+        return g
+
+    t_grid = np.linspace(0.0, t_end, n_out)
+    dt = t_grid[1] - t_grid[0]
+    xs = [x0[None, :]]
+    ts = [t_grid[:1]]
+    termination = "t_end"
+    for name, value in events(outputs(x0[None, :], t_grid[:1])[0]):
+        if value <= 0:
+            raise ValueError(f"six_dof: the initial state already meets the {name} stop event")
+    i0 = 0
+    while i0 < n_out - 1:
+        k = min(chunk, n_out - 1 - i0)
+        x_start = xs[-1][-1]
+        try:
+            block = stepper.run(x_start, theta, t_grid[i0], dt, k)
+        except _StepError as exc:
+            done = exc.block.shape[0]
+            xs.append(exc.block)
+            ts.append(t_grid[i0 + 1: i0 + 1 + done])
+            _raise_failure(str(exc), exc.t, exc.x, model, theta, xs, ts, mode, outputs, exc)
+        except RuntimeError as exc:
+            _fail(exc, stepper, model, theta, x_start, t_grid, i0, k, dt, xs, ts, mode,
+                  outputs)
+        t_block = t_grid[i0 + 1: i0 + 1 + k]
+        y = outputs(block, t_block)
+        hit = None
+        for j in range(k):
+            for name, value in events(y[j]):
+                if value <= 0 or not np.isfinite(value):
+                    hit = (j, name)
+                    break
+            if hit:
+                break
+        if hit is None:
+            xs.append(block)
+            ts.append(t_block)
+            i0 += k
+            continue
+        j, name = hit
+        xs.append(block[:j])
+        ts.append(t_block[:j])
+        x_prev = xs[-1][-1] if j else x_start
+        t_prev = t_block[j - 1] if j else t_grid[i0]
+        idx = [n for n, _ in events(y[j])].index(name)
+
+        def g(x: np.ndarray, idx: int = idx, t_prev: float = t_prev) -> float:
+            return events(outputs(x[None, :], np.array([t_prev]))[0])[idx][1]
+
+        t_ev, x_ev = _locate(stepper, g, x_prev, theta, t_prev, dt)
+        xs.append(x_ev[None, :])
+        ts.append(np.array([t_ev]))
+        termination = name
+        break
+    X = np.vstack(xs)
+    T = np.concatenate(ts)
+    return _trajectory(T, X, model, theta, mode, termination, outputs)
+
+
+def _trajectory(T, X, model, theta, mode, termination, outputs) -> Trajectory:
+    Y = outputs(X, T)
+    states = {name: Y[:, i] for i, name in enumerate(model.output_names)}
+    if mode == "frozen":
+        states["p"] = np.full(T.size, theta[30])
+    return Trajectory(
+        t=T, states=states, mode=mode, termination=termination,
+        state_names=_STATE_NAMES[mode], x=X,
+    )
+
+
+def _fail(exc, stepper, model, theta, x_start, t_grid, i0, k, dt, xs, ts, mode,
+          outputs) -> None:
+    """Re-run a failed chunk interval by interval and raise with the partial trajectory."""
+    x = x_start
+    t_last = t_grid[i0]
+    for j in range(k):
+        try:
+            x_new = stepper.run(x, theta, t_grid[i0 + j], dt, 1)[0]
+        except RuntimeError:
+            break
+        if not np.all(np.isfinite(x_new)):
+            break
+        x = x_new
+        t_last = t_grid[i0 + j + 1]
+        xs.append(x[None, :])
+        ts.append(np.array([t_last]))
+    message = str(exc).strip().splitlines()[-1] if str(exc).strip() else type(exc).__name__
+    _raise_failure(message, t_last, x, model, theta, xs, ts, mode, outputs, exc)
+
+
+def _raise_failure(message, t_last, x, model, theta, xs, ts, mode, outputs, exc) -> None:
+    traj = _trajectory(np.concatenate(ts), np.vstack(xs), model, theta, mode, "failure", outputs)
+    state = dict(zip(_STATE_NAMES[mode], map(float, x), strict=True))
+    shown = ", ".join(f"{n}={v:.6g}" for n, v in state.items())
+    raise IntegrationError(
+        f"six_dof: the integrator failed at t = {t_last:.9g} s (state {shown}): {message}",
+        t_last, state, traj,
+    ) from exc
+
+
+def _prescribed_tables(dynamic_pressure, velocity_history, velocity: float, t_end: float):
+    if dynamic_pressure is None:
+        raise ValueError("six_dof: mode='prescribed' needs dynamic_pressure=(times, values)")
+    t_tab = np.asarray(dynamic_pressure[0], dtype=float)
+    q_tab = np.asarray(dynamic_pressure[1], dtype=float)
+    if t_tab.ndim != 1 or t_tab.size < 2 or q_tab.shape != t_tab.shape:
+        raise ValueError(
+            "six_dof: dynamic_pressure = (times, values): expected two 1-D arrays of the "
+            f"same length ≥ 2, got shapes {t_tab.shape} and {q_tab.shape}"
+        )
+    if not (np.all(np.isfinite(t_tab)) and np.all(np.isfinite(q_tab))):
+        raise ValueError("six_dof: dynamic_pressure contains a non-finite value")
+    if np.any(np.diff(t_tab) <= 0):
+        raise ValueError("six_dof: dynamic_pressure times must increase strictly")
+    if np.any(q_tab < 0):
+        raise ValueError("six_dof: dynamic_pressure values must be ≥ 0 Pa")
+    if t_tab[0] > 0 or t_tab[-1] < t_end:
+        raise ValueError(
+            f"six_dof: dynamic_pressure covers [{t_tab[0]}, {t_tab[-1]}] s, expected it to "
+            f"cover [0, t_end = {t_end}] s"
+        )
+    if velocity_history is None:
+        V_tab = np.full(t_tab.shape, velocity)
+    else:
+        V_tab = np.asarray(velocity_history, dtype=float)
+        if V_tab.shape != t_tab.shape or not np.all(np.isfinite(V_tab)) or np.any(V_tab <= 0):
+            raise ValueError(
+                "six_dof: velocity_history: expected finite speeds > 0 m/s at the times of "
+                "dynamic_pressure"
+            )
+    return t_tab, q_tab, V_tab
