@@ -384,7 +384,7 @@ def _angle_rhs(alpha, beta, p, q, r, V, rho, theta6):
     f6 = six_dof_function()
     u = V * casadi.sqrt(1 - alpha**2 - beta**2)
     v, w = V * beta, V * alpha
-    th = casadi.vertcat(theta6[:11], rho, theta6[12:])
+    th = casadi.vertcat(theta6[:11], rho, theta6[12:29])
     xdot = f6(casadi.vertcat(u, v, w, p, q, r), th)
     Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
     alphadot = (xdot[2] * V - w * Vdot) / V**2
@@ -597,7 +597,10 @@ def _solver_options(integrator: str, method: str, rtol: float, atol: float,
         opts = {"number_of_finite_elements": int(steps_per_output)}
         if integrator == "collocation":
             opts["interpolation_order"] = 4
-            opts["rootfinder"] = "fast_newton"
+            # the residuals carry the states' units (positions ~1e5 m): an absolute 1e-12
+            # cannot be met in double precision, 1e-8 is met after one more Newton step
+            opts["rootfinder"] = "newton"
+            opts["rootfinder_options"] = {"abstol": 1e-8, "max_iter": 50}
     opts.update(extra or {})
     return opts
 
@@ -643,8 +646,11 @@ class _Stepper:
         if k not in self._cache:
             dae = {"x": self._x, "p": self._par, "t": self._s, "ode": self._ode}
             grid = np.linspace(0.0, 1.0, k + 1)[1:]
+            opts = dict(self._opts)
+            if "number_of_finite_elements" in opts:  # CasADi counts them over the whole call
+                opts["number_of_finite_elements"] *= k
             self._cache[k] = casadi.integrator(
-                f"six_dof_{k}", self._integrator, dae, 0.0, grid, self._opts
+                f"six_dof_{k}", self._integrator, dae, 0.0, grid, opts
             )
         return self._cache[k]
 
@@ -887,20 +893,18 @@ def six_dof(
     while i0 < n_out - 1:
         k = min(chunk, n_out - 1 - i0)
         x_start = xs[-1][-1]
+        t_block = t_grid[i0 + 1: i0 + 1 + k]
+        failure = None
         try:
             block = stepper.run(x_start, theta, t_grid[i0], dt, k)
         except _StepError as exc:
-            done = exc.block.shape[0]
-            xs.append(exc.block)
-            ts.append(t_grid[i0 + 1: i0 + 1 + done])
-            _raise_failure(str(exc), exc.t, exc.x, model, theta, xs, ts, mode, outputs, exc)
+            block, failure = exc.block, (str(exc), exc.t, exc.x, exc)
         except RuntimeError as exc:
-            _fail(exc, stepper, model, theta, x_start, t_grid, i0, k, dt, xs, ts, mode,
-                  outputs)
-        t_block = t_grid[i0 + 1: i0 + 1 + k]
-        y = outputs(block, t_block)
+            block, failure = _rerun_to_failure(exc, stepper, theta, x_start, t_grid, i0, k, dt)
+        t_block = t_block[: block.shape[0]]
+        y = outputs(block, t_block) if block.shape[0] else np.zeros((0, len(out_names)))
         hit = None
-        for j in range(k):
+        for j in range(block.shape[0]):
             for name, value in events(y[j]):
                 if value <= 0 or not np.isfinite(value):
                     hit = (j, name)
@@ -910,12 +914,19 @@ def six_dof(
         if hit is None:
             xs.append(block)
             ts.append(t_block)
+            if failure is not None:
+                message, t_fail, x_fail, exc = failure
+                t_done = ts[-1][-1] if ts[-1].size else t_grid[i0]
+                if t_fail > t_done:
+                    xs.append(x_fail[None, :])
+                    ts.append(np.array([t_fail]))
+                _raise_failure(message, t_fail, x_fail, model, theta, xs, ts, mode, outputs, exc)
             i0 += k
             continue
         j, name = hit
         xs.append(block[:j])
         ts.append(t_block[:j])
-        x_prev = xs[-1][-1] if j else x_start
+        x_prev = block[j - 1] if j else x_start
         t_prev = t_block[j - 1] if j else t_grid[i0]
         idx = [n for n, _ in events(y[j])].index(name)
 
@@ -943,11 +954,11 @@ def _trajectory(T, X, model, theta, mode, termination, outputs) -> Trajectory:
     )
 
 
-def _fail(exc, stepper, model, theta, x_start, t_grid, i0, k, dt, xs, ts, mode,
-          outputs) -> None:
-    """Re-run a failed chunk interval by interval and raise with the partial trajectory."""
+def _rerun_to_failure(exc, stepper, theta, x_start, t_grid, i0, k, dt):
+    """Re-run a failed chunk interval by interval: the outputs completed, and the failure."""
     x = x_start
     t_last = t_grid[i0]
+    rows = []
     for j in range(k):
         try:
             x_new = stepper.run(x, theta, t_grid[i0 + j], dt, 1)[0]
@@ -957,10 +968,10 @@ def _fail(exc, stepper, model, theta, x_start, t_grid, i0, k, dt, xs, ts, mode,
             break
         x = x_new
         t_last = t_grid[i0 + j + 1]
-        xs.append(x[None, :])
-        ts.append(np.array([t_last]))
+        rows.append(x)
     message = str(exc).strip().splitlines()[-1] if str(exc).strip() else type(exc).__name__
-    _raise_failure(message, t_last, x, model, theta, xs, ts, mode, outputs, exc)
+    block = np.array(rows).reshape(len(rows), x_start.size)
+    return block, (message, t_last, x, exc)
 
 
 def _raise_failure(message, t_last, x, model, theta, xs, ts, mode, outputs, exc) -> None:

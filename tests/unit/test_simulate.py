@@ -1,0 +1,293 @@
+"""The simulator's interface: input checks, initial attitude, events, failures, outputs."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import symrv
+from symrv import simulate as S
+from symrv.simulate import InitialState, IntegrationError, six_dof
+
+FT = 0.3048
+
+
+@pytest.fixture(scope="module")
+def rvrtv():
+    return symrv.load_vehicle("rvrtv")
+
+
+def entry(**changes):
+    base = dict(
+        altitude=180000 * FT,
+        velocity=21600 * FT,
+        flight_path_angle=math.radians(-20.6),
+        alpha=math.radians(5.0),
+        p=18.85,
+    )
+    base.update(changes)
+    return InitialState(**base)
+
+
+# ---------------------------------------------------------------------------
+# bad input: clear errors before any integration
+# ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "words"),
+    [
+        ("alpha", float("nan"), "InitialState.alpha = nan: expected a finite"),
+        ("q", float("inf"), "InitialState.q = inf"),
+        ("altitude", -10.0, "InitialState.altitude = -10.0: expected an altitude ≥ 0"),
+        ("velocity", 0.0, "InitialState.velocity = 0.0: expected a speed > 0"),
+        ("p", "fast", "InitialState.p = 'fast': expected a real number in rad/s"),
+        ("alpha", 0.9, "alpha² + beta² < 1"),
+    ],
+)
+def test_initial_state_rejects_bad_values(field, value, words):
+    kwargs = dict(altitude=1000.0, velocity=100.0, beta=0.5)
+    kwargs[field] = value
+    with pytest.raises(ValueError, match=None) as info:
+        InitialState(**kwargs)
+    assert words in str(info.value)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "words"),
+    [
+        ({"atmosphere": "martian"}, "atmosphere = 'martian': expected one of us1976, exponential"),
+        ({"atmosphere": -1.0}, "atmosphere = -1.0: expected a density ≥ 0"),
+        ({"rtol": 0.0}, "rtol = 0.0: expected a number > 0"),
+        ({"atol": -1e-9}, "atol = -1e-09: expected a number > 0"),
+        ({"rtol": float("nan")}, "rtol = nan"),
+        ({"integrator": "euler"}, "integrator = 'euler': expected one of cvodes"),
+        ({"mode": "bogus"}, "mode = 'bogus'"),
+        ({"earth": "hollow"}, "earth = 'hollow'"),
+        ({"n_out": 1}, "n_out = 1"),
+        ({"max_total_alpha": 0.0}, "max_total_alpha = 0.0"),
+        ({"mode": "prescribed"}, "needs dynamic_pressure"),
+        ({"dynamic_pressure": ([0, 1], [1, 2])}, "only used with mode='prescribed'"),
+    ],
+)
+def test_six_dof_rejects_bad_arguments_before_integrating(rvrtv, kwargs, words, monkeypatch):
+    def no_integration(*args, **kw):
+        raise AssertionError("integration started despite bad input")
+
+    monkeypatch.setattr(S._Stepper, "run", no_integration)
+    with pytest.raises(ValueError) as info:
+        six_dof(rvrtv, entry(), 1.0, **kwargs)
+    assert words in str(info.value)
+
+
+def test_us1976_altitude_limit_is_reported(rvrtv):
+    with pytest.raises(ValueError, match="us1976 atmosphere ends at 81000 m"):
+        six_dof(rvrtv, entry(altitude=90000.0), 1.0)
+
+
+def test_prescribed_history_must_cover_the_run(rvrtv):
+    with pytest.raises(ValueError, match="cover"):
+        six_dof(rvrtv, entry(), 5.0, mode="prescribed", dynamic_pressure=([0, 1], [1e4, 1e4]))
+    with pytest.raises(ValueError, match="increase strictly"):
+        six_dof(rvrtv, entry(), 1.0, mode="prescribed", dynamic_pressure=([0, 0, 2], [1, 1, 1]))
+
+
+# ---------------------------------------------------------------------------
+# initial attitude
+# ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_initial_attitude_points_the_velocity_along_the_flight_path(seed):
+    rng = np.random.default_rng(seed)
+    init = InitialState(
+        altitude=1e4,
+        velocity=rng.uniform(100, 7000),
+        flight_path_angle=rng.uniform(-1.5, 1.5),
+        heading=rng.uniform(-3, 3),
+        alpha=rng.uniform(-0.5, 0.5),
+        beta=rng.uniform(-0.5, 0.5),
+        bank=rng.uniform(-3, 3),
+    )
+    C = S.body_to_ned(init)
+    np.testing.assert_allclose(C @ C.T, np.eye(3), atol=1e-14)
+    assert np.linalg.det(C) == pytest.approx(1.0, abs=1e-14)
+    g, chi, V = init.flight_path_angle, init.heading, init.velocity
+    v_ned = V * np.array([math.cos(g) * math.cos(chi), math.cos(g) * math.sin(chi), -math.sin(g)])
+    np.testing.assert_allclose(C @ S.body_velocity(init), v_ned, atol=1e-10 * V)
+    e = S.quaternion_from_matrix(C)
+    assert np.linalg.norm(e) == pytest.approx(1.0, abs=1e-15)
+    # the quaternion's rotation (written out independently) reproduces C
+    e0, e1, e2, e3 = e
+    Cq = np.array(
+        [
+            [1 - 2 * (e2**2 + e3**2), 2 * (e1 * e2 - e0 * e3), 2 * (e1 * e3 + e0 * e2)],
+            [2 * (e1 * e2 + e0 * e3), 1 - 2 * (e1**2 + e3**2), 2 * (e2 * e3 - e0 * e1)],
+            [2 * (e1 * e3 - e0 * e2), 2 * (e2 * e3 + e0 * e1), 1 - 2 * (e1**2 + e2**2)],
+        ]
+    )
+    np.testing.assert_allclose(Cq, C, atol=1e-14)
+
+
+def test_first_output_reproduces_the_initial_state(rvrtv):
+    init = entry(beta=0.02, q=0.1, r=-0.2)
+    tr = six_dof(rvrtv, init, 0.5, n_out=3)
+    s = tr.states
+    assert s["altitude"][0] == pytest.approx(init.altitude, rel=1e-15)
+    assert s["velocity"][0] == pytest.approx(init.velocity, rel=1e-15)
+    assert s["alpha"][0] == pytest.approx(init.alpha, rel=1e-14)
+    assert s["beta"][0] == pytest.approx(init.beta, rel=1e-14)
+    assert s["flight_path_angle"][0] == pytest.approx(init.flight_path_angle, rel=1e-14)
+    assert (s["p"][0], s["q"][0], s["r"][0]) == (init.p, init.q, init.r)
+    assert s["total_alpha"][0] == pytest.approx(math.asin(math.hypot(0.02, init.alpha)), rel=1e-12)
+
+
+# ---------------------------------------------------------------------------
+# events
+# ---------------------------------------------------------------------------
+
+
+def test_altitude_event_stops_on_the_ground(rvrtv):
+    tr = six_dof(rvrtv, entry(), 200.0, n_out=401, atmosphere="exponential")
+    assert tr.termination == "altitude"
+    assert abs(tr.states["altitude"][-1]) < 1e-6
+    assert np.all(tr.states["altitude"][:-1] > 0)
+    assert tr.t[-1] < 200.0
+    # the event time is between the last two regular outputs
+    assert tr.t[-2] < tr.t[-1] <= tr.t[-2] + 0.5
+
+
+def test_straight_mode_stops_at_a_given_altitude(rvrtv):
+    h_stop = 30000.0
+    tr = six_dof(rvrtv, entry(), 100.0, mode="straight", stop_altitude=h_stop)
+    assert tr.termination == "altitude"
+    assert tr.states["altitude"][-1] == pytest.approx(h_stop, abs=1e-6)
+    # constant flight-path angle: the altitude lost equals the path length times sin γ
+    path = np.trapezoid(tr.states["velocity"], tr.t)
+    lost = entry().altitude - h_stop
+    assert lost == pytest.approx(-path * math.sin(entry().flight_path_angle), rel=1e-5)
+
+
+def test_divergence_event_on_a_statically_unstable_body(rvrtv):
+    unstable = rvrtv.replace(aero__Cm_alpha=0.3, aero__Cn_beta=-0.3)
+    bound = math.radians(30.0)
+    init = InitialState(altitude=30000.0, velocity=3000.0, alpha=0.01)
+    tr = six_dof(unstable, init, 20.0, mode="frozen", max_total_alpha=bound)
+    assert tr.termination == "divergence"
+    assert tr.states["total_alpha"][-1] == pytest.approx(bound, rel=1e-9)
+    assert np.all(tr.states["total_alpha"][:-1] < bound)
+
+
+@pytest.mark.parametrize("integrator", ["cvodes", "extrapolation"])
+def test_integrator_failure_names_time_and_state_and_keeps_the_partial_trajectory(
+    rvrtv, integrator
+):
+    # Without the divergence stop an unstable body turns past α² + β² = 1, where the
+    # angle-state model has no real solution and every integrator must fail.
+    unstable = rvrtv.replace(aero__Cm_alpha=0.3, aero__Cn_beta=-0.3)
+    init = InitialState(altitude=30000.0, velocity=3000.0, alpha=0.01)
+    with pytest.raises(IntegrationError) as info:
+        six_dof(unstable, init, 20.0, mode="frozen", max_total_alpha=None, integrator=integrator)
+    err = info.value
+    assert "failed at t = " in str(err) and "alpha=" in str(err)
+    part = err.trajectory
+    assert part.termination == "failure"
+    assert 0 < err.t < 20.0
+    assert part.t[-1] == pytest.approx(err.t)
+    assert part.t.size >= 2 and np.all(np.diff(part.t) > 0)
+    assert abs(part.states["alpha"][-1]) > 0.3  # it got far before failing
+    assert set(err.state) == {"alpha", "beta", "q", "r"}
+
+
+# ---------------------------------------------------------------------------
+# integrators agree, outputs
+# ---------------------------------------------------------------------------
+
+
+def test_all_integrators_agree_on_a_rolling_entry(rvrtv):
+    """Five integration methods, one answer (final state, scaled by each state's size)."""
+    body = rvrtv.replace(z_cg=0.002, aero__Cm0=0.002, Jxz=0.005)
+    init = entry()
+    ref = six_dof(body, init, 4.0, n_out=41, integrator="extrapolation", rtol=1e-13,
+                  atol=1e-13).x[-1]
+    scale = np.array([1e4] * 3 + [1] * 4 + [1e3] * 3 + [10] * 3)
+    for integrator, kw, tol in [
+        ("extrapolation", {"rtol": 1e-11, "atol": 1e-11}, 1e-7),
+        ("cvodes", {"rtol": 1e-12, "atol": 1e-12}, 1e-8),
+        ("idas", {"rtol": 1e-12, "atol": 1e-12}, 1e-8),
+        ("cvodes", {"method": "bdf", "rtol": 1e-12, "atol": 1e-12}, 1e-8),
+        ("rk", {"steps_per_output": 200}, 1e-8),
+        ("collocation", {"steps_per_output": 50}, 1e-8),
+    ]:
+        x = six_dof(body, init, 4.0, n_out=41, integrator=integrator, **kw).x[-1]
+        assert np.max(np.abs(x - ref) / scale) < tol, (integrator, kw)
+
+
+def test_frozen_mode_equals_the_full_model_in_vacuum(rvrtv):
+    """No forces: V stays constant and, with I_Y = I_Z and no products of inertia, so does p;
+    the frozen angle state and the 13-state model must then describe the same motion."""
+    init = InitialState(altitude=1000.0, velocity=100.0, alpha=0.05, beta=-0.02, p=5.0, q=0.3)
+    kw = dict(atmosphere=0.0, rtol=1e-12, atol=1e-12, n_out=201)
+    full = six_dof(rvrtv, init, 4.0, earth="none", **kw)
+    frozen = six_dof(rvrtv, init, 4.0, mode="frozen", **kw)
+    np.testing.assert_allclose(full.states["p"], init.p, rtol=1e-12)
+    assert np.ptp(full.states["velocity"]) < 1e-9 * init.velocity
+    for name in ("alpha", "beta", "q", "r"):
+        np.testing.assert_allclose(frozen.states[name], full.states[name], atol=1e-9)
+
+
+def test_trajectory_csv_and_plot(rvrtv, tmp_path):
+    tr = six_dof(rvrtv, entry(), 1.0, n_out=11)
+    path = tr.to_csv(tmp_path / "run.csv")
+    data = np.genfromtxt(path, delimiter=",", names=True)
+    assert data.shape == (11,)
+    np.testing.assert_array_equal(data["t"], tr.t)
+    np.testing.assert_array_equal(data["alpha"], tr.states["alpha"])
+    np.testing.assert_array_equal(data["lambda"], tr.states["lambda"])
+    fig = tr.plot(tmp_path / "run.png")
+    assert (tmp_path / "run.png").stat().st_size > 1000
+    assert len(fig.axes) == 3
+    summary = tr.to_dict()
+    assert summary["termination"] == "t_end" and summary["t_final"] == 1.0
+
+
+def test_critical_roll_rate_and_lambda_follow_their_definitions(rvrtv):
+    tr = six_dof(rvrtv, entry(), 2.0, n_out=5)
+    s = tr.states
+    I_lat = 0.5 * (rvrtv.Iy + rvrtv.Iz)
+    p_cr = np.sqrt(-rvrtv.aero.Cm_alpha * s["dynamic_pressure"] * rvrtv.S * rvrtv.d
+                   / (I_lat - rvrtv.Ix))
+    np.testing.assert_allclose(s["p_cr"], p_cr, rtol=1e-14)
+    np.testing.assert_allclose(s["lambda"], s["p"] / p_cr, rtol=1e-14)
+    np.testing.assert_allclose(s["dynamic_pressure"], 0.5 * s["density"] * s["velocity"] ** 2)
+    from symrv.atmosphere import density
+
+    np.testing.assert_allclose(s["density"], density(s["altitude"], "us1976"), rtol=1e-5)
+
+
+def test_spherical_earth_gravity_bends_the_path_like_a_point_mass(rvrtv):
+    """A drag-free ballistic arc: energy and angular momentum of the orbit are conserved."""
+    init = InitialState(altitude=50000.0, velocity=7000.0, flight_path_angle=-0.05)
+    tr = six_dof(rvrtv, init, 300.0, earth="spherical", atmosphere=0.0, n_out=31,
+                 rtol=1e-12, atol=1e-12, stop_altitude=None)
+    pos = np.stack([tr.states[k] for k in "xyz"], 1)
+    e = np.stack([tr.states[f"e{i}"] for i in range(4)], 1)
+    vel_b = np.stack([tr.states[k] for k in "uvw"], 1)
+    vel = np.empty_like(vel_b)
+    for i in range(len(tr.t)):
+        e0, e1, e2, e3 = e[i] / np.linalg.norm(e[i])
+        C = np.array(
+            [
+                [1 - 2 * (e2**2 + e3**2), 2 * (e1 * e2 - e0 * e3), 2 * (e1 * e3 + e0 * e2)],
+                [2 * (e1 * e2 + e0 * e3), 1 - 2 * (e1**2 + e3**2), 2 * (e2 * e3 - e0 * e1)],
+                [2 * (e1 * e3 - e0 * e2), 2 * (e2 * e3 + e0 * e1), 1 - 2 * (e1**2 + e2**2)],
+            ]
+        )
+        vel[i] = C @ vel_b[i]
+    energy = 0.5 * np.sum(vel**2, 1) - S.MU_EARTH / np.linalg.norm(pos, axis=1)
+    h = np.cross(pos, vel)
+    np.testing.assert_allclose(energy, energy[0], rtol=1e-10)
+    np.testing.assert_allclose(h, np.broadcast_to(h[0], h.shape), rtol=1e-10, atol=1e-3)
+    assert tr.states["altitude"][-1] < init.altitude  # it falls
