@@ -158,6 +158,10 @@ _KINDS: dict[str, _Kind] = {
         (0, -1),
         needs_unit=False,
     ),
+    "speed": _Kind("a speed", "m/s", "21600 ft/s"),
+    "angular_rate": _Kind("an angular rate", "radian/s", "3 revolution/s", (0, 1)),
+    "time": _Kind("a time", "s", "40 s"),
+    "density": _Kind("a density", "kg/m**3", "0.0027 slug/ft**3"),
 }
 
 
@@ -185,7 +189,8 @@ def parse_quantity(value: object, kind: str) -> float:
         A number (taken as SI) or a string ``"number unit"``.
     kind : str
         Expected dimension: ``"mass"``, ``"length"``, ``"area"``,
-        ``"inertia"``, ``"angle"``, ``"coefficient"`` or ``"per_radian"``.
+        ``"inertia"``, ``"angle"``, ``"coefficient"``, ``"per_radian"``,
+        ``"speed"``, ``"angular_rate"``, ``"time"`` or ``"density"``.
 
     Returns
     -------

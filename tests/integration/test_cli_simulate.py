@@ -1,0 +1,71 @@
+"""``symrv simulate``: the command line equals the Python API; bad input exits 2."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import symrv
+from symrv.simulate import InitialState, six_dof
+
+FT = 0.3048
+ARGS = ["--altitude", "180000 ft", "--velocity", "21600 ft/s", "--gamma", "-20.6 deg",
+        "--alpha", "5 deg", "--roll-rate", "3 revolution/s", "--t-end", "2", "--n-out", "21"]
+
+
+def _symrv(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "symrv.cli", *args], capture_output=True, text=True, check=False
+    )
+
+
+def test_simulate_json_matches_the_api(tmp_path):
+    out = _symrv("simulate", "rvrtv", *ARGS, "--json", "--csv", str(tmp_path / "r.csv"))
+    assert out.returncode == 0, out.stderr
+    doc = json.loads(out.stdout)
+    init = InitialState(altitude=180000 * FT, velocity=21600 * FT,
+                        flight_path_angle=math.radians(-20.6), alpha=math.radians(5.0),
+                        p=6 * math.pi)
+    traj = six_dof(symrv.load_vehicle("rvrtv"), init, 2.0, n_out=21)
+    assert doc["vehicle"] == "rvrtv" and doc["termination"] == "t_end"
+    for name in ("altitude", "velocity", "alpha", "p", "q", "r"):
+        assert doc["final"][name] == pytest.approx(traj.states[name][-1], rel=1e-9, abs=1e-12)
+    data = np.genfromtxt(tmp_path / "r.csv", delimiter=",", names=True)
+    np.testing.assert_allclose(data["altitude"], traj.states["altitude"], rtol=1e-9)
+
+
+def test_simulate_text_and_plot(tmp_path):
+    out = _symrv("simulate", "rvrtv", *ARGS, "--plot", str(tmp_path / "r.png"))
+    assert out.returncode == 0, out.stderr
+    assert "run ended by t_end at t = 2.000 s" in out.stdout
+    assert (tmp_path / "r.png").stat().st_size > 1000
+
+
+@pytest.mark.parametrize(
+    ("change", "words"),
+    [
+        (["--altitude", "-100"], "InitialState.altitude = -100.0: expected an altitude ≥ 0 m"),
+        (["--velocity", "7 kg"], "--velocity '7 kg': expected a speed"),
+        (["--atmosphere", "venus"], "--atmosphere 'venus': expected a density"),
+        (["--rtol", "0"], "rtol = 0.0: expected a number > 0"),
+        (["--alpha", "nan"], "InitialState.alpha = nan"),
+    ],
+)
+def test_simulate_bad_input_exits_2_with_one_line(change, words):
+    args = list(ARGS)
+    for k in range(0, len(change), 2):
+        if change[k] in args:
+            args[args.index(change[k]) + 1] = change[k + 1]
+        else:
+            args += change[k: k + 2]
+    out = _symrv("simulate", "rvrtv", *args)
+    assert out.returncode == 2
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("symrv simulate: error: ")
+    assert words in lines[0]
+    assert out.stdout == ""
