@@ -278,7 +278,7 @@ class _Model:
         if "extrapolation" not in self.compiled:
             from symrv.numeric.extrapolation import ExtrapolationIntegrator
 
-            self.compiled["extrapolation"] = ExtrapolationIntegrator(self.ode)
+            self.compiled["extrapolation"] = ExtrapolationIntegrator(self.ode, self.outputs)
         return self.compiled["extrapolation"]
 
 
@@ -870,7 +870,11 @@ def six_dof(
     i_alpha_t = out_names.index("total_alpha")
     i_h = out_names.index("altitude")
 
+    compiled = model.extrapolation() if integrator == "extrapolation" else None
+
     def outputs(xs: np.ndarray, ts: np.ndarray) -> np.ndarray:
+        if compiled is not None:
+            return compiled.outputs(xs, theta, ts)
         return np.array(model.outputs.map(len(ts))(xs.T, theta, ts)).T
 
     def events(row: np.ndarray) -> list[tuple[str, float]]:

@@ -21,7 +21,6 @@ output times, so outputs are exact integration points (no interpolation).
 from __future__ import annotations
 
 import ctypes
-import threading
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -204,6 +203,24 @@ done:
 }}
 """
 
+_OUTPUT_DRIVER = r"""
+SYMRV_EXPORT int symrv_outputs(const double* x, const double* theta, const double* t,
+                               long long n, double* y) {{
+  const casadi_real* arg[{sz_arg}];
+  casadi_real* res[{sz_res}];
+  casadi_int iw[{sz_iw} + 1];
+  casadi_real w[{sz_w} + 1];
+  for (long long i = 0; i < n; ++i) {{
+    arg[0] = x + i * {nx};
+    arg[1] = theta;
+    arg[2] = t + i;
+    res[0] = y + i * {ny};
+    if ({fname}(arg, res, iw, w, 0)) return 1;
+  }}
+  return 0;
+}}
+"""
+
 _STATUS = {
     1: "the maximum number of steps was reached",
     2: "the step size underflowed or the state became non-finite",
@@ -249,6 +266,10 @@ class ExtrapolationIntegrator:
     ode : casadi.Function
         Inputs ``(x, theta, t)`` (dense column vectors, ``t`` scalar),
         output ``xdot``.
+    outputs : casadi.Function, optional
+        A function of the same inputs with one dense vector output, compiled
+        into the same library and evaluated along a trajectory by
+        :meth:`outputs`.
     compiler : str, optional
         C compiler (default: :func:`symrv.numeric.functions.find_c_compiler`).
     cache_dir : str or pathlib.Path, optional
@@ -260,8 +281,8 @@ class ExtrapolationIntegrator:
         If no C compiler is found.
     """
 
-    def __init__(self, ode: casadi.Function, *, compiler: str | None = None,
-                 cache_dir: str | Path | None = None) -> None:
+    def __init__(self, ode: casadi.Function, outputs: casadi.Function | None = None, *,
+                 compiler: str | None = None, cache_dir: str | Path | None = None) -> None:
         from symrv.numeric.functions import (
             _BASE_FLAGS,
             compile_cached,
@@ -280,23 +301,68 @@ class ExtrapolationIntegrator:
                             "casadi_int": "long long int"}
         )
         gen.add(fn)
+        self.ny = 0
+        if outputs is not None:
+            out = casadi.Function("symrv_out", outputs.sx_in(), outputs.call(outputs.sx_in()))
+            gen.add(out)
+            self.ny = out.size1_out(0)
         source = gen.dump() + _DRIVER.format(
             nx=self.nx, nth=self.ntheta, kmax=_K_MAX, sz_arg=fn.sz_arg(), sz_res=fn.sz_res(),
             sz_iw=fn.sz_iw(), sz_w=fn.sz_w(), fname="symrv_ode",
         )
+        if outputs is not None:
+            source += _OUTPUT_DRIVER.format(
+                sz_arg=out.sz_arg(), sz_res=out.sz_res(), sz_iw=out.sz_iw(), sz_w=out.sz_w(),
+                nx=self.nx, ny=self.ny, fname="symrv_out",
+            )
         flags = [f for f in _BASE_FLAGS if f != "-std=c99"] + ["-std=gnu99"]
         self._lib, self.compiled = compile_cached(
             source, path, Path(cache_dir) if cache_dir else default_cache_dir(), [flags],
             prefix="ode",
         )
-        f = self._lib.symrv_extrapolate
         dp = ctypes.POINTER(ctypes.c_double)
+        f = self._lib.symrv_extrapolate
         f.restype = ctypes.c_int
         f.argtypes = [dp, dp, ctypes.c_double, dp, ctypes.c_longlong, ctypes.c_double,
                       ctypes.c_double, ctypes.c_double, ctypes.c_longlong, dp, dp,
                       ctypes.POINTER(ctypes.c_longlong)]
         self._f = f
-        self._lock = threading.Lock()
+        if outputs is not None:
+            g = self._lib.symrv_outputs
+            g.restype = ctypes.c_int
+            g.argtypes = [dp, dp, dp, ctypes.c_longlong, dp]
+            self._g = g
+
+    def outputs(self, x: np.ndarray, theta: np.ndarray, t: np.ndarray) -> np.ndarray:
+        """Evaluate the compiled output function at the rows of ``x`` and times ``t``.
+
+        Parameters
+        ----------
+        x : numpy.ndarray
+            States, shape ``(n, n_x)``.
+        theta : numpy.ndarray
+            Parameter vector.
+        t : numpy.ndarray
+            Times, shape ``(n,)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Outputs, shape ``(n, n_y)``.
+        """
+        if not self.ny:
+            raise ValueError("this integrator was built without an output function")
+        x = np.ascontiguousarray(x, dtype=float).reshape(-1, self.nx)
+        t = np.ascontiguousarray(t, dtype=float).ravel()
+        theta = np.ascontiguousarray(theta, dtype=float)
+        if t.size != x.shape[0] or theta.shape != (self.ntheta,):
+            raise ValueError("x rows, t and theta do not match the compiled function")
+        y = np.empty((x.shape[0], self.ny))
+        dp = ctypes.POINTER(ctypes.c_double)
+        if self._g(x.ctypes.data_as(dp), theta.ctypes.data_as(dp), t.ctypes.data_as(dp),
+                   x.shape[0], y.ctypes.data_as(dp)):
+            raise RuntimeError("the output function could not be evaluated")
+        return y
 
     def integrate(self, x0: np.ndarray, theta: np.ndarray, t0: float, t_out: np.ndarray, *,
                   rtol: float = 1e-10, atol: float = 1e-10, h0: float = 0.0,
