@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import symrv
+import symrv.numeric.models
 from symrv import simulate as S
 from symrv.simulate import InitialState, IntegrationError, six_dof
 
@@ -291,3 +292,15 @@ def test_spherical_earth_gravity_bends_the_path_like_a_point_mass(rvrtv):
     np.testing.assert_allclose(energy, energy[0], rtol=1e-10)
     np.testing.assert_allclose(h, np.broadcast_to(h[0], h.shape), rtol=1e-10, atol=1e-3)
     assert tr.states["altitude"][-1] < init.altitude  # it falls
+
+
+def test_compiled_outputs_equal_the_casadi_outputs(rvrtv):
+    tr = six_dof(rvrtv.replace(z_cg=0.003), entry(beta=0.03), 1.0, n_out=11,
+                 integrator="extrapolation")
+    model = S._full_model("flat", "us1976")
+    theta = np.concatenate([symrv.numeric.models.parameter_vector(rvrtv.replace(z_cg=0.003), 1.0),
+                            [S.G0, 1.0]])
+    y = np.array(model.outputs.map(tr.t.size)(tr.x.T, theta, tr.t)).T
+    for i, name in enumerate(model.output_names):
+        np.testing.assert_allclose(tr.states[name], y[:, i], rtol=1e-13, atol=1e-15,
+                                   err_msg=name)
