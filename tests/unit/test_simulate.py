@@ -304,3 +304,20 @@ def test_compiled_outputs_equal_the_casadi_outputs(rvrtv):
     for i, name in enumerate(model.output_names):
         np.testing.assert_allclose(tr.states[name], y[:, i], rtol=1e-13, atol=1e-15,
                                    err_msg=name)
+
+
+def test_prescribed_constant_history_equals_the_frozen_mode(rvrtv):
+    """Constant q' and V, no roll torque on an axisymmetric body: p stays constant, so the
+    prescribed-history mode (p integrated) and the frozen mode (p held) must agree."""
+    V, rho = 3000.0, 0.02
+    qbar = 0.5 * rho * V**2
+    init = InitialState(altitude=0.0, velocity=V, alpha=0.04, beta=-0.01, p=12.0, q=0.2)
+    kw = dict(rtol=1e-12, atol=1e-12, n_out=101)
+    pres = six_dof(rvrtv, init, 3.0, mode="prescribed", dynamic_pressure=([0.0, 5.0], [qbar] * 2),
+                   **kw)
+    frozen = six_dof(rvrtv, init, 3.0, mode="frozen", atmosphere=rho, **kw)
+    np.testing.assert_allclose(pres.states["p"], init.p, rtol=1e-12)
+    for name in ("alpha", "beta", "q", "r"):
+        np.testing.assert_allclose(pres.states[name], frozen.states[name], atol=1e-9)
+    np.testing.assert_allclose(pres.states["dynamic_pressure"], qbar, rtol=1e-12)
+    assert np.all(np.isnan(pres.states["altitude"]))
