@@ -865,7 +865,10 @@ def six_dof(
         raise ValueError("six_dof: dynamic_pressure is only used with mode='prescribed'")
 
     opts = _solver_options(integrator, method, rtol, atol, steps_per_output, integrator_options)
-    stepper = _Stepper(model, integrator, opts, rtol, atol)
+    key = ("stepper", integrator, repr(sorted(opts.items())), rtol, atol)
+    if key not in model.compiled:  # CasADi integrators are built once per model and options
+        model.compiled[key] = _Stepper(model, integrator, opts, rtol, atol)
+    stepper = model.compiled[key]
     out_names = model.output_names
     i_alpha_t = out_names.index("total_alpha")
     i_h = out_names.index("altitude")
