@@ -30,6 +30,7 @@ DERIVATIONS: tuple[str, ...] = (
     "derivations.seed004_stability",
     "derivations.seed001_trim",
     "derivations.seed000_roll",
+    "derivations.simulator_checks",
 )
 
 
