@@ -9,6 +9,7 @@ Examples
     symrv report --out reports     # regenerate reports/
     symrv simulate rvrtv --altitude "180000 ft" --velocity "21600 ft/s" \
         --gamma "-20.6 deg" --alpha "10 deg" --roll-rate 18.85 --plot run.png
+    symrv montecarlo study.toml --out study-results   # dispersion study, resumable
 """
 
 from __future__ import annotations
@@ -152,6 +153,59 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_montecarlo(args: argparse.Namespace) -> int:
+    from symrv.numeric.montecarlo import run_montecarlo
+
+    result = run_montecarlo(
+        args.config,
+        executor=args.executor,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        out_dir=args.out,
+        progress=not args.no_progress,
+    )
+    if args.json:
+        print(result.to_json(), end="")
+        return 0
+    s = result.statistics
+    title = result.config.title or str(args.config)
+    rate = s["samples"] / result.elapsed * 60.0 if result.elapsed > 0 else math.inf
+    print(
+        f"{title}: {s['samples']} samples (seed {result.config.seed}), {s['completed']} "
+        f"completed, {s['failed']} failed; {result.chunks_computed} chunks integrated, "
+        f"{result.chunks_loaded} resumed, {result.elapsed:.1f} s ({rate:.0f} per minute)"
+    )
+    level = f"{100 * s['confidence']:g} %"
+    for label, key in (("roll lock-in", "lock_in"), ("divergence", "divergence")):
+        d = s[key]
+        if d["probability"] is None:
+            print(f"  {label}: no completed sample")
+            continue
+        low, high = d["interval"]
+        print(
+            f"  {label} probability {d['probability']:.4f} ({d['count']}/{s['completed']}), "
+            f"{level} interval [{low:.4f}, {high:.4f}]"
+        )
+    lock = s["lock_in"]
+    print(f"  lock-in: | |p/p_cr| - 1 | <= {lock['band']:g} for at least {lock['dwell']:g} s")
+    for label, key, scale, unit in (
+        ("peak total angle of attack", "peak_total_alpha", 180.0 / math.pi, "deg"),
+        ("roll-rate excursion", "roll_rate_excursion", 1.0, "rad/s"),
+        ("longest stay in the lock-in band", "lock_in_duration", 1.0, "s"),
+    ):
+        m = s["metrics"][key]
+        if m["count"]:
+            print(
+                f"  {label}: mean {m['mean'] * scale:.4g}, median {m['p50'] * scale:.4g}, "
+                f"95 % {m['p95'] * scale:.4g}, max {m['max'] * scale:.4g} {unit}"
+            )
+    for f in result.failures:
+        print(f"  failed sample {f.index}: {f.error}: {f.message}")
+    if result.out_dir is not None:
+        print(f"  wrote {result.out_dir / 'result.json'}")
+    return 0
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="symrv",
@@ -227,6 +281,30 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE", help="write a PNG plot of the trajectory")
     p.add_argument("--json", action="store_true", help="print one JSON document")
     p.set_defaults(func=_cmd_simulate)
+
+    p = sub.add_parser(
+        "montecarlo",
+        help="run a dispersion study of roll lock-in",
+        description=(
+            "Draw asymmetries and initial conditions from the distributions of a TOML "
+            "configuration (symrv.montecarlo_config), integrate every sample and print the "
+            "statistics: probability of roll lock-in with its confidence interval, peak total "
+            "angle of attack, roll-rate excursion."
+        ),
+        epilog="example: symrv montecarlo study.toml --out study-results --workers 2",
+    )
+    p.add_argument("config", metavar="CONFIG.toml", help="the study's configuration file")
+    p.add_argument("--executor", choices=["processes", "threads", "serial", "dask"],
+                   help="where samples run (default processes; dask with --scheduler)")
+    p.add_argument("--workers", type=int, metavar="N",
+                   help="processes, threads or local Dask workers (default: CPUs)")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="address of a Dask scheduler, e.g. tcp://10.0.0.5:8786")
+    p.add_argument("--out", metavar="DIR",
+                   help="write each finished chunk there; a rerun resumes from it")
+    p.add_argument("--json", action="store_true", help="print one JSON document")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    p.set_defaults(func=_cmd_montecarlo)
     return parser
 
 

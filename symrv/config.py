@@ -159,7 +159,8 @@ _KINDS: dict[str, _Kind] = {
         needs_unit=False,
     ),
     "speed": _Kind("a speed", "m/s", "21600 ft/s"),
-    "angular_rate": _Kind("an angular rate", "radian/s", "3 revolution/s", (0, 1)),
+    # an angle per time: "3 Hz" or "18 1/s" would be ambiguous (cycles or radians?)
+    "angular_rate": _Kind("an angular rate", "radian/s", "1080 deg/s", (1,)),
     "time": _Kind("a time", "s", "40 s"),
     "density": _Kind("a density", "kg/m**3", "0.0027 slug/ft**3"),
 }
@@ -242,7 +243,8 @@ def parse_quantity(value: object, kind: str) -> float:
     if not same_dimension:
         raise ValueError(f"{expected}; {unit_text!r} has dimension {unit.dimensionality}")
     if angle_power not in spec.angle_powers:
-        raise ValueError(f"{expected}; the angle units of {unit_text!r} do not fit")
+        hint = " (an angle per time: Hz and 1/s are ambiguous)" if kind == "angular_rate" else ""
+        raise ValueError(f"{expected}; the angle units of {unit_text!r} do not fit{hint}")
     try:
         out = float(ureg.Quantity(number, unit).to(target).magnitude)
     except Exception as exc:  # conversion errors, e.g. overflow

@@ -39,6 +39,7 @@ integrator failure still returns everything computed before it
 from __future__ import annotations
 
 import math
+import threading
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -74,6 +75,9 @@ MU_EARTH = 3.986004418e14
 R_EARTH = 6.371e6
 #: Highest altitude of the US 1976 table (m).
 _US1976_TOP = 81000.0
+
+#: Serialises the one-time compilation of the extrapolation library between threads.
+_BUILD_LOCK = threading.Lock()
 
 _STATE_NAMES = {
     "full": ("x", "y", "z", "e0", "e1", "e2", "e3", "u", "v", "w", "p", "q", "r"),
@@ -275,10 +279,11 @@ class _Model:
 
     def extrapolation(self) -> Any:
         """The compiled extrapolation integrator of :attr:`ode` (built once)."""
-        if "extrapolation" not in self.compiled:
-            from symrv.numeric.extrapolation import ExtrapolationIntegrator
+        with _BUILD_LOCK:
+            if "extrapolation" not in self.compiled:
+                from symrv.numeric.extrapolation import ExtrapolationIntegrator
 
-            self.compiled["extrapolation"] = ExtrapolationIntegrator(self.ode, self.outputs)
+                self.compiled["extrapolation"] = ExtrapolationIntegrator(self.ode, self.outputs)
         return self.compiled["extrapolation"]
 
 
@@ -865,8 +870,12 @@ def six_dof(
         raise ValueError("six_dof: dynamic_pressure is only used with mode='prescribed'")
 
     opts = _solver_options(integrator, method, rtol, atol, steps_per_output, integrator_options)
-    key = ("stepper", integrator, repr(sorted(opts.items())), rtol, atol)
-    if key not in model.compiled:  # CasADi integrators are built once per model and options
+    # CasADi integrators are built once per model, options and thread (a CasADi
+    # integrator must not be evaluated by two threads at once); the compiled
+    # extrapolation integrator is reentrant and shared.
+    owner = None if integrator == "extrapolation" else threading.get_ident()
+    key = ("stepper", integrator, repr(sorted(opts.items())), rtol, atol, owner)
+    if key not in model.compiled:
         model.compiled[key] = _Stepper(model, integrator, opts, rtol, atol)
     stepper = model.compiled[key]
     out_names = model.output_names
