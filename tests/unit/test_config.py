@@ -414,3 +414,24 @@ def test_catalogue_path_helpers():
     assert vehicles.path("rvrtv").name == "rvrtv.toml"
     with pytest.raises(ValueError, match="rvrtv"):
         vehicles.path("rvrtx")
+
+
+@pytest.mark.parametrize(
+    ("text", "kind", "si"),
+    [
+        ("21600 ft/s", "speed", 6583.68),
+        ("3 turn/s", "angular_rate", 6 * math.pi),
+        ("1080 deg/s", "angular_rate", 6 * math.pi),
+        ("180 rpm", "angular_rate", 6 * math.pi),
+        ("40 s", "time", 40.0),
+        ("0.0027 slug/ft**3", "density", 0.0027 * 14.5939029 / 0.3048**3),
+    ],
+)
+def test_flight_quantities_convert_to_si(text, kind, si):
+    assert parse_quantity(text, kind) == pytest.approx(si, rel=1e-5)
+
+
+@pytest.mark.parametrize("text", ["3 Hz", "18.85 1/s", "18.85 /s"])
+def test_an_angular_rate_needs_an_angle_unit(text):
+    with pytest.raises(ValueError, match="Hz and 1/s are ambiguous"):
+        parse_quantity(text, "angular_rate")
