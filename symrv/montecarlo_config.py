@@ -95,7 +95,7 @@ from typing import Any
 
 import numpy as np
 
-from symrv.config import ConfigError, load_vehicle, parse_quantity
+from symrv.config import ConfigError, _table, _unknown, load_vehicle, parse_quantity
 from symrv.model import Aero, ParameterError, Vehicle
 from symrv.simulate import ATMOSPHERES, EARTH_MODELS, INTEGRATORS, InitialState
 
@@ -625,32 +625,6 @@ def _expected(exc: Exception) -> str:
     """The expectation of a model error ``"Owner.field = value: expected ..."``."""
     text = str(exc)
     return text.split(": expected ", 1)[1] if ": expected " in text else text
-
-
-def _unknown(source: str, key: str, value: object, allowed: list[str], where: str) -> ConfigError:
-    close = difflib.get_close_matches(key, allowed, n=1, cutoff=0.6)
-    if not close:
-        lower = {a.lower(): a for a in allowed}
-        close = [lower[key.lower()]] if key.lower() in lower else []
-    hint = f"; did you mean {close[0]!r}?" if close else ""
-    label = f"[{where}]" if where else "the top level"
-    return ConfigError(
-        source,
-        f"{where}.{key}" if where else key,
-        value,
-        f"one of the keys of {label}: {', '.join(allowed)}{hint}",
-    )
-
-
-def _table(source: str, data: Mapping[str, Any], name: str, required: bool) -> Mapping[str, Any]:
-    if name not in data:
-        if required:
-            raise ConfigError(source, name, None, f"the [{name}] table (missing)")
-        return {}
-    table = data[name]
-    if not isinstance(table, Mapping):
-        raise ConfigError(source, name, table, f"the [{name}] table")
-    return table
 
 
 def _value(source: str, key: str, value: object, kind: str) -> float:
