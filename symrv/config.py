@@ -82,6 +82,7 @@ __all__ = [
     "load_vehicle",
     "load_vehicle_data",
     "parse_quantity",
+    "read_toml",
     "vehicle_data_from_mapping",
     "vehicle_from_mapping",
 ]
@@ -548,17 +549,37 @@ def load_vehicle_data(name_or_path: str | os.PathLike[str]) -> VehicleData:
         invalid content.
     """
     path = _resolve(name_or_path)
+    return vehicle_data_from_mapping(read_toml(path), str(path), path)
+
+
+def read_toml(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """Read a TOML file (vehicle files, studies), as a :class:`ConfigError` if it cannot be.
+
+    Parameters
+    ----------
+    path : path-like
+        The file.
+
+    Returns
+    -------
+    dict
+        Its content.
+
+    Raises
+    ------
+    ConfigError
+        For a missing or unreadable file or invalid TOML (API.md data model).
+    """
     label = str(path)
     try:
-        with path.open("rb") as fh:
-            data = tomllib.load(fh)
+        with Path(path).open("rb") as fh:
+            return tomllib.load(fh)
     except FileNotFoundError:
         raise ConfigError(label, "(file)", label, "an existing TOML file") from None
     except OSError as exc:
         raise ConfigError(label, "(file)", label, f"a readable TOML file ({exc})") from None
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(label, "(syntax)", str(exc), "valid TOML") from None
-    return vehicle_data_from_mapping(data, label, path)
 
 
 def load_vehicle(name_or_path: str | os.PathLike[str]) -> Vehicle:

@@ -87,7 +87,6 @@ import hashlib
 import json
 import math
 import os
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -95,7 +94,14 @@ from typing import Any
 
 import numpy as np
 
-from symrv.config import ConfigError, _table, _unknown, load_vehicle, parse_quantity
+from symrv.config import (
+    ConfigError,
+    _table,
+    _unknown,
+    load_vehicle,
+    parse_quantity,
+    read_toml,
+)
 from symrv.model import Aero, ParameterError, Vehicle
 from symrv.simulate import ATMOSPHERES, EARTH_MODELS, INTEGRATORS, InitialState
 
@@ -469,17 +475,7 @@ class MonteCarloConfig:
             For a missing or unreadable file, invalid TOML or invalid content.
         """
         p = Path(path)
-        label = str(p)
-        try:
-            with p.open("rb") as fh:
-                data = tomllib.load(fh)
-        except FileNotFoundError:
-            raise ConfigError(label, "(file)", label, "an existing TOML file") from None
-        except OSError as exc:
-            raise ConfigError(label, "(file)", label, f"a readable TOML file ({exc})") from None
-        except tomllib.TOMLDecodeError as exc:
-            raise ConfigError(label, "(syntax)", str(exc), "valid TOML") from None
-        return cls.from_mapping(data, source=label, base_dir=p.resolve().parent)
+        return cls.from_mapping(read_toml(p), source=str(p), base_dir=p.resolve().parent)
 
     @classmethod
     def from_mapping(
