@@ -56,6 +56,7 @@ __all__ = [
     "EARTH_MODELS",
     "INTEGRATORS",
     "MODES",
+    "Ball",
     "InitialState",
     "IntegrationError",
     "Trajectory",
@@ -166,6 +167,75 @@ class InitialState:
                 f"InitialState.alpha, beta = {self.alpha!r}, {self.beta!r}: expected "
                 "alpha² + beta² < 1 (alpha = w/V, beta = v/V)"
             )
+
+
+@dataclass(frozen=True)
+class Ball:
+    """A point mass free to run in a circular race (thesis Ch. IV, Table I).
+
+    The race is perpendicular to the body axis at station ``station``
+    (body X, from the vehicle c.g., negative aft) with radius ``radius``;
+    the ball's angle ``phi`` runs from +Y toward +Z.  The race resists the
+    ball's motion with the tangential force ``−damping · φ̇`` (thesis 4-19).
+
+    Parameters
+    ----------
+    mass : float
+        Ball mass, kg (> 0, less than the vehicle's).
+    station : float
+        Race station from the vehicle c.g. along X, m.
+    radius : float
+        Race radius, m (> 0; inside the body: ≤ ``body_radius``).
+    damping : float
+        Viscous race damping ``h``, N·s (force per rad/s of ``φ̇``; ≥ 0).
+    phi, phidot : float, optional
+        Initial ball angle (rad) and rate (rad/s).
+    body_radius : float or None, optional
+        Body radius at the race, m (default: half the reference length).
+    """
+
+    mass: float
+    station: float
+    radius: float
+    damping: float
+    phi: float = 0.0
+    phidot: float = 0.0
+    body_radius: float | None = None
+
+    def __post_init__(self) -> None:
+        units = {"mass": "kg", "station": "m", "radius": "m", "damping": "N*s", "phi": "rad",
+                 "phidot": "rad/s", "body_radius": "m"}
+        for name, unit in units.items():
+            value = getattr(self, name)
+            if name == "body_radius" and value is None:
+                continue
+            object.__setattr__(self, name, _finite("Ball", name, value, unit))
+        if self.mass <= 0:
+            raise ValueError(f"Ball.mass = {self.mass!r}: expected a mass > 0 kg")
+        if self.radius <= 0:
+            raise ValueError(f"Ball.radius = {self.radius!r}: expected a race radius > 0 m")
+        if self.damping < 0:
+            raise ValueError(f"Ball.damping = {self.damping!r}: expected a damping ≥ 0 N*s")
+        if self.body_radius is not None and self.body_radius <= 0:
+            raise ValueError(f"Ball.body_radius = {self.body_radius!r}: expected a radius > 0 m")
+
+    def check(self, vehicle: Vehicle) -> None:
+        """Raise ValueError unless the ball fits the vehicle (mass below, race inside)."""
+        if self.mass >= vehicle.mass:
+            raise ValueError(
+                f"Ball.mass = {self.mass!r}: expected less than the vehicle mass "
+                f"{vehicle.mass!r} kg"
+            )
+        body = self.body_radius if self.body_radius is not None else 0.5 * vehicle.d
+        if self.radius > body:
+            raise ValueError(
+                f"Ball.radius = {self.radius!r}: the race lies outside the body (body radius "
+                f"{body:.6g} m); expected a radius ≤ {body:.6g} m"
+            )
+
+    def parameters(self) -> np.ndarray:
+        """``(m_b, x_b, rho_b, h_b)`` in the order of the two-body model."""
+        return np.array([self.mass, self.station, self.radius, self.damping])
 
 
 @dataclass(frozen=True)
@@ -382,19 +452,29 @@ def _full_model(earth: str, atmosphere: str) -> _Model:
     return _Model(ode, fn, names, len(eq.parameters))
 
 
-def _angle_rhs(alpha, beta, p, q, r, V, rho, theta6):
-    """Full rigid-body rates in the angle state at speed ``V`` and density ``rho``."""
-    from symrv.numeric.models import six_dof_function
+def _angle_rhs(alpha, beta, p, q, r, V, rho, theta6, ball=None):
+    """Full rigid-body rates in the angle state at speed ``V`` and density ``rho``.
 
-    f6 = six_dof_function()
+    ``ball = (phi_b, phidot_b, m_b, x_b, rho_b, h_b)`` adds the mass in the race
+    (thesis Ch. IV); the ball's ``(φ̇_b, φ̈_b)`` are then appended.
+    """
+    from symrv.numeric.models import six_dof_function, two_body_function
+
     u = V * casadi.sqrt(1 - alpha**2 - beta**2)
     v, w = V * beta, V * alpha
     th = casadi.vertcat(theta6[:11], rho, theta6[12:29])
-    xdot = f6(casadi.vertcat(u, v, w, p, q, r), th)
+    if ball is None:
+        xdot = six_dof_function()(casadi.vertcat(u, v, w, p, q, r), th)
+    else:
+        phi, phidot, *ball_params = ball
+        xdot = two_body_function()(
+            casadi.vertcat(u, v, w, p, q, r, phi, phidot), casadi.vertcat(th, *ball_params)
+        )
     Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
     alphadot = (xdot[2] * V - w * Vdot) / V**2
     betadot = (xdot[1] * V - v * Vdot) / V**2
-    return alphadot, betadot, xdot[3], xdot[4], xdot[5]
+    rates = (alphadot, betadot, xdot[3], xdot[4], xdot[5])
+    return rates if ball is None else (*rates, xdot[6], xdot[7])
 
 
 def _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta):
@@ -416,36 +496,46 @@ def _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta):
     }
 
 
-@lru_cache(maxsize=4)
-def _straight_model(atmosphere: str) -> _Model:
-    # theta = vehicle parameters (29) + flight-path angle gamma
-    x = casadi.SX.sym("x", 7)
-    theta = casadi.SX.sym("theta", 30)
+@lru_cache(maxsize=8)
+def _straight_model(atmosphere: str, ball: bool = False) -> _Model:
+    # theta = vehicle parameters (29) + flight-path angle gamma [+ m_b, x_b, rho_b, h_b]
+    nx, nth = (9, 34) if ball else (7, 30)
+    x = casadi.SX.sym("x", nx)
+    theta = casadi.SX.sym("theta", nth)
     t = casadi.SX.sym("t")
     h, V, alpha, beta, p, q, r = (x[i] for i in range(7))
     rho = _density(h, atmosphere, theta[11])
     gamma, CA, m, S = theta[29], theta[12], theta[0], theta[10]
-    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta)
+    extra = (x[7], x[8], *(theta[30 + i] for i in range(4))) if ball else None
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta, extra)
     Vdot = -CA * 0.5 * rho * V**2 * S / m
     xdot = casadi.vertcat(V * casadi.sin(gamma), Vdot, *rates)
     ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
-    fn, names = _outputs(_angle_outputs(alpha, beta, p, q, r, h, V, rho, theta), x, theta, t)
-    return _Model(ode, fn, names, 30)
+    out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta)
+    if ball:
+        out.update(phi_b=x[7], phidot_b=x[8])
+    fn, names = _outputs(out, x, theta, t)
+    return _Model(ode, fn, names, nth)
 
 
 @lru_cache(maxsize=4)
-def _frozen_model() -> _Model:
-    # theta = vehicle parameters with rho (29) + V, p, altitude
-    x = casadi.SX.sym("x", 4)
-    theta = casadi.SX.sym("theta", 32)
+def _frozen_model(ball: bool = False) -> _Model:
+    # theta = vehicle parameters with rho (29) + V, p, altitude [+ m_b, x_b, rho_b, h_b]
+    nx, nth = (6, 36) if ball else (4, 32)
+    x = casadi.SX.sym("x", nx)
+    theta = casadi.SX.sym("theta", nth)
     t = casadi.SX.sym("t")
     alpha, beta, q, r = (x[i] for i in range(4))
     V, p, h, rho = theta[29], theta[30], theta[31], theta[11]
-    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta)
-    xdot = casadi.vertcat(rates[0], rates[1], rates[3], rates[4])
+    extra = (x[4], x[5], *(theta[32 + i] for i in range(4))) if ball else None
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta, extra)
+    xdot = casadi.vertcat(rates[0], rates[1], rates[3], rates[4], *rates[5:])
     ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
-    fn, names = _outputs(_angle_outputs(alpha, beta, p, q, r, h, V, rho, theta), x, theta, t)
-    return _Model(ode, fn, names, 32)
+    out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta)
+    if ball:
+        out.update(phi_b=x[4], phidot_b=x[5])
+    fn, names = _outputs(out, x, theta, t)
+    return _Model(ode, fn, names, nth)
 
 
 def _prescribed_model(t_table: np.ndarray, qbar_table: np.ndarray, V_table: np.ndarray) -> _Model:
@@ -726,6 +816,7 @@ def six_dof(
     dynamic_pressure: tuple[Sequence[float], Sequence[float]] | None = None,
     velocity_history: Sequence[float] | None = None,
     quaternion_gain: float = 1.0,
+    ball: Ball | None = None,
     integrator_options: Mapping[str, Any] | None = None,
 ) -> Trajectory:
     """Integrate the full nonlinear rigid-body equations of a vehicle.
@@ -778,6 +869,10 @@ def six_dof(
         ``initial.velocity``).
     quaternion_gain : float, optional
         Norm-control gain ``k_q`` (1/s) of the quaternion equation.
+    ball : Ball, optional
+        A mass in a circular race (thesis Ch. IV): its angle and rate join
+        the state (``phi_b``, ``phidot_b``); modes ``"straight"`` (the
+        thesis's App. B trajectory) and ``"frozen"``.
     integrator_options : mapping, optional
         Extra CasADi integrator options.
 
@@ -840,27 +935,43 @@ def six_dof(
             raise ValueError(f"six_dof: atmosphere = {atmosphere!r}: expected a density ≥ 0 kg/m³")
         atm_key = "constant"
 
+    if ball is not None:
+        if not isinstance(ball, Ball):
+            raise TypeError(
+                f"six_dof: ball must be a symrv.simulate.Ball, got {type(ball).__name__}"
+            )
+        if mode not in ("straight", "frozen"):
+            raise ValueError(
+                f"six_dof: mode = {mode!r} with a ball: expected 'straight' or 'frozen' (the "
+                "thesis's two-body model has no gravity)"
+            )
+        ball.check(vehicle)
+
     from symrv.numeric.models import parameter_vector
 
     theta6 = parameter_vector(vehicle, rho_value)
+    with_ball = ball is not None
+    ball_theta = ball.parameters() if with_ball else np.zeros(0)
+    ball_x0 = np.array([ball.phi, ball.phidot]) if with_ball else np.zeros(0)
     if mode == "full":
         model = _full_model(earth, atm_key)
         constants = {"spherical": [MU_EARTH, R_EARTH], "flat": [G0], "none": []}[earth]
         theta = np.concatenate([theta6, constants, [k_q]])
         x0 = _full_initial(initial, earth)
     elif mode == "straight":
-        model = _straight_model(atm_key)
-        theta = np.concatenate([theta6, [initial.flight_path_angle]])
+        model = _straight_model(atm_key, with_ball)
+        theta = np.concatenate([theta6, [initial.flight_path_angle], ball_theta])
         i = initial
-        x0 = np.array([i.altitude, i.velocity, i.alpha, i.beta, i.p, i.q, i.r])
+        x0 = np.array([i.altitude, i.velocity, i.alpha, i.beta, i.p, i.q, i.r, *ball_x0])
     elif mode == "frozen":
         if atm_key != "constant":
             from symrv.atmosphere import density
 
             theta6[11] = float(density(initial.altitude, atm_key))
-        model = _frozen_model()
-        theta = np.concatenate([theta6, [initial.velocity, initial.p, initial.altitude]])
-        x0 = np.array([initial.alpha, initial.beta, initial.q, initial.r])
+        model = _frozen_model(with_ball)
+        theta = np.concatenate([theta6, [initial.velocity, initial.p, initial.altitude],
+                                ball_theta])
+        x0 = np.array([initial.alpha, initial.beta, initial.q, initial.r, *ball_x0])
     else:
         model = _prescribed_model(*_prescribed_tables(dynamic_pressure, velocity_history,
                                                       initial.velocity, t_end))
@@ -956,17 +1067,21 @@ def six_dof(
         break
     X = np.vstack(xs)
     T = np.concatenate(ts)
-    return _trajectory(T, X, model, theta, mode, termination, outputs)
+    return _trajectory(T, X, model, theta, mode, termination, outputs, with_ball)
 
 
-def _trajectory(T, X, model, theta, mode, termination, outputs) -> Trajectory:
+def _state_names(mode: str, ball: bool) -> tuple[str, ...]:
+    return _STATE_NAMES[mode] + (("phi_b", "phidot_b") if ball else ())
+
+
+def _trajectory(T, X, model, theta, mode, termination, outputs, ball=False) -> Trajectory:
     Y = outputs(X, T)
     states = {name: Y[:, i] for i, name in enumerate(model.output_names)}
     if mode == "frozen":
         states["p"] = np.full(T.size, theta[30])
     return Trajectory(
         t=T, states=states, mode=mode, termination=termination,
-        state_names=_STATE_NAMES[mode], x=X,
+        state_names=_state_names(mode, ball), x=X,
     )
 
 
@@ -991,8 +1106,10 @@ def _rerun_to_failure(exc, stepper, theta, x_start, t_grid, i0, k, dt):
 
 
 def _raise_failure(message, t_last, x, model, theta, xs, ts, mode, outputs, exc) -> None:
-    traj = _trajectory(np.concatenate(ts), np.vstack(xs), model, theta, mode, "failure", outputs)
-    state = dict(zip(_STATE_NAMES[mode], map(float, x), strict=True))
+    ball = len(x) > len(_STATE_NAMES[mode])
+    traj = _trajectory(np.concatenate(ts), np.vstack(xs), model, theta, mode, "failure", outputs,
+                       ball)
+    state = dict(zip(_state_names(mode, ball), map(float, x), strict=True))
     shown = ", ".join(f"{n}={v:.6g}" for n, v in state.items())
     raise IntegrationError(
         f"six_dof: the integrator failed at t = {t_last:.9g} s (state {shown}): {message}",

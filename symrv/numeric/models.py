@@ -19,7 +19,7 @@ Parameter values come from a :class:`symrv.model.Vehicle` and a density via
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
@@ -38,10 +38,14 @@ __all__ = [
     "angle_state_equilibrium",
     "angle_state_function",
     "angle_state_jacobian",
+    "ball_state_equilibrium",
+    "ball_state_function",
+    "ball_state_jacobian",
     "pair_state_matrix",
     "parameter_values",
     "parameter_vector",
     "six_dof_function",
+    "two_body_function",
 ]
 
 
@@ -129,6 +133,28 @@ def six_dof_function() -> casadi.Function:
 
 
 @lru_cache(maxsize=1)
+def two_body_function() -> casadi.Function:
+    """Compile the vehicle + ball-in-race equations (thesis Ch. IV, App. A), exact.
+
+    Returns
+    -------
+    casadi.Function
+        ``xdot = f(x, theta)`` with ``x = (u, v, w, p, q, r, φ_b, φ̇_b)`` and
+        ``theta`` the :func:`~symrv.symbolic.six_dof.parameter_symbols`
+        followed by ``(m_b, x_b, rho_b, h_b)``
+        (:func:`symrv.symbolic.two_body.two_body_equations`).
+    """
+    from symrv.symbolic.two_body import two_body_equations
+
+    model = two_body_equations()
+    return to_casadi(
+        {"xdot": model.rhs},
+        {"x": list(model.state), "theta": list(model.parameters)},
+        name="two_body",
+    )
+
+
+@lru_cache(maxsize=1)
 def angle_state_function() -> casadi.Function:
     """The 6-DOF in the incidence state ``(α, β, q, r)`` at frozen ``V`` and ``p``.
 
@@ -190,7 +216,10 @@ def angle_state_jacobian(
     V, p = casadi.SX.sym("V"), casadi.SX.sym("p")
     theta = casadi.SX.sym("theta", g.size1_in(3))
     jac = casadi.Function(
-        "angle_state_jacobian", [z, V, p, theta], [casadi.jacobian(g(z, V, p, theta), z)]
+        "angle_state_jacobian",
+    "ball_state_equilibrium",
+    "ball_state_function",
+    "ball_state_jacobian", [z, V, p, theta], [casadi.jacobian(g(z, V, p, theta), z)]
     )
     return np.array(
         jac(np.asarray(z0, float), velocity, roll_rate, parameter_vector(vehicle, density))
@@ -293,4 +322,136 @@ def angle_state_equilibrium(
         sol = solver(np.asarray(z0, float), values)
     except RuntimeError as exc:
         raise RuntimeError(f"6-DOF trim did not converge from z0 = {tuple(z0)}: {exc}") from exc
+    return np.array(sol).ravel()
+
+
+@lru_cache(maxsize=1)
+def ball_state_function() -> casadi.Function:
+    """Vehicle + ball in a race in the state ``(α, β, q, r, φ_b, φ̇_b)`` at frozen ``V``, ``p``.
+
+    The two-body equations of :func:`two_body_function` (thesis Ch. IV,
+    App. A) written like :func:`angle_state_function`: ``u = V(1 − α² −
+    β²)^½``, ``v = Vβ``, ``w = Vα``, the roll degree of freedom frozen (the
+    race-friction roll torque, thesis Eq. 4-20, then only acts on ``ṗ``,
+    which is not integrated).
+
+    Returns
+    -------
+    casadi.Function
+        ``zdot = g(z, V, p, theta)``, ``theta`` = the 6-DOF parameters then
+        ``(m_b, x_b, rho_b, h_b)``.
+    """
+    f = two_body_function()
+    z = casadi.SX.sym("z", 6)
+    V = casadi.SX.sym("V")
+    p = casadi.SX.sym("p")
+    theta = casadi.SX.sym("theta", f.size1_in(1))
+    alpha, beta, q, r, phi, phidot = (z[i] for i in range(6))
+    u = V * casadi.sqrt(1 - alpha**2 - beta**2)
+    v, w = V * beta, V * alpha
+    xdot = f(casadi.vertcat(u, v, w, p, q, r, phi, phidot), theta)
+    Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
+    alphadot = (xdot[2] * V - w * Vdot) / V**2
+    betadot = (xdot[1] * V - v * Vdot) / V**2
+    zdot = casadi.vertcat(alphadot, betadot, xdot[4], xdot[5], xdot[6], xdot[7])
+    return casadi.Function("ball_state", [z, V, p, theta], [zdot], ["z", "V", "p", "theta"],
+                           ["zdot"])
+
+
+def _ball_theta(vehicle: Vehicle, density: float, ball: Sequence[float]) -> np.ndarray:
+    values = np.asarray(ball, dtype=float)
+    if values.shape != (4,):
+        raise ValueError(f"ball = {ball!r}: expected (m_b, x_b, rho_b, h_b)")
+    return np.concatenate([parameter_vector(vehicle, density), values])
+
+
+def ball_state_jacobian(
+    vehicle: Vehicle,
+    ball: Sequence[float],
+    velocity: float,
+    density: float,
+    roll_rate: float,
+    z0: Sequence[float],
+) -> np.ndarray:
+    """Exact Jacobian of :func:`ball_state_function` at ``z0`` (thesis 4-29/4-30 check).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (alone).
+    ball : sequence of 4 floats
+        ``(m_b, x_b, rho_b, h_b)``.
+    velocity, density, roll_rate : float
+        Frozen speed (m/s), density (kg/m³) and roll rate (rad/s).
+    z0 : sequence of 6 floats
+        ``(α, β, q, r, φ_b, φ̇_b)``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The 6×6 matrix ``∂ż/∂z``.
+    """
+    g = ball_state_function()
+    z = casadi.SX.sym("z", 6)
+    par = casadi.SX.sym("par", 2 + g.size1_in(3))
+    jac = casadi.Function(
+        "ball_jacobian", [z, par], [casadi.jacobian(g(z, par[0], par[1], par[2:]), z)]
+    )
+    values = np.concatenate([[velocity, roll_rate], _ball_theta(vehicle, density, ball)])
+    return np.array(jac(np.asarray(z0, float), values))
+
+
+def ball_state_equilibrium(
+    vehicle: Vehicle,
+    ball: Sequence[float],
+    velocity: float,
+    density: float,
+    roll_rate: float,
+    z0: Sequence[float],
+    *,
+    tol: float = 1e-14,
+) -> np.ndarray:
+    """Equilibrium of vehicle + ball at frozen ``V`` and ``p`` (thesis 4-24..4-28, unreduced).
+
+    Newton's method (CasADi ``rootfinder``, exact Jacobian) on
+    :func:`ball_state_function` from the guess ``z0``; which branch of the
+    thesis's two (``N = ±…``) it finds depends on the guess.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (alone).
+    ball : sequence of 4 floats
+        ``(m_b, x_b, rho_b, h_b)``.
+    velocity, density, roll_rate : float
+        Frozen speed (m/s), density (kg/m³) and roll rate (rad/s).
+    z0 : sequence of 6 floats
+        Initial guess ``(α, β, q, r, φ_b, φ̇_b)``.
+    tol : float, optional
+        Residual tolerance.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(α, β, q, r, φ_b, 0)`` at the equilibrium.
+
+    Raises
+    ------
+    RuntimeError
+        If Newton's method does not converge.
+    """
+    g = ball_state_function()
+    z = casadi.SX.sym("z", 6)
+    par = casadi.SX.sym("par", 2 + g.size1_in(3))
+    res = casadi.Function("ball_residual", [z, par], [g(z, par[0], par[1], par[2:])])
+    solver = casadi.rootfinder(
+        "ball_newton", "newton", res, {"abstol": tol, "max_iter": 50, "error_on_fail": True}
+    )
+    values = np.concatenate([[velocity, roll_rate], _ball_theta(vehicle, density, ball)])
+    try:
+        sol = solver(np.asarray(z0, float), values)
+    except RuntimeError as exc:
+        raise RuntimeError(
+            f"ball equilibrium did not converge from z0 = {tuple(z0)}: {exc}"
+        ) from exc
     return np.array(sol).ravel()

@@ -162,6 +162,30 @@ _ENTRIES: tuple[SymbolInfo, ...] = (
     SymbolInfo("eta", r"\eta", "1", "tag: asymmetries"),
     SymbolInfo("sigma", r"\sigma", "1", "tag: small product of inertia Jyz"),
     SymbolInfo("amp", "a", "1", "tag: amplitude of the angular motion"),
+    # --- mass in a circular race (thesis Ch. IV, App. A) -----------------------
+    SymbolInfo("m_b", "m_b", "kg", "ball (point-mass) mass", positive=True),
+    SymbolInfo(
+        "x_b", "x_b", "m", "race station along +X from the vehicle c.g. (thesis x; < 0 aft)"
+    ),
+    SymbolInfo(
+        "rho_b", r"\rho_b", "m", "race radius about the X axis through the vehicle c.g.",
+        positive=True,
+    ),
+    SymbolInfo(
+        "h_b", "h_b", "N*s", "viscous race damping: tangential force -h_b phidot_b on the ball"
+    ),
+    SymbolInfo("phi_b", r"\varphi_b", "rad", "ball angle in the race, from +Y toward +Z"),
+    SymbolInfo("phidot_b", r"\dot\varphi_b", "rad/s", "ball rate relative to the body"),
+    SymbolInfo("phiddot_b", r"\ddot\varphi_b", "rad/s**2", "ball angular acceleration"),
+    SymbolInfo("m_t", "m_t", "kg", "total mass m + m_b (vehicle and ball)", positive=True),
+    SymbolInfo("m_r", r"m_r", "kg", "reduced mass m m_b/(m + m_b) (thesis m)", positive=True),
+    SymbolInfo("Fb_x", "F_b^x", "N", "race force on the ball along X"),
+    SymbolInfo("Fb_n", "F_b^n", "N", "race force on the ball along the race radius n"),
+    SymbolInfo("Fb_t", "F_b^t", "N", "race force on the ball along the race tangent t"),
+    SymbolInfo("F_X", "F_X", "N", "external (aerodynamic) force along X"),
+    SymbolInfo("F_Y", "F_Y", "N", "external (aerodynamic) force along Y"),
+    SymbolInfo("F_Z", "F_Z", "N", "external (aerodynamic) force along Z"),
+    SymbolInfo("tau", r"\tau", "1", "tag: lateral inertia m_r rho_b^2 of a ball in the race"),
 )
 
 GLOSSARY: dict[str, SymbolInfo] = {e.name: e for e in _ENTRIES}

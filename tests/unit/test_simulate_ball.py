@@ -1,0 +1,102 @@
+"""The simulator with a mass in a circular race (thesis Ch. IV): inputs and basic physics."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import symrv
+from symrv.simulate import Ball, InitialState, six_dof
+
+
+@pytest.fixture(scope="module")
+def body():
+    """RVRTV with a small c.g. offset and trim moment, so that it trims at a small angle."""
+    return symrv.load_vehicle("rvrtv").replace(z_cg=0.0013, aero__Cm0=0.001)
+
+
+FROZEN = InitialState(altitude=30000.0, velocity=5000.0, p=15.0)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "words"),
+    [
+        ({"mass": 40.0}, "Ball.mass = 40.0: expected less than the vehicle mass"),
+        ({"radius": 0.5}, "the race lies outside the body (body radius 0.1905"),
+        ({"radius": 0.15, "body_radius": 0.1}, "outside the body (body radius 0.1 m)"),
+        ({"damping": -1.0}, "Ball.damping = -1.0: expected a damping ≥ 0"),
+        ({"mass": 0.0}, "Ball.mass = 0.0: expected a mass > 0"),
+        ({"phi": float("nan")}, "Ball.phi = nan"),
+    ],
+)
+def test_bad_balls_are_refused_before_integrating(body, kwargs, words):
+    spec = dict(mass=0.3, station=-0.1, radius=0.1, damping=0.05)
+    spec.update(kwargs)
+    with pytest.raises(ValueError) as info:
+        six_dof(body, FROZEN, 1.0, mode="frozen", ball=Ball(**spec))
+    assert words in str(info.value)
+
+
+def test_ball_needs_a_gravity_free_mode(body):
+    with pytest.raises(ValueError, match="expected 'straight' or 'frozen'"):
+        six_dof(body, FROZEN, 1.0, ball=Ball(mass=0.3, station=-0.1, radius=0.1, damping=0.05))
+
+
+def test_a_vanishing_ball_leaves_the_motion_unchanged(body):
+    init = InitialState(altitude=30000.0, velocity=5000.0, alpha=0.02, p=15.0, q=0.2)
+    kw = dict(mode="frozen", rtol=1e-12, atol=1e-12, n_out=101)
+    plain = six_dof(body, init, 2.0, **kw)
+    # an undamped ball: its own motion does not depend on its mass, which is not stiff
+    light = six_dof(body, init, 2.0, ball=Ball(mass=1e-9, station=-0.1, radius=0.1,
+                                               damping=0.0, phi=1.0), **kw)
+    for name in ("alpha", "beta", "q", "r"):
+        np.testing.assert_allclose(light.states[name], plain.states[name], atol=1e-9)
+    assert light.state_names[-2:] == ("phi_b", "phidot_b")
+
+
+def test_the_ball_settles_along_the_trim_direction(body):
+    """Thesis Eq. 4-24: at a ball equilibrium tan φ = α/β (the ball along the total angle
+    of attack, or opposite to it), the trim asymmetry's own direction being arbitrary."""
+    ball = Ball(mass=0.01 * body.mass, station=-0.1, radius=0.1, damping=0.05, phi=0.3)
+    tr = six_dof(body, FROZEN, 30.0, mode="frozen", ball=ball, n_out=601)
+    s = tr.states
+    tail = tr.t > 25.0
+    assert np.ptp(s["phi_b"][tail]) < 1e-3  # settled
+    assert np.max(np.abs(s["phidot_b"][tail])) < 1e-3
+    phi = s["phi_b"][-1]
+    direction = math.atan2(s["alpha"][-1], s["beta"][-1])
+    miss = (phi - direction + math.pi / 2) % math.pi - math.pi / 2  # along or opposite
+    assert abs(miss) < math.radians(1.0)
+
+
+def test_settling_point_is_the_stable_equilibrium_and_the_other_branch_is_left(body):
+    """Two paths: Newton on the frozen two-body equations (and their Jacobian's eigenvalues)
+    against the integration: the ball settles on the stable equilibrium and leaves the
+    branch 180° away, which the Jacobian calls unstable."""
+    from symrv.atmosphere import density
+    from symrv.numeric.models import ball_state_equilibrium, ball_state_jacobian
+
+    ball = Ball(mass=0.01 * body.mass, station=-0.1, radius=0.1, damping=0.05, phi=0.3)
+    rho = float(density(FROZEN.altitude, "us1976"))
+    args = (body, ball.parameters(), FROZEN.velocity, rho, FROZEN.p)
+    tr = six_dof(body, FROZEN, 40.0, mode="frozen", ball=ball, n_out=801, rtol=1e-12,
+                 atol=1e-12)
+    names = ("alpha", "beta", "q", "r", "phi_b", "phidot_b")
+    settled = np.array([tr.states[k][-1] for k in names])
+    stable = ball_state_equilibrium(*args, settled)
+    np.testing.assert_allclose(settled[:4], stable[:4], rtol=1e-3, atol=1e-9)  # slow tail
+    assert settled[4] == pytest.approx(stable[4], abs=1e-5)
+    assert np.max(np.linalg.eigvals(ball_state_jacobian(*args, stable)).real) < 0
+
+    other = ball_state_equilibrium(*args, settled + np.array([0, 0, 0, 0, math.pi, 0]))
+    assert (other[4] - stable[4]) % (2 * math.pi) == pytest.approx(math.pi, abs=0.05)
+    assert np.max(np.linalg.eigvals(ball_state_jacobian(*args, other)).real) > 0
+    start = InitialState(altitude=FROZEN.altitude, velocity=FROZEN.velocity, p=FROZEN.p,
+                         alpha=other[0], beta=other[1], q=other[2], r=other[3])
+    nudged = Ball(mass=ball.mass, station=ball.station, radius=ball.radius,
+                  damping=ball.damping, phi=other[4] + 1e-3)
+    left = six_dof(body, start, 40.0, mode="frozen", ball=nudged, n_out=801)
+    final = left.states["phi_b"][-1]
+    assert (final - stable[4] + math.pi) % (2 * math.pi) - math.pi == pytest.approx(0, abs=1e-3)
