@@ -29,6 +29,10 @@ Trajectory modes (``mode=``)
 In the angle modes ``u = V (1 − α² − β²)^½``, ``v = Vβ``, ``w = Vα``
 exactly, as in the seeds (``α = w/V``, ``β = v/V``).
 
+A :class:`Ball` (a mass in a circular race, thesis Ch. IV) adds its angle
+and rate to the ``"straight"`` and ``"frozen"`` states; the equations are
+then the exact two-body ones of :mod:`symrv.symbolic.two_body`.
+
 Integration runs in chunks of output intervals on one compiled,
 time-scaled integrator (``dx/ds = T f(x, t₀ + sT)``), so that events can be
 checked between chunks and located by a secant search, and so that an
