@@ -35,6 +35,10 @@ stated total order in the tags and finally sets every tag to one.
     Small structural coupling ``Jyz`` (seed 004 keeps it to first order).
 ``amp``
     Amplitude of the angular motion (alpha, beta and their rates).
+``tau``
+    Lateral inertia ``m_r rho_b^2`` of a ball in a race (thesis Ch. IV):
+    the ``I_yz`` and ``I_Y ≠ I_Z`` terms behind the thesis's ``alpha_c``,
+    ``beta_c`` corrections.
 """
 
 from __future__ import annotations
