@@ -216,10 +216,7 @@ def angle_state_jacobian(
     V, p = casadi.SX.sym("V"), casadi.SX.sym("p")
     theta = casadi.SX.sym("theta", g.size1_in(3))
     jac = casadi.Function(
-        "angle_state_jacobian",
-    "ball_state_equilibrium",
-    "ball_state_function",
-    "ball_state_jacobian", [z, V, p, theta], [casadi.jacobian(g(z, V, p, theta), z)]
+        "angle_state_jacobian", [z, V, p, theta], [casadi.jacobian(g(z, V, p, theta), z)]
     )
     return np.array(
         jac(np.asarray(z0, float), velocity, roll_rate, parameter_vector(vehicle, density))

@@ -370,7 +370,8 @@ def two_body_equations() -> TwoBody:
     the ball's equation, and Euler's equations with the rank-one inertia
     update inverted by Sherman–Morrison.  For ``m_b = 0`` (and ``h_b = 0``)
     the first six rows are :func:`symrv.symbolic.six_dof.six_dof`'s and the
-    last is the kinematic tangential acceleration of a massless bead.
+    last is the kinematic tangential acceleration of a massless bead; with
+    race damping the ball needs ``m_b > 0`` (``φ̈_b`` carries ``h_b/m_r``).
 
     Returns
     -------
