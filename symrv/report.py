@@ -31,6 +31,7 @@ DERIVATIONS: tuple[str, ...] = (
     "derivations.seed001_trim",
     "derivations.seed000_roll",
     "derivations.simulator_checks",
+    "derivations.thesis_ball",
 )
 
 

@@ -1,0 +1,151 @@
+"""Figures of the variable-asymmetry analysis (thesis Ch. VI, Figs. 5–6).
+
+Like :mod:`symrv.plotting`, every function takes computed data and returns a
+:class:`matplotlib.figure.Figure`; write it with :func:`symrv.plotting.save`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+__all__ = ["plot_equilibrium_ratios", "plot_stability_regions"]
+
+_COLOURS = ("C0", "C1", "C2", "C3", "C4", "C5", "C6")
+
+
+def plot_equilibrium_ratios(
+    lam: np.ndarray,
+    curves: Mapping[str, tuple[np.ndarray, np.ndarray]],
+    *,
+    endpoints: Mapping[str, tuple[np.ndarray, np.ndarray, np.ndarray]] | None = None,
+    points: Sequence[tuple[float, float, float, str, bool]] = (),
+    title: str = "",
+    ratio_limit: float | None = None,
+) -> Any:
+    """Amplitude ratio and phase shift of the ball equilibrium against ``λ`` (thesis Figs. 5–6).
+
+    Parameters
+    ----------
+    lam : numpy.ndarray
+        Roll-rate ratio (abscissa).
+    curves : mapping
+        Label → ``(θ_eq/θ_T, φ_T − φ_eq in deg)``, NaN where no equilibrium.
+    endpoints : mapping, optional
+        Label (of ``curves``) → ``(λ, ratio, phase)`` of the end points of the
+        real-``N`` regions, drawn as asterisks.
+    points : sequence of (λ, ratio, phase, label, filled)
+        Simulated or numerically solved equilibria; ``filled`` False for an
+        unstable one (open marker).
+    title : str, optional
+        Figure title.
+    ratio_limit : float, optional
+        Upper limit of the ratio axis.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two stacked panels.
+    """
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6.4, 6.6), dpi=120)
+    ax1, ax2 = fig.subplots(2, 1, sharex=True)
+    for k, (label, (ratio, phase)) in enumerate(curves.items()):
+        colour = _COLOURS[k % len(_COLOURS)]
+        ax1.plot(lam, ratio, "-", color=colour, lw=1.1, label=label)
+        ax2.plot(lam, phase, "-", color=colour, lw=1.1, label=label)
+        if endpoints and label in endpoints:
+            el, er, ep = endpoints[label]
+            ax1.plot(el, er, "*", color=colour, ms=9, mec="k", mew=0.4)
+            ax2.plot(el, ep, "*", color=colour, ms=9, mec="k", mew=0.4)
+    seen: set[str] = set()
+    markers = ("o", "s", "^", "D", "v", "P", "X", "h", "<", ">")
+    marker_of: dict[str, str] = {}
+    for lam_p, ratio_p, phase_p, label, filled in points:
+        marker = marker_of.setdefault(label, markers[len(marker_of) % len(markers)])
+        face = "k" if filled else "none"
+        kw = {"label": label} if label not in seen else {}
+        seen.add(label)
+        ax1.plot([lam_p], [ratio_p], marker, mfc=face, mec="k", ms=6, ls="none", **kw)
+        ax2.plot([lam_p], [phase_p], marker, mfc=face, mec="k", ms=6, ls="none")
+    ax1.set_ylabel("θ_eq / θ_T")
+    if ratio_limit is not None:
+        ax1.set_ylim(0.0, ratio_limit)
+    ax2.set_ylabel("φ_T − φ_eq, deg")
+    ax2.set_xlabel("λ = p / p_cr")
+    ax2.set_ylim(-180.0, 180.0)
+    ax2.set_yticks(np.arange(-180, 181, 60))
+    for ax in (ax1, ax2):
+        ax.axvline(1.0, color="0.5", lw=0.6, ls="--")
+        ax.grid(True, lw=0.3)
+    ax1.legend(fontsize=7, loc="upper right", ncol=2)
+    if title:
+        ax1.set_title(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def plot_stability_regions(
+    lam: np.ndarray,
+    y: np.ndarray,
+    necessary: np.ndarray,
+    stable: np.ndarray,
+    *,
+    ylabel: str,
+    title: str = "",
+    checks: Sequence[tuple[float, float, bool]] = (),
+) -> Any:
+    """Map of the ``N > 0`` ball equilibrium: 4-31 against the full polynomial (thesis Ch. VI).
+
+    Parameters
+    ----------
+    lam : numpy.ndarray
+        Roll-rate ratio axis.
+    y : numpy.ndarray
+        Second axis (e.g. dynamic pressure).
+    necessary, stable : numpy.ndarray
+        Boolean grids of shape ``(len(y), len(lam))``: the necessary
+        condition ``−KN > 0`` and the full polynomial's Routh verdict; NaN
+        (as False in both) where ``N`` is imaginary.
+    ylabel : str
+        Label of the second axis.
+    title : str, optional
+        Figure title.
+    checks : sequence of (λ, y, stable)
+        Eigenvalues of the unreduced equations at single points (filled:
+        stable, open: unstable).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
+    from matplotlib.colors import ListedColormap
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Patch
+
+    fig = Figure(figsize=(6.4, 4.4), dpi=120)
+    ax = fig.add_subplot(1, 1, 1)
+    code = np.zeros(necessary.shape)
+    code[necessary & stable] = 2.0
+    code[necessary & ~stable] = 1.0
+    cmap = ListedColormap(["#dddddd", "#f4a582", "#92c5de"])
+    ax.pcolormesh(lam, y, code, cmap=cmap, vmin=-0.5, vmax=2.5, shading="nearest")
+    for lam_p, y_p, ok in checks:
+        ax.plot([lam_p], [y_p], "o", mfc="k" if ok else "none", mec="k", ms=6)
+    ax.axvline(1.0, color="k", lw=0.6, ls="--")
+    handles = [
+        Patch(color="#92c5de", label="4-31 holds, full polynomial stable"),
+        Patch(color="#f4a582", label="4-31 holds, full polynomial unstable"),
+        Patch(color="#dddddd", label="no equilibrium (N imaginary)"),
+    ]
+    ax.legend(handles=handles, fontsize=7, loc="upper right")
+    ax.set_xlabel("λ = p / p_cr")
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    return fig
