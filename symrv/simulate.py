@@ -769,7 +769,7 @@ class _Stepper:
 def _locate(stepper: _Stepper, g: Callable[[np.ndarray], float], x0: np.ndarray,
             theta: np.ndarray, t0: float, dt: float) -> tuple[float, np.ndarray]:
     """Time in ``(t0, t0 + dt]`` where ``g`` crosses zero (Illinois secant)."""
-    a, ga, xa = 0.0, g(x0), x0
+    a, ga = 0.0, g(x0)
     b = dt
     xb = stepper.run(x0, theta, t0, dt, 1)[0]
     gb = g(xb)
@@ -781,7 +781,7 @@ def _locate(stepper: _Stepper, g: Callable[[np.ndarray], float], x0: np.ndarray,
         xc = stepper.run(x0, theta, t0, c, 1)[0]
         gc = g(xc)
         if gc * gb < 0:
-            a, ga, xa = b, gb, xb
+            a, ga = b, gb
             side = 0
         else:
             ga = ga / 2 if side == 1 else ga
@@ -789,7 +789,6 @@ def _locate(stepper: _Stepper, g: Callable[[np.ndarray], float], x0: np.ndarray,
         b, gb, xb = c, gc, xc
         if abs(gb) < 1e-12 * (1 + abs(ga)) or abs(b - a) < 1e-12 * (1 + abs(t0)):
             break
-    del xa
     return t0 + b, xb
 
 
