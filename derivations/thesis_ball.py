@@ -279,14 +279,17 @@ def fig56(ctx: ReportContext) -> str:
         good_above = [f"run {r['run']} (λ = {r['lam']}, μ = {r['mu']})" for r in rows
                       if r.get("exact_stable") and r["lam"] > 1]
         missing = [f"run {r['run']} (μ = {r['mu']})" for r in rows if r.get("altitude") is None]
-        agree = all(r["reduced"].stable == r["exact_stable"] for r in rows
-                    if r.get("exact_stable") is not None)
+        disagree = [f"run {r['run']} (λ = {r['lam']}, μ = {r['mu']}: reduced "
+                    f"{'stable' if r['reduced'].stable else 'unstable'}, max Re "
+                    f"{r['reduced'].roots.real.max():.2f}/s)" for r in rows
+                    if r.get("exact_stable") is not None
+                    and r["reduced"].stable != r["exact_stable"]]
         lines += [
             "",
             "Unstable in the unreduced equations: " + (", ".join(bad) if bad else "none")
-            + (" (the derived polynomial gives the same verdict at every point)." if agree else
-               " (the derived polynomial's verdict differs at some point).")
-            + " Stable above resonance: "
+            + ". The derived polynomial's verdict differs from the unreduced one at: "
+            + (", ".join(disagree) if disagree else "no point") + "."
+            + " Stable above resonance (unreduced): "
             + (", ".join(good_above) if good_above else "none") + "."
             + (" μ not reached on the entry (the system's μ at sea level is "
                f"{sea_level_mu(ratio):.3f}): " + ", ".join(missing) + "." if missing else ""),
@@ -298,11 +301,14 @@ def fig56(ctx: ReportContext) -> str:
         "its trajectory simulations, where the ball sat at an equilibrium; here each point is "
         "the unreduced equilibrium (Newton from the reduced N > 0 branch) and the end of a 30 s "
         "frozen simulation from it with the ball displaced by 0.05 rad. Points where the "
-        "unreduced equilibrium is unstable are open markers. The thesis's simulations held the "
-        "ball at the low-μ points above resonance; for this reading of its vehicle (catalogue "
-        "inertia, C_lp = C_Mpθ = 0) those positions are unstable in the unreduced equations "
-        "as well as in the derived polynomial (a disagreement with the thesis's data that the "
-        "unpublished vehicle data may explain; see also Run 9).",
+        "unreduced equilibrium is unstable are open markers. Two disagreements: (i) the "
+        "thesis's simulations held the ball at the low-μ points above resonance (Runs 1, 4, "
+        "6, 7, μ ≤ 0.1); for this reading of its vehicle (catalogue inertia, C_lp = C_Mpθ = "
+        "0) those positions are unstable in the unreduced equations and in the derived "
+        "polynomial alike — the unpublished vehicle data may explain it; (ii) at Run 3's "
+        "high-μ points above resonance the unreduced equations and the simulation hold the "
+        "ball, as the thesis's did, but the derived polynomial calls them unstable: the "
+        "quasi-steady truncation of the coupling (next sections) is too pessimistic there.",
         "",
     ]
     return "\n".join(lines)
@@ -580,9 +586,11 @@ def polynomial_section() -> str:
         "coupling of ball and body is quasi-steady: 4-22 drops q̇, ṙ and takes q ≅ βp, "
         "r ≅ αp, and 4-15's G_Pb is the stationary ball's, so the ball's inertial and "
         "Coriolis reactions are those of s = 0. Both are O(m_r x ρ/I) and O(m_r x²/I): the "
-        "residual falls with the ball mass and the race station (below), and the verdicts of "
+        "residual falls with the ball mass and the race station (below). The verdicts of "
         "the reduced polynomial and the unreduced equations agree at every λ of the Run 9 "
-        "table; the static limits agree exactly (−KN|F|², derived).",
+        "table and at every point below resonance in these tables; above resonance at high "
+        "μ (Run 3 of Fig. 5) the reduced polynomial is unstable where the unreduced equations are "
+        "stable. The static limits agree exactly (−KN|F|², derived).",
         "",
         "Residual against ball mass and station (Run 9 asymmetry, h = 0.3 lb·s, Q = 7000 "
         "lb/ft², λ = 0.5, N > 0 branch; max relative root error):",

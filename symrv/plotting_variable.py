@@ -37,8 +37,8 @@ def plot_equilibrium_ratios(
         Label (of ``curves``) → ``(λ, ratio, phase)`` of the end points of the
         real-``N`` regions, drawn as asterisks.
     points : sequence of (λ, ratio, phase, label, filled)
-        Simulated or numerically solved equilibria; ``filled`` False for an
-        unstable one (open marker).
+        Simulated or numerically solved equilibria: filled circles, or open
+        squares for ``filled`` False (an unstable one).
     title : str, optional
         Figure title.
     ratio_limit : float, optional
@@ -62,11 +62,8 @@ def plot_equilibrium_ratios(
             ax1.plot(el, er, "*", color=colour, ms=9, mec="k", mew=0.4)
             ax2.plot(el, ep, "*", color=colour, ms=9, mec="k", mew=0.4)
     seen: set[str] = set()
-    markers = ("o", "s", "^", "D", "v", "P", "X", "h", "<", ">")
-    marker_of: dict[str, str] = {}
     for lam_p, ratio_p, phase_p, label, filled in points:
-        marker = marker_of.setdefault(label, markers[len(marker_of) % len(markers)])
-        face = "k" if filled else "none"
+        marker, face = ("o", "k") if filled else ("s", "none")
         kw = {"label": label} if label not in seen else {}
         seen.add(label)
         ax1.plot([lam_p], [ratio_p], marker, mfc=face, mec="k", ms=6, ls="none", **kw)

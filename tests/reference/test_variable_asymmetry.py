@@ -74,6 +74,9 @@ def test_equilibria_are_the_printed_4_27_4_28(y):
         assert symbolic_difference(b["beta"], bp) == 0
         assert symbolic_difference(b["alpha"], ap) == 0
         assert symbolic_difference(b["theta_p"], tp) == 0
+        # φ_eq (4-24 with 4-27/4-28): cos φ_eq = β_eq/θ', sin φ_eq = α_eq/θ'
+        assert symbolic_difference(b["cos"], bp / tp) == 0
+        assert symbolic_difference(b["sin"], ap / tp) == 0
         assert symbolic_difference(b["N"] ** 2, P.ball_N_squared(
             y["beta_T"], y["alpha_T"], y["H"], y["lam"], y["mu"])) == 0
     assert symbolic_difference(sol.N_squared, P.ball_N_squared(
