@@ -95,6 +95,7 @@ from typing import Any
 import numpy as np
 
 from symrv.config import (
+    _MASS_FIELDS,
     ConfigError,
     _table,
     _unknown,
@@ -123,17 +124,7 @@ DISTRIBUTIONS: dict[str, tuple[str, ...]] = {
 }
 
 _CONSTANT_COEFFICIENTS = ("CA", "Cl0", "Cm0", "Cn0", "CY0", "CZ0")
-_VEHICLE_KINDS: dict[str, str] = {
-    "mass": "mass",
-    "Ix": "inertia",
-    "Iy": "inertia",
-    "Iz": "inertia",
-    "Jxy": "inertia",
-    "Jxz": "inertia",
-    "Jyz": "inertia",
-    "y_cg": "length",
-    "z_cg": "length",
-}
+_VEHICLE_KINDS: dict[str, str] = dict(_MASS_FIELDS)  # the vehicle file's mass properties
 _AERO_KINDS: dict[str, str] = {
     name: ("coefficient" if name in _CONSTANT_COEFFICIENTS else "per_radian")
     for name in Aero.field_names()
