@@ -207,6 +207,28 @@ TABLE2 = {
     10: ((0.40,), (0.18,), -0.001, 0.0, 0.03, 0.3),
 }
 
+#: Table II runs without plotted equilibrium points (Figs. 7–9): run → (C_mo, C_no,
+#: m_b/m_v, h); runs 12 and 13 carry the resident asymmetry only (no ball).
+TABLE2_HISTORY_ONLY = {
+    11: (0.001, 0.0, 0.01, 1.0),
+    12: (0.0, -0.001, 0.0, None),
+    13: (0.001, 0.0, 0.0, None),
+}
+
+#: Ch. VI on Figs. 7–9, statements the histories are checked against.
+#: Run 4 (h = 0.3): λ falls to 1.03 and is held ("in equilibrium ... persists with a
+#: slow increase in λ"); beyond λ = 1.4 no ball equilibrium exists and "the ball will
+#: drive the roll ratio down" (t ≈ 24 s on Runs 4 and 11).
+RUN4_LOCK_LAMBDA = 1.03
+RUN4_RUNNING_LAMBDA = 1.4
+RUN4_SPIN_DOWN_TIME = 24.0
+#: Runs 7/8: "possible equilibrium conditions end at λ = 1.1"; Run 7 (h = 3.0): "its
+#: roll rate goes negative", then an equilibrium at λ = −0.3; Run 8 (h = 0.9): ball
+#: equilibrium at λ = 0.81 at t = 9 s, lost at t = 10.5 s, re-established at 12.5 s,
+#: "repeated throughout the remainder of the trajectory".
+RUN7_NEGATIVE_LAMBDA = -0.3
+RUN8_LOCK = (0.81, 9.0)
+
 # ---------------------------------------------------------------------------
 # Reading of the example data (assumptions; every one is stated in the report)
 # ---------------------------------------------------------------------------

@@ -954,6 +954,83 @@ def errata(ctx: ReportContext) -> None:
     ))
 
 
+def two_body_errata(ctx: ReportContext) -> None:
+    """Errata of the two-body reductions (Ch. IV), recomputed from symrv.symbolic.two_body."""
+    from derivations import paper_forms_ball as PB
+    from symrv.symbolic import two_body as T
+    from symrv.symbolic.symbols import SYM as S
+
+    def diff(a, b):
+        return sp.factor(sp.simplify(sp.expand(a - b)))
+
+    body = T.moment_equations().body
+    printed = PB.thesis_moments_body(tangential_sign=+1)
+    d_y, d_z = diff(body[1], printed[1]), diff(body[2], printed[2])
+    ctx.add_erratum(Erratum(
+        key="thesis-4-6-4-7-tangential",
+        source="thesis Eqs. 4-6/4-7 (moments about the vehicle c.g., body axes)",
+        printed="… + x F_b^t cos φ (4-6), … + x F_b^t sin φ (4-7)",
+        derived="… − x F_b^t cos φ, … − x F_b^t sin φ (s × t = ρ e_x − x n); 4-9 as printed "
+                "(M^n = … − x F_b^t) is right",
+        evidence=(f"M_0 = Iω̇ + ω×Iω + s×F_b derived (two_body.moment_equations): derived − "
+                  f"printed = {d_y} (Y), {d_z} (Z); the derived form holds on the full "
+                  "two-body solution, the printed one misses by > 1e-2 (tests/reference/"
+                  "test_two_body.py)."),
+    ))
+    force = T.ball_force().per_reduced_mass
+    d_f = diff(force[1], PB.thesis_ball_force(printed_qdot_sign=True)[1])
+    ctx.add_erratum(Erratum(
+        key="thesis-4-12-qdot",
+        source="thesis Eq. 4-12 (ball force, normal component)",
+        printed="x(ṙ cos φ + q̇ sin φ)",
+        derived="x(ṙ cos φ − q̇ sin φ) (as EQUATIONS.md recomputes)",
+        evidence=f"two_body.ball_force: derived − printed = {d_f}.",
+    ))
+    red = T.mass_substitutions()
+    d_t = diff(sp.sympify(T.tangential_equation()).xreplace(red), PB.thesis_tangential())
+    ctx.add_erratum(Erratum(
+        key="thesis-4-21-masses",
+        source="thesis Eq. 4-21 (tangential equation of the ball)",
+        printed="… + hφ̇/m_b … F^t/m_t",
+        derived="hφ̇/m_r with the reduced mass m_r = m_b m_v/m_t, and F^t/m_v: the vehicle is "
+                "accelerated by F^t and pushed back by the race friction",
+        evidence=(f"two_body.tangential_equation: derived − printed = {d_t}, O(m_b/m_v); the "
+                  "derived form is exact on the full two-body solution (1e-11), the printed "
+                  "one misses by > 1e-2 of its terms (tests/reference/test_two_body.py)."),
+    ))
+    b = T.near_steady_ball_equation()
+    d_K = diff(b.K, PB.thesis_K())
+    damping = sp.simplify(sp.sympify(b.damping).xreplace(red))
+    d_R = diff(b.R_22.xreplace({S.m: S.m + S.m_b}) + sp.expand(b.R_M - b.R_22),
+               PB.thesis_R_M(printed_signs=True))
+    ctx.add_erratum(Erratum(
+        key="thesis-4-22-4-23-K-RM-damping",
+        source="thesis Eqs. 4-22/4-23 (near-steady ball equation: K, R_M, damping)",
+        printed="K = x p² − C_Nθ QS/m_t; R_M ∋ ρ[δZ(C_Nθ β + C_yo) − δY(C_Nθ α + C_zo)]/I'_x; "
+                "damping h/m_b",
+        derived=(f"K with the vehicle mass m_v (derived − printed = {d_K}); R_M with −C_yo, "
+                 "−C_zo (the signs of the thesis's own 2-10, 2-21 corrected and 3-2); damping "
+                 f"{damping} = h(1/m_r + ρ²/I_x): the race friction also rolls the vehicle "
+                 "(4-20) and feeds back through ρṗ"),
+        evidence=("two_body.near_steady_ball_equation from the exact tangential equation with "
+                  "q ≅ βp, r ≅ αp, q̇ = ṙ = 0 (the dropped terms are listed by the reduction); "
+                  f"R_M derived − printed (the derived m_v written m_t, as printed) = {d_R}."),
+    ))
+    ctx.add_erratum(Erratum(
+        key="thesis-4-16-4-17-trim",
+        source="thesis Eqs. 4-16/4-17 (trim with a stationary ball: α_c and force asymmetries)",
+        printed="α_c with (−ACD − D²); no C_yo, C_zo terms",
+        derived="α_c with (−ACD − BD²); the system c.g. lies (m_b/m_t) x ahead of the "
+                "vehicle's, so C_yo, C_zo enter as C_mo + (m_b/m_t) x C_zo/d, C_no − (m_b/m_t) "
+                "x C_yo/d",
+        evidence=("two_body.stationary_ball_trim (Cramer's rule on the stationary-ball pitch/yaw "
+                  "equations derived from the two-body model) against the forms at 200 seeded "
+                  "random points: ≤ 1e-10 with the corrections, > 1e-3 with the printed α_c "
+                  "(tests/reference/test_two_body.py::test_stationary_trim_corrections_alpha_c_"
+                  "beta_c, ::test_stationary_trim_axial_shift_transfers_the_force_asymmetry)."),
+    ))
+
+
 def flap_errors() -> tuple[float, float]:
     """(corrected, printed): 0 if derived − corrected simplifies to 0; printed relative miss."""
     from derivations.compare import max_relative_difference, symbolic_difference
@@ -1043,3 +1120,4 @@ def run(ctx: ReportContext) -> None:
                        "derived-vs-printed checks, μ limits at λ = 2.5, Table II points, Run 9, "
                        "polynomial vs unreduced eigenvalues, settling and running ball"))
     errata(ctx)
+    two_body_errata(ctx)

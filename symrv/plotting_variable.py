@@ -1,4 +1,4 @@
-"""Figures of the variable-asymmetry analysis (thesis Ch. VI, Figs. 5–6).
+"""Figures of the variable-asymmetry analysis (thesis Ch. VI, Figs. 5–9).
 
 Like :mod:`symrv.plotting`, every function takes computed data and returns a
 :class:`matplotlib.figure.Figure`; write it with :func:`symrv.plotting.save`.
@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["plot_equilibrium_ratios", "plot_stability_regions"]
+__all__ = ["plot_equilibrium_ratios", "plot_roll_histories", "plot_stability_regions"]
 
 _COLOURS = ("C0", "C1", "C2", "C3", "C4", "C5", "C6")
 
@@ -142,6 +142,55 @@ def plot_stability_regions(
     ax.legend(handles=handles, fontsize=7, loc="upper right")
     ax.set_xlabel("λ = p / p_cr")
     ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def plot_roll_histories(
+    histories: Mapping[str, tuple[np.ndarray, np.ndarray]],
+    *,
+    ylabel: str,
+    extra: Mapping[str, tuple[np.ndarray, np.ndarray]] | None = None,
+    title: str = "",
+    hlines: Sequence[float] = (),
+) -> Any:
+    """Roll rate or roll-rate ratio of several runs against time (thesis Figs. 7–9).
+
+    Parameters
+    ----------
+    histories : mapping
+        Label → ``(t, y)`` of each run (solid lines).
+    ylabel : str
+        Label of the ordinate.
+    extra : mapping, optional
+        Label → ``(t, y)`` of reference curves (dashed black), e.g. ``p_cr`` or ``|μ|``.
+    title : str, optional
+        Figure title.
+    hlines : sequence of float, optional
+        Ordinates of thin reference lines (e.g. ``λ = ±1``).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6.4, 4.4), dpi=120)
+    ax = fig.add_subplot(1, 1, 1)
+    for k, (label, (t, y)) in enumerate(histories.items()):
+        ax.plot(t, y, color=_COLOURS[k % len(_COLOURS)], lw=1.0, label=label)
+    styles = ("--", ":", "-.")
+    for k, (label, (t, y)) in enumerate((extra or {}).items()):
+        ax.plot(t, y, color="k", lw=0.9, ls=styles[k % len(styles)], label=label)
+    for y0 in hlines:
+        ax.axhline(y0, color="0.5", lw=0.5)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel(ylabel)
+    ax.grid(True, lw=0.3)
+    ax.legend(fontsize=7, loc="best")
     if title:
         ax.set_title(title, fontsize=10)
     fig.tight_layout()

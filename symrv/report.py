@@ -32,6 +32,7 @@ DERIVATIONS: tuple[str, ...] = (
     "derivations.seed000_roll",
     "derivations.simulator_checks",
     "derivations.thesis_ball",
+    "derivations.thesis_histories",
 )
 
 
