@@ -129,14 +129,14 @@ def exact_equilibrium(vehicle, ball, cond, eq):
     return z, ev
 
 
-def simulate_settle(vehicle, ball, cond, altitude, z0, t_end=30.0, kick=0.05):
+def simulate_settle(vehicle, ball, cond, altitude, z0, t_end=30.0, kick=0.05, hold_roll=False):
     """Frozen-mode simulation from z0 with the ball displaced by ``kick`` rad."""
     b = Ball(mass=ball.mass, station=ball.station, radius=ball.radius, damping=ball.damping,
              phi=float(z0[4]) + kick)
     init = InitialState(altitude=altitude, velocity=cond.velocity, p=cond.roll_rate,
                         alpha=float(z0[0]), beta=float(z0[1]), q=float(z0[2]), r=float(z0[3]))
     tr = six_dof(vehicle, init, t_end, mode="frozen", ball=b, atmosphere=float(cond.density),
-                 n_out=301)
+                 n_out=301, hold_roll=hold_roll)
     s = tr.states
     return {k: float(s[k][-1]) for k in ("alpha", "beta", "q", "r", "phi_b", "phidot_b")}
 
@@ -630,8 +630,10 @@ def settle_case(ratio, Cm0, Cn0, h, q, lam, t_end=30.0):
     out = {"cond": cond, "eqs": eqs, "stable": stable, "unstable": unstable}
     if len(stable) == 1:
         e = stable[0]
-        fin = simulate_settle(v, ball, cond, alt, e.state_guess(cond.roll_rate), t_end, kick=0.3)
-        out["settle"] = fin
+        z0 = e.state_guess(cond.roll_rate)
+        out["settle"] = simulate_settle(v, ball, cond, alt, z0, t_end, kick=0.3)
+        out["settle_held"] = simulate_settle(v, ball, cond, alt, z0, t_end, kick=0.3,
+                                             hold_roll=True)
     if unstable:
         e = unstable[0]
         try:
@@ -652,20 +654,24 @@ def settle_section() -> str:
         "the ball displaced by 1e-3 rad.",
         "",
         "| m_b/m_v | C_mo, C_no | h [lb·s] | Q [lb/ft²] | λ | stable branch | predicted φ, |θ| "
-        "| simulated φ, |θ| | Δφ [deg] | Δ|θ| | unstable branch φ → simulated end φ |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| simulated φ, |θ| | Δφ [deg] | Δ|θ| | roll held: Δφ [deg], Δ|θ| "
+        "| unstable branch φ → simulated end φ |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for case in SETTLE_CASES:
         ratio, Cm0, Cn0, h, q, lam = case
         out = settle_case(*case)
         if not out["stable"] or "settle" not in out:
-            lines.append(f"| {ratio} | {Cm0}, {Cn0} | {h} | {q:.0f} | {lam} | none | | | | | |")
+            lines.append(f"| {ratio} | {Cm0}, {Cn0} | {h} | {q:.0f} | {lam} | none | | | | | | |")
             continue
         e = out["stable"][0]
         fin = out["settle"]
         th = math.hypot(fin["alpha"], fin["beta"])
         dphi = wrap_deg(math.degrees(fin["phi_b"] - e.phi))
         dth = th / abs(e.theta_prime) - 1
+        held = out["settle_held"]
+        dphi_h = wrap_deg(math.degrees(held["phi_b"] - e.phi))
+        dth_h = math.hypot(held["alpha"], held["beta"]) / abs(e.theta_prime) - 1
         left = ""
         if "left" in out:
             u = out["unstable"][0]
@@ -674,13 +680,16 @@ def settle_section() -> str:
             f"| {ratio} | {Cm0}, {Cn0} | {h} | {q:.0f} | {lam} | N{e.branch:+d} | "
             f"{math.degrees(e.phi):.2f}°, {abs(e.theta_prime):.5f} | "
             f"{wrap_deg(math.degrees(fin['phi_b'])):.2f}°, {th:.5f} | {dphi:+.2f} | "
-            f"{100 * dth:+.2f} % | {left} |")
+            f"{100 * dth:+.2f} % | {dphi_h:+.3f}, {100 * dth_h:+.2f} % | {left} |")
     lines += [
         "",
         "The acceptance bounds (position within 2°, trim within 2 %) hold for m_b/m_v = 0.01 "
         "and for the 0.03 ball with C_mo; with C_no (Run 9) the position is 2–3° off: that "
-        "is the ṗ term of 4-23 (ρ_b times the roll acceleration of the resident c.g. offset, "
-        "felt by the ball although p is frozen), which 4-24 drops as a 'slight phase shift'.",
+        "is the ṗ term of 4-23 (ρ_b times the roll acceleration of the resident asymmetry, "
+        "felt by the ball although p is not integrated), which 4-24 drops as a 'slight phase "
+        "shift'. Holding the roll rate by a roll torque (`six_dof(..., hold_roll=True)`: ṗ = 0 "
+        "in every equation, the quasi-steady condition of 4-24) removes it: the 'roll held' "
+        "column.",
         "",
     ]
     return "\n".join(lines)

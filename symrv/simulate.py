@@ -24,7 +24,10 @@ Trajectory modes (``mode=``)
     (seed 000's trajectory runs); angular states ``(α, β, p, q, r)``.
 ``"frozen"``
     Frozen ``V``, ``q'`` and roll rate ``p``; states ``(α, β, q, r)`` —
-    the conditions of the quasi-steady theory.
+    the conditions of the quasi-steady theory: ``ṗ`` from the roll equation
+    still acts on the other rates (products of inertia, a ball), it is only
+    not integrated. With ``hold_roll=True`` a roll torque holds ``p``, so
+    ``ṗ = 0`` in every equation (:func:`symrv.numeric.models.hold_roll`).
 
 In the angle modes ``u = V (1 − α² − β²)^½``, ``v = Vβ``, ``w = Vα``
 exactly, as in the seeds (``α = w/V``, ``β = v/V``).
@@ -456,13 +459,14 @@ def _full_model(earth: str, atmosphere: str) -> _Model:
     return _Model(ode, fn, names, len(eq.parameters))
 
 
-def _angle_rhs(alpha, beta, p, q, r, V, rho, theta6, ball=None):
+def _angle_rhs(alpha, beta, p, q, r, V, rho, theta6, ball=None, held=False):
     """Full rigid-body rates in the angle state at speed ``V`` and density ``rho``.
 
     ``ball = (phi_b, phidot_b, m_b, x_b, rho_b, h_b)`` adds the mass in the race
-    (thesis Ch. IV); the ball's ``(φ̇_b, φ̈_b)`` are then appended.
+    (thesis Ch. IV); the ball's ``(φ̇_b, φ̈_b)`` are then appended.  ``held``
+    holds the roll rate by a roll torque (:func:`symrv.numeric.models.hold_roll`).
     """
-    from symrv.numeric.models import six_dof_function, two_body_function
+    from symrv.numeric.models import hold_roll, six_dof_function, two_body_function
 
     u = V * casadi.sqrt(1 - alpha**2 - beta**2)
     v, w = V * beta, V * alpha
@@ -474,6 +478,8 @@ def _angle_rhs(alpha, beta, p, q, r, V, rho, theta6, ball=None):
         xdot = two_body_function()(
             casadi.vertcat(u, v, w, p, q, r, phi, phidot), casadi.vertcat(th, *ball_params)
         )
+    if held:
+        xdot = hold_roll(xdot, theta6)
     Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
     alphadot = (xdot[2] * V - w * Vdot) / V**2
     betadot = (xdot[1] * V - v * Vdot) / V**2
@@ -523,7 +529,7 @@ def _straight_model(atmosphere: str, ball: bool = False) -> _Model:
 
 
 @lru_cache(maxsize=4)
-def _frozen_model(ball: bool = False) -> _Model:
+def _frozen_model(ball: bool = False, held: bool = False) -> _Model:
     # theta = vehicle parameters with rho (29) + V, p, altitude [+ m_b, x_b, rho_b, h_b]
     nx, nth = (6, 36) if ball else (4, 32)
     x = casadi.SX.sym("x", nx)
@@ -532,7 +538,7 @@ def _frozen_model(ball: bool = False) -> _Model:
     alpha, beta, q, r = (x[i] for i in range(4))
     V, p, h, rho = theta[29], theta[30], theta[31], theta[11]
     extra = (x[4], x[5], *(theta[32 + i] for i in range(4))) if ball else None
-    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta, extra)
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta, extra, held=held)
     xdot = casadi.vertcat(rates[0], rates[1], rates[3], rates[4], *rates[5:])
     ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
     out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta)
@@ -820,6 +826,7 @@ def six_dof(
     velocity_history: Sequence[float] | None = None,
     quaternion_gain: float = 1.0,
     ball: Ball | None = None,
+    hold_roll: bool = False,
     integrator_options: Mapping[str, Any] | None = None,
 ) -> Trajectory:
     """Integrate the full nonlinear rigid-body equations of a vehicle.
@@ -876,6 +883,11 @@ def six_dof(
         A mass in a circular race (thesis Ch. IV): its angle and rate join
         the state (``phi_b``, ``phidot_b``); modes ``"straight"`` (the
         thesis's App. B trajectory) and ``"frozen"``.
+    hold_roll : bool, optional
+        ``"frozen"`` mode only: hold the roll rate by a roll torque, so that
+        ``ṗ = 0`` acts on every equation (the quasi-steady condition of the
+        thesis's Eq. 4-24); needs a positive density. Default: ``ṗ`` from
+        the roll equation acts on the other rates, ``p`` is not integrated.
     integrator_options : mapping, optional
         Extra CasADi integrator options.
 
@@ -938,6 +950,16 @@ def six_dof(
             raise ValueError(f"six_dof: atmosphere = {atmosphere!r}: expected a density ≥ 0 kg/m³")
         atm_key = "constant"
 
+    if not isinstance(hold_roll, bool):
+        raise TypeError(f"six_dof: hold_roll = {hold_roll!r}: expected True or False")
+    if hold_roll and mode != "frozen":
+        raise ValueError(f"six_dof: hold_roll=True with mode = {mode!r}: expected mode 'frozen'")
+    if hold_roll and atm_key == "constant" and rho_value <= 0:
+        raise ValueError(
+            f"six_dof: hold_roll=True with atmosphere = {atmosphere!r}: the holding torque is "
+            "found from the aerodynamic roll response, expected a density > 0 kg/m³"
+        )
+
     if ball is not None:
         if not isinstance(ball, Ball):
             raise TypeError(
@@ -971,7 +993,7 @@ def six_dof(
             from symrv.atmosphere import density
 
             theta6[11] = float(density(initial.altitude, atm_key))
-        model = _frozen_model(with_ball)
+        model = _frozen_model(with_ball, hold_roll)
         theta = np.concatenate([theta6, [initial.velocity, initial.p, initial.altitude],
                                 ball_theta])
         x0 = np.array([initial.alpha, initial.beta, initial.q, initial.r, *ball_x0])

@@ -41,6 +41,7 @@ __all__ = [
     "ball_state_equilibrium",
     "ball_state_function",
     "ball_state_jacobian",
+    "hold_roll",
     "pair_state_matrix",
     "parameter_values",
     "parameter_vector",
@@ -320,6 +321,37 @@ def angle_state_equilibrium(
     except RuntimeError as exc:
         raise RuntimeError(f"6-DOF trim did not converge from z0 = {tuple(z0)}: {exc}") from exc
     return np.array(sol).ravel()
+
+
+#: Position of ``Cl0`` in :func:`~symrv.symbolic.six_dof.parameter_symbols`.
+_CL0 = 24
+
+
+def hold_roll(xdot: casadi.SX, theta: casadi.SX) -> casadi.SX:
+    """The rates with the roll rate held by a roll torque (frozen ``p``, thesis Eq. 4-24).
+
+    A roll torque ``M_c`` holding ``ṗ = 0`` enters every acceleration linearly,
+    as the constant roll moment ``Cl0 q S d`` does: the response to it is
+    ``∂ẋ/∂Cl0`` (exact, the rates are affine in the applied moments), and
+    ``ẋ_held = ẋ − (∂ẋ/∂Cl0) ṗ/(∂ṗ/∂Cl0)``.  This is the quasi-steady
+    condition of the reduced theories (constant ``p``), under which the ball
+    and the products of inertia feel no roll acceleration.
+
+    Parameters
+    ----------
+    xdot : casadi.SX
+        Rates of the state ``(u, v, w, p, q, r, …)``, free roll.
+    theta : casadi.SX
+        The symbolic parameter vector they depend on (``Cl0`` at index 24);
+        the dynamic pressure must be positive.
+
+    Returns
+    -------
+    casadi.SX
+        The rates with ``ṗ = 0``.
+    """
+    response = casadi.jacobian(xdot, theta[_CL0])
+    return xdot - response * (xdot[3] / response[3])
 
 
 @lru_cache(maxsize=1)

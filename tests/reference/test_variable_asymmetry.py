@@ -204,6 +204,22 @@ def test_simulated_ball_settles_on_the_stable_branch_and_leaves_the_unstable(cas
     assert abs(T.wrap_deg(math.degrees(left["phi_b"] - u.phi))) > 150.0
 
 
+@pytest.mark.parametrize("case", T.SETTLE_CASES)
+def test_with_the_roll_held_the_ball_settles_on_the_predicted_position(case):
+    """With ṗ = 0 in every equation (hold_roll, the quasi-steady condition of 4-24), the
+    frozen simulation settles on the stable branch's 4-27/4-28 position within 0.5° and
+    its trim within 2 %, for every settle case including Run 9's C_no (where the free-ṗ
+    frozen run sits 2–3° off through the ṗ term of 4-23)."""
+    out = T.settle_case(*case)
+    assert len(out["stable"]) == 1
+    e = out["stable"][0]
+    held = out["settle_held"]
+    # the held roll loses the race friction's ρ_b²h_b/I_x damping: slower to settle
+    assert abs(held["phidot_b"]) < 1e-4
+    assert abs(T.wrap_deg(math.degrees(held["phi_b"] - e.phi))) < 0.5
+    assert math.hypot(held["alpha"], held["beta"]) == pytest.approx(abs(e.theta_prime), rel=0.02)
+
+
 def test_reduced_equilibria_match_the_unreduced_ones():
     ratio, Cm0, Cn0, h, q, lam = T.SETTLE_CASES[0]
     v = T.thesis_vehicle(ratio, Cm0, Cn0)

@@ -100,3 +100,48 @@ def test_settling_point_is_the_stable_equilibrium_and_the_other_branch_is_left(b
     left = six_dof(body, start, 40.0, mode="frozen", ball=nudged, n_out=801)
     final = left.states["phi_b"][-1]
     assert (final - stable[4] + math.pi) % (2 * math.pi) - math.pi == pytest.approx(0, abs=1e-3)
+
+
+def test_hold_roll_equals_the_two_body_system_with_a_roll_torque_unknown():
+    """models.hold_roll against a different path: the nine residuals of the two-body system
+    (two_body_system, affine in the accelerations) solved by NumPy with ṗ = 0 and an
+    unknown roll torque in place of ṗ."""
+    import casadi
+    import sympy as sp
+
+    from symrv.numeric.models import hold_roll, parameter_vector, two_body_function
+    from symrv.symbolic.two_body import two_body_equations, two_body_system
+
+    system, model = two_body_system(), two_body_equations()
+    unknowns = list(system.unknowns)
+    A = system.residual.jacobian(unknowns)
+    b = system.residual.xreplace(dict.fromkeys(unknowns, 0))
+    args = [*model.state, *model.parameters]
+    fA, fb = sp.lambdify(args, A, "numpy"), sp.lambdify(args, b, "numpy")
+
+    f = two_body_function()
+    x, th = casadi.SX.sym("x", 8), casadi.SX.sym("theta", f.size1_in(1))
+    held = casadi.Function("held", [x, th], [hold_roll(f(x, th), th)])
+    vehicle = symrv.load_vehicle("rvrtv").replace(
+        Jxz=0.02, Jxy=-0.01, z_cg=0.002, aero__Cm0=0.001, aero__Cl0=0.0005)
+    theta = np.concatenate([parameter_vector(vehicle, 0.02), [0.4, -0.2, 0.1, 0.3]])
+    rng = np.random.default_rng(7)
+    for _ in range(5):
+        state = np.array([3000.0, *rng.normal(0, 60, 2), *rng.normal(0, 3, 3),
+                          *rng.uniform(-3, 3, 2)])
+        a = np.array(fA(*state, *theta), dtype=float)
+        rhs = -np.array(fb(*state, *theta), dtype=float).ravel()
+        a[:, 3] = 0.0
+        a[6, 3] = -1.0  # row 6, the roll-moment residual Iω̇ + ω×Iω − M − M_c: M_c replaces ṗ
+        y = np.linalg.solve(a, rhs)
+        expected = np.array([*y[:3], 0.0, y[4], y[5], state[7], y[6]])
+        got = np.array(held(state, theta)).ravel()
+        np.testing.assert_allclose(got, expected, rtol=1e-9, atol=1e-9 * np.abs(expected).max())
+        assert abs(y[3]) > 1e-6  # a roll torque is needed: the test is not trivial
+
+
+def test_hold_roll_is_refused_outside_frozen_mode_and_in_vacuum(body):
+    with pytest.raises(ValueError, match="hold_roll=True with mode = 'straight'"):
+        six_dof(body, FROZEN, 1.0, mode="straight", hold_roll=True, atmosphere="exponential")
+    with pytest.raises(ValueError, match="expected a density > 0"):
+        six_dof(body, FROZEN, 1.0, mode="frozen", hold_roll=True, atmosphere=0.0)
