@@ -1,0 +1,68 @@
+"""Figures of stability maps (seed 004 static-instability map and the other criteria).
+
+Draws a computed :class:`symrv.maps.StabilityMap` (never computes physics):
+the region shaded, the traced boundaries in black, the undamped resonances
+(``λ_p = 1``, ``Gλ_p = 1``, or ``λ = 1``) as dashed lines where they lie in
+the map, and a trajectory when one was given. Write the figure with
+:func:`symrv.plotting.save` (deterministic PNG).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from symrv.plotting import figure
+
+__all__ = ["plot_stability_map"]
+
+_RESONANCE_STYLES = ("--", ":", "-.")
+
+
+def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
+    """Draw a stability map (seed 004 Eq. 40 map style).
+
+    Parameters
+    ----------
+    stability_map : symrv.maps.StabilityMap
+        The computed map.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw into; a new figure otherwise.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
+    m = stability_map
+    if ax is None:
+        fig = figure()
+        ax = fig.axes[0]
+    else:
+        fig = ax.figure
+    region = m.region.astype(float)
+    if np.any(m.region):
+        ax.contourf(m.x, m.y, region, levels=[0.5, 1.5], colors=["#f4a582"], alpha=0.8)
+    ax.plot([], [], "s", color="#f4a582", label=m.criterion.region)
+    for k, curve in enumerate(m.boundaries):
+        ax.plot(curve.points[:, 0], curve.points[:, 1], "k-", lw=1.2, zorder=3,
+                label="traced boundary" if k == 0 else None)
+    for (label, field), style in zip(m.resonances.items(), _RESONANCE_STYLES * 4, strict=False):
+        finite = field[np.isfinite(field)]
+        if finite.size and finite.min() < 1.0 < finite.max():
+            ax.contour(m.x, m.y, field, levels=[1.0], colors=["b"], linewidths=0.8,
+                       linestyles=[style])
+            ax.plot([], [], "b", ls=style, lw=0.8, label=label)
+    if m.trajectory is not None:
+        tx, ty = m.trajectory
+        ax.plot(tx, ty, "-", color="#1b7837", lw=1.2, label="trajectory")
+    ax.set_xlim(m.x[0], m.x[-1])
+    ax.set_ylim(m.y[0], m.y[-1])
+    ax.set_xlabel(m.x_label)
+    ax.set_ylabel(m.y_label)
+    title = f"{m.criterion.name}" + (f" — {m.vehicle}" if m.vehicle else "")
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    return fig
