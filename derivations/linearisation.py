@@ -59,6 +59,6 @@ def run(ctx: ReportContext) -> None:
         "linearisation.md",
         table(),
         title="6-DOF linearisation vs derived pitch/yaw pair",
-        group="seed 004",
+        group="seed 004 (unsymmetrical stability derivatives)",
         description="eigenvalues of the CasADi Jacobian vs the derived quartic's system",
     )

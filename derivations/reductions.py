@@ -8,6 +8,8 @@ printed forms the derivation corrects.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import sympy as sp
 
 from derivations import paper_forms as P
@@ -119,15 +121,48 @@ def _errata(ctx: ReportContext) -> None:
     ))
 
 
+#: TeX engines tried, in order, for derivations.pdf.
+TEX_ENGINES = ("latexmk", "pdflatex", "lualatex", "xelatex", "tectonic")
+
+
+def compile_pdf(tex: Path) -> Path | None:
+    """Compile ``tex`` next to itself with the first TeX engine found; None if there is none.
+
+    The run happens in a temporary directory and the PDF is moved into place, so a
+    failed or interrupted compilation leaves nothing behind.
+    """
+    import shutil
+    import subprocess
+    import tempfile
+
+    engine = next((e for e in TEX_ENGINES if shutil.which(e)), None)
+    if engine is None:
+        return None
+    args = {"latexmk": ["latexmk", "-pdf", "-interaction=nonstopmode", "-quiet"],
+            "tectonic": ["tectonic"]}.get(engine, [engine, "-interaction=nonstopmode"])
+    with tempfile.TemporaryDirectory() as work:
+        src = Path(work) / tex.name
+        shutil.copyfile(tex, src)
+        subprocess.run([*args, src.name], cwd=work, check=True, capture_output=True, timeout=600)
+        pdf = src.with_suffix(".pdf")
+        target = tex.with_suffix(".pdf")
+        shutil.move(str(pdf), str(target.with_name(f".{target.name}.tmp")))
+        target.with_name(f".{target.name}.tmp").replace(target)
+    return target
+
+
 def run(ctx: ReportContext) -> None:
     """Write the derived equations and their comparison with the papers."""
-    ctx.write_text(
+    tex = ctx.write_text(
         "derivations.tex",
         latex.document(),
         title="LaTeX of every derived equation",
         group="Derived equations",
-        description="pitch/yaw pair (seed 004), complex angle of attack (seed 001, thesis), roll",
+        description=("pitch/yaw pair (seed 004), complex angle of attack (seed 001, thesis), "
+                     "roll, trim, quartic and static boundary, Glover's G, ball and flap"),
     )
+    if compile_pdf(tex) is not None:
+        ctx.add_file("derivations.pdf", title="The same, compiled", group="Derived equations")
     ctx.write_text(
         "reductions.md",
         _table(comparisons()),

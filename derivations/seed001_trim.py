@@ -19,7 +19,7 @@ from symrv.quasi_steady import roll_history_quasi_steady, roll_history_three_dof
 from symrv.report import ReportContext
 
 FT = 0.3048
-GROUP = "seed 001 (products of inertia) and thesis Ch. III"
+GROUP = "seed 001 (products of inertia) and seed 002 (thesis Ch. III)"
 DELTA = np.radians(0.5)
 
 

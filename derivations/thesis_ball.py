@@ -35,7 +35,7 @@ from symrv.report import Erratum, ReportContext
 from symrv.simulate import Ball, InitialState, six_dof
 from symrv.trajectory import StraightEntry
 
-GROUP = "thesis Ch. IV–VI, App. C (variable asymmetries)"
+GROUP = "seed 002 (thesis Ch. IV–VI, App. C: variable asymmetries)"
 FT, LBF, PSF = P.FT, P.LBF, P.PSF
 CM_SYSTEM = -0.7 * P.SYSTEM_STATIC_MARGIN  # C_Mθ of vehicle + ball (Table I: C_Nθ × 0.03 d)
 

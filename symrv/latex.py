@@ -102,9 +102,39 @@ def _terms_latex(expr: sp.Expr) -> list[str]:
     return out
 
 
+#: LaTeX of the dimensionless symbols of the ratio forms (thesis Ch. III–IV), by name.
+_RATIO_NAMES = {"lam": r"\lambda", "mu": r"\mu", "theta_p": r"\theta'", "omega2": r"\omega^2",
+                "E_R": "E_R", "E_I": "E_I", "c_h": "c_h"}
+
+
+def _named(expr: sp.Expr) -> dict[sp.Symbol, str]:
+    names = _names()
+    for x in sp.sympify(expr).free_symbols:
+        if x not in names and x.name in _RATIO_NAMES:
+            names[x] = _RATIO_NAMES[x.name]
+    return names
+
+
 def _aligned(lhs: sp.Expr, rhs: sp.Expr, per_line: int = 3) -> list[str]:
-    """An ``align*`` block with a few additive terms per line."""
-    rhs = sp.expand(sp.sympify(rhs))
+    """An ``align*`` block with a few additive terms per line.
+
+    A rational function whose denominator is a sum of more than two terms is
+    written as ``lhs = N/D`` with the expanded numerator and denominator on
+    the lines that follow.
+    """
+    rhs = sp.sympify(rhs)
+    num, den = sp.fraction(sp.together(rhs))
+    if len(sp.Add.make_args(sp.expand(den))) > 2 and not rhs.has(sp.I):
+        names = _named(rhs)
+        head = sp.latex(lhs, symbol_names=names)
+        n_rows = _term_rows(sp.expand(num), names, per_line)
+        d_rows = _term_rows(sp.expand(den), names, per_line)
+        body = [f"{head} &= N/D,"]
+        for label, rows in (("N", n_rows), ("D", d_rows)):
+            body.append(f"{label} &= {rows[0]}")
+            body.extend(f"&\\quad {row}" for row in rows[1:])
+        return [r"\begin{align*}", " \\\\\n".join(body), r"\end{align*}"]
+    rhs = sp.expand(rhs)
     re_part = rhs.subs(sp.I, 0)
     im_part = sp.expand((rhs - re_part) / sp.I)
     chunks = _terms_latex(re_part) if re_part != 0 else []
@@ -119,6 +149,12 @@ def _aligned(lhs: sp.Expr, rhs: sp.Expr, per_line: int = 3) -> list[str]:
     head = sp.latex(lhs, symbol_names=_names())
     body = [f"{head} &= {rows[0]}"] + [f"&\\quad {row}" for row in rows[1:]]
     return [r"\begin{align*}", " \\\\\n".join(body), r"\end{align*}"]
+
+
+def _term_rows(expr: sp.Expr, names: dict[sp.Symbol, str], per_line: int) -> list[str]:
+    terms = [sp.latex(t, symbol_names=names) for t in sp.Add.make_args(expr)]
+    chunks = [terms[0]] + [t if t.startswith("-") else f"+ {t}" for t in terms[1:]]
+    return [" ".join(chunks[i : i + per_line]) for i in range(0, len(chunks), per_line)]
 
 
 def _pair_equations() -> list[DerivedEquation]:
@@ -190,10 +226,83 @@ def _roll_equations() -> list[DerivedEquation]:
     ]
 
 
+def _trim_equations() -> list[DerivedEquation]:
+    from symrv import trim
+
+    return [
+        DerivedEquation(key="trim-xi", title="Quasi-steady trim of the complex angle of attack",
+                        source="seed 001 Eqs. 2-3", lhs=sp.Symbol(r"\xi_T"),
+                        rhs=trim.trim_symbolic()),
+        DerivedEquation(key="trim-ratio", title="Trim in ratio form (λ, μ, reference trims)",
+                        source="seed 001 Eqs. 3-4; thesis Eq. 3-1", lhs=sp.Symbol(r"\xi_T"),
+                        rhs=trim.ratio_form()),
+    ]
+
+
+def _quartic_equations() -> list[DerivedEquation]:
+    from symrv import modes
+    from symrv.linear import characteristic_quartic
+
+    q = characteristic_quartic()
+    names = {"c": "c", "f": "f", "k": "k", "l": r"\ell"}
+    out = [
+        DerivedEquation(key=f"quartic-{k}", title=f"Quartic coefficient ${names[k]}$",
+                        source="seed 004 Eq. 7", lhs=sp.Symbol(names[k]), rhs=v)
+        for k, v in q.items()
+    ]
+    b = modes.static_boundary()
+    out.append(DerivedEquation(key="static-ell-ratio", title="Static criterion in (λ_p, G)",
+                               source="seed 004 Eq. 40", lhs=sp.Symbol(r"\ell'"),
+                               rhs=b["ell_over_factor"]))
+    for k, root in enumerate(b["roots"], 1):
+        out.append(DerivedEquation(key=f"static-boundary-{k}",
+                                   title=f"Static-instability boundary, root {k}",
+                                   source="seed 004 Eq. 41", lhs=sp.Symbol(f"\\lambda_{{p,{k}}}^2"),
+                                   rhs=root))
+    return out
+
+
+def _amplification_equations() -> list[DerivedEquation]:
+    from symrv.roll import amplification_symbolic
+
+    a = amplification_symbolic()
+    return [DerivedEquation(key="glover-G", title="Roll amplification factor G",
+                            source="seed 000 Eq. 11", lhs=sp.Symbol("G"), rhs=a.G)]
+
+
+def _ball_equations() -> list[DerivedEquation]:
+    from symrv import variable_asymmetry as va
+    from symrv.symbolic import two_body as tb
+
+    form = tb.ball_trim_form()
+    near = tb.near_steady_ball_equation()
+    sol = va.equilibrium_solution()
+    flap = va.flap_stiffness()
+    return [
+        DerivedEquation(key="ball-H", title="Ball amplitude factor H", source="thesis Eq. 4-25",
+                        lhs=sp.Symbol("H"), rhs=form.H),
+        DerivedEquation(key="ball-K", title="Ball stiffness K", source="thesis Eq. 4-23",
+                        lhs=sp.Symbol("K"), rhs=near.K),
+        DerivedEquation(key="ball-damping", title="Race damping of the ball equation",
+                        source="thesis Eqs. 4-21, 4-23", lhs=sp.Symbol("c_h"),
+                        rhs=near.damping),
+        DerivedEquation(key="ball-N2", title="Ball equilibria: N²", source="thesis Eq. 4-27",
+                        lhs=sp.Symbol("N^2"), rhs=sol.N_squared),
+        DerivedEquation(key="ball-restoring", title="Ball restoring term at the equilibrium",
+                        source="thesis Eq. 4-31", lhs=sp.Symbol("R'_M"), rhs=sol.stiffness),
+        DerivedEquation(key="flap-K", title="Ball-race stiffness with the flap term",
+                        source="thesis Eq. C-6", lhs=sp.Symbol("K_f"), rhs=flap["K"]),
+    ]
+
+
 _SECTIONS: tuple[tuple[str, Callable[[], list[DerivedEquation]]], ...] = (
     ("Coupled pitch and yaw equations", _pair_equations),
     ("Complex angle-of-attack equations", _complex_equations),
     ("Roll equation", _roll_equations),
+    ("Quasi-steady trim", _trim_equations),
+    ("Characteristic quartic and the static boundary", _quartic_equations),
+    ("Roll amplification", _amplification_equations),
+    ("Mass in a race and flap", _ball_equations),
 )
 
 

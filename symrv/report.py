@@ -33,6 +33,8 @@ DERIVATIONS: tuple[str, ...] = (
     "derivations.simulator_checks",
     "derivations.thesis_ball",
     "derivations.thesis_histories",
+    "derivations.maps_report",
+    "derivations.benchmarks_report",
 )
 
 
