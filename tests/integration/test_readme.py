@@ -1,4 +1,4 @@
-"""The README's Python examples run as written."""
+"""The README's and the user guide's Python examples run as written."""
 
 from __future__ import annotations
 
@@ -7,16 +7,23 @@ from pathlib import Path
 
 import pytest
 
-README = Path(__file__).resolve().parents[2] / "README.md"
-BLOCKS = re.findall(r"```python\n(.*?)```", README.read_text(encoding="utf-8"), flags=re.S)
+ROOT = Path(__file__).resolve().parents[2]
+DOCS = (ROOT / "README.md", ROOT / "docs" / "guide.md")
+BLOCKS = [
+    (doc.relative_to(ROOT).as_posix(), k, code)
+    for doc in DOCS
+    for k, code in enumerate(
+        re.findall(r"```python\n(.*?)```", doc.read_text(encoding="utf-8"), flags=re.S))
+]
 
 
-def test_readme_has_python_examples():
-    assert len(BLOCKS) >= 2
+def test_docs_have_python_examples():
+    for doc in DOCS:
+        assert sum(1 for name, _k, _c in BLOCKS if name == doc.relative_to(ROOT).as_posix()) >= 2
 
 
-@pytest.mark.parametrize("index", range(len(BLOCKS)))
-def test_readme_example_runs(index, tmp_path, monkeypatch, capsys):
+@pytest.mark.parametrize(("doc", "index", "code"), BLOCKS, ids=[f"{d}[{k}]" for d, k, _ in BLOCKS])
+def test_example_runs(doc, index, code, tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
-    exec(compile(BLOCKS[index], f"README.md[python block {index}]", "exec"), {})
+    exec(compile(code, f"{doc}[python block {index}]", "exec"), {})
     assert capsys.readouterr().out.strip()  # every example prints something
