@@ -78,7 +78,9 @@ def run(ctx: ReportContext) -> None:
     fixed = {"mu_p": math.sqrt(MM), "mu_y": math.sqrt(MM)}
     r = maps.stability_map(None, "static_ratio", "lambda_p", "G", *BOX, n=21, fixed=fixed,
                            tol=1e-13)
-    fig = r.plot()
+    shown = maps.stability_map(None, "static_ratio", "lambda_p", "G", *BOX, n=201,
+                               fixed=fixed, tol=1e-13)  # the same, shaded on a finer grid
+    fig = shown.plot()
     fig.axes[0].set_title(f"ℓ < 0 in (λ_p, G), μ_pμ_y = {MM}: traced boundary", fontsize=10)
     plotting.save(fig, ctx.out / "map_seed004_traced.png")
     trace_err = max(lambda_error(c.points) for c in r.boundaries)
@@ -87,7 +89,8 @@ def run(ctx: ReportContext) -> None:
     ctx.add_file(
         "map_seed004_traced.png", title="Seed 004 static band in (λ_p, G), traced",
         group=GROUP, description=(
-            f"Traced from a 21² seeding grid: largest λ_p error against Eq. 41 "
+            f"Traced from a 21² seeding grid (shaded here on 201²): largest λ_p error "
+            f"against Eq. 41 "
             f"{trace_err:.1e} along both branches ({cost} evaluations of ℓ in all); a grid "
             f"contour at the same cost misses by {grid_err:.1e}, {grid_err / trace_err:.0e} "
             "times more. The turning points are the band's ends G± of Eq. 42."))
