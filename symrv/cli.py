@@ -417,7 +417,7 @@ def _cmd_trim(args: argparse.Namespace) -> int:
             "p_cr": r.p_cr,
             "lambda": r.lam,
             "mu": r.mu,
-            "magnification": math.inf if den == 0 else 1.0 / abs(den),
+            "magnification": None if den == 0 else 1.0 / abs(den),  # None: unbounded
             "ref_aero": {"beta_TR": r.ref_aero.real, "alpha_TR": r.ref_aero.imag},
             "ref_inertia": {"delta_beta": r.ref_inertia.real,
                             "delta_alpha": r.ref_inertia.imag},
@@ -447,7 +447,7 @@ def _cmd_trim(args: argparse.Namespace) -> int:
         print(
             f"trim ratios (seed 001 Eq. 5): p_cr = {ratios['p_cr']:.6g} rad/s, "
             f"λ = p/p_cr = {ratios['lambda']:.6g}, μ = {ratios['mu']:.6g}, "
-            f"magnification 1/|1 − λ² + iμλ| = {ratios['magnification']:.6g}"
+            f"magnification 1/|1 − λ² + iμλ| = {ratios['magnification'] or math.inf:.6g}"
         )
         ra, ri = ratios["ref_aero"], ratios["ref_inertia"]
         print(
@@ -569,6 +569,9 @@ def _benchmarks_dir() -> Path:
             "source repository, not with the installed package; set SYMRV_BENCHMARKS to "
             "the repository's benchmarks/ directory"
         )
+    if not path.name.isidentifier():
+        raise ValueError(f"benchmarks directory {path}: its name must be a Python identifier "
+                         "(it is imported as a package)")
     return path
 
 
@@ -614,6 +617,10 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 
     if str(root.parent) not in sys.path:
         sys.path.insert(0, str(root.parent))
+    if (root / "__main__.py").is_file():
+        runner = importlib.import_module(f"{root.name}.__main__")
+        if hasattr(runner, "run"):  # records each output in benchmarks/results/
+            return int(runner.run(chosen))
     status = 0
     for name in chosen:
         print(f"== {name}", flush=True)
