@@ -30,12 +30,18 @@ EXPORTED = list(_exported())
 def test_bridge_matches_lambdify_on_every_exported_expression(eq):
     re, im = split_complex(eq.rhs)
     syms, values = random_points(eq.rhs.free_symbols, n=200, seed=len(eq.key))
+    if eq.key.startswith("static-boundary"):  # Eq. 41 is real for μ_pμ_y ≪ (G − 1)²/G
+        values = values * np.array([[0.05 if x.name.startswith("mu") else 1.0] for x in syms])
     f = to_casadi({"re": re, "im": im}, {"x": syms}, name="exported")
     out = f(x=values)
     got = np.array(out["re"]).ravel() + 1j * np.array(out["im"]).ravel()
-    ref = np.broadcast_to(sp.lambdify(syms, eq.rhs, modules="numpy")(*values), got.shape)
-    scale = np.maximum(np.abs(ref), 1e-300)
-    assert np.max(np.abs(got - ref) / scale) <= 1e-12
+    with np.errstate(invalid="ignore"):  # square roots of negative numbers: NaN in both
+        ref = np.broadcast_to(sp.lambdify(syms, eq.rhs, modules="numpy")(*values), got.shape)
+    real = np.isfinite(ref)
+    np.testing.assert_array_equal(np.isfinite(got), real)
+    assert real.sum() >= 50
+    scale = np.maximum(np.abs(ref[real]), 1e-300)
+    assert np.max(np.abs(got[real] - ref[real]) / scale) <= 1e-12
 
 
 def test_bridge_jacobian_of_six_dof_matches_sympy():
