@@ -33,6 +33,7 @@ DERIVATIONS: tuple[str, ...] = (
     "derivations.simulator_checks",
     "derivations.thesis_ball",
     "derivations.thesis_histories",
+    "derivations.brunk_autorotation",
     "derivations.maps_report",
     "derivations.benchmarks_report",
 )

@@ -20,13 +20,15 @@ from symrv.report import build_report
 ROOT = Path(__file__).resolve().parents[2]
 COMMITTED = ROOT / "reports"
 
-#: Figures the issues name (stability, trim, simulator, variable asymmetry, maps).
+#: Figures the issues name (stability, trim, simulator, variable asymmetry, maps,
+#: autorotation).
 REQUIRED = (
     "seed004_fig3.png", "seed004_static_map.png", "seed004_table1.md", "seed004_routh.tex",
     "seed001_fig3a.png", "seed001_fig3b.png", "thesis_fig3.png", "seed000_fig3.png",
     "simulator_fig4.png", "simulator_eq21.png",
     "thesis_fig5.png", "thesis_fig6.png", "thesis_fig7.png", "thesis_fig8.png",
-    "thesis_fig9.png", "map_rvrtv_static.png", "map_seed004_traced.png",
+    "thesis_fig9.png", "thesis_histories.md", "map_rvrtv_static.png", "map_seed004_traced.png",
+    "brunk_autorotation.md", "brunk_fig19.png", "brunk_fig20.png", "brunk_reentry.png",
     "derivations.tex", "errata.md", "benchmarks.md", "README.md",
 )
 
