@@ -8,6 +8,7 @@ on the expressions, so re-running gives byte-identical files.
 from __future__ import annotations
 
 import os
+import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -91,7 +92,7 @@ def expression_latex(expr: sp.Expr) -> str:
 
 def _terms_latex(expr: sp.Expr) -> list[str]:
     """LaTeX of the additive terms of ``expr`` with their signs."""
-    names = _names()
+    names = _named(expr)
     out = []
     for term in sp.Add.make_args(sp.expand(expr)):
         coeff, rest = term.as_coeff_Mul()
@@ -106,12 +107,22 @@ def _terms_latex(expr: sp.Expr) -> list[str]:
 _RATIO_NAMES = {"lam": r"\lambda", "mu": r"\mu", "theta_p": r"\theta'", "omega2": r"\omega^2",
                 "E_R": "E_R", "E_I": "E_I", "c_h": "c_h"}
 
+#: LaTeX of the fixed-plane theory's symbols (seed 003), by attribute of ``fixed_plane.FP``.
+_FIXED_PLANE_NAMES = {"CM": r"C_{M\pi/2}", "CMp": r"C_{Mp\pi/2}", "Cnr": "C_{nr}",
+                      "CMq": "C_{Mq}", "CMpr": "C_{Mpr}", "CMzo": "C_{Mzo}", "I": "I",
+                      "psidot": r"\dot\psi", "s": r"\sin\theta", "c": r"\cos\theta"}
+
 
 def _named(expr: sp.Expr) -> dict[sp.Symbol, str]:
     names = _names()
-    for x in sp.sympify(expr).free_symbols:
+    free = sp.sympify(expr).free_symbols
+    for x in free:
         if x not in names and x.name in _RATIO_NAMES:
             names[x] = _RATIO_NAMES[x.name]
+    if "symrv.symbolic.fixed_plane" in sys.modules:  # only its own symbol objects
+        fp = sys.modules["symrv.symbolic.fixed_plane"].FP
+        names.update({getattr(fp, a): t for a, t in _FIXED_PLANE_NAMES.items()
+                      if getattr(fp, a) in free})
     return names
 
 
@@ -146,7 +157,7 @@ def _aligned(lhs: sp.Expr, rhs: sp.Expr, per_line: int = 3) -> list[str]:
     if not chunks:
         chunks = ["0"]
     rows = [" ".join(chunks[i : i + per_line]) for i in range(0, len(chunks), per_line)]
-    head = sp.latex(lhs, symbol_names=_names())
+    head = sp.latex(lhs, symbol_names=_named(rhs))
     body = [f"{head} &= {rows[0]}"] + [f"&\\quad {row}" for row in rows[1:]]
     return [r"\begin{align*}", " \\\\\n".join(body), r"\end{align*}"]
 
@@ -295,6 +306,43 @@ def _ball_equations() -> list[DerivedEquation]:
     ]
 
 
+def _autorotation_equations() -> list[DerivedEquation]:
+    from symrv.symbolic import fixed_plane as fp
+
+    x = fp.FP
+    magnus, flap, aligned = fp.steady_state_magnus(), fp.steady_state_flap(), \
+        fp.steady_state_aligned()
+    V, _inputs = fp.descent_velocity_expr()
+    cubic = fp.characteristic_cubic()
+    lam1, lam2 = fp.approximate_roots()
+    psi, sin = sp.Symbol(r"\dot\psi_{ss}"), sp.Symbol(r"\sin\theta_{ss}")
+    out = [
+        DerivedEquation(key="brunk-eq1", title="Magnus autorotation: azimuth rate",
+                        source="seed 003 Eq. 1", lhs=psi, rhs=magnus.psidot),
+        DerivedEquation(key="brunk-eq2", title="Magnus autorotation: attitude",
+                        source="seed 003 Eq. 2", lhs=sin, rhs=magnus.sin_theta),
+        DerivedEquation(key="brunk-eq2a", title="Spin aligned with the velocity, p = −ψ̇ sin θ",
+                        source="seed 003 Eq. 2a", lhs=sin, rhs=aligned.sin_theta),
+        DerivedEquation(key="brunk-eq3", title="Flap autorotation: yaw rate",
+                        source="seed 003 Eq. 3", lhs=sp.Symbol("r_{ss}"), rhs=flap.r),
+        DerivedEquation(key="brunk-eq4", title="Flap autorotation: attitude",
+                        source="seed 003 Eq. 4", lhs=sin, rhs=flap.sin_theta),
+        DerivedEquation(key="brunk-descent", title="Equilibrium vertical descent velocity",
+                        source="seed 003 §VI", lhs=x.V, rhs=V),
+    ]
+    for k, c in enumerate(cubic[1:], 1):
+        out.append(DerivedEquation(key=f"brunk-cubic-{k}", title=f"Characteristic cubic, c_{k}",
+                                   source="seed 003 App. III (linearised two-moment equations)",
+                                   lhs=sp.Symbol(f"c_{k}"), rhs=c))
+    out += [
+        DerivedEquation(key="brunk-eq7", title="Approximate yaw-rate root",
+                        source="seed 003 Eq. 7", lhs=sp.Symbol(r"\lambda_1"), rhs=lam1),
+        DerivedEquation(key="brunk-eq8", title="Approximate pitch roots",
+                        source="seed 003 Eq. 8", lhs=sp.Symbol(r"\lambda_{2,3}"), rhs=lam2),
+    ]
+    return out
+
+
 _SECTIONS: tuple[tuple[str, Callable[[], list[DerivedEquation]]], ...] = (
     ("Coupled pitch and yaw equations", _pair_equations),
     ("Complex angle-of-attack equations", _complex_equations),
@@ -303,6 +351,7 @@ _SECTIONS: tuple[tuple[str, Callable[[], list[DerivedEquation]]], ...] = (
     ("Characteristic quartic and the static boundary", _quartic_equations),
     ("Roll amplification", _amplification_equations),
     ("Mass in a race and flap", _ball_equations),
+    ("Large-angle autorotation", _autorotation_equations),
 )
 
 
