@@ -225,7 +225,7 @@ def _cmd_montecarlo(args: argparse.Namespace) -> int:
 #: Criteria of ``symrv map`` for the help text (:func:`symrv.maps.criteria`, not imported
 #: here to keep the start-up light; tests check that the two agree).
 _MAP_CRITERIA = (
-    "static", "c", "theta1", "psi1", "hurwitz", "max_real_eig", "roll_torque",
+    "static", "c", "theta1", "psi1", "hurwitz", "max_real_eig", "roll_torque", "lock_in",
     "static_ratio", "trim_magnification", "ball_N2", "roll_amplification",
 )
 

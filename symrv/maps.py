@@ -21,7 +21,9 @@ Criteria (:func:`criteria` lists them):
   takes its gradient by central differences); ``roll_torque``, the
   quasi-steady roll acceleration of seed 001 Eq. 6
   (:func:`symrv.roll.quasi_steady_pdot`, symmetric vehicle, ``I = I_Y``,
-  ``C_Nα = −C_Zα``);
+  ``C_Nα = −C_Zα``); ``lock_in``, the roll-rate-ratio rate ``λ̇`` of the thesis's
+  Eq. 3-2 at ``λ = p/p_cr`` (:func:`symrv.lockin.roll_ratio_equation`, with
+  ``ṗ_cr/p_cr`` the parameter ``pcr_rate``, default 0): lock-in lies on ``λ̇ = 0``;
 * ratio criteria, in the dimensionless parameters of a seed: ``static_ratio``
   (seed 004 Eq. 40, ``ℓ`` over its positive factor in ``λ_p, G, μ_p, μ_y``,
   :func:`symrv.modes.static_boundary`), ``trim_magnification``
@@ -285,6 +287,16 @@ def _build_vehicle(name: str) -> _Built:
         r = _routh_elements()
         outputs = {f"coeff_{n}": r[f"coeff_{n}"] for n in "cfkl"}
         return _Built(outputs, params, _vehicle_resonances(), _max_real_part)
+    if name == "lock_in":
+        from symrv.lockin import LAM, roll_ratio_equation
+        from symrv.trim import _definitions
+
+        symmetric = {s.I: s.Iy, s.CN_alpha: -s.CZ_alpha}
+        p_cr = _definitions()["p_cr"]
+        expr = (roll_ratio_equation(True).xreplace({LAM: s.p / p_cr}).xreplace(symmetric)
+                .xreplace(_vehicle_substitutions()))
+        return _Built({"value": expr}, {**params, **_extra_vehicle_parameters(name)},
+                      _vehicle_resonances())
     if name == "roll_torque":
         from symrv.roll import quasi_steady_pdot
 
@@ -369,6 +381,10 @@ _CRITERIA: dict[str, Criterion] = {
                   "1/s", "unstable (max Re m > 0)", ">", 0.0, "vehicle"),
         Criterion("roll_torque", "quasi-steady roll acceleration ṗ at the trim (seed 001 Eq. 6)",
                   "rad/s²", "roll torque negative (ṗ < 0)", "<", 0.0, "vehicle"),
+        Criterion("lock_in", "roll-rate-ratio rate λ̇ at λ = p/p_cr, quasi-steady trim "
+                  "(thesis Eq. 3-2, ṗ_cr/p_cr = pcr_rate): roll lock-in (trajectory "
+                  "equilibrium) on λ̇ = 0", "1/s", "roll ratio falling (λ̇ < 0)", "<", 0.0,
+                  "vehicle"),
         Criterion("static_ratio", "ℓ over its positive factor in λ_p, G, μ_p, μ_y "
                   "(seed 004 Eq. 40)", "", "statically unstable (ℓ < 0)", "<", 0.0, "ratio"),
         Criterion("trim_magnification", "trim magnification |ξ_T/ξ_TR| (seed 001 Eqs. 3-4)", "",
@@ -383,7 +399,7 @@ _CRITERIA: dict[str, Criterion] = {
 }
 _CRITERION_ALIASES = {"ell": "static", "theta2": "static", "l": "static", "dynamic": "psi1",
                       "max_real_part": "max_real_eig", "eigenvalues": "max_real_eig",
-                      "lock_in": "roll_amplification", "magnification": "trim_magnification",
+                      "lockin": "lock_in", "magnification": "trim_magnification",
                       "n2": "ball_N2"}
 
 
@@ -417,9 +433,17 @@ def _built(name: str) -> _Built:
     return _build_vehicle(name) if c.space == "vehicle" else _build_ratio(name)
 
 
+def _extra_vehicle_parameters(name: str) -> dict[str, Parameter]:
+    """Inputs a vehicle criterion has besides the vehicle and the flight condition."""
+    if name == "lock_in":
+        return {"pcr_rate": Parameter("pcr_rate", "pcr_rate", "1/s", "ṗ_cr/p_cr, 1/s",
+                                      (-0.5, 0.5), 0.0)}
+    return {}
+
+
 def _parameter_table(criterion: Criterion) -> dict[str, Parameter]:
     if criterion.space == "vehicle":
-        return _vehicle_parameters()
+        return {**_vehicle_parameters(), **_extra_vehicle_parameters(criterion.name)}
     return _built(criterion.name).parameters
 
 
@@ -521,6 +545,8 @@ class _Evaluator:
             rho = self.fixed.get("density", float(density(cond["altitude"], self.atmosphere)))
             base = {str(k): float(v) for k, v in parameter_values(vehicle, rho).items()}
             base.update(V=cond["velocity"], p=cond["roll_rate"])
+            base.update({p.symbol: float(p.default) for p in self.table.values()
+                         if p.default is not None and p.symbol not in base})
         else:
             base = {p.symbol: float(p.default) for p in self.table.values()
                     if p.default is not None}

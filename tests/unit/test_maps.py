@@ -184,3 +184,38 @@ def test_bad_input_is_refused_with_a_clear_message(kwargs, match):
         maps.stability_map(**args, trace=False)
     if "range" in match or match.startswith("n ") or "fixed[" in match:
         assert isinstance(info.value, ParameterError)
+
+
+def test_lock_in_criterion_is_the_roll_ratio_rate_of_thesis_eq_3_2():
+    """λ̇ on the map (compiled grid evaluator) against symrv.lockin.roll_ratio_rate (its own
+    CasADi function) at λ = p/p_cr, with and without a ṗ_cr/p_cr term; the traced λ̇ = 0
+    locus holds lock_in_equilibria's λ_eq."""
+    import symrv
+    from symrv.lockin import lock_in_equilibria, roll_ratio_rate
+    from symrv.model import FlightCondition
+    from symrv.modes import critical_frequencies
+
+    rv = symrv.load_vehicle("rvrtv").replace(z_cg=0.001, aero__Cm0=0.0005)
+    h = np.array([25e3, 30e3, 40e3])
+    p = np.array([5.0, 12.0, 20.0])
+    V = maps.DEFAULT_CONDITION["velocity"]
+    for rate in (0.0, 0.05):
+        got = maps.criterion_values(rv, "lock_in", "altitude", "roll_rate", h, p,
+                                    fixed={"pcr_rate": rate})
+        for k in range(3):
+            cond = FlightCondition.from_altitude(float(h[k]), V, float(p[k]))
+            lam = p[k] / critical_frequencies(rv, cond).p_crp
+            ref = roll_ratio_rate(rv, cond, lam, pcr_rate=rate)
+            assert got[k] == pytest.approx(ref, rel=1e-9, abs=1e-12)
+    locking = rv.replace(z_cg=0.002, aero__Cm0=0.0, aero__Cn0=0.001)  # out of plane: locks
+    m = maps.stability_map(locking, "lock_in", "altitude", "roll_rate", (25e3, 35e3),
+                           (1.0, 80.0), n=41)
+    assert m.boundaries
+    # every traced vertex is a lock-in point: λ_eq · p_cr of lock_in_equilibria there
+    points = np.concatenate([c.points for c in m.boundaries])
+    for h_k, p_k in points[:: max(1, len(points) // 5)]:
+        cond = FlightCondition.from_altitude(float(h_k), V, 1.0)
+        p_cr = critical_frequencies(locking, cond).p_crp
+        eq = lock_in_equilibria(locking, cond)
+        assert eq
+        assert min(abs(e.lam * p_cr - p_k) for e in eq) < 1e-6 * p_k
