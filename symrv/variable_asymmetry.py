@@ -846,19 +846,24 @@ _OUTPUTS = ("lam", "mu", "p_cr", "beta_T", "alpha_T", "H", "h0", "K", "c_h", "E_
 
 @lru_cache(maxsize=1)
 def _compiled_coefficients():
-    from symrv.numeric.bridge import to_casadi
-    from symrv.symbolic.symbols import SYM as S
+    from symrv.numeric.functions import derived_function
 
-    coeffs = physical_coefficients()
-    inputs = {
-        "vehicle": [S[n] for n in _VEHICLE_FIELDS],
-        "ball": [S[n] for n in _BALL_FIELDS],
-        "flight": [S[n] for n in _FLIGHT_FIELDS],
-    }
-    import sympy as sp
+    def build():
+        import sympy as sp
 
-    outputs = {"out": sp.Matrix([coeffs[k] for k in _OUTPUTS])}
-    return to_casadi(outputs, inputs, name="ball_coefficients")
+        from symrv.numeric.bridge import to_casadi
+        from symrv.symbolic.symbols import SYM as S
+
+        coeffs = physical_coefficients()
+        inputs = {
+            "vehicle": [S[n] for n in _VEHICLE_FIELDS],
+            "ball": [S[n] for n in _BALL_FIELDS],
+            "flight": [S[n] for n in _FLIGHT_FIELDS],
+        }
+        outputs = {"out": sp.Matrix([coeffs[k] for k in _OUTPUTS])}
+        return to_casadi(outputs, inputs, name="ball_coefficients")
+
+    return derived_function("ball_coefficients", build)
 
 
 def _vehicle_values(vehicle: Vehicle) -> list[float]:
@@ -1064,15 +1069,20 @@ class BallEquilibrium:
 
 @lru_cache(maxsize=1)
 def _compiled_polynomial():
-    import sympy as sp
+    from symrv.numeric.functions import derived_function
 
-    from symrv.numeric.bridge import to_casadi
+    def build():
+        import sympy as sp
 
-    y = structure_symbols()
-    cp = characteristic_polynomial()
-    names = ("lam", "mu", "H", "K", "theta_p", "omega2", "E_R", "E_I", "c_h", "rho_b")
-    return to_casadi({"c": sp.Matrix(cp.coefficients)}, {n: y[n] for n in names},
-                     name="ball_characteristic")
+        from symrv.numeric.bridge import to_casadi
+
+        y = structure_symbols()
+        cp = characteristic_polynomial()
+        names = ("lam", "mu", "H", "K", "theta_p", "omega2", "E_R", "E_I", "c_h", "rho_b")
+        return to_casadi({"c": sp.Matrix(cp.coefficients)}, {n: y[n] for n in names},
+                         name="ball_characteristic")
+
+    return derived_function("ball_characteristic", build)
 
 
 def _polynomial_coefficients(cond: BallCondition, theta_p: float) -> np.ndarray:

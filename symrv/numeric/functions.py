@@ -74,7 +74,7 @@ import subprocess
 import tempfile
 import threading
 import warnings
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -95,6 +95,7 @@ __all__ = [
     "UnsupportedOperationError",
     "compile_cached",
     "default_cache_dir",
+    "derived_function",
     "find_c_compiler",
 ]
 
@@ -790,6 +791,63 @@ class _CompiledKernel:
         self.simd: str | None = None
         if hasattr(self.library, "symrv_grid_simd"):
             self.simd = {2: "avx2", 1: "baseline"}.get(self.library.symrv_grid_simd(), "default")
+
+
+@functools.lru_cache(maxsize=1)
+def _source_digest() -> str:
+    """SHA-256 of every symrv source file and of the libraries that shape a derivation."""
+    import sympy
+
+    root = Path(__file__).resolve().parents[1]
+    h = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        h.update(path.relative_to(root).as_posix().encode())
+        h.update(path.read_bytes())
+    h.update(f"casadi {casadi.__version__} sympy {sympy.__version__}".encode())
+    return h.hexdigest()
+
+
+def derived_function(
+    name: str, build: Callable[[], casadi.Function], cache_dir: str | os.PathLike[str] | None = None
+) -> casadi.Function:
+    """A CasADi function derived from the symbolic model, kept on disk between processes.
+
+    The derivations behind some compiled functions (the thesis's ball
+    coefficients, its characteristic polynomial) take seconds of SymPy work;
+    the serialised function is stored under :func:`default_cache_dir`, keyed
+    by ``name`` and a digest of every symrv source file and the CasADi and
+    SymPy versions, so that any change to the code derives it afresh. The
+    file is written atomically; an unreadable one is rebuilt.
+
+    Parameters
+    ----------
+    name : str
+        Identifier of the function (part of the file name).
+    build : callable
+        Derives and returns the function when it is not cached.
+    cache_dir : path-like, optional
+        Cache directory (default :func:`default_cache_dir`).
+
+    Returns
+    -------
+    casadi.Function
+        The function, deserialised or freshly built.
+    """
+    directory = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    path = directory / f"{name}-{_source_digest()[:24]}.casadi"
+    if path.is_file():
+        try:
+            return casadi.Function.deserialize(path.read_text(encoding="utf-8"))
+        except (RuntimeError, UnicodeDecodeError, OSError):
+            pass  # rebuilt below
+    function = build()
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+        _write_atomic(path, function.serialize().encode("utf-8"))
+    except OSError as exc:
+        warnings.warn(f"cannot cache {name} in {directory}: {exc}", RuntimeWarning,
+                      stacklevel=2)
+    return function
 
 
 def compile_cached(
