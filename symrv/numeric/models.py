@@ -171,24 +171,54 @@ def angle_state_function() -> casadi.Function:
     casadi.Function
         ``zdot = g(z, V, p, theta)``.
     """
-    f = six_dof_function()
-    z = casadi.SX.sym("z", 4)
+    return _incidence_state_function(six_dof_function(), 0, "angle_state")
+
+
+def _incidence_state_function(f: casadi.Function, n_extra: int, name: str) -> casadi.Function:
+    """``f(x, θ)`` of ``x = (u, v, w, p, q, r, extra…)`` in ``z = (α, β, q, r, extra…)``.
+
+    ``u = V(1 − α² − β²)^½``, ``v = Vβ``, ``w = Vα``; ``V`` and ``p`` become
+    parameters: ``zdot = g(z, V, p, θ)``.
+    """
+    z = casadi.SX.sym("z", 4 + n_extra)
     V = casadi.SX.sym("V")
     p = casadi.SX.sym("p")
     theta = casadi.SX.sym("theta", f.size1_in(1))
     alpha, beta, q, r = z[0], z[1], z[2], z[3]
     u = V * casadi.sqrt(1 - alpha**2 - beta**2)
     v, w = V * beta, V * alpha
-    x = casadi.vertcat(u, v, w, p, q, r)
-    xdot = f(x, theta)
-    udot, vdot, wdot = xdot[0], xdot[1], xdot[2]
-    Vdot = (u * udot + v * vdot + w * wdot) / V
-    alphadot = (wdot * V - w * Vdot) / V**2
-    betadot = (vdot * V - v * Vdot) / V**2
-    zdot = casadi.vertcat(alphadot, betadot, xdot[4], xdot[5])
-    return casadi.Function(
-        "angle_state", [z, V, p, theta], [zdot], ["z", "V", "p", "theta"], ["zdot"]
+    xdot = f(casadi.vertcat(u, v, w, p, q, r, z[4:]), theta)
+    Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
+    alphadot = (xdot[2] * V - w * Vdot) / V**2
+    betadot = (xdot[1] * V - v * Vdot) / V**2
+    zdot = casadi.vertcat(alphadot, betadot, xdot[4], xdot[5], xdot[6:])
+    return casadi.Function(name, [z, V, p, theta], [zdot], ["z", "V", "p", "theta"], ["zdot"])
+
+
+def _state_jacobian(g: casadi.Function, values: np.ndarray, z0: Sequence[float]) -> np.ndarray:
+    """Exact ``∂ż/∂z`` of ``g(z, V, p, θ)`` at ``z0``, ``values = (V, p, θ…)``."""
+    z = casadi.SX.sym("z", g.size1_in(0))
+    par = casadi.SX.sym("par", 2 + g.size1_in(3))
+    jac = casadi.Function(f"{g.name()}_jacobian", [z, par],
+                          [casadi.jacobian(g(z, par[0], par[1], par[2:]), z)])
+    return np.array(jac(np.asarray(z0, float), values))
+
+
+def _state_equilibrium(g: casadi.Function, values: np.ndarray, z0: Sequence[float], tol: float,
+                       what: str) -> np.ndarray:
+    """Newton (CasADi ``rootfinder``, exact Jacobian) on ``g(z, V, p, θ) = 0`` from ``z0``."""
+    z = casadi.SX.sym("z", g.size1_in(0))
+    par = casadi.SX.sym("par", 2 + g.size1_in(3))
+    res = casadi.Function(f"{g.name()}_residual", [z, par], [g(z, par[0], par[1], par[2:])])
+    solver = casadi.rootfinder(
+        f"{g.name()}_newton", "newton", res,
+        {"abstol": tol, "max_iter": 50, "error_on_fail": True},
     )
+    try:
+        sol = solver(np.asarray(z0, float), values)
+    except RuntimeError as exc:
+        raise RuntimeError(f"{what} did not converge from z0 = {tuple(z0)}: {exc}") from exc
+    return np.array(sol).ravel()
 
 
 def angle_state_jacobian(
@@ -212,16 +242,8 @@ def angle_state_jacobian(
     numpy.ndarray
         The 4×4 matrix ``∂ż/∂z``.
     """
-    g = angle_state_function()
-    z = casadi.SX.sym("z", 4)
-    V, p = casadi.SX.sym("V"), casadi.SX.sym("p")
-    theta = casadi.SX.sym("theta", g.size1_in(3))
-    jac = casadi.Function(
-        "angle_state_jacobian", [z, V, p, theta], [casadi.jacobian(g(z, V, p, theta), z)]
-    )
-    return np.array(
-        jac(np.asarray(z0, float), velocity, roll_rate, parameter_vector(vehicle, density))
-    )
+    values = np.concatenate([[velocity, roll_rate], parameter_vector(vehicle, density)])
+    return _state_jacobian(angle_state_function(), values, z0)
 
 
 def pair_state_matrix(
@@ -308,19 +330,8 @@ def angle_state_equilibrium(
     RuntimeError
         If Newton's method does not converge.
     """
-    g = angle_state_function()
-    z = casadi.SX.sym("z", 4)
-    par = casadi.SX.sym("par", 2 + g.size1_in(3))
-    res = casadi.Function("trim_residual", [z, par], [g(z, par[0], par[1], par[2:])])
-    solver = casadi.rootfinder(
-        "trim_newton", "newton", res, {"abstol": tol, "max_iter": 50, "error_on_fail": True}
-    )
     values = np.concatenate([[velocity, roll_rate], parameter_vector(vehicle, density)])
-    try:
-        sol = solver(np.asarray(z0, float), values)
-    except RuntimeError as exc:
-        raise RuntimeError(f"6-DOF trim did not converge from z0 = {tuple(z0)}: {exc}") from exc
-    return np.array(sol).ravel()
+    return _state_equilibrium(angle_state_function(), values, z0, tol, "6-DOF trim")
 
 
 #: Position of ``Cl0`` in :func:`~symrv.symbolic.six_dof.parameter_symbols`.
@@ -370,21 +381,7 @@ def ball_state_function() -> casadi.Function:
         ``zdot = g(z, V, p, theta)``, ``theta`` = the 6-DOF parameters then
         ``(m_b, x_b, rho_b, h_b)``.
     """
-    f = two_body_function()
-    z = casadi.SX.sym("z", 6)
-    V = casadi.SX.sym("V")
-    p = casadi.SX.sym("p")
-    theta = casadi.SX.sym("theta", f.size1_in(1))
-    alpha, beta, q, r, phi, phidot = (z[i] for i in range(6))
-    u = V * casadi.sqrt(1 - alpha**2 - beta**2)
-    v, w = V * beta, V * alpha
-    xdot = f(casadi.vertcat(u, v, w, p, q, r, phi, phidot), theta)
-    Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
-    alphadot = (xdot[2] * V - w * Vdot) / V**2
-    betadot = (xdot[1] * V - v * Vdot) / V**2
-    zdot = casadi.vertcat(alphadot, betadot, xdot[4], xdot[5], xdot[6], xdot[7])
-    return casadi.Function("ball_state", [z, V, p, theta], [zdot], ["z", "V", "p", "theta"],
-                           ["zdot"])
+    return _incidence_state_function(two_body_function(), 2, "ball_state")
 
 
 def _ball_theta(vehicle: Vehicle, density: float, ball: Sequence[float]) -> np.ndarray:
@@ -420,14 +417,8 @@ def ball_state_jacobian(
     numpy.ndarray
         The 6×6 matrix ``∂ż/∂z``.
     """
-    g = ball_state_function()
-    z = casadi.SX.sym("z", 6)
-    par = casadi.SX.sym("par", 2 + g.size1_in(3))
-    jac = casadi.Function(
-        "ball_jacobian", [z, par], [casadi.jacobian(g(z, par[0], par[1], par[2:]), z)]
-    )
     values = np.concatenate([[velocity, roll_rate], _ball_theta(vehicle, density, ball)])
-    return np.array(jac(np.asarray(z0, float), values))
+    return _state_jacobian(ball_state_function(), values, z0)
 
 
 def ball_state_equilibrium(
@@ -469,18 +460,5 @@ def ball_state_equilibrium(
     RuntimeError
         If Newton's method does not converge.
     """
-    g = ball_state_function()
-    z = casadi.SX.sym("z", 6)
-    par = casadi.SX.sym("par", 2 + g.size1_in(3))
-    res = casadi.Function("ball_residual", [z, par], [g(z, par[0], par[1], par[2:])])
-    solver = casadi.rootfinder(
-        "ball_newton", "newton", res, {"abstol": tol, "max_iter": 50, "error_on_fail": True}
-    )
     values = np.concatenate([[velocity, roll_rate], _ball_theta(vehicle, density, ball)])
-    try:
-        sol = solver(np.asarray(z0, float), values)
-    except RuntimeError as exc:
-        raise RuntimeError(
-            f"ball equilibrium did not converge from z0 = {tuple(z0)}: {exc}"
-        ) from exc
-    return np.array(sol).ravel()
+    return _state_equilibrium(ball_state_function(), values, z0, tol, "ball equilibrium")
