@@ -25,13 +25,13 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from derivations import paper_forms_brunk as P
 from symrv import atmosphere, plotting, plotting_autorotation
 from symrv import autorotation as A
 from symrv.config import load_vehicle_data
 from symrv.report import Erratum, ReportContext
 from symrv.symbolic import fixed_plane as F
 from symrv.symbolic import strip_theory as T
+from tests.oracles import paper_forms_brunk as P
 
 GROUP = "seed 003 (Brunk 1963, large-angle autorotation)"
 FT, SLUG, PSF = P.FT, P.SLUG, P.PSF

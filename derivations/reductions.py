@@ -12,12 +12,12 @@ from pathlib import Path
 
 import sympy as sp
 
-from derivations import paper_forms as P
-from derivations.compare import max_relative_difference, symbolic_difference
 from symrv import latex
 from symrv.report import Erratum, ReportContext
 from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
+from tests.oracles import paper_forms as P
+from tests.oracles.compare import max_relative_difference, symbolic_difference
 
 NO_MAGNUS = {s.Cm_p_beta: 0, s.Cn_p_alpha: 0}
 

@@ -22,11 +22,11 @@ import numpy as np
 import sympy as sp
 
 import symrv
-from derivations import paper_forms_glover as PG
 from symrv import plotting, plotting_roll, roll
 from symrv.model import FlightCondition
 from symrv.report import Erratum, ReportContext
 from symrv.symbolic.symbols import SYM as s
+from tests.oracles import paper_forms_glover as PG
 
 GROUP = "seed 000 (Glover: roll amplification)"
 FIG3_D = 0.06

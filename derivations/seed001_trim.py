@@ -179,9 +179,9 @@ def roll_histories(ctx: ReportContext) -> None:
 def errata(ctx: ReportContext) -> None:
     import sympy as sp
 
-    from derivations import paper_forms as P
     from symrv import lockin
     from symrv.report import Erratum
+    from tests.oracles import paper_forms as P
 
     r = trim.ratio_symbols()
     da, db = lockin.trim_derivatives()

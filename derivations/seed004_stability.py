@@ -16,11 +16,11 @@ import numpy as np
 import sympy as sp
 
 import symrv
-from derivations import paper_forms as P
 from symrv import modes, plotting
 from symrv.numeric.functions import GridEvaluator
 from symrv.report import Erratum, ReportContext
 from symrv.trajectory import StraightEntry
+from tests.oracles import paper_forms as P
 
 FT = 0.3048
 GROUP = "seed 004 (unsymmetrical stability derivatives)"

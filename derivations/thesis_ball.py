@@ -27,13 +27,13 @@ import numpy as np
 import sympy as sp
 
 import symrv
-from derivations import paper_forms_variable as P
 from symrv import plotting, plotting_variable
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition, Vehicle
 from symrv.report import Erratum, ReportContext
 from symrv.simulate import Ball, InitialState, six_dof
 from symrv.trajectory import StraightEntry
+from tests.oracles import paper_forms_variable as P
 
 GROUP = "seed 002 (thesis Ch. IV–VI, App. C: variable asymmetries)"
 FT, LBF, PSF = P.FT, P.LBF, P.PSF
@@ -765,9 +765,9 @@ def running_section() -> str:
 # ---------------------------------------------------------------------------
 def printed_H_difference(corrected: bool) -> float:
     """Max relative difference of the derived H and the printed (or corrected) 4-25/4-26 H."""
-    from derivations.compare import max_relative_difference
     from symrv.symbolic.symbols import SYM as S
     from symrv.symbolic.two_body import ball_trim_form
+    from tests.oracles.compare import max_relative_difference
 
     bt = ball_trim_form()
     y = VA.structure_symbols()
@@ -785,7 +785,7 @@ def printed_H_difference(corrected: bool) -> float:
 
 def structure_checks() -> list[tuple[str, str, str]]:
     """(item, result, evidence) rows of the derived-vs-printed table."""
-    from derivations.compare import symbolic_difference
+    from tests.oracles.compare import symbolic_difference
 
     y = VA.structure_symbols()
     sol = VA.equilibrium_solution()
@@ -965,9 +965,9 @@ def errata(ctx: ReportContext) -> None:
 
 def two_body_errata(ctx: ReportContext) -> None:
     """Errata of the two-body reductions (Ch. IV), recomputed from symrv.symbolic.two_body."""
-    from derivations import paper_forms_ball as PB
     from symrv.symbolic import two_body as T
     from symrv.symbolic.symbols import SYM as S
+    from tests.oracles import paper_forms_ball as PB
 
     def diff(a, b):
         return sp.factor(sp.simplify(sp.expand(a - b)))
@@ -1042,7 +1042,7 @@ def two_body_errata(ctx: ReportContext) -> None:
 
 def flap_errors() -> tuple[float, float]:
     """(corrected, printed): 0 if derived − corrected simplifies to 0; printed relative miss."""
-    from derivations.compare import max_relative_difference, symbolic_difference
+    from tests.oracles.compare import max_relative_difference, symbolic_difference
 
     y = VA.structure_symbols()
     fl = VA.flap_equilibrium_solution()

@@ -28,13 +28,13 @@ from functools import lru_cache
 
 import numpy as np
 
-from derivations import paper_forms_variable as P
 from derivations import thesis_ball as TB
 from symrv import plotting, plotting_variable
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition
 from symrv.report import ReportContext
 from symrv.simulate import InitialState, six_dof
+from tests.oracles import paper_forms_variable as P
 
 GROUP = TB.GROUP
 FT, PSF = P.FT, P.PSF

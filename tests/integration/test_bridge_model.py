@@ -12,10 +12,10 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derivations.compare import random_points
 from symrv import latex
 from symrv.numeric.bridge import split_complex, to_casadi
 from symrv.symbolic.six_dof import six_dof
+from tests.oracles.compare import random_points
 
 
 def _exported():

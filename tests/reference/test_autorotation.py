@@ -1,6 +1,6 @@
 """Brunk 1963 (seed 003): large-angle autorotation theory, derived vs printed vs integrated.
 
-References: the report's printed/reconstructed forms (derivations/paper_forms_brunk.py,
+References: the report's printed/reconstructed forms (tests/oracles/paper_forms_brunk.py,
 EQUATIONS.md BR-EQ-0..9), its surviving numbers (Tables III-V, §VI), the vehicle
 files, and independent numerical paths (scipy root finding, CasADi AD Jacobian,
 quadrature, the 6-DOF integration).
@@ -14,12 +14,12 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derivations import paper_forms_brunk as P
 from symrv import atmosphere
 from symrv import autorotation as A
 from symrv.config import load_vehicle_data
 from symrv.symbolic import fixed_plane as F
 from symrv.symbolic import strip_theory as T
+from tests.oracles import paper_forms_brunk as P
 
 FP = F.FP
 FT = P.FT

@@ -1,7 +1,7 @@
 """Seed 000 (Glover 1965) roll amplification and the seed-001 roll torques tied to it.
 
 The derived forms of :mod:`symrv.roll` against the printed ones
-(derivations/paper_forms_glover.py, from shared/EQUATIONS.md GL-EQ-*,
+(tests/oracles/paper_forms_glover.py, from shared/EQUATIONS.md GL-EQ-*,
 HC-EQ-*, X-3), symbolically or at 200 seeded points to 1e-10; against
 independent formulas (energy and momentum integrals, the printed seed-001
 trim); and against numerical integration (torque-free Euler equations, the
@@ -18,7 +18,6 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 import symrv
-from derivations import paper_forms_glover as PG
 from derivations.seed000_roll import (
     glover_case_vehicle,
     physical_difference,
@@ -29,6 +28,7 @@ from symrv import roll
 from symrv.model import Aero, FlightCondition, Vehicle
 from symrv.symbolic.reduce import complex_aoa_equation
 from symrv.symbolic.symbols import SYM as s
+from tests.oracles import paper_forms_glover as PG
 
 NO_MAGNUS = {s.Cm_p_beta: 0}
 #: Glover's configuration: offset in the XY plane, no products of inertia, no force

@@ -7,10 +7,10 @@ import pytest
 import sympy as sp
 
 import symrv
-from derivations import paper_forms as P
-from derivations.compare import assert_equal_at_random_points
 from symrv import lockin, trim
 from symrv.symbolic.symbols import SYM as s
+from tests.oracles import paper_forms as P
+from tests.oracles.compare import assert_equal_at_random_points
 
 REGION = {
     s.Cm_alpha: -sp.Symbol("mCma", positive=True),

@@ -12,10 +12,10 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
-from derivations import paper_forms as P
-from derivations.compare import assert_equal_at_random_points, assert_symbolically_equal
 from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
+from tests.oracles import paper_forms as P
+from tests.oracles.compare import assert_equal_at_random_points, assert_symbolically_equal
 
 NO_MAGNUS = {s.Cm_p_beta: 0, s.Cn_p_alpha: 0}  # seed 004 has no Magnus terms
 

@@ -1,7 +1,7 @@
 """Seed 004 (Hodapp, unsymmetrical stability derivatives): quartic and its solution.
 
 Derived forms (symrv.linear, symrv.modes) against the printed ones
-(derivations/paper_forms.py), and the closed forms against the exact roots.
+(tests/oracles/paper_forms.py), and the closed forms against the exact roots.
 """
 
 from __future__ import annotations
@@ -11,8 +11,6 @@ import pytest
 import sympy as sp
 
 import symrv
-from derivations import paper_forms as P
-from derivations.compare import assert_equal_at_random_points, assert_symbolically_equal
 from symrv import modes
 from symrv.linear import (
     characteristic_quartic,
@@ -23,6 +21,8 @@ from symrv.linear import (
 from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
 from symrv.trajectory import StraightEntry
+from tests.oracles import paper_forms as P
+from tests.oracles.compare import assert_equal_at_random_points, assert_symbolically_equal
 
 FT = 0.3048
 

@@ -12,8 +12,8 @@ import math
 import numpy as np
 import pytest
 
-from derivations import paper_forms_variable as P
 from derivations import thesis_histories as H
+from tests.oracles import paper_forms_variable as P
 
 pytestmark = pytest.mark.slow
 

@@ -7,13 +7,13 @@ import pytest
 import sympy as sp
 
 import symrv
-from derivations import paper_forms as P
-from derivations.compare import assert_equal_at_random_points, assert_symbolically_equal
 from symrv import trim
 from symrv.linear import linear_model, pair_symbols
 from symrv.numeric.models import angle_state_equilibrium
 from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
+from tests.oracles import paper_forms as P
+from tests.oracles.compare import assert_equal_at_random_points, assert_symbolically_equal
 
 RHO, V = 0.0184, 5000.0
 

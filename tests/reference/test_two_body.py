@@ -4,7 +4,7 @@ Part 1 checks the exact model of :mod:`symrv.symbolic.two_body` against its
 definition (the nine Newton/Euler equations solved numerically), its limits
 (``m_b = 0`` is the 6-DOF rigid body), conservation laws and the locked-ball
 equivalence with one rigid body.  Part 2 compares each reduced equation the
-module derives with the thesis's printed form (derivations/paper_forms_ball.py).
+module derives with the thesis's printed form (tests/oracles/paper_forms_ball.py).
 """
 
 from __future__ import annotations
@@ -16,18 +16,18 @@ import pytest
 import sympy as sp
 
 import symrv
-from derivations import paper_forms_ball as PB
-from derivations.compare import (
-    assert_equal_at_random_points,
-    assert_symbolically_equal,
-    random_points,
-)
 from symrv import trim
 from symrv.symbolic import two_body as TB
 from symrv.symbolic.aero import aero_loads
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, translation_residual
 from symrv.symbolic.six_dof import parameter_symbols, six_dof
 from symrv.symbolic.symbols import SYM as s
+from tests.oracles import paper_forms_ball as PB
+from tests.oracles.compare import (
+    assert_equal_at_random_points,
+    assert_symbolically_equal,
+    random_points,
+)
 
 N_POINTS = 200
 

@@ -1,7 +1,7 @@
 """Ball in a race and rotating flap (thesis Ch. IV–VI, App. C): derived vs printed, numerics.
 
 The derived forms (symrv.variable_asymmetry) are compared with the printed
-ones (derivations/paper_forms_variable.py, EQUATIONS.md corrections)
+ones (tests/oracles/paper_forms_variable.py, EQUATIONS.md corrections)
 symbolically or at 200 random points; the numbers with the unreduced
 two-body equations at frozen conditions (ball_state_equilibrium,
 ball_state_jacobian) and frozen-mode simulations.  The thesis examples are
@@ -18,12 +18,12 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derivations import paper_forms_variable as P
 from derivations import thesis_ball as T
-from derivations.compare import max_relative_difference, symbolic_difference
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition
 from symrv.numeric.models import ball_state_equilibrium, ball_state_jacobian
+from tests.oracles import paper_forms_variable as P
+from tests.oracles.compare import max_relative_difference, symbolic_difference
 
 N_POINTS = 200
 
