@@ -18,17 +18,18 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 import symrv
-from derivations.seed000_roll import (
-    glover_case_vehicle,
-    physical_difference,
-    six_dof_trim_roll,
-    symbolically_equal,
-)
 from symrv import roll
 from symrv.model import Aero, FlightCondition, Vehicle
 from symrv.symbolic.reduce import complex_aoa_equation
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import paper_forms_glover as PG
+from tests.oracles.glover_cases import (
+    density_for_D,
+    glover_case_vehicle,
+    physical_difference,
+    six_dof_trim_roll,
+    symbolically_equal,
+)
 
 NO_MAGNUS = {s.Cm_p_beta: 0}
 #: Glover's configuration: offset in the XY plane, no products of inertia, no force
@@ -267,8 +268,6 @@ def test_text_equilibrium_p_is_omega_and_resonance_is_1_05_omega():
     The catalogue glover_body (I_X/I_Y = 0.10) with C_m0 = 0.01, Δy/d = 0.00834,
     ε = 1° and the C_n0 that makes cot ψ0 = 1.74, at the density where D = 0.06.
     """
-    from derivations.seed000_roll import density_for_D
-
     base = glover_case_vehicle()
     dx = base.static_margin * base.d
     delta = base.y_cg / dx
