@@ -117,23 +117,14 @@ def test_eqs27_30_perturbation_roots():
         assert_symbolically_equal(derived[name], ref)
 
 
-@pytest.mark.parametrize(
-    "name",
-    [
-        "lambda_0",
-        "dlambda",
-        "lambda_A",
-        "omega_0",
-        "domega",
-        "omega_A",
-        "lambda_f",
-        "lambda_s",
-        "omega_f",
-        "omega_s",
-    ],
-)
-def test_eqs31_34_factored_forms(name):
-    """Seed 004 Eqs. 31-34: the derived factored forms equal the printed ones."""
+@pytest.mark.parametrize("name", ["lambda_0", "dlambda", "lambda_A"])
+def test_eqs31_34_damping_split(name):
+    """Seed 004 Eqs. 31-34: the derived split of the modal damping (the truncated Q of the
+    depressed quartic) equals the printed λ_0, Δλ and λ_A.
+
+    ω_0, Δω and ω_A are not compared here: symrv.modes writes them in the printed form, so
+    such a comparison could not fail; they are checked against the exact roots below.
+    """
     derived = modes.approximate_modes_symbolic()[name]
     reference = P.seed004_factored()[name]
     # Physical region: D_α > 0 > D_β (p > 0) and positive stiffness terms B.
@@ -145,6 +136,63 @@ def test_eqs31_34_factored_forms(name):
         pair["B_beta"]: sp.Symbol("Bbp", positive=True),
     }
     assert_equal_at_random_points(derived.subs(region), reference.subs(region), seed=31)
+
+
+def _modes_against_exact_roots(forms: dict[str, sp.Expr], eps: float) -> np.ndarray:
+    """Largest |error| of λ_f, λ_s, ω_f, ω_s against the exact roots of the printed Eq. 7.
+
+    200 seeded points with B_α, B_β, D_α in [0.5, 2], D_β in [−2, −0.5] and the damping
+    terms A_α, A_β, E_α, E_β in ε·[−1, 1]; the exact roots are numpy's roots of the
+    printed quartic (no symrv in this path); the fast mode is the one of larger frequency.
+    """
+    quartic = P.seed004_quartic()
+    syms = sorted(set().union(*(e.free_symbols for e in quartic.values())), key=str)
+    rng = np.random.default_rng(3134)
+    n = 200
+    values = []
+    for x in syms:
+        if x.name.startswith(("A_", "E_")):
+            values.append(eps * rng.uniform(-1.0, 1.0, n))
+        elif x.name == "D_beta":
+            values.append(-rng.uniform(0.5, 2.0, n))
+        else:
+            values.append(rng.uniform(0.5, 2.0, n))
+    names = ("lambda_f", "lambda_s", "omega_f", "omega_s")
+    assert set().union(*(forms[k].free_symbols for k in names)) <= set(syms)
+    approx = [np.broadcast_to(np.asarray(a, float), (n,)) for a in
+              sp.lambdify(syms, [forms[k] for k in names], "numpy")(*values)]
+    coeffs = [np.broadcast_to(np.asarray(a, float), (n,)) for a in
+              sp.lambdify(syms, [quartic[k] for k in "cfkl"], "numpy")(*values)]
+    err = np.zeros((n, 4))
+    for i in range(n):
+        roots = np.roots([1.0, *(c[i] for c in coeffs)])
+        upper = roots[roots.imag > 0]
+        assert upper.size == 2  # two oscillatory modes at these points
+        fast, slow = sorted(upper, key=lambda r: -r.imag)
+        exact = (fast.real, slow.real, fast.imag, slow.imag)
+        err[i] = [abs(a[i] - e) for a, e in zip(approx, exact, strict=True)]
+    return err.max(axis=0)
+
+
+@pytest.mark.parametrize("source", ["derived", "printed"])
+def test_eqs31_34_are_the_quartic_roots_to_their_order(source):
+    """Seed 004 Eqs. 31-34 against the exact roots of Eq. 7, for the derived forms
+    (symrv.modes) and the printed ones alike.
+
+    Without damping (ε = 0) the factored frequencies are exact: ω_f,s² = (ω_0 ± Δω)² + ω_A
+    are the roots of m⁴ + (B_α + B_β − D_αD_β)m² + B_αB_β.  With the damping terms of
+    size ε the forms are first order in them: the damping errors fall as ε³ (measured:
+    1.7e-7 and 1.7e-10 at ε = 1e-2, 1e-3) and the frequency errors as ε² (3e-5, 3e-7).
+    An error in a first-order term would leave errors falling as ε (ratio 10), an error
+    in a frequency term errors that do not fall at all.
+    """
+    forms = modes.approximate_modes_symbolic() if source == "derived" else P.seed004_factored()
+    undamped = _modes_against_exact_roots(forms, 0.0)
+    assert np.all(undamped <= 1e-12), undamped
+    coarse, fine = _modes_against_exact_roots(forms, 1e-2), _modes_against_exact_roots(forms, 1e-3)
+    assert np.all(fine[:2] <= 1e-9) and np.all(fine[2:] <= 1e-6), fine
+    assert np.all(coarse[:2] >= 300 * fine[:2]), (coarse, fine)  # damping: O(ε³)
+    assert np.all(coarse[2:] >= 50 * fine[2:]), (coarse, fine)  # frequencies: O(ε²)
 
 
 def test_discriminant_is_four_omega0_domega_squared():
