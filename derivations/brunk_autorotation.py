@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from symrv import atmosphere, plotting, plotting_autorotation
+from symrv import atmosphere, plotting_autorotation
 from symrv import autorotation as A
 from symrv.config import load_vehicle_data
 from symrv.report import Erratum, ReportContext
@@ -302,8 +302,7 @@ def fig19(ctx: ReportContext) -> dict[str, float]:
          "flap_length": e["flap_length_calibers"] * np.abs(cmzo) / abs(e["CMzo_flap_sub"])}
     fig = plotting_autorotation.plot_attitude_vs_yaw_rate(
         m, f, title="Booster, vertical descent at sea level (228 ft/s), basic c.g.")
-    plotting.save(fig, ctx.out / "brunk_fig19.png")
-    ctx.add_file("brunk_fig19.png", title="Brunk Fig. 19: autorotation attitude vs yaw rate",
+    ctx.add_figure(fig, "brunk_fig19.png", title="Brunk Fig. 19: autorotation attitude vs yaw rate",
                  group=GROUP, description="Derived Eqs. 1-4; Magnus: pd/2V parameter, C_Mπ/2 = "
                  "4.45; flap: C_Mzo ∝ flap length (−3.02 for 0.8 d), C_Mπ/2 = 5.35.")
     r_common = 2.0
@@ -343,8 +342,7 @@ def fig20(ctx: ReportContext) -> dict[str, float]:
     arr = {k: {kk: np.array(vv) for kk, vv in v.items()} for k, v in curves.items()}
     fig = plotting_autorotation.plot_cg_effect(
         x, arr, title="Booster at sea level: strip-theory C_nr, C_Mpπ/2, C_Mπ/2 per c.g.")
-    plotting.save(fig, ctx.out / "brunk_fig20.png")
-    ctx.add_file("brunk_fig20.png", title="Brunk Fig. 20: effect of c.g. position",
+    ctx.add_figure(fig, "brunk_fig20.png", title="Brunk Fig. 20: effect of c.g. position",
                  group=GROUP, description=f"Strip theory (C_DC = 1.15; η = {eta:.3f} on the "
                  f"damping, C_Fp = {cfp:.3f}) recomputed for each c.g.; derived Eqs. 1-4.")
     mg = arr[next(iter(arr))]
@@ -366,8 +364,7 @@ def fig37(ctx: ReportContext) -> None:
               "C_nr + C_nr3 (rd/2V)²": cnr + cnr3 * rh**2}
     fig = plotting_autorotation.plot_yaw_damping(
         rh, curves, title="Fineness-8 circular cylinder, C_DC = 1.2, c.g. at mid-length")
-    plotting.save(fig, ctx.out / "brunk_fig37.png")
-    ctx.add_file("brunk_fig37.png", title="Brunk Fig. 37: theoretical yaw damping",
+    ctx.add_figure(fig, "brunk_fig37.png", title="Brunk Fig. 37: theoretical yaw damping",
                  group=GROUP, description="Derived strip theory; the non-linearity sets in "
                  "near rl/2V ≈ 1, i.e. rd/2V ≈ 0.12 here (text: tip speed ratios above 1).")
 
@@ -378,8 +375,8 @@ def fig15(ctx: ReportContext, hist: dict[str, Any]) -> None:
     fig = plotting_autorotation.plot_spin_history(
         h.t, np.degrees(h.states["theta"]), h.states["r_fp"], theta_ss_deg=math.degrees(th.theta),
         r_ss=th.r, title="Cone-cylinder case 1: 6-DOF vs steady state")
-    plotting.save(fig, ctx.out / "brunk_fig15.png")
-    ctx.add_file("brunk_fig15.png", title="Brunk Fig. 15: 6-DOF vs steady state", group=GROUP,
+    ctx.add_figure(fig, "brunk_fig15.png",
+                   title="Brunk Fig. 15: 6-DOF vs steady state", group=GROUP,
                  description="Large-angle 6-DOF (power-series C_N, sin α fit) started at the "
                  "derived steady state.")
 
@@ -404,8 +401,7 @@ def reentry(ctx: ReportContext) -> dict[str, dict[str, float]]:
             for k, r in runs.items()}
     fig = plotting_autorotation.plot_reentry(
         plot, title="Booster, 30° re-entry at 6910 ft/s from 191,000 ft (to M = 1.2)")
-    plotting.save(fig, ctx.out / "brunk_reentry.png")
-    ctx.add_file("brunk_reentry.png", title="Brunk Figs. 33-35: re-entry comparison",
+    ctx.add_figure(fig, "brunk_reentry.png", title="Brunk Figs. 33-35: re-entry comparison",
                  group=GROUP, description="Planar point mass; tail-first α = π, tumbling pitch "
                  "dynamics from α = 90° (modified c.p.), autorotative α = π/2 + θ_ss of the "
                  "flap spin (C_Mzo = 0.2).")

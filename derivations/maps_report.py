@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from derivations.seed004_stability import vehicle_g115
-from symrv import maps, plotting
+from symrv import maps
 from symrv.report import ReportContext
 
 GROUP = "stability maps (seed 004 Eqs. 39–42, symrv.maps)"
@@ -65,10 +65,9 @@ def run(ctx: ReportContext) -> None:
                            n=121, trajectory=entry)
     fig = m.plot()
     fig.axes[0].set_title("ℓ < 0: RVRTV with G = 1.15 (seed 004 Table 1 asymmetry)", fontsize=10)
-    plotting.save(fig, ctx.out / "map_rvrtv_static.png")
-    ctx.add_file(
-        "map_rvrtv_static.png", title="Static-instability band over altitude and roll rate",
-        group=GROUP, description=(
+    ctx.add_figure(
+        fig, "map_rvrtv_static.png",
+        title="Static-instability band over altitude and roll rate", group=GROUP, description=(
             "ℓ of the derived quartic (compiled, 121² grid) for the RVRTV with the seed's "
             "−C_mα = 0.353, C_nβ = 0.267 (G = 1.15); the boundary is traced by "
             f"pseudo-arclength continuation to 1e-10 of the box ({len(m.boundaries)} curves). "
@@ -82,11 +81,11 @@ def run(ctx: ReportContext) -> None:
                                fixed=fixed, tol=1e-13)  # the same, shaded on a finer grid
     fig = shown.plot()
     fig.axes[0].set_title(f"ℓ < 0 in (λ_p, G), μ_pμ_y = {MM}: traced boundary", fontsize=10)
-    plotting.save(fig, ctx.out / "map_seed004_traced.png")
     trace_err = max(lambda_error(c.points) for c in r.boundaries)
     cost = r.x.size * r.y.size + sum(c.evaluations for c in r.boundaries)
     grid_err = grid_contour_error(cost)
-    ctx.add_file(
+    ctx.add_figure(
+        fig,
         "map_seed004_traced.png", title="Seed 004 static band in (λ_p, G), traced",
         group=GROUP, description=(
             f"Traced from a 21² seeding grid (shaded here on 201²): largest λ_p error "

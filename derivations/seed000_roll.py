@@ -21,7 +21,7 @@ import math
 import numpy as np
 import sympy as sp
 
-from symrv import plotting, plotting_roll, roll
+from symrv import plotting_roll, roll
 from symrv.model import FlightCondition
 from symrv.report import Erratum, ReportContext
 from symrv.symbolic.symbols import SYM as s
@@ -96,9 +96,9 @@ def fig3(ctx: ReportContext) -> None:
         title=f"Seed 000 Fig. 3: roll amplification, D = {FIG3_D}",
         vlines=[(1.0, "resonance B/E = 1")], ylim=(-60.0, 60.0),
     )
-    plotting.save(fig, ctx.out / "seed000_fig3.png")
     zeros = ", ".join(f"{r[0]:.4f}" for r in roots.values())
-    ctx.add_file("seed000_fig3.png", title="Fig. 3: roll amplification G vs B/E", group=GROUP,
+    ctx.add_figure(fig, "seed000_fig3.png",
+                   title="Fig. 3: roll amplification G vs B/E", group=GROUP,
                  description=(
                      "The paper's Fig. 3 shows typical variations of Glover's roll amplification "
                      "factor G (Eq. 11) with B/E: G = 1 at p = 0, a large positive or negative "

@@ -24,6 +24,14 @@ DELTA = np.radians(0.5)
 
 
 def fig3(ctx: ReportContext, mu: float = 0.1) -> None:
+    text = (
+        "The paper shows that the inertia-asymmetry trim never falls below δ above "
+        "resonance and vanishes at p = 0, while the aerodynamic trim never falls below its "
+        "reference below resonance and vanishes as p → ∞; both equal δ/μ at λ = 1, and "
+        "their orientations differ by exactly 180° at every λ. The reproduction, from "
+        "symrv's derived ratio form, shows exactly this (the identities are tested: "
+        "ratio λ², 180°, δ/μ, thresholds λ² = 1/(2 − μ²) and 2 − μ²)."
+    )
     lam = np.linspace(0.0, 3.0, 601)
     aero = trim.trim_from_ratios(lam, mu, 1j * DELTA, 0)
     inertia = trim.trim_from_ratios(lam, mu, 0, 1j * DELTA)
@@ -38,7 +46,8 @@ def fig3(ctx: ReportContext, mu: float = 0.1) -> None:
         title=f"Seed 001 Fig. 3a: trim magnitude (μ = {mu})",
         ylim=(0, 11),
     )
-    plotting.save(fig, ctx.out / "seed001_fig3a.png")
+    ctx.add_figure(fig, "seed001_fig3a.png", title="Fig. 3a: trim magnitude vs λ", group=GROUP,
+                   description=text)
     phi_a = np.degrees(trim.trim_orientation(lam, mu, 1j * DELTA, 0))
     phi_i = np.degrees(trim.trim_orientation(lam, mu, 0, 1j * DELTA))
     fig = plotting.plot_curves(
@@ -48,20 +57,8 @@ def fig3(ctx: ReportContext, mu: float = 0.1) -> None:
         ylabel="orientation φ [deg]",
         title=f"Seed 001 Fig. 3b: trim orientation (μ = {mu})",
     )
-    plotting.save(fig, ctx.out / "seed001_fig3b.png")
-    text = (
-        "The paper shows that the inertia-asymmetry trim never falls below δ above "
-        "resonance and vanishes at p = 0, while the aerodynamic trim never falls below its "
-        "reference below resonance and vanishes as p → ∞; both equal δ/μ at λ = 1, and "
-        "their orientations differ by exactly 180° at every λ. The reproduction, from "
-        "symrv's derived ratio form, shows exactly this (the identities are tested: "
-        "ratio λ², 180°, δ/μ, thresholds λ² = 1/(2 − μ²) and 2 − μ²)."
-    )
-    for name, title in (
-        ("seed001_fig3a.png", "Fig. 3a: trim magnitude vs λ"),
-        ("seed001_fig3b.png", "Fig. 3b: trim orientation vs λ"),
-    ):
-        ctx.add_file(name, title=title, group=GROUP, description=text)
+    ctx.add_figure(fig, "seed001_fig3b.png", title="Fig. 3b: trim orientation vs λ",
+                   group=GROUP, description=text)
 
 
 def thesis_fig3(ctx: ReportContext, mu: float = 0.2) -> None:
@@ -75,9 +72,7 @@ def thesis_fig3(ctx: ReportContext, mu: float = 0.2) -> None:
         title=f"Thesis Fig. 3: trim components vs λ (μ = {mu})",
         hlines=[(0.0, "")],
     )
-    plotting.save(fig, ctx.out / "thesis_fig3.png")
-    ctx.add_file(
-        "thesis_fig3.png",
+    ctx.add_figure(fig, "thesis_fig3.png",
         title="Thesis Fig. 3: trim components vs λ",
         group=GROUP,
         description=(
@@ -150,9 +145,7 @@ def roll_histories(ctx: ReportContext) -> None:
         ax.legend(fontsize=7)
         fig.tight_layout()
         name = f"seed001_roll_{orient.replace('-', '_')}.png"
-        plotting.save(fig, ctx.out / name)
-        ctx.add_file(
-            name,
+        ctx.add_figure(fig, name,
             title=f"Roll histories, {orient} asymmetries (Figs. 4-7 style)",
             group=GROUP,
             description=(

@@ -99,8 +99,8 @@ def band_figure(ctx: ReportContext) -> None:
         annotations=[(1.9, 1.07, "stable within resonances"),
                      (1.9, 0.64, "unstable within resonances")],
     )
-    plotting.save(fig, ctx.out / "seed004_fig3.png")
-    ctx.add_file("seed004_fig3.png", title="Fig. 3: static-stability parameter vs G", group=GROUP,
+    ctx.add_figure(fig, "seed004_fig3.png",
+                   title="Fig. 3: static-stability parameter vs G", group=GROUP,
                  description=(
                      "The seed plots the left side of Eq. 42 against G for μ_pμ_y = 0 … 0.1; "
                      "symrv derives it from ℓ = 0 of its own quartic. Each curve with "
@@ -137,8 +137,7 @@ def instability_map(ctx: ReportContext, mm: float = 0.02) -> None:
         boundaries={"Eq. 41": segments}, vlines=[(1.0, "λ_p = 1")],
         curves={"G λ_p = 1": (1.0 / Gs, Gs)},
     )
-    plotting.save(fig, ctx.out / "seed004_static_map.png")
-    ctx.add_file("seed004_static_map.png", title="Statically unstable region in (λ_p, G)",
+    ctx.add_figure(fig, "seed004_static_map.png", title="Statically unstable region in (λ_p, G)",
                  group=GROUP, description=(
                      "ℓ < 0 evaluated on a 401×401 grid (compiled evaluator) from the derived "
                      "quartic; black: the derived Eq. 41 boundary. The band lies between the "

@@ -651,9 +651,8 @@ def fig4_figure(ctx: ReportContext, results: dict[float, Fig4Result]) -> None:
         spans=[(r2.t_p, r2.t_y, "ℓ < 0, G = 1.20", "tab:red"),
                (r1.t_p, r1.t_y, "ℓ < 0, G = 1.15", "tab:blue")],
     )
-    plotting.save(fig, ctx.out / "simulator_fig4.png")
-    ctx.add_file(
-        "simulator_fig4.png", title="Seed 004 Fig. 4 reproduced (6-DOF)", group=GROUP,
+    ctx.add_figure(fig, "simulator_fig4.png",
+                   title="Seed 004 Fig. 4 reproduced (6-DOF)", group=GROUP,
         description=(
             "total angle of attack against time for G = 1.0, 1.15, 1.20 on the reference "
             "entry, α_i = 10°; shaded: the statically unstable interval ℓ < 0, which starts "
@@ -671,8 +670,8 @@ def eq21_figure(ctx: ReportContext) -> None:
         xlabel="time, s", ylabel="roll rate p, rad/s",
         title="Seed 000 Eq. 21: roll oscillation, I_X = 0.1, I_Y = 1, I_Z = 1.02",
     )
-    plotting.save(fig, ctx.out / "simulator_eq21.png")
-    ctx.add_file("simulator_eq21.png", title="Seed 000 Eq. 21 against the 6-DOF", group=GROUP,
+    ctx.add_figure(fig, "simulator_eq21.png",
+                   title="Seed 000 Eq. 21 against the 6-DOF", group=GROUP,
                  description="p(t) of torque-free coning with I_Y ≠ I_Z: integration and Eq. 21")
 
 

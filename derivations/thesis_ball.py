@@ -27,7 +27,7 @@ import numpy as np
 import sympy as sp
 
 import symrv
-from symrv import plotting, plotting_variable
+from symrv import plotting_variable
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition, Vehicle
 from symrv.report import Erratum, ReportContext
@@ -233,8 +233,7 @@ def fig56(ctx: ReportContext) -> str:
             LAM, curves, endpoints=ends, points=pts, ratio_limit=4.0,
             title=f"Thesis Fig. {fig_no}: m_b/m_v = {ratio:g} (N > 0 branch; * end of real N)")
         name = f"thesis_fig{fig_no}.png"
-        plotting.save(fig, ctx.out / name)
-        ctx.add_file(name, title=f"Fig. {fig_no}: ball equilibrium, m_b/m_v = {ratio:g}",
+        ctx.add_figure(fig, name, title=f"Fig. {fig_no}: ball equilibrium, m_b/m_v = {ratio:g}",
                      group=GROUP, description=(
                          "θ_eq/θ_T and φ_T − φ_eq from the derived 4-27/4-28 (C_Mo = 0.001, "
                          "x = −2.5 ft, ρ = 1 ft); asterisks: end points of the real-N regions "
@@ -430,8 +429,8 @@ def run9_section(ctx: ReportContext) -> str:
     fig = plotting_variable.plot_stability_regions(
         RUN9_LAM, RUN9_Q, nec, stab, ylabel="Q, lb/ft²", checks=checks,
         title="Run 9 (m_b/m_v = 0.03, C_no = −0.001, h = 0.3): N > 0 branch")
-    plotting.save(fig, ctx.out / "thesis_run9_stability.png")
-    ctx.add_file("thesis_run9_stability.png", title="Run 9: 4-31 against the full polynomial",
+    ctx.add_figure(fig, "thesis_run9_stability.png",
+                   title="Run 9: 4-31 against the full polynomial",
                  group=GROUP, description=(
                      "Where the N > 0 ball equilibrium exists it always satisfies the necessary "
                      "condition −KN > 0 (4-31); blue where the derived characteristic polynomial "

@@ -29,7 +29,7 @@ from functools import lru_cache
 import numpy as np
 
 from derivations import thesis_ball as TB
-from symrv import plotting, plotting_variable
+from symrv import plotting_variable
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition
 from symrv.report import ReportContext
@@ -212,8 +212,8 @@ def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
         {f"Run {r}": (hs[r].t, hs[r].lam) for r in RUNS_FIG7},
         ylabel="λ = p/p_cr (system)", extra={"|μ| (Run 4)": (hs[4].t, np.abs(hs[4].mu))},
         title="Fig. 7: roll-rate ratio and damping parameter", hlines=(1.0, -1.0))
-    plotting.save(fig, ctx.out / "thesis_fig7.png")
-    ctx.add_file("thesis_fig7.png", title="Fig. 7: λ and μ against time, Runs 13, 4, 11, 7, 8",
+    ctx.add_figure(fig, "thesis_fig7.png",
+                   title="Fig. 7: λ and μ against time, Runs 13, 4, 11, 7, 8",
                  group=GROUP, description=(
                      "6-DOF with the ball's degree of freedom along the Table I entry. Run 13 "
                      "(resident C_mo only) passes λ = 1; Runs 4/11 hold λ near 1 until the "
@@ -223,14 +223,14 @@ def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
     fig = plotting_variable.plot_roll_histories(
         {f"Run {r}": (hs[r].t, hs[r].p) for r in RUNS_FIG7}, ylabel="p [rad/s]",
         extra={"p_cr (system)": (hs[4].t, hs[4].p_cr)}, title="Fig. 8: roll rate", hlines=(0.0,))
-    plotting.save(fig, ctx.out / "thesis_fig8.png")
-    ctx.add_file("thesis_fig8.png", title="Fig. 8: roll rate against time, Runs 13, 4, 11, 7, 8",
+    ctx.add_figure(fig, "thesis_fig8.png",
+                   title="Fig. 8: roll rate against time, Runs 13, 4, 11, 7, 8",
                  group=GROUP, description="Roll rate with the system's p_cr (dashed).")
     fig = plotting_variable.plot_roll_histories(
         {f"Run {r}": (hs[r].t, hs[r].lam) for r in RUNS_FIG9}, ylabel="λ = p/p_cr (system)",
         title="Fig. 9: resident C_no with no ball, m_b/m_v = 0.01 and 0.03", hlines=(1.0,))
-    plotting.save(fig, ctx.out / "thesis_fig9.png")
-    ctx.add_file("thesis_fig9.png", title="Fig. 9: λ against time, Runs 12, 5, 9", group=GROUP,
+    ctx.add_figure(fig, "thesis_fig9.png",
+                   title="Fig. 9: λ against time, Runs 12, 5, 9", group=GROUP,
                  description=("The resident C_no alone locks just below λ = 1; the ball lowers "
                               "the λ of trajectory equilibrium, more for the heavier ball."))
 

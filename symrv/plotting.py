@@ -2,12 +2,17 @@
 
 Every function takes computed data (never computes physics itself) and
 returns the :class:`matplotlib.figure.Figure`; :func:`save` writes it
-atomically and deterministically (no timestamps in the PNG metadata).
+atomically and deterministically for a given machine (no software name or
+date in the PNG, PDF or SVG metadata) and, on request, the data it draws
+(:func:`figure_data`): the PNG's pixels depend on the machine's floating
+point, the plotted series are what can be compared between machines.
 """
 
 from __future__ import annotations
 
 import io
+import json
+import math
 import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -15,7 +20,28 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["figure", "plot_curves", "plot_region_map", "plot_trajectory", "save"]
+__all__ = [
+    "figure",
+    "figure_data",
+    "figure_data_json",
+    "plot_curves",
+    "plot_region_map",
+    "plot_trajectory",
+    "save",
+]
+
+#: Significant digits kept in the plotted data (far beyond what a figure shows,
+#: and beyond the reproducibility of any integrated series).
+DATA_DIGITS = 10
+#: Points kept per plotted series; longer series are thinned to every k-th point
+#: (the last one always kept), deterministically for a given length.
+DATA_MAX_POINTS = 2000
+#: Metadata per output format: no software name, no date.
+_METADATA = {
+    "png": {"Software": None},
+    "pdf": {"Creator": None, "Producer": None, "CreationDate": None, "ModDate": None},
+    "svg": {"Creator": None, "Date": None},
+}
 
 
 def figure(width: float = 6.0, height: float = 4.0) -> Any:
@@ -189,26 +215,231 @@ def plot_trajectory(t: np.ndarray, states: Mapping[str, np.ndarray], *, title: s
     return fig
 
 
-def save(fig: Any, path: str | os.PathLike[str]) -> Path:
-    """Write ``fig`` as PNG atomically, without time-dependent metadata.
+def save(
+    fig: Any, path: str | os.PathLike[str], *, data: str | os.PathLike[str] | None = None
+) -> Path:
+    """Write ``fig`` atomically, without time- or software-dependent metadata.
+
+    The format follows the suffix of ``path`` (PNG, PDF or SVG). With ``data``,
+    the plotted data (:func:`figure_data`) are written there as JSON, also
+    atomically (temporary file and :func:`os.replace`).
 
     Parameters
     ----------
     fig : matplotlib.figure.Figure
         The figure.
     path : path-like
-        Destination ``.png``.
+        Destination ``.png`` (or ``.pdf``, ``.svg``).
+    data : path-like, optional
+        Destination ``.json`` of the plotted data.
 
     Returns
     -------
     pathlib.Path
-        The written file.
+        The written figure.
     """
+    import matplotlib
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    from symrv.io import atomic_write_bytes
+    from symrv.io import atomic_write_bytes, atomic_write_text
 
+    fmt = Path(path).suffix.lower().lstrip(".") or "png"
+    if fmt not in _METADATA:
+        raise ValueError(f"save.path = {os.fspath(path)!r}: expected a .png, .pdf or .svg file")
     FigureCanvasAgg(fig)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", metadata={"Software": None})
+    with matplotlib.rc_context({"svg.hashsalt": "symrv"}):
+        fig.savefig(buf, format=fmt, metadata=_METADATA[fmt])
+    if data is not None:
+        atomic_write_text(data, figure_data_json(fig))
     return atomic_write_bytes(path, buf.getvalue())
+
+
+# ---------------------------------------------------------------------------
+# The data a figure draws
+# ---------------------------------------------------------------------------
+def _number(x: float) -> float | str | None:
+    """A JSON value for one number: rounded to DATA_DIGITS; NaN → null, ±inf → "inf"."""
+    x = float(x)
+    if math.isnan(x):
+        return None
+    if math.isinf(x):
+        return "inf" if x > 0 else "-inf"
+    return float(f"{x:.{DATA_DIGITS - 1}e}") + 0.0  # + 0.0: no -0.0
+
+
+def _series(values: Any) -> list[Any]:
+    """A 1-D series as a JSON list, thinned to at most DATA_MAX_POINTS points."""
+    arr = np.ma.filled(np.ma.asarray(values, dtype=float), np.nan).ravel()
+    if arr.size > DATA_MAX_POINTS:
+        step = -(-arr.size // DATA_MAX_POINTS)
+        keep = np.arange(0, arr.size, step)
+        if keep[-1] != arr.size - 1:
+            keep = np.append(keep, arr.size - 1)
+        arr = arr[keep]
+    return [_number(v) for v in arr]
+
+
+def _xy(xy: Any) -> dict[str, list[Any]]:
+    """An (n, 2) array of points as ``{"x": [...], "y": [...]}``."""
+    arr = np.ma.filled(np.ma.asarray(xy, dtype=float), np.nan).reshape(-1, 2)
+    return {"x": _series(arr[:, 0]), "y": _series(arr[:, 1])}
+
+
+def _label(artist: Any) -> str:
+    label = str(artist.get_label() or "")
+    return "" if label.startswith("_") else label  # "_child3": Matplotlib's automatic name
+
+
+def _path_segments(path: Any, transform: Any = None) -> list[dict[str, list[Any]]]:
+    """Vertices of a Matplotlib path, one ``{"x", "y"}`` per connected segment."""
+    from matplotlib.path import Path as MPath
+
+    if transform is not None:
+        path = transform.transform_path(path)
+    segments: list[dict[str, list[Any]]] = []
+    current: list[Any] = []
+    for vertex, code in path.iter_segments(simplify=False, curves=False):
+        if code == MPath.MOVETO and current:
+            segments.append(_xy(current))
+            current = []
+        if code == MPath.CLOSEPOLY:
+            continue
+        current.append(vertex[-2:])
+    if current:
+        segments.append(_xy(current))
+    return segments
+
+
+def _collection(c: Any) -> dict[str, Any]:
+    from matplotlib.collections import LineCollection, PathCollection, QuadMesh
+    from matplotlib.contour import ContourSet
+
+    out: dict[str, Any] = {"type": type(c).__name__, "label": _label(c)}
+    if isinstance(c, ContourSet):
+        out["levels"] = _series(c.levels)
+        out["filled"] = bool(c.filled)
+        out["paths"] = [_path_segments(p) for p in c.get_paths()]
+        return out
+    if isinstance(c, QuadMesh):
+        coords = np.asarray(c.get_coordinates(), dtype=float)
+        out["shape"] = list(coords.shape[:2])
+        out["x"] = _series(coords[..., 0])
+        out["y"] = _series(coords[..., 1])
+    elif isinstance(c, PathCollection):  # scatter: the paths are the marker shape
+        out["offsets"] = _xy(c.get_offsets())
+    elif isinstance(c, LineCollection):
+        out["segments"] = [_xy(seg) for seg in c.get_segments()]
+    else:
+        out["paths"] = [_path_segments(p) for p in c.get_paths()]
+        offsets = np.asarray(c.get_offsets(), dtype=float).reshape(-1, 2)
+        if offsets.size and np.any(offsets):
+            out["offsets"] = _xy(offsets)
+    array = c.get_array()
+    if array is not None:
+        out["array_shape"] = list(np.shape(array))
+        out["array"] = _series(array)
+    return out
+
+
+def _axes(ax: Any) -> dict[str, Any]:
+    legend = ax.get_legend()
+    out: dict[str, Any] = {
+        "title": ax.get_title(),
+        "xlabel": ax.get_xlabel(),
+        "ylabel": ax.get_ylabel(),
+        "xscale": ax.get_xscale(),
+        "yscale": ax.get_yscale(),
+        "xlim": _series(ax.get_xlim()),
+        "ylim": _series(ax.get_ylim()),
+        "legend": [t.get_text() for t in legend.get_texts()] if legend is not None else [],
+        "lines": [
+            {
+                "label": _label(line),
+                "x": _series(line.get_xdata(orig=False)),
+                "y": _series(line.get_ydata(orig=False)),
+            }
+            for line in ax.get_lines()
+        ],
+        "collections": [_collection(c) for c in ax.collections],
+        "patches": [
+            {
+                "type": type(p).__name__,
+                "label": _label(p),
+                "vertices": _path_segments(p.get_path(), p.get_patch_transform()),
+            }
+            for p in ax.patches
+        ],
+        "images": [
+            {
+                "label": _label(im),
+                "extent": _series(im.get_extent()),
+                "shape": list(np.shape(im.get_array())),
+                "array": _series(im.get_array()),
+            }
+            for im in ax.images
+        ],
+        "texts": [{"text": t.get_text(), "position": _series(t.get_position())} for t in ax.texts],
+    }
+    return out
+
+
+def figure_data(fig: Any) -> dict[str, Any]:
+    """The data a figure draws, read back from its artists.
+
+    Every axes (in creation order) with its title, axis labels, scales and
+    limits, legend labels, and the data of every artist: lines (x, y),
+    collections (contour levels and vertices per level, scatter offsets,
+    line-collection segments, mesh coordinates and arrays), patches (vertices
+    in their own coordinates, e.g. data × axes fraction for ``axvspan``),
+    images (extent and array) and texts (string and position). Numbers are
+    rounded to :data:`DATA_DIGITS` significant digits and series longer than
+    :data:`DATA_MAX_POINTS` thinned to every k-th point (the last kept); NaN is
+    ``None``, infinities ``"inf"``/``"-inf"``.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure (any figure: the artists are walked generically).
+
+    Returns
+    -------
+    dict
+        ``{"suptitle", "texts", "axes": [...]}``, JSON-serialisable.
+    """
+    suptitle = getattr(fig, "_suptitle", None)
+    return {
+        "suptitle": suptitle.get_text() if suptitle is not None else "",
+        "texts": [t.get_text() for t in fig.texts],
+        "axes": [_axes(ax) for ax in fig.axes],
+    }
+
+
+def _dumps(obj: Any, indent: int = 0) -> str:
+    """JSON with one line per list of numbers (readable diffs, modest size)."""
+    pad, inner = " " * indent, " " * (indent + 1)
+    if isinstance(obj, dict):
+        if not obj:
+            return "{}"
+        items = [f"{inner}{json.dumps(k)}: {_dumps(v, indent + 1)}" for k, v in obj.items()]
+        return "{\n" + ",\n".join(items) + "\n" + pad + "}"
+    if isinstance(obj, list) and any(isinstance(v, dict | list) for v in obj):
+        items = [inner + _dumps(v, indent + 1) for v in obj]
+        return "[\n" + ",\n".join(items) + "\n" + pad + "]"
+    return json.dumps(obj, ensure_ascii=False, allow_nan=False)
+
+
+def figure_data_json(fig: Any) -> str:
+    """:func:`figure_data` as JSON text (UTF-8, lists of numbers on one line).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+
+    Returns
+    -------
+    str
+        The JSON document, ending in a newline.
+    """
+    return _dumps(figure_data(fig)) + "\n"
