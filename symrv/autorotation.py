@@ -30,11 +30,11 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from functools import lru_cache
 from typing import Any
 
 import numpy as np
 
+from symrv.cache import derived
 from symrv.model import STANDARD_GRAVITY, Vehicle
 
 __all__ = [
@@ -231,7 +231,7 @@ class SpinAero:
 _PARAMS = ("I", "Ix", "K", "L", "CM", "CMp", "Cnr", "CMq", "CMpr", "CMzo")
 
 
-@lru_cache(maxsize=2)
+@derived("the compiled autorotation functions (seed 003)")
 def _compiled(law: str = "magnus") -> dict[str, Any]:
     import sympy as sp
 
@@ -538,7 +538,7 @@ def descent_velocity(mass: float, density: float, planform_area: float, C_DC: fl
     return float(_descent_compiled()(m * STANDARD_GRAVITY, rho, Sp, C))
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled descent model (seed 003)")
 def _descent_compiled() -> Any:
     import sympy as sp
 
@@ -753,7 +753,7 @@ class SpinHistory:
     states: Mapping[str, np.ndarray]
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled large-angle 6-DOF (seed 003)")
 def _six_dof_function() -> tuple[Any, Any, tuple[str, ...], tuple[str, ...]]:
     import casadi
 
@@ -895,7 +895,7 @@ def settled_average(history: SpinHistory, t_from: float) -> dict[str, float]:
 # ---------------------------------------------------------------------------
 # Strip theory (App. I) and re-entry comparison (§VI.D)
 # ---------------------------------------------------------------------------
-@lru_cache(maxsize=1)
+@derived("the compiled strip theory (seed 003)")
 def _strip_compiled() -> Any:
     import sympy as sp
 

@@ -115,11 +115,9 @@ def cache_dir() -> Path:
 
     Examples
     --------
-    >>> import os, symrv.cache
-    >>> os.environ["SYMRV_CACHE_DIR"] = "/tmp/symrv-doc-cache"
-    >>> str(symrv.cache.cache_dir())
-    '/tmp/symrv-doc-cache'
-    >>> del os.environ["SYMRV_CACHE_DIR"]
+    >>> from symrv.cache import cache_dir
+    >>> cache_dir().is_absolute()
+    True
     """
     explicit = os.environ.get("SYMRV_CACHE_DIR")
     if explicit:
@@ -451,7 +449,8 @@ def trusted_library(path: Path) -> bool:
     -------
     bool
         False for a missing, planted, altered or unrecorded library (a
-        warning is given for the last three).
+        warning is given for a library in an untrusted place, of another
+        owner, or that no longer matches its digest).
     """
     try:
         dir_why = _insecure(os.stat(path.parent))
@@ -462,7 +461,10 @@ def trusted_library(path: Path) -> bool:
             return False
         recorded = _read_trusted(_digest_file(path))
         if recorded is None:
-            raise _UntrustedError("has no recorded digest (not compiled by symrv)")
+            # In the user's own private directory only the user (or an older symrv,
+            # which kept no digests) can have put it there: rebuilt, quietly.
+            logger.debug("%s has no recorded digest; rebuilding it", path)
+            return False
         if hashlib.sha256(data).hexdigest() != recorded.decode(errors="replace").strip():
             raise _UntrustedError("does not match the digest recorded when it was compiled")
     except _UntrustedError as exc:

@@ -20,6 +20,14 @@ Examples
         --gamma "-20.6 deg" --alpha "10 deg" --roll-rate 18.85 --plot run.png
     symrv montecarlo study.toml --out study-results   # dispersion study, resumable
     symrv bench --list             # the repository's benchmarks (symrv bench maps runs one)
+    symrv cache info               # where derived and compiled artefacts are kept
+    symrv cache build              # derive and compile what the commands need, once
+
+The first run of a command derives the equations it needs from the symbolic
+model and compiles them (seconds to a minute); the results are kept in a
+persistent cache (:mod:`symrv.cache`, ``$SYMRV_CACHE_DIR``), so later runs
+start at once. While deriving, a command prints its stages to standard
+error when that is a terminal (``--progress`` always, ``--quiet`` never).
 
 ``symrv bench`` looks for ``benchmarks/`` next to the ``symrv`` package (a
 source checkout); the environment variable ``SYMRV_BENCHMARKS`` names
@@ -29,6 +37,7 @@ another directory.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import os
@@ -643,6 +652,97 @@ class _Formatter(argparse.HelpFormatter):
         return "\n".join(indent + line for line in self._split_lines(text, width - len(indent)))
 
 
+def _warm_up() -> list[tuple[str, Any]]:
+    """What ``symrv cache build`` derives: the artefacts of every command's default path."""
+    from symrv import load_vehicle
+    from symrv.model import FlightCondition
+    from symrv.simulate import InitialState, six_dof
+    from symrv.vehicles import names
+
+    def linear() -> None:
+        from symrv.linear import linear_model
+        from symrv.modes import critical_frequencies, epicyclic_modes
+
+        cond = FlightCondition(6000.0, 0.02, 18.85)
+        for name in names():
+            vehicle = load_vehicle(name)
+            linear_model(vehicle, cond)
+            with contextlib.suppress(ValueError):  # statically unstable catalogue entries
+                epicyclic_modes(vehicle, cond, method="approx")
+                critical_frequencies(vehicle, cond)
+
+    def trim() -> None:
+        from symrv.roll import roll_acceleration
+        from symrv.trim import trim_angle, trim_ratios
+
+        cond = FlightCondition(6000.0, 0.02, 18.85)
+        vehicle = load_vehicle("rvrtv").replace(aero__Cm0=0.001, Jxy=0.01)
+        trim_angle(vehicle, cond)
+        trim_ratios(vehicle, cond)
+        roll_acceleration(vehicle, cond)
+
+    def simulate() -> None:
+        vehicle = load_vehicle("rvrtv")
+        start = InitialState(altitude=54864.0, velocity=6583.7, flight_path_angle=-0.36,
+                             alpha=0.1, p=18.85)
+        for mode in ("full", "straight"):
+            six_dof(vehicle, start, 0.01, mode=mode)
+
+    def derive() -> None:
+        from symrv import latex
+
+        latex.derived_equations()
+
+    return [
+        ("the linear models, modes and critical roll rates", linear),
+        ("the trim and roll torque", trim),
+        ("the simulator's flight models", simulate),
+        ("every exported derivation", derive),
+    ]
+
+
+def _cmd_cache(args: argparse.Namespace) -> int:
+    from symrv import cache
+
+    if args.action == "clear":
+        removed = cache.clear()
+        if args.json:
+            print(json.dumps({"removed": removed, "directory": str(cache.cache_dir())}))
+        else:
+            print(f"removed {removed} file(s) from {cache.cache_dir()}")
+        return 0
+    if args.action == "build":
+        import time
+
+        for what, build in _warm_up():
+            start = time.perf_counter()
+            print(f"{what} …", end="", flush=True, file=sys.stderr)
+            build()
+            print(f" {time.perf_counter() - start:.1f} s", file=sys.stderr)
+    state = cache.info()
+    if args.json:
+        print(json.dumps({"directory": str(state.directory), "usable": state.usable,
+                          "reason": state.reason, "derivations": state.derivations,
+                          "libraries": state.libraries, "bytes": state.size}))
+    else:
+        print(state)
+    return 0
+
+
+def _progress(args: argparse.Namespace) -> None:
+    """Show the stages of a cold derivation on standard error (a terminal, or ``--progress``)."""
+    import logging
+
+    show = args.progress or (not args.quiet and sys.stderr.isatty())
+    if not show:
+        return
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("symrv: %(message)s"))
+    log = logging.getLogger("symrv.cache")
+    log.addHandler(handler)
+    log.setLevel(logging.INFO)
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="symrv",
@@ -650,7 +750,27 @@ def _parser() -> argparse.ArgumentParser:
         epilog="Run 'symrv COMMAND --help' for the options of a command.",
         formatter_class=_Formatter,
     )
+    shown = parser.add_mutually_exclusive_group()
+    shown.add_argument("--progress", action="store_true",
+                       help="print the derivation stages of a first run to stderr")
+    shown.add_argument("--quiet", action="store_true", help="print no derivation stages")
     sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser(
+        "cache",
+        formatter_class=_Formatter,
+        help="show, fill or clear the cache of derived and compiled artefacts",
+        description=(
+            "The persistent cache of derived equations and compiled functions "
+            "(directory: $SYMRV_CACHE_DIR, else the user cache directory). 'info' shows it, "
+            "'build' derives and compiles what the commands need, 'clear' removes symrv's "
+            "files from it."
+        ),
+        epilog="example: symrv cache build",
+    )
+    p.add_argument("action", choices=("info", "build", "clear"))
+    p.add_argument("--json", action="store_true", help="print one JSON document")
+    p.set_defaults(func=_cmd_cache)
 
     p = sub.add_parser(
         "vehicles",
@@ -879,6 +999,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     parser = _parser()
     args = parser.parse_args(argv)
+    _progress(args)
     try:
         return int(args.func(args))
     except (ValueError, OSError) as exc:

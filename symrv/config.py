@@ -74,6 +74,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
+from symrv.cache import derived
 from symrv.model import Aero, ParameterError, Vehicle
 
 __all__ = [
@@ -233,6 +234,24 @@ def parse_quantity(value: object, kind: str) -> float:
         return number
     if unit_text.startswith("/"):
         unit_text = "1" + unit_text
+    factor, problem = _unit_factor(unit_text, kind)
+    if problem is not None:
+        raise ValueError(f"{expected}; {problem}")
+    out = number * factor
+    if not math.isfinite(out):
+        raise ValueError(f"{expected}; the value must be finite")
+    return out
+
+
+@derived("a unit conversion", log=False)
+def _unit_factor(unit_text: str, kind: str) -> tuple[float, str | None]:
+    """SI factor of ``unit_text`` for ``kind``, or ``(nan, why it does not fit)``.
+
+    Every kind is a plain multiple of its SI unit (no offsets), so one
+    factor per unit text converts any number; it is kept in the persistent
+    cache, and pint is imported only for a unit text not seen before.
+    """
+    spec = _KINDS[kind]
     ureg = _registry()
     try:
         unit = ureg.parse_units(unit_text.replace("^", "**"))
@@ -240,19 +259,19 @@ def parse_quantity(value: object, kind: str) -> float:
         same_dimension = unit.dimensionality == target.dimensionality
         angle_power = _angle_power(unit)
     except Exception as exc:  # pint's parser errors (several exception types)
-        raise ValueError(f"{expected}; {unit_text!r} is not a known unit ({exc})") from None
+        return math.nan, f"{unit_text!r} is not a known unit ({exc})"
     if not same_dimension:
-        raise ValueError(f"{expected}; {unit_text!r} has dimension {unit.dimensionality}")
+        return math.nan, f"{unit_text!r} has dimension {unit.dimensionality}"
     if angle_power not in spec.angle_powers:
         hint = " (an angle per time: Hz and 1/s are ambiguous)" if kind == "angular_rate" else ""
-        raise ValueError(f"{expected}; the angle units of {unit_text!r} do not fit{hint}")
+        return math.nan, f"the angle units of {unit_text!r} do not fit{hint}"
     try:
-        out = float(ureg.Quantity(number, unit).to(target).magnitude)
+        factor = float(ureg.Quantity(1.0, unit).to(target).magnitude)
     except Exception as exc:  # conversion errors, e.g. overflow
-        raise ValueError(f"{expected}; cannot convert {value!r} ({exc})") from None
-    if not math.isfinite(out):
-        raise ValueError(f"{expected}; the value must be finite")
-    return out
+        return math.nan, f"cannot convert {unit_text!r} ({exc})"
+    if not math.isfinite(factor) or factor == 0.0:
+        return math.nan, f"{unit_text!r} is not a finite, non-zero multiple of {spec.si}"
+    return factor, None
 
 
 # ------------------------------------------------------------------- layout

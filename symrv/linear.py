@@ -20,12 +20,12 @@ The quartic ``m⁴ + c m³ + f m² + k m + ℓ``:
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import lru_cache
 from typing import Any
 
 import numpy as np
 import sympy as sp
 
+from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
 from symrv.symbolic.reduce import kinematic_relations, pitch_yaw_equations
 from symrv.symbolic.six_dof import parameter_symbols
@@ -56,7 +56,7 @@ def pair_symbols() -> dict[str, sp.Symbol]:
     return {name: sp.Symbol(name) for name in _PAIR}
 
 
-@lru_cache(maxsize=2)
+@derived("the quartic in the pair coefficients (seed 004 Eq. 7)")
 def quartic_in_pair_coefficients(inertia_coupling: bool = True) -> dict[str, sp.Expr]:
     """Derive seed 004 Eq. 7 in terms of the pair coefficients ``A_α`` … ``E_β``.
 
@@ -97,7 +97,7 @@ def quartic_in_pair_coefficients(inertia_coupling: bool = True) -> dict[str, sp.
     }
 
 
-@lru_cache(maxsize=2)
+@derived("the characteristic quartic (seed 004 Eq. 7)")
 def characteristic_quartic(inertia_coupling: bool = True) -> dict[str, sp.Expr]:
     """The characteristic quartic of the derived pitch/yaw pair (seed 004 Eq. 7).
 
@@ -141,7 +141,7 @@ class SymbolicLinearModel:
     quartic: dict[str, sp.Expr]
 
 
-@lru_cache(maxsize=1)
+@derived("the linear pitch/yaw model (seed 004 Eqs. 1-7)")
 def _symbolic_model() -> SymbolicLinearModel:
     s = SYM
     pair = pitch_yaw_equations().coefficients
@@ -178,7 +178,7 @@ def _symbolic_model() -> SymbolicLinearModel:
     )
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled linear model")
 def _compiled():
     from symrv.numeric.bridge import to_casadi
 

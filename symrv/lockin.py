@@ -20,11 +20,11 @@ pressure changes; "lock-in" is then a near-zero ``λ̇``.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 import sympy as sp
 
+from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
 from symrv.symbolic.symbols import SYM
 
@@ -40,7 +40,7 @@ LAM = sp.Symbol("lam", positive=True)
 PCR_RATE = sp.Symbol("pcr_rate", real=True)  # ṗ_cr / p_cr, 1/s
 
 
-@lru_cache(maxsize=1)
+@derived("the trim derivatives (thesis Eq. 3-4)")
 def trim_derivatives() -> tuple[sp.Expr, sp.Expr]:
     """Derive ``∂α/∂λ`` and ``∂β/∂λ`` of the quasi-steady trim (thesis Eq. 3-4).
 
@@ -62,7 +62,7 @@ def trim_derivatives() -> tuple[sp.Expr, sp.Expr]:
     return dalpha, dbeta
 
 
-@lru_cache(maxsize=2)
+@derived("the roll-ratio equation (thesis Eq. 3-2)")
 def roll_ratio_equation(with_trim: bool = True) -> sp.Expr:
     """Derive the roll-rate-ratio equation ``λ̇`` (thesis Eq. 3-2).
 
@@ -108,7 +108,7 @@ def roll_ratio_equation(with_trim: bool = True) -> sp.Expr:
     return M_X / (s.Ix * p_cr) - LAM * PCR_RATE
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled lock-in functions")
 def _compiled():
     from symrv.numeric.bridge import to_casadi
     from symrv.symbolic.six_dof import parameter_symbols

@@ -46,11 +46,12 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from functools import cache, lru_cache
+from functools import cache
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv.cache import derived
 from symrv.model import ParameterError, Vehicle
 from symrv.numeric.continuation import Curve, trace_zero_set
 
@@ -194,7 +195,7 @@ _ALIASES = {
 }
 
 
-@lru_cache(maxsize=1)
+@derived("the map parameters")
 def _vehicle_parameters() -> dict[str, Parameter]:
     out = {
         "altitude": Parameter("altitude", "rho", "m", "altitude h, m", (0.0, 60_000.0)),
@@ -240,7 +241,7 @@ def _vehicle_resonances() -> dict[str, Any]:
             "Gλ_p = 1": sp.Abs(cp["lambda_y"].xreplace(sub))}
 
 
-@lru_cache(maxsize=1)
+@derived("the Routh elements of the quartic")
 def _routh_elements() -> dict[str, Any]:
     import sympy as sp
 
@@ -427,7 +428,7 @@ def _criterion(name: str) -> Criterion:
     raise ValueError(f"unknown criterion {name!r}; valid criteria: {', '.join(_CRITERIA)}")
 
 
-@cache
+@derived("the map criterion")
 def _built(name: str) -> _Built:
     c = _CRITERIA[name]
     return _build_vehicle(name) if c.space == "vehicle" else _build_ratio(name)
@@ -637,7 +638,7 @@ def _grid_evaluator(name: str, backend: str, resonances: bool = True,
     return GridEvaluator(outputs, {str(s): s for s in symbols}, backend=backend, threads=threads)
 
 
-@cache
+@derived("the criterion gradient")
 def _gradient_function(name: str):
     """CasADi ``v -> (F, ∇F)`` over all inputs of the criterion's value (exact Jacobian)."""
     import casadi

@@ -28,12 +28,12 @@ resonance and the negative sense above it.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 from typing import Literal
 
 import numpy as np
 import sympy as sp
 
+from symrv.cache import derived
 from symrv.linear import linear_model, pair_symbols, quartic_in_pair_coefficients
 from symrv.model import FlightCondition, Vehicle
 from symrv.symbolic.symbols import SYM
@@ -54,7 +54,7 @@ _z, _c, _f, _k, _l = sp.symbols("z c f k l")
 _Lam, _Q, _Gam = sp.symbols("Lambda Q Gamma")
 
 
-@lru_cache(maxsize=1)
+@derived("the depressed quartic (seed 004 Eq. 20)")
 def depressed_quartic() -> dict[str, sp.Expr]:
     """Derive seed 004 Eq. 20: ``Λ``, ``Q``, ``Γ`` from ``c, f, k, ℓ``.
 
@@ -73,7 +73,7 @@ def depressed_quartic() -> dict[str, sp.Expr]:
     return {"cubic": coeffs[3], "Lambda": coeffs[2], "Q": coeffs[1], "Gamma": coeffs[0]}
 
 
-@lru_cache(maxsize=1)
+@derived("the first-order quartic roots (seed 004 Eqs. 26-30)")
 def perturbation_roots() -> dict[str, sp.Expr]:
     """Derive seed 004 Eqs. 26–30: first-order roots of the depressed quartic in ``Q``.
 
@@ -98,7 +98,7 @@ def perturbation_roots() -> dict[str, sp.Expr]:
     return out
 
 
-@lru_cache(maxsize=1)
+@derived("the factored mode approximations (seed 004 Eqs. 31-34)")
 def approximate_modes_symbolic() -> dict[str, sp.Expr]:
     """Derive the factored approximations of seed 004 Eqs. 31–34.
 
@@ -197,7 +197,7 @@ def critical_parameters() -> dict[str, sp.Expr]:
     }
 
 
-@lru_cache(maxsize=1)
+@derived("the static-instability boundary (seed 004 Eqs. 40-42)")
 def static_boundary() -> dict[str, sp.Expr]:
     """Derive the static-instability boundary of seed 004 Eqs. 40–42.
 
@@ -272,7 +272,7 @@ class Modes:
 _APPROX_INPUTS = tuple(f"{k}_{ax}" for k in "ABDE" for ax in ("alpha", "beta"))
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled mode approximations (seed 004)")
 def _approx_function():
     from symrv.numeric.bridge import to_casadi
 
@@ -396,7 +396,7 @@ class CriticalFrequencies:
     mu_y: float
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled critical roll rates (seed 004 Eqs. 8-18)")
 def _critical_function():
     from symrv.numeric.bridge import to_casadi
     from symrv.symbolic.six_dof import parameter_symbols

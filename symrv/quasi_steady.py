@@ -21,11 +21,11 @@ derived kinematics (``α̇ = β̇ = 0``) and the steady transverse moments
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import casadi
 import numpy as np
 
+from symrv.cache import derived
 from symrv.model import Vehicle
 from symrv.symbolic.symbols import SYM
 
@@ -65,7 +65,7 @@ class RollHistory:
     method: str
 
 
-@lru_cache(maxsize=4)
+@derived("the US 1976 density interpolant")
 def _us1976_log_density():
     from symrv.atmosphere import density, us1976_kinks
 
@@ -104,7 +104,7 @@ def density_expression(h: casadi.SX | casadi.MX, atmosphere: str = "us1976"):
     raise ValueError(f"unknown atmosphere {atmosphere!r}; valid: 'us1976', 'exponential'")
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled quasi-steady roll model")
 def _qs_function() -> casadi.Function:
     from symrv.numeric.bridge import to_casadi
     from symrv.roll import quasi_steady_pdot

@@ -62,6 +62,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
 from symrv.symbolic.symbols import SYM
 
@@ -197,7 +198,7 @@ def _complex_coefficients(coeffs: Mapping[str, sp.Expr]) -> tuple[sp.Expr, sp.Ex
     return A, B, C
 
 
-@lru_cache(maxsize=4)
+@derived("the quasi-steady trim and roll torque (seed 001)")
 def trim_roll_symbolic(drag: bool = False, second_order: bool = True) -> TrimRoll:
     """Derive the quasi-steady trim and its roll torque (seed 001 Eqs. 1, 2, 6; seed 000 Eqs. 9–15).
 
@@ -327,7 +328,7 @@ class AmplificationDerivation:
     equilibrium_small: sp.Expr
 
 
-@lru_cache(maxsize=1)
+@derived("the roll amplification G (seed 000)")
 def amplification_symbolic() -> AmplificationDerivation:
     """Derive Glover's amplification factor ``G`` and its roll equilibrium (seed 000 Eqs. 10–18).
 
@@ -1092,7 +1093,7 @@ class RollOscillationDerivation:
     coning_rate: sp.Expr
 
 
-@lru_cache(maxsize=1)
+@derived("the roll oscillation of unequal inertias (seed 000)")
 def roll_oscillation_symbolic() -> RollOscillationDerivation:
     """Derive the roll oscillation of unequal pitch and yaw inertias (seed 000 Eqs. 19–21).
 
@@ -1249,7 +1250,7 @@ def roll_oscillation(p_i: float, R: float, Ix: float, Iy: float, Iz: float) -> R
     )
 
 
-@lru_cache(maxsize=1)
+@derived("the quasi-steady roll acceleration (seed 001 Eq. 6)")
 def quasi_steady_pdot() -> sp.Expr:
     """Derive ``ṗ(p, q', V)`` of seed 001 Eq. 6 at the quasi-steady trim.
 

@@ -49,13 +49,13 @@ import math
 import threading
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 import casadi
 import numpy as np
 
+from symrv.cache import derived
 from symrv.model import Vehicle
 
 __all__ = [
@@ -386,7 +386,7 @@ def _outputs(names_values: Mapping[str, Any], x, theta, t) -> tuple[casadi.Funct
     return fn, names
 
 
-@lru_cache(maxsize=8)
+@derived("the compiled full flight model")
 def _full_model(earth: str, atmosphere: str) -> _Model:
     from symrv.numeric.bridge import to_casadi
     from symrv.symbolic.flight import flight_equations
@@ -506,7 +506,7 @@ def _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta):
     }
 
 
-@lru_cache(maxsize=8)
+@derived("the compiled straight-entry model")
 def _straight_model(atmosphere: str, ball: bool = False) -> _Model:
     # theta = vehicle parameters (29) + flight-path angle gamma [+ m_b, x_b, rho_b, h_b]
     nx, nth = (9, 34) if ball else (7, 30)
@@ -528,7 +528,7 @@ def _straight_model(atmosphere: str, ball: bool = False) -> _Model:
     return _Model(ode, fn, names, nth)
 
 
-@lru_cache(maxsize=4)
+@derived("the compiled frozen-condition model")
 def _frozen_model(ball: bool = False, held: bool = False) -> _Model:
     # theta = vehicle parameters with rho (29) + V, p, altitude [+ m_b, x_b, rho_b, h_b]
     nx, nth = (6, 36) if ball else (4, 32)

@@ -22,11 +22,11 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 import sympy as sp
 
+from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
 from symrv.symbolic.symbols import SYM
 
@@ -43,7 +43,7 @@ __all__ = [
 ]
 
 
-@lru_cache(maxsize=1)
+@derived("the quasi-steady trim (seed 001 Eq. 2)")
 def trim_symbolic() -> sp.Expr:
     """Derive the quasi-steady complex trim ``ξ_T = C̄/B̄`` (seed 001 Eq. 2).
 
@@ -78,7 +78,7 @@ def ratio_symbols() -> dict[str, sp.Symbol]:
     }
 
 
-@lru_cache(maxsize=1)
+@derived("the reference trims (seed 001 Eq. 5)")
 def _definitions() -> dict[str, sp.Expr]:
     """Seed 001 Eq. 5 and the text's reference trims, as definitions of new variables."""
     s = SYM
@@ -102,7 +102,7 @@ def _definitions() -> dict[str, sp.Expr]:
     }
 
 
-@lru_cache(maxsize=1)
+@derived("the trim in lambda and mu (seed 001 Eqs. 3-4)")
 def ratio_form() -> sp.Expr:
     """Derive seed 001 Eqs. 3–4: ``ξ_T`` in ``λ, μ`` and the reference trims.
 
@@ -155,7 +155,7 @@ def ratio_form() -> sp.Expr:
     return xi
 
 
-@lru_cache(maxsize=1)
+@derived("the trim of the unsymmetrical pair (seed 004)")
 def pair_trim_symbolic() -> tuple[sp.Expr, sp.Expr]:
     """Derive the trim of the unsymmetrical pair (seed 004 Ref. 7, EQUATIONS.md H4-EQ-35..38).
 

@@ -58,11 +58,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from functools import lru_cache
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
 
 if TYPE_CHECKING:  # SymPy and CasADi are imported lazily
@@ -103,7 +103,7 @@ __all__ = [
 # ===========================================================================
 # Structure symbols
 # ===========================================================================
-@lru_cache(maxsize=1)
+@derived("the ball and flap structure symbols")
 def structure_symbols() -> dict[str, sp.Symbol]:
     """Symbols of the ratio-level ball and flap equations (thesis 4-24..4-33, App. C).
 
@@ -160,7 +160,7 @@ def _trim_at(phi: sp.Expr) -> sp.Expr:
 # ===========================================================================
 # The ball's restoring force (thesis Eqs. 4-22, 4-23, 4-29)
 # ===========================================================================
-@lru_cache(maxsize=1)
+@derived("the ball restoring force R_M (thesis)")
 def ball_restoring_form() -> sp.Expr:
     """Derive the simplified position force ``R_M = K(α cos φ − β sin φ)`` (thesis Eq. 4-29).
 
@@ -227,7 +227,7 @@ class EquilibriumSolution:
     stiffness: sp.Expr
 
 
-@lru_cache(maxsize=1)
+@derived("the ball equilibria (thesis Eqs. 4-24..4-28)")
 def equilibrium_solution() -> EquilibriumSolution:
     """Derive the ball equilibria (thesis Eqs. 4-24..4-28, 4-31, 5-1).
 
@@ -349,7 +349,7 @@ class CharacteristicPolynomial:
     equation_F: sp.Expr
 
 
-@lru_cache(maxsize=1)
+@derived("the ball characteristic polynomial (thesis App. C)")
 def characteristic_polynomial() -> CharacteristicPolynomial:
     """Derive the characteristic polynomial of the ball equilibrium (thesis 4-29/4-30 corrected).
 
@@ -434,7 +434,7 @@ def _ratio_substitution() -> dict[sp.Symbol, sp.Expr]:
     }
 
 
-@lru_cache(maxsize=1)
+@derived("the real-N polynomial (thesis)")
 def real_N_polynomial() -> sp.Expr:
     """Derive the polynomial whose sign is that of ``N²`` in the ratio parameters (Ch. VI).
 
@@ -457,7 +457,7 @@ def real_N_polynomial() -> sp.Expr:
     return sp.expand(sp.simplify(n2 * (C**2 + D**2) ** 2))
 
 
-@lru_cache(maxsize=1)
+@derived("the largest damping with a real N (thesis Ch. VI)")
 def max_damping_expression() -> sp.Expr:
     """Derive the largest ``μ`` with a real ``N`` at given ``λ`` (Ch. VI, Figs. 5–6).
 
@@ -487,7 +487,7 @@ def max_damping_expression() -> sp.Expr:
 # ===========================================================================
 # Running ball (thesis Eqs. 4-20, 4-32, 4-33)
 # ===========================================================================
-@lru_cache(maxsize=1)
+@derived("the running-ball rate (thesis)")
 def running_rate_expression() -> sp.Expr:
     """Derive the mean rate of a running ball, overdamped limit (thesis Eq. 4-32).
 
@@ -514,7 +514,7 @@ def running_rate_expression() -> sp.Expr:
     return sp.sign(K * H * D) * sp.Abs(K) * root / y["c_h"]
 
 
-@lru_cache(maxsize=1)
+@derived("the race-friction roll term (thesis)")
 def race_roll_ratio_term() -> sp.Expr:
     """Derive the race-friction term of the roll-rate-ratio equation (thesis Eqs. 4-20, 4-33).
 
@@ -544,7 +544,7 @@ def _flap_symbols() -> tuple[sp.Symbol, sp.Symbol]:
     return sp.Symbol("C_Mf", real=True), sp.Symbol("phi_f", real=True)
 
 
-@lru_cache(maxsize=1)
+@derived("the flap trim (thesis Eqs. C-1..C-3)")
 def flap_trim_form() -> dict[str, sp.Expr]:
     """Derive the trim with a rotating flap moment (thesis Eqs. C-1..C-3).
 
@@ -615,7 +615,7 @@ class FlapSolution:
     branches: tuple[dict[str, Any], ...]
 
 
-@lru_cache(maxsize=1)
+@derived("the flap equilibria (thesis Eqs. C-2..C-5)")
 def flap_equilibrium_solution() -> FlapSolution:
     """Derive the flap equilibria (thesis Eqs. C-2..C-5, corrected).
 
@@ -677,7 +677,7 @@ def flap_equilibrium_solution() -> FlapSolution:
     return FlapSolution(trim=trim, X=X, Nf_squared=t2 / CTf**2 - X**2, branches=tuple(branches))
 
 
-@lru_cache(maxsize=1)
+@derived("the flap stiffness K (thesis)")
 def flap_stiffness() -> dict[str, sp.Expr]:
     """Derive the flap's stiffness ``K`` with the flap's own normal force (thesis Eq. C-6).
 
@@ -716,7 +716,7 @@ def flap_stiffness() -> dict[str, sp.Expr]:
 # ===========================================================================
 # Physical coefficients
 # ===========================================================================
-@lru_cache(maxsize=1)
+@derived("the vehicle + ball angle equation (thesis)")
 def system_angle_equation() -> dict[str, sp.Expr]:
     """Derive ``E`` and ``F`` of vehicle + stationary ball (thesis Eqs. 2-23, 4-15).
 
@@ -762,7 +762,7 @@ def system_angle_equation() -> dict[str, sp.Expr]:
     return out
 
 
-@lru_cache(maxsize=1)
+@derived("the ball structure coefficients (thesis)")
 def physical_coefficients() -> dict[str, sp.Expr]:
     """The structure symbols as functions of vehicle, ball and flight (thesis Ch. IV).
 
@@ -844,26 +844,21 @@ _OUTPUTS = ("lam", "mu", "p_cr", "beta_T", "alpha_T", "H", "h0", "K", "c_h", "E_
             "F_I", "omega2", "beta_TR", "alpha_TR", "h_a", "h_b", "I_A", "C_Mtheta")
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled ball coefficients (thesis Ch. IV)")
 def _compiled_coefficients():
-    from symrv.numeric.functions import derived_function
+    import sympy as sp
 
-    def build():
-        import sympy as sp
+    from symrv.numeric.bridge import to_casadi
+    from symrv.symbolic.symbols import SYM as S
 
-        from symrv.numeric.bridge import to_casadi
-        from symrv.symbolic.symbols import SYM as S
-
-        coeffs = physical_coefficients()
-        inputs = {
-            "vehicle": [S[n] for n in _VEHICLE_FIELDS],
-            "ball": [S[n] for n in _BALL_FIELDS],
-            "flight": [S[n] for n in _FLIGHT_FIELDS],
-        }
-        outputs = {"out": sp.Matrix([coeffs[k] for k in _OUTPUTS])}
-        return to_casadi(outputs, inputs, name="ball_coefficients")
-
-    return derived_function("ball_coefficients", build)
+    coeffs = physical_coefficients()
+    inputs = {
+        "vehicle": [S[n] for n in _VEHICLE_FIELDS],
+        "ball": [S[n] for n in _BALL_FIELDS],
+        "flight": [S[n] for n in _FLIGHT_FIELDS],
+    }
+    outputs = {"out": sp.Matrix([coeffs[k] for k in _OUTPUTS])}
+    return to_casadi(outputs, inputs, name="ball_coefficients")
 
 
 def _vehicle_values(vehicle: Vehicle) -> list[float]:
@@ -1067,22 +1062,17 @@ class BallEquilibrium:
                          self.phi, 0.0])
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled ball characteristic polynomial (thesis App. C)")
 def _compiled_polynomial():
-    from symrv.numeric.functions import derived_function
+    import sympy as sp
 
-    def build():
-        import sympy as sp
+    from symrv.numeric.bridge import to_casadi
 
-        from symrv.numeric.bridge import to_casadi
-
-        y = structure_symbols()
-        cp = characteristic_polynomial()
-        names = ("lam", "mu", "H", "K", "theta_p", "omega2", "E_R", "E_I", "c_h", "rho_b")
-        return to_casadi({"c": sp.Matrix(cp.coefficients)}, {n: y[n] for n in names},
-                         name="ball_characteristic")
-
-    return derived_function("ball_characteristic", build)
+    y = structure_symbols()
+    cp = characteristic_polynomial()
+    names = ("lam", "mu", "H", "K", "theta_p", "omega2", "E_R", "E_I", "c_h", "rho_b")
+    return to_casadi({"c": sp.Matrix(cp.coefficients)}, {n: y[n] for n in names},
+                     name="ball_characteristic")
 
 
 def _polynomial_coefficients(cond: BallCondition, theta_p: float) -> np.ndarray:
@@ -1283,7 +1273,7 @@ def ratio_parameters(vehicle: Vehicle, ball: Any) -> RatioParameters:
                            h_b=float(v["h_b"]))
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled ball ratio functions (thesis)")
 def _compiled_ratio():
     import sympy as sp
 
@@ -1368,7 +1358,7 @@ def ratio_equilibria(
     return {k: v.reshape(shape) for k, v in out.items()}
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled real-N coefficients (thesis)")
 def _real_N_coefficients():
     import sympy as sp
 
@@ -1436,7 +1426,7 @@ def max_damping_with_real_N(lam: Any, params: RatioParameters) -> np.ndarray:
 # ===========================================================================
 # Numeric: flap
 # ===========================================================================
-@lru_cache(maxsize=1)
+@derived("the compiled flap functions (thesis)")
 def _compiled_flap():
     import sympy as sp
 

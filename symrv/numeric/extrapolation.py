@@ -273,7 +273,7 @@ class ExtrapolationIntegrator:
     compiler : str, optional
         C compiler (default: :func:`symrv.numeric.functions.find_c_compiler`).
     cache_dir : str or pathlib.Path, optional
-        Library cache (default :func:`symrv.numeric.functions.default_cache_dir`).
+        Library directory (default: the symrv cache, :mod:`symrv.cache`).
 
     Raises
     ------
@@ -286,7 +286,6 @@ class ExtrapolationIntegrator:
         from symrv.numeric.functions import (
             _BASE_FLAGS,
             compile_cached,
-            default_cache_dir,
             find_c_compiler,
         )
 
@@ -317,7 +316,7 @@ class ExtrapolationIntegrator:
             )
         flags = [f for f in _BASE_FLAGS if f != "-std=c99"] + ["-std=gnu99"]
         self._lib, self.compiled = compile_cached(
-            source, path, Path(cache_dir) if cache_dir else default_cache_dir(), [flags],
+            source, path, Path(cache_dir) if cache_dir else None, [flags],
             prefix="ode",
         )
         dp = ctypes.POINTER(ctypes.c_double)

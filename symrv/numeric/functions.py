@@ -74,7 +74,7 @@ import subprocess
 import tempfile
 import threading
 import warnings
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -83,6 +83,8 @@ import casadi
 import numpy as np
 from numpy.typing import ArrayLike
 
+from symrv import cache
+from symrv.io import atomic_write_bytes
 from symrv.numeric import bridge
 
 if TYPE_CHECKING:
@@ -95,7 +97,6 @@ __all__ = [
     "UnsupportedOperationError",
     "compile_cached",
     "default_cache_dir",
-    "derived_function",
     "find_c_compiler",
 ]
 
@@ -688,20 +689,15 @@ def _block_source(program: Sequence[_Instruction], n_out: int, varying: Sequence
 
 
 def default_cache_dir() -> Path:
-    """Return the directory for compiled libraries.
+    """Return the directory for compiled libraries (:func:`symrv.cache.cache_dir`).
 
     Returns
     -------
     pathlib.Path
-        ``$SYMRV_CACHE_DIR`` if set, else ``$XDG_CACHE_HOME/symrv``, else
-        ``~/.cache/symrv``. The directory is not created here.
+        ``$SYMRV_CACHE_DIR`` if set, else the user cache directory. The
+        directory is not created here.
     """
-    explicit = os.environ.get("SYMRV_CACHE_DIR")
-    if explicit:
-        return Path(explicit).expanduser()
-    xdg = os.environ.get("XDG_CACHE_HOME")
-    base = Path(xdg).expanduser() if xdg else Path.home() / ".cache"
-    return base / "symrv"
+    return cache.cache_dir()
 
 
 def find_c_compiler(compiler: str | None = None) -> str | None:
@@ -740,18 +736,6 @@ def _compiler_identity(compiler: str) -> str:
     except (OSError, subprocess.SubprocessError) as exc:
         version = f"unavailable: {exc}"
     return f"{compiler}\n{version}"
-
-
-def _write_atomic(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` via a temporary file in the same directory."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def _compile(compiler: str, source: Path, target: Path, flags: Sequence[str]) -> None:
@@ -793,67 +777,28 @@ class _CompiledKernel:
             self.simd = {2: "avx2", 1: "baseline"}.get(self.library.symrv_grid_simd(), "default")
 
 
-@functools.lru_cache(maxsize=1)
-def _source_digest() -> str:
-    """SHA-256 of every symrv source file and of the libraries that shape a derivation."""
-    import sympy
-
-    root = Path(__file__).resolve().parents[1]
-    h = hashlib.sha256()
-    for path in sorted(root.rglob("*.py")):
-        h.update(path.relative_to(root).as_posix().encode())
-        h.update(path.read_bytes())
-    h.update(f"casadi {casadi.__version__} sympy {sympy.__version__}".encode())
-    return h.hexdigest()
-
-
-def derived_function(
-    name: str, build: Callable[[], casadi.Function], cache_dir: str | os.PathLike[str] | None = None
-) -> casadi.Function:
-    """A CasADi function derived from the symbolic model, kept on disk between processes.
-
-    The derivations behind some compiled functions (the thesis's ball
-    coefficients, its characteristic polynomial) take seconds of SymPy work;
-    the serialised function is stored under :func:`default_cache_dir`, keyed
-    by ``name`` and a digest of every symrv source file and the CasADi and
-    SymPy versions, so that any change to the code derives it afresh. The
-    file is written atomically; an unreadable one is rebuilt.
-
-    Parameters
-    ----------
-    name : str
-        Identifier of the function (part of the file name).
-    build : callable
-        Derives and returns the function when it is not cached.
-    cache_dir : path-like, optional
-        Cache directory (default :func:`default_cache_dir`).
-
-    Returns
-    -------
-    casadi.Function
-        The function, deserialised or freshly built.
-    """
-    directory = Path(cache_dir) if cache_dir is not None else default_cache_dir()
-    path = directory / f"{name}-{_source_digest()[:24]}.casadi"
-    if path.is_file():
-        try:
-            return casadi.Function.deserialize(path.read_text(encoding="utf-8"))
-        except (RuntimeError, UnicodeDecodeError, OSError):
-            pass  # rebuilt below
-    function = build()
+def _library_dir(cache_dir: Path | None) -> Path:
+    """``cache_dir`` if it is the user's own and writable, else the cache's library directory."""
+    if cache_dir is None:
+        return cache.library_path("x").parent
     try:
-        directory.mkdir(parents=True, exist_ok=True)
-        _write_atomic(path, function.serialize().encode("utf-8"))
+        cache_dir.mkdir(mode=0o700, parents=True, exist_ok=True)
+        st = os.stat(cache_dir)
     except OSError as exc:
-        warnings.warn(f"cannot cache {name} in {directory}: {exc}", RuntimeWarning,
-                      stacklevel=2)
-    return function
+        warnings.warn(f"cannot use {cache_dir} for compiled libraries ({exc.strerror or exc}); "
+                      "using the symrv cache", cache.CacheWarning, stacklevel=3)
+        return cache.library_path("x").parent
+    if st.st_uid != os.geteuid() or st.st_mode & 0o022 or not os.access(cache_dir, os.W_OK):
+        warnings.warn(f"{cache_dir} is not a private writable directory; compiled libraries "
+                      "go to the symrv cache", cache.CacheWarning, stacklevel=3)
+        return cache.library_path("x").parent
+    return cache_dir
 
 
 def compile_cached(
     source: str,
     compiler: str,
-    cache_dir: Path,
+    cache_dir: Path | None,
     attempts: Sequence[Sequence[str]],
     *,
     prefix: str = "grid",
@@ -861,15 +806,21 @@ def compile_cached(
 ) -> tuple[Any, bool]:
     """Load the cached shared library of ``source``, else compile it (first flag set that works).
 
+    A cached library is loaded only if :func:`symrv.cache.trusted_library`
+    accepts it (the user's own file in the user's own directory, matching
+    the SHA-256 recorded when symrv compiled it); a planted, altered or
+    unrecorded library is compiled afresh over it.
+
     Parameters
     ----------
     source : str
         C source.
     compiler : str
         Compiler path (:func:`find_c_compiler`).
-    cache_dir : pathlib.Path
-        Cache directory; libraries are named ``{prefix}-{sha256}.so`` after
-        the source, compiler identity and flags, written atomically.
+    cache_dir : pathlib.Path or None
+        Directory of the libraries (None: the symrv cache); libraries are
+        named ``{prefix}-{sha256}.so`` after the source, compiler identity
+        and flags, written atomically.
     attempts : sequence of flag lists
         Flag sets tried in order.
     prefix : str, optional
@@ -888,30 +839,31 @@ def compile_cached(
         If every flag set fails.
     """
     load = loader or (lambda path: ctypes.CDLL(str(path)))
-    cache_dir.mkdir(parents=True, exist_ok=True)
+    directory = _library_dir(Path(cache_dir) if cache_dir is not None else None)
     identity = _compiler_identity(compiler)
     keyed = []
     for flags in attempts:
         digest = hashlib.sha256(
             "\0".join([source, identity, " ".join(flags), " ".join(_LIBS)]).encode()
         ).hexdigest()
-        keyed.append((flags, cache_dir / f"{prefix}-{digest}.so"))
+        keyed.append((flags, directory / f"{prefix}-{digest}.so"))
     # A library built earlier with any of the flag sets is reused as is.
     for _, target in keyed:
-        if target.exists():
+        if target.exists() and cache.trusted_library(target):
             try:
                 return load(target), False
-            except OSError:
-                break  # unreadable or damaged: rebuild below
+            except (OSError, AttributeError):
+                break  # damaged or not ours: rebuild below
     errors = []
     for flags, target in keyed:
         source_path = target.with_suffix(".c")
-        _write_atomic(source_path, source.encode())
+        atomic_write_bytes(source_path, source.encode())
         try:
             _compile(compiler, source_path, target, flags)
         except CompilationError as exc:
             errors.append(str(exc))
             continue
+        cache.record_library(target)
         return load(target), True
     raise CompilationError("\n\n".join(errors))
 
@@ -1125,7 +1077,7 @@ class GridEvaluator:
         self.threads: int = int(threads) if threads is not None else (os.cpu_count() or 1)
         if self.threads < 1:
             raise ValueError(f"threads must be at least 1, got {threads}")
-        self.cache_dir: Path = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+        self.cache_dir: Path | None = Path(cache_dir) if cache_dir is not None else None
         self.library_path: Path | None = None
         self.compiled: bool = False
         self.compilations: int = 0

@@ -20,12 +20,12 @@ Parameter values come from a :class:`symrv.model.Vehicle` and a density via
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import casadi
 import numpy as np
 
+from symrv.cache import derived
 from symrv.model import Vehicle
 from symrv.numeric.bridge import to_casadi, to_sx
 from symrv.symbolic.six_dof import parameter_symbols, six_dof
@@ -115,7 +115,7 @@ def parameter_vector(vehicle: Vehicle, density: float) -> np.ndarray:
     return np.array([values[sym] for sym in parameter_symbols()], dtype=float)
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled 6-DOF right-hand side")
 def six_dof_function() -> casadi.Function:
     """Compile the full 6-DOF right-hand side (thesis Eqs. 2-1..2-12, exact).
 
@@ -133,7 +133,7 @@ def six_dof_function() -> casadi.Function:
     )
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled vehicle + ball equations")
 def two_body_function() -> casadi.Function:
     """Compile the vehicle + ball-in-race equations (thesis Ch. IV, App. A), exact.
 
@@ -155,7 +155,7 @@ def two_body_function() -> casadi.Function:
     )
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled incidence-state model")
 def angle_state_function() -> casadi.Function:
     """The 6-DOF in the incidence state ``(α, β, q, r)`` at frozen ``V`` and ``p``.
 
@@ -365,7 +365,7 @@ def hold_roll(xdot: casadi.SX, theta: casadi.SX) -> casadi.SX:
     return xdot - response * (xdot[3] / response[3])
 
 
-@lru_cache(maxsize=1)
+@derived("the compiled incidence-state model with the ball")
 def ball_state_function() -> casadi.Function:
     """Vehicle + ball in a race in the state ``(α, β, q, r, φ_b, φ̇_b)`` at frozen ``V``, ``p``.
 

@@ -50,10 +50,10 @@ first-order perturbation expansion and the Routh criteria come from
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 import sympy as sp
 
+from symrv.cache import derived
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, rotational_acceleration
 
 __all__ = [
@@ -166,7 +166,7 @@ def frame_rates(C: sp.Matrix, t: sp.Symbol) -> sp.Matrix:
     return _unskew(C.T * C.diff(t)).applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
 
 
-@lru_cache(maxsize=2)
+@derived("Euler's equations in fixed-plane axes")
 def euler_fixed_plane(axisymmetric: bool = True) -> sp.Matrix:
     """Euler's equations of the rolling body rotated into fixed-plane axes (seed 003, App. III).
 
@@ -256,7 +256,7 @@ class TwoMomentEquations:
     sin_alpha: sp.Expr
 
 
-@lru_cache(maxsize=2)
+@derived("the fixed-plane two-moment equations (seed 003)")
 def two_moment_equations(law: str = "magnus") -> TwoMomentEquations:
     """Derive the pitching and yawing moment equations in fixed-plane axes (seed 003 §V).
 
@@ -355,7 +355,7 @@ class SteadyState:
     relation: sp.Expr = field(default_factory=lambda: sp.Integer(0))
 
 
-@lru_cache(maxsize=2)
+@derived("the steady Magnus spin (seed 003)")
 def steady_state_magnus(law: str = "magnus") -> SteadyState:
     """Magnus autorotation, ``C_Mzo = 0`` and constant ``p`` (seed 003 Eqs. 1-2), derived.
 
@@ -377,7 +377,7 @@ def steady_state_magnus(law: str = "magnus") -> SteadyState:
                        sin_theta=sp.simplify(sin_theta))
 
 
-@lru_cache(maxsize=2)
+@derived("the steady flap spin (seed 003)")
 def steady_state_flap(law: str = "magnus") -> SteadyState:
     """Flap (non-Magnus) autorotation: ``C_Mpπ/2 = 0``, ``p = −ψ̇ sin θ`` (seed 003 Eqs. 3-5).
 
@@ -404,7 +404,7 @@ def steady_state_flap(law: str = "magnus") -> SteadyState:
                        relation=sp.expand(relation))
 
 
-@lru_cache(maxsize=2)
+@derived("the aligned Magnus spin (seed 003)")
 def steady_state_aligned(law: str = "magnus") -> SteadyState:
     """Magnus spin with ``p = −ψ̇ sin θ`` (total rotation about the vertical; seed 003 §V.A).
 
@@ -431,7 +431,7 @@ def steady_state_aligned(law: str = "magnus") -> SteadyState:
     return SteadyState(psidot=psidot, r=psidot * FP.c, sin_theta=sp.simplify(sin_theta))
 
 
-@lru_cache(maxsize=2)
+@derived("the linearised fixed-plane equations (seed 003)")
 def linearised_matrix(law: str = "magnus") -> sp.Matrix:
     """Jacobian of the two-moment equations at a steady spin ``(θ_s, 0, r_s)`` (seed 003 §V.B).
 
@@ -451,7 +451,7 @@ def linearised_matrix(law: str = "magnus") -> sp.Matrix:
     return sp.simplify(A)
 
 
-@lru_cache(maxsize=2)
+@derived("the characteristic cubic (seed 003 App.)")
 def characteristic_cubic(law: str = "magnus") -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
     """Coefficients ``(1, c1, c2, c3)`` of ``det(λ·1 − A)`` (seed 003 App. III cubic).
 
@@ -492,7 +492,7 @@ def routh_criteria(law: str = "magnus") -> list[sp.Expr]:
     return [sp.expand(e) for e in hurwitz_conditions(list(characteristic_cubic(law)))]
 
 
-@lru_cache(maxsize=2)
+@derived("the Magnus static condition (seed 003)")
 def magnus_static_condition(law: str = "magnus") -> tuple[sp.Expr, sp.Expr]:
     """Static term ``c3`` at the Magnus steady state with ``C_Mπ/2 = 0`` (seed 003 Eq. 6).
 
@@ -529,7 +529,7 @@ def magnus_static_condition(law: str = "magnus") -> tuple[sp.Expr, sp.Expr]:
     return c3_theta, c3_coeff
 
 
-@lru_cache(maxsize=2)
+@derived("the approximate cubic roots (seed 003)")
 def approximate_roots(law: str = "magnus") -> tuple[sp.Expr, sp.Expr]:
     """First-order roots of the cubic for small ``θ_s``, ``KL``, ``I_x/I`` (seed 003 Eqs. 7-8).
 
@@ -661,7 +661,7 @@ PARAMETER_NAMES = (
 )
 
 
-@lru_cache(maxsize=1)
+@derived("the large-angle 6-DOF equations (seed 003)")
 def large_angle_equations() -> LargeAngleEquations:
     """Build the large-angle 6-DOF equations with power-series aerodynamics (seed 003 App. II).
 

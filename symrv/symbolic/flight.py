@@ -29,10 +29,10 @@ no gravity, flat-Earth axes.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import sympy as sp
 
+from symrv.cache import derived
 from symrv.symbolic.six_dof import body_dynamics, parameter_symbols
 from symrv.symbolic.symbols import SYM
 
@@ -106,7 +106,7 @@ def _quaternion_rate(e: sp.Matrix, omega: sp.Matrix) -> sp.Matrix:
     ) / 2
 
 
-@lru_cache(maxsize=3)
+@derived("the full flight equations")
 def flight_equations(earth: str = "flat") -> FlightEquations:
     """Build the full flight equations for one Earth model (the seeds' 6-DOF verification runs).
 

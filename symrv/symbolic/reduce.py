@@ -35,10 +35,10 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 import sympy as sp
 
+from symrv.cache import derived
 from symrv.symbolic.aero import aero_loads, symmetric_substitutions
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor
 from symrv.symbolic.symbols import SYM
@@ -136,7 +136,7 @@ class KinematicRates:
     p: sp.Expr
 
 
-@lru_cache(maxsize=4)
+@derived("the kinematic rates q, r")
 def kinematic_rates(drag: bool = True) -> KinematicRates:
     """Solve the lateral force equations for ``q`` and ``r`` (step 1).
 
@@ -176,13 +176,14 @@ def kinematic_rates(drag: bool = True) -> KinematicRates:
     return KinematicRates(q=sol[0][q], r=sol[0][r], Vdot=Vdot, alpha=alpha, beta=beta, p=p)
 
 
-@lru_cache(maxsize=4)
+@derived("the linear kinematic relations")
 def kinematic_relations(drag: bool = True) -> tuple[sp.Expr, sp.Expr]:
     """Linearised rates ``q(α, β, α̇, β̇)`` and ``r(...)`` with the paper's truncation.
 
-    Seed 004: ``α̇ = q − pβ + (q'S/mU)(C_A + C_Zα)α`` and ``β̇ = −r + pα +
-    (q'S/mU)(C_A + C_Yβ)β``, solved for ``q`` and ``r``: step 1 linearised in
-    amplitude, first order in the rate tag, no asymmetry.
+    Seed 004 (the kinematics of Eqs. 1–2): ``α̇ = q − pβ + (q'S/mU)(C_A +
+    C_Zα)α`` and ``β̇ = −r + pα + (q'S/mU)(C_A + C_Yβ)β``, solved for ``q`` and
+    ``r``: step 1 linearised in amplitude, first order in the rate tag, no
+    asymmetry.
 
     Parameters
     ----------
@@ -255,12 +256,13 @@ class _Linearised:
     yaw1: sp.Expr
 
 
-@lru_cache(maxsize=8)
+@derived("the linearised pitch and yaw equations")
 def linearised_pitch_yaw(drag: bool = True) -> _Linearised:
     """Pitch and yaw rows of Euler's equations, linearised in amplitude.
 
     Steps 1–4 of the module docstring, before any truncation in the small
-    tags: the exact small-amplitude equations at frozen ``V``, ``ρ``.
+    tags: the exact small-amplitude equations at frozen ``V``, ``ρ`` behind
+    seed 004 Eqs. 1–2.
 
     Parameters
     ----------
@@ -400,7 +402,7 @@ def _present(expr: sp.Expr) -> sp.Expr:
     return sp.expand(expr.subs(s.rho, 2 * s.qbar / s.V**2))
 
 
-@lru_cache(maxsize=8)
+@derived("the truncated pitch/yaw coefficients")
 def _pair_tagged(
     homogeneous: KeepRule, forcing: KeepRule, drag: bool, constant_roll_rate: bool
 ) -> dict[str, sp.Expr]:
@@ -575,7 +577,7 @@ def _untag_complex(eq: ComplexAngleEquation) -> ComplexAngleEquation:
     )
 
 
-@lru_cache(maxsize=2)
+@derived("the complex angle-of-attack equation (seed 001 Eq. 1)")
 def complex_aoa_equation(drag: bool = True) -> ComplexAngleEquation:
     """Derive seed 001 Eq. 1, ``ξ̈ + Ā ξ̇ + B̄ ξ = C̄``, in geometric body axes.
 
@@ -620,7 +622,7 @@ def _principal_tagged() -> ComplexAngleEquation:
     )
 
 
-@lru_cache(maxsize=1)
+@derived("the principal-axis equation (thesis Eq. 2-20)")
 def principal_axis_equation() -> ComplexAngleEquation:
     """Derive the thesis's principal-axis equation (2-20), ``E_P``, ``F_P``, ``G_P``.
 
@@ -653,7 +655,7 @@ def principal_axis_angles() -> tuple[sp.Symbol, sp.Symbol]:
     return sp.Symbol("beta_J", real=True), sp.Symbol("alpha_J", real=True)
 
 
-@lru_cache(maxsize=1)
+@derived("the geometric-axis equation (thesis Eq. 2-23)")
 def geometric_axis_equation() -> ComplexAngleEquation:
     """Derive the thesis's geometric-axis equation (2-23), ``E``, ``F``, ``G``.
 
@@ -704,7 +706,7 @@ class RollEquation:
     M_X: sp.Expr
 
 
-@lru_cache(maxsize=1)
+@derived("the roll equation (seed 001 Eq. 6)")
 def roll_equation() -> RollEquation:
     """Derive the roll equation with products of inertia (seed 001 Eq. 6).
 

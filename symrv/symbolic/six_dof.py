@@ -18,10 +18,10 @@ Gravity and attitude are not part of the angular-motion model (seeds 001,
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import sympy as sp
 
+from symrv.cache import derived
 from symrv.symbolic.aero import aero_loads
 from symrv.symbolic.rigid_body import inertia_tensor, rotational_acceleration
 from symrv.symbolic.symbols import SYM
@@ -112,7 +112,7 @@ def body_dynamics(
     return vel_dot, omega_dot
 
 
-@lru_cache(maxsize=1)
+@derived("the 6-DOF rigid-body model")
 def six_dof() -> SixDOF:
     """Build the full nonlinear 6-DOF right-hand side (body axes, c.g.).
 

@@ -22,9 +22,10 @@ differentiation: ``C_nr`` and its cubic term ``C_nr3`` (per ``(rd/2V)³``),
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import sympy as sp
+
+from symrv.cache import derived
 
 __all__ = ["ST", "StripDerivatives", "strip_derivatives", "yaw_moment_exact"]
 
@@ -88,7 +89,7 @@ def _section_moment_coefficients() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     return dM[1] / norm, dM[2] / norm, -dF[2] / (s.rho * s.V**2 * s.S / 2)
 
 
-@lru_cache(maxsize=1)
+@derived("the strip-theory derivatives (seed 003)")
 def strip_derivatives() -> StripDerivatives:
     """Derive the strip-theory derivatives by differentiation and integration (seed 003 App. I).
 
@@ -122,7 +123,7 @@ def strip_derivatives() -> StripDerivatives:
                             CM_pi2=CM)
 
 
-@lru_cache(maxsize=1)
+@derived("the strip-theory yawing moment (seed 003)")
 def yaw_moment_exact() -> sp.Expr:
     """Exact strip-theory yawing moment coefficient ``C_n(r̂)`` at ``p = q = 0`` (seed 003 Fig. 37).
 

@@ -82,10 +82,10 @@ damping ``h_b (1/m_r + ρ_b²/I_x)`` once 4-20 is substituted.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import sympy as sp
 
+from symrv.cache import derived
 from symrv.symbolic.aero import aero_loads
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, translation_residual
 from symrv.symbolic.six_dof import parameter_symbols
@@ -361,7 +361,7 @@ class TwoBody:
     system_cg: sp.Matrix
 
 
-@lru_cache(maxsize=1)
+@derived("the vehicle + ball equations (thesis Ch. IV)")
 def two_body_equations() -> TwoBody:
     """Derive the explicit right-hand side of vehicle + ball (thesis Ch. IV, App. A).
 
@@ -579,7 +579,7 @@ class MomentEquations:
     ball_frame: sp.Matrix
 
 
-@lru_cache(maxsize=1)
+@derived("the two-body moment equations (thesis Eqs. 4-4..4-9)")
 def moment_equations() -> MomentEquations:
     """Derive the moment equations about the vehicle c.g. (thesis Eqs. 4-4..4-10).
 
@@ -630,7 +630,7 @@ class BallForce:
     per_reduced_mass: sp.Matrix
 
 
-@lru_cache(maxsize=2)
+@derived("the race force on the ball (thesis Eqs. 4-11..4-13)")
 def ball_force(locked: bool = False) -> BallForce:
     """Derive the race force on the ball (thesis Eqs. 4-11..4-13, App. A-2..A-5).
 
@@ -691,7 +691,7 @@ class BallForcing:
     moment: sp.Matrix
 
 
-@lru_cache(maxsize=1)
+@derived("the ball forcing G_Pb (thesis Eq. 4-15)")
 def ball_forcing() -> BallForcing:
     """Derive ``G_Pb`` of thesis Eq. 4-15 from the stationary-ball model.
 
@@ -761,7 +761,7 @@ class FixedBallBody:
     parameters: dict[sp.Symbol, sp.Expr]
 
 
-@lru_cache(maxsize=1)
+@derived("the fixed-ball equivalent body")
 def fixed_ball_body() -> FixedBallBody:
     """Derive the rigid body equivalent to a stationary ball (thesis Eqs. 4-16/4-17, X-9).
 
@@ -878,7 +878,7 @@ def _thesis_vehicle() -> dict[sp.Symbol, sp.Expr]:
     return {S.Iy: S.I, S.Iz: S.I, S.Jxy: 0, S.Jxz: 0, S.Jyz: 0}
 
 
-@lru_cache(maxsize=4)
+@derived("the stationary-ball trim (thesis Eqs. 4-16, 4-17)")
 def stationary_ball_trim(drag: bool = False) -> StationaryBallTrim:
     """Derive the quasi-steady trim with a stationary ball (thesis Eqs. 4-16/4-17).
 
@@ -987,7 +987,7 @@ class StationaryBallRoll:
     exact: sp.Expr
 
 
-@lru_cache(maxsize=1)
+@derived("the stationary-ball roll equation (thesis Eq. 4-18)")
 def stationary_ball_roll() -> StationaryBallRoll:
     """Derive the roll equation with a stationary mass (thesis Eq. 4-18).
 
@@ -1041,7 +1041,7 @@ def race_roll_torque() -> sp.Expr:
 # ---------------------------------------------------------------------------
 # Ball motion in the race (thesis Eqs. 4-21..4-23, App. A-7..A-10)
 # ---------------------------------------------------------------------------
-@lru_cache(maxsize=1)
+@derived("the ball's tangential equation (thesis Eq. 4-21)")
 def tangential_equation() -> sp.Expr:
     """Derive the ball's tangential equation ``ρ_b φ̈_b = …`` (thesis Eq. 4-21, App. A-8).
 
@@ -1100,7 +1100,7 @@ class BallEquation:
     dropped: str
 
 
-@lru_cache(maxsize=1)
+@derived("the near-steady ball equation (thesis Eqs. 4-22, 4-23)")
 def near_steady_ball_equation() -> BallEquation:
     """Derive the near-steady ball equation and ``K``, ``R_M`` (thesis Eqs. 4-22/4-23).
 
@@ -1195,7 +1195,7 @@ class BallTrimForm:
     I_A: sp.Expr
 
 
-@lru_cache(maxsize=1)
+@derived("the ball trim form (thesis Eqs. 4-25, 4-26)")
 def ball_trim_form() -> BallTrimForm:
     """Derive ``θ_T``, ``H`` of thesis Eqs. 4-25/4-26 from the stationary-ball trim.
 
@@ -1315,7 +1315,7 @@ def check_ball(
         raise ValueError(f"h_b = {h_b!r} N*s: the race damping must be ≥ 0")
 
 
-@lru_cache(maxsize=2)
+@derived("the compiled fixed-ball functions")
 def _fixed_ball_functions(lateral_inertia: bool):
     S = SYM
     params = fixed_ball_body().parameters

@@ -146,7 +146,7 @@ def test_cache_files_are_written_atomically(cache_dir, monkeypatch):
         assert src.parent == dst.parent == cache_dir
         assert src.name.startswith(".") and src.name.endswith(".tmp")
     names = sorted(p.name for p in cache_dir.iterdir())
-    assert [Path(n).suffix for n in names] == [".c", ".so"]
+    assert [Path(n).suffix for n in names] == [".c", ".so", ".sha256"]  # library, its digest
     assert not [n for n in names if n.startswith(".") or n.endswith(".tmp")]
 
 
