@@ -3,11 +3,12 @@
 Models (SI: altitude in m, density in kg/m³):
 
 ``"us1976"``
-    U.S. Standard Atmosphere 1976 (NOAA/NASA/USAF, 1976), evaluated with the
-    ``ambiance`` package, which implements the ICAO Standard Atmosphere 1993
-    (Doc 7488/3) extended to 80 km; below 80 km geopotential altitude the
-    two standards share their defining temperature profile and constants,
-    and the tables agree to their printed five figures. Valid range:
+    U.S. Standard Atmosphere 1976 (NOAA/NASA/USAF, 1976), evaluated from the
+    defining layers of the ICAO Standard Atmosphere 1993 (Doc 7488/3)
+    extended to 80 km, as the ``ambiance`` package does (the tests check the
+    two agree); below 80 km geopotential altitude the two standards share
+    their defining temperature profile and constants, and the tables agree
+    to their printed five figures. Valid range:
     geometric altitude −5 004 m to 81 020 m (geopotential −5 km to 80 km);
     outside it a :class:`ValueError` is raised. Altitudes are **geometric**;
     convert geopotential altitudes with :func:`geometric_altitude`. (The
@@ -157,7 +158,49 @@ def _model(model: str | ExponentialAtmosphere) -> str | ExponentialAtmosphere:
     )
 
 
-def _us1976(h: float | np.ndarray):  # -> tuple[ambiance.Atmosphere, tuple, bool]
+#: Defining layers of the standard (ICAO Doc 7488/3, Table D; U.S. Standard Atmosphere
+#: 1976, Table 4 below 80 km): base geopotential altitude (m′), base temperature (K),
+#: temperature gradient (K/m′) and the standard's tabulated base pressure (Pa).
+_LAYERS = np.array(
+    [
+        (-5000.0, 320.65, -0.0065, 1.77687e5),
+        (0.0, 288.15, -0.0065, 1.01325e5),
+        (11000.0, 216.65, 0.0, 2.26320e4),
+        (20000.0, 216.65, 0.001, 5.47487e3),
+        (32000.0, 228.65, 0.0028, 8.68014e2),
+        (47000.0, 270.65, 0.0, 1.10906e2),
+        (51000.0, 270.65, -0.0028, 6.69384e1),
+        (71000.0, 214.65, -0.002, 3.95639e0),
+    ]
+)
+_G0 = 9.80665  # m/s², standard gravity
+_R_AIR = 287.05287  # J/(kg·K), specific gas constant of dry air
+_KAPPA = 1.4  # ratio of specific heats
+
+
+@dataclass(frozen=True)
+class _State:
+    temperature: np.ndarray
+    pressure: np.ndarray
+
+    @property
+    def density(self) -> np.ndarray:
+        return self.pressure / (_R_AIR * self.temperature)
+
+    @property
+    def speed_of_sound(self) -> np.ndarray:
+        return np.sqrt(_KAPPA * _R_AIR * self.temperature)
+
+
+def _us1976(h: float | np.ndarray) -> tuple[_State, tuple[int, ...], bool]:
+    """Temperature and pressure of the standard at geometric altitudes ``h``.
+
+    The hydrostatic equation integrated layer by layer from the tabulated
+    base pressure: ``p = p_b (T_b/T)^(g0/(β R))`` in a layer with gradient
+    ``β``, ``p = p_b exp(−g0 (H − H_b)/(R T_b))`` in an isothermal one
+    (ICAO Doc 7488/3, Eqs. 12–13). Checked against the ``ambiance`` package
+    in the tests.
+    """
     arr, scalar = _heights(h)
     lo, hi = US1976_ALTITUDE_RANGE
     bad = (arr < lo) | (arr > hi)
@@ -166,12 +209,18 @@ def _us1976(h: float | np.ndarray):  # -> tuple[ambiance.Atmosphere, tuple, bool
         raise ValueError(
             f"altitude h = {first!r} m is outside the range of atmosphere model 'us1976': "
             f"expected a geometric altitude from {lo:g} m to {hi:g} m (geopotential −5 km to "
-            "80 km, the extent of the ICAO 1993 / U.S. 1976 tables implemented by 'ambiance')"
+            "80 km, the extent of the ICAO 1993 / U.S. 1976 tables)"
         )
-    from ambiance import Atmosphere  # lazy: imports scipy
-
-    flat = np.atleast_1d(arr).ravel()
-    return Atmosphere(flat), arr.shape, scalar
+    flat = np.atleast_1d(arr).astype(float).ravel()
+    H = _EARTH_RADIUS * flat / (_EARTH_RADIUS + flat)
+    layer = np.clip(np.searchsorted(_LAYERS[:, 0], H, side="right") - 1, 0, len(_LAYERS) - 1)
+    H_b, T_b, beta, p_b = (_LAYERS[layer, k] for k in range(4))
+    T = T_b + beta * (H - H_b)
+    graded = beta != 0.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        p_graded = p_b * (T_b / T) ** (_G0 / (np.where(graded, beta, 1.0) * _R_AIR))
+    p_iso = p_b * np.exp(-_G0 * (H - H_b) / (_R_AIR * T_b))
+    return _State(T, np.where(graded, p_graded, p_iso)), arr.shape, scalar
 
 
 def _shaped(values: np.ndarray, shape: tuple[int, ...], scalar: bool) -> float | np.ndarray:

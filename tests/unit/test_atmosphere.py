@@ -136,3 +136,20 @@ def test_temperature_requires_us1976():
         atmosphere.temperature(0.0, "exponential")
     with pytest.raises(ValueError, match="density only"):
         atmosphere.speed_of_sound(0.0, "exponential")
+
+
+def test_us1976_agrees_with_the_ambiance_package_everywhere():
+    """symrv evaluates the standard's defining layers itself; ``ambiance`` (an independent
+    implementation of ICAO Doc 7488/3) is the oracle. 200,001 altitudes over the whole range
+    plus both sides of every layer break; 1e-13 relative = a few hundred ulps, the spread of
+    the two codes' orders of operations in the power law."""
+    from ambiance import Atmosphere
+
+    kinks = atmosphere.us1976_kinks()
+    lo, hi = atmosphere.US1976_ALTITUDE_RANGE
+    h = np.concatenate([np.linspace(lo, hi, 200_001), kinks, kinks * (1 + 1e-12),
+                        kinks * (1 - 1e-12)])
+    ref = Atmosphere(h)
+    for name in ("density", "pressure", "temperature", "speed_of_sound"):
+        np.testing.assert_allclose(getattr(atmosphere, name)(h), getattr(ref, name),
+                                   rtol=1e-13, atol=0, err_msg=name)
