@@ -1,29 +1,88 @@
-"""The README's and the user guide's Python examples run as written."""
+"""The README's and the user guide's Python examples run and print what the documents show.
+
+Each ```python block is followed by a ```text block with its printed output.
+The test runs the block and compares: words exactly, numbers to a relative
+1e-6 (see ``RTOL``) or one unit of the last digit shown.
+``pytest tests/integration/test_readme.py --update-golden`` rewrites the output
+blocks from a fresh run.
+"""
 
 from __future__ import annotations
 
+import contextlib
+import io
 import re
 from pathlib import Path
 
 import pytest
 
+from tests.oracles.printed import compare_printed, last_digit_unit
+
 ROOT = Path(__file__).resolve().parents[2]
 DOCS = (ROOT / "README.md", ROOT / "docs" / "guide.md")
-BLOCKS = [
-    (doc.relative_to(ROOT).as_posix(), k, code)
-    for doc in DOCS
-    for k, code in enumerate(
-        re.findall(r"```python\n(.*?)```", doc.read_text(encoding="utf-8"), flags=re.S))
-]
+_BLOCK = re.compile(r"```python\n(?P<code>.*?)```\n(?:\n?```text\n(?P<out>.*?)```\n)?", re.S)
+
+#: The examples print closed forms (round-off 1e-15) and integrations at the simulator's
+#: default tolerances (rtol 1e-8): last digits differ between machines by far less than
+#: 1e-6 relative, while any change of the physics or of a default moves them by more.
+RTOL = 1e-6
+#: Values printed near zero (e.g. a cancelling imaginary part), rad or 1/s.
+ATOL = 1e-9
+
+
+def _blocks():
+    for doc in DOCS:
+        text = doc.read_text(encoding="utf-8")
+        for k, m in enumerate(_BLOCK.finditer(text)):
+            yield doc.relative_to(ROOT).as_posix(), k, m["code"], m["out"]
+
+
+BLOCKS = list(_blocks())
 
 
 def test_docs_have_python_examples():
     for doc in DOCS:
-        assert sum(1 for name, _k, _c in BLOCKS if name == doc.relative_to(ROOT).as_posix()) >= 2
+        name = doc.relative_to(ROOT).as_posix()
+        assert sum(1 for d, _k, _c, _o in BLOCKS if d == name) >= 2
 
 
-@pytest.mark.parametrize(("doc", "index", "code"), BLOCKS, ids=[f"{d}[{k}]" for d, k, _ in BLOCKS])
-def test_example_runs(doc, index, code, tmp_path, monkeypatch, capsys):
+def _run(code: str, where: str, tmp_path: Path, monkeypatch) -> str:
     monkeypatch.chdir(tmp_path)
-    exec(compile(code, f"{doc}[python block {index}]", "exec"), {})
-    assert capsys.readouterr().out.strip()  # every example prints something
+    buffer = io.StringIO()
+    with contextlib.redirect_stdout(buffer):
+        exec(compile(code, where, "exec"), {})
+    return buffer.getvalue()
+
+
+@pytest.mark.parametrize(("doc", "index", "code", "shown"), BLOCKS,
+                         ids=[f"{d}[{k}]" for d, k, _, _ in BLOCKS])
+def test_example_prints_what_the_document_shows(doc, index, code, shown, tmp_path, monkeypatch,
+                                                request):
+    printed = _run(code, f"{doc}[python block {index}]", tmp_path, monkeypatch)
+    assert printed.strip(), "every example prints something"
+    if request.config.getoption("--update-golden"):
+        _update(ROOT / doc, index, printed)
+        return
+    assert shown is not None, f"{doc} block {index} has no ```text output block after it"
+    problems = compare_printed(printed, shown, rtol=RTOL, atol=ATOL)
+    assert not problems, "\n".join([f"{doc} block {index}:", *problems, "printed:", printed])
+
+
+def _update(path: Path, index: int, printed: str) -> None:
+    text = path.read_text(encoding="utf-8")
+    m = list(_BLOCK.finditer(text))[index]
+    new = f"```python\n{m['code']}```\n\n```text\n{printed.rstrip()}\n```\n"
+    path.write_text(text[: m.start()] + new + text[m.end() :], encoding="utf-8")
+
+
+def test_the_comparison_catches_a_changed_number_or_word():
+    shown = "termination: altitude t = 12.3456 s, peak 0.174533 rad, 7.77231e-06"
+    assert compare_printed(shown, shown, rtol=RTOL) == []
+    assert compare_printed(shown.replace("12.3456", "12.3457"), shown, rtol=RTOL) == []
+    assert compare_printed(shown.replace("12.3456", "12.3458"), shown, rtol=RTOL)
+    assert compare_printed(shown.replace("12.3456", "12.3466"), shown, rtol=RTOL)
+    assert compare_printed(shown.replace("e-06", "e-05"), shown, rtol=RTOL)
+    assert last_digit_unit("0.00308") == pytest.approx(1e-5)
+    assert last_digit_unit("7.77231e-06") == pytest.approx(1e-11)
+    assert compare_printed(shown.replace("altitude", "divergence"), shown, rtol=RTOL)
+    assert compare_printed(shown + " 1.0", shown, rtol=RTOL)
