@@ -533,6 +533,7 @@ def _imports(module: str) -> frozenset[str]:
     return frozenset(found)
 
 
+@functools.cache
 def _library_versions() -> str:
     versions = [f"python {sys.version_info[0]}.{sys.version_info[1]}", platform.machine()]
     for dist in ("sympy", "casadi", "numpy", "mpmath", "pint"):
