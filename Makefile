@@ -13,7 +13,8 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 report: $(STAMP)
-	$(BIN)/symrv report --out reports
+	$(BIN)/symrv --progress report --out reports
+	$(BIN)/symrv --progress cache build
 
 test: $(STAMP)
 	MPLBACKEND=Agg $(BIN)/python -m pytest -q
