@@ -42,6 +42,7 @@ import json
 import math
 import os
 import sys
+import warnings
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -729,6 +730,11 @@ def _cmd_cache(args: argparse.Namespace) -> int:
     return 0
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Print a warning as one ``symrv: warning: …`` line (no source line, no category path)."""
+    print(f"symrv: warning: {message}", file=sys.stderr)
+
+
 def _progress(args: argparse.Namespace) -> None:
     """Show the stages of a cold derivation on standard error (a terminal, or ``--progress``)."""
     import logging
@@ -1000,11 +1006,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     _progress(args)
-    try:
-        return int(args.func(args))
-    except (ValueError, OSError) as exc:
-        print(f"symrv {args.command}: error: {exc}", file=sys.stderr)
-        return 2
+    with warnings.catch_warnings():
+        warnings.showwarning = _show_warning
+        try:
+            return int(args.func(args))
+        except (ValueError, OSError) as exc:
+            print(f"symrv {args.command}: error: {exc}", file=sys.stderr)
+            return 2
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -651,9 +651,9 @@ def _values(vehicle: Vehicle, condition: FlightCondition) -> list[float]:
             for x in _input_symbols()]
 
 
-@lru_cache(maxsize=4)
-def _vehicle_numeric(drag: bool, second_order: bool) -> Callable[..., list[Any]]:
-    from symrv.numeric.bridge import to_numpy
+@derived("the compiled trim roll torque (seed 001)")
+def _vehicle_numeric(drag: bool, second_order: bool) -> Any:
+    from symrv.numeric.bridge import to_casadi
 
     s = SYM
     tr = trim_roll_symbolic(drag, second_order)
@@ -670,7 +670,8 @@ def _vehicle_numeric(drag: bool, second_order: bool) -> Callable[..., list[Any]]
         sp.expand(tr.B / s.p**2),
         sp.expand(_real_imag(tr.B_bar)[1] / s.p),  # Im B̄ / p = D [E(1 − I_X/I)]^½
     ]
-    return to_numpy(outputs, list(_input_symbols()))
+    return to_casadi({"out": sp.Matrix(outputs)}, {"x": list(_input_symbols())},
+                     name="trim_roll")
 
 
 _OUT = ("E", "B", "pdot0", "pdot0_in_plane", "pdot", "pdot_roll_moments", "alpha_T", "beta_T",
@@ -680,9 +681,9 @@ _OUT = ("E", "B", "pdot0", "pdot0_in_plane", "pdot", "pdot_roll_moments", "alpha
 def _evaluate(
     vehicle: Vehicle, condition: FlightCondition, drag: bool = False, second_order: bool = True
 ) -> dict[str, float]:
-    values = np.asarray(_values(vehicle, condition), dtype=float)  # NumPy division semantics
-    with np.errstate(divide="ignore", invalid="ignore"):
-        out = _vehicle_numeric(drag, second_order)(*values)
+    values = np.asarray(_values(vehicle, condition), dtype=float)
+    # IEEE semantics: a division by zero gives inf or nan, as NumPy's would
+    out = np.asarray(_vehicle_numeric(drag, second_order)(x=values)["out"]).ravel()
     return {name: float(v) for name, v in zip(_OUT, out, strict=True)}
 
 

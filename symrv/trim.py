@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -357,10 +358,9 @@ def trim_ratios(vehicle: Vehicle, condition: FlightCondition) -> TrimRatios:
         )
     if condition.density <= 0:
         raise ValueError("p_cr vanishes in vacuum (density 0): λ is undefined")
-    s = SYM
-    defs = _definitions()
     from symrv.numeric.models import parameter_values
 
+    s = SYM
     vals = parameter_values(vehicle, condition.density)
     vals.update(
         {
@@ -371,11 +371,28 @@ def trim_ratios(vehicle: Vehicle, condition: FlightCondition) -> TrimRatios:
         }
     )
     sign = -1.0 if condition.roll_rate < 0 else 1.0
-    num = {k: complex(v.subs(vals)) for k, v in defs.items()}
+    names, inputs = _ratio_inputs()
+    out = _ratio_function()(x=[float(vals[x]) for x in inputs])
+    num = {k: float(out[k]) for k in names}
     return TrimRatios(
-        p_cr=sign * num["p_cr"].real,
-        lam=num["lam"].real,
-        mu=sign * num["mu"].real,
-        ref_aero=complex(num["beta_TR"].real, num["alpha_TR"].real),
-        ref_inertia=complex(num["delta_beta"].real, num["delta_alpha"].real),
+        p_cr=sign * num["p_cr"],
+        lam=num["lam"],
+        mu=sign * num["mu"],
+        ref_aero=complex(num["beta_TR"], num["alpha_TR"]),
+        ref_inertia=complex(num["delta_beta"], num["delta_alpha"]),
     )
+
+
+def _ratio_inputs() -> tuple[tuple[str, ...], tuple[sp.Symbol, ...]]:
+    defs = _definitions()
+    symbols = set().union(*(e.free_symbols for e in defs.values()))
+    return tuple(defs), tuple(sorted(symbols, key=lambda x: x.name))
+
+
+@derived("the compiled seed 001 ratios (Eq. 5)")
+def _ratio_function() -> Any:
+    from symrv.numeric.bridge import to_casadi
+
+    names, inputs = _ratio_inputs()
+    defs = _definitions()
+    return to_casadi({n: defs[n] for n in names}, {"x": list(inputs)}, name="trim_ratios")
