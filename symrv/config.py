@@ -67,6 +67,8 @@ import functools
 import math
 import os
 import re
+import reprlib
+import stat
 import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -80,6 +82,7 @@ from symrv.model import Aero, ParameterError, Vehicle
 __all__ = [
     "ConfigError",
     "VehicleData",
+    "echo",
     "load_vehicle",
     "load_vehicle_data",
     "parse_quantity",
@@ -110,14 +113,58 @@ class ConfigError(ValueError):
     """
 
     def __init__(self, path: str, key: str, value: object, expected: str) -> None:
-        self.path = str(path)
-        self.key = key
+        self.path = _clip(str(path), 200)
+        self.key = _clip(str(key), 120)
         self.value = value
         self.expected = expected
-        super().__init__(f"{self.path}: {key} = {value!r}: expected {expected}")
+        super().__init__(f"{self.path}: {self.key} = {echo(value)}: expected {expected}")
 
     def __reduce__(self) -> tuple[Any, ...]:
         return (type(self), (self.path, self.key, self.value, self.expected))
+
+
+def _clip(text: str, limit: int) -> str:
+    return text if len(text) <= limit else f"{text[: limit - 1]}…"
+
+
+def echo(value: object, limit: int = 80) -> str:
+    """``repr(value)`` for an error message, at most ``limit`` characters.
+
+    Never fails and never takes long: a huge integer is described by its
+    number of digits (Python refuses to print more than 4300), a long
+    string or container is cut.
+
+    Parameters
+    ----------
+    value : object
+        A value read from a file or given on the command line.
+    limit : int, optional
+        Longest text returned.
+
+    Returns
+    -------
+    str
+        A short representation.
+
+    Examples
+    --------
+    >>> from symrv.config import echo
+    >>> echo(10**5000)
+    '<an integer of 5001 digits>'
+    >>> echo("x" * 200, limit=12)
+    "'xxxxxxxxxx…"
+    """
+    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 200:
+        digits = math.floor(value.bit_length() * math.log10(2)) + 1
+        return f"<an integer of {digits} digits>"
+    if isinstance(value, (list, tuple, dict)) and len(value) > 20:
+        kind = type(value).__name__
+        return f"<a {kind} of {len(value)} items>"
+    try:
+        text = reprlib.repr(value) if isinstance(value, (list, tuple, dict, set)) else repr(value)
+    except Exception:  # a value whose repr fails
+        text = f"<{type(value).__name__}>"
+    return _clip(text, limit)
 
 
 # ----------------------------------------------------------------- quantities
@@ -176,6 +223,33 @@ def _registry() -> Any:
     return pint.UnitRegistry()
 
 
+#: Exponents of units in a unit string (``ft**2``, ``s^-1``).
+_POWER = re.compile(r"(?:\*\*|\^)\s*\(?\s*([-+]?\d+)")
+_MAX_POWER = 4
+_UNIT_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+@functools.cache
+def _constant_names() -> frozenset[str]:
+    """Names and aliases of pint's physical constants (``pi``, ``c``, ``g0`` …).
+
+    A unit string must name units only: ``"1 kg*pi**400"`` or ``"3 c"`` are
+    refused. Read from the constants file pint ships.
+    """
+    from importlib import resources
+
+    text = resources.files("pint").joinpath("constants_en.txt").read_text(encoding="utf-8")
+    names: set[str] = set()
+    for line in text.splitlines():
+        line = line.split("#", 1)[0].strip()
+        if "=" not in line or line.startswith("@"):
+            continue
+        first, *rest = (part.strip() for part in line.split("="))
+        names.add(first)
+        names.update(part for part in rest[1:] if _UNIT_NAME.fullmatch(part))
+    return frozenset(names)
+
+
 def _angle_power(unit: Any) -> int:
     """Net power of angle units (rad, deg, ...) in a pint unit."""
     ureg = _registry()
@@ -213,9 +287,12 @@ def parse_quantity(value: object, kind: str) -> float:
     if isinstance(value, bool):
         raise ValueError(f"{expected}; a boolean is not a number")
     if isinstance(value, (int, float)):
-        out = float(value)
+        try:
+            out = float(value)
+        except OverflowError:
+            out = math.inf
         if not math.isfinite(out):
-            raise ValueError(f"{expected}; the number must be finite")
+            raise ValueError(f"{expected}; the number must be finite (and within ±1.8e308)")
         return out
     if not isinstance(value, str):
         raise ValueError(expected)
@@ -252,6 +329,14 @@ def _unit_factor(unit_text: str, kind: str) -> tuple[float, str | None]:
     cache, and pint is imported only for a unit text not seen before.
     """
     spec = _KINDS[kind]
+    for power in _POWER.findall(unit_text):
+        if abs(int(power)) > _MAX_POWER:
+            return math.nan, (f"{unit_text!r} raises a unit to the power {power} "
+                              f"(at most ±{_MAX_POWER})")
+    constants = _constant_names()
+    for name in _UNIT_NAME.findall(unit_text):
+        if name in constants:
+            return math.nan, f"{name!r} in {unit_text!r} is a physical constant, not a unit"
     ureg = _registry()
     try:
         unit = ureg.parse_units(unit_text.replace("^", "**"))
@@ -302,7 +387,16 @@ _AERO_FIELDS: dict[str, str] = {
     name: ("coefficient" if name in _CONSTANT_COEFFICIENTS else "per_radian")
     for name in Aero.field_names()
 }
-_TOP_LEVEL = ("name", "source", "mass_properties", "geometry", "aero", "notes", "extra")
+_TOP_LEVEL = ("name", "source", "allow", "mass_properties", "geometry", "aero", "notes", "extra")
+#: Checks a file may waive by listing them in ``allow``.
+_WAIVERS = ("negative_CA",)
+#: Physical ranges of a vehicle file (SI): anything outside is a unit slip or a typo.
+_RANGES: dict[str, tuple[float, float, str]] = {
+    "mass_properties.mass": (1e-3, 1e7, "kg"),
+    "geometry.d": (1e-3, 100.0, "m"),
+    "geometry.length": (1e-3, 1000.0, "m"),
+    "geometry.base_diameter": (1e-3, 100.0, "m"),
+}
 _TABLES_REQUIRED = ("mass_properties", "geometry", "aero")
 
 #: Vehicle/Aero field -> dotted file key, for errors raised by the model.
@@ -421,7 +515,11 @@ def vehicle_data_from_mapping(
     if not isinstance(cite, str):
         raise ConfigError(source, "source", cite, "a string (citation)")
 
-    tables = {t: _table(source, data, t, t in _TABLES_REQUIRED) for t in _TOP_LEVEL[2:]}
+    allow = data.get("allow", [])
+    if not isinstance(allow, list) or any(a not in _WAIVERS for a in allow):
+        raise ConfigError(source, "allow", allow,
+                          f"a list of checks to waive, from {', '.join(map(repr, _WAIVERS))}")
+    tables = {t: _table(source, data, t, t in _TABLES_REQUIRED) for t in _TOP_LEVEL[3:]}
     mass = _quantities(source, tables["mass_properties"], "mass_properties", _MASS_FIELDS)
     geometry = _quantities(source, tables["geometry"], "geometry", _GEOMETRY_FIELDS)
     aero = _quantities(source, tables["aero"], "aero", _AERO_FIELDS)
@@ -487,6 +585,7 @@ def vehicle_data_from_mapping(
         key = _FIELD_KEYS.get(f"{exc.owner}.{exc.field}", exc.field)
         raise ConfigError(source, key, raw_of.get(key, exc.value), exc.expected) from None
 
+    _check_plausible(source, vehicle, mass, geometry, raw_of, allow)
     info = {k: v for k, v in geometry.items() if k in _GEOMETRY_INFO}
     return VehicleData(
         vehicle=vehicle,
@@ -497,6 +596,38 @@ def vehicle_data_from_mapping(
         extra=MappingProxyType(extra),
         path=path,
     )
+
+
+def _check_plausible(
+    source: str,
+    vehicle: Vehicle,
+    mass: Mapping[str, float],
+    geometry: Mapping[str, float],
+    raw_of: Mapping[str, Any],
+    allow: list[str],
+) -> None:
+    """Physical plausibility of a vehicle file beyond what the model itself requires."""
+    values = {**{f"mass_properties.{k}": v for k, v in mass.items()},
+              **{f"geometry.{k}": v for k, v in geometry.items()}}
+    for key, (lo, hi, unit) in _RANGES.items():
+        if key in values and not lo <= values[key] <= hi:
+            raise ConfigError(source, key, raw_of.get(key, values[key]),
+                              f"a value from {lo:g} to {hi:g} {unit} (a physical vehicle)")
+    if vehicle.aero.CA < 0 and "negative_CA" not in allow:
+        raise ConfigError(source, "aero.CA", raw_of.get("aero.CA"),
+                          "a non-negative axial-force coefficient (drag); list "
+                          "'negative_CA' in the top-level 'allow' to use thrust")
+    radius = 0.5 * geometry.get("base_diameter", vehicle.d)
+    offset = math.hypot(vehicle.y_cg, vehicle.z_cg)
+    if not offset < radius:
+        key = "mass_properties.z_cg" if abs(vehicle.z_cg) >= abs(vehicle.y_cg) else \
+            "mass_properties.y_cg"
+        raise ConfigError(source, key, raw_of.get(key),
+                          f"a c.g. offset inside the body: √(y_cg² + z_cg²) = {offset:.4g} m "
+                          f"must be below the body radius {radius:.4g} m")
+    if "x_cg" in geometry and "length" in geometry and not geometry["x_cg"] <= geometry["length"]:
+        raise ConfigError(source, "geometry.x_cg", raw_of.get("geometry.x_cg"),
+                          f"a c.g. station within the body length ({geometry['length']:.4g} m)")
 
 
 def vehicle_from_mapping(data: Mapping[str, Any], source: str = "<mapping>") -> Vehicle:
@@ -590,15 +721,84 @@ def read_toml(path: str | os.PathLike[str]) -> dict[str, Any]:
         For a missing or unreadable file or invalid TOML (API.md data model).
     """
     label = str(path)
+    data = _read_capped(label)
     try:
-        with Path(path).open("rb") as fh:
-            return tomllib.load(fh)
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ConfigError(label, "(encoding)", data[max(exc.start - 10, 0) : exc.end + 10],
+                          f"UTF-8 text (byte {exc.start} is not)") from None
+    for run in _NOT_KEY_TEXT.split(text):  # linear time, unlike TOML's dotted keys
+        if run.count(".") >= _MAX_KEY_PARTS:
+            raise ConfigError(label, "(structure)", run.strip()[:60],
+                              f"keys of at most {_MAX_KEY_PARTS} dotted parts")
+    try:
+        parsed = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(label, "(syntax)", str(exc), "valid TOML") from None
+    except ValueError as exc:  # an integer literal of more than 4300 digits
+        raise ConfigError(label, "(syntax)", _clip(str(exc), 80),
+                          "numbers of a sensible size") from None
+    except RecursionError:
+        raise ConfigError(label, "(structure)", "deeply nested arrays or tables",
+                          f"nesting of at most {_MAX_DEPTH} levels") from None
+    if _depth(parsed) > _MAX_DEPTH:
+        raise ConfigError(label, "(structure)", "deeply nested arrays or tables",
+                          f"nesting of at most {_MAX_DEPTH} levels")
+    return parsed
+
+
+#: Largest vehicle or study file read (the catalogue's are under 5 KiB).
+MAX_FILE_BYTES = 256 * 1024
+_MAX_DEPTH = 8
+_MAX_KEY_PARTS = 16
+# Text that cannot be part of a dotted key: a run between two such characters with more
+# dots than any symrv file's keys is refused before TOML parses it (in quadratic time).
+_NOT_KEY_TEXT = re.compile(r"[^A-Za-z0-9_\-\"'. \t]+")
+
+
+def _read_capped(label: str) -> bytes:
+    """Bytes of the regular file ``label``, refusing devices, FIFOs and files over the cap."""
+    try:
+        fd = os.open(label, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     except FileNotFoundError:
         raise ConfigError(label, "(file)", label, "an existing TOML file") from None
     except OSError as exc:
-        raise ConfigError(label, "(file)", label, f"a readable TOML file ({exc})") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(label, "(syntax)", str(exc), "valid TOML") from None
+        raise ConfigError(label, "(file)", label,
+                          f"a readable TOML file ({exc.strerror or exc})") from None
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            raise ConfigError(label, "(file)", label,
+                              "a regular file (not a directory, device or pipe)")
+        if st.st_size > MAX_FILE_BYTES:
+            raise ConfigError(label, "(file)", f"{st.st_size} bytes",
+                              f"a file of at most {MAX_FILE_BYTES} bytes")
+        with os.fdopen(fd, "rb") as fh:
+            fd = -1
+            data = fh.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise ConfigError(label, "(file)", label,
+                          f"a readable TOML file ({exc.strerror or exc})") from None
+    finally:
+        if fd >= 0:
+            os.close(fd)
+    if len(data) > MAX_FILE_BYTES:
+        raise ConfigError(label, "(file)", "more bytes",
+                          f"a file of at most {MAX_FILE_BYTES} bytes")
+    return data
+
+
+def _depth(value: Any, level: int = 0) -> int:
+    """Nesting depth of tables and arrays (stops counting past the limit)."""
+    if level > _MAX_DEPTH:
+        return level
+    if isinstance(value, dict):
+        items = value.values()
+    elif isinstance(value, list):
+        items = value
+    else:
+        return level
+    return max((_depth(v, level + 1) for v in items), default=level + 1)
 
 
 def load_vehicle(name_or_path: str | os.PathLike[str]) -> Vehicle:

@@ -387,17 +387,24 @@ class Vehicle:
         """
         moments = {"Ix": self.Ix, "Iy": self.Iy, "Iz": self.Iz}
         total = self.Ix + self.Iy + self.Iz
+        products = abs(self.Jxy) + abs(self.Jxz) + abs(self.Jyz)
+        if not math.isfinite(total + products):
+            raise ParameterError(
+                "Vehicle", "Ix", self.Ix,
+                "moments and products of inertia whose sum is finite (kg·m²)",
+            )
         tol = 1e-12 * total
         for name, value in moments.items():
             others = [k for k in moments if k != name]
             bound = moments[others[0]] + moments[others[1]]
-            if value > bound + tol:
+            # strict: equality would put all mass in a plane through the c.g. (a flat disc)
+            if not value < bound - tol:
                 raise ParameterError(
                     "Vehicle",
                     name,
                     value,
-                    f"{name} ≤ {others[0]} + {others[1]} = {bound!r} kg·m² "
-                    "(triangle inequality of moments of inertia)",
+                    f"{name} < {others[0]} + {others[1]} = {bound!r} kg·m² "
+                    "(strict triangle inequality of moments of inertia: a body with volume)",
                 )
         second = 0.5 * total * np.eye(3) - self.inertia_tensor
         lowest = float(np.linalg.eigvalsh(second)[0])

@@ -249,7 +249,7 @@ BAD_CASES = {
         _document(mass=GOOD_MASS.replace("Ix = 0.3", "Ix = 6.5")),
         "mass_properties.Ix",
         "6.5",
-        "Ix ≤ Iy + Iz",
+        "Ix < Iy + Iz",
     ),
     "non-numeric text": (
         _document(mass=GOOD_MASS.replace("mass = 30.0", 'mass = "heavy"')),
@@ -435,3 +435,113 @@ def test_flight_quantities_convert_to_si(text, kind, si):
 def test_an_angular_rate_needs_an_angle_unit(text):
     with pytest.raises(ValueError, match="Hz and 1/s are ambiguous"):
         parse_quantity(text, "angular_rate")
+
+
+# ----------------------------------------------------------------- hostile and careless files
+# Each case was found by mutating vehicle files; before these checks it escaped as a
+# traceback, hung, or was accepted although it is no vehicle.
+
+HOSTILE_CASES = {
+    # id: (file content (str or bytes), dotted key in the error, fragment of the expectation)
+    "non-UTF-8 bytes": (b'name = "\xff\xfe"\n', "(encoding)", "UTF-8 text"),
+    "integer beyond float range": (
+        _document(mass=GOOD_MASS.replace("mass = 30.0", "mass = " + "9" * 400)),
+        "mass_properties.mass", "finite",
+    ),
+    "integer beyond Python's digit limit": (
+        _document(mass=GOOD_MASS.replace("mass = 30.0", "mass = " + "9" * 5000)),
+        "(syntax)", "numbers of a sensible size",
+    ),
+    "overflowing inertias": (
+        _document(mass="[mass_properties]\nmass = 30.0\nIx = 1e308\nIy = 1.7e308\nIz = 1.7e308\n"),
+        "mass_properties.Ix", "sum is finite",
+    ),
+    "nesting 600 levels": ('name = "x"\nv = ' + "[" * 600 + "]" * 600 + "\n", "(structure)",
+                           "nesting"),
+    "100,000-deep dotted key": ("a." * 100_000 + "a = 1\n", "(structure)", "dotted parts"),
+    "1M-element array": ("x = [" + "1," * 1_000_000 + "]\n", "(file)", "at most"),
+    "Ix = Iy + Iz exactly": (
+        _document(mass="[mass_properties]\nmass = 30.0\nIx = 6.0\nIy = 3.0\nIz = 3.0\n"),
+        "mass_properties.Ix", "strict triangle inequality",
+    ),
+    "negative axial force": (_document(aero="[aero]\nCA = -0.5\n"), "aero.CA", "non-negative"),
+    "c.g. offset outside the body": (
+        _document(mass=GOOD_MASS + "z_cg = 1e300\n"), "mass_properties.z_cg", "inside the body",
+    ),
+    "x_cg beyond the body length": (
+        _document(geometry="[geometry]\nd = 0.4\nlength = 1.0\nx_cg = 1.5\n"),
+        "geometry.x_cg", "within the body length",
+    ),
+    "denormal mass": (_document(mass=GOOD_MASS.replace("mass = 30.0", "mass = 5e-324")),
+                      "mass_properties.mass", "a physical vehicle"),
+    "a constant in a unit string": (
+        _document(mass=GOOD_MASS.replace("mass = 30.0", 'mass = "1 kg*pi**400"')),
+        "mass_properties.mass", "at most ±4",
+    ),
+    "the speed of light as a unit": (
+        _document(geometry='[geometry]\nd = "1e-9 c*s"\n'), "geometry.d", "physical constant",
+    ),
+}
+
+
+@pytest.fixture
+def alarm():
+    """Fail instead of hanging: a case that used to take minutes (or forever) gets 30 s."""
+    import signal
+
+    def expired(signum, frame):
+        raise AssertionError("the loader took over 30 s (quadratic parse or a blocking read)")
+
+    previous = signal.signal(signal.SIGALRM, expired)
+    signal.alarm(30)
+    yield
+    signal.alarm(0)
+    signal.signal(signal.SIGALRM, previous)
+
+
+@pytest.mark.parametrize("case", list(HOSTILE_CASES), ids=list(HOSTILE_CASES))
+def test_hostile_file_gives_one_short_config_error(tmp_path, case, alarm):
+    content, key, expectation = HOSTILE_CASES[case]
+    path = tmp_path / "hostile.toml"
+    if isinstance(content, bytes):
+        path.write_bytes(content)
+    else:
+        path.write_text(content, encoding="utf-8")
+    with pytest.raises(ConfigError) as info:
+        load_vehicle(path)
+    message = str(info.value)
+    assert "hostile.toml" in message and info.value.key == key, message
+    assert expectation in info.value.expected, message
+    assert len(message) < 400 and "\n" not in message  # one short line, values cut
+
+
+def test_negative_axial_force_is_allowed_when_the_file_says_so(tmp_path):
+    path = _write(tmp_path, 'allow = ["negative_CA"]\n' + _document(aero="[aero]\nCA = -0.5\n"))
+    assert load_vehicle(path).aero.CA == -0.5
+    with pytest.raises(ConfigError, match="checks to waive"):
+        load_vehicle(_write(tmp_path, 'allow = ["everything"]\n' + _document(), "w.toml"))
+
+
+@pytest.mark.parametrize("special", ["/dev/zero", "fifo", "directory"])
+def test_special_files_are_refused_without_reading(tmp_path, special, alarm):
+    import os
+
+    if special == "fifo":
+        path = tmp_path / "vehicle.toml"
+        os.mkfifo(path)  # no writer: an open() without O_NONBLOCK would block forever
+    elif special == "directory":
+        path = tmp_path / "dir.toml"
+        path.mkdir()
+    else:
+        path = Path(special)
+    with pytest.raises(ConfigError, match="a regular file"):
+        load_vehicle(path)
+
+
+def test_error_values_are_echoed_short():
+    from symrv.config import echo
+
+    assert echo(10**5000) == "<an integer of 5001 digits>"
+    assert echo(list(range(10**6))) == "<a list of 1000000 items>"
+    assert len(echo("x" * 10_000)) == 80
+    assert echo(1.5) == "1.5"

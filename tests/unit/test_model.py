@@ -163,12 +163,17 @@ def test_vehicle_triangle_inequality():
     with pytest.raises(ParameterError) as info:
         _vehicle(Ix=6.5, Iy=3.0, Iz=3.0)
     assert info.value.field == "Ix"
-    assert "Ix ≤ Iy + Iz" in str(info.value) and "6.5" in str(info.value)
+    assert "Ix < Iy + Iz" in str(info.value) and "6.5" in str(info.value)
     with pytest.raises(ParameterError) as info:
         _vehicle(Ix=0.3, Iy=3.5, Iz=3.0)
     assert info.value.field == "Iy"
-    # the limiting case (a flat body: Ix = Iy + Iz) is realisable
-    assert _vehicle(Ix=6.0, Iy=3.0, Iz=3.0).Ix == 6.0
+    # the limiting case Ix = Iy + Iz is a flat disc (∫x² dm = 0), not a re-entry body
+    with pytest.raises(ParameterError, match="strict triangle inequality"):
+        _vehicle(Ix=6.0, Iy=3.0, Iz=3.0)
+    assert _vehicle(Ix=5.99, Iy=3.0, Iz=3.0).Ix == 5.99
+    # an overflowing trace is refused before any matrix work
+    with pytest.raises(ParameterError, match="sum is finite"):
+        _vehicle(Ix=1e308, Iy=1.7e308, Iz=1.7e308)
 
 
 def test_vehicle_products_of_inertia_must_be_realisable():
