@@ -8,8 +8,6 @@ printed forms the derivation corrects.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import sympy as sp
 
 from symrv import latex
@@ -18,6 +16,7 @@ from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import paper_forms as P
 from tests.oracles.compare import max_relative_difference, symbolic_difference
+from tests.oracles.tex import compile_pdf
 
 NO_MAGNUS = {s.Cm_p_beta: 0, s.Cn_p_alpha: 0}
 
@@ -119,36 +118,6 @@ def _errata(ctx: ReportContext) -> None:
             f"in J and in q, r: `{roll.pdot_generic}`; M_X of the model is `{roll.M_X}`."
         ),
     ))
-
-
-#: TeX engines tried, in order, for derivations.pdf.
-TEX_ENGINES = ("latexmk", "pdflatex", "lualatex", "xelatex", "tectonic")
-
-
-def compile_pdf(tex: Path) -> Path | None:
-    """Compile ``tex`` next to itself with the first TeX engine found; None if there is none.
-
-    The run happens in a temporary directory and the PDF is moved into place, so a
-    failed or interrupted compilation leaves nothing behind.
-    """
-    import shutil
-    import subprocess
-    import tempfile
-
-    engine = next((e for e in TEX_ENGINES if shutil.which(e)), None)
-    if engine is None:
-        return None
-    args = {"latexmk": ["latexmk", "-pdf", "-interaction=nonstopmode", "-quiet"],
-            "tectonic": ["tectonic"]}.get(engine, [engine, "-interaction=nonstopmode"])
-    with tempfile.TemporaryDirectory() as work:
-        src = Path(work) / tex.name
-        shutil.copyfile(tex, src)
-        subprocess.run([*args, src.name], cwd=work, check=True, capture_output=True, timeout=600)
-        pdf = src.with_suffix(".pdf")
-        target = tex.with_suffix(".pdf")
-        shutil.move(str(pdf), str(target.with_name(f".{target.name}.tmp")))
-        target.with_name(f".{target.name}.tmp").replace(target)
-    return target
 
 
 def run(ctx: ReportContext) -> None:

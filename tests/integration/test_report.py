@@ -119,7 +119,7 @@ def test_interrupted_report_leaves_the_previous_one_intact(tmp_path, monkeypatch
 def test_derivations_pdf_is_compiled_when_a_tex_engine_exists(tmp_path, monkeypatch):
     """With a TeX engine on PATH (a stand-in that writes a PDF), derivations.pdf is made
     next to the .tex; with none, nothing is (tested by the full build on this machine)."""
-    from derivations.reductions import compile_pdf
+    from tests.oracles.tex import compile_pdf
 
     bin_dir = tmp_path / "bin"
     bin_dir.mkdir()
