@@ -230,9 +230,7 @@ def six_dof_comparisons() -> tuple[list[tuple[str, ...]], dict[str, Any]]:
                                    velocity0=Veq, t_end=12.0, n_out=6001)
         avg = A.settled_average(h, 6.0)
         th = A.steady_state(body, aero, rho, avg["speed"], p)
-        rows.append((f"cone-cylinder case {case}", f"{math.degrees(avg['theta']):.4f}",
-                     f"{math.degrees(th.theta):.4f}", f"{100 * (avg['theta'] / th.theta - 1):+.3f}",
-                     f"{avg['r_fp']:.4f}", f"{th.r:.4f}", f"{100 * (avg['r_fp'] / th.r - 1):+.3f}"))
+        rows.append((f"cone-cylinder case {case}", *_settled_cells(avg, th)))
         hist[f"case{case}"] = (h, th)
     _, b, e = booster()
     ser = A.SeriesAero(CN1=e["CN_a1_sub"], CN3=e["CN_a3_sub"], CN5=e["CN_a5_sub"],
@@ -251,11 +249,21 @@ def six_dof_comparisons() -> tuple[list[tuple[str, ...]], dict[str, Any]]:
             avg = A.settled_average(h, 75.0)
             th = A.steady_state(b, aero, rho, avg["speed"], ss.p)  # constant p, as in the 6-DOF
             label = f"booster {kind}, sea level" + (", translation frozen" if frozen else "")
-            rows.append((label, f"{math.degrees(avg['theta']):.4f}",
-                         f"{math.degrees(th.theta):.4f}",
-                         f"{100 * (avg['theta'] / th.theta - 1):+.3f}", f"{avg['r_fp']:.4f}",
-                         f"{th.r:.4f}", f"{100 * (avg['r_fp'] / th.r - 1):+.3f}"))
+            rows.append((label, *_settled_cells(avg, th)))
     return rows, hist
+
+
+def _settled_cells(avg: dict[str, float], th: Any) -> tuple[str, ...]:
+    """θ and r: 6-DOF settled average, steady state, difference in %.
+
+    The settled averages move by 2e-6 of their value (θ by 2e-5°, r by 6e-5 rad/s) when
+    the integrator's tolerances change by a factor 3 (a change of its step sequence, as
+    another machine's floating point makes): two decimals for them and one for the
+    differences in % (which move by 2e-4 %); the steady state is a root solve and keeps four.
+    """
+    return (f"{math.degrees(avg['theta']):.2f}", f"{math.degrees(th.theta):.4f}",
+            f"{100 * (avg['theta'] / th.theta - 1):+.1f}", f"{avg['r_fp']:.2f}",
+            f"{th.r:.4f}", f"{100 * (avg['r_fp'] / th.r - 1):+.1f}")
 
 
 def damping_fits() -> list[tuple[str, ...]]:
@@ -396,9 +404,14 @@ def reentry(ctx: ReportContext) -> dict[str, dict[str, float]]:
                                          CMq=e["CMq_sup"], **kw),
         "autorotative": A.reentry_trajectory(b, "autorotative", spin=spin, **kw),
     }
-    plot = {k: {"altitude_kft": r.altitude / FT / 1e3, "velocity_fps": r.velocity / FT,
-                "q_psf": r.dynamic_pressure / PSF, "heating": r.heating / HEAT_UNIT}
-            for k, r in runs.items()}
+    # The integrator (LSODA, rtol 1e-8) returns its own steps, which move with the machine's
+    # floating point; the figure and the maxima use a cubic spline through them on a fixed
+    # grid, so they carry the trajectory and not the step placement.
+    fine = {k: _resampled(r, REENTRY_FINE_STEP) for k, r in runs.items()}
+    shown = {k: _resampled(r, None) for k, r in runs.items()}
+    plot = {k: {"altitude_kft": s["altitude"] / FT / 1e3, "velocity_fps": s["velocity"] / FT,
+                "q_psf": s["q"] / PSF, "heating": s["heating"] / HEAT_UNIT}
+            for k, s in shown.items()}
     fig = plotting_autorotation.plot_reentry(
         plot, title="Booster, 30° re-entry at 6910 ft/s from 191,000 ft (to M = 1.2)")
     ctx.add_figure(fig, "brunk_reentry.png", title="Brunk Figs. 33-35: re-entry comparison",
@@ -406,13 +419,56 @@ def reentry(ctx: ReportContext) -> dict[str, dict[str, float]]:
                  "dynamics from α = 90° (modified c.p.), autorotative α = π/2 + θ_ss of the "
                  "flap spin (C_Mzo = 0.2).")
     out = {}
-    for k, r in runs.items():
-        m = r.maxima()
-        out[k] = {"q_psf": m["q_max"] / PSF, "h_kft": m["h_q_max"] / FT / 1e3,
-                  "heat": m["heating_max"] / HEAT_UNIT, "alpha_max": float(np.degrees(
-                      np.max(r.alpha))), "decel_g": float(np.max(np.abs(np.gradient(
-                          r.velocity, r.t))) / 9.80665)}
+    for k, s in fine.items():
+        q_max, h_q = _peak(s["q"], s["altitude"])
+        heat_max, _ = _peak(s["heating"], s["altitude"])
+        alpha_max, _ = _peak(s["alpha"], s["altitude"])
+        decel_max, _ = _peak(s["decel"], s["altitude"])
+        out[k] = {"q_psf": q_max / PSF, "h_kft": h_q / FT / 1e3, "heat": heat_max / HEAT_UNIT,
+                  "alpha_max": math.degrees(alpha_max), "decel_g": decel_max / 9.80665}
     return out
+
+
+#: Points of the re-entry curves drawn (the integrator takes 230-380 steps).
+REENTRY_POINTS = 400
+#: Time step (s) of the grid on which the re-entry maxima are found.
+REENTRY_FINE_STEP = 0.01
+
+
+def _resampled(r: Any, step: float | None) -> dict[str, np.ndarray]:
+    """A re-entry on a fixed time grid: cubic splines through the integrator's steps.
+
+    ``step`` None: :data:`REENTRY_POINTS` points from entry to the end. The dynamic
+    pressure and ρ^½V³ are recomputed from the resampled altitude and speed (US 1976,
+    as in the integration); ``decel`` is −dV/dt of the speed's spline.
+    """
+    from scipy.interpolate import CubicSpline
+
+    t = np.asarray(r.t, dtype=float)
+    keep = np.concatenate([[True], np.diff(t) > 0])  # an event may repeat the last time
+    t = t[keep]
+    grid = (np.linspace(t[0], t[-1], REENTRY_POINTS) if step is None
+            else np.append(np.arange(t[0], t[-1], step), t[-1]))
+    h = CubicSpline(t, np.asarray(r.altitude, dtype=float)[keep])(grid)
+    v_spline = CubicSpline(t, np.asarray(r.velocity, dtype=float)[keep])
+    V = v_spline(grid)
+    rho = np.asarray(atmosphere.density(np.clip(h, 0.0, 80000.0)), dtype=float)
+    return {"t": grid, "altitude": h, "velocity": V, "q": 0.5 * rho * V**2,
+            "heating": np.sqrt(rho) * V**3,
+            "alpha": CubicSpline(t, np.asarray(r.alpha, dtype=float)[keep])(grid),
+            "decel": -v_spline(grid, 1)}
+
+
+def _peak(y: np.ndarray, at: np.ndarray) -> tuple[float, float]:
+    """Largest value of a finely sampled ``y`` and the ``at`` there (parabola through the
+    three samples around the largest; at an end of the record, the end value)."""
+    j = int(np.argmax(y))
+    if j == 0 or j == y.size - 1:
+        return float(y[j]), float(at[j])
+    y0, y1, y2 = y[j - 1], y[j], y[j + 1]
+    den = y0 - 2 * y1 + y2
+    s = 0.5 * (y0 - y2) / den if den < 0 else 0.0
+    return float(y1 - 0.25 * (y0 - y2) * s), float(np.interp(j + s, np.arange(at.size), at))
 
 
 # ---------------------------------------------------------------------------

@@ -10,7 +10,7 @@ import numpy as np
 
 import symrv
 from symrv.numeric.models import angle_state_jacobian, pair_state_matrix, parameter_values
-from symrv.report import ReportContext
+from symrv.report import ReportContext, residual
 from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
 
@@ -20,7 +20,18 @@ ROLL_RATES = (0.0, 5.0, 18.85, 40.0, 60.0)
 
 
 def _sorted(ev):
-    return ev[np.lexsort((ev.imag, ev.real))]
+    """Conjugate pairs together, slow pair first: by |Im m| (rounded, so that equal roots
+    stay in one order whatever their round-off), then by Im m."""
+    return ev[np.lexsort((ev.imag, np.round(np.abs(ev.imag), 6)))]
+
+
+def _matched_difference(a: np.ndarray, b: np.ndarray) -> float:
+    """Largest |a_i − b_j| over the one-to-one matching of nearest roots."""
+    from scipy.optimize import linear_sum_assignment
+
+    cost = np.abs(a[:, None] - b[None, :])
+    i, j = linear_sum_assignment(cost)
+    return float(cost[i, j].max())
 
 
 def table() -> str:
@@ -35,8 +46,11 @@ def table() -> str:
         "truncation (exact small-amplitude linearisation); and of the pair with the paper's",
         "truncation (seed 004 Eqs. 1-2). The truncation drops products of two aerodynamic",
         "rates, so its eigenvalues move by O(ε²ω) (see tests/integration/test_linearisation.py).",
+        "The untruncated pair is the Jacobian's system: their eigenvalues agree to round-off,",
+        "printed as its bound (relative to the largest \\|m\\|).",
         "",
-        "| p [rad/s] | 6-DOF Jacobian | untruncated − Jacobian | paper − Jacobian |",
+        "| p [rad/s] | 6-DOF Jacobian | untruncated − Jacobian, relative "
+        "| paper − Jacobian [1/s] |",
         "|---|---|---|---|",
     ]
     for p in ROLL_RATES:
@@ -46,9 +60,13 @@ def table() -> str:
         ev_f = _sorted(np.linalg.eigvals(pair_state_matrix(full, vals)))
         ev_p = _sorted(np.linalg.eigvals(pair_state_matrix(paper, vals)))
         ev_txt = ", ".join(f"{z.real:.5f}{z.imag:+.4f}i" for z in ev_j)
+        # 1e-12: a computed eigenvalue is exact to about eps × ‖A‖ ≈ 2.2e-16 × 1.2e3 1/s²
+        # ≈ 3e-13 1/s (the stiffness entries ω² dominate ‖A‖); relative to max |m| ≥ 34 1/s
+        # that is < 1e-14, so the bound leaves a factor 100 for another LAPACK kernel.
+        untruncated = _matched_difference(ev_f, ev_j) / np.max(np.abs(ev_j))
         lines.append(
-            f"| {p:g} | {ev_txt} | {np.max(np.abs(ev_f - ev_j)):.1e} | "
-            f"{np.max(np.abs(ev_p - ev_j)):.1e} |"
+            f"| {p:g} | {ev_txt} | {residual(untruncated, 1e-12)} | "
+            f"{_matched_difference(ev_p, ev_j):.1e} |"
         )
     return "\n".join(lines) + "\n"
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from derivations.seed004_stability import vehicle_g115
 from symrv import maps
-from symrv.report import ReportContext
+from symrv.report import ReportContext, residual
 
 GROUP = "stability maps (seed 004 Eqs. 39–42, symrv.maps)"
 MM = 0.02  # μ_pμ_y
@@ -89,7 +89,20 @@ def run(ctx: ReportContext) -> None:
         "map_seed004_traced.png", title="Seed 004 static band in (λ_p, G), traced",
         group=GROUP, description=(
             f"Traced from a 21² seeding grid (shaded here on 201²): largest λ_p error "
-            f"against Eq. 41 "
-            f"{trace_err:.1e} along both branches ({cost} evaluations of ℓ in all); a grid "
-            f"contour at the same cost misses by {grid_err:.1e}, {grid_err / trace_err:.0e} "
-            "times more. The turning points are the band's ends G± of Eq. 42."))
+            f"against Eq. 41 {residual(trace_err, TRACE_BOUND)} along both branches ({cost} "
+            f"evaluations of ℓ in all); a grid contour at the same cost misses by "
+            f"{grid_err:.1e}, {_times(grid_err, trace_err)}. The turning points are the "
+            "band's ends G± of Eq. 42."))
+
+
+#: 1e-12: the trace is corrected to tol = 1e-13 and Eq. 41 is evaluated in double
+#: precision (round-off ≈ 1e-16 of λ_p ≈ 1), so a traced error below 10 × tol is the
+#: corrector's tolerance and round-off, not a property of the method to print digits of.
+TRACE_BOUND = 1e-12
+
+
+def _times(grid_err: float, trace_err: float) -> str:
+    """How many times the grid's error exceeds the trace's, at the precision it supports."""
+    if trace_err < TRACE_BOUND:
+        return f"over {grid_err / TRACE_BOUND:.0e} times more"
+    return f"{grid_err / trace_err:.0e} times more"

@@ -11,7 +11,7 @@ from __future__ import annotations
 import sympy as sp
 
 from symrv import latex
-from symrv.report import Erratum, ReportContext
+from symrv.report import Erratum, ReportContext, residual
 from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import paper_forms as P
@@ -55,7 +55,8 @@ def _table(rows) -> str:
         "Each coefficient is derived by `symrv.symbolic.reduce` from the 6-DOF",
         "rigid-body model and compared with the paper's form (as reconstructed",
         "in the reading aid): symbolically, and at 200 seeded random parameter",
-        "points (largest difference relative to the sum of the term magnitudes).",
+        "points (largest difference relative to the sum of the term magnitudes; below",
+        "1e-12 it is round-off and printed as that bound).",
         "",
         "| coefficient | source | symbolically equal | max rel. difference | note |",
         "|---|---|---|---|---|",
@@ -63,7 +64,11 @@ def _table(rows) -> str:
     for k, (name, source, derived, ref, note) in enumerate(rows):
         equal = symbolic_difference(derived, ref) == 0
         err = max_relative_difference(derived, ref, seed=1000 + k)
-        lines.append(f"| {name} | {source} | {'yes' if equal else 'NO'} | {err:.1e} | {note} |")
+        # 1e-12: the difference is relative to the sum of the terms' magnitudes, so each
+        # evaluation contributes at most (number of operations, < 1e3) × eps ≈ 2e-13; below
+        # the bound the two forms are equal to round-off (measured up to 7e-15).
+        lines.append(f"| {name} | {source} | {'yes' if equal else 'NO'} | "
+                     f"{residual(err, 1e-12)} | {note} |")
     return "\n".join(lines) + "\n"
 
 

@@ -23,7 +23,7 @@ import sympy as sp
 
 from symrv import plotting_roll, roll
 from symrv.model import FlightCondition
-from symrv.report import Erratum, ReportContext
+from symrv.report import Erratum, ReportContext, residual
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import paper_forms_glover as PG
 from tests.oracles.glover_cases import (
@@ -180,7 +180,8 @@ def _identity_table() -> list[str]:
         "Δx = −C_mα d/C_Nα, δΔx = y_cg, g_X W = −C_A q'S). 'max rel. diff.' is over 200",
         "seeded random points with physical signs (C_mα, C_mq < 0, I_X < I); 'symbolic' is",
         "SymPy's cancellation of the difference or of the squares ('points only' where it",
-        "does not decide). Eqs. 9 and 18 carry the factor E/ω² of erratum seed000-eq9-eq13-order.",
+        "does not decide); below 1e-12 the difference is round-off and printed as that bound.",
+        "Eqs. 9 and 18 carry the factor E/ω² of erratum seed000-eq9-eq13-order.",
         "",
         "| printed form | symbolic | max rel. diff. |",
         "|---|---|---|",
@@ -189,7 +190,9 @@ def _identity_table() -> list[str]:
         equal = symbolically_equal(derived, printed)
         verdict = "equal" if equal else "points only"
         err = physical_difference(derived, printed, seed=500 + k)
-        lines.append(f"| {label} | {verdict} | {err:.1e} |")
+        # 1e-12: ≈ 5e3 × eps; round-off of forms with < 1e3 operations, relative to
+        # max(|derived|, |printed|), with room for moderate cancellation (measured ≤ 2e-14)
+        lines.append(f"| {label} | {verdict} | {residual(err, 1e-12)} |")
     return lines
 
 
@@ -310,9 +313,11 @@ def checks_markdown() -> str:
         "",
         "| limit | Eq. 11 / text | derived |",
         "|---|---|---|",
-        f"| B/E = 0 | 1 | {n['G0']:.12g} |",
+        f"| B/E = 0 | 1 | {n['G0']:.6g} |",
         f"| B/E = 1 | −cot ψ0/D = {-PG.TEXT_COT_PSI0 / PG.TEXT_D:.6g} | {n['G1']:.6g} |",
-        f"| B/E = (B/E)_e (Eq. 16) | 0 | {n['G_e']:.1e} |",
+        # 1e-10: G is evaluated at the computed root, where |dG/d(B/E)| ≈ 3e2, so its
+        # round-off is ≈ 3e2 × eps ≈ 7e-14; the bound leaves a factor 1e3
+        f"| B/E = (B/E)_e (Eq. 16) | 0 | {residual(n['G_e'], 1e-10)} |",
         f"| B/E = 1e4 | → 0⁻ (≈ −E/B = −1e-4) | {n['G_large']:.6g} |",
         "",
         "## Eq. 21 against integration of the torque-free Euler equations",

@@ -18,7 +18,7 @@ import sympy as sp
 import symrv
 from symrv import modes, plotting
 from symrv.numeric.functions import GridEvaluator
-from symrv.report import Erratum, ReportContext
+from symrv.report import Erratum, ReportContext, significant
 from symrv.trajectory import StraightEntry
 from tests.oracles import paper_forms as P
 
@@ -54,12 +54,16 @@ def table1() -> str:
         ex = modes.epicyclic_modes(vehicle, cond, "exact")
         ap = modes.epicyclic_modes(vehicle, cond, "approx")
         lam_p = modes.critical_frequencies(vehicle, cond).lambda_p
+        # The exact damping rates are eigenvalues of the 4×4 state matrix, exact to about
+        # eps × ‖A‖ ≈ 1.4e-14 1/s (measured against 40-digit eigenvalues): 3e-12 of λ_s at
+        # 200,000 ft, where approx/exact − 1 is 1.1e-10. One significant digit is what that
+        # relative difference supports; the frequencies' (≥ 1e-7) keep two.
         lines.append(
             f"| {h_ft:,.0f} | {cond.velocity / FT:,.0f} | {lam_p:.3f} | {ap.lambda_s:.7g} | "
-            f"{ex.lambda_s:.7g} | {ap.lambda_s / ex.lambda_s - 1:.1e} | {ap.omega_s:.6g} | "
-            f"{ex.omega_s:.6g} | {ap.omega_s / ex.omega_s - 1:.1e} | "
-            f"{ap.lambda_f / ex.lambda_f - 1:.1e} | {ap.omega_f:.6g} | {ex.omega_f:.6g} | "
-            f"{ap.omega_f / ex.omega_f - 1:.1e} |"
+            f"{ex.lambda_s:.7g} | {significant(ap.lambda_s / ex.lambda_s - 1, 1)} | "
+            f"{ap.omega_s:.6g} | {ex.omega_s:.6g} | {ap.omega_s / ex.omega_s - 1:.1e} | "
+            f"{significant(ap.lambda_f / ex.lambda_f - 1, 1)} | {ap.omega_f:.6g} | "
+            f"{ex.omega_f:.6g} | {ap.omega_f / ex.omega_f - 1:.1e} |"
         )
     lines += [
         "",

@@ -41,7 +41,7 @@ import numpy as np
 from symrv import modes, plotting, plotting_simulation, roll, stability
 from symrv.linear import linear_model
 from symrv.model import FlightCondition, Vehicle
-from symrv.report import Erratum, ReportContext
+from symrv.report import Erratum, ReportContext, residual, significant
 from symrv.simulate import InitialState, Trajectory, six_dof
 from symrv.trim import trim_angle
 from tests.oracles.simulator_cases import (
@@ -79,6 +79,29 @@ GROUP = "simulator (6-DOF integration against the theory)"
 # ---------------------------------------------------------------------------
 # Check 1: frozen small-perturbation modes
 # ---------------------------------------------------------------------------
+#: Absolute tolerance of the frozen runs, relative to the perturbation amplitude.
+FROZEN_ATOL = 1e-7
+#: Bound below which |Δ Re|/|m| of check 1 is the fit's noise: with rtol 1e-10 and atol
+#: 1e-7 of the amplitude, changing both by a factor 3 (a change of the integrator's step
+#: sequence, as another machine's floating point makes) moves |Δ Re|/|m| by up to 3e-8;
+#: the bound leaves a factor 30. Relative to |Re m| the same noise is |m|/|Re m| times
+#: larger (≈ 130 for the lightly damped modes, 1 for the real roots).
+FROZEN_RE_BOUND = 1e-6
+
+
+def _ceil1(x: float) -> float:
+    """``x`` rounded up to one significant digit (a bound stays a bound when printed)."""
+    e = math.floor(math.log10(x))
+    return float(f"{math.ceil(x / 10**e)}e{e}")
+
+
+def _c(z: complex, re: int = 5, im: int = 4) -> str:
+    """``a ±bi`` with ``re``, ``im`` decimals; a part that rounds to zero is printed ``+0``."""
+    a = 0.0 if round(z.real, re) == 0 else z.real
+    b = 0.0 if round(z.imag, im) == 0 else z.imag
+    return f"{a:.{re}f} {b:+.{im}f}i"
+
+
 def frozen_modes(case: FrozenCase) -> tuple[np.ndarray, np.ndarray]:
     """Theory eigenvalues and the nearest fitted exponents of a frozen run.
 
@@ -94,7 +117,10 @@ def frozen_modes(case: FrozenCase) -> tuple[np.ndarray, np.ndarray]:
     a = case.amplitude
     init = InitialState(case.altitude, case.velocity, alpha=a, beta=0.5 * a, q=20 * a,
                         r=-10 * a, p=case.roll_rate)
-    traj = six_dof(case.vehicle, init, case.t_end, mode="frozen", n_out=1001)
+    # atol 1e-7 of the perturbation: the 1e-6-rad case is integrated as accurately as the
+    # 1e-3-rad ones (the default 1e-10 would be 1e-4 of it and dominate its fit)
+    traj = six_dof(case.vehicle, init, case.t_end, mode="frozen", n_out=1001,
+                   atol=FROZEN_ATOL * a)
     fitted = matrix_pencil(traj.t, [traj.states["alpha"], traj.states["beta"]])
     theory = linear_model(case.vehicle, case.condition).eigenvalues()
     return theory, nearest(theory, fitted)
@@ -431,8 +457,11 @@ def _frozen_section() -> list[str]:
         "the statically unstable case), 1001 samples; the exponents are fitted to α(t), β(t)",
         "by a two-channel matrix pencil (NumPy only) and compared with",
         "`linear_model(...).eigenvalues()` (the derived pair, seed 004 Eqs. 1–7), one row per",
-        "distinct root of the upper half plane. Tolerance: 1 % of \\|m\\| on the real and",
-        "imaginary parts; the real parts are also held to 1 % of their own size.",
+        "distinct root of the upper half plane (atol 1e-7 of a). Tolerance: 1 % of \\|m\\| on",
+        "the real and imaginary parts; the real parts are also held to 1 % of their own size.",
+        "Differences are printed to one significant digit; those below the fit's noise",
+        f"(\\|Δ Re\\| / \\|m\\| {residual(0.0, FROZEN_RE_BOUND)}, i.e. \\|Δ Re\\| / \\|Re m\\| "
+        f"{residual(0.0, FROZEN_RE_BOUND)} × \\|m\\| / \\|Re m\\|) as that bound.",
         "",
         _row("case", "theory m [1/s]", "fit [1/s]", "\\|Δ Re\\| / \\|m\\|",
              "\\|Δ Im\\| / \\|m\\|", "\\|Δ Re\\| / \\|Re m\\|", "tolerance"),
@@ -442,16 +471,21 @@ def _frozen_section() -> list[str]:
     for name, case in frozen_cases().items():
         theory, fit = frozen_modes(case)
         pairs = dict(zip(map(complex, theory), map(complex, fit), strict=True))
-        for m in _distinct(theory):
+        # rows in a fixed order (by |Im m|, then Re m), not LAPACK's
+        order = np.lexsort((theory.real, np.round(np.abs(theory.imag), 6)))
+        for m in _distinct(theory[order]):
             if m.imag < 0:
                 continue
             f = pairs[m]
-            worst_im = max(worst_im, abs(f.imag - m.imag) / abs(m))
-            worst_re = max(worst_re, abs(f.real - m.real) / abs(m.real))
+            d_re, d_im = abs(f.real - m.real), abs(f.imag - m.imag)
+            worst_im = max(worst_im, d_im / abs(m))
+            worst_re = max(worst_re, d_re / abs(m.real))
+            # differences to one significant digit: they are sizes of errors
             lines.append(_row(
-                name, f"{m.real:.5f} {m.imag:+.4f}i", f"{f.real:.5f} {f.imag:+.4f}i",
-                f"{abs(f.real - m.real) / abs(m):.1e}", f"{abs(f.imag - m.imag) / abs(m):.1e}",
-                f"{abs(f.real - m.real) / abs(m.real):.1e}", "1e-2"))
+                name, _c(m), _c(f), residual(d_re / abs(m), FROZEN_RE_BOUND, 1),
+                significant(d_im / abs(m), 1),
+                residual(d_re / abs(m.real), _ceil1(FROZEN_RE_BOUND * abs(m) / abs(m.real)), 1),
+                "1e-2"))
     lines += [
         "",
         "The differences are the terms the derived pair drops (its linearised kinematics and",
@@ -487,11 +521,17 @@ def _trim_section() -> list[str]:
             d_mag = abs(r.simulation) / abs(r.theory) - 1
             d_phase = float(np.angle(r.simulation / r.theory))
             worst = max(worst, abs(d_mag), abs(d_phase))
+            # Differences to one significant digit. Changing the integrator's tolerances by
+            # a factor 3 (a change of its step sequence, as another machine's floating point
+            # makes) moves the settled phase by up to 2e-7 rad, the settled − Newton
+            # difference by 3e-7 and the spread by 1e-4 of |ξ|: below the bounds (a factor
+            # 30-50 above those) the numbers are that noise, printed as the bound.
             lines.append(_row(
                 name, f"{p:g}", f"{r.lambda_p:.2f}", f"{math.degrees(abs(r.theory)):.5f}",
-                f"{math.degrees(abs(r.simulation)):.5f}", f"{d_mag:+.1e}", f"{d_phase:+.1e}",
-                f"{abs(r.simulation - r.newton) / abs(r.newton):.1e}",
-                f"{r.spread / abs(r.simulation):.0e}"))
+                f"{math.degrees(abs(r.simulation)):.5f}", significant(d_mag, 1),
+                residual(d_phase, 1e-5, 1),
+                residual(abs(r.simulation - r.newton) / abs(r.newton), 1e-5, 1),
+                residual(r.spread / abs(r.simulation), 1e-3, 1)))
     lines += [
         "",
         f"The quasi-steady trim agrees with the settled integration to {worst:.0e} or better",
@@ -601,7 +641,9 @@ def _eq21_section() -> list[str]:
         _row("amplitude, Eq. 21 derived (`roll.roll_oscillation`)", f"{osc.amplitude:.5f}",
              f"{amp_sim:.5f}", f"{osc.amplitude / amp_sim - 1:+.2%}", "3 %"),
         _row("amplitude, exact (energy and momentum integrals)", f"{exact:.7f}",
-             f"{amp_sim:.7f}", f"{exact / amp_sim - 1:+.0e}", "1e-6"),
+             # 1e-8: 1e3 × the run's rtol 1e-11; the difference (measured 2e-10, 3e-9 with
+             # the tolerances × 3) is the integration error, not a digit to print
+             f"{amp_sim:.7f}", residual(exact / amp_sim - 1, 1e-8), "1e-6"),
         _row("period, Eq. 21 [s]", f"{period_printed:.5f}", f"{period_sim:.5f}",
              f"{period_printed / period_sim - 1:+.2%}", "0.5 %"),
         "",
@@ -627,11 +669,17 @@ def _conservation_section() -> list[str]:
         "",
         _row("quantity", "largest drift", "tolerance"),
         "|---|---|---|",
-        _row("\\|H\\| (relative)", f"{r.momentum:.1e}", "1e-8"),
-        _row("kinetic energy (relative)", f"{r.energy:.1e}", "1e-8"),
-        _row("H in Earth axes, \\|ΔH_E\\| / \\|H\\|", f"{r.momentum_direction:.1e}", "1e-8"),
-        _row("velocity in Earth axes, \\|Δv_E\\| / V", f"{r.velocity:.1e}", "1e-7"),
-        _row("quaternion norm − 1", f"{r.quaternion_norm:.1e}", "1e-10"),
+        # The drifts at rtol = atol = 1e-12 are the integrator's round-off and error; they
+        # change with its step sequence: with the tolerances × 3, |H| and the energy drift
+        # by 3e-13, the quaternion norm by 3e-12, H_E by 2e-11 and the velocity by 1e-7
+        # (about rtol × periods = 1e-8 at the run's tolerance). Printed as bounds 3 to 30
+        # times above those; a drift above its bound is printed as a value.
+        _row("\\|H\\| (relative)", residual(r.momentum, 1e-11), "1e-8"),
+        _row("kinetic energy (relative)", residual(r.energy, 1e-11), "1e-8"),
+        _row("H in Earth axes, \\|ΔH_E\\| / \\|H\\|", residual(r.momentum_direction, 1e-10),
+             "1e-8"),
+        _row("velocity in Earth axes, \\|Δv_E\\| / V", residual(r.velocity, 1e-7), "1e-7"),
+        _row("quaternion norm − 1", residual(r.quaternion_norm, 1e-11), "1e-10"),
         "",
         "The body velocity turns through the whole coning cone each period, so its",
         "relative integration error accumulates to about rtol × (number of periods).",

@@ -30,12 +30,17 @@ import symrv
 from symrv import plotting_variable
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition, Vehicle
-from symrv.report import Erratum, ReportContext
+from symrv.report import Erratum, ReportContext, significant
+from symrv.report import residual as round_off
 from symrv.simulate import Ball, InitialState, six_dof
 from symrv.trajectory import StraightEntry
 from tests.oracles import paper_forms_variable as P
 
 GROUP = "seed 002 (thesis Ch. IV–VI, App. C: variable asymmetries)"
+#: Round-off bound of the random-point comparisons (tests.oracles.compare): relative to
+#: the sum of the terms' magnitudes, each evaluation's round-off is below (number of
+#: operations, < 1e3) × eps ≈ 2e-13.
+POINTS_BOUND = 1e-12
 FT, LBF, PSF = P.FT, P.LBF, P.PSF
 CM_SYSTEM = -0.7 * P.SYSTEM_STATIC_MARGIN  # C_Mθ of vehicle + ball (Table I: C_Nθ × 0.03 d)
 
@@ -818,12 +823,13 @@ def structure_checks() -> list[tuple[str, str, str]]:
                  f"differs by {printed_H_difference(False):.2e}",
                  "200 random points; the first term carries the reduced mass m"))
     rows.append(("4-25/4-26 H with the c.g. shift m_b ρ/m_t",
-                 f"agrees to {printed_H_difference(True):.1e}", "200 random points"))
+                 f"agrees to {round_off(printed_H_difference(True), POINTS_BOUND)}",
+                 "200 random points"))
     worst_c, worst_p = flap_errors()
     rows.append(("C-4/C-5 corrected (X, C_Tf on N_f)",
-                 "identical" if worst_c == 0 else f"agrees to {worst_c:.1e}",
+                 "identical" if worst_c == 0 else f"agrees to {round_off(worst_c, POINTS_BOUND)}",
                  "both branches; derived − corrected simplifies to 0"))
-    rows.append(("C-4/C-5 as printed", f"differs by up to {worst_p:.2f} (relative)",
+    rows.append(("C-4/C-5 as printed", f"differs by up to {significant(worst_p, 3)} (relative)",
                  "200 random points with N_f real (θ_T = |C_Tf|(N_f² + X²)^½ e^{iψ})"))
     fk = VA.flap_stiffness()
     from symrv.symbolic.symbols import SYM as S
@@ -943,9 +949,11 @@ def errata(ctx: ReportContext) -> None:
         derived="β_eq = C_Tf θ_f(β_T N_f + α_T X), α_eq = C_Tf θ_f(α_T N_f − β_T X), X = C cos "
                 "φ_f + D sin φ_f, θ_f = C_Tf(C sin φ_f − D cos φ_f + N_f)/θ_T²",
         evidence=("derived from the flap moment G_Pf (C-1) as a rotating trim moment: "
-                   + ("identical to" if worst_c == 0 else f"within {worst_c:.1e} of")
+                   + ("identical to" if worst_c == 0
+                      else f"within {round_off(worst_c, POINTS_BOUND)} of")
                    + " the EQUATIONS.md correction (both branches); the printed form misses by "
-                   f"up to {worst_p:.2f} (relative, 200 random points with real N_f). With "
+                   f"up to {significant(worst_p, 3)} (relative, 200 random points with real "
+                   "N_f). With "
                    "φ_f = 90° the derived form is the ball's 4-27/4-28 (X-8)."),
     ))
     ctx.add_erratum(Erratum(
@@ -958,7 +966,8 @@ def errata(ctx: ReportContext) -> None:
         evidence=(f"symrv.symbolic.two_body.ball_trim_form (from the equivalent rigid body of "
                   f"vehicle + stationary ball) against the printed H: relative difference "
                   f"{printed_H_difference(False):.2e} (O(m_b/m_v) in the c.g.-shift term), "
-                  f"against the corrected {printed_H_difference(True):.1e}."),
+                  f"against the corrected "
+                  f"{round_off(printed_H_difference(True), POINTS_BOUND)}."),
     ))
 
 

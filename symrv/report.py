@@ -176,8 +176,9 @@ class ReportContext:
         self.errata.append(erratum)
 
 
-#: Suffixes of figure files; they are written through :meth:`ReportContext.add_figure`.
-FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
+#: Suffixes of figure files; they are written through :meth:`ReportContext.add_figure`
+#: (a PDF may be a document, e.g. derivations.pdf, and is indexed with ``add_file``).
+FIGURE_SUFFIXES = (".png", ".svg")
 
 
 def data_path(relpath: str) -> str:
@@ -199,9 +200,9 @@ def data_path(relpath: str) -> str:
 def significant(x: float, digits: int) -> str:
     """``x`` rounded to ``digits`` significant digits.
 
-    Plain decimals for ``1e-4 <= |x| < 1e6`` (trailing zeros kept to ``digits``
-    digits, so the printed precision is visible), scientific notation otherwise;
-    never ``-0``.
+    Plain decimals for ``1e-3 <= |x| < 1e6`` (trailing zeros kept to ``digits``
+    digits, so the printed precision is visible), scientific notation otherwise
+    (error sizes such as ``6e-05`` read better so); never ``-0``.
 
     Parameters
     ----------
@@ -217,8 +218,8 @@ def significant(x: float, digits: int) -> str:
 
     Examples
     --------
-    >>> significant(1798.1234, 3), significant(0.000123456, 2), significant(-2.5e-7, 2)
-    ('1800', '0.00012', '-2.5e-07')
+    >>> significant(1798.1234, 3), significant(0.00123456, 2), significant(-2.5e-7, 2)
+    ('1800', '0.0012', '-2.5e-07')
     """
     if digits < 1:
         raise ValueError(f"significant.digits = {digits}: expected at least 1")
@@ -229,14 +230,14 @@ def significant(x: float, digits: int) -> str:
         return "0" if digits == 1 else "0." + "0" * (digits - 1)
     rounded = float(f"{x:.{digits - 1}e}")
     exponent = math.floor(math.log10(abs(rounded)))
-    if not -4 <= exponent < 6:
+    if not -3 <= exponent < 6:
         return f"{rounded:.{digits - 1}e}"
     decimals = max(digits - 1 - exponent, 0)
     text = f"{rounded:.{decimals}f}"
     return text[1:] if text.startswith("-") and float(text) == 0.0 else text
 
 
-def residual(x: float, bound: float = 1e-12) -> str:
+def residual(x: float, bound: float = 1e-12, digits: int = 2) -> str:
     """A round-off residual printed as a bound: ``"< bound"`` when ``|x| < bound``.
 
     Residuals below the bound (differences of identical quantities computed two
@@ -244,7 +245,7 @@ def residual(x: float, bound: float = 1e-12) -> str:
     kernels and thread counts; only the bound carries information. The caller
     states next to the call why the bound holds (e.g. ``1e4 × machine epsilon ×
     the condition scale``). Above the bound the value is a finding and is printed
-    with two significant digits.
+    with ``digits`` significant digits.
 
     Parameters
     ----------
@@ -252,11 +253,14 @@ def residual(x: float, bound: float = 1e-12) -> str:
         The residual (its magnitude is used for the comparison).
     bound : float, optional
         Round-off bound, default ``1e-12``.
+    digits : int, optional
+        Significant digits of a value above the bound, default 2.
 
     Returns
     -------
     str
-        ``"< 1e-12"`` (the bound in ``%g`` form), or :func:`significant` ``(x, 2)``.
+        ``"< 1e-12"`` (the bound as written, e.g. ``"< 3e-04"``), or
+        :func:`significant` ``(x, digits)``.
 
     Examples
     --------
@@ -266,8 +270,17 @@ def residual(x: float, bound: float = 1e-12) -> str:
     if not bound > 0:
         raise ValueError(f"residual.bound = {bound}: expected a positive bound")
     if math.isfinite(float(x)) and abs(float(x)) < bound:
-        return f"< {bound:g}"
-    return significant(x, 2)
+        return f"< {_shortest(bound)}"
+    return significant(x, digits)
+
+
+def _shortest(x: float) -> str:
+    """The shortest :func:`significant` text that reads back as ``x`` exactly."""
+    for digits in range(1, 18):
+        text = significant(x, digits)
+        if float(text) == x:
+            return text
+    return repr(x)
 
 
 def _errata_markdown(errata: Sequence[Erratum]) -> str:

@@ -1,21 +1,31 @@
 """`symrv report`: the whole report rebuilt from scratch, its index, atomicity.
 
-The full build runs once (module fixture, about a minute and a half): the index
-must list only files that exist, every PNG must open, every figure the issues ask
-for must be there, and the build must reproduce the committed ``reports/`` byte
-for byte (deterministic output, and a committed report that is up to date).
+The full build runs once (module fixture, about two minutes), in a subprocess whose
+floating-point environment differs from the default one: one OpenMP/BLAS thread,
+another OpenBLAS kernel, another hash seed. The index must list only files that
+exist, every figure must come with its plotted data, every PNG must open, every
+figure the issues ask for must be there, and the build must reproduce the
+committed ``reports/``: text exactly (the numbers in it are printed at the
+precision that survives such changes) and the plotted data within the
+tolerances stated below. PNG bytes are never compared (they change with the
+CPU, the BLAS kernel and the thread count; what a figure draws is in its data).
 """
 
 from __future__ import annotations
 
+import os
+import platform
 import re
+import subprocess
 import sys
+import time
 import types
 from pathlib import Path
 
 import pytest
 
 from symrv.report import build_report
+from tests.oracles.report_data import compare_reports
 
 ROOT = Path(__file__).resolve().parents[2]
 COMMITTED = ROOT / "reports"
@@ -32,13 +42,80 @@ REQUIRED = (
     "derivations.tex", "errata.md", "benchmarks.md", "README.md",
 )
 
+# Tolerances of the plotted data: every value of a series within the tolerance times the
+# series' largest magnitude (tests/oracles/report_data.py). The data are written with 10
+# significant digits, so nothing is compared below 1e-9. Each tolerance is justified by
+# how the series is computed; "measured" is the largest change of the series when every
+# integrator tolerance is made 3 times looser (a change of the integrators' step
+# sequences, the most another machine's floating point can do to them).
+#
+# Closed forms, root solves and eigenvalues evaluated in double precision on fixed grids
+# (their round-off, ≤ 1e4 eps ≈ 2e-12 of the scale even with a condition of 1e4, changes
+# with the CPU's SIMD kernels and the BLAS): 1e-9, the resolution of the written data.
+CLOSED_FORM = 1e-9
+# Integrations at rtol 1e-10 (CVODES or extrapolation) over a few to 60 s with moderate
+# growth (thesis Figs. 5-9: measured 3e-9; Eq. 21 run at rtol 1e-11: 1e-10): 1e-7.
+INTEGRATED = 1e-7
+# The roll histories of seed 001 (quasi-steady and 3-DOF, CVODES rtol 1e-10 over 35 s,
+# through resonance): measured 1.2e-7; 1e-6.
+ROLL_HISTORIES = 1e-6
+# Seed 004 Fig. 4 (CVODES rtol 1e-10, the slow vector amplified 6× in the statically
+# unstable band) and the re-entries (LSODA rtol 1e-8, resampled by cubic splines):
+# measured 1.2e-6 and 5.5e-7; 1e-5.
+AMPLIFIED = 1e-5
+# Brunk Fig. 15 (the large-angle 6-DOF spinning at 27 rad/s for 12 s, CVODES rtol 1e-10:
+# the phase error grows with the number of turns): measured 3.7e-6; 1e-4.
+SPINNING = 1e-4
+
+DATA_TOLERANCES = {
+    f"data/{stem}.json": tol
+    for tol, stems in (
+        (CLOSED_FORM, ("seed004_fig3", "seed004_static_map", "seed001_fig3a", "seed001_fig3b",
+                       "thesis_fig3", "seed000_fig3", "brunk_fig19", "brunk_fig20",
+                       "brunk_fig37", "map_rvrtv_static", "map_seed004_traced",
+                       "thesis_run9_stability")),
+        (INTEGRATED, ("simulator_eq21", "thesis_fig5", "thesis_fig6", "thesis_fig7",
+                      "thesis_fig8", "thesis_fig9")),
+        (ROLL_HISTORIES, ("seed001_roll_in_plane", "seed001_roll_out_of_plane")),
+        (AMPLIFIED, ("simulator_fig4", "brunk_reentry")),
+        (SPINNING, ("brunk_fig15",)),
+    )
+    for stem in stems
+}
+
+
+def _other_coretype() -> str | None:
+    """An OpenBLAS kernel other than the one in use (None where there is no x86 choice)."""
+    if platform.machine().lower() not in ("x86_64", "amd64"):
+        return None
+    current = os.environ.get("OPENBLAS_CORETYPE", "").lower()
+    return "Nehalem" if current == "prescott" else "Prescott"  # both run on any x86-64
+
+
+#: The build's environment: one thread, another OpenBLAS kernel, another hash seed.
+VARIED_ENV = {
+    "OMP_NUM_THREADS": "1",
+    "OPENBLAS_NUM_THREADS": "1",
+    "PYTHONHASHSEED": "54321" if os.environ.get("PYTHONHASHSEED") == "12345" else "12345",
+    "MPLBACKEND": "Agg",
+}
+if _other_coretype():
+    VARIED_ENV["OPENBLAS_CORETYPE"] = _other_coretype()
+
 pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
     out = tmp_path_factory.mktemp("report") / "reports"
-    files = build_report(out, progress=False)
+    env = {**os.environ, **VARIED_ENV}
+    start = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-m", "symrv.cli", "report", "--out", str(out)],
+                          cwd=ROOT, env=env, capture_output=True, text=True, timeout=3600)
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    print(f"report built in {time.perf_counter() - start:.0f} s with {VARIED_ENV}",
+          file=sys.stderr)
+    files = sorted(p for p in out.rglob("*") if p.is_file())
     return out, files
 
 
@@ -76,15 +153,23 @@ def test_the_issues_figures_are_produced(built):
         assert (out / name).is_file(), name
 
 
-def test_rebuild_is_byte_identical_to_the_committed_report(built):
+def test_every_figure_has_its_plotted_data_on_its_index_line(built):
     out, files = built
-    files = [p for p in files if p.name != "derivations.pdf"]  # only where TeX is installed
-    committed = sorted(p.relative_to(COMMITTED).as_posix() for p in COMMITTED.rglob("*")
-                       if p.is_file())
-    assert committed == sorted(p.relative_to(out).as_posix() for p in files)
-    for path in files:
-        rel = path.relative_to(out)
-        assert path.read_bytes() == (COMMITTED / rel).read_bytes(), rel
+    index = (out / "README.md").read_text(encoding="utf-8").splitlines()
+    for png in (p for p in files if p.suffix == ".png"):
+        data = f"data/{png.stem}.json"
+        (line,) = [ln for ln in index if f"]({png.name})" in ln]
+        assert f"]({data})" in line, line
+        assert (out / data).is_file(), data
+
+
+def test_rebuild_matches_the_committed_report(built):
+    """Text exactly, plotted data within DATA_TOLERANCES, never PNG bytes; built with one
+    thread, another OpenBLAS kernel and another hash seed (VARIED_ENV)."""
+    out, _files = built
+    assert set(DATA_TOLERANCES) == {f"data/{p.name}" for p in (out / "data").glob("*.json")}
+    differences = compare_reports(out, COMMITTED, DATA_TOLERANCES)
+    assert not differences, "\n".join(differences)
 
 
 def _stub(name: str, fail: BaseException | None):

@@ -18,14 +18,15 @@ from symrv.report import ReportContext, _index_markdown, data_path, residual, si
         (1798.1234, 3, "1800"),
         (3.14159, 3, "3.14"),
         (2.0, 3, "2.00"),
-        (0.000123456, 2, "0.00012"),
+        (0.00123456, 2, "0.0012"),
+        (0.000123456, 2, "1.2e-04"),
         (-2.5e-7, 2, "-2.5e-07"),
         (9.996, 3, "10.0"),
         (123456.7, 4, "123500"),
         (1.5e6, 2, "1.5e+06"),
         (-1e-20, 1, "-1e-20"),
         (0.0, 3, "0.00"),
-        (-0.0004, 1, "-0.0004"),
+        (-0.0004, 1, "-4e-04"),
         (math.nan, 3, "nan"),
     ],
 )
@@ -43,6 +44,9 @@ def test_residual_is_a_bound_below_it_and_a_value_above():
     assert residual(3.6e-14, bound=1e-10) == "< 1e-10"
     assert residual(2.3e-12) == "2.3e-12"
     assert residual(0.0123, 1e-12) == "0.012"
+    assert residual(1e-6, 3e-4) == "< 3e-04" and residual(1e-4, 0.001) == "< 0.001"
+    assert residual(2e-12, 2.5e-12) == "< 2.5e-12"
+    assert residual(-1.23e-4, 1e-5, digits=1) == "-1e-04"
     assert residual(math.nan) == "nan"
     with pytest.raises(ValueError, match="positive"):
         residual(1e-14, bound=0.0)
@@ -65,3 +69,6 @@ def test_a_figure_cannot_be_indexed_without_its_data(tmp_path):
     plotting.save(plotting.figure(), tmp_path / "f.png")
     with pytest.raises(ValueError, match="add_figure"):
         ctx.add_file("f.png", title="F", group="g")
+    (tmp_path / "doc.pdf").write_bytes(b"%PDF-1.4 a document")
+    ctx.add_file("doc.pdf", title="D", group="g")  # a PDF may be a document
+    assert [item.path for item in ctx.items] == ["doc.pdf"]
