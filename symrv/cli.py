@@ -180,16 +180,34 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def _cmd_montecarlo(args: argparse.Namespace) -> int:
-    from symrv.numeric.montecarlo import run_montecarlo
-
-    result = run_montecarlo(
-        args.config,
-        executor=args.executor,
-        workers=args.workers,
-        scheduler=args.scheduler,
-        out_dir=args.out,
-        progress=not args.no_progress,
+    """Run a study; exit 0, 1 when every sample failed, 130 when interrupted (2: bad input)."""
+    from symrv.numeric.montecarlo import (
+        MonteCarloFailedError,
+        MonteCarloInterrupted,
+        run_montecarlo,
     )
+
+    try:
+        result = run_montecarlo(
+            args.config,
+            executor=args.executor,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            out_dir=args.out,
+            progress=not args.no_progress,
+        )
+    except MonteCarloInterrupted as exc:
+        done = f"symrv montecarlo: interrupted after {exc.completed} of {exc.samples} samples"
+        if exc.out_dir is None:
+            print(f"{done} (not kept: no --out)", file=sys.stderr)
+        else:
+            print(f"{done}; rerun with the same --out to resume", file=sys.stderr)
+        return 130
+    except MonteCarloFailedError as exc:
+        if args.json:
+            print(exc.result.to_json(), end="")
+        print(f"symrv montecarlo: error: {exc}", file=sys.stderr)
+        return 1
     if args.json:
         print(result.to_json(), end="")
         return 0
@@ -860,7 +878,11 @@ def _parser() -> argparse.ArgumentParser:
             "statistics: probability of roll lock-in with its confidence interval, peak total "
             "angle of attack, roll-rate excursion."
         ),
-        epilog="example: symrv montecarlo study.toml --out study-results --workers 2",
+        epilog=(
+            "example: symrv montecarlo study.toml --out study-results --workers 2. Exit "
+            "status: 0; 1 when every sample failed; 2 for a bad study file or option; 130 "
+            "when interrupted (the finished chunks are kept: rerun with the same --out)."
+        ),
     )
     p.add_argument("config", metavar="CONFIG.toml", help="the study's configuration file")
     p.add_argument("--executor", choices=["processes", "threads", "serial", "dask"],

@@ -72,11 +72,26 @@ depend only on the seed, the parameter and its distribution: not on the
 order of the file, on the other dispersions, on the chunking or on the
 executor.
 
+Limits (:data:`LIMITS`): ``samples`` and ``chunk_size`` at most 10⁶ (the
+per-sample records are held in memory, about 1 kB each), ``seed`` below
+2⁶⁴, ``n_out`` at most 10⁵ (each trajectory holds ``n_out`` rows of every
+output), ``t_end`` at most 10⁵ s, ``rtol`` in [1e-14, 0.1], ``atol`` in
+(0, 1], a constant density at most 100 kg/m³, ``max_total_alpha`` at most
+180°, the vehicle name at most 1024 characters and the title at most 200
+(one line).
+
 Every problem — an unknown key or distribution (with the closest valid name
-suggested), a missing key, a wrong unit, a non-finite number, a negative
-width (``sd < 0``, ``high < low``) — raises :class:`~symrv.config.ConfigError`
-naming the file, the key, the value and what was expected, before any
-integration.
+suggested), a missing key, a wrong unit or type, a non-finite or too large
+number (an integer too large for a float included), a value outside its
+limits, a negative width (``sd < 0``, ``high < low``), a nominal initial
+altitude at or below ``stop_altitude`` — raises
+:class:`~symrv.config.ConfigError` naming the file, the key, the value
+(its representation cut to 80 characters) and what was expected, before any
+integration. :func:`symrv.numeric.montecarlo.run_montecarlo` then draws
+the samples and checks every vehicle and initial state
+(:meth:`MonteCarloConfig.invalid_samples`) before integrating: dispersions
+that make every sample invalid are a :class:`~symrv.config.ConfigError`
+naming the dispersion.
 """
 
 from __future__ import annotations
@@ -87,7 +102,7 @@ import hashlib
 import json
 import math
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -108,6 +123,7 @@ from symrv.simulate import ATMOSPHERES, EARTH_MODELS, INTEGRATORS, InitialState
 
 __all__ = [
     "DISTRIBUTIONS",
+    "LIMITS",
     "PARAMETERS",
     "Dispersion",
     "LockInCriterion",
@@ -183,8 +199,64 @@ _SIMULATION_KEYS = (
 _MODES = ("full", "straight", "frozen")
 _FORMAT = "symrv-montecarlo/1"
 
+#: Bounds of a study's sizes and settings (module docstring).
+LIMITS: dict[str, float] = {
+    "samples": 10**6,
+    "chunk_size": 10**6,
+    "seed": 2**64 - 1,
+    "n_out": 10**5,
+    "t_end": 1e5,  # s
+    "rtol_min": 1e-14,
+    "rtol_max": 0.1,
+    "atol_max": 1.0,
+    "density": 100.0,  # kg/m³, a constant atmosphere
+    "max_total_alpha": math.pi,  # rad
+    "vehicle_name": 1024,  # characters
+    "title": 200,  # characters
+}
+#: Characters of a value's representation echoed in an error message.
+_SHOWN = 80
+
+
+# ----------------------------------------------------------------- messages
+
+
+class _Shown:
+    """A value's representation cut to :data:`_SHOWN` characters (for messages)."""
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+
+    def __repr__(self) -> str:
+        return self.text
+
+
+def _short_repr(value: object, limit: int = _SHOWN) -> str:
+    try:
+        text = repr(value)
+    except ValueError:  # an integer of more digits than Python converts to text
+        bits = value.bit_length() if isinstance(value, int) else 0
+        return f"<an integer of {bits} bits>"
+    return text if len(text) <= limit else f"{text[: limit - 3]}..."
+
+
+def _shortened(err: ConfigError) -> ConfigError:
+    """The same error with a long key or value cut in its message (attributes kept)."""
+    key = err.key if len(err.key) <= _SHOWN else f"{err.key[: _SHOWN - 3]}..."
+    shown = _short_repr(err.value)
+    try:
+        full = repr(err.value)
+    except ValueError:
+        full = None
+    if key == err.key and shown == full:
+        return err
+    new = ConfigError(err.path, key, _Shown(shown), err.expected)
+    new.key, new.value = err.key, err.value
+    return new
+
 
 # ----------------------------------------------------------------- quantities
+
 
 def parse_value(value: object, kind: str) -> float:
     """Convert a configuration value to its SI number.
@@ -252,8 +324,7 @@ class Dispersion:
         args = tuple(float(a) for a in self.arguments)
         if len(args) != len(names) or not all(math.isfinite(a) for a in args):
             raise ValueError(
-                f"Dispersion.arguments = {self.arguments!r}: expected finite "
-                f"({', '.join(names)})"
+                f"Dispersion.arguments = {self.arguments!r}: expected finite ({', '.join(names)})"
             )
         if self.distribution == "normal" and args[1] < 0:
             raise ValueError(f"Dispersion.arguments = {args!r}: expected sd ≥ 0")
@@ -288,6 +359,16 @@ class Dispersion:
         if self.distribution == "normal":
             return rng.normal(self.arguments[0], self.arguments[1], n)
         return rng.uniform(self.arguments[0], self.arguments[1], n)
+
+
+def _real(x: object) -> bool:
+    """A finite real number (not a boolean)."""
+    if isinstance(x, bool) or not isinstance(x, int | float | np.integer | np.floating):
+        return False
+    try:
+        return math.isfinite(x)
+    except OverflowError:  # an integer too large for a float
+        return False
 
 
 def _stream(name: str) -> int:
@@ -368,6 +449,32 @@ class SimulationSettings:
     stop_altitude: float | None = 0.0
     max_total_alpha: float | None = math.radians(80.0)
 
+    def __post_init__(self) -> None:
+        def bad(name: str, expected: str) -> ValueError:
+            value = _short_repr(getattr(self, name))
+            return ValueError(f"SimulationSettings.{name} = {value}: expected {expected}")
+
+        if not _real(self.t_end) or not 0 < self.t_end <= LIMITS["t_end"]:
+            raise bad("t_end", f"a time 0 < t_end ≤ {LIMITS['t_end']:g} s")
+        n_out = self.n_out
+        if (
+            isinstance(n_out, bool)
+            or not isinstance(n_out, int | np.integer)
+            or not (2 <= n_out <= LIMITS["n_out"])
+        ):
+            raise bad("n_out", f"an integer 2 ≤ n_out ≤ {int(LIMITS['n_out'])}")
+        atm = self.atmosphere
+        if isinstance(atm, str):
+            if atm not in ATMOSPHERES:
+                raise bad("atmosphere", f"one of {', '.join(map(repr, ATMOSPHERES))}")
+        elif not _real(atm) or not 0 <= atm <= LIMITS["density"]:
+            raise bad("atmosphere", f"a model name or a density 0 ≤ ρ ≤ {LIMITS['density']:g}")
+        if self.mode not in _MODES:
+            raise bad("mode", f"one of {', '.join(map(repr, _MODES))}")
+        for name in ("rtol", "atol"):
+            if not _real(getattr(self, name)) or not getattr(self, name) > 0:
+                raise bad(name, "a tolerance > 0")
+
     def kwargs(self) -> dict[str, Any]:
         """Keyword arguments of :func:`symrv.simulate.six_dof` (all but vehicle, initial)."""
         return dataclasses.asdict(self)
@@ -422,13 +529,17 @@ class MonteCarloConfig:
     source: str = field(default="<mapping>", compare=False)
 
     def __post_init__(self) -> None:
-        for name in ("samples", "chunk_size"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
-                raise ValueError(f"MonteCarloConfig.{name} = {value!r}: expected an integer ≥ 1")
-        seed = self.seed
-        if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-            raise ValueError(f"MonteCarloConfig.seed = {self.seed!r}: expected an integer ≥ 0")
+        for name, low in (("samples", 1), ("chunk_size", 1), ("seed", 0)):
+            value, high = getattr(self, name), int(LIMITS[name])
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, int | np.integer)
+                or not low <= value <= high
+            ):
+                raise ValueError(
+                    f"MonteCarloConfig.{name} = {_short_repr(value)}: expected an integer "
+                    f"{low} ≤ {name} ≤ {high}"
+                )
         if not 0.0 < float(self.confidence) < 1.0:
             raise ValueError(
                 f"MonteCarloConfig.confidence = {self.confidence!r}: expected 0 < confidence < 1"
@@ -466,7 +577,14 @@ class MonteCarloConfig:
             For a missing or unreadable file, invalid TOML or invalid content.
         """
         p = Path(path)
-        return cls.from_mapping(read_toml(p), source=str(p), base_dir=p.resolve().parent)
+        try:
+            data = read_toml(p)
+        except ConfigError as exc:
+            raise _shortened(exc) from None
+        except (ValueError, RecursionError) as exc:  # e.g. an integer of > 4300 digits
+            text = _short_repr(str(exc).splitlines()[0] if str(exc) else type(exc).__name__)
+            raise ConfigError(str(p), "(syntax)", _Shown(text), "valid TOML") from None
+        return cls.from_mapping(data, source=str(p), base_dir=p.resolve().parent)
 
     @classmethod
     def from_mapping(
@@ -496,7 +614,10 @@ class MonteCarloConfig:
         ConfigError
             For any invalid content.
         """
-        return _from_mapping(data, source, Path(base_dir) if base_dir is not None else None)
+        try:
+            return _from_mapping(data, source, Path(base_dir) if base_dir is not None else None)
+        except ConfigError as exc:
+            raise _shortened(exc) from None
 
     # ------------------------------------------------------------- samples
 
@@ -534,7 +655,92 @@ class MonteCarloConfig:
             If the values make an invalid vehicle or state (e.g. an inertia
             tensor that is not realisable, a negative altitude).
         """
-        return _apply(self.vehicle, self.initial, values)
+        vehicle, initial = _apply(self.vehicle, self.initial, values)
+        sim = self.simulation
+        from symrv.simulate import _US1976_TOP
+
+        if sim.atmosphere == "us1976" and initial.altitude > _US1976_TOP:
+            raise ValueError(
+                f"InitialState.altitude = {initial.altitude!r}: expected an altitude ≤ "
+                f"{_US1976_TOP:.0f} m, the top of the us1976 atmosphere"
+            )
+        if sim.mode in ("full", "straight"):
+            if sim.stop_altitude is not None and not initial.altitude > sim.stop_altitude:
+                raise ValueError(
+                    f"InitialState.altitude = {initial.altitude!r}: expected an altitude above "
+                    f"simulation.stop_altitude = {sim.stop_altitude!r} m"
+                )
+        return vehicle, initial
+
+    def invalid_samples(
+        self, drawn: Mapping[str, np.ndarray], indices: Sequence[int] | None = None
+    ) -> dict[int, str]:
+        """The drawn samples that make no valid vehicle or initial state.
+
+        Cheap (no integration; about 0.3 ms a sample): what
+        :meth:`sample_inputs` refuses, each sample would fail at set-up.
+
+        Parameters
+        ----------
+        drawn : Mapping
+            :meth:`draw`'s values.
+        indices : sequence of int, optional
+            The samples to check (default all).
+
+        Returns
+        -------
+        dict of int to str
+            Sample index → ``"ErrorType: message"`` of each invalid sample.
+        """
+        invalid: dict[int, str] = {}
+        for i in range(self.samples) if indices is None else indices:
+            try:
+                self.sample_inputs({k: float(v[i]) for k, v in drawn.items()})
+            except (ValueError, ArithmeticError) as exc:
+                invalid[int(i)] = f"{type(exc).__name__}: {str(exc).splitlines()[0]}"
+        return invalid
+
+    def _all_invalid_error(self, drawn: Mapping[str, np.ndarray], first: int) -> ConfigError:
+        """The error of dispersions that leave no valid sample, naming the culprit.
+
+        Parameters
+        ----------
+        drawn : Mapping
+            :meth:`draw`'s values.
+        first : int
+            An invalid sample.
+
+        Returns
+        -------
+        ConfigError
+            Key ``dispersions.NAME`` of the first dispersed parameter that
+            alone makes that sample invalid (``dispersions`` if only their
+            combination does), its distribution as the value.
+        """
+        values = {k: float(v[first]) for k, v in drawn.items()}
+        try:
+            self.sample_inputs(values)
+            reason = "valid"
+        except (ValueError, ArithmeticError) as exc:
+            reason = str(exc).splitlines()[0]
+        culprit = None
+        for name in self.parameter_names:
+            try:
+                self.sample_inputs({name: values[name]})
+            except (ValueError, ArithmeticError):
+                culprit = name
+                break
+        by_name = {d.parameter: d for d in self.dispersions}
+        expected = (
+            f"dispersions of which some drawn sample makes a valid vehicle and initial "
+            f"state (all {self.samples} are invalid; sample {first}: {reason})"
+        )
+        if culprit is None:
+            shown = {k: _short_repr(v, 24) for k, v in values.items()}
+            return _shortened(ConfigError(self.source, "dispersions", shown, expected))
+        d = by_name[culprit]
+        spec = {"distribution": d.distribution, **d.parameters}
+        return _shortened(ConfigError(self.source, f"dispersions.{culprit}", spec, expected))
 
     # -------------------------------------------------------------- identity
 
@@ -615,15 +821,18 @@ def _expected(exc: Exception) -> str:
 
 
 def _value(source: str, key: str, value: object, kind: str) -> float:
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 2**1023:
+        raise ConfigError(source, key, value, f"a finite number: {_describe(kind)}")
     try:
         return parse_value(value, kind)
-    except ValueError as exc:
-        raise ConfigError(source, key, value, str(exc)) from None
+    except (ValueError, ArithmeticError, TypeError) as exc:
+        raise ConfigError(source, key, value, str(exc) or _describe(kind)) from None
 
 
-def _integer(source: str, key: str, value: object, low: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < low:
-        raise ConfigError(source, key, value, f"an integer ≥ {low}")
+def _integer(source: str, key: str, value: object, low: int, high: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+        name = key.rsplit(".", 1)[-1]
+        raise ConfigError(source, key, value, f"an integer {low} ≤ {name} ≤ {high}")
     return int(value)
 
 
@@ -633,10 +842,13 @@ def _choice(source: str, key: str, value: object, valid: tuple[str, ...]) -> str
     return str(value)
 
 
-def _positive(source: str, key: str, value: object, kind: str) -> float:
+def _positive(
+    source: str, key: str, value: object, kind: str, high: float = math.inf, unit: str = ""
+) -> float:
     x = _value(source, key, value, kind)
-    if not x > 0:
-        raise ConfigError(source, key, value, f"{_describe(kind)} > 0")
+    if not 0 < x <= high:
+        bound = f" and ≤ {high:g}{unit}" if math.isfinite(high) else ""
+        raise ConfigError(source, key, value, f"{_describe(kind)} > 0{bound}")
     return x
 
 
@@ -644,15 +856,19 @@ def _vehicle(source: str, table: Mapping[str, Any], base_dir: Path | None) -> Ve
     from symrv import vehicles
 
     name = table.get("name")
+    wanted = "a catalogue name or the path of a vehicle file"
+    limit = int(LIMITS["vehicle_name"])
     if not isinstance(name, str) or not name.strip():
+        raise ConfigError(source, "vehicle.name", name, wanted)
+    if len(name) > limit or "\x00" in name:
         raise ConfigError(
-            source, "vehicle.name", name, "a catalogue name or the path of a vehicle file"
+            source, "vehicle.name", name, f"{wanted} of at most {limit} characters, no NUL"
         )
-    if name not in vehicles.names() and base_dir is not None and not Path(name).is_absolute():
-        candidate = base_dir / name
-        if candidate.exists() or candidate.suffix == ".toml":
-            name = str(candidate)
     try:
+        if name not in vehicles.names() and base_dir is not None and not Path(name).is_absolute():
+            candidate = base_dir / name
+            if candidate.exists() or candidate.suffix == ".toml":
+                name = str(candidate)
         vehicle = load_vehicle(name)
     except ConfigError as exc:
         if exc.key in ("(catalogue name)", "(file)"):
@@ -661,6 +877,9 @@ def _vehicle(source: str, table: Mapping[str, Any], base_dir: Path | None) -> Ve
                 source, "vehicle.name", table["name"], f"{exc.expected}{where}"
             ) from None
         raise
+    except (OSError, ValueError) as exc:  # e.g. a file name too long for the system
+        reason = getattr(exc, "strerror", None) or str(exc)
+        raise ConfigError(source, "vehicle.name", table["name"], f"{wanted} ({reason})") from None
     allowed = [k for k, (group, _) in PARAMETERS.items() if group == "vehicle"]
     values: dict[str, float] = {}
     for key, raw in table.items():
@@ -709,7 +928,11 @@ def _simulation(source: str, table: Mapping[str, Any]) -> SimulationSettings:
             raise _unknown(source, key, raw, list(_SIMULATION_KEYS), "simulation")
     if "t_end" not in table:
         raise ConfigError(source, "simulation.t_end", None, f"{_describe('time')} (missing)")
-    kw: dict[str, Any] = {"t_end": _positive(source, "simulation.t_end", table["t_end"], "time")}
+    kw: dict[str, Any] = {
+        "t_end": _positive(
+            source, "simulation.t_end", table["t_end"], "time", LIMITS["t_end"], " s"
+        )
+    }
     if "mode" in table:
         kw["mode"] = _choice(source, "simulation.mode", table["mode"], _MODES)
     if "atmosphere" in table:
@@ -718,12 +941,13 @@ def _simulation(source: str, table: Mapping[str, Any]) -> SimulationSettings:
             kw["atmosphere"] = _choice(source, "simulation.atmosphere", raw, ATMOSPHERES)
         else:
             ok = isinstance(raw, (int, float)) and not isinstance(raw, bool)
-            if not ok or not math.isfinite(raw) or raw < 0:
+            if not ok or not 0 <= raw <= LIMITS["density"]:  # NaN fails too
                 raise ConfigError(
                     source,
                     "simulation.atmosphere",
                     raw,
-                    f"one of {', '.join(map(repr, ATMOSPHERES))} or a density ≥ 0 in kg/m³",
+                    f"one of {', '.join(map(repr, ATMOSPHERES))} or a constant density "
+                    f"0 ≤ ρ ≤ {LIMITS['density']:g} kg/m³",
                 )
             kw["atmosphere"] = float(raw)
     if "earth" in table:
@@ -734,11 +958,22 @@ def _simulation(source: str, table: Mapping[str, Any]) -> SimulationSettings:
         )
     if "method" in table:
         kw["method"] = _choice(source, "simulation.method", table["method"], ("adams", "bdf"))
-    for key in ("rtol", "atol"):
-        if key in table:
-            kw[key] = _positive(source, f"simulation.{key}", table[key], "coefficient")
+    if "rtol" in table:
+        rtol = _value(source, "simulation.rtol", table["rtol"], "coefficient")
+        if not LIMITS["rtol_min"] <= rtol <= LIMITS["rtol_max"]:
+            raise ConfigError(
+                source,
+                "simulation.rtol",
+                table["rtol"],
+                f"a relative tolerance {LIMITS['rtol_min']:g} ≤ rtol ≤ {LIMITS['rtol_max']:g}",
+            )
+        kw["rtol"] = rtol
+    if "atol" in table:
+        kw["atol"] = _positive(
+            source, "simulation.atol", table["atol"], "coefficient", LIMITS["atol_max"]
+        )
     if "n_out" in table:
-        kw["n_out"] = _integer(source, "simulation.n_out", table["n_out"], 2)
+        kw["n_out"] = _integer(source, "simulation.n_out", table["n_out"], 2, int(LIMITS["n_out"]))
     if "stop_altitude" in table:
         raw = table["stop_altitude"]
         kw["stop_altitude"] = (
@@ -747,7 +982,16 @@ def _simulation(source: str, table: Mapping[str, Any]) -> SimulationSettings:
     if "max_total_alpha" in table:
         raw = table["max_total_alpha"]
         kw["max_total_alpha"] = (
-            None if raw is False else _positive(source, "simulation.max_total_alpha", raw, "angle")
+            None
+            if raw is False
+            else _positive(
+                source,
+                "simulation.max_total_alpha",
+                raw,
+                "angle",
+                LIMITS["max_total_alpha"],
+                " rad (180°)",
+            )
         )
     return SimulationSettings(**kw)
 
@@ -776,12 +1020,14 @@ def _dispersion(source: str, name: str, spec: object) -> Dispersion:
             source,
             key,
             spec,
-            "a table such as { distribution = \"normal\", mean = 0.0, sd = 1e-3 }",
+            'a table such as { distribution = "normal", mean = 0.0, sd = 1e-3 }',
         )
     dist = spec.get("distribution")
-    if dist not in DISTRIBUTIONS:
+    if not isinstance(dist, str) or dist not in DISTRIBUTIONS:
         names = list(DISTRIBUTIONS)
-        close = difflib.get_close_matches(str(dist), names, n=1, cutoff=0.6)
+        close = (
+            difflib.get_close_matches(dist, names, n=1, cutoff=0.6) if isinstance(dist, str) else []
+        )
         hint = f"; did you mean {close[0]!r}?" if close else ""
         raise ConfigError(
             source,
@@ -811,7 +1057,11 @@ def _dispersion(source: str, name: str, spec: object) -> Dispersion:
             source,
             f"{key}.high",
             spec["high"],
-            f"an upper bound ≥ low = {spec['low']!r} (a width ≥ 0)",
+            f"an upper bound ≥ low = {_short_repr(spec['low'], 30)} (a width ≥ 0)",
+        )
+    if dist == "uniform" and not math.isfinite(args["high"] - args["low"]):
+        raise ConfigError(
+            source, f"{key}.high", spec["high"], "a width high − low that is a finite number"
         )
     return Dispersion(name, dist, tuple(args[a] for a in wanted))
 
@@ -823,14 +1073,17 @@ def _from_mapping(data: Mapping[str, Any], source: str, base_dir: Path | None) -
         if key not in _TOP_LEVEL:
             raise _unknown(source, key, value, list(_TOP_LEVEL), "")
     title = data.get("title", "")
-    if not isinstance(title, str):
-        raise ConfigError(source, "title", title, "a string")
+    limit = int(LIMITS["title"])
+    if not isinstance(title, str) or len(title) > limit or any(not c.isprintable() for c in title):
+        raise ConfigError(source, "title", title, f"one line of text, at most {limit} characters")
     for key in ("seed", "samples"):
         if key not in data:
             raise ConfigError(source, key, None, "an integer (missing)")
-    seed = _integer(source, "seed", data["seed"], 0)
-    samples = _integer(source, "samples", data["samples"], 1)
-    chunk_size = _integer(source, "chunk_size", data.get("chunk_size", 25), 1)
+    seed = _integer(source, "seed", data["seed"], 0, int(LIMITS["seed"]))
+    samples = _integer(source, "samples", data["samples"], 1, int(LIMITS["samples"]))
+    chunk_size = _integer(
+        source, "chunk_size", data.get("chunk_size", 25), 1, int(LIMITS["chunk_size"])
+    )
 
     vehicle = _vehicle(source, _table(source, data, "vehicle", True), base_dir)
     initial = _initial(source, _table(source, data, "initial", True))
@@ -844,7 +1097,16 @@ def _from_mapping(data: Mapping[str, Any], source: str, base_dir: Path | None) -
             "initial.altitude",
             data["initial"].get("altitude"),
             f"an altitude ≤ {_US1976_TOP:.0f} m, the top of the us1976 atmosphere "
-            "(or simulation.atmosphere = \"exponential\")",
+            '(or simulation.atmosphere = "exponential")',
+        )
+    stop = simulation.stop_altitude
+    if simulation.mode != "frozen" and stop is not None and not initial.altitude > stop:
+        raise ConfigError(
+            source,
+            "simulation.stop_altitude",
+            data["simulation"].get("stop_altitude", stop),
+            f"a length below the initial altitude {initial.altitude:g} m (the ground event "
+            "would end every trajectory at once), or false",
         )
 
     stats = _table(source, data, "statistics", False)

@@ -57,24 +57,75 @@ Executors
 Results on disk
 ---------------
 With ``out_dir``, every finished chunk is written at once to
-``out_dir/chunks/chunk-NNNNNN.json`` (atomically), after a
-``manifest.json`` holding the configuration's hash
+``out_dir/chunks/chunk-NNNNNN.json`` (atomically: a temporary file renamed
+into place), after a ``manifest.json`` holding the configuration's hash
 (:meth:`~symrv.montecarlo_config.MonteCarloConfig.digest`, which covers the
 seed). A rerun of the same configuration into the same directory loads the
 finished chunks and integrates only the others; a different configuration
 is refused. ``result.json`` (:meth:`MonteCarloResult.to_json`) is written
 when every chunk is done.
+
+A chunk file holds the study's hash, its chunk number and sample indices,
+the records and the SHA-256 of their canonical JSON (:func:`chunk_digest`).
+On resume a chunk is used only if all of it checks: the format, the study's
+hash, the indices, every index exactly once and in order, the parameters
+equal to the values drawn from the seed, every metric present with its type
+(``locked_in`` a boolean agreeing with ``lock_in_duration`` and the dwell,
+the others finite floats or ``null``), every failure well-formed, and the
+digest. Any other chunk file — truncated, corrupt, edited, of another study
+or of an older format — is integrated again, with one
+:class:`ResultFileWarning`; a corrupt manifest is rewritten likewise. The
+digest detects damage and edits, not a forger who recomputes it: results that
+must hold against deliberate edits are computed into a fresh directory.
+
+A chunk in which some sample failed for a reason of the environment, not of
+the sample (``OSError``, ``MemoryError``, ``ImportError``: an unwritable
+cache, a full disk), is not written: a rerun integrates it again.
+
+Before integrating, every sample to integrate is checked for a valid vehicle
+and initial state (:meth:`~symrv.montecarlo_config.MonteCarloConfig.invalid_samples`):
+invalid ones are counted as failed with one :class:`SampleWarning`; if every
+sample of the study is invalid, the dispersions are refused with a
+:class:`~symrv.config.ConfigError`.
+
+Interrupts and failures
+-----------------------
+An interrupt (Ctrl-C, ``SIGINT``) is never recorded as a sample failure. In
+the main thread, :func:`run_montecarlo` handles ``SIGINT`` itself for the
+length of the run: with the ``"serial"`` executor it lets the sample being
+integrated finish (CasADi would otherwise turn the ``KeyboardInterrupt``
+into an integrator failure such as ``CV_RHSFUNC_FAIL``) and then stops; a
+second ``SIGINT`` stops at once, and a sample that fails after an interrupt
+is not recorded. With the other executors the main thread only waits and
+stops at once; threads stop after their current sample, worker processes
+(which ignore ``SIGINT`` themselves) are terminated. The finished chunks
+are kept and :class:`MonteCarloInterrupted` (a ``KeyboardInterrupt``) is
+raised; ``symrv montecarlo`` reports it and exits with status 130.
+
+Worker processes die with their parent: on Linux they ask the kernel for
+``SIGKILL`` when it dies (``prctl(PR_SET_PDEATHSIG)``), and on every
+system a daemon thread in each worker exits it when its parent process
+changes.
+
+A study whose every sample fails raises :class:`MonteCarloFailedError` (its
+``result`` attribute holds the result, also written to ``result.json``);
+``symrv montecarlo`` exits with status 1.
 """
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import json
 import math
 import os
+import signal
 import sys
 import threading
 import time
-from collections.abc import Callable, Mapping, Sequence
+import warnings
+from collections import Counter
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -89,8 +140,13 @@ __all__ = [
     "METRICS",
     "LockIn",
     "MonteCarloConfig",
+    "MonteCarloFailedError",
+    "MonteCarloInterrupted",
     "MonteCarloResult",
+    "ResultFileWarning",
     "SampleFailure",
+    "SampleWarning",
+    "chunk_digest",
     "detect_lock_in",
     "dispersion_statistics",
     "run_montecarlo",
@@ -116,14 +172,72 @@ METRICS: dict[str, str] = {
 }
 
 _FORMAT = "symrv-montecarlo/1"
+#: Format of a chunk file (2: with the digest of its records).
+_CHUNK_FORMAT = "symrv-montecarlo-chunk/2"
 #: The compiled extrapolation integrator runs trajectories in parallel threads
 #: (it releases the GIL); CasADi's own integrators and functions are only
 #: evaluated one at a time per process, to be safe with threads executors
 #: and multi-threaded Dask workers. Uncontended in a single-threaded process.
 _SIMULATOR_LOCK = threading.Lock()
 _TERMINATIONS = ("t_end", "altitude", "divergence", "failure")
+#: Failures of the environment, not of the sample: their chunks are not kept.
+_ENVIRONMENT_ERRORS = (OSError, MemoryError, ImportError)
+#: Set by the SIGINT handler of a run; checked before and after every sample.
+_INTERRUPTED = threading.Event()
 #: Relative tolerance of the dwell comparison (output grids are rounded).
 _DWELL_RTOL = 1e-9
+
+
+# --------------------------------------------------------- warnings, errors
+
+
+class ResultFileWarning(RuntimeWarning):
+    """A file of the output directory that is not trusted: its chunk is integrated again."""
+
+
+class SampleWarning(RuntimeWarning):
+    """Drawn samples that make no valid vehicle or state: they are counted as failed."""
+
+
+class MonteCarloInterrupted(KeyboardInterrupt):
+    """A run stopped by an interrupt; the finished chunks are kept in ``out_dir``.
+
+    Parameters
+    ----------
+    completed : int
+        Samples finished (loaded or integrated) when the run stopped.
+    samples : int
+        Samples of the study.
+    out_dir : pathlib.Path or None
+        The output directory holding the finished chunks (``None``: nothing kept).
+    """
+
+    def __init__(self, completed: int, samples: int, out_dir: Path | None) -> None:
+        self.completed = completed
+        self.samples = samples
+        self.out_dir = out_dir
+        done = f"interrupted after {completed} of {samples} samples"
+        if out_dir is None:
+            super().__init__(f"{done} (not kept: no out_dir)")
+        else:
+            super().__init__(f"{done}; rerun with the same out_dir ({out_dir}) to resume")
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (type(self), (self.completed, self.samples, self.out_dir))
+
+
+class MonteCarloFailedError(RuntimeError):
+    """Every sample of a study failed: no statistics to speak of.
+
+    Attributes
+    ----------
+    result : MonteCarloResult
+        The result, with every failure (:attr:`MonteCarloResult.failures`).
+    """
+
+    def __init__(self, message: str, result: MonteCarloResult) -> None:
+        self.result = result
+        super().__init__(message)
 
 
 # ------------------------------------------------------------------ lock-in
@@ -298,11 +412,19 @@ class SampleFailure:
         }
 
 
-def _simulate_sample(config: MonteCarloConfig, index: int, values: dict[str, float]) -> dict:
-    """Integrate one sample; a failure becomes a record, never an exception."""
+def _simulate_sample(
+    config: MonteCarloConfig, index: int, values: dict[str, float]
+) -> tuple[dict[str, Any], bool]:
+    """Integrate one sample; a failure becomes a record, never an exception.
+
+    Returns the record and whether it may be kept (False: a failure of the
+    environment). After an interrupt, a failure is not a sample's: it is
+    raised as ``KeyboardInterrupt``.
+    """
     from symrv.simulate import IntegrationError, six_dof
 
     record: dict[str, Any] = {"index": index, "parameters": values}
+    keep = True
     try:
         vehicle, initial = config.sample_inputs(values)
         kwargs = config.simulation.kwargs()
@@ -312,11 +434,13 @@ def _simulate_sample(config: MonteCarloConfig, index: int, values: dict[str, flo
             with _SIMULATOR_LOCK:
                 trajectory = six_dof(vehicle, initial, **kwargs)
         record["metrics"] = trajectory_metrics(trajectory, config.lock_in)
-    except IntegrationError as exc:
-        record["failure"] = _failure(exc, exc.t)
     except Exception as exc:  # any failure of the sample is reported, not raised
-        record["failure"] = _failure(exc, None)
-    return record
+        if _INTERRUPTED.is_set():  # e.g. CV_RHSFUNC_FAIL from a KeyboardInterrupt
+            raise KeyboardInterrupt from None
+        t = exc.t if isinstance(exc, IntegrationError) else None
+        record["failure"] = _failure(exc, t)
+        keep = not isinstance(exc, _ENVIRONMENT_ERRORS)
+    return record, keep
 
 
 def _failure(exc: BaseException, t: float | None) -> dict[str, Any]:
@@ -331,12 +455,115 @@ def _failure(exc: BaseException, t: float | None) -> dict[str, Any]:
 def _run_chunk(
     config: MonteCarloConfig, chunk: int, indices: list[int], values: dict[str, list[float]]
 ) -> dict[str, Any]:
-    """Integrate one chunk of samples (the unit of work of every executor)."""
-    records = [
-        _simulate_sample(config, index, {k: v[j] for k, v in values.items()})
-        for j, index in enumerate(indices)
-    ]
-    return {"chunk": chunk, "indices": list(indices), "records": records}
+    """Integrate one chunk of samples (the unit of work of every executor).
+
+    ``keep`` is False when a sample failed for a reason of the environment.
+    """
+    records = []
+    keep = True
+    for j, index in enumerate(indices):
+        if _INTERRUPTED.is_set():
+            raise KeyboardInterrupt
+        record, ok = _simulate_sample(config, index, {k: v[j] for k, v in values.items()})
+        records.append(record)
+        keep = keep and ok
+    return {"chunk": chunk, "indices": list(indices), "records": records, "keep": keep}
+
+
+# --------------------------------------------------------------- interrupts
+
+
+class _InterruptGuard:
+    """The SIGINT handler of a run (installed from the main thread only).
+
+    The handler sets :data:`_INTERRUPTED`. It raises ``KeyboardInterrupt``
+    as well when the main thread only waits for workers (``at_once``) and is
+    not writing a chunk (:meth:`deferred`), or at a second interrupt.
+    """
+
+    def __init__(self, at_once: bool) -> None:
+        self.at_once = at_once
+        self.depth = 0
+        self.previous: Any = None
+        self.installed = False
+
+    def __enter__(self) -> _InterruptGuard:
+        _INTERRUPTED.clear()
+        if threading.current_thread() is threading.main_thread():
+            current = signal.getsignal(signal.SIGINT)
+            if callable(current):  # not SIG_IGN, SIG_DFL or a handler set outside Python
+                self.previous = signal.signal(signal.SIGINT, self._handler)
+                self.installed = True
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self.installed:
+            signal.signal(signal.SIGINT, self.previous)
+        _INTERRUPTED.clear()
+
+    def _handler(self, signum: int, frame: Any) -> None:
+        again = _INTERRUPTED.is_set()
+        _INTERRUPTED.set()
+        if again or (self.at_once and self.depth == 0):
+            raise KeyboardInterrupt
+
+    @contextlib.contextmanager
+    def deferred(self) -> Iterator[None]:
+        """Hold a first interrupt until the block is done (then raise it)."""
+        self.depth += 1
+        try:
+            yield
+        finally:
+            self.depth -= 1
+        if _INTERRUPTED.is_set():
+            raise KeyboardInterrupt
+
+
+def _worker_init(parent: int) -> None:
+    """Initialise a worker process: ignore SIGINT (the parent stops the run), die with it."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _die_with_parent(parent)
+
+
+def _die_with_parent(parent: int, interval: float = 0.5) -> None:
+    """Exit this process when process ``parent`` dies (even by SIGKILL).
+
+    Linux: ``prctl(PR_SET_PDEATHSIG, SIGKILL)``. Everywhere: a daemon thread
+    that exits the process when its parent process id is no longer ``parent``.
+    """
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)  # 1: PR_SET_PDEATHSIG
+        except (OSError, AttributeError):  # no prctl: the watchdog remains
+            pass
+    if os.getppid() != parent:  # the parent died before the request
+        os._exit(1)
+
+    def watch() -> None:
+        while True:
+            time.sleep(interval)
+            if os.getppid() != parent:
+                os._exit(1)
+
+    threading.Thread(target=watch, name="symrv-parent-watchdog", daemon=True).start()
+
+
+def _terminate_workers(pool: Any) -> None:
+    """Stop the worker processes of a process pool at once."""
+    terminate = getattr(pool, "terminate_workers", None)  # Python ≥ 3.14
+    if terminate is not None:
+        terminate()
+        return
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    for process in processes:
+        with contextlib.suppress(OSError, ValueError):
+            process.terminate()
+    for process in processes:
+        with contextlib.suppress(OSError, ValueError, AssertionError):
+            process.join(5.0)
 
 
 # ---------------------------------------------------------------- executors
@@ -355,6 +582,8 @@ def _execute(
     if executor == "serial":
         for task in tasks:
             on_result(_run_chunk(*task))
+            if _INTERRUPTED.is_set():
+                raise KeyboardInterrupt
         return
     if executor == "dask":
         _execute_dask(tasks, workers, scheduler, on_result)
@@ -366,13 +595,19 @@ def _execute(
         import multiprocessing
 
         context = multiprocessing.get_context("spawn")
-        pool: cf.Executor = cf.ProcessPoolExecutor(n, mp_context=context)
+        pool: cf.Executor = cf.ProcessPoolExecutor(
+            n, mp_context=context, initializer=_worker_init, initargs=(os.getpid(),)
+        )
     else:
         pool = cf.ThreadPoolExecutor(n, thread_name_prefix="symrv-montecarlo")
     try:
         futures = [pool.submit(_run_chunk, *task) for task in tasks]
         for future in cf.as_completed(futures):
             on_result(future.result())
+    except BaseException:
+        if executor == "processes":  # do not wait for the chunks being integrated
+            _terminate_workers(pool)
+        raise
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
 
@@ -429,84 +664,253 @@ def _dumps(obj: Any) -> str:
     return json.dumps(_jsonable(obj), indent=1, sort_keys=True, allow_nan=False) + "\n"
 
 
-def _read_json(path: Path) -> Any:
-    try:
-        return json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise ConfigError(str(path), "(file)", str(path), f"a readable JSON file ({exc})") from None
+def _canonical(obj: Any) -> str:
+    """Canonical JSON of plain data: sorted keys, no spaces, no NaN."""
+    return json.dumps(_jsonable(obj), sort_keys=True, separators=(",", ":"), allow_nan=False)
+
+
+def chunk_digest(config_hash: str, chunk: int, indices: Sequence[int], records: Any) -> str:
+    """SHA-256 (hex) of a chunk's canonical JSON: the check of a chunk file.
+
+    Parameters
+    ----------
+    config_hash : str
+        The study's :meth:`~symrv.montecarlo_config.MonteCarloConfig.digest`.
+    chunk : int
+        Chunk number.
+    indices : sequence of int
+        Its sample indices.
+    records : list
+        Its sample records (JSON form: NaN as ``None``).
+
+    Returns
+    -------
+    str
+        64 hexadecimal digits.
+    """
+    doc = {"config_hash": config_hash, "chunk": chunk, "indices": list(indices), "records": records}
+    return hashlib.sha256(_canonical(doc).encode("utf-8")).hexdigest()
+
+
+def _is_hash(value: object) -> bool:
+    return (
+        isinstance(value, str) and len(value) == 64 and all(c in "0123456789abcdef" for c in value)
+    )
+
+
+def _optional_float(value: object) -> bool:
+    """A finite float or ``None`` (JSON null, NaN when written)."""
+    return value is None or (type(value) is float and math.isfinite(value))
+
+
+_METRIC_KEYS = frozenset({"termination", "locked_in", *METRICS})
+_RECORD_KEYS = (
+    frozenset({"index", "parameters", "metrics"}),
+    frozenset({"index", "parameters", "failure"}),
+)
+_FAILURE_KEYS = frozenset({"error", "message", "t"})
+
+
+def _record_problem(
+    rec: object, index: int, parameters: dict[str, Any], criterion: LockInCriterion
+) -> str | None:
+    """What is wrong with one loaded record (``None``: nothing)."""
+    if not isinstance(rec, dict):
+        return f"a record is a {type(rec).__name__}, not an object"
+    if frozenset(rec) not in _RECORD_KEYS:
+        return f"the record of sample {index} has the keys {sorted(map(str, rec))}"
+    if type(rec["index"]) is not int or rec["index"] != index:
+        return f"a record has index {_short(rec['index'])} where sample {index} belongs"
+    if rec["parameters"] != parameters:
+        return f"the parameters of sample {index} are not the values drawn from the seed"
+    if "failure" in rec:
+        f = rec["failure"]
+        if (
+            not isinstance(f, dict)
+            or frozenset(f) != _FAILURE_KEYS
+            or not isinstance(f["error"], str)
+            or not f["error"]
+            or not isinstance(f["message"], str)
+            or not _optional_float(f["t"])
+        ):
+            return f"the failure of sample {index} is malformed"
+        return None
+    m = rec["metrics"]
+    if not isinstance(m, dict) or frozenset(m) != _METRIC_KEYS:
+        keys = sorted(map(str, m)) if isinstance(m, dict) else type(m).__name__
+        return f"the metrics of sample {index} are {_short(keys)}"
+    if m["termination"] not in _TERMINATIONS[:-1]:
+        return f"sample {index} has termination {_short(m['termination'])}"
+    if type(m["locked_in"]) is not bool:
+        return f"sample {index} has locked_in = {_short(m['locked_in'])}, not a boolean"
+    for name in METRICS:
+        if not _optional_float(m[name]):
+            return f"sample {index} has {name} = {_short(m[name])}, not a finite float or null"
+    duration = m["lock_in_duration"]
+    if duration is None or duration < 0 or m["t_final"] is None:
+        return f"sample {index} has lock_in_duration = {duration!r}"
+    if m["locked_in"] != (duration >= criterion.dwell * (1.0 - _DWELL_RTOL)):
+        return (
+            f"sample {index} has locked_in = {m['locked_in']} with lock_in_duration = "
+            f"{duration!r} s and the dwell {criterion.dwell!r} s"
+        )
+    return None
+
+
+def _short(value: object, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else f"{text[: limit - 3]}..."
 
 
 class _Store:
-    """The output directory: manifest, chunk files, result."""
+    """The output directory: manifest, chunk files, result.
+
+    Opening reads an existing manifest (a manifest of another study is
+    refused, a corrupt one rewritten); :meth:`begin` writes the manifest
+    when there is none, just before the first chunk is integrated.
+    """
 
     def __init__(self, out_dir: Path, config: MonteCarloConfig, n_chunks: int) -> None:
         self.dir = out_dir
         self.chunks = out_dir / "chunks"
+        self.config = config
+        self.n_chunks = n_chunks
         self.digest = config.digest()
-        manifest_path = out_dir / "manifest.json"
-        if manifest_path.exists():
-            manifest = _read_json(manifest_path)
-            found = manifest.get("config_hash") if isinstance(manifest, dict) else None
-            if found != self.digest:
+        self.manifest_path = out_dir / "manifest.json"
+        self.has_manifest = False
+        if self.manifest_path.exists():
+            found, problem = self._read_manifest()
+            if problem is None and found != self.digest:
                 raise ConfigError(
-                    str(manifest_path),
+                    str(self.manifest_path),
                     "config_hash",
                     found,
                     f"{self.digest} (this configuration and seed): the directory holds the "
                     "results of another study; use another output directory or remove it",
                 )
-        else:
-            if self.chunks.is_dir() and any(self.chunks.glob("chunk-*.json")):
-                raise ConfigError(
-                    str(manifest_path),
-                    "(file)",
-                    None,
-                    "a manifest next to the chunk files (the directory was not written by "
-                    "this program); use another output directory",
+            if problem is not None:
+                warnings.warn(
+                    f"{self.manifest_path}: {problem}; it is written again",
+                    ResultFileWarning,
+                    stacklevel=3,
                 )
-            from symrv import __version__
-            from symrv.io import atomic_write_text
-
-            atomic_write_text(
-                manifest_path,
-                _dumps(
-                    {
-                        "format": _FORMAT,
-                        "config_hash": self.digest,
-                        "title": config.title,
-                        "source": config.source,
-                        "seed": config.seed,
-                        "samples": config.samples,
-                        "chunk_size": config.chunk_size,
-                        "chunks": n_chunks,
-                        "symrv_version": __version__,
-                        "config": config.canonical(),
-                    }
-                ),
+            self.has_manifest = problem is None
+        elif self.chunks.is_dir() and any(self.chunks.glob("chunk-*.json")):
+            raise ConfigError(
+                str(self.manifest_path),
+                "(file)",
+                None,
+                "a manifest next to the chunk files (the directory was not written by "
+                "this program); use another output directory",
             )
+
+    def _read_manifest(self) -> tuple[Any, str | None]:
+        try:
+            manifest = json.loads(self.manifest_path.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, ValueError, RecursionError) as exc:
+            return None, f"not a readable JSON file ({_first_line(exc)})"
+        found = manifest.get("config_hash") if isinstance(manifest, dict) else None
+        if not _is_hash(found):
+            return None, "no study hash (config_hash)"
+        return found, None
+
+    def begin(self) -> None:
+        """Write the manifest if there is none (atomically)."""
+        if self.has_manifest:
+            return
+        from symrv import __version__
+        from symrv.io import atomic_write_text
+
+        config = self.config
+        atomic_write_text(
+            self.manifest_path,
+            _dumps(
+                {
+                    "format": _FORMAT,
+                    "config_hash": self.digest,
+                    "title": config.title,
+                    "source": config.source,
+                    "seed": config.seed,
+                    "samples": config.samples,
+                    "chunk_size": config.chunk_size,
+                    "chunks": self.n_chunks,
+                    "symrv_version": __version__,
+                    "config": config.canonical(),
+                }
+            ),
+        )
+        self.has_manifest = True
 
     def path(self, chunk: int) -> Path:
         return self.chunks / f"chunk-{chunk:06d}.json"
 
-    def load(self, chunk: int, indices: list[int]) -> dict[str, Any] | None:
+    def load(
+        self, chunk: int, indices: list[int], drawn: dict[str, np.ndarray]
+    ) -> tuple[list[dict[str, Any]] | None, str | None]:
+        """The records of a chunk file if every check passes (module docstring).
+
+        Returns
+        -------
+        (records, problem)
+            ``(records, None)``; ``(None, None)`` without a file; ``(None,
+            problem)`` for a file that is not trusted.
+        """
         path = self.path(chunk)
         if not path.exists():
-            return None
-        data = _read_json(path)
-        if not isinstance(data, dict) or data.get("config_hash") != self.digest:
-            found = data.get("config_hash") if isinstance(data, dict) else data
-            raise ConfigError(str(path), "config_hash", found, f"{self.digest} (the manifest's)")
-        if data.get("indices") != indices or not isinstance(data.get("records"), list):
-            raise ConfigError(
-                str(path), "indices", data.get("indices"), f"the sample indices {indices}"
+            return None, None
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, ValueError, RecursionError) as exc:
+            return None, f"not a readable JSON file ({_first_line(exc)})"
+        if not isinstance(data, dict):
+            return None, f"a JSON {type(data).__name__}, not a chunk"
+        if data.get("format") != _CHUNK_FORMAT:
+            return None, f"format {_short(data.get('format'))}, not {_CHUNK_FORMAT!r}"
+        if data.get("config_hash") != self.digest:
+            return None, (
+                f"the chunk of another study (config_hash {_short(data.get('config_hash'))}, "
+                f"not {self.digest})"
             )
-        return data
+        if type(data.get("chunk")) is not int or data["chunk"] != chunk:
+            return None, f"chunk number {_short(data.get('chunk'))}, not {chunk}"
+        if data.get("indices") != indices:
+            return None, f"the sample indices {_short(data.get('indices'))}, not {indices}"
+        records = data.get("records")
+        if not isinstance(records, list):
+            return None, "no list of records"
+        if len(records) != len(indices):
+            return None, f"{len(records)} records for the {len(indices)} samples {indices}"
+        for j, (rec, i) in enumerate(zip(records, indices, strict=True)):
+            params = _jsonable({k: float(v[i]) for k, v in drawn.items()})
+            problem = _record_problem(rec, i, params, self.config.lock_in)
+            if problem is not None:
+                return None, f"records[{j}]: {problem}"
+        if data.get("sha256") != chunk_digest(self.digest, chunk, indices, records):
+            return None, "the digest (sha256) does not match the records: edited or damaged"
+        return records, None
 
     def save(self, result: dict[str, Any]) -> None:
         from symrv.io import atomic_write_text
 
-        doc = {"format": _FORMAT, "config_hash": self.digest, **result}
+        records = _jsonable(result["records"])
+        doc = {
+            "format": _CHUNK_FORMAT,
+            "config_hash": self.digest,
+            "chunk": result["chunk"],
+            "indices": list(result["indices"]),
+            "records": records,
+            "sha256": chunk_digest(self.digest, result["chunk"], result["indices"], records),
+        }
         atomic_write_text(self.path(result["chunk"]), _dumps(doc))
+
+
+def _first_line(exc: BaseException | str, limit: int = 120) -> str:
+    """The first line of an exception's message (or of a text), cut to ``limit`` characters."""
+    text = str(exc).strip()
+    if not text:
+        return type(exc).__name__
+    line = text.splitlines()[0]
+    return line if len(line) <= limit else f"{line[: limit - 3]}..."
 
 
 # ------------------------------------------------------------------- result
@@ -643,8 +1047,17 @@ def _proportion(k: int, n: int, n_failed: int, confidence: float) -> dict[str, A
 def _summary(values: np.ndarray) -> dict[str, Any]:
     v = values[np.isfinite(values)]
     if v.size == 0:
-        return {"count": 0, "mean": None, "std": None, "min": None, "p05": None, "p50": None,
-                "p95": None, "p99": None, "max": None}
+        return {
+            "count": 0,
+            "mean": None,
+            "std": None,
+            "min": None,
+            "p05": None,
+            "p50": None,
+            "p95": None,
+            "p99": None,
+            "max": None,
+        }
     p05, p50, p95, p99 = np.percentile(v, [5.0, 50.0, 95.0, 99.0])
     return {
         "count": int(v.size),
@@ -714,29 +1127,6 @@ def dispersion_statistics(
 # ---------------------------------------------------------------------- run
 
 
-def _check_records(
-    path: Path, data: dict[str, Any], drawn: dict[str, np.ndarray]
-) -> list[dict[str, Any]]:
-    records = data["records"]
-    for j, rec in enumerate(records):
-        if not isinstance(rec, dict) or rec.get("index") != data["indices"][j]:
-            raise ConfigError(str(path), f"records[{j}]", rec, "a sample record in index order")
-        i = rec["index"]
-        params = rec.get("parameters")
-        expected = {k: float(v[i]) for k, v in drawn.items()}
-        if params != expected:
-            raise ConfigError(
-                str(path),
-                f"records[{j}].parameters",
-                params,
-                f"{expected} (the values drawn from the seed; the file was edited or "
-                "written with another random-number generator)",
-            )
-        if "failure" not in rec and not isinstance(rec.get("metrics"), dict):
-            raise ConfigError(str(path), f"records[{j}]", rec, "metrics or a failure")
-    return records
-
-
 def run_montecarlo(
     config: MonteCarloConfig | str | os.PathLike[str],
     *,
@@ -775,10 +1165,25 @@ def run_montecarlo(
     Raises
     ------
     ConfigError
-        For an invalid configuration file, or an ``out_dir`` holding the
-        results of another configuration or unreadable result files.
+        For an invalid configuration file, dispersions of which every
+        sample is an invalid vehicle or state, or an ``out_dir`` holding the
+        results of another configuration.
     ValueError
         For an invalid executor, workers or scheduler.
+    MonteCarloInterrupted
+        On an interrupt (``KeyboardInterrupt``, SIGINT); the finished chunks
+        are kept in ``out_dir``.
+    MonteCarloFailedError
+        When every sample failed (its ``result`` holds the result).
+
+    Warns
+    -----
+    ResultFileWarning
+        For each file of ``out_dir`` that is not trusted (its chunk is
+        integrated again), and for chunks not kept after failures of the
+        environment.
+    SampleWarning
+        When some drawn samples are invalid vehicles or states.
     """
     started = time.perf_counter()
     if not isinstance(config, MonteCarloConfig):
@@ -792,8 +1197,7 @@ def run_montecarlo(
     if scheduler is not None:
         if executor != "dask":
             raise ValueError(
-                f"run_montecarlo: scheduler = {scheduler!r} needs executor='dask', "
-                f"got {executor!r}"
+                f"run_montecarlo: scheduler = {scheduler!r} needs executor='dask', got {executor!r}"
             )
         if not isinstance(scheduler, str) or not scheduler.strip():
             raise ValueError(f"run_montecarlo: scheduler = {scheduler!r}: expected an address")
@@ -816,35 +1220,81 @@ def run_montecarlo(
     tasks = []
     loaded = 0
     for chunk, indices in enumerate(chunks):
-        data = store.load(chunk, indices) if store is not None else None
-        if data is not None:
-            records.extend(_check_records(store.path(chunk), data, drawn))
-            loaded += 1
-            continue
+        if store is not None:
+            found, problem = store.load(chunk, indices, drawn)
+            if found is not None:
+                records.extend(found)
+                loaded += 1
+                continue
+            if problem is not None:
+                warnings.warn(
+                    f"{store.path(chunk)}: {problem}; chunk {chunk} is integrated again",
+                    ResultFileWarning,
+                    stacklevel=2,
+                )
         values = {k: [float(v[i]) for i in indices] for k, v in drawn.items()}
         tasks.append((config, chunk, indices, values))
 
+    pending = [i for task in tasks for i in task[2]]
+    invalid = config.invalid_samples(drawn, pending)
+    if invalid and len(invalid) == n:
+        raise config._all_invalid_error(drawn, min(invalid))
+    if invalid:
+        i = min(invalid)
+        warnings.warn(
+            f"{config.source}: {len(invalid)} of the {len(pending)} samples to integrate are "
+            f"invalid vehicles or initial states, counted as failed (sample {i}: "
+            f"{_first_line(invalid[i], 160)})",
+            SampleWarning,
+            stacklevel=2,
+        )
+    if store is not None:
+        store.begin()
+
     from tqdm import tqdm
 
-    done = n - sum(len(task[2]) for task in tasks)
-    with tqdm(
-        total=n,
-        initial=done,
-        unit="traj",
-        desc=config.title or "montecarlo",
-        file=sys.stderr,
-        disable=not progress,
-        dynamic_ncols=True,
-    ) as bar:
+    done = n - len(pending)
+    not_kept: list[int] = []
+    with (
+        _InterruptGuard(at_once=executor != "serial") as guard,
+        tqdm(
+            total=n,
+            initial=done,
+            unit="traj",
+            desc=config.title or "montecarlo",
+            file=sys.stderr,
+            disable=not progress,
+            dynamic_ncols=True,
+        ) as bar,
+    ):
 
         def finished(result: dict[str, Any]) -> None:
-            if store is not None:
-                store.save(result)
-            records.extend(result["records"])
-            bar.update(len(result["indices"]))
+            nonlocal done
+            with guard.deferred():
+                if store is not None and result.get("keep", True):
+                    store.save(result)
+                elif store is not None:
+                    not_kept.append(result["chunk"])
+                records.extend(result["records"])
+                done += len(result["indices"])
+                bar.update(len(result["indices"]))
 
-        _execute(tasks, executor, workers, scheduler, finished)
+        try:
+            _execute(tasks, executor, workers, scheduler, finished)
+        except KeyboardInterrupt:
+            kept = done - sum(len(chunks[c]) for c in not_kept)
+            raise MonteCarloInterrupted(
+                kept if store is not None else done, n, store.dir if store else None
+            ) from None
 
+    if not_kept:
+        warnings.warn(
+            f"{store.dir}: {len(not_kept)} chunks not written (first: chunk {not_kept[0]}): "
+            "samples failed for a reason of the environment, not of the sample (OSError, "
+            "MemoryError, ImportError); a rerun integrates them again",
+            ResultFileWarning,
+            stacklevel=2,
+        )
     records.sort(key=lambda r: r["index"])
     # every record goes through its JSON form, so that a resumed run and an
     # uninterrupted one give bit-identical tables
@@ -867,4 +1317,15 @@ def run_montecarlo(
         from symrv.io import atomic_write_text
 
         atomic_write_text(store.dir / "result.json", result.to_json())
+    if failures and len(failures) == n:
+        errors = Counter(f.error for f in failures)
+        kinds = ", ".join(f"{count} {error}" for error, count in errors.most_common(3))
+        first = failures[0]
+        where = f"; see {store.dir / 'result.json'}" if store is not None else ""
+        raise MonteCarloFailedError(
+            f"{config.source}: every one of the {n} samples failed ({kinds}; sample "
+            f"{first.index}: {first.error}: {_first_line(first.message, 160)})"
+            f"{where}",
+            result,
+        )
     return result

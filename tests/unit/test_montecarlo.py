@@ -5,6 +5,11 @@ from __future__ import annotations
 import copy
 import json
 import math
+import os
+import shutil
+import signal
+import time
+import warnings
 from importlib import resources
 
 import numpy as np
@@ -416,9 +421,11 @@ def test_failed_samples_are_reported_and_counted(monkeypatch):
     dispersions = {**STUDY["dispersions"], "Ix": {"distribution": "uniform", "low": 0.2,
                                                     "high": 7.0}}
     cfg = study(dispersions=dispersions, simulation={"t_end": 2.0, "n_out": 21})
-    result = run_montecarlo(cfg, executor="serial", progress=False)
     drawn = cfg.draw()
     bad_inertia = drawn["Ix"] > 2 * cfg.vehicle.Iy
+    # the invalid vehicles are found before integrating, and reported with their count
+    with pytest.warns(mc.SampleWarning, match=rf"{bad_inertia.sum()} of the 24 samples"):
+        result = run_montecarlo(cfg, executor="serial", progress=False)
     bad_integration = ~bad_inertia & (drawn["Cm0"] > 5e-5)
     assert bad_inertia.any() and bad_integration.any()
     failed = result.samples["failed"]
@@ -496,13 +503,301 @@ def test_another_config_into_the_same_directory_is_refused(tmp_path):
     assert info.value.path == str(out / "manifest.json") and info.value.key == "config_hash"
     assert "another study" in str(info.value)
 
-    # an edited chunk file is refused, not silently mixed in
+    # an edited chunk file is not mixed in: it is integrated again, with a warning
     path = out / "chunks" / "chunk-000000.json"
-    doc = json.loads(path.read_text())
+    clean = path.read_text()
+    doc = json.loads(clean)
     doc["records"][0]["parameters"]["Cm0"] += 1e-6
     path.write_text(json.dumps(doc))
-    with pytest.raises(ConfigError, match="drawn from the seed"):
-        run_montecarlo(cfg, executor="serial", out_dir=out, progress=False)
+    with pytest.warns(mc.ResultFileWarning, match="not the values drawn from the seed"):
+        again = run_montecarlo(cfg, executor="serial", out_dir=out, progress=False)
+    assert (again.chunks_computed, again.chunks_loaded) == (1, 0)
+    assert path.read_text() == clean
+
+
+# ------------------------------------------------------ untrusted chunk files
+
+
+def _records_removed(doc):
+    doc["records"] = []
+
+
+def _record_dropped(doc):
+    del doc["records"][2]
+
+
+def _record_duplicated(doc):
+    doc["records"].append(copy.deepcopy(doc["records"][0]))
+
+
+def _record_replaced_by_a_duplicate(doc):
+    doc["records"][2] = copy.deepcopy(doc["records"][1])
+
+
+def _records_reordered(doc):
+    doc["records"][0], doc["records"][1] = doc["records"][1], doc["records"][0]
+
+
+def _metric_edited(doc):
+    doc["records"][1]["metrics"]["peak_total_alpha"] *= 0.5
+
+
+def _locked_in_as_text(doc):
+    doc["records"][1]["metrics"]["locked_in"] = "no"
+
+
+def _key_missing(doc):
+    del doc["records"][1]["metrics"]["termination"]
+
+
+def _index_missing(doc):
+    del doc["records"][1]["index"]
+
+
+def _metric_as_text(doc):
+    doc["records"][1]["metrics"]["roll_rate_max"] = "39.5"
+
+
+def _metric_infinite(doc):  # json writes it as Infinity
+    doc["records"][1]["metrics"]["lock_in_duration"] = math.inf
+
+
+def _unlocked_with_a_recomputed_digest(doc):
+    doc["records"][1]["metrics"]["locked_in"] = False
+    doc["sha256"] = mc.chunk_digest(doc["config_hash"], 0, doc["indices"], doc["records"])
+
+
+def _of_another_study(doc):
+    doc["config_hash"] = "0" * 64
+    doc["sha256"] = mc.chunk_digest(doc["config_hash"], 0, doc["indices"], doc["records"])
+
+
+def _of_another_chunk(doc):
+    doc["chunk"] = 1
+
+
+def _of_the_old_format(doc):
+    doc["format"] = "symrv-montecarlo/1"
+    del doc["sha256"]
+
+
+def _digest_removed(doc):
+    del doc["sha256"]
+
+
+TAMPERED = {
+    "empty records": (_records_removed, "0 records for the 5 samples"),
+    "a record dropped": (_record_dropped, "4 records for the 5 samples"),
+    "a record duplicated": (_record_duplicated, "6 records for the 5 samples"),
+    "a record replaced by a duplicate": (_record_replaced_by_a_duplicate, "index 1 where sample 2"),
+    "records reordered": (_records_reordered, "index 1 where sample 0"),
+    "a metric edited": (_metric_edited, "digest"),
+    "locked_in = 'no'": (_locked_in_as_text, "locked_in = 'no', not a boolean"),
+    "a metric missing": (_key_missing, "the metrics of sample 1"),
+    "the index missing": (_index_missing, "the record of sample 1 has the keys"),
+    "a metric as text": (_metric_as_text, "roll_rate_max = '39.5'"),
+    "a metric infinite": (_metric_infinite, "lock_in_duration = inf"),
+    "lock-in flipped, digest recomputed": (
+        _unlocked_with_a_recomputed_digest,
+        "locked_in = False with lock_in_duration = 5.0",
+    ),
+    "another study": (_of_another_study, "the chunk of another study"),
+    "another chunk number": (_of_another_chunk, "chunk number 1, not 0"),
+    "the old format": (_of_the_old_format, "format 'symrv-montecarlo/1'"),
+    "no digest": (_digest_removed, "digest"),
+}
+DAMAGED = {
+    "truncated": (lambda text: text[: len(text) // 2], "not a readable JSON file"),
+    "empty": (lambda text: "", "not a readable JSON file"),
+    "not JSON": (lambda text: "garbage\x00\x01", "not a readable JSON file"),
+    "a JSON list": (lambda text: "[1, 2]", "a JSON list, not a chunk"),
+    "deeply nested": (lambda text: "[" * 100_000 + "]" * 100_000, "not a readable JSON file"),
+}
+
+
+@pytest.fixture(scope="module")
+def finished_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("finished") / "mc"
+    run_montecarlo(study(), executor="serial", out_dir=out, progress=False)
+    return out
+
+
+def _resume_after(finished_dir, tmp_path, damage, expected):
+    out = tmp_path / "mc"
+    shutil.copytree(finished_dir, out)
+    path = out / "chunks" / "chunk-000000.json"
+    clean = path.read_text()
+    damage(path)
+    with pytest.warns(mc.ResultFileWarning) as record:
+        resumed = run_montecarlo(study(), executor="serial", out_dir=out, progress=False)
+    assert len(record) == 1  # one line, naming the file, the problem and what is done
+    message = str(record[0].message)
+    assert "\n" not in message and str(path) in message and expected in message, message
+    assert "chunk 0 is integrated again" in message
+    assert (resumed.chunks_computed, resumed.chunks_loaded) == (1, 4)
+    assert path.read_text() == clean  # the chunk written again as an uninterrupted run wrote it
+    return resumed
+
+
+@pytest.mark.parametrize("case", list(TAMPERED))
+def test_a_tampered_chunk_is_integrated_again(finished_dir, tmp_path, reference, case):
+    tamper, expected = TAMPERED[case]
+
+    def damage(path):
+        doc = json.loads(path.read_text())
+        tamper(doc)
+        path.write_text(json.dumps(doc, indent=1))
+
+    resumed = _resume_after(finished_dir, tmp_path, damage, expected)
+    # sample 1 locks in: trusting the file would change P(lock-in)
+    assert reference.samples["locked_in"][1]
+    assert resumed.statistics["lock_in"] == reference.statistics["lock_in"]
+    assert resumed.to_json() == reference.to_json()
+
+
+@pytest.mark.parametrize("case", list(DAMAGED))
+def test_a_damaged_chunk_is_integrated_again(finished_dir, tmp_path, reference, case):
+    damage, expected = DAMAGED[case]
+    resumed = _resume_after(
+        finished_dir, tmp_path, lambda p: p.write_text(damage(p.read_text())), expected
+    )
+    assert resumed.to_json() == reference.to_json()
+
+
+def test_a_chunk_of_undecodable_bytes_is_integrated_again(finished_dir, tmp_path, reference):
+    resumed = _resume_after(
+        finished_dir, tmp_path, lambda p: p.write_bytes(b"\xff\xfe\x00"), "not a readable"
+    )
+    assert resumed.to_json() == reference.to_json()
+
+
+def test_a_corrupt_manifest_is_written_again_and_the_chunks_kept(finished_dir, tmp_path, reference):
+    out = tmp_path / "mc"
+    shutil.copytree(finished_dir, out)
+    manifest = out / "manifest.json"
+    clean = manifest.read_text()
+    manifest.write_text(clean[:40])
+    with pytest.warns(mc.ResultFileWarning, match="manifest.json: not a readable JSON file"):
+        resumed = run_montecarlo(study(), executor="serial", out_dir=out, progress=False)
+    assert (resumed.chunks_computed, resumed.chunks_loaded) == (0, 5)
+    assert manifest.read_text() == clean and resumed.to_json() == reference.to_json()
+
+
+def test_a_clean_resume_warns_of_nothing(finished_dir, tmp_path, reference):
+    out = tmp_path / "mc"
+    shutil.copytree(finished_dir, out)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        resumed = run_montecarlo(study(), executor="serial", out_dir=out, progress=False)
+    assert (resumed.chunks_computed, resumed.chunks_loaded) == (0, 5)
+    assert resumed.to_json() == reference.to_json()
+
+
+def test_chunk_files_carry_the_study_hash_and_the_digest_of_their_records(finished_dir):
+    doc = json.loads((finished_dir / "chunks" / "chunk-000002.json").read_text())
+    assert doc["format"] == "symrv-montecarlo-chunk/2" and doc["config_hash"] == study().digest()
+    assert doc["chunk"] == 2 and doc["indices"] == [10, 11, 12, 13, 14]
+    assert doc["sha256"] == mc.chunk_digest(study().digest(), 2, doc["indices"], doc["records"])
+    assert mc.chunk_digest(study().digest(), 3, doc["indices"], doc["records"]) != doc["sha256"]
+
+
+# ------------------------------------------------------ interrupts, failures
+
+
+def _cvodes_interrupt_at(call, first_chunk):
+    """six_dof that receives SIGINT at its call number ``call`` (once ``first_chunk`` is
+    written) and, like CasADi's CVODES, turns the KeyboardInterrupt of its right-hand side
+    into an integrator failure."""
+    import symrv.simulate
+    from symrv.simulate import IntegrationError
+
+    real = symrv.simulate.six_dof
+    calls = []
+
+    def six_dof(vehicle, initial, *args, **kwargs):
+        calls.append(None)
+        if len(calls) == call + 1:
+            deadline = time.monotonic() + 10.0
+            while not first_chunk.exists() and time.monotonic() < deadline:
+                time.sleep(0.01)
+            try:
+                os.kill(os.getpid(), signal.SIGINT)
+                time.sleep(0.5)  # the handler runs here (main thread) or in the waiting thread
+            except KeyboardInterrupt:
+                pass
+            raise IntegrationError(
+                'six_dof: the integrator failed at t = 0.5 s: CVode returned "CV_RHSFUNC_FAIL"',
+                0.5,
+                {},
+                None,
+            )
+        return real(vehicle, initial, *args, **kwargs)
+
+    return six_dof
+
+
+@pytest.mark.parametrize("executor", ["serial", "threads"])
+def test_an_interrupt_inside_the_integrator_is_not_a_sample_failure(
+    tmp_path, monkeypatch, executor
+):
+    import symrv.simulate
+
+    # one worker thread: the samples are integrated in order; sample 6 (chunk 1) is interrupted
+    cfg = study(samples=8, chunk_size=4, simulation={"t_end": 1.0, "n_out": 11})
+    out = tmp_path / "mc"
+    first = out / "chunks" / "chunk-000000.json"
+    monkeypatch.setattr(symrv.simulate, "six_dof", _cvodes_interrupt_at(6, first))
+    with pytest.raises(mc.MonteCarloInterrupted) as info:
+        run_montecarlo(cfg, executor=executor, workers=1, out_dir=out, progress=False)
+    assert (info.value.completed, info.value.samples, info.value.out_dir) == (4, 8, out)
+    assert "interrupted after 4 of 8 samples; rerun with the same out_dir" in str(info.value)
+    assert isinstance(info.value, KeyboardInterrupt)
+    files = sorted((out / "chunks").glob("chunk-*.json"))
+    assert [f.name for f in files] == ["chunk-000000.json"]
+    assert not any("failure" in r for r in json.loads(files[0].read_text())["records"])
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # restored
+
+
+def test_a_study_whose_every_sample_fails_raises(monkeypatch, capsys, tmp_path):
+    import symrv.simulate
+    from symrv.cli import main
+    from symrv.simulate import IntegrationError
+
+    def failing(vehicle, initial, *args, **kwargs):
+        raise IntegrationError("six_dof: the integrator failed at t = 0.25 s", 0.25, {}, None)
+
+    monkeypatch.setattr(symrv.simulate, "six_dof", failing)
+    cfg = study(samples=3, chunk_size=2)
+    with pytest.raises(mc.MonteCarloFailedError) as info:
+        run_montecarlo(cfg, executor="serial", progress=False)
+    assert "every one of the 3 samples failed (3 IntegrationError" in str(info.value)
+    assert info.value.result.statistics["failed"] == 3
+    assert [f.t for f in info.value.result.failures] == [0.25] * 3
+
+    status = main(["montecarlo", str(_toml(tmp_path)), "--executor", "serial", "--no-progress"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert status == 1 and len(err) == 1
+    assert err[0].startswith("symrv montecarlo: error: ") and "every one of the 6" in err[0]
+
+
+def test_failures_of_the_environment_are_not_kept(monkeypatch, tmp_path):
+    import symrv.simulate
+
+    real = symrv.simulate.six_dof
+
+    def unwritable_cache(*args, **kwargs):
+        raise FileNotFoundError(2, "No such file or directory", "/cache/x.so")
+
+    cfg = study(samples=4, chunk_size=2, simulation={"t_end": 1.0, "n_out": 11})
+    out = tmp_path / "mc"
+    monkeypatch.setattr(symrv.simulate, "six_dof", unwritable_cache)
+    with pytest.warns(mc.ResultFileWarning, match="2 chunks not written"):
+        with pytest.raises(mc.MonteCarloFailedError, match="4 FileNotFoundError"):
+            run_montecarlo(cfg, executor="serial", out_dir=out, progress=False)
+    assert list((out / "chunks").glob("chunk-*.json")) == []
+    monkeypatch.setattr(symrv.simulate, "six_dof", real)
+    again = run_montecarlo(cfg, executor="serial", out_dir=out, progress=False)
+    assert (again.chunks_computed, again.statistics["failed"]) == (2, 0)
 
 
 def test_processes_write_chunks_incrementally(tmp_path, reference):
