@@ -480,9 +480,11 @@ def _frozen_section() -> list[str]:
             d_re, d_im = abs(f.real - m.real), abs(f.imag - m.imag)
             worst_im = max(worst_im, d_im / abs(m))
             worst_re = max(worst_re, d_re / abs(m.real))
-            # differences to one significant digit: they are sizes of errors
+            # The fit moves by up to 3e-6 1/s in Re and 4e-6 1/s in Im when the integrator's
+            # tolerances change by a factor 3: one decimal fewer than the theory's in Re,
+            # two in Im. Differences to one significant digit: they are sizes of errors.
             lines.append(_row(
-                name, _c(m), _c(f), residual(d_re / abs(m), FROZEN_RE_BOUND, 1),
+                name, _c(m), _c(f, 4, 3), residual(d_re / abs(m), FROZEN_RE_BOUND, 1),
                 significant(d_im / abs(m), 1),
                 residual(d_re / abs(m.real), _ceil1(FROZEN_RE_BOUND * abs(m) / abs(m.real)), 1),
                 "1e-2"))
