@@ -2,7 +2,9 @@
 
 Every computing command takes a vehicle name (``symrv vehicles``) or a TOML
 file, prints a readable table or, with ``--json``, one JSON document, and
-exits with status 2 and a one-line reason on bad input. Quantities are SI
+exits with status 2 and a one-line reason on bad input, 1 when the
+computation fails (an integrator failure) and 130 when interrupted. Output
+paths are checked before any work starts. Quantities are SI
 numbers or ``"number unit"`` strings.
 
 Examples
@@ -72,6 +74,7 @@ def _cmd_vehicles(args: argparse.Namespace) -> int:
 def _cmd_derive(args: argparse.Namespace) -> int:
     from symrv import latex
 
+    _output_path(args.latex, "--latex")
     sections = latex.derived_equations()
     if args.latex:
         from symrv.io import atomic_write_text
@@ -107,6 +110,32 @@ def _cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
+def _output_path(path: str | None, option: str) -> None:
+    """Check before any work that ``path`` can be written (its directory exists and takes a file).
+
+    Raises
+    ------
+    ValueError
+        Naming the option and the path, with the reason.
+    """
+    if not path:
+        return
+    import tempfile
+
+    dest = Path(path)
+    if dest.is_dir():
+        raise ValueError(f"{option} {path}: is a directory; expected a file name")
+    parent = dest.parent if str(dest.parent) else Path(".")
+    if not parent.is_dir():
+        raise ValueError(f"{option} {path}: the directory {parent} does not exist")
+    try:  # the only reliable test (permissions, read-only or virtual file systems, root)
+        with tempfile.NamedTemporaryFile(dir=parent, prefix=".symrv-probe-"):
+            pass
+    except OSError as exc:
+        raise ValueError(f"{option} {path}: cannot write in {parent} "
+                         f"({exc.strerror or exc})") from None
+
+
 def _quantity(text: str, kind: str, option: str) -> float:
     """A command-line quantity: a plain number (SI) or ``"number unit"``."""
     from symrv.config import parse_quantity
@@ -125,6 +154,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     from symrv import load_vehicle
     from symrv.simulate import InitialState, six_dof
 
+    _output_path(args.csv, "--csv")
+    _output_path(args.plot, "--plot")
     vehicle = load_vehicle(args.vehicle)
     initial = InitialState(
         altitude=_quantity(args.altitude, "length", "--altitude"),
@@ -521,6 +552,7 @@ def _map_value(text: str, name: str, units: dict[str, str], option: str) -> floa
 def _cmd_map(args: argparse.Namespace) -> int:
     from symrv import maps
 
+    _output_path(args.plot, "--plot")
     units = maps.parameters(args.criterion)  # an unknown criterion: ValueError listing them
     vehicle = None if args.vehicle.strip().lower() in ("-", "none") else args.vehicle
     ranges: list[tuple[float, float] | None] = []
@@ -1012,6 +1044,17 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: Exit status: success.
+EXIT_OK = 0
+#: Exit status: the computation ran but failed (an integrator failure; every sample of a
+#: study failed).
+EXIT_FAILED = 1
+#: Exit status: bad input (a file, an option, an output path), one line on stderr.
+EXIT_BAD_INPUT = 2
+#: Exit status: interrupted (Ctrl-C), as shells report SIGINT.
+EXIT_INTERRUPTED = 130
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``symrv`` command line.
 
@@ -1023,7 +1066,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     Returns
     -------
     int
-        Exit status: 0 on success, 2 on bad input.
+        Exit status: 0 on success, 1 when the computation failed (an
+        integrator failure, with the time and state), 2 on bad input (one
+        line naming the file, option or value), 130 when interrupted.
     """
     parser = _parser()
     args = parser.parse_args(argv)
@@ -1034,7 +1079,17 @@ def main(argv: Sequence[str] | None = None) -> int:
             return int(args.func(args))
         except (ValueError, OSError) as exc:
             print(f"symrv {args.command}: error: {exc}", file=sys.stderr)
-            return 2
+            return EXIT_BAD_INPUT
+        except KeyboardInterrupt:
+            print(f"symrv {args.command}: interrupted", file=sys.stderr)
+            return EXIT_INTERRUPTED
+        except RuntimeError as exc:
+            from symrv.simulate import IntegrationError
+
+            if not isinstance(exc, IntegrationError):
+                raise
+            print(f"symrv {args.command}: integration failed: {exc}", file=sys.stderr)
+            return EXIT_FAILED
 
 
 if __name__ == "__main__":  # pragma: no cover

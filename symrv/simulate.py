@@ -688,9 +688,12 @@ def _full_initial(initial: InitialState, earth: str) -> np.ndarray:
 
 
 def _solver_options(integrator: str, method: str, rtol: float, atol: float,
-                    steps_per_output: int, extra: Mapping[str, Any] | None) -> dict[str, Any]:
+                    steps_per_output: int, extra: Mapping[str, Any] | None,
+                    max_steps: int = 10**7) -> dict[str, Any]:
+    if integrator == "extrapolation":
+        return {"max_steps": int(max_steps), **(extra or {})}
     if integrator in ("cvodes", "idas"):
-        opts: dict[str, Any] = {"abstol": atol, "reltol": rtol, "max_num_steps": 10**7}
+        opts: dict[str, Any] = {"abstol": atol, "reltol": rtol, "max_num_steps": int(max_steps)}
         if integrator == "cvodes":
             if method == "adams":
                 opts["linear_multistep_method"] = "adams"
@@ -734,8 +737,10 @@ class _Stepper:
         self._rtol, self._atol = rtol, atol
         self._cache: dict[int, casadi.Function] = {}
         self._h = 0.0
+        self.last_steps = 0  # steps of the last run() (adaptive integrators)
         if integrator == "extrapolation":
             self._compiled = model.extrapolation()
+            self._max_steps = int(opts.get("max_steps", 10**7))
             return
         n = model.ode.size1_in(0)
         self._x = casadi.SX.sym("x", n)
@@ -764,11 +769,17 @@ class _Stepper:
         if self._integrator == "extrapolation":
             t_out = t0 + dt * np.arange(1, k + 1)
             res = self._compiled.integrate(x0, theta, t0, t_out, rtol=self._rtol,
-                                           atol=self._atol, h0=self._h)
+                                           atol=self._atol, h0=self._h,
+                                           max_steps=self._max_steps)
+            self.last_steps = int(res.steps)
             if res.status:
                 raise _StepError(res.message, res.x, res.t_reached, res.x_reached)
             return res.x
-        out = self.function(k)(x0=x0, p=np.concatenate([theta, [t0, k * dt]]))["xf"]
+        f = self.function(k)
+        try:
+            out = f(x0=x0, p=np.concatenate([theta, [t0, k * dt]]))["xf"]
+        finally:
+            self.last_steps = int(f.stats().get("nsteps", 0))
         return np.array(out).T
 
 
@@ -796,6 +807,10 @@ def _locate(stepper: _Stepper, g: Callable[[np.ndarray], float], x0: np.ndarray,
         if abs(gb) < 1e-12 * (1 + abs(ga)) or abs(b - a) < 1e-12 * (1 + abs(t0)):
             break
     return t0 + b, xb
+
+
+#: Default work limit of one adaptive integrator call (:func:`six_dof` ``max_steps``).
+MAX_STEPS = 200_000
 
 
 def _check_positive(name: str, value: Any) -> float:
@@ -828,6 +843,7 @@ def six_dof(
     ball: Ball | None = None,
     hold_roll: bool = False,
     integrator_options: Mapping[str, Any] | None = None,
+    max_steps: int = MAX_STEPS,
 ) -> Trajectory:
     """Integrate the full nonlinear rigid-body equations of a vehicle.
 
@@ -890,6 +906,13 @@ def six_dof(
         the roll equation acts on the other rates, ``p`` is not integrated.
     integrator_options : mapping, optional
         Extra CasADi integrator options.
+    max_steps : int, optional
+        Work limit of the adaptive integrators (``"cvodes"``, ``"idas"``,
+        ``"extrapolation"``): the most steps the whole run may take (and one
+        integrator call). The README's 40 s entry takes about 8,000 at the
+        default tolerances; an absurd input (a rate of 10⁷ rad/s) then fails
+        within seconds with :class:`IntegrationError` instead of running for
+        minutes.
 
     Returns
     -------
@@ -922,7 +945,8 @@ def six_dof(
     rtol = _check_positive("rtol", rtol)
     atol = _check_positive("atol", atol)
     k_q = _check_positive("quaternion_gain", quaternion_gain)
-    for name, value in (("n_out", n_out), ("chunk", chunk), ("steps_per_output", steps_per_output)):
+    for name, value in (("n_out", n_out), ("chunk", chunk), ("steps_per_output", steps_per_output),
+                        ("max_steps", max_steps)):
         if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
             raise ValueError(f"six_dof: {name} = {value!r}: expected a positive integer")
     if n_out < 2:
@@ -1005,7 +1029,8 @@ def six_dof(
     if mode != "prescribed" and dynamic_pressure is not None:
         raise ValueError("six_dof: dynamic_pressure is only used with mode='prescribed'")
 
-    opts = _solver_options(integrator, method, rtol, atol, steps_per_output, integrator_options)
+    opts = _solver_options(integrator, method, rtol, atol, steps_per_output, integrator_options,
+                           max_steps)
     # CasADi integrators are built once per model, options and thread (a CasADi
     # integrator must not be evaluated by two threads at once); the compiled
     # extrapolation integrator is reentrant and shared.
@@ -1042,6 +1067,7 @@ def six_dof(
         if value <= 0:
             raise ValueError(f"six_dof: the initial state already meets the {name} stop event")
     i0 = 0
+    steps = 0
     while i0 < n_out - 1:
         k = min(chunk, n_out - 1 - i0)
         x_start = xs[-1][-1]
@@ -1052,13 +1078,38 @@ def six_dof(
         except _StepError as exc:
             block, failure = exc.block, (str(exc), exc.t, exc.x, exc)
         except RuntimeError as exc:
-            block, failure = _rerun_to_failure(exc, stepper, theta, x_start, t_grid, i0, k, dt)
+            if _too_much_work(exc):  # no interval-by-interval rerun: it would take as long
+                block = np.zeros((0, x_start.size))
+                failure = (f"more than max_steps = {max_steps} integrator steps in one call "
+                           "(the motion is too fast for the tolerances; raise max_steps if "
+                           "intended)", float(t_grid[i0]), x_start, exc)
+            else:
+                block, failure = _rerun_to_failure(exc, stepper, theta, x_start, t_grid, i0,
+                                                   k, dt)
+        steps += stepper.last_steps
+        if failure is None and steps > max_steps:
+            failure = (f"more than max_steps = {max_steps} integrator steps by "
+                       f"t = {t_block[-1]:.9g} s (the motion is too fast for the tolerances; "
+                       "raise max_steps if intended)", float(t_block[-1]), block[-1], None)
         t_block = t_block[: block.shape[0]]
         y = outputs(block, t_block) if block.shape[0] else np.zeros((0, len(out_names)))
+        # the state and the stop-event values must stay finite (other outputs, such as λ in
+        # vacuum or p_cr of a statically unstable body, may legitimately be NaN or inf)
+        finite = np.all(np.isfinite(block), axis=1)
+        for row, yj in enumerate(y):
+            finite[row] &= all(np.isfinite(value) for _, value in events(yj))
+        if not finite.all():  # diverged: a NaN or inf is no stop event, it is a failure
+            j = int(np.argmin(finite))
+            t_bad = float(t_block[j])
+            block, t_block, y = block[:j], t_block[:j], y[:j]
+            x_last = block[-1] if j else x_start
+            failure = (f"the state became non-finite (NaN or inf) by t = {t_bad:.9g} s: the "
+                       "integration diverged (for 'rk' and 'collocation', more steps_per_output)",
+                       float(t_block[-1]) if j else float(t_grid[i0]), x_last, None)
         hit = None
         for j in range(block.shape[0]):
             for name, value in events(y[j]):
-                if value <= 0 or not np.isfinite(value):
+                if value <= 0:
                     hit = (j, name)
                     break
             if hit:
@@ -1110,6 +1161,21 @@ def _trajectory(T, X, model, theta, mode, termination, outputs, ball=False) -> T
     )
 
 
+def _too_much_work(exc: BaseException) -> bool:
+    """Whether a CasADi integrator error is SUNDIALS' step limit (``CV_TOO_MUCH_WORK``)."""
+    text = str(exc)
+    return "TOO_MUCH_WORK" in text or "mxstep" in text
+
+
+def _failure_text(exc: BaseException) -> str:
+    """The informative line of a CasADi integrator error (its return flag, not a file path)."""
+    lines = [line.strip() for line in str(exc).strip().splitlines() if line.strip()]
+    for line in reversed(lines):
+        if any(code in line for code in ("CV_", "IDA_", "KIN_", "mxstep", "flag")):
+            return line
+    return lines[-1] if lines else type(exc).__name__
+
+
 def _rerun_to_failure(exc, stepper, theta, x_start, t_grid, i0, k, dt):
     """Re-run a failed chunk interval by interval: the outputs completed, and the failure."""
     x = x_start
@@ -1125,7 +1191,7 @@ def _rerun_to_failure(exc, stepper, theta, x_start, t_grid, i0, k, dt):
         x = x_new
         t_last = t_grid[i0 + j + 1]
         rows.append(x)
-    message = str(exc).strip().splitlines()[-1] if str(exc).strip() else type(exc).__name__
+    message = _failure_text(exc)
     block = np.array(rows).reshape(len(rows), x_start.size)
     return block, (message, t_last, x, exc)
 

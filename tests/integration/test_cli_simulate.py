@@ -71,3 +71,29 @@ def test_simulate_bad_input_exits_2_with_one_line(change, words):
     assert len(lines) == 1 and lines[0].startswith("symrv simulate: error: ")
     assert words in lines[0]
     assert out.stdout == ""
+
+
+def test_an_integrator_failure_exits_1_with_one_line_and_no_traceback():
+    out = _symrv("simulate", "rvrtv", *ARGS, "--pitch-rate", "1e7", "--integrator", "rk")
+    assert out.returncode == 1, out.stderr
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1, out.stderr
+    assert lines[0].startswith("symrv simulate: integration failed: ") and "non-finite" in lines[0]
+
+
+@pytest.mark.parametrize("option", ["--csv", "--plot"])
+def test_an_unwritable_output_is_refused_before_the_run(tmp_path, option):
+    target = tmp_path / "missing-dir" / "out.file"
+    out = _symrv("simulate", "rvrtv", *ARGS, option, str(target))
+    assert out.returncode == 2
+    (line,) = out.stderr.strip().splitlines()
+    assert line == (f"symrv simulate: error: {option} {target}: the directory "
+                    f"{target.parent} does not exist")
+    assert ".tmp" not in line  # names the destination, never a temporary file
+
+
+def test_derive_checks_its_latex_path_before_deriving():
+    out = _symrv("derive", "--latex", "/proc/x.tex")
+    assert out.returncode == 2
+    (line,) = out.stderr.strip().splitlines()
+    assert line.startswith("symrv derive: error: --latex /proc/x.tex: cannot write in /proc")

@@ -321,3 +321,42 @@ def test_prescribed_constant_history_equals_the_frozen_mode(rvrtv):
         np.testing.assert_allclose(pres.states[name], frozen.states[name], atol=1e-9)
     np.testing.assert_allclose(pres.states["dynamic_pressure"], qbar, rtol=1e-12)
     assert np.all(np.isnan(pres.states["altitude"]))
+
+
+# ----------------------------------------------------------------- absurd inputs fail clearly
+# Before: 'rk' at q = 1e7 rad/s went NaN and the run "ended" by the altitude event at
+# t = 7e-13 s; CVODES gave no answer in 500 s; extrapolation at p = 1e12 took 103 s to fail.
+
+
+def _absurd(**rates):
+    rv = symrv.load_vehicle("rvrtv")
+    return rv, InitialState(altitude=54864.0, velocity=6583.7,
+                            flight_path_angle=math.radians(-20.6), **rates)
+
+
+def test_a_non_finite_state_is_an_integration_error_not_a_stop_event():
+    rv, start = _absurd(q=1e7)
+    with pytest.raises(IntegrationError, match="non-finite") as info:
+        six_dof(rv, start, 40.0, integrator="rk")
+    err = info.value
+    assert all(math.isfinite(v) for v in err.state.values())  # the last finite state
+    assert err.trajectory.termination == "failure"
+    assert np.all(np.isfinite(err.trajectory.states["q"]))
+
+
+@pytest.mark.parametrize(("integrator", "rates", "max_steps"), [
+    ("cvodes", {"q": 1e7}, None),       # the default work limit
+    ("extrapolation", {"p": 1e12}, 20_000),
+    ("extrapolation", {"q": 1e7}, 20_000),  # slow, but never failing per call: the run total
+])
+def test_the_work_limit_ends_an_absurd_run_with_a_reason(integrator, rates, max_steps):
+    rv, start = _absurd(**rates)
+    kwargs = {} if max_steps is None else {"max_steps": max_steps}
+    with pytest.raises(IntegrationError, match="max_steps|maximum number of steps"):
+        six_dof(rv, start, 40.0, integrator=integrator, **kwargs)
+
+
+def test_max_steps_must_be_a_positive_integer():
+    rv, start = _absurd(p=1.0)
+    with pytest.raises(ValueError, match="max_steps"):
+        six_dof(rv, start, 1.0, max_steps=0)
