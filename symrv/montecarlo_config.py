@@ -114,6 +114,7 @@ from symrv.config import (
     ConfigError,
     _table,
     _unknown,
+    echo,
     load_vehicle,
     parse_quantity,
     read_toml,
@@ -214,45 +215,6 @@ LIMITS: dict[str, float] = {
     "vehicle_name": 1024,  # characters
     "title": 200,  # characters
 }
-#: Characters of a value's representation echoed in an error message.
-_SHOWN = 80
-
-
-# ----------------------------------------------------------------- messages
-
-
-class _Shown:
-    """A value's representation cut to :data:`_SHOWN` characters (for messages)."""
-
-    def __init__(self, text: str) -> None:
-        self.text = text
-
-    def __repr__(self) -> str:
-        return self.text
-
-
-def _short_repr(value: object, limit: int = _SHOWN) -> str:
-    try:
-        text = repr(value)
-    except ValueError:  # an integer of more digits than Python converts to text
-        bits = value.bit_length() if isinstance(value, int) else 0
-        return f"<an integer of {bits} bits>"
-    return text if len(text) <= limit else f"{text[: limit - 3]}..."
-
-
-def _shortened(err: ConfigError) -> ConfigError:
-    """The same error with a long key or value cut in its message (attributes kept)."""
-    key = err.key if len(err.key) <= _SHOWN else f"{err.key[: _SHOWN - 3]}..."
-    shown = _short_repr(err.value)
-    try:
-        full = repr(err.value)
-    except ValueError:
-        full = None
-    if key == err.key and shown == full:
-        return err
-    new = ConfigError(err.path, key, _Shown(shown), err.expected)
-    new.key, new.value = err.key, err.value
-    return new
 
 
 # ----------------------------------------------------------------- quantities
@@ -451,7 +413,7 @@ class SimulationSettings:
 
     def __post_init__(self) -> None:
         def bad(name: str, expected: str) -> ValueError:
-            value = _short_repr(getattr(self, name))
+            value = echo(getattr(self, name))
             return ValueError(f"SimulationSettings.{name} = {value}: expected {expected}")
 
         if not _real(self.t_end) or not 0 < self.t_end <= LIMITS["t_end"]:
@@ -537,7 +499,7 @@ class MonteCarloConfig:
                 or not low <= value <= high
             ):
                 raise ValueError(
-                    f"MonteCarloConfig.{name} = {_short_repr(value)}: expected an integer "
+                    f"MonteCarloConfig.{name} = {echo(value)}: expected an integer "
                     f"{low} ≤ {name} ≤ {high}"
                 )
         if not 0.0 < float(self.confidence) < 1.0:
@@ -577,14 +539,7 @@ class MonteCarloConfig:
             For a missing or unreadable file, invalid TOML or invalid content.
         """
         p = Path(path)
-        try:
-            data = read_toml(p)
-        except ConfigError as exc:
-            raise _shortened(exc) from None
-        except (ValueError, RecursionError) as exc:  # e.g. an integer of > 4300 digits
-            text = _short_repr(str(exc).splitlines()[0] if str(exc) else type(exc).__name__)
-            raise ConfigError(str(p), "(syntax)", _Shown(text), "valid TOML") from None
-        return cls.from_mapping(data, source=str(p), base_dir=p.resolve().parent)
+        return cls.from_mapping(read_toml(p), source=str(p), base_dir=p.resolve().parent)
 
     @classmethod
     def from_mapping(
@@ -614,10 +569,7 @@ class MonteCarloConfig:
         ConfigError
             For any invalid content.
         """
-        try:
-            return _from_mapping(data, source, Path(base_dir) if base_dir is not None else None)
-        except ConfigError as exc:
-            raise _shortened(exc) from None
+        return _from_mapping(data, source, Path(base_dir) if base_dir is not None else None)
 
     # ------------------------------------------------------------- samples
 
@@ -736,11 +688,10 @@ class MonteCarloConfig:
             f"state (all {self.samples} are invalid; sample {first}: {reason})"
         )
         if culprit is None:
-            shown = {k: _short_repr(v, 24) for k, v in values.items()}
-            return _shortened(ConfigError(self.source, "dispersions", shown, expected))
+            return ConfigError(self.source, "dispersions", values, expected)
         d = by_name[culprit]
         spec = {"distribution": d.distribution, **d.parameters}
-        return _shortened(ConfigError(self.source, f"dispersions.{culprit}", spec, expected))
+        return ConfigError(self.source, f"dispersions.{culprit}", spec, expected)
 
     # -------------------------------------------------------------- identity
 
@@ -821,8 +772,6 @@ def _expected(exc: Exception) -> str:
 
 
 def _value(source: str, key: str, value: object, kind: str) -> float:
-    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 2**1023:
-        raise ConfigError(source, key, value, f"a finite number: {_describe(kind)}")
     try:
         return parse_value(value, kind)
     except (ValueError, ArithmeticError, TypeError) as exc:
@@ -1057,7 +1006,7 @@ def _dispersion(source: str, name: str, spec: object) -> Dispersion:
             source,
             f"{key}.high",
             spec["high"],
-            f"an upper bound ≥ low = {_short_repr(spec['low'], 30)} (a width ≥ 0)",
+            f"an upper bound ≥ low = {echo(spec['low'], 30)} (a width ≥ 0)",
         )
     if dist == "uniform" and not math.isfinite(args["high"] - args["low"]):
         raise ConfigError(

@@ -151,8 +151,11 @@ def test_lock_in_of_a_physical_case():
 
     v = load_vehicle("rvrtv")
     init = InitialState(
-        altitude=54864.0, velocity=6583.68, flight_path_angle=math.radians(-20.6),
-        alpha=0.01, p=18.85,
+        altitude=54864.0,
+        velocity=6583.68,
+        flight_path_angle=math.radians(-20.6),
+        alpha=0.01,
+        p=18.85,
     )
     offset = v.replace(z_cg=0.00333 * v.d)
     kw = {"mode": "straight", "rtol": 1e-8, "atol": 1e-8, "n_out": 201}
@@ -212,7 +215,7 @@ def _write(tmp_path, text):
             "standard deviation ≥ 0",
         ),
         (
-            "Cm0 = { distribution = \"uniform\", low = 1e-3, high = -1e-3 }",
+            'Cm0 = { distribution = "uniform", low = 1e-3, high = -1e-3 }',
             "dispersions.Cm0.high",
             -1e-3,
             "upper bound ≥ low",
@@ -418,8 +421,10 @@ def test_failed_samples_are_reported_and_counted(monkeypatch):
 
     monkeypatch.setattr(symrv.simulate, "six_dof", failing)
     # Ix beyond Iy + Iz = 5.12 kg·m² is not a rigid body: those samples fail at set-up
-    dispersions = {**STUDY["dispersions"], "Ix": {"distribution": "uniform", "low": 0.2,
-                                                    "high": 7.0}}
+    dispersions = {
+        **STUDY["dispersions"],
+        "Ix": {"distribution": "uniform", "low": 0.2, "high": 7.0},
+    }
     cfg = study(dispersions=dispersions, simulation={"t_end": 2.0, "n_out": 21})
     drawn = cfg.draw()
     bad_inertia = drawn["Ix"] > 2 * cfg.vehicle.Iy
@@ -844,15 +849,26 @@ def test_cli_montecarlo_json(tmp_path, capsys):
 
     path = _toml(tmp_path)
     out = tmp_path / "out"
-    status = main(["montecarlo", str(path), "--executor", "serial", "--json", "--no-progress",
-                   "--out", str(out)])
+    status = main(
+        [
+            "montecarlo",
+            str(path),
+            "--executor",
+            "serial",
+            "--json",
+            "--no-progress",
+            "--out",
+            str(out),
+        ]
+    )
     captured = capsys.readouterr()
     assert status == 0 and captured.err == ""
     doc = json.loads(captured.out)
     assert doc["statistics"]["samples"] == 6 and doc["seed"] == 3
     assert captured.out == (out / "result.json").read_text()
-    status = main(["montecarlo", str(path), "--executor", "serial", "--no-progress",
-                   "--out", str(out)])
+    status = main(
+        ["montecarlo", str(path), "--executor", "serial", "--no-progress", "--out", str(out)]
+    )
     text = capsys.readouterr().out
     assert status == 0 and "0 chunks integrated, 2 resumed" in text
     assert "roll lock-in probability" in text
