@@ -702,7 +702,9 @@ def _solver_options(integrator: str, method: str, rtol: float, atol: float,
                 opts["linear_multistep_method"] = "bdf"
                 opts["nonlinear_solver_iteration"] = "newton"
     else:
-        opts = {"number_of_finite_elements": int(steps_per_output)}
+        # a diverging fixed-step run is reported once, as an IntegrationError, not by a
+        # CasADi warning from every step
+        opts = {"number_of_finite_elements": int(steps_per_output), "show_eval_warnings": False}
         if integrator == "collocation":
             opts["interpolation_order"] = 4
             # the residuals carry the states' units (positions ~1e5 m): an absolute 1e-12
