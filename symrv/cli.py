@@ -239,6 +239,10 @@ def _cmd_montecarlo(args: argparse.Namespace) -> int:
             print(exc.result.to_json(), end="")
         print(f"symrv montecarlo: error: {exc}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:  # outside the integration (reading, checking, summing up)
+        again = "; rerun with the same --out to resume" if args.out else ""
+        print(f"symrv montecarlo: interrupted{again}", file=sys.stderr)
+        return 130
     if args.json:
         print(result.to_json(), end="")
         return 0

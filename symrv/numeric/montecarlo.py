@@ -805,9 +805,12 @@ class _Store:
             )
 
     def _read_manifest(self) -> tuple[Any, str | None]:
+        text, problem = _read_text(self.manifest_path, _MAX_MANIFEST_BYTES)
+        if problem is not None:
+            return None, problem
         try:
-            manifest = json.loads(self.manifest_path.read_text(encoding="utf-8"))
-        except (OSError, UnicodeDecodeError, ValueError, RecursionError) as exc:
+            manifest = json.loads(text)
+        except (ValueError, RecursionError) as exc:
             return None, f"not a readable JSON file ({_first_line(exc)})"
         found = manifest.get("config_hash") if isinstance(manifest, dict) else None
         if not _is_hash(found):
@@ -858,9 +861,12 @@ class _Store:
         path = self.path(chunk)
         if not path.exists():
             return None, None
+        text, problem = _read_text(path, _MAX_RECORD_BYTES * len(indices) + _MAX_MANIFEST_BYTES)
+        if problem is not None:
+            return None, problem
         try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, UnicodeDecodeError, ValueError, RecursionError) as exc:
+            data = json.loads(text)
+        except (ValueError, RecursionError) as exc:
             return None, f"not a readable JSON file ({_first_line(exc)})"
         if not isinstance(data, dict):
             return None, f"a JSON {type(data).__name__}, not a chunk"
@@ -902,6 +908,29 @@ class _Store:
             "sha256": chunk_digest(self.digest, result["chunk"], result["indices"], records),
         }
         atomic_write_text(self.path(result["chunk"]), _dumps(doc))
+
+
+#: Largest manifest read, and the largest size of a chunk file per record (the files
+#: written are about 1 kB per record): anything larger is not read.
+_MAX_MANIFEST_BYTES = 1 << 20
+_MAX_RECORD_BYTES = 16 << 10
+
+
+def _read_text(path: Path, limit: int) -> tuple[str, str | None]:
+    """The UTF-8 text of a regular file of at most ``limit`` bytes, or the problem."""
+    try:
+        if not path.is_file():  # a directory, FIFO or device: never opened
+            return "", "not a regular file"
+        with path.open("rb") as fh:
+            data = fh.read(limit + 1)
+    except OSError as exc:
+        return "", f"not readable ({_first_line(exc)})"
+    if len(data) > limit:
+        return "", f"larger than {limit} bytes"
+    try:
+        return data.decode("utf-8"), None
+    except UnicodeDecodeError as exc:
+        return "", f"not a readable JSON file (not UTF-8: {exc.reason} at byte {exc.start})"
 
 
 def _first_line(exc: BaseException | str, limit: int = 120) -> str:

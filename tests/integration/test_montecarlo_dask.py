@@ -2,13 +2,18 @@
 
 from __future__ import annotations
 
+import importlib.util
+
 import numpy as np
 import pytest
 
 from symrv.montecarlo_config import MonteCarloConfig
 from symrv.numeric.montecarlo import run_montecarlo
 
-pytest.importorskip("distributed")
+# find_spec locates the package without importing it (a second of collection time)
+pytestmark = pytest.mark.skipif(
+    importlib.util.find_spec("distributed") is None, reason="needs dask.distributed"
+)
 
 STUDY = {
     "seed": 2024,

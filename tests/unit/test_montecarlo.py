@@ -669,10 +669,40 @@ def test_a_damaged_chunk_is_integrated_again(finished_dir, tmp_path, reference, 
     assert resumed.to_json() == reference.to_json()
 
 
-def test_a_chunk_of_undecodable_bytes_is_integrated_again(finished_dir, tmp_path, reference):
-    resumed = _resume_after(
-        finished_dir, tmp_path, lambda p: p.write_bytes(b"\xff\xfe\x00"), "not a readable"
-    )
+def _replace_by_a_fifo(path):
+    path.unlink()
+    os.mkfifo(path)  # opening it would wait for a writer for ever
+
+
+def _replace_by_a_directory(path):
+    path.unlink()
+    path.mkdir()
+    (path / "x").write_text("{}")
+
+
+def _make_huge(path):
+    with path.open("a") as fh:
+        fh.write(" " * (5 * 16 * 1024 + 2**20))
+
+
+PATH_DAMAGE = {
+    "undecodable bytes": (lambda p: p.write_bytes(b"\xff\xfe\x00"), "not UTF-8"),
+    "a FIFO": (_replace_by_a_fifo, "not a regular file"),
+    "a directory": (_replace_by_a_directory, "not a regular file"),
+    "larger than a chunk can be": (_make_huge, "larger than"),
+}
+
+
+@pytest.mark.parametrize("case", list(PATH_DAMAGE))
+def test_a_chunk_that_is_no_plain_file_is_integrated_again(finished_dir, tmp_path, reference, case):
+    damage, expected = PATH_DAMAGE[case]
+    if case == "a FIFO" and not hasattr(os, "mkfifo"):
+        pytest.skip("no FIFOs here")
+    if case == "a directory":  # the directory is in the way of the file written again
+        with pytest.raises(OSError, match=r"chunk-000000\.json"):
+            _resume_after(finished_dir, tmp_path, damage, expected)
+        return
+    resumed = _resume_after(finished_dir, tmp_path, damage, expected)
     assert resumed.to_json() == reference.to_json()
 
 
