@@ -352,7 +352,7 @@ def test_a_non_finite_state_is_an_integration_error_not_a_stop_event():
 def test_the_work_limit_ends_an_absurd_run_with_a_reason(integrator, rates, max_steps):
     rv, start = _absurd(**rates)
     kwargs = {} if max_steps is None else {"max_steps": max_steps}
-    with pytest.raises(IntegrationError, match="max_steps|maximum number of steps"):
+    with pytest.raises(IntegrationError, match=r"max_steps|maximum number of steps"):
         six_dof(rv, start, 40.0, integrator=integrator, **kwargs)
 
 
