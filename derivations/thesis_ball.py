@@ -21,7 +21,6 @@ the report (derivations/paper_forms_variable.py holds it).
 from __future__ import annotations
 
 import math
-from functools import lru_cache
 
 import numpy as np
 import sympy as sp
@@ -29,12 +28,25 @@ import sympy as sp
 import symrv
 from symrv import plotting_variable
 from symrv import variable_asymmetry as VA
-from symrv.model import FlightCondition, Vehicle
 from symrv.report import Erratum, ReportContext, significant
 from symrv.report import residual as round_off
 from symrv.simulate import Ball, InitialState, six_dof
-from symrv.trajectory import StraightEntry
 from tests.oracles import paper_forms_variable as P
+from tests.oracles.thesis_cases import (
+    RUN9,
+    RUNNING_CASES,
+    SETTLE_CASES,
+    altitude_at_mu,
+    altitude_at_q,
+    exact_equilibrium,
+    frozen_condition,
+    match_roots,
+    run9_setup,
+    thesis_ball,
+    thesis_vehicle,
+    trajectory,
+    wrap_deg,
+)
 
 GROUP = "seed 002 (thesis Ch. IV–VI, App. C: variable asymmetries)"
 #: Round-off bound of the random-point comparisons (tests.oracles.compare): relative to
@@ -42,98 +54,12 @@ GROUP = "seed 002 (thesis Ch. IV–VI, App. C: variable asymmetries)"
 #: operations, < 1e3) × eps ≈ 2e-13.
 POINTS_BOUND = 1e-12
 FT, LBF, PSF = P.FT, P.LBF, P.PSF
-CM_SYSTEM = -0.7 * P.SYSTEM_STATIC_MARGIN  # C_Mθ of vehicle + ball (Table I: C_Nθ × 0.03 d)
 
 
 # ---------------------------------------------------------------------------
-# The thesis's examples, as read (assumptions in paper_forms_variable)
+# Frozen simulation from an equilibrium (the thesis's examples, as read, are in
+# tests/oracles/thesis_cases.py)
 # ---------------------------------------------------------------------------
-@lru_cache(maxsize=64)
-def thesis_vehicle(mass_ratio: float, Cm0: float = 0.001, Cn0: float = 0.0,
-                   inertia_scale: float = 1.0, resident_offset: bool = True,
-                   system_margin: bool = True, station_ft: float = P.RACE_STATION_FT) -> Vehicle:
-    """thesis_table1 with the run's trim moments and the vehicle C_mα that keeps the
-    system's static margin at 0.03 d (Ch. VI) for the ball of ``mass_ratio``."""
-    v = symrv.load_vehicle("thesis_table1")
-    v = v.replace(aero__Cm0=Cm0, aero__Cn0=Cn0, Ix=v.Ix * inertia_scale,
-                  Iy=v.Iy * inertia_scale, Iz=v.Iz * inertia_scale)
-    if not resident_offset:
-        v = v.replace(z_cg=0.0)
-    if system_margin:
-        ball = thesis_ball(mass_ratio, 0.3, v.mass, station_ft=station_ft)
-        # C_Mtheta (system) is linear in the vehicle's C_mα: solve for the target
-        c0 = _system_cm(v.replace(aero__Cm_alpha=-0.01, aero__Cn_beta=0.01), ball)
-        c1 = _system_cm(v.replace(aero__Cm_alpha=-0.02, aero__Cn_beta=0.02), ball)
-        cm = -0.01 + (CM_SYSTEM - c0) * (-0.01) / (c1 - c0)
-        v = v.replace(aero__Cm_alpha=cm, aero__Cn_beta=-cm)
-    return v
-
-
-def _system_cm(vehicle: Vehicle, ball: Ball) -> float:
-    f = VA._compiled_coefficients()
-    out = np.array(f(VA._vehicle_values(vehicle), VA._ball_values(vehicle, ball),
-                     [1.0, 1.0, 1.0])).ravel()
-    return float(out[VA._OUTPUTS.index("C_Mtheta")])
-
-
-def thesis_ball(mass_ratio: float, h_lbs: float, vehicle_mass: float | None = None,
-                phi: float = 0.0, station_ft: float = P.RACE_STATION_FT) -> Ball:
-    """Table I race (x = −2.5 ft, ρ = 1.0 ft) with m_b = ratio × m_v and h in lb·s."""
-    m_v = vehicle_mass if vehicle_mass is not None else symrv.load_vehicle("thesis_table1").mass
-    return Ball(mass=mass_ratio * m_v, station=station_ft * FT,
-                radius=P.RACE_RADIUS_FT * FT, damping=h_lbs * P.DAMPING_UNIT, phi=phi)
-
-
-@lru_cache(maxsize=8)
-def trajectory(mass_ratio: float) -> StraightEntry:
-    """Table I entry (App. B): 25,000 ft/s, −20°, 175,000 ft, the B-1 atmosphere."""
-    t = P.TRAJECTORY
-    return StraightEntry(thesis_vehicle(mass_ratio), t["velocity_fps"] * FT,
-                         math.radians(t["gamma_deg"]), t["altitude_ft"] * FT,
-                         atmosphere="exponential")
-
-
-def altitude_at_q(mass_ratio: float, q_psf: float) -> float:
-    from scipy.optimize import brentq
-
-    tr = trajectory(mass_ratio)
-    return brentq(lambda h: tr.condition(h, 0.0).dynamic_pressure / PSF - q_psf,
-                  20e3 * FT, P.TRAJECTORY["altitude_ft"] * FT, xtol=1e-6)
-
-
-def altitude_at_mu(vehicle: Vehicle, ball: Ball, mass_ratio: float, mu: float) -> float | None:
-    """Altitude on the entry where the system's μ equals ``mu`` (None: not reached)."""
-    from scipy.optimize import brentq
-
-    tr = trajectory(mass_ratio)
-
-    def mu_at(h):
-        c = tr.condition(h, 1.0)
-        return VA.ball_condition(vehicle, ball, c).mu - mu
-
-    lo, hi = 0.0, P.TRAJECTORY["altitude_ft"] * FT
-    if mu_at(lo) < 0:
-        return None
-    return brentq(mu_at, lo, hi, xtol=1e-6)
-
-
-def frozen_condition(vehicle: Vehicle, ball: Ball, mass_ratio: float, altitude: float,
-                     lam: float) -> FlightCondition:
-    c = trajectory(mass_ratio).condition(altitude, 1.0)
-    p_cr = VA.ball_condition(vehicle, ball, c).p_cr
-    return FlightCondition(c.velocity, c.density, lam * p_cr)
-
-
-def exact_equilibrium(vehicle, ball, cond, eq):
-    """Newton on the unreduced equations from the reduced branch; (z, max Re eig)."""
-    from symrv.numeric.models import ball_state_equilibrium, ball_state_jacobian
-
-    args = (vehicle, ball.parameters(), cond.velocity, cond.density, cond.roll_rate)
-    z = ball_state_equilibrium(*args, eq.state_guess(cond.roll_rate))
-    ev = np.linalg.eigvals(ball_state_jacobian(*args, z))
-    return z, ev
-
-
 def simulate_settle(vehicle, ball, cond, altitude, z0, t_end=30.0, kick=0.05, hold_roll=False):
     """Frozen-mode simulation from z0 with the ball displaced by ``kick`` rad."""
     b = Ball(mass=ball.mass, station=ball.station, radius=ball.radius, damping=ball.damping,
@@ -144,10 +70,6 @@ def simulate_settle(vehicle, ball, cond, altitude, z0, t_end=30.0, kick=0.05, ho
                  n_out=301, hold_roll=hold_roll)
     s = tr.states
     return {k: float(s[k][-1]) for k in ("alpha", "beta", "q", "r", "phi_b", "phidot_b")}
-
-
-def wrap_deg(a: float) -> float:
-    return (a + 180.0) % 360.0 - 180.0
 
 
 # ---------------------------------------------------------------------------
@@ -385,18 +307,10 @@ def mu_limits_section() -> str:
 # ---------------------------------------------------------------------------
 # Run 9 near Q = 7000 lb/ft²
 # ---------------------------------------------------------------------------
-RUN9 = {"mass_ratio": 0.03, "Cm0": 0.0, "Cn0": -0.001, "h": 0.3}
 RUN9_LAM = np.round(np.arange(0.30, 2.001, 0.02), 4)
 RUN9_Q = np.array([2000.0, 3000.0, 4000.0, 5000.0, 6000.0, 7000.0, 8000.0, 10000.0, 12000.0,
                    15000.0])
 RUN9_TABLE_LAM = (0.5, 0.7, 0.9, 1.1, 1.2, 1.4, 1.6, 2.0)
-
-
-def run9_setup():
-    r = RUN9
-    v = thesis_vehicle(r["mass_ratio"], r["Cm0"], r["Cn0"])
-    ball = thesis_ball(r["mass_ratio"], r["h"], v.mass)
-    return v, ball
 
 
 def run9_row(lam: float, q_psf: float = P.RUN9_Q_PSF, unreduced: bool = True):
@@ -488,14 +402,6 @@ def run9_section(ctx: ReportContext) -> str:
 # ---------------------------------------------------------------------------
 # Characteristic polynomial vs the unreduced Jacobian
 # ---------------------------------------------------------------------------
-def match_roots(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    from scipy.optimize import linear_sum_assignment
-
-    cost = np.abs(a[:, None] - b[None, :])
-    i, j = linear_sum_assignment(cost)
-    return np.abs(a[i] - b[j]) / np.maximum(np.abs(b[j]), 1e-12)
-
-
 def locked_block_check(vehicle, ball, cond, phi, zero_products: bool):
     """θ-block of the reduced model vs the unreduced locked-ball body (J zeroed or not)."""
     import casadi
@@ -614,15 +520,6 @@ def polynomial_section() -> str:
 # ---------------------------------------------------------------------------
 # Settling in the frozen simulation; the unstable branch is left
 # ---------------------------------------------------------------------------
-SETTLE_CASES = (
-    # (mass ratio, Cm0, Cn0, h [lb s], Q [lb/ft²], λ)
-    (0.01, 0.001, 0.0, 0.3, 7000.0, 0.5),
-    (0.01, 0.001, 0.0, 0.3, 2000.0, 0.8),
-    (0.03, 0.001, 0.0, 0.9, 7000.0, 0.5),
-    (0.03, 0.0, -0.001, 0.3, 7000.0, 0.5),
-)
-
-
 def settle_case(ratio, Cm0, Cn0, h, q, lam, t_end=30.0):
     v = thesis_vehicle(ratio, Cm0, Cn0)
     ball = thesis_ball(ratio, h, v.mass)
@@ -702,10 +599,6 @@ def settle_section() -> str:
 # ---------------------------------------------------------------------------
 # Running ball
 # ---------------------------------------------------------------------------
-RUNNING_CASES = ((0.03, 0.001, 0.0, 3.0, 7000.0, 1.0), (0.03, 0.001, 0.0, 0.9, 7000.0, 1.0),
-                 (0.03, 0.001, 0.0, 3.0, 7000.0, 1.08))
-
-
 def running_case(ratio, Cm0, Cn0, h, q, lam, t_end=40.0):
     v = thesis_vehicle(ratio, Cm0, Cn0)
     ball = thesis_ball(ratio, h, v.mass)

@@ -35,39 +35,18 @@ from symrv.model import FlightCondition
 from symrv.report import ReportContext
 from symrv.simulate import InitialState, six_dof
 from tests.oracles import paper_forms_variable as P
+from tests.oracles.thesis_cases import (
+    N_OUT,
+    RUNS_FIG7,
+    RUNS_FIG9,
+    T_END,
+    initial_roll_rate,
+    run_parameters,
+)
+from tests.oracles.thesis_cases import history_system as _system
 
 GROUP = TB.GROUP
 FT, PSF = P.FT, P.PSF
-RUNS_FIG7 = (13, 4, 11, 7, 8)
-RUNS_FIG9 = (12, 5, 9)
-N_OUT = 1201
-T_END = 60.0  # s; every run reaches the ground (the altitude event) before this
-
-
-def run_parameters(run: int) -> tuple[float, float, float, float | None]:
-    """(C_mo, C_no, m_b/m_v, h in lb·s) of a Table II run."""
-    if run in P.TABLE2:
-        _lams, _mus, Cm0, Cn0, ratio, h = P.TABLE2[run]
-        return Cm0, Cn0, ratio, h
-    return P.TABLE2_HISTORY_ONLY[run]
-
-
-def _system(run: int):
-    Cm0, Cn0, ratio, h = run_parameters(run)
-    if ratio == 0.0:
-        return TB.thesis_vehicle(0.01, Cm0, Cn0, system_margin=False), None, ratio
-    v = TB.thesis_vehicle(ratio, Cm0, Cn0)
-    return v, TB.thesis_ball(ratio, h, v.mass), ratio
-
-
-@lru_cache(maxsize=1)
-def initial_roll_rate() -> float:
-    """p_0 (rad/s) giving λ = 1.75 at μ = 0.08, the Table II point of Runs 4 and 7."""
-    v, ball, ratio = _system(4)
-    (lam,), (mu,) = P.TABLE2[4][0], P.TABLE2[4][1]
-    alt = TB.altitude_at_mu(v, ball, ratio, mu)
-    cond = TB.trajectory(ratio).condition(alt, 1.0)
-    return lam * VA.ball_condition(v, ball, cond).p_cr
 
 
 @dataclass(frozen=True)

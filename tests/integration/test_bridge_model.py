@@ -17,17 +17,40 @@ from symrv.numeric.bridge import split_complex, to_casadi
 from symrv.symbolic.six_dof import six_dof
 from tests.oracles.compare import random_points
 
+#: Keys of every exported derived equation, in the order of latex.derived_equations();
+#: a static list so that collection derives nothing (test_exported_keys_are_the_static_list
+#: fails when the two drift apart).
+EXPORTED_KEYS = (
+    "pair-A_alpha", "pair-B_alpha", "pair-C_alpha", "pair-D_alpha", "pair-E_alpha", "pair-F_alpha",
+    "pair-A_beta", "pair-B_beta", "pair-C_beta", "pair-D_beta", "pair-E_beta", "pair-F_beta",
+    "hc-barA", "hc-barB", "hc-barC", "thesis-principal-E_P", "thesis-principal-F_P",
+    "thesis-principal-G_P", "thesis-geometric-E", "thesis-geometric-F", "thesis-geometric-G",
+    "roll-pdot", "roll-MX", "trim-xi", "trim-ratio", "quartic-c", "quartic-f", "quartic-k",
+    "quartic-l", "static-ell-ratio", "static-boundary-1", "static-boundary-2", "glover-G",
+    "ball-H", "ball-K", "ball-damping", "ball-N2", "ball-restoring", "flap-K", "brunk-eq1",
+    "brunk-eq2", "brunk-eq2a", "brunk-eq3", "brunk-eq4", "brunk-descent", "brunk-cubic-1",
+    "brunk-cubic-2", "brunk-cubic-3", "brunk-eq7", "brunk-eq8",
+)
 
-def _exported():
-    for _, eqs in latex.derived_equations():
-        yield from eqs
+
+@pytest.fixture(scope="module")
+def exported():
+    """Key → DerivedEquation of every exported equation (derived once per module)."""
+    return {eq.key: eq for _, eqs in latex.derived_equations() for eq in eqs}
 
 
-EXPORTED = list(_exported())
+def test_exported_keys_are_the_static_list(exported):
+    live = list(exported)
+    assert live == list(EXPORTED_KEYS), (
+        f"exported but not listed: {sorted(set(live) - set(EXPORTED_KEYS))}; "
+        f"listed but not exported: {sorted(set(EXPORTED_KEYS) - set(live))}; "
+        "update EXPORTED_KEYS (order included)"
+    )
 
 
-@pytest.mark.parametrize("eq", EXPORTED, ids=[e.key for e in EXPORTED])
-def test_bridge_matches_lambdify_on_every_exported_expression(eq):
+@pytest.mark.parametrize("key", EXPORTED_KEYS)
+def test_bridge_matches_lambdify_on_every_exported_expression(exported, key):
+    eq = exported[key]
     re, im = split_complex(eq.rhs)
     syms, values = random_points(eq.rhs.free_symbols, n=200, seed=len(eq.key))
     if eq.key.startswith("static-boundary"):  # Eq. 41 is real for μ_pμ_y ≪ (G − 1)²/G

@@ -104,8 +104,12 @@ def br_eq0_elevation() -> sp.Expr:
     (``p = φ̇ − ψ̇ sin θ``) the same equation has ``+I_x p ψ̇ cos θ``.
     """
     qdot, M = sp.symbols("qdot M_theta")
-    return (FP.I * qdot + FP.I * FP.psidot**2 * sp.sin(FP.theta) * sp.cos(FP.theta)
-            - FP.Ix * FP.p * FP.psidot * sp.cos(FP.theta) - M)
+    return (
+        FP.I * qdot
+        + FP.I * FP.psidot**2 * sp.sin(FP.theta) * sp.cos(FP.theta)
+        - FP.Ix * FP.p * FP.psidot * sp.cos(FP.theta)
+        - M
+    )
 
 
 def descent_velocity(W: float, rho: float, Sp: float, CDC: float) -> float:
@@ -123,8 +127,12 @@ def strip_cnr_typed(CDC_eta: float, x_n: float, x_b: float, S: float, d: float) 
 
 # Table V (printed), cases 1 and 3: (approximation, exact, from 6-DOF histories).
 TABLE_V = {
-    1: {"lambda1": (-0.0840, -0.0840, None), "lambda23": (-0.0420 + 26.60j, -0.0434 + 27.0j,
-                                                          -0.042 + 26.9j)},
-    3: {"lambda1": (-0.2933, -0.2935, -0.24), "lambda23": (-0.1469 + 51.02j, -0.1468 + 51.00j,
-                                                           -0.158 + 51.0j)},
+    1: {
+        "lambda1": (-0.0840, -0.0840, None),
+        "lambda23": (-0.0420 + 26.60j, -0.0434 + 27.0j, -0.042 + 26.9j),
+    },
+    3: {
+        "lambda1": (-0.2933, -0.2935, -0.24),
+        "lambda23": (-0.1469 + 51.02j, -0.1468 + 51.00j, -0.158 + 51.0j),
+    },
 }

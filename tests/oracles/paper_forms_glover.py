@@ -46,8 +46,25 @@ C_m0 = sp.Symbol("C_m0", real=True)
 C_n0 = sp.Symbol("C_n0", real=True)
 p = sp.Symbol("p", real=True)
 
-GLOVER_SYMBOLS = (F_alpha, M_q, Delta_x, delta, g_X, W, M, I_X, I_t, q_D, V, S, d, C_A,
-                  C_m0, C_n0, p)
+GLOVER_SYMBOLS = (
+    F_alpha,
+    M_q,
+    Delta_x,
+    delta,
+    g_X,
+    W,
+    M,
+    I_X,
+    I_t,
+    q_D,
+    V,
+    S,
+    d,
+    C_A,
+    C_m0,
+    C_n0,
+    p,
+)
 
 
 def omega_squared() -> sp.Expr:
@@ -102,8 +119,7 @@ def eq18_pdot(B_over_E, D, sign) -> sp.Expr:
     """Eq. 18 (GL-EQ-18 [T]): ṗ for ``C_m0 = 0`` (in Glover's quantities)."""
     x = B_over_E
     bracket = delta**2 * Delta_x / d - delta * C_n0 / C_A
-    return (g_X * W * d / I_X * bracket * (sign * D) * sp.sqrt(x)
-            / ((1 - x) ** 2 + D**2 * x))
+    return g_X * W * d / I_X * bracket * (sign * D) * sp.sqrt(x) / ((1 - x) ** 2 + D**2 * x)
 
 
 def eq19_20_rates(t, p_i, R, Ix, Iy) -> tuple[sp.Expr, sp.Expr]:
@@ -114,8 +130,7 @@ def eq19_20_rates(t, p_i, R, Ix, Iy) -> tuple[sp.Expr, sp.Expr]:
 
 def eq21_roll(t, p_i, R, Ix, Iy, Iz) -> sp.Expr:
     """Eq. 21 (GL-EQ-21 [T]): ``p − p_i`` from the ``(I_Y − I_Z)qr`` torque."""
-    return (R**2 / (2 * p_i) * (Iy - Iz) / (Iy - Ix) * Iy / Ix
-            * sp.sin(p_i * (1 - Ix / Iy) * t) ** 2)
+    return R**2 / (2 * p_i) * (Iy - Iz) / (Iy - Ix) * Iy / Ix * sp.sin(p_i * (1 - Ix / Iy) * t) ** 2
 
 
 def eq21_period(p_i, Ix, Iy) -> sp.Expr:
@@ -162,9 +177,10 @@ def seed001_mu_magnitude() -> sp.Expr:
     ``ρ`` is written through ``q' = ρV²/2``.
     """
     rho = 2 * s.qbar / s.V**2
-    num = -sp.sqrt(rho) * s.S * (
-        (s.CA - s.CN_alpha) / (2 * s.m)
-        + s.d**2 / 4 * (s.Cm_q + s.Cm_p_beta) / (s.I - s.Ix)
+    num = (
+        -sp.sqrt(rho)
+        * s.S
+        * ((s.CA - s.CN_alpha) / (2 * s.m) + s.d**2 / 4 * (s.Cm_q + s.Cm_p_beta) / (s.I - s.Ix))
     )
     return num / sp.sqrt(-s.Cm_alpha * s.S * s.d / (2 * (s.I - s.Ix)))
 
@@ -185,8 +201,17 @@ def seed001_trim(lam, mu, beta_TR, alpha_TR, delta_beta=0, delta_alpha=0):
 
 def seed001_mass_asymmetry_pdot(lam, mu) -> sp.Expr:
     """HC-EQ-8 [D]: ṗ for a ``z_cg`` offset alone (``|C_mα| = −C_mα``)."""
-    return (-s.qbar * s.S * s.CN_alpha * s.CA * s.z_cg**2 / (s.Ix * (-s.Cm_alpha) * s.d)
-            * lam * mu / ((1 - lam**2) ** 2 + (mu * lam) ** 2))
+    return (
+        -s.qbar
+        * s.S
+        * s.CN_alpha
+        * s.CA
+        * s.z_cg**2
+        / (s.Ix * (-s.Cm_alpha) * s.d)
+        * lam
+        * mu
+        / ((1 - lam**2) ** 2 + (mu * lam) ** 2)
+    )
 
 
 # --- seed 000, Sec. "Combined mass and aerodynamic asymmetries" --------------
@@ -207,8 +232,7 @@ def seed001_reference_trim() -> tuple[sp.Expr, sp.Expr]:
     """
     alpha0 = -s.Cm0 / s.Cm_alpha
     beta0 = s.Cn0 / s.Cm_alpha
-    return (beta0 - s.CA * s.y_cg / (s.Cm_alpha * s.d),
-            alpha0 - s.CA * s.z_cg / (s.Cm_alpha * s.d))
+    return (beta0 - s.CA * s.y_cg / (s.Cm_alpha * s.d), alpha0 - s.CA * s.z_cg / (s.Cm_alpha * s.d))
 
 
 def seed001_roll_moment(alpha, beta) -> sp.Expr:

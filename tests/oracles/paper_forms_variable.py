@@ -32,8 +32,10 @@ def ball_trim(beta_T, alpha_T, H, lam, mu, phi):
     (the form used in the text after Eq. 4-30 for R_M).  Returns (β, α).
     """
     C, D = 1 - lam**2, mu * lam
-    return (beta_T + H * (C * sp.cos(phi) + D * sp.sin(phi)),
-            alpha_T + H * (C * sp.sin(phi) - D * sp.cos(phi)))
+    return (
+        beta_T + H * (C * sp.cos(phi) + D * sp.sin(phi)),
+        alpha_T + H * (C * sp.sin(phi) - D * sp.cos(phi)),
+    )
 
 
 def ball_equilibrium(beta_T, alpha_T, H, lam, mu, N):
@@ -46,9 +48,11 @@ def ball_equilibrium(beta_T, alpha_T, H, lam, mu, N):
     C, D = 1 - lam**2, mu * lam
     theta_p = H * C + N
     t2 = alpha_T**2 + beta_T**2
-    return ((beta_T * N + alpha_T * H * D) * theta_p / t2,
-            (-beta_T * H * D + alpha_T * N) * theta_p / t2,
-            theta_p)
+    return (
+        (beta_T * N + alpha_T * H * D) * theta_p / t2,
+        (-beta_T * H * D + alpha_T * N) * theta_p / t2,
+        theta_p,
+    )
 
 
 def ball_N_squared(beta_T, alpha_T, H, lam, mu):
@@ -142,16 +146,21 @@ def flap_trim(beta_T, alpha_T, C_Tf, lam, mu, phi, phi_f):
     Returns (β, α)."""
     C, D = 1 - lam**2, mu * lam
     psi = phi + phi_f
-    return (beta_T + C_Tf * (C * sp.sin(psi) - D * sp.cos(psi)),
-            alpha_T - C_Tf * (C * sp.cos(psi) + D * sp.sin(psi)))
+    return (
+        beta_T + C_Tf * (C * sp.sin(psi) - D * sp.cos(psi)),
+        alpha_T - C_Tf * (C * sp.cos(psi) + D * sp.sin(psi)),
+    )
 
 
 def flap_Nf(beta_T, alpha_T, C_Tf, lam, mu, phi_f, sign=1):
     """Thesis C-4/C-5 N_f (printed and corrected agree): ±[(D cos φ_f − C sin φ_f)² − (C² + D²)
     + (α_T² + β_T²)/C_Tf²]^½."""
     C, D = 1 - lam**2, mu * lam
-    return sign * sp.sqrt((D * sp.cos(phi_f) - C * sp.sin(phi_f)) ** 2 - (C**2 + D**2)
-                          + (alpha_T**2 + beta_T**2) / C_Tf**2)
+    return sign * sp.sqrt(
+        (D * sp.cos(phi_f) - C * sp.sin(phi_f)) ** 2
+        - (C**2 + D**2)
+        + (alpha_T**2 + beta_T**2) / C_Tf**2
+    )
 
 
 def flap_equilibrium_printed(beta_T, alpha_T, C_Tf, lam, mu, phi_f, Nf):
@@ -160,8 +169,10 @@ def flap_equilibrium_printed(beta_T, alpha_T, C_Tf, lam, mu, phi_f, Nf):
     ``θ_f = C_Tf(C sin φ_f − D cos φ_f + N_f)/(α_T² + β_T²)``.  Returns (β_eq, α_eq)."""
     C, D = 1 - lam**2, mu * lam
     theta_f = C_Tf * (C * sp.sin(phi_f) - D * sp.cos(phi_f) + Nf) / (alpha_T**2 + beta_T**2)
-    return ((beta_T * Nf + alpha_T * C_Tf * (D * sp.cos(phi_f) + D * sp.sin(phi_f))) * theta_f,
-            (alpha_T * Nf - beta_T * C_Tf * (C * sp.cos(phi_f) + D * sp.sin(phi_f))) * theta_f)
+    return (
+        (beta_T * Nf + alpha_T * C_Tf * (D * sp.cos(phi_f) + D * sp.sin(phi_f))) * theta_f,
+        (alpha_T * Nf - beta_T * C_Tf * (C * sp.cos(phi_f) + D * sp.sin(phi_f))) * theta_f,
+    )
 
 
 def flap_equilibrium_corrected(beta_T, alpha_T, C_Tf, lam, mu, phi_f, Nf):
@@ -172,8 +183,10 @@ def flap_equilibrium_corrected(beta_T, alpha_T, C_Tf, lam, mu, phi_f, Nf):
     C, D = 1 - lam**2, mu * lam
     X = C * sp.cos(phi_f) + D * sp.sin(phi_f)
     theta_f = C_Tf * (C * sp.sin(phi_f) - D * sp.cos(phi_f) + Nf) / (alpha_T**2 + beta_T**2)
-    return (C_Tf * theta_f * (beta_T * Nf + alpha_T * X),
-            C_Tf * theta_f * (alpha_T * Nf - beta_T * X))
+    return (
+        C_Tf * theta_f * (beta_T * Nf + alpha_T * X),
+        C_Tf * theta_f * (alpha_T * Nf - beta_T * X),
+    )
 
 
 def flap_K_printed(x, p, CN, QS, m_t, rho_f, CNf, rho, m_f):

@@ -1,13 +1,16 @@
 """Derived reduced equations vs the papers' printed forms.
 
 Each test compares a coefficient derived by :mod:`symrv.symbolic.reduce`
-from the 6-DOF model with the paper's form (tests/reference/paper_forms.py,
-from shared/EQUATIONS.md), symbolically and at 200 seeded random points to
-1e-10 relative.  The two paths are independent: the derivation never sees
+from the 6-DOF model with the paper's form (tests/oracles/paper_forms.py,
+typed from the papers), symbolically and at 200 seeded random points to
+1e-10 relative (the seed of a coefficient is the CRC-32 of its name, the same
+in every process).  The two paths are independent: the derivation never sees
 the printed forms.
 """
 
 from __future__ import annotations
+
+import zlib
 
 import pytest
 import sympy as sp
@@ -31,7 +34,7 @@ def test_seed004_eq1_2_coefficient(pair, name):
     derived = pair[name].subs(NO_MAGNUS)
     reference = P.seed004_pair()[name]
     assert_symbolically_equal(derived, reference)
-    assert_equal_at_random_points(derived, reference, seed=hash(name) % 2**31)
+    assert_equal_at_random_points(derived, reference, seed=zlib.crc32(name.encode()))
 
 
 def test_seed004_pair_has_magnus_terms_the_paper_omits(pair):

@@ -1,26 +1,123 @@
 """Thesis Figs. 7–9: roll-rate histories with the ball against the thesis's statements.
 
-The histories are 6-DOF runs with the ball's degree of freedom along the Table I entry
-(derivations/thesis_histories.py; assumed vehicle, race units and p_0 stated there).
-Each test checks one behaviour that Ch. VI describes in words, or a Table II point.
+The histories are 6-DOF runs with the ball's degree of freedom along the Table I entry,
+for the runs, vehicle, race units and p_0 of tests/oracles/thesis_cases.py (which the
+report's thesis_histories.md uses too).  The runs and the measures of a history are
+computed here, apart from the report's.  Each test checks one behaviour that Ch. VI
+describes in words, or a Table II point.
 """
 
 from __future__ import annotations
 
 import math
+from functools import lru_cache
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
-from derivations import thesis_histories as H
+from symrv import variable_asymmetry as VA
+from symrv.model import FlightCondition
+from symrv.simulate import InitialState, six_dof
 from tests.oracles import paper_forms_variable as P
+from tests.oracles import thesis_cases as TC
 
 pytestmark = pytest.mark.slow
 
 
+@lru_cache(maxsize=16)
+def _history(run: int) -> SimpleNamespace:
+    """A Table II run flown along the Table I entry (six_dof straight mode with the ball);
+    λ, p_cr, μ and N² of the system at every output (NaN without a ball; N² for p > 0)."""
+    v, ball, _ratio = TC.history_system(run)
+    t = P.TRAJECTORY
+    init = InitialState(altitude=t["altitude_ft"] * P.FT, velocity=t["velocity_fps"] * P.FT,
+                        p=TC.initial_roll_rate(), flight_path_angle=math.radians(t["gamma_deg"]))
+    tr = six_dof(v, init, TC.T_END, mode="straight", ball=ball, atmosphere="exponential",
+                 n_out=TC.N_OUT, rtol=1e-10, atol=1e-10, integrator="extrapolation")
+    s = tr.states
+    p = np.asarray(s["p"], dtype=float)
+    p_cr, mu, N2 = (np.full(p.size, np.nan) for _ in range(3))
+    phidot = np.full(p.size, np.nan)
+    if ball is None:
+        p_cr = np.asarray(s["p_cr"], dtype=float)
+    else:
+        phidot = np.asarray(s["phidot_b"], dtype=float)
+        for i in np.flatnonzero(np.abs(p) >= 1e-9):
+            c = VA.ball_condition(v, ball, FlightCondition(float(s["velocity"][i]),
+                                                           float(s["density"][i]), abs(p[i])))
+            p_cr[i], mu[i] = c.p_cr, c.mu
+            N2[i] = c.N_squared if p[i] > 0 else math.nan
+    return SimpleNamespace(t=tr.t, p=p, lam=p / p_cr, p_cr=p_cr, mu=mu, N2=N2,
+                           phidot_b=phidot, altitude=np.asarray(s["altitude"], dtype=float),
+                           termination=tr.termination)
+
+
+def _longest_hold(h, centre: float, band: float) -> tuple[float, float]:
+    """Longest interval with |λ − centre| ≤ band: (duration, mean λ over it)."""
+    inside = np.concatenate(([False], np.abs(h.lam - centre) <= band, [False]))
+    edges = np.flatnonzero(np.diff(inside.astype(int)))
+    starts, stops = edges[::2], edges[1::2]  # runs are h.lam[start:stop]
+    if starts.size == 0:
+        return 0.0, math.nan
+    durations = h.t[stops - 1] - h.t[starts]
+    k = int(np.argmax(durations))
+    return float(durations[k]), float(np.mean(h.lam[starts[k]:stops[k]]))
+
+
+def _equilibrium_lost(h, after: float = 15.0) -> tuple[float, float, float]:
+    """(t, λ, μ) where N² first turns negative after ``after`` s."""
+    k = int(np.flatnonzero((h.t >= after) & (h.N2 < 0))[0])
+    return float(h.t[k]), float(h.lam[k]), float(h.mu[k])
+
+
+def _largest_fall(h, after: float = 15.0, window: float = 3.0) -> dict[str, float]:
+    """The largest fall of λ within ``window`` s starting after ``after`` s: its start, the
+    fall, the fraction of the window with N² < 0 and the mean ball rate over it."""
+    best: tuple[float, int, np.ndarray] | None = None
+    for i in np.flatnonzero(h.t >= after):
+        w = np.flatnonzero((h.t >= h.t[i]) & (h.t <= h.t[i] + window))
+        fall = h.lam[i] - np.min(h.lam[w])
+        if best is None or fall > best[0]:
+            best = (fall, i, w)
+    fall, i, w = best
+    return {"t_start": float(h.t[i]), "lam_start": float(h.lam[i]), "fall": float(fall),
+            "running_fraction": float(np.mean(h.N2[w] < 0)),
+            "ball_rate": float(np.mean(h.phidot_b[w]))}
+
+
+def _running_direction(run: int, fall: dict[str, float]) -> tuple[int, int]:
+    """Sign of the simulated ball rate (first quarter of the N² < 0 outputs from the first
+    one in the fall window) and sign(KHD) of the reduced theory (4-32 corrected) there."""
+    h = _history(run)
+    v, ball, ratio = TC.history_system(run)
+    t0 = fall["t_start"]
+    i = int(np.flatnonzero((h.t >= t0) & (h.t <= t0 + 3.0) & (h.N2 < 0))[0])
+    c = TC.trajectory(ratio).condition(float(h.altitude[i]), float(h.p[i]))
+    rb = VA.running_ball(v, ball, FlightCondition(c.velocity, c.density, float(h.p[i])))
+    running = np.flatnonzero((h.t >= h.t[i]) & (h.N2 < 0))
+    rate = float(np.mean(h.phidot_b[running[: max(1, running.size // 4)]]))
+    return int(np.sign(rate)), 0 if rb is None else rb.direction
+
+
+def _lambda_at_mu(h, mu: float) -> float:
+    """λ (linear interpolation) where the system's μ first reaches ``mu`` on the descent."""
+    reached = np.flatnonzero(np.isfinite(h.mu) & (h.mu >= mu))
+    if reached.size == 0 or reached[0] == 0:
+        return math.nan
+    k = int(reached[0])
+    return float(np.interp(mu, h.mu[k - 1 : k + 1], h.lam[k - 1 : k + 1]))
+
+
+def _lock_unlock_cycles(h, after: float = 10.0) -> int:
+    """Times the ball equilibrium is lost (N² turning negative) after ``after`` s."""
+    neg = h.N2[h.t >= after] < 0
+    return int(np.count_nonzero(neg[1:] & ~neg[:-1]))
+
+
 def test_histories_reach_the_ground():
-    for run in H.RUNS_FIG7 + H.RUNS_FIG9:
-        h = H.history(run)
+    for run in TC.RUNS_FIG7 + TC.RUNS_FIG9:
+        h = _history(run)
         assert h.termination == "altitude", (run, h.termination)
         assert h.altitude[-1] == pytest.approx(0.0, abs=1.0)
 
@@ -29,24 +126,24 @@ def test_run4_and_run11_lock_in_near_unity():
     # "decreasing λ value ... until λ = 1.03 at which point the roll ratio is in equilibrium.
     # This condition persists with a slow increase in λ"
     for run in (4, 11):
-        duration, mean = H.longest_hold(H.history(run), 1.0, 0.1)
+        duration, mean = _longest_hold(_history(run), 1.0, 0.1)
         assert duration >= 5.0, (run, duration)
         assert abs(mean - P.RUN4_LOCK_LAMBDA) < 0.05, (run, mean)
     # no ball: the resident asymmetry alone does not hold Run 13 near λ = 1
-    assert H.longest_hold(H.history(13), 1.0, 0.1)[0] < 1.0
+    assert _longest_hold(_history(13), 1.0, 0.1)[0] < 1.0
 
 
 def test_run4_running_ball_drives_the_roll_ratio_down():
     # "no equilibrium condition exists after λ = 1.4 ... the ball will drive the roll ratio
     # down as given by Equation (4-32)"
-    h = H.history(4)
-    t_lost, lam_lost, _mu = H.equilibrium_lost(h)
+    h = _history(4)
+    t_lost, lam_lost, _mu = _equilibrium_lost(h)
     assert lam_lost > P.RUN4_RUNNING_LAMBDA
-    fall = H.largest_fall(h)
+    fall = _largest_fall(h)
     assert fall["t_start"] >= t_lost - 2.0
     assert fall["fall"] > 0.5
     assert fall["running_fraction"] > 0.0
-    simulated, theory = H.running_direction(4, fall)
+    simulated, theory = _running_direction(4, fall)
     assert theory == -1  # sign(KHD): against the roll (4-32 as corrected)
     assert simulated == theory
 
@@ -55,18 +152,18 @@ def test_run7_reverses_its_roll_and_run8_does_not():
     # "Run 7 has larger ball damping so that its roll rate is driven down further than
     # Run 8. In fact its roll rate goes negative"; then "an equilibrium condition ... for
     # λ = −.3"
-    h7, h8 = H.history(7), H.history(8)
+    h7, h8 = _history(7), _history(8)
     assert h7.p.min() < -1.0
     assert h8.p.min() > 0.0
-    duration, mean = H.longest_hold(h7, P.RUN7_NEGATIVE_LAMBDA, 0.3)
+    duration, mean = _longest_hold(h7, P.RUN7_NEGATIVE_LAMBDA, 0.3)
     assert duration > 3.0
     assert mean < 0.0
 
 
 def test_run8_captures_and_loses_the_ball_equilibrium_repeatedly():
     # "This situation is repeated throughout the remainder of the trajectory"
-    h = H.history(8)
-    assert H.lock_unlock_cycles(h) >= 3
+    h = _history(8)
+    assert _lock_unlock_cycles(h) >= 3
     late = h.t > 10.0
     assert np.all(h.lam[late] < 1.1)  # "possible equilibrium conditions end at λ = 1.1"
 
@@ -74,9 +171,9 @@ def test_run8_captures_and_loses_the_ball_equilibrium_repeatedly():
 def test_fig9_the_ball_lowers_the_trajectory_equilibrium():
     # Run 12 (no ball): "a stable equilibrium point below λ = 1"; "The effect of a variable
     # mass is to significantly lower the λ for trajectory equilibrium"
-    holds = {run: H.longest_hold(H.history(run), 0.75, 0.3) for run in H.RUNS_FIG9}
+    holds = {run: _longest_hold(_history(run), 0.75, 0.3) for run in TC.RUNS_FIG9}
     assert all(d > 8.0 for d, _m in holds.values()), holds
-    lam12, lam5, lam9 = (holds[r][1] for r in H.RUNS_FIG9)
+    lam12, lam5, lam9 = (holds[r][1] for r in TC.RUNS_FIG9)
     assert 0.9 < lam12 < 1.0
     assert lam9 < lam5 < lam12
 
@@ -90,6 +187,6 @@ def test_table2_points_below_resonance(run, lam, mu):
     # system's μ takes the same value (the assumed p_0 is set above resonance, from the
     # Run 4/7 point, so these are not fitted)
     assert P.TABLE2[run][0][P.TABLE2[run][1].index(mu)] == lam
-    simulated = H.lambda_at_mu(H.history(run), mu)
+    simulated = _lambda_at_mu(_history(run), mu)
     assert math.isfinite(simulated)
     assert simulated == pytest.approx(lam, abs=0.05)

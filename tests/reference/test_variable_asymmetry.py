@@ -5,24 +5,28 @@ ones (tests/oracles/paper_forms_variable.py, EQUATIONS.md corrections)
 symbolically or at 200 random points; the numbers with the unreduced
 two-body equations at frozen conditions (ball_state_equilibrium,
 ball_state_jacobian) and frozen-mode simulations.  The thesis examples are
-read as in derivations/thesis_ball.py: race x = −2.5 ft, ρ = 1.0 ft, h in
-lb·s, the catalogue thesis_table1 vehicle (solid-cone I_x = 0.4666 kg·m², I =
-10 I_x) with its C_mα set for a system static margin of 0.03 d.
+read as in tests/oracles/thesis_cases.py (the report uses the same cases): race
+x = −2.5 ft, ρ = 1.0 ft, h in lb·s, the catalogue thesis_table1 vehicle
+(solid-cone I_x = 0.4666 kg·m², I = 10 I_x) with its C_mα set for a system
+static margin of 0.03 d.  The equilibria, simulations and comparisons are
+computed here, apart from the report's.
 """
 
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 import pytest
 import sympy as sp
 
-from derivations import thesis_ball as T
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition
 from symrv.numeric.models import ball_state_equilibrium, ball_state_jacobian
+from symrv.simulate import Ball, InitialState, six_dof
 from tests.oracles import paper_forms_variable as P
+from tests.oracles import thesis_cases as TC
 from tests.oracles.compare import max_relative_difference, symbolic_difference
 
 N_POINTS = 200
@@ -96,11 +100,24 @@ def test_restoring_force_and_its_slope_minus_KN(y):
     assert sol.stiffness == -y["K"] * y["N"]
 
 
-def test_H_against_the_printed_form():
+def test_H_against_the_printed_form(y):
     """4-25/4-26 H: derived = printed with the c.g. shift (m_b/m_t)ρ; the printed m ρ/m_t
     (reduced mass) misses by O(m_b/m_v)."""
-    assert T.printed_H_difference(corrected=True) < 1e-12
-    assert 1e-3 < T.printed_H_difference(corrected=False) < 0.1
+    from symrv.symbolic.symbols import SYM as S
+    from symrv.symbolic.two_body import ball_trim_form
+
+    bt = ball_trim_form()
+    m_t = S.m + S.m_b
+    m_r = S.m * S.m_b / m_t
+    printed = P.ball_H(m_r, m_t, S.rho_b, S.x_b, S.CA, bt.C_Mtheta, S.d, bt.I_A, S.Ix,
+                       y["lam"], y["mu"])
+    # the c.g. shift is m_b ρ/m_t (thesis text after 4-14), not m_r ρ/m_t
+    C, D = 1 - y["lam"] ** 2, y["mu"] * y["lam"]
+    corrected = printed + (m_r - S.m_b) * S.rho_b * S.CA / (m_t * bt.C_Mtheta * S.d) / (
+        C**2 + D**2)
+    fixed = {S.I: 4.7, S.Ix: 0.47, S.m: 43.0, S.d: 1.07, S.CN_alpha: 0.7}
+    assert max_relative_difference(bt.H, corrected, fixed=fixed) < 1e-12
+    assert 1e-3 < max_relative_difference(bt.H, printed, fixed=fixed) < 0.1
 
 
 def test_system_stiffness_is_omega2_times_C_plus_iD():
@@ -138,9 +155,31 @@ def test_characteristic_polynomial_static_limit_and_printed_inconsistency(y):
     assert sp.expand(cp.at_equilibrium - corrected) == 0
 
 
+def _run9_row(lam: float) -> dict:
+    """Run 9 at Q = 7000 lb/ft² and λ: the reduced ball equilibria and the unreduced
+    equilibrium (with its Jacobian's eigenvalues) near the N > 0 branch."""
+    v, ball = TC.run9_setup()
+    ratio = TC.RUN9["mass_ratio"]
+    cond = TC.frozen_condition(v, ball, ratio, TC.altitude_at_q(ratio, P.RUN9_Q_PSF), lam)
+    eqs = VA.ball_equilibria(v, ball, cond)
+    return {"cond": cond, "eqs": eqs, "exact": TC.exact_equilibrium(v, ball, cond, eqs[1])}
+
+
+def _residual(ratio: float, x_ft: float, lam: float = 0.5) -> float:
+    """Largest relative error of the reduced roots (N > 0 branch) against the unreduced
+    eigenvalues, Run 9's asymmetry and damping with another ball mass and race station."""
+    r = TC.RUN9
+    v = TC.thesis_vehicle(ratio, r["Cm0"], r["Cn0"], station_ft=x_ft)
+    ball = TC.thesis_ball(ratio, r["h"], v.mass, station_ft=x_ft)
+    cond = TC.frozen_condition(v, ball, ratio, TC.altitude_at_q(ratio, P.RUN9_Q_PSF), lam)
+    e = VA.ball_equilibria(v, ball, cond)[1]
+    _z, ev = TC.exact_equilibrium(v, ball, cond, e)
+    return float(TC.match_roots(e.roots, ev).max())
+
+
 @pytest.fixture(scope="module")
 def run9_rows():
-    return {lam: T.run9_row(lam) for lam in (0.5, 0.7, 1.2)}
+    return {lam: _run9_row(lam) for lam in (0.5, 0.7, 1.2)}
 
 
 def test_run9_4_31_passes_but_the_full_polynomial_is_unstable(run9_rows):
@@ -163,15 +202,15 @@ def test_polynomial_roots_against_the_unreduced_eigenvalues(run9_rows):
     −2.5 ft), falling with the ball's mass and station (O(m_r x ρ/I) terms)."""
     e = run9_rows[0.5]["eqs"][1]
     ev = run9_rows[0.5]["exact"][1]
-    assert T.match_roots(e.roots, ev).max() < 0.25
-    small = T.residual(0.003, -0.3)
+    assert TC.match_roots(e.roots, ev).max() < 0.25
+    small = _residual(0.003, -0.3)
     assert small < 0.01
-    assert T.residual(0.01, -0.3) < T.residual(0.01, -2.5)
+    assert _residual(0.01, -0.3) < _residual(0.01, -2.5)
 
 
 def test_printed_polynomial_calls_a_stable_equilibrium_unstable(run9_rows):
     row = run9_rows[0.5]
-    v, ball = T.run9_setup()
+    v, ball = TC.run9_setup()
     bc = VA.ball_condition(v, ball, row["cond"])
     e = row["eqs"][1]
     s = VA.structure_symbols()["s"]
@@ -186,48 +225,85 @@ def test_printed_polynomial_calls_a_stable_equilibrium_unstable(run9_rows):
 # ---------------------------------------------------------------------------
 # Settling of the simulation (acceptance)
 # ---------------------------------------------------------------------------
-@pytest.mark.parametrize("case", [T.SETTLE_CASES[0], T.SETTLE_CASES[2]])
+def _frozen_end(v, ball, cond, altitude, z0, kick, hold_roll=False, t_end=30.0) -> dict:
+    """State at the end of a 30 s frozen run from z0 with the ball displaced by ``kick``."""
+    b = Ball(mass=ball.mass, station=ball.station, radius=ball.radius, damping=ball.damping,
+             phi=float(z0[4]) + kick)
+    init = InitialState(altitude=altitude, velocity=cond.velocity, p=cond.roll_rate,
+                        alpha=float(z0[0]), beta=float(z0[1]), q=float(z0[2]), r=float(z0[3]))
+    tr = six_dof(v, init, t_end, mode="frozen", ball=b, atmosphere=float(cond.density),
+                 n_out=301, hold_roll=hold_roll)
+    return {k: float(tr.states[k][-1]) for k in ("alpha", "beta", "phi_b", "phidot_b")}
+
+
+@lru_cache(maxsize=8)
+def _settle(case: tuple) -> dict:
+    """Reduced equilibria of a settle case; frozen runs from the stable branch (free and
+    held roll, ball displaced by 0.3 rad) and from the unstable branch's unreduced
+    equilibrium (ball displaced by 1e-3 rad)."""
+    ratio, Cm0, Cn0, h, q, lam = case
+    v = TC.thesis_vehicle(ratio, Cm0, Cn0)
+    ball = TC.thesis_ball(ratio, h, v.mass)
+    alt = TC.altitude_at_q(ratio, q)
+    cond = TC.frozen_condition(v, ball, ratio, alt, lam)
+    eqs = VA.ball_equilibria(v, ball, cond)
+    out = {"stable": [e for e in eqs if e.stable], "unstable": [e for e in eqs if not e.stable]}
+    if len(out["stable"]) == 1:
+        z0 = out["stable"][0].state_guess(cond.roll_rate)
+        out["settle"] = _frozen_end(v, ball, cond, alt, z0, kick=0.3)
+        out["settle_held"] = _frozen_end(v, ball, cond, alt, z0, kick=0.3, hold_roll=True)
+    if out["unstable"]:
+        e = out["unstable"][0]
+        try:
+            z, _ev = TC.exact_equilibrium(v, ball, cond, e)
+        except RuntimeError:  # Newton did not converge: start from the reduced branch
+            z = e.state_guess(cond.roll_rate)
+        out["left"] = _frozen_end(v, ball, cond, alt, z, kick=1e-3)
+    return out
+
+
+@pytest.mark.parametrize("case", [TC.SETTLE_CASES[0], TC.SETTLE_CASES[2]])
 def test_simulated_ball_settles_on_the_stable_branch_and_leaves_the_unstable(case):
     """The stable branch of the full polynomial is where the frozen six_dof with the ball
     settles (position within 2°, trim within 2 %); started on the unstable branch the ball
     leaves it for the stable one."""
-    out = T.settle_case(*case)
+    out = _settle(case)
     assert len(out["stable"]) == 1 and len(out["unstable"]) == 1
     e = out["stable"][0]
     fin = out["settle"]
     assert abs(fin["phidot_b"]) < 1e-6
-    assert abs(T.wrap_deg(math.degrees(fin["phi_b"] - e.phi))) < 2.0
+    assert abs(TC.wrap_deg(math.degrees(fin["phi_b"] - e.phi))) < 2.0
     assert math.hypot(fin["alpha"], fin["beta"]) == pytest.approx(abs(e.theta_prime), rel=0.02)
     left = out["left"]
-    assert abs(T.wrap_deg(math.degrees(left["phi_b"] - fin["phi_b"]))) < 0.1
+    assert abs(TC.wrap_deg(math.degrees(left["phi_b"] - fin["phi_b"]))) < 0.1
     u = out["unstable"][0]
-    assert abs(T.wrap_deg(math.degrees(left["phi_b"] - u.phi))) > 150.0
+    assert abs(TC.wrap_deg(math.degrees(left["phi_b"] - u.phi))) > 150.0
 
 
-@pytest.mark.parametrize("case", T.SETTLE_CASES)
+@pytest.mark.parametrize("case", TC.SETTLE_CASES)
 def test_with_the_roll_held_the_ball_settles_on_the_predicted_position(case):
     """With ṗ = 0 in every equation (hold_roll, the quasi-steady condition of 4-24), the
     frozen simulation settles on the stable branch's 4-27/4-28 position within 0.5° and
     its trim within 2 %, for every settle case including Run 9's C_no (where the free-ṗ
     frozen run sits 2–3° off through the ṗ term of 4-23)."""
-    out = T.settle_case(*case)
+    out = _settle(case)
     assert len(out["stable"]) == 1
     e = out["stable"][0]
     held = out["settle_held"]
     # the held roll loses the race friction's ρ_b²h_b/I_x damping: slower to settle
     assert abs(held["phidot_b"]) < 1e-4
-    assert abs(T.wrap_deg(math.degrees(held["phi_b"] - e.phi))) < 0.5
+    assert abs(TC.wrap_deg(math.degrees(held["phi_b"] - e.phi))) < 0.5
     assert math.hypot(held["alpha"], held["beta"]) == pytest.approx(abs(e.theta_prime), rel=0.02)
 
 
 def test_reduced_equilibria_match_the_unreduced_ones():
-    ratio, Cm0, Cn0, h, q, lam = T.SETTLE_CASES[0]
-    v = T.thesis_vehicle(ratio, Cm0, Cn0)
-    ball = T.thesis_ball(ratio, h, v.mass)
-    cond = T.frozen_condition(v, ball, ratio, T.altitude_at_q(ratio, q), lam)
+    ratio, Cm0, Cn0, h, q, lam = TC.SETTLE_CASES[0]
+    v = TC.thesis_vehicle(ratio, Cm0, Cn0)
+    ball = TC.thesis_ball(ratio, h, v.mass)
+    cond = TC.frozen_condition(v, ball, ratio, TC.altitude_at_q(ratio, q), lam)
     for e in VA.ball_equilibria(v, ball, cond):
-        z, ev = T.exact_equilibrium(v, ball, cond, e)
-        assert abs(T.wrap_deg(math.degrees(z[4] - e.phi))) < 0.5
+        z, ev = TC.exact_equilibrium(v, ball, cond, e)
+        assert abs(TC.wrap_deg(math.degrees(z[4] - e.phi))) < 0.5
         assert math.hypot(z[0], z[1]) == pytest.approx(abs(e.theta_prime), rel=0.01)
         assert (ev.real.max() < 0) == e.stable
 
@@ -235,24 +311,36 @@ def test_reduced_equilibria_match_the_unreduced_ones():
 # ---------------------------------------------------------------------------
 # Regions of real N and the μ limits (Ch. VI, Figs. 5-6)
 # ---------------------------------------------------------------------------
+def _mu_limit(mass_ratio: float, station_m: float, radius_m: float,
+              inertia_scale: float = 1.0) -> float:
+    """Largest μ with a real N at λ = 2.5 (C_Mo = 0.001 alone, the race at station_m,
+    radius_m)."""
+    v = TC.thesis_vehicle(mass_ratio, 0.001, 0.0, inertia_scale=inertia_scale,
+                          resident_offset=False)
+    ball = Ball(mass=mass_ratio * v.mass, station=station_m, radius=radius_m, damping=1.0)
+    return float(VA.max_damping_with_real_N(2.5, VA.ratio_parameters(v, ball)))
+
+
 def test_largest_mu_with_real_N_at_lambda_2p5():
     """Ch. VI: 0.6 (m_b/m_v = 0.01) against 0.2 (0.03), 'about 3'.  With the race in feet and
     the catalogue inertia (I = 4.666 kg·m², k_y = 1.08 ft): 0.71 and 0.25, a factor 2.8; with
     I × 0.836 (k_y = 0.99 ft) the 0.01 limit is the thesis's 0.6."""
-    a = T.mu_limit(0.01, -2.5 * P.FT, P.FT)
-    b = T.mu_limit(0.03, -2.5 * P.FT, P.FT)
+    from scipy.optimize import brentq
+
+    a = _mu_limit(0.01, -2.5 * P.FT, P.FT)
+    b = _mu_limit(0.03, -2.5 * P.FT, P.FT)
     assert 2.5 < a / b < 3.5
     assert a == pytest.approx(0.6, rel=0.25) and b == pytest.approx(0.2, rel=0.3)
-    k = T.inertia_scale_for(0.01, 0.6)
+    k = brentq(lambda k: _mu_limit(0.01, -2.5 * P.FT, P.FT, k) - 0.6, 0.3, 3.0, xtol=1e-10)
     assert 0.8 < k < 0.9
-    assert T.mu_limit(0.03, -2.5 * P.FT, P.FT, k) == pytest.approx(0.2, rel=0.15)
+    assert _mu_limit(0.03, -2.5 * P.FT, P.FT, k) == pytest.approx(0.2, rel=0.15)
     # other readings of the units do not give limits of this size
-    assert not np.isfinite(T.mu_limit(0.01, -2.5 * 0.0254, 0.0254))
+    assert not np.isfinite(_mu_limit(0.01, -2.5 * 0.0254, 0.0254))
 
 
 def test_mu_limit_is_where_N_turns_imaginary():
-    v = T.thesis_vehicle(0.03, 0.001, 0.0, resident_offset=False)
-    params = VA.ratio_parameters(v, T.thesis_ball(0.03, 0.3, v.mass))
+    v = TC.thesis_vehicle(0.03, 0.001, 0.0, resident_offset=False)
+    params = VA.ratio_parameters(v, TC.thesis_ball(0.03, 0.3, v.mass))
     mu_max = float(VA.max_damping_with_real_N(2.5, params))
     n2 = VA.ratio_equilibria(2.5, np.array([mu_max * 0.999, mu_max * 1.001]), params)["N2"]
     assert n2[0] > 0 > n2[1]
@@ -263,10 +351,10 @@ def test_mu_limit_is_where_N_turns_imaginary():
 
 
 def test_ratio_form_matches_the_equilibria_at_a_condition():
-    ratio, Cm0, Cn0, h, q, lam = T.SETTLE_CASES[3]
-    v = T.thesis_vehicle(ratio, Cm0, Cn0)
-    ball = T.thesis_ball(ratio, h, v.mass)
-    cond = T.frozen_condition(v, ball, ratio, T.altitude_at_q(ratio, q), lam)
+    ratio, Cm0, Cn0, h, q, lam = TC.SETTLE_CASES[3]
+    v = TC.thesis_vehicle(ratio, Cm0, Cn0)
+    ball = TC.thesis_ball(ratio, h, v.mass)
+    cond = TC.frozen_condition(v, ball, ratio, TC.altitude_at_q(ratio, q), lam)
     bc = VA.ball_condition(v, ball, cond)
     params = VA.ratio_parameters(v, ball)
     assert abs(params.theta_TR / (bc.C + 1j * bc.D) - bc.theta_T) < 1e-14
@@ -286,8 +374,8 @@ def test_larger_ball_shrinks_the_real_N_region():
     lam = np.linspace(0.05, 3.0, 300)
     frac = []
     for ratio in (0.01, 0.03):
-        v = T.thesis_vehicle(ratio, 0.001, 0.0, resident_offset=False)
-        params = VA.ratio_parameters(v, T.thesis_ball(ratio, 0.3, v.mass))
+        v = TC.thesis_vehicle(ratio, 0.001, 0.0, resident_offset=False)
+        params = VA.ratio_parameters(v, TC.thesis_ball(ratio, 0.3, v.mass))
         frac.append(np.mean(VA.ratio_equilibria(lam, 0.3, params)["N2"] > 0))
     assert frac[1] < frac[0]
 
@@ -301,15 +389,25 @@ def test_running_ball_direction_and_race_roll_torque(y):
     from symrv.symbolic.symbols import SYM as S
     from symrv.symbolic.two_body import ball_trim_form
 
-    out = T.running_case(*T.RUNNING_CASES[2])
-    rb, bc = out["rb"], out["bc"]
+    ratio, Cm0, Cn0, h, q, lam = TC.RUNNING_CASES[2]
+    v = TC.thesis_vehicle(ratio, Cm0, Cn0)
+    ball = TC.thesis_ball(ratio, h, v.mass)
+    alt = TC.altitude_at_q(ratio, q)
+    cond = TC.frozen_condition(v, ball, ratio, alt, lam)
+    rb, bc = VA.running_ball(v, ball, cond), VA.ball_condition(v, ball, cond)
+    # 40 s frozen run from the ball at rest at φ = 0; mean ball rate over the second half
+    tr = six_dof(v, InitialState(altitude=alt, velocity=cond.velocity, p=cond.roll_rate), 40.0,
+                 mode="frozen", ball=ball, atmosphere=float(cond.density), n_out=2001)
+    half = tr.t >= 20.0
+    rate = np.polyfit(tr.t[half], tr.states["phi_b"][half], 1)[0]
+    lambda_rate = ball.radius * ball.damping * rate / (v.Ix * bc.p_cr)  # 4-33 race term
     assert bc.K < 0 < bc.H and bc.N_squared < 0
     assert rb.direction == 1 * np.sign(bc.K * bc.H * bc.D) == P.RUNNING_DIRECTION_CORRECTED * (
         np.sign(bc.K * bc.H * bc.lam))
-    assert np.sign(out["rate"]) == rb.direction
-    assert out["lambda_rate"] < 0
+    assert np.sign(rate) == rb.direction
+    assert lambda_rate < 0
     # near the end of the imaginary-N region the quasi-static rate is the right size
-    assert out["rate"] == pytest.approx(rb.rate, rel=0.3)
+    assert rate == pytest.approx(rb.rate, rel=0.3)
     term = VA.race_roll_ratio_term()
     p_cr = ball_trim_form().p_cr
     assert sp.simplify(term - P.roll_ratio_race_term_corrected(S.rho_b, S.h_b, S.phidot_b,
@@ -339,10 +437,21 @@ def test_flap_trim_and_equilibria_against_printed(y):
     phi_f = sp.Symbol("phi_f", real=True)
     bP, aP = P.flap_trim(0, 0, ft["C_Tf"], y["lam"], y["mu"], S.phi_b, phi_f)
     assert sp.simplify(sp.expand_complex(ft["increment"] - (bP + sp.I * aP))) == 0
-    worst_c, worst_p = T.flap_errors()
-    assert worst_c == 0  # derived − corrected simplifies to 0
-    assert worst_p > 0.1  # the printed C-4/C-5 is wrong by O(1)
     fl = VA.flap_equilibrium_solution()
+    args = (y["beta_T"], y["alpha_T"], y["C_Tf"], y["lam"], y["mu"], y["phi_f"], y["N_f"])
+    corrected = P.flap_equilibrium_corrected(*args)
+    printed = P.flap_equilibrium_printed(*args)
+    # points with a real N_f: θ_T = |C_Tf|(N_f² + X²)^½ e^{iψ}
+    psi = sp.Symbol("psi_", real=True)
+    radius = sp.sqrt(y["C_Tf"] ** 2 * (y["N_f"] ** 2 + fl.X**2))
+    real_nf = {y["beta_T"]: radius * sp.cos(psi), y["alpha_T"]: radius * sp.sin(psi)}
+    worst_p = 0.0
+    for b in fl.branches:
+        for k, i in (("beta", 0), ("alpha", 1)):
+            assert symbolic_difference(b[k], corrected[i]) == 0  # derived = corrected
+            worst_p = max(worst_p, max_relative_difference(b[k].xreplace(real_nf),
+                                                           printed[i].xreplace(real_nf)))
+    assert worst_p > 0.1  # the printed C-4/C-5 is wrong by O(1)
     nf = P.flap_Nf(y["beta_T"], y["alpha_T"], y["C_Tf"], y["lam"], y["mu"], y["phi_f"])
     assert sp.simplify(fl.Nf_squared - nf**2) == 0
 
@@ -370,9 +479,15 @@ def test_flap_equilibria_satisfy_the_flap_trim(y):
             assert abs(alpha * math.cos(e["phi"]) - beta * math.sin(e["phi"])) <= 1e-12 * scale
 
 
-def test_flap_at_90_degrees_is_the_ball():
+def test_flap_at_90_degrees_is_the_ball(y):
     """X-8: φ_f = 90° and C_Tf = H give the ball's 4-27/4-28 (N_f C_Tf = N)."""
-    assert T.x8_difference() == 0
+    fl = VA.flap_equilibrium_solution()
+    sol = VA.equilibrium_solution()
+    for fb, bb in zip(fl.branches, sol.branches, strict=True):
+        for k in ("beta", "alpha"):
+            flap = fb[k].subs({y["phi_f"]: sp.pi / 2}).subs({y["C_Tf"]: y["H"]})
+            flap = flap.subs(y["N_f"], y["N"] / y["H"])
+            assert sp.simplify(sp.expand(flap - bb[k])) == 0, k
 
 
 def test_flap_stiffness_is_C_6():
@@ -389,13 +504,13 @@ def test_flap_stiffness_is_C_6():
 # Inputs
 # ---------------------------------------------------------------------------
 def test_inputs_are_checked():
-    v = T.thesis_vehicle(0.01)
-    ball = T.thesis_ball(0.01, 0.3, v.mass)
+    v = TC.thesis_vehicle(0.01)
+    ball = TC.thesis_ball(0.01, 0.3, v.mass)
     cond = FlightCondition(7000.0, 0.01, 5.0)
     with pytest.raises(ValueError, match="p > 0"):
         VA.ball_condition(v, ball, cond.replace(roll_rate=-5.0))
     with pytest.raises(ValueError, match="thesis vehicle"):
-        VA.ball_condition(v.replace(Iz=v.Iy * 1.1), ball, cond)
+        VA.ball_condition(v.replace(Iz=v.Iy * 1.05), ball, cond)
     with pytest.raises(ValueError, match="lighter than the vehicle"):
         VA.ball_condition(v, (2 * v.mass, -0.5, 0.3, 1.0), cond)
     with pytest.raises(ValueError, match="vacuum"):
@@ -404,10 +519,10 @@ def test_inputs_are_checked():
 
 def test_unreduced_jacobian_helper_consistency():
     """ball_state_equilibrium from BallEquilibrium.state_guess converges (q ≅ βp, r ≅ αp)."""
-    ratio, Cm0, Cn0, h, q, lam = T.SETTLE_CASES[1]
-    v = T.thesis_vehicle(ratio, Cm0, Cn0)
-    ball = T.thesis_ball(ratio, h, v.mass)
-    cond = T.frozen_condition(v, ball, ratio, T.altitude_at_q(ratio, q), lam)
+    ratio, Cm0, Cn0, h, q, lam = TC.SETTLE_CASES[1]
+    v = TC.thesis_vehicle(ratio, Cm0, Cn0)
+    ball = TC.thesis_ball(ratio, h, v.mass)
+    cond = TC.frozen_condition(v, ball, ratio, TC.altitude_at_q(ratio, q), lam)
     e = VA.ball_equilibria(v, ball, cond)[1]
     args = (v, ball.parameters(), cond.velocity, cond.density, cond.roll_rate)
     z = ball_state_equilibrium(*args, e.state_guess(cond.roll_rate))

@@ -39,23 +39,28 @@ def _imports_of(source: str) -> list[tuple[str, tuple[str, ...], int]]:
 
 def _derivations_imports(source: str) -> list[int]:
     """Lines of ``source`` that import ``derivations`` or one of its modules."""
-    return [line for module, _names, line in _imports_of(source)
-            if module == "derivations" or module.startswith("derivations.")]
+    return [
+        line
+        for module, _names, line in _imports_of(source)
+        if module == "derivations" or module.startswith("derivations.")
+    ]
 
 
 def test_the_scanner_sees_every_form_of_import():
     """The check below can fail: each way of importing a report script is found."""
-    source = "\n".join([
-        "import derivations",
-        "import derivations.thesis_ball as T",
-        "from derivations import seed000_roll",
-        "from derivations.reductions import compile_pdf",
-        "def f():",
-        "    from derivations import simulator_checks",
-        "    return importlib.import_module('derivations.thesis_histories')",
-        "import derivations_extra",  # a different package: not flagged
-        "from tests.oracles import paper_forms",
-    ])
+    source = "\n".join(
+        [
+            "import derivations",
+            "import derivations.thesis_ball as T",
+            "from derivations import seed000_roll",
+            "from derivations.reductions import compile_pdf",
+            "def f():",
+            "    from derivations import simulator_checks",
+            "    return importlib.import_module('derivations.thesis_histories')",
+            "import derivations_extra",  # a different package: not flagged
+            "from tests.oracles import paper_forms",
+        ]
+    )
     assert _derivations_imports(source) == [1, 2, 3, 4, 6, 7]
 
 

@@ -1,0 +1,266 @@
+"""The thesis's examples (seed 002, Ch. IV–VI) as read, and the unreduced reference path.
+
+Shared by the report's thesis sections and ``tests/reference/test_variable_asymmetry.py``
+and ``tests/reference/test_thesis_histories.py``, so that both speak about the same
+vehicle, ball, entry and frozen conditions:
+
+* :func:`thesis_vehicle` and :func:`thesis_ball` — ``thesis_table1`` with a
+  run's trim moments and the vehicle ``C_mα`` that keeps the system's static
+  margin at 0.03 d, and the Table I race read in feet with ``h`` in lb·s
+  (:mod:`tests.oracles.paper_forms_variable` states the reading);
+* :func:`trajectory`, :func:`altitude_at_q`, :func:`altitude_at_mu` and
+  :func:`frozen_condition` — the Table I entry (App. B) and the frozen
+  conditions on it;
+* the case lists (:data:`SETTLE_CASES`, :data:`RUNNING_CASES`, :data:`RUN9`)
+  and the runs of Figs. 7–9 (:data:`RUNS_FIG7`, :data:`RUNS_FIG9`,
+  :func:`run_parameters`, :func:`history_system`, :func:`initial_roll_rate`);
+* :func:`exact_equilibrium` — the reference path: Newton's method on the
+  *unreduced* two-body equations and their Jacobian's eigenvalues;
+* :func:`wrap_deg` and :func:`match_roots` — comparison helpers.
+
+What the report and the tests compute from these cases (the reduced
+equilibria, the simulations, the measures of a history) each computes for
+itself.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+
+import numpy as np
+
+import symrv
+from symrv import variable_asymmetry as VA
+from symrv.model import FlightCondition, Vehicle
+from symrv.simulate import Ball
+from symrv.trajectory import StraightEntry
+from tests.oracles import paper_forms_variable as P
+
+FT, PSF = P.FT, P.PSF
+
+
+# ---------------------------------------------------------------------------
+# The vehicle, the ball and the entry (thesis Table I, App. B), as read
+# ---------------------------------------------------------------------------
+CM_SYSTEM = -0.7 * P.SYSTEM_STATIC_MARGIN  # C_Mθ of vehicle + ball (Table I: C_Nθ × 0.03 d)
+
+
+@lru_cache(maxsize=64)
+def thesis_vehicle(
+    mass_ratio: float,
+    Cm0: float = 0.001,
+    Cn0: float = 0.0,
+    inertia_scale: float = 1.0,
+    resident_offset: bool = True,
+    system_margin: bool = True,
+    station_ft: float = P.RACE_STATION_FT,
+) -> Vehicle:
+    """thesis_table1 with the run's trim moments and the vehicle C_mα that keeps the
+    system's static margin at 0.03 d (Ch. VI) for the ball of ``mass_ratio``."""
+    v = symrv.load_vehicle("thesis_table1")
+    v = v.replace(
+        aero__Cm0=Cm0,
+        aero__Cn0=Cn0,
+        Ix=v.Ix * inertia_scale,
+        Iy=v.Iy * inertia_scale,
+        Iz=v.Iz * inertia_scale,
+    )
+    if not resident_offset:
+        v = v.replace(z_cg=0.0)
+    if system_margin:
+        ball = thesis_ball(mass_ratio, 0.3, v.mass, station_ft=station_ft)
+        # C_Mtheta (system) is linear in the vehicle's C_mα: solve for the target
+        c0 = _system_cm(v.replace(aero__Cm_alpha=-0.01, aero__Cn_beta=0.01), ball)
+        c1 = _system_cm(v.replace(aero__Cm_alpha=-0.02, aero__Cn_beta=0.02), ball)
+        cm = -0.01 + (CM_SYSTEM - c0) * (-0.01) / (c1 - c0)
+        v = v.replace(aero__Cm_alpha=cm, aero__Cn_beta=-cm)
+    return v
+
+
+def _system_cm(vehicle: Vehicle, ball: Ball) -> float:
+    f = VA._compiled_coefficients()
+    out = np.array(
+        f(VA._vehicle_values(vehicle), VA._ball_values(vehicle, ball), [1.0, 1.0, 1.0])
+    ).ravel()
+    return float(out[VA._OUTPUTS.index("C_Mtheta")])
+
+
+def thesis_ball(
+    mass_ratio: float,
+    h_lbs: float,
+    vehicle_mass: float | None = None,
+    phi: float = 0.0,
+    station_ft: float = P.RACE_STATION_FT,
+) -> Ball:
+    """Table I race (x = −2.5 ft, ρ = 1.0 ft) with m_b = ratio × m_v and h in lb·s."""
+    m_v = vehicle_mass if vehicle_mass is not None else symrv.load_vehicle("thesis_table1").mass
+    return Ball(
+        mass=mass_ratio * m_v,
+        station=station_ft * FT,
+        radius=P.RACE_RADIUS_FT * FT,
+        damping=h_lbs * P.DAMPING_UNIT,
+        phi=phi,
+    )
+
+
+@lru_cache(maxsize=8)
+def trajectory(mass_ratio: float) -> StraightEntry:
+    """Table I entry (App. B): 25,000 ft/s, −20°, 175,000 ft, the B-1 atmosphere."""
+    t = P.TRAJECTORY
+    return StraightEntry(
+        thesis_vehicle(mass_ratio),
+        t["velocity_fps"] * FT,
+        math.radians(t["gamma_deg"]),
+        t["altitude_ft"] * FT,
+        atmosphere="exponential",
+    )
+
+
+def altitude_at_q(mass_ratio: float, q_psf: float) -> float:
+    """Altitude (m) on the Table I entry where the dynamic pressure is ``q_psf`` lb/ft²."""
+    from scipy.optimize import brentq
+
+    tr = trajectory(mass_ratio)
+    return brentq(
+        lambda h: tr.condition(h, 0.0).dynamic_pressure / PSF - q_psf,
+        20e3 * FT,
+        P.TRAJECTORY["altitude_ft"] * FT,
+        xtol=1e-6,
+    )
+
+
+def altitude_at_mu(vehicle: Vehicle, ball: Ball, mass_ratio: float, mu: float) -> float | None:
+    """Altitude on the entry where the system's μ equals ``mu`` (None: not reached)."""
+    from scipy.optimize import brentq
+
+    tr = trajectory(mass_ratio)
+
+    def mu_at(h):
+        c = tr.condition(h, 1.0)
+        return VA.ball_condition(vehicle, ball, c).mu - mu
+
+    lo, hi = 0.0, P.TRAJECTORY["altitude_ft"] * FT
+    if mu_at(lo) < 0:
+        return None
+    return brentq(mu_at, lo, hi, xtol=1e-6)
+
+
+def frozen_condition(
+    vehicle: Vehicle, ball: Ball, mass_ratio: float, altitude: float, lam: float
+) -> FlightCondition:
+    """Speed and density of the entry at ``altitude`` with ``p = λ p_cr`` of the system."""
+    c = trajectory(mass_ratio).condition(altitude, 1.0)
+    p_cr = VA.ball_condition(vehicle, ball, c).p_cr
+    return FlightCondition(c.velocity, c.density, lam * p_cr)
+
+
+# ---------------------------------------------------------------------------
+# The reference path: the unreduced two-body equations
+# ---------------------------------------------------------------------------
+def exact_equilibrium(
+    vehicle: Vehicle, ball: Ball, cond: FlightCondition, eq: VA.BallEquilibrium
+) -> tuple[np.ndarray, np.ndarray]:
+    """Equilibrium of the unreduced two-body equations near a reduced branch.
+
+    Newton's method (:func:`symrv.numeric.models.ball_state_equilibrium`) from
+    the reduced branch's state, on the unreduced equations in
+    ``(α, β, q, r, φ_b, φ̇_b)`` at frozen ``V``, ``ρ``, ``p``.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        The state ``z`` and the eigenvalues of the unreduced Jacobian there.
+    """
+    from symrv.numeric.models import ball_state_equilibrium, ball_state_jacobian
+
+    args = (vehicle, ball.parameters(), cond.velocity, cond.density, cond.roll_rate)
+    z = ball_state_equilibrium(*args, eq.state_guess(cond.roll_rate))
+    ev = np.linalg.eigvals(ball_state_jacobian(*args, z))
+    return z, ev
+
+
+# ---------------------------------------------------------------------------
+# Comparison helpers
+# ---------------------------------------------------------------------------
+def wrap_deg(a: float) -> float:
+    """An angle in degrees wrapped to [−180, 180)."""
+    return (a + 180.0) % 360.0 - 180.0
+
+
+def match_roots(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Relative errors ``|a_i − b_j|/|b_j|`` of the one-to-one matching of least total distance."""
+    from scipy.optimize import linear_sum_assignment
+
+    cost = np.abs(a[:, None] - b[None, :])
+    i, j = linear_sum_assignment(cost)
+    return np.abs(a[i] - b[j]) / np.maximum(np.abs(b[j]), 1e-12)
+
+
+# ---------------------------------------------------------------------------
+# Cases of the frozen checks
+# ---------------------------------------------------------------------------
+#: Frozen conditions of the settling checks:
+#: (m_b/m_v, C_mo, C_no, h [lb·s], Q [lb/ft²], λ).
+SETTLE_CASES = (
+    (0.01, 0.001, 0.0, 0.3, 7000.0, 0.5),
+    (0.01, 0.001, 0.0, 0.3, 2000.0, 0.8),
+    (0.03, 0.001, 0.0, 0.9, 7000.0, 0.5),
+    (0.03, 0.0, -0.001, 0.3, 7000.0, 0.5),
+)
+
+
+#: Frozen conditions where N is imaginary and the ball runs (same columns).
+RUNNING_CASES = (
+    (0.03, 0.001, 0.0, 3.0, 7000.0, 1.0),
+    (0.03, 0.001, 0.0, 0.9, 7000.0, 1.0),
+    (0.03, 0.001, 0.0, 3.0, 7000.0, 1.08),
+)
+
+
+#: Run 9 of Table II: m_b/m_v = 0.03, C_mo = 0, C_no = −0.001, h = 0.3 lb·s.
+RUN9 = {"mass_ratio": 0.03, "Cm0": 0.0, "Cn0": -0.001, "h": 0.3}
+
+
+def run9_setup() -> tuple[Vehicle, Ball]:
+    """The vehicle and ball of Run 9 (:data:`RUN9`)."""
+    r = RUN9
+    v = thesis_vehicle(r["mass_ratio"], r["Cm0"], r["Cn0"])
+    ball = thesis_ball(r["mass_ratio"], r["h"], v.mass)
+    return v, ball
+
+
+# ---------------------------------------------------------------------------
+# The runs of Figs. 7–9 (Table II)
+# ---------------------------------------------------------------------------
+RUNS_FIG7 = (13, 4, 11, 7, 8)
+RUNS_FIG9 = (12, 5, 9)
+N_OUT = 1201
+T_END = 60.0  # s; every run reaches the ground (the altitude event) before this
+
+
+def run_parameters(run: int) -> tuple[float, float, float, float | None]:
+    """(C_mo, C_no, m_b/m_v, h in lb·s) of a Table II run."""
+    if run in P.TABLE2:
+        _lams, _mus, Cm0, Cn0, ratio, h = P.TABLE2[run]
+        return Cm0, Cn0, ratio, h
+    return P.TABLE2_HISTORY_ONLY[run]
+
+
+def history_system(run: int) -> tuple[Vehicle, Ball | None, float]:
+    """(vehicle, ball or None, m_b/m_v) of a run of Figs. 7–9."""
+    Cm0, Cn0, ratio, h = run_parameters(run)
+    if ratio == 0.0:
+        return thesis_vehicle(0.01, Cm0, Cn0, system_margin=False), None, ratio
+    v = thesis_vehicle(ratio, Cm0, Cn0)
+    return v, thesis_ball(ratio, h, v.mass), ratio
+
+
+@lru_cache(maxsize=1)
+def initial_roll_rate() -> float:
+    """p_0 (rad/s) giving λ = 1.75 at μ = 0.08, the Table II point of Runs 4 and 7."""
+    v, ball, ratio = history_system(4)
+    (lam,), (mu,) = P.TABLE2[4][0], P.TABLE2[4][1]
+    alt = altitude_at_mu(v, ball, ratio, mu)
+    cond = trajectory(ratio).condition(alt, 1.0)
+    return lam * VA.ball_condition(v, ball, cond).p_cr
