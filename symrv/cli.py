@@ -857,10 +857,21 @@ def _parser() -> argparse.ArgumentParser:
         "report",
         formatter_class=_Formatter,
         help="regenerate the reports directory",
-        description="Regenerate reports/ from scratch.",
+        description=(
+            "Regenerate reports/ from scratch. The directory is built beside --out and "
+            "swapped in at the end (an interrupted run leaves the previous report). --out "
+            "must be absent, an empty directory or a previous report (marked by its "
+            ".symrv-report file, or a report of an older symrv: a README.md starting with "
+            "the index heading and an errata.md), and a previous report must hold only its "
+            "own files: nothing else is ever deleted. A directory with other files, a file, "
+            "a symbolic link, the working directory or one of its ancestors ('.'), the home "
+            "directory and / are refused before any work (exit status 2)."
+        ),
         epilog="example: symrv report --out reports",
     )
-    p.add_argument("--out", default="reports", metavar="DIR", help="output directory")
+    p.add_argument("--out", default="reports", metavar="DIR",
+                   help="output directory: absent, empty or a previous report "
+                   "(default reports)")
     p.add_argument("--json", action="store_true", help="print one JSON document")
     p.set_defaults(func=_cmd_report)
 
