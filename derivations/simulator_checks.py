@@ -45,6 +45,7 @@ from symrv.report import Erratum, ReportContext, residual, significant
 from symrv.simulate import InitialState, Trajectory, six_dof
 from symrv.trim import trim_angle
 from tests.oracles.simulator_cases import (
+    CONSERVATION_MAX_STEPS,
     CONSERVATION_PERIODS,
     CONSERVATION_RATES,
     EQ21_CASE,
@@ -372,7 +373,8 @@ def conservation_run() -> ConservationResult:
     p, q, r = CONSERVATION_RATES
     init = InitialState(1000.0, 100.0, p=p, q=q, r=r)
     traj = six_dof(vehicle, init, T, mode="full", atmosphere=0.0, earth="none", n_out=2001,
-                   rtol=1e-12, atol=1e-12, max_total_alpha=None, stop_altitude=None)
+                   rtol=1e-12, atol=1e-12, max_total_alpha=None, stop_altitude=None,
+                   max_steps=CONSERVATION_MAX_STEPS)
     s = traj.states
     inertia = vehicle.inertia_tensor
     w = np.stack([s["p"], s["q"], s["r"]], axis=1)

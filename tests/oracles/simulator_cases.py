@@ -284,6 +284,9 @@ def exact_roll_extreme() -> float:
 # Check 5: torque-free conservation
 # ---------------------------------------------------------------------------
 CONSERVATION_PERIODS = 10_000
+#: Work limit of the conservation run: 10⁴ periods (7511 s) at rtol 1e-12 take about 1.3×10⁶ CVODES
+#: steps, beyond six_dof's default limit for interactive use (MAX_STEPS = 2×10⁵).
+CONSERVATION_MAX_STEPS = 3_000_000
 
 
 def conservation_vehicle() -> Vehicle:

@@ -366,7 +366,8 @@ def test_torque_free_motion_conserves_momentum_energy_and_attitude():
     p, q, r = SC.CONSERVATION_RATES
     init = InitialState(1000.0, 100.0, p=p, q=q, r=r)
     traj = six_dof(v, init, T, mode="full", atmosphere=0.0, earth="none", n_out=2001,
-                   rtol=1e-12, atol=1e-12, max_total_alpha=None, stop_altitude=None)
+                   rtol=1e-12, atol=1e-12, max_total_alpha=None, stop_altitude=None,
+                   max_steps=SC.CONSERVATION_MAX_STEPS)
     s = traj.states
     w = np.stack([s["p"], s["q"], s["r"]], axis=1)
     H_body = w @ v.inertia_tensor.T
