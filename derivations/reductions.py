@@ -16,7 +16,6 @@ from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import paper_forms as P
 from tests.oracles.compare import max_relative_difference, symbolic_difference
-from tests.oracles.tex import compile_pdf
 
 NO_MAGNUS = {s.Cm_p_beta: 0, s.Cn_p_alpha: 0}
 
@@ -127,7 +126,7 @@ def _errata(ctx: ReportContext) -> None:
 
 def run(ctx: ReportContext) -> None:
     """Write the derived equations and their comparison with the papers."""
-    tex = ctx.write_text(
+    ctx.write_text(
         "derivations.tex",
         latex.document(),
         title="LaTeX of every derived equation",
@@ -135,8 +134,6 @@ def run(ctx: ReportContext) -> None:
         description=("pitch/yaw pair (seed 004), complex angle of attack (seed 001, thesis), "
                      "roll, trim, quartic and static boundary, Glover's G, ball and flap"),
     )
-    if compile_pdf(tex) is not None:
-        ctx.add_file("derivations.pdf", title="The same, compiled", group="Derived equations")
     ctx.write_text(
         "reductions.md",
         _table(comparisons()),

@@ -129,7 +129,7 @@ def test_index_lists_only_existing_files_and_every_file(built):
     assert links, "the index links no file"
     for link in links:
         assert (out / link).is_file(), link
-    listed = set(links) | {"README.md"}
+    listed = set(links) | {"README.md", ".symrv-report"}
     for path in files:
         assert path.relative_to(out).as_posix() in listed, path
 
@@ -187,18 +187,18 @@ def _stub(name: str, fail: BaseException | None):
 @pytest.mark.parametrize("error", [KeyboardInterrupt(), RuntimeError("broken derivation")])
 def test_interrupted_report_leaves_the_previous_one_intact(tmp_path, monkeypatch, error):
     out = tmp_path / "reports"
-    out.mkdir()
-    (out / "old.md").write_text("previous\n", encoding="utf-8")
     monkeypatch.setitem(sys.modules, "stub_ok", _stub("stub_ok", None))
     monkeypatch.setitem(sys.modules, "stub_fail", _stub("stub_fail", error))
+    build_report(out, ["stub_ok"], progress=False)  # the previous report
+    previous = {p.name: p.read_bytes() for p in out.iterdir()}
+    assert sorted(previous) == [".symrv-report", "README.md", "errata.md", "stub.md"]
     with pytest.raises(type(error)):
         build_report(out, ["stub_ok", "stub_fail"], progress=False)
-    assert sorted(p.name for p in out.iterdir()) == ["old.md"]
-    assert (out / "old.md").read_text(encoding="utf-8") == "previous\n"
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == previous
     assert sorted(p.name for p in tmp_path.iterdir()) == ["reports"]  # no temporary left
-    # and a successful build replaces it as a whole
+    # and a successful build replaces it
     build_report(out, ["stub_ok"], progress=False)
-    assert sorted(p.name for p in out.iterdir()) == ["README.md", "errata.md", "stub.md"]
+    assert sorted(p.name for p in out.iterdir()) == sorted(previous)
 
 
 def test_derivations_pdf_is_compiled_when_a_tex_engine_exists(tmp_path, monkeypatch):

@@ -4,8 +4,8 @@ The report's meaning must be the same on every machine, its bytes need not be:
 PNG pixels and round-off digits change with the CPU, the BLAS kernel and the
 thread count. So a rebuilt report is compared with the committed ``reports/``
 
-* file by file: the same set of files (``derivations.pdf`` only where a TeX
-  engine exists is left out);
+* file by file: the same set of files (the report compiles nothing with
+  optional tools, so the set is the same on every machine);
 * text (``.md``, ``.tex``, ``.txt``) exactly;
 * JSON (the plotted data ``data/<figure>.json`` and any other) with the same
   keys, list lengths, strings, ``null``s and booleans, and numbers within the
@@ -39,14 +39,12 @@ __all__ = ["compare_data", "compare_reports", "curve_distance", "report_files"]
 TEXT_SUFFIXES = (".md", ".tex", ".txt")
 #: Files whose bytes are never compared (their data file is).
 FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
-#: Files that exist only where an optional tool does (a TeX engine).
-OPTIONAL_FILES = ("derivations.pdf",)
 #: At most this many differences are listed per file.
 MAX_MESSAGES = 20
 
 
 def report_files(root: Path) -> list[str]:
-    """Report-relative POSIX paths of the files under ``root`` (optional files left out).
+    """Report-relative POSIX paths of the files under ``root``.
 
     Parameters
     ----------
@@ -61,7 +59,7 @@ def report_files(root: Path) -> list[str]:
     return sorted(
         p.relative_to(root).as_posix()
         for p in root.rglob("*")
-        if p.is_file() and p.relative_to(root).as_posix() not in OPTIONAL_FILES
+        if p.is_file()
     )
 
 

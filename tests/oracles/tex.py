@@ -1,10 +1,10 @@
 """Compiling the report's LaTeX to PDF with whatever TeX engine the machine has.
 
-Not an oracle: the report script ``derivations/reductions.py`` compiles
-``derivations.tex`` with :func:`compile_pdf`, and
-``tests/integration/test_report.py`` checks its behaviour (a PDF when an
-engine exists, nothing — and nothing left behind — when none does).  It lives
-here so that the test does not import ``derivations``.
+Not an oracle: a helper of the tests that compile the derived LaTeX
+(``tests/integration/test_report.py`` checks its behaviour: a PDF when an
+engine exists, nothing — and nothing left behind — when none does).  The
+report itself never compiles: its files are the same on every machine, with
+or without a TeX engine.
 """
 
 from __future__ import annotations
