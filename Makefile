@@ -16,8 +16,12 @@ report: $(STAMP)
 	$(BIN)/symrv --progress report --out reports
 	$(BIN)/symrv --progress cache build
 
+# Test processes: two, one per core of the CI machine (a test file runs in one process,
+# so module fixtures are built once; the derivation cache is shared between them).
+JOBS ?= 2
+
 test: $(STAMP)
-	MPLBACKEND=Agg $(BIN)/python -m pytest -q
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q -n $(JOBS) --dist loadfile
 	$(BIN)/ruff check .
 
 lint: $(STAMP)
