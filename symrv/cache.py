@@ -225,6 +225,23 @@ def _store() -> _Store:
         return store
 
 
+def warn_if_unusable() -> bool:
+    """Whether this process can use the cache directory; if not, warn once (CacheWarning).
+
+    A process that starts workers calls it first, so that the warning is given once, by
+    the parent, and the workers can ignore theirs.
+
+    Returns
+    -------
+    bool
+        True if derivations and libraries are kept in the cache directory.
+    """
+    store = _store()
+    if not store.usable:
+        store.warn_once()
+    return store.usable
+
+
 def _read_trusted(path: Path) -> bytes | None:
     """Content of ``path`` if it is a trusted regular file, else None (missing: None, silent).
 

@@ -520,7 +520,13 @@ class _InterruptGuard:
 
 
 def _worker_init(parent: int) -> None:
-    """Initialise a worker process: ignore SIGINT (the parent stops the run), die with it."""
+    """Initialise a worker process: ignore SIGINT (the parent stops the run), die with it.
+
+    A cache the worker cannot use is not reported again: the parent has warned once.
+    """
+    from symrv.cache import CacheWarning
+
+    warnings.simplefilter("ignore", CacheWarning)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     _die_with_parent(parent)
 
@@ -594,6 +600,9 @@ def _execute(
     if executor == "processes":
         import multiprocessing
 
+        from symrv.cache import warn_if_unusable
+
+        warn_if_unusable()  # once, here: the workers ignore their own cache warnings
         context = multiprocessing.get_context("spawn")
         pool: cf.Executor = cf.ProcessPoolExecutor(
             n, mp_context=context, initializer=_worker_init, initargs=(os.getpid(),)

@@ -225,3 +225,29 @@ os._exit(0)  # the child is orphaned
     )
     orphan = int(run.stdout.split()[0])
     assert _wait_gone([orphan], 5.0) == []
+
+
+def test_an_unusable_cache_gives_every_sample_and_one_warning_line(tmp_path):
+    """A cache directory that cannot be used (here a regular file) is no sample failure:
+    the study completes in memory, exits 0, and the warning is printed once, by the
+    parent, not once more by every worker process."""
+    blocked = tmp_path / "not-a-directory"
+    blocked.write_text("", encoding="utf-8")
+    study = tmp_path / "study.toml"
+    study.write_text(
+        STUDY.format(samples=4).replace("t_end = \"60 s\"", "t_end = \"1 s\"")
+        .replace("chunk_size = 1", "chunk_size = 2"),
+        encoding="utf-8",
+    )
+    env = {**os.environ, "SYMRV_CACHE_DIR": str(blocked)}
+    proc = subprocess.run(
+        [sys.executable, "-m", "symrv.cli", "montecarlo", str(study), "--no-progress",
+         "--executor", "processes", "--workers", "2", "--json"],
+        capture_output=True, text=True, env=env, timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr
+    result = json.loads(proc.stdout)
+    assert result["statistics"]["failed"] == 0 and result["statistics"]["completed"] == 4
+    lines = proc.stderr.strip().splitlines()
+    assert lines == [lines[0]] and lines[0].startswith("symrv: warning: symrv cache "), lines
+    assert "not a directory" in lines[0]
