@@ -564,9 +564,13 @@ def vehicle_data_from_mapping(
     extra: dict[str, float] = {}
     for key, value in tables["extra"].items():
         ok = isinstance(value, (int, float)) and not isinstance(value, bool)
-        if not ok or not math.isfinite(value):
+        try:
+            number = float(value) if ok else math.nan
+        except OverflowError:  # an integer beyond the float range
+            number = math.nan
+        if not math.isfinite(number):
             raise ConfigError(source, f"extra.{key}", value, "a plain finite number")
-        extra[key] = float(value)
+        extra[key] = number
 
     raw_of = {
         **{f"mass_properties.{k}": v for k, v in tables["mass_properties"].items()},

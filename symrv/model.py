@@ -63,6 +63,14 @@ if TYPE_CHECKING:
 
 __all__ = ["STANDARD_GRAVITY", "Aero", "FlightCondition", "ParameterError", "Vehicle"]
 
+#: Largest airspeed of a flight condition, m/s: 100 km/s is above any entry speed
+#: (interplanetary returns reach about 15 km/s); beyond it ½ρV² is no aerodynamics, and
+#: squares of larger numbers leave the float range.
+MAX_SPEED = 1e5
+#: Largest air density of a flight condition, kg/m³ (ten times water's).
+MAX_DENSITY = 1e4
+#: Largest |roll rate| of a flight condition, rad/s (about 160 kHz).
+MAX_ROLL_RATE = 1e6
 #: Standard gravity g0, m/s² (exact; used to convert weights to masses).
 STANDARD_GRAVITY = 9.80665
 
@@ -103,7 +111,10 @@ def _real(owner: str, name: str, value: object, unit: str = "") -> float:
     suffix = f" ({unit})" if unit else ""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise ParameterError(owner, name, value, f"a real number{suffix}")
-    out = float(value)
+    try:
+        out = float(value)
+    except OverflowError:  # an integer beyond the float range
+        out = math.inf
     if not math.isfinite(out):
         raise ParameterError(owner, name, value, f"a finite number{suffix}")
     return out
@@ -570,12 +581,22 @@ class FlightCondition:
 
     def __post_init__(self) -> None:
         own = "FlightCondition"
-        object.__setattr__(self, "velocity", _positive(own, "velocity", self.velocity, "m/s"))
+        speed = _positive(own, "velocity", self.velocity, "m/s")
+        if speed > MAX_SPEED:
+            raise ParameterError(own, "velocity", self.velocity, f"a speed ≤ {MAX_SPEED:g} m/s")
+        object.__setattr__(self, "velocity", speed)
         rho = _real(own, "density", self.density, "kg/m³")
-        if rho < 0.0:
-            raise ParameterError(own, "density", self.density, "a non-negative number (kg/m³)")
+        if not 0.0 <= rho <= MAX_DENSITY:
+            raise ParameterError(
+                own, "density", self.density, f"a density from 0 to {MAX_DENSITY:g} kg/m³"
+            )
         object.__setattr__(self, "density", rho)
-        object.__setattr__(self, "roll_rate", _real(own, "roll_rate", self.roll_rate, "rad/s"))
+        p = _real(own, "roll_rate", self.roll_rate, "rad/s")
+        if abs(p) > MAX_ROLL_RATE:
+            raise ParameterError(
+                own, "roll_rate", self.roll_rate, f"|p| ≤ {MAX_ROLL_RATE:g} rad/s"
+            )
+        object.__setattr__(self, "roll_rate", p)
 
     @property
     def dynamic_pressure(self) -> float:

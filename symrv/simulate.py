@@ -56,7 +56,7 @@ import casadi
 import numpy as np
 
 from symrv.cache import derived
-from symrv.model import Vehicle
+from symrv.model import MAX_SPEED, Vehicle
 
 __all__ = [
     "ATMOSPHERES",
@@ -119,10 +119,24 @@ def _finite(owner: str, name: str, value: Any, unit: str) -> float:
     try:
         x = float(value)
     except (TypeError, ValueError):
-        raise ValueError(f"{owner}.{name} = {value!r}: expected a real number in {unit}") from None
+        raise ValueError(
+            f"{owner}.{name} = {_short(value)}: expected a real number in {unit}"
+        ) from None
+    except OverflowError:  # an integer beyond the float range
+        x = math.inf
     if isinstance(value, bool) or not math.isfinite(x):
-        raise ValueError(f"{owner}.{name} = {value!r}: expected a finite real number in {unit}")
+        raise ValueError(
+            f"{owner}.{name} = {_short(value)}: expected a finite real number in {unit}"
+        )
     return x
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    """``repr(value)`` cut to ``limit`` characters (huge integers, long strings)."""
+    text = repr(value) if not isinstance(value, int) or value.bit_length() < 200 else (
+        f"<an integer of {len(str(abs(value)))} digits>"
+    )
+    return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
 @dataclass(frozen=True)
@@ -167,9 +181,12 @@ class InitialState:
             raise ValueError(
                 f"InitialState.altitude = {self.altitude!r}: expected an altitude ≥ 0 m"
             )
-        if self.velocity <= 0:
-            raise ValueError(f"InitialState.velocity = {self.velocity!r}: expected a speed > 0 m/s")
-        if self.alpha**2 + self.beta**2 >= 1:
+        if not 0 < self.velocity <= MAX_SPEED:
+            raise ValueError(
+                f"InitialState.velocity = {self.velocity!r}: expected a speed > 0 and "
+                f"≤ {MAX_SPEED:g} m/s"
+            )
+        if math.hypot(self.alpha, self.beta) >= 1:
             raise ValueError(
                 f"InitialState.alpha, beta = {self.alpha!r}, {self.beta!r}: expected "
                 "alpha² + beta² < 1 (alpha = w/V, beta = v/V)"
@@ -811,6 +828,9 @@ def _locate(stepper: _Stepper, g: Callable[[np.ndarray], float], x0: np.ndarray,
     return t0 + b, xb
 
 
+#: Most output times of one run (13 states: about 100 MB of output).
+MAX_N_OUT = 1_000_000
+
 #: Default work limit of one adaptive integrator call (:func:`six_dof` ``max_steps``).
 MAX_STEPS = 200_000
 
@@ -951,8 +971,10 @@ def six_dof(
                         ("max_steps", max_steps)):
         if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
             raise ValueError(f"six_dof: {name} = {value!r}: expected a positive integer")
-    if n_out < 2:
-        raise ValueError(f"six_dof: n_out = {n_out!r}: expected at least 2 output times")
+    if not 2 <= n_out <= MAX_N_OUT:
+        raise ValueError(
+            f"six_dof: n_out = {_short(n_out)}: expected from 2 to {MAX_N_OUT:_} output times"
+        )
     if max_total_alpha is not None:
         max_total_alpha = _check_positive("max_total_alpha", max_total_alpha)
     if stop_altitude is not None:

@@ -506,7 +506,7 @@ def _routh(a: list[sympy.Expr], *, numeric: bool, eps: Any, counts: bool) -> Rou
         if not (eps_rows or aux_rows):
             rhp, axis = changes, 0
         elif counts and rational:
-            rhp, axis = _root_location_counts(a, changes)
+            rhp, axis = (int(x) for x in _root_location_counts(a, changes))
     expr_rows = tuple(tuple(ar.to_expr(e) for e in r) for r in rows)
     return RouthArray(
         rows=expr_rows,

@@ -323,3 +323,16 @@ def test_bench_bad_name_and_missing_directory(runs):
 def test_bench_runs_a_module_main(runs):
     text = _ok(runs["bench_fake"])
     assert text.splitlines() == ["== bench_fake", "fake benchmark ran with []"]
+
+
+def test_stability_json_in_vacuum_is_plain_json(capsys):
+    """At zero density the quartic has repeated imaginary roots: the Routh array takes its
+    ε and auxiliary-polynomial branch, whose root counts came back as SymPy integers that
+    json cannot write."""
+    from symrv.cli import main
+
+    status = main(["stability", "rvrtv", "--velocity", "6000", "--roll-rate", "1",
+                   "--atmosphere", "0", "--json"])
+    assert status == 0
+    routh = json.loads(capsys.readouterr().out)["routh"]
+    assert (routh["rhp_roots"], routh["imaginary_axis_roots"]) == (0, 4)

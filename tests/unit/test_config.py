@@ -452,6 +452,10 @@ HOSTILE_CASES = {
         _document(mass=GOOD_MASS.replace("mass = 30.0", "mass = " + "9" * 5000)),
         "(syntax)", "numbers of a sensible size",
     ),
+    "integer beyond float range in [extra]": (
+        _document(mass=GOOD_MASS) + "[extra]\nhuge = " + "1" + "0" * 400 + "\n",
+        "extra.huge", "a plain finite number",
+    ),
     "overflowing inertias": (
         _document(mass="[mass_properties]\nmass = 30.0\nIx = 1e308\nIy = 1.7e308\nIz = 1.7e308\n"),
         "mass_properties.Ix", "sum is finite",

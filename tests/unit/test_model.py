@@ -274,6 +274,11 @@ def test_flight_condition_dynamic_pressure():
         (dict(velocity=100.0, density=-1e-3, roll_rate=0.0), "density"),
         (dict(velocity=100.0, density=math.nan, roll_rate=0.0), "density"),
         (dict(velocity=100.0, density=1.0, roll_rate=math.inf), "roll_rate"),
+        # beyond the float range as squares: a traceback from ½ρV² before the bounds
+        (dict(velocity=1e200, density=0.02, roll_rate=1.0), "velocity"),
+        (dict(velocity=10**400, density=0.02, roll_rate=1.0), "velocity"),
+        (dict(velocity=100.0, density=1e300, roll_rate=1.0), "density"),
+        (dict(velocity=100.0, density=1.0, roll_rate=-1e200), "roll_rate"),
     ],
 )
 def test_flight_condition_validation(kw, field):

@@ -46,6 +46,9 @@ def entry(**changes):
         ("velocity", 0.0, "InitialState.velocity = 0.0: expected a speed > 0"),
         ("p", "fast", "InitialState.p = 'fast': expected a real number in rad/s"),
         ("alpha", 0.9, "alpha² + beta² < 1"),
+        ("alpha", 1e200, "alpha² + beta² < 1"),  # the square overflows: OverflowError before
+        ("velocity", 1e200, "expected a speed > 0 and ≤ 100000 m/s"),
+        ("q", 10**400, "InitialState.q = <an integer of 401 digits>: expected a finite"),
     ],
 )
 def test_initial_state_rejects_bad_values(field, value, words):
@@ -54,6 +57,13 @@ def test_initial_state_rejects_bad_values(field, value, words):
     with pytest.raises(ValueError, match=None) as info:
         InitialState(**kwargs)
     assert words in str(info.value)
+
+
+@pytest.mark.parametrize("n_out", [1, 1_000_001, 2_000_000_000])
+def test_an_output_grid_beyond_its_bounds_is_refused_before_allocating(rvrtv, n_out):
+    start = InitialState(altitude=30e3, velocity=6000.0)
+    with pytest.raises(ValueError, match=r"n_out = \d+: expected from 2 to 1_000_000"):
+        six_dof(rvrtv, start, 0.001, n_out=n_out)
 
 
 @pytest.mark.parametrize(
