@@ -378,7 +378,10 @@ class Vehicle:
                 self, name, _real(own, name, getattr(self, name), _VEHICLE_UNITS[name])
             )
         if self.S is None:
-            object.__setattr__(self, "S", 0.25 * math.pi * self.d**2)
+            area = 0.25 * math.pi * (self.d * self.d)  # a product overflows to inf, ** raises
+            if not math.isfinite(area):
+                raise ParameterError(own, "d", self.d, "a diameter whose disc area is finite (m)")
+            object.__setattr__(self, "S", area)
             object.__setattr__(self, "defaulted", frozenset({"S"}))
         else:
             object.__setattr__(self, "S", _positive(own, "S", self.S, "m²"))

@@ -159,6 +159,12 @@ def test_vehicle_rejects_bad_values(field, value, expectation):
     assert info.value.field == field
 
 
+def test_vehicle_diameter_whose_area_overflows_is_refused():
+    with pytest.raises(ParameterError, match="disc area is finite") as info:
+        Vehicle(mass=1.0, Ix=0.1, Iy=1.0, Iz=1.0, d=2e222)
+    assert info.value.field == "d"
+
+
 def test_vehicle_triangle_inequality():
     with pytest.raises(ParameterError) as info:
         _vehicle(Ix=6.5, Iy=3.0, Iz=3.0)
