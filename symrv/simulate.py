@@ -710,7 +710,10 @@ def _solver_options(integrator: str, method: str, rtol: float, atol: float,
     if integrator == "extrapolation":
         return {"max_steps": int(max_steps), **(extra or {})}
     if integrator in ("cvodes", "idas"):
-        opts: dict[str, Any] = {"abstol": atol, "reltol": rtol, "max_num_steps": int(max_steps)}
+        # SUNDIALS' own messages ("At t = …, mxstep steps taken …") would go to stdout,
+        # into a --json document: a failure is reported once, as an IntegrationError
+        opts: dict[str, Any] = {"abstol": atol, "reltol": rtol, "max_num_steps": int(max_steps),
+                                "disable_internal_warnings": True}
         if integrator == "cvodes":
             if method == "adams":
                 opts["linear_multistep_method"] = "adams"

@@ -81,6 +81,16 @@ def test_an_integrator_failure_exits_1_with_one_line_and_no_traceback():
     assert lines[0].startswith("symrv simulate: integration failed: ") and "non-finite" in lines[0]
 
 
+def test_a_cvodes_work_limit_leaves_json_stdout_empty():
+    """SUNDIALS prints its own "mxstep steps taken" message to stdout (C stdio), which
+    would corrupt a --json document: it is turned off, the failure is the one line."""
+    out = _symrv("simulate", "rvrtv", *ARGS, "--pitch-rate", "1e7", "--json")
+    assert out.returncode == 1, out.stderr
+    assert out.stdout == ""
+    (line,) = out.stderr.strip().splitlines()
+    assert line.startswith("symrv simulate: integration failed: ") and "max_steps" in line
+
+
 @pytest.mark.parametrize("option", ["--csv", "--plot"])
 def test_an_unwritable_output_is_refused_before_the_run(tmp_path, option):
     target = tmp_path / "missing-dir" / "out.file"
