@@ -551,8 +551,8 @@ def _errata(ctx: ReportContext, vals: dict[str, float], re: dict[str, dict[str, 
     th1 = vals["theta_1"]
     ctx.add_erratum(Erratum(
         key="brunk-eq1-yaw-rate",
-        source="Brunk 1963 Eq. 1 (EQUATIONS.md BR-EQ-1)",
-        printed="r_ss = −(C_Mpπ/2/C_nr) p (EQUATIONS.md; the OCR shows no minus), "
+        source="Brunk 1963 Eq. 1 (docs/equations.md BR-EQ-1)",
+        printed="r_ss = −(C_Mpπ/2/C_nr) p (docs/equations.md; the OCR shows no minus), "
                 "ψ̇_ss = r_ss/cos θ_ss",
         derived="with only C_Mπ/2, C_Mpπ/2 ∝ sin α: ψ̇_ss = (C_Mpπ/2/C_nr) p exactly and the "
                 "fixed-plane r_ss = ψ̇_ss cos θ_ss; the printed form (no cos θ, no minus) is "
@@ -566,11 +566,11 @@ def _errata(ctx: ReportContext, vals: dict[str, float], re: dict[str, dict[str, 
                  "equivalent to sin θ_ss ≤ 1 holds only for the default law; the 6-DOF settles on "
                  f"the derived r_ss to {six[0][6]} %. The printed 'r_ss ≈ 3.15' of the booster is "
                  f"ψ̇_ss (fixed-plane r = {abs(vals['r_315']):.3f}). Sign: the minus of "
-                 "EQUATIONS.md contradicts Table IV's r₀ signs (−26.6 with C_Mpπ/2 > 0, +51.0 with "
-                 "the negative critical-Re Magnus force)."))
+                 "docs/equations.md contradicts Table IV's r₀ signs (−26.6 with C_Mpπ/2 > 0, "
+                 "+51.0 with the negative critical-Re Magnus force)."))
     ctx.add_erratum(Erratum(
         key="brunk-eq2-cos",
-        source="Brunk 1963 Eq. 2 (EQUATIONS.md BR-EQ-2)",
+        source="Brunk 1963 Eq. 2 (docs/equations.md BR-EQ-2)",
         printed="sin θ_ss = K C_Mπ/2/ψ̇² − (C_nr/C_Mpπ/2)(I_x/I − KL²C_Mpr) cos θ_ss",
         derived="default law: sin θ_ss = K C_Mπ/2/ψ̇_ss² − (C_nr/C_Mpπ/2)(I_x/I − KL²C_Mpr), no "
                 "cos θ (the cos θ of r = ψ̇ cos θ cancels); all-sin α law: the printed form but "
@@ -581,7 +581,7 @@ def _errata(ctx: ReportContext, vals: dict[str, float], re: dict[str, dict[str, 
                  "equality with the printed form for C_Mpr = 0 under the all-sin α law (tests)."))
     ctx.add_erratum(Erratum(
         key="brunk-eq4-cmpr",
-        source="Brunk 1963 Eq. 4 (EQUATIONS.md BR-EQ-4)",
+        source="Brunk 1963 Eq. 4 (docs/equations.md BR-EQ-4)",
         printed="sin θ_ss = K C_Mπ/2/(ψ̇²(1 − I_x/I))",
         derived="sin θ_ss = K C_Mπ/2/(ψ̇²(1 − I_x/I + KL² C_Mpr)): with p = −ψ̇ sin θ the C_Mpr "
                 "moment K L² C_Mpr p r enters like the gyroscopic term",
@@ -602,7 +602,7 @@ def _errata(ctx: ReportContext, vals: dict[str, float], re: dict[str, dict[str, 
                  "cone-cylinder spins (settled averages)."))
     ctx.add_erratum(Erratum(
         key="brunk-table5-exact-columns",
-        source="Brunk 1963 Table V exact roots (EQUATIONS.md BR-V3)",
+        source="Brunk 1963 Table V exact roots (docs/equations.md BR-V3)",
         printed="case 1 exact λ₁ = −0.0840 (= approximation); case 3 exact Im λ₂,₃ = 51.00 < "
                 "51.02",
         derived=f"case 1 exact λ₁ = {vals['exact1_1']:.4f} = KL C_nr (1 − sin²θ_ss) to first "

@@ -297,7 +297,7 @@ def fig4_result(G: float, orientation: float = 0.0) -> Fig4Result:
 def band_edges_G(t: float) -> tuple[float, float]:
     """Eq. 42's stable range ``(G₋, G₊)`` of the RVRTV at time ``t`` of the G = 1 run.
 
-    ``G± = 1 + M/2 ± (M + M²/4)^½`` with ``M = μ_pμ_y`` (EQUATIONS.md H4-EQ-42).
+    ``G± = 1 + M/2 ± (M + M²/4)^½`` with ``M = μ_pμ_y`` (docs/equations.md H4-EQ-42).
     """
     cf = modes.critical_frequencies(vehicle_with_G(1.0), _condition_at(fig4_run(1.0), t))
     M = cf.mu_p * cf.mu_y

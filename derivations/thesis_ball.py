@@ -760,7 +760,7 @@ def x8_difference() -> int:
 
 def checks_section() -> str:
     lines = [
-        "## Derived against printed (with the EQUATIONS.md corrections)",
+        "## Derived against printed (with the docs/equations.md corrections)",
         "",
         "| item | result | evidence |",
         "|---|---|---|",
@@ -844,8 +844,8 @@ def errata(ctx: ReportContext) -> None:
         evidence=("derived from the flap moment G_Pf (C-1) as a rotating trim moment: "
                    + ("identical to" if worst_c == 0
                       else f"within {round_off(worst_c, POINTS_BOUND)} of")
-                   + " the EQUATIONS.md correction (both branches); the printed form misses by "
-                   f"up to {significant(worst_p, 3)} (relative, 200 random points with real "
+                   + " the docs/equations.md correction (both branches); the printed form misses "
+                   f"by up to {significant(worst_p, 3)} (relative, 200 random points with real "
                    "N_f). With "
                    "φ_f = 90° the derived form is the ball's 4-27/4-28 (X-8)."),
     ))
@@ -893,7 +893,7 @@ def two_body_errata(ctx: ReportContext) -> None:
         key="thesis-4-12-qdot",
         source="thesis Eq. 4-12 (ball force, normal component)",
         printed="x(ṙ cos φ + q̇ sin φ)",
-        derived="x(ṙ cos φ − q̇ sin φ) (as EQUATIONS.md recomputes)",
+        derived="x(ṙ cos φ − q̇ sin φ) (as docs/equations.md recomputes)",
         evidence=f"two_body.ball_force: derived − printed = {d_f}.",
     ))
     red = T.mass_substitutions()

@@ -722,7 +722,7 @@ def read_toml(path: str | os.PathLike[str]) -> dict[str, Any]:
     Raises
     ------
     ConfigError
-        For a missing or unreadable file or invalid TOML (API.md data model).
+        For a missing or unreadable file or invalid TOML (docs/api.md data model).
     """
     label = str(path)
     data = _read_capped(label)

@@ -78,7 +78,7 @@ DEFAULT_CONDITION = {"altitude": 30_000.0, "velocity": 21_600 * 0.3048, "roll_ra
 
 @dataclass(frozen=True)
 class Parameter:
-    """A map axis or fixed input, by name (API.md units).
+    """A map axis or fixed input, by name (docs/api.md units).
 
     Attributes
     ----------
@@ -449,7 +449,7 @@ def _parameter_table(criterion: Criterion) -> dict[str, Parameter]:
 
 
 def parameters(criterion: str = "static") -> dict[str, str]:
-    """Valid parameter names of a criterion and their units (API.md units).
+    """Valid parameter names of a criterion and their units (docs/api.md units).
 
     Parameters
     ----------
@@ -660,7 +660,7 @@ class StabilityMap:
     """A criterion over a grid of two parameters, its region and its traced boundary.
 
     The map of seed 004 (Eq. 40) generalised to any criterion and any two
-    parameters (API.md units).
+    parameters (docs/api.md units).
 
     Attributes
     ----------
@@ -746,7 +746,7 @@ class StabilityMap:
         Returns
         -------
         dict
-            Plain Python types only (API.md: ``--json`` output).
+            Plain Python types only (docs/api.md: ``--json`` output).
         """
         ok = np.isfinite(self.values)
         n = self.values.size

@@ -12,7 +12,7 @@ Three frozen dataclasses describe everything the analyses need:
   :class:`Aero` model.
 - :class:`FlightCondition` — velocity, air density and roll rate.
 
-Conventions (API.md): body axes X (roll), Y, Z at the c.g.; static
+Conventions (docs/api.md): body axes X (roll), Y, Z at the c.g.; static
 stability means ``Cm_alpha < 0`` and ``Cn_beta > 0``; products of inertia
 are the positive integrals :math:`J_{xy} = \int xy\,dm` etc., so the
 inertia tensor carries :math:`-J` off the diagonal (thesis Eqs. 2-4..2-6).

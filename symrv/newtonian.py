@@ -56,7 +56,7 @@ Newtonian theory is quasi-steady, so it gives no separate
 numerically at any angle of attack and pitch rate; it serves as the check of
 the closed forms.
 
-Sign conventions are those of symrv (API.md): :math:`C_A > 0` aft,
+Sign conventions are those of symrv (docs/api.md): :math:`C_A > 0` aft,
 :math:`C_N > 0` for :math:`\alpha > 0`, :math:`C_m < 0` restoring.
 """
 

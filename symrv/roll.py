@@ -475,7 +475,7 @@ def _check_resonance(X: np.ndarray, D: np.ndarray) -> None:
 def amplification_G(
     B_over_E: ArrayLike, D: ArrayLike, cot_psi0: ArrayLike, sign: ArrayLike = 1
 ) -> float | np.ndarray:
-    r"""Roll amplification factor ``G = ṗ/ṗ_0`` (seed 000 Eq. 11; API.md).
+    r"""Roll amplification factor ``G = ṗ/ṗ_0`` (seed 000 Eq. 11; docs/api.md).
 
     .. math:: G = \frac{1 - B/E - (\pm D\cot\psi_0)(B/E)^{1/2}}{(1 - B/E)^2 + D^2 B/E}
 
@@ -563,7 +563,7 @@ def amplification_in_plane(
 def equilibrium_B_over_E(
     D: ArrayLike, cot_psi0: ArrayLike, sign: ArrayLike = 1, exact: bool = True
 ) -> float | np.ndarray:
-    r"""Roll equilibrium ``(B/E)_e`` where ``G = 0`` (seed 000 Eqs. 16, 17; API.md).
+    r"""Roll equilibrium ``(B/E)_e`` where ``G = 0`` (seed 000 Eqs. 16, 17; docs/api.md).
 
     Exact (Eq. 16): the positive root ``x`` of ``1 − x² − kx = 0``,
     ``x = (B/E)^½``, ``k = ±D cot ψ_0``, i.e.

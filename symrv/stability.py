@@ -1365,7 +1365,7 @@ def quartic_roots(coeffs: Sequence[Any]) -> np.ndarray:
 def epicyclic_modes(vehicle: Any, condition: Any, method: str = "exact") -> Any:
     """Fast and slow mode damping rates and frequencies (seed 004 Eqs. 27–34, 44–45).
 
-    The API.md entry point; the derivation lives in :mod:`symrv.modes`.
+    The docs/api.md entry point; the derivation lives in :mod:`symrv.modes`.
 
     Parameters
     ----------

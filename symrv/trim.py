@@ -158,7 +158,7 @@ def ratio_form() -> sp.Expr:
 
 @derived("the trim of the unsymmetrical pair (seed 004)")
 def pair_trim_symbolic() -> tuple[sp.Expr, sp.Expr]:
-    """Derive the trim of the unsymmetrical pair (seed 004 Ref. 7, EQUATIONS.md H4-EQ-35..38).
+    """Derive the trim of the unsymmetrical pair (seed 004 Ref. 7, docs/equations.md H4-EQ-35..38).
 
     The static part of seed 004 Eqs. 1–2, ``B_α α + E_α β = F_α`` and
     ``E_β α + B_β β = F_β``, solved by Cramer's rule.

@@ -494,7 +494,7 @@ def running_rate_expression() -> sp.Expr:
     For ``N² < 0``, ``|HD| > |β_T sin φ − α_T cos φ|`` for every ``φ``
     (Schwarz), so ``−R(φ) = K(β_T sin φ − α_T cos φ + HD)`` keeps the sign of
     ``KHD``: the ball runs along ``sign(KHD) = sign(KHλ)`` for ``μ > 0`` (the
-    printed "−KHλ" is a sign slip; EQUATIONS.md).  Without the ball's
+    printed "−KHλ" is a sign slip; docs/equations.md).  Without the ball's
     inertia, ``c_h φ̇ = −R(φ) = K(HD + θ_T sin ψ)``; the period of one
     revolution ``∮ c_h dψ/(K(HD + θ_T sin ψ))`` gives the mean rate
     ``sign(KHD) |K| (H²D² − θ_T²)^½ / c_h``; for fast running (light

@@ -53,7 +53,7 @@ __all__ = [
 def parameter_values(vehicle: Vehicle, density: float) -> dict[sp.Symbol, float]:
     """Map the model's parameter symbols to the vehicle's numbers (SI).
 
-    The data model of API.md; besides the 6-DOF parameters the map holds
+    The data model of docs/api.md; besides the 6-DOF parameters the map holds
     ``CN_alpha`` and, for equal lateral inertias, ``I`` (the symbols of the
     symmetric forms, seed 001).
 
@@ -97,12 +97,12 @@ def parameter_values(vehicle: Vehicle, density: float) -> dict[sp.Symbol, float]
 
 
 def parameter_vector(vehicle: Vehicle, density: float) -> np.ndarray:
-    """Return the parameter vector in the order of ``parameter_symbols`` (API.md model).
+    """Return the parameter vector in the order of ``parameter_symbols`` (docs/api.md model).
 
     Parameters
     ----------
     vehicle : Vehicle
-        The vehicle (API.md data model).
+        The vehicle (docs/api.md data model).
     density : float
         Air density, kg/m³.
 

@@ -131,7 +131,7 @@ def symmetric_substitutions() -> dict[sp.Symbol, sp.Expr]:
 
     ``CY_beta = CZ_alpha = −CN_alpha``, ``Cn_beta = −Cm_alpha``,
     ``Cn_r = Cm_q``, ``Cn_betadot = −Cm_alphadot``, ``Cn_p_alpha =
-    Cm_p_beta`` (API.md, seed 001 assumption (c), thesis Eqs. 2-16..2-19).
+    Cm_p_beta`` (docs/api.md, seed 001 assumption (c), thesis Eqs. 2-16..2-19).
 
     Returns
     -------

@@ -50,7 +50,7 @@ class SixDOF:
 
 
 def parameter_symbols() -> tuple[sp.Symbol, ...]:
-    """Return the model's parameter symbols in their fixed order (API.md data model).
+    """Return the model's parameter symbols in their fixed order (docs/api.md data model).
 
     Returns
     -------

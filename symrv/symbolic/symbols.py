@@ -5,7 +5,7 @@ symbol.  Modules ask for symbols by name (``SYM.Cm_alpha``) so that every
 derived expression speaks the same language, and :mod:`symrv.latex` prints
 them with the LaTeX given here.
 
-Conventions (seeds 001, 002, 004; ``../shared/API.md``)
+Conventions (seeds 001, 002, 004; docs/api.md)
 ------------------------------------------------------
 * Body axes X (roll), Y, Z at the centre of gravity, parallel to the
   geometric axes.  Rates p, q, r about X, Y, Z.
@@ -219,7 +219,7 @@ SYM = _Symbols()
 
 
 def tags() -> tuple[sp.Symbol, sp.Symbol, sp.Symbol, sp.Symbol]:
-    """Return the bookkeeping tags ``(eps, eta, sigma, amp)`` (see the module, API.md).
+    """Return the bookkeeping tags ``(eps, eta, sigma, amp)`` (see the module, docs/api.md).
 
     Returns
     -------
@@ -230,7 +230,7 @@ def tags() -> tuple[sp.Symbol, sp.Symbol, sp.Symbol, sp.Symbol]:
 
 
 def latex_names() -> dict[sp.Symbol, str]:
-    """Return the symbol → LaTeX mapping for :func:`sympy.latex` (API.md names).
+    """Return the symbol → LaTeX mapping for :func:`sympy.latex` (docs/api.md names).
 
     Returns
     -------

@@ -732,7 +732,7 @@ def ball_forcing() -> BallForcing:
 
 
 # ---------------------------------------------------------------------------
-# A stationary ball is one rigid body (thesis Eqs. 4-16, 4-17; EQUATIONS.md X-9)
+# A stationary ball is one rigid body (thesis Eqs. 4-16, 4-17; docs/equations.md X-9)
 # ---------------------------------------------------------------------------
 _EQUIVALENT_NAMES = ("m Ix Iy Iz Jxy Jxz Jyz y_cg z_cg Cm_alpha Cn_beta Cm0 Cn0").split()
 

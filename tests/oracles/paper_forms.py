@@ -1,4 +1,4 @@
-"""The papers' printed forms, as reconstructed in shared/EQUATIONS.md.
+"""The papers' printed forms, as reconstructed in docs/equations.md.
 
 These are the *references* the derived expressions are compared with: they
 are typed from the papers (through the reading aid), never used by symrv
@@ -348,7 +348,7 @@ def thesis_trim_derivatives(lam, mu, A0, B0, bJ, aJ, printed: bool = False):
     """Thesis Eq. 3-4 trim derivatives with A = A0 − λ²β_J, B = B0 − λ²α_J, C = 1−λ², D = μλ.
 
     ``printed=True`` returns the OCR's labels and sign (its "∂α/∂λ" is ∂β/∂λ and its
-    "∂β/∂λ" has +2λβ_J D); the default is the corrected pair (EQUATIONS.md TH-EQ-3-3/3-4).
+    "∂β/∂λ" has +2λβ_J D); the default is the corrected pair (docs/equations.md TH-EQ-3-3/3-4).
     Returns (∂α/∂λ, ∂β/∂λ).
     """
     A = A0 - lam**2 * bJ

@@ -1,6 +1,6 @@
 """The thesis's printed forms for the mass in a race (seed 002 Ch. IV, App. A, X-9).
 
-Reference forms typed from the thesis through shared/EQUATIONS.md (TH-EQ-4-5
+Reference forms typed from the thesis through docs/equations.md (TH-EQ-4-5
 … 4-26, X-9), used only by tests and reports; symrv derives its own forms in
 :mod:`symrv.symbolic.two_body`.  Where the printed form and a reading-aid
 correction differ, both are available through a switch; the tests pin the one
@@ -54,7 +54,7 @@ def thesis_moments_body(tangential_sign: int = 1) -> sp.Matrix:
 def thesis_moments_ball_frame(tangential_sign: int = -1) -> sp.Matrix:
     """Thesis Eqs. 4-8..4-10; ``tangential_sign=−1`` is the OCR's "−xF_b^t" in 4-9.
 
-    EQUATIONS.md (TH-EQ-4-8..4-10 [T/R]) changes it to ``+xF_b^t`` by rotating
+    docs/equations.md (TH-EQ-4-8..4-10 [T/R]) changes it to ``+xF_b^t`` by rotating
     the printed 4-6/4-7 (``tangential_sign=+1``).
     """
     c, sn = _cs()
@@ -81,7 +81,7 @@ def thesis_ball_force(printed_qdot_sign: bool = False) -> sp.Matrix:
     """Thesis Eqs. 4-11..4-13 (TH-EQ-4-11..4-13 [T/R]): (F_b^x, F_b^n, F_b^t)/m.
 
     The OCR's dots restored (ρφ̇, ρφ̈, ρṗ, 2ρpφ̇).  ``printed_qdot_sign=True``
-    gives 4-12's printed ``x(ṙ cos φ + q̇ sin φ)``; EQUATIONS.md recomputes
+    gives 4-12's printed ``x(ṙ cos φ + q̇ sin φ)``; docs/equations.md recomputes
     ``x(ṙ cos φ − q̇ sin φ)``.
     """
     c, sn = _cs()
@@ -198,7 +198,7 @@ def thesis_stationary_trim(
     """Thesis Eqs. 4-16/4-17: (θ₀, θ_c) with θ = θ₀ + θ_c, θ = β + iα.
 
     θ₀ = [(AC + BD) + i(BC − AD)]/(C² + D²) and θ_c = β_c + iα_c.
-    ``alpha_c_printed=True`` gives the OCR's α_c with "(−ACD − D²)" (EQUATIONS.md
+    ``alpha_c_printed=True`` gives the OCR's α_c with "(−ACD − D²)" (docs/equations.md
     restores the factor B: "(−ACD − BD²)").
     """
     A, B, C, D = thesis_ABCD(cm_shift, principal_A)
@@ -308,7 +308,7 @@ def thesis_theta_T(lam: sp.Expr, mu: sp.Expr) -> sp.Expr:
 # X-9: a stationary ball as a fixed c.g. offset and product-of-inertia asymmetry
 # ---------------------------------------------------------------------------
 def x9_equivalent_vehicle(vehicle, m_b: float, x_b: float, rho_b: float, phi_b: float):
-    """The vehicle of EQUATIONS.md X-9 (seed 001's parameters for a ball fixed at φ).
+    """The vehicle of docs/equations.md X-9 (seed 001's parameters for a ball fixed at φ).
 
     c.g. shift −m_b ρ/m_t e^{iφ} in δY + iδZ (so y_cg + m_b ρ cos φ/m_t, …),
     principal-axis tilt β_J + iα_J = m x ρ e^{iφ}/(I_A − I_x) (J_XY = m x ρ cos φ,

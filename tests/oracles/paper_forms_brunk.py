@@ -1,6 +1,6 @@
 """Brunk (1963, seed 003) printed/reconstructed forms, typed in for comparison.
 
-Typed from the report's legible fragments through shared/EQUATIONS.md §4
+Typed from the report's legible fragments through docs/equations.md §4
 (BR-EQ-0 … BR-EQ-9); used only by tests and the report script.  symrv
 derives its own forms in :mod:`symrv.symbolic.fixed_plane` and
 :mod:`symrv.symbolic.strip_theory`.
@@ -10,10 +10,10 @@ written in symrv's fixed-plane convention (that module's docstring), i.e.
 with the signs the report's *stated relations* require:
 
 * Eq. 1 as the OCR prints it (no minus sign is visible):
-  ``r_ss = (C_Mpπ/2 / C_nr) p``; EQUATIONS.md adds a minus (``sign=-1``);
-* Eq. 2 as EQUATIONS.md rebuilds it (its second term carries ``cos θ``);
+  ``r_ss = (C_Mpπ/2 / C_nr) p``; docs/equations.md adds a minus (``sign=-1``);
+* Eq. 2 as docs/equations.md rebuilds it (its second term carries ``cos θ``);
 * the special case as printed, ``C_Mpπ/2 sin θ = −C_nr``;
-* Eqs. 3-8 and BR-EQ-9 as in EQUATIONS.md.
+* Eqs. 3-8 and BR-EQ-9 as in docs/equations.md.
 
 Glossary: C_Mπ/2 → FP.CM, C_Mpπ/2 → FP.CMp, C_nr → FP.Cnr, C_Mq → FP.CMq,
 C_Mpr → FP.CMpr, C_Mzo → FP.CMzo, I → FP.I, I_x → FP.Ix, θ_ss → FP.theta,
@@ -38,7 +38,8 @@ def J() -> sp.Expr:
 
 
 def eq1_yaw_rate(sign: int = 1) -> sp.Expr:
-    """Eq. 1: ``r_ss = sign · (C_Mpπ/2/C_nr) p`` (``sign=+1`` as the OCR, −1 as EQUATIONS.md)."""
+    """Eq. 1: ``r_ss = sign · (C_Mpπ/2/C_nr) p`` (``sign=+1`` as the OCR, −1 as docs/equations.md).
+    """
     return sign * FP.CMp / FP.Cnr * FP.p
 
 
@@ -100,7 +101,7 @@ def eq8_pitch_roots() -> tuple[sp.Expr, sp.Expr]:
 def br_eq0_elevation() -> sp.Expr:
     """BR-EQ-0 (Lagrangian) ``I θ̈ + I ψ̇² sin θ cos θ − I_x p ψ̇ cos θ − M_θ`` with θ̈ → q̇.
 
-    Its gyroscopic sign belongs to EQUATIONS.md's ``p``; in symrv's convention
+    Its gyroscopic sign belongs to docs/equations.md's ``p``; in symrv's convention
     (``p = φ̇ − ψ̇ sin θ``) the same equation has ``+I_x p ψ̇ cos θ``.
     """
     qdot, M = sp.symbols("qdot M_theta")

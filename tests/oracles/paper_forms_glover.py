@@ -1,7 +1,7 @@
 """Printed forms of seed 000 (Glover 1965) and the seed-001 roll forms it is tied to.
 
 References only: typed from the papers through the reading aid (GL-EQ-*,
-HC-EQ-*, X-3 of shared/EQUATIONS.md) and never used by symrv itself.  Each
+HC-EQ-*, X-3 of docs/equations.md) and never used by symrv itself.  Each
 function cites the equation it transcribes.
 
 Glover writes his equations in his own quantities (``F_α`` in force per

@@ -1,7 +1,7 @@
 """The thesis's printed variable-asymmetry forms (Ch. IV–V, App. C), as reconstructed.
 
 Reference only: typed from the thesis "Dynamics of Ballistic Bodies with
-Variable Asymmetries" through shared/EQUATIONS.md (section 3), never used by
+Variable Asymmetries" through docs/equations.md (section 3), never used by
 symrv itself.  Each function cites the equation it transcribes; where the
 printed form is wrong both the printed and the corrected form are given and
 the tests pin the derived one (reports/errata.md records the evidence).
@@ -102,7 +102,7 @@ def characteristic_printed(s, E_R, E_I, F_R, F_I, rho, h_over_mb, K, N, H_prime)
 
 
 def characteristic_corrected(s, E_R, E_I, F_R, F_I, rho, h_over_mb, K, theta_p, omega2, h0):
-    """EQUATIONS.md TH-EQ-4-30 [D] caution: the consistent linearisation.
+    """docs/equations.md TH-EQ-4-30 [D] caution: the consistent linearisation.
 
     θ-block determinant ``(s² + E_R s + F_R)² + (E_I s + F_I)²``, direct stiffness
     ``−Kθ'`` and θ-forcing ``iω²h_0 e^{iφ}δφ`` (``h_0 = H(C² + D²)``, ``H' = −h_0ω²``).
@@ -121,7 +121,7 @@ def H_prime_printed(m, rho, x, p, I_lat, Ip, CA, m_t, d):
 # Running ball and roll (TH-EQ-4-32, 4-33)
 # ---------------------------------------------------------------------------
 #: Thesis after Eq. 4-32: the ball "is driven in the direction of −KHλ" (printed);
-#: EQUATIONS.md: +KHλ (the ball accelerates along −R_M).
+#: docs/equations.md: +KHλ (the ball accelerates along −R_M).
 RUNNING_DIRECTION_PRINTED = -1
 RUNNING_DIRECTION_CORRECTED = +1
 
@@ -132,7 +132,7 @@ def roll_ratio_race_term_printed(rho, h, phidot):
 
 
 def roll_ratio_race_term_corrected(rho, h, phidot, Ix, p_cr):
-    """EQUATIONS.md TH-EQ-4-33 [R]: ``+ρ h φ̇/(I_x p_cr)``."""
+    """docs/equations.md TH-EQ-4-33 [R]: ``+ρ h φ̇/(I_x p_cr)``."""
     return rho * h * phidot / (Ix * p_cr)
 
 
@@ -176,7 +176,7 @@ def flap_equilibrium_printed(beta_T, alpha_T, C_Tf, lam, mu, phi_f, Nf):
 
 
 def flap_equilibrium_corrected(beta_T, alpha_T, C_Tf, lam, mu, phi_f, Nf):
-    """EQUATIONS.md TH-EQ-C-4/C-5 [R]: with X = C cos φ_f + D sin φ_f,
+    """docs/equations.md TH-EQ-C-4/C-5 [R]: with X = C cos φ_f + D sin φ_f,
     ``β_eq = C_Tf θ_f(β_T N_f + α_T X)``, ``α_eq = C_Tf θ_f(α_T N_f − β_T X)``.
 
     Returns (β_eq, α_eq)."""

@@ -1,7 +1,7 @@
 """Brunk 1963 (seed 003): large-angle autorotation theory, derived vs printed vs integrated.
 
 References: the report's printed/reconstructed forms (tests/oracles/paper_forms_brunk.py,
-EQUATIONS.md BR-EQ-0..9), its surviving numbers (Tables III-V, §VI), the vehicle
+docs/equations.md BR-EQ-0..9), its surviving numbers (Tables III-V, §VI), the vehicle
 files, and independent numerical paths (scipy root finding, CasADi AD Jacobian,
 quadrature, the 6-DOF integration).
 """
@@ -85,7 +85,7 @@ def _close(a: sp.Expr, b: sp.Expr, n: int = 200, seed: int = 3, rtol: float = 1e
 # --------------------------------------------------------------------------- equations
 def test_fixed_plane_euler_equations_match_steady_coning_dynamics_br_eq0():
     """BR-EQ-0: the derived pitch equation is I θ̈ + I ψ̇² sin θ cos θ ± I_x p ψ̇ cos θ = M_y;
-    symrv's p = φ̇ − ψ̇ sin θ carries +I_x p ψ̇ cos θ (EQUATIONS.md's p the opposite sign)."""
+    symrv's p = φ̇ − ψ̇ sin θ carries +I_x p ψ̇ cos θ (docs/equations.md's p the opposite sign)."""
     eq = F.two_moment_equations()
     qdot = eq.rhs[1] - eq.moments[0]  # inertial part of q̇
     derived = FP.I * (-qdot.subs(FP.r, FP.psidot * sp.cos(FP.theta)))
@@ -110,7 +110,7 @@ def test_roll_angle_drops_out_only_for_axisymmetric_bodies():
 
 
 def test_sin_alpha_is_cos_theta_in_vertical_descent():
-    """α = π/2 + θ (EQUATIONS.md §4.1): the derived sin α of the descent velocity is cos θ."""
+    """α = π/2 + θ (docs/equations.md §4.1): the derived sin α of the descent velocity is cos θ."""
     assert sp.simplify(F.two_moment_equations().sin_alpha - sp.cos(FP.theta)) == 0
 
 
@@ -138,7 +138,7 @@ def test_magnus_attitude_eq2():
 def test_all_coefficients_sin_alpha_law_gives_the_printed_eq1_eq2_eq2a():
     """With every coefficient ∝ sin α (the 'all' law) the derived forms are the printed Eq. 1
     (r_ss = (C_Mpπ/2/C_nr) p, no cos θ), Eq. 3, the rebuilt Eq. 2 (with its cos θ; for
-    C_Mpr = 0) and EQUATIONS.md's tan θ = −C_nr/C_Mpπ/2 for p = −ψ̇ sin θ; but then sin θ_ss
+    C_Mpr = 0) and docs/equations.md's tan θ = −C_nr/C_Mpπ/2 for p = −ψ̇ sin θ; but then sin θ_ss
     never exceeds 1, so the report's remark 'Eq. 6 is equivalent to sin θ ≤ 1' holds only for
     the default law (only C_Mπ/2, C_Mpπ/2 ∝ sin α): evidence for that default (erratum E1)."""
     ss = F.steady_state_magnus("all")

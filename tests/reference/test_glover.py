@@ -1,7 +1,7 @@
 """Seed 000 (Glover 1965) roll amplification and the seed-001 roll torques tied to it.
 
 The derived forms of :mod:`symrv.roll` against the printed ones
-(tests/oracles/paper_forms_glover.py, from shared/EQUATIONS.md GL-EQ-*,
+(tests/oracles/paper_forms_glover.py, from docs/equations.md GL-EQ-*,
 HC-EQ-*, X-3), symbolically or at 200 seeded points to 1e-10; against
 independent formulas (energy and momentum integrals, the printed seed-001
 trim); and against numerical integration (torque-free Euler equations, the
@@ -228,7 +228,7 @@ def test_amplification_bad_input(args, match):
 
 
 def test_amplification_vectorised_and_scalar():
-    """Scalars give floats; arrays broadcast (API.md: -> float, vectorised welcome)."""
+    """Scalars give floats; arrays broadcast (docs/api.md: -> float, vectorised welcome)."""
     assert isinstance(roll.amplification_G(0.5, 0.06, 1.74), float)
     assert isinstance(roll.equilibrium_B_over_E(0.06, 1.74), float)
     out = roll.amplification_G(np.linspace(0, 3, 7)[:, None], np.array([0.05, 0.1]), 1.0, -1)
@@ -320,7 +320,7 @@ def _integrate(p_i, R, Ix, Iy, Iz, periods=6):
 def test_eq21_against_integration():
     """GL-EQ-21: Eq. 21 vs the torque-free Euler equations (DOP853, rtol 1e-10).
 
-    I_X = 0.1, I_Y = 1, I_Z = 1.02, p_i = 10 rad/s, R = 150°/s. Expected (EQUATIONS.md):
+    I_X = 0.1, I_Y = 1, I_Z = 1.02, p_i = 10 rad/s, R = 150°/s. Expected (docs/equations.md):
     Eq. 21 amplitude 0.0762 vs numeric 0.0780, period 0.3491 vs 0.3501 s. Tolerances 3 %
     on the amplitude and 0.5 % on the period: Eq. 21 is first order in (I_Y − I_Z) and holds
     p = p_i in the coning rate, a 2 % effect here.

@@ -409,7 +409,7 @@ def test_symmetric_limit_of_the_approximations_is_nelson():
 
 
 def test_stability_entry_point_is_the_modes_function():
-    """API.md: symrv.stability.epicyclic_modes gives the same modes as symrv.modes."""
+    """docs/api.md: symrv.stability.epicyclic_modes gives the same modes as symrv.modes."""
     from symrv import stability
 
     vehicle, h, V, p = CASES["rvrtv-G1.15"]

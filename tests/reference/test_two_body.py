@@ -177,7 +177,7 @@ def test_torque_free_momenta_are_conserved_and_energy_dissipates():
 
 @lru_cache(maxsize=1)
 def _combined_rigid_body_function():
-    """Residual of one rigid body with the combined mass properties (EQUATIONS.md X-9).
+    """Residual of one rigid body with the combined mass properties (docs/equations.md X-9).
 
     Mass m_t at the system c.g. r_c = (m_b/m_t) s; inertia about r_c =
     I + m_r(|s|² E − s sᵀ) (parallel axes with the reduced mass); the aerodynamic
@@ -326,7 +326,7 @@ def test_moment_equations_hold_on_the_full_model():
 
 
 def test_ball_force_components_eqs_4_11_to_4_13():
-    """4-11..4-13 per reduced mass, with EQUATIONS.md's x(ṙ cos φ − q̇ sin φ) in 4-12."""
+    """4-11..4-13 per reduced mass, with docs/equations.md's x(ṙ cos φ − q̇ sin φ) in 4-12."""
     derived = TB.ball_force().per_reduced_mass
     reference = PB.thesis_ball_force(printed_qdot_sign=False)
     for k in range(3):

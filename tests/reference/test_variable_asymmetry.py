@@ -1,7 +1,7 @@
 """Ball in a race and rotating flap (thesis Ch. IV–VI, App. C): derived vs printed, numerics.
 
 The derived forms (symrv.variable_asymmetry) are compared with the printed
-ones (tests/oracles/paper_forms_variable.py, EQUATIONS.md corrections)
+ones (tests/oracles/paper_forms_variable.py, docs/equations.md corrections)
 symbolically or at 200 random points; the numbers with the unreduced
 two-body equations at frozen conditions (ball_state_equilibrium,
 ball_state_jacobian) and frozen-mode simulations.  The thesis examples are

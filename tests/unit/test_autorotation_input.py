@@ -65,7 +65,7 @@ def test_non_axisymmetric_inertia_is_refused():
 
 
 def test_bad_numbers_are_named():
-    """Field name and value in every message (API.md)."""
+    """Field name and value in every message (docs/api.md)."""
     with pytest.raises(ValueError, match=r"SpinBody\.I = -1"):
         A.SpinBody(Ix=1, I=-1, d=1, S=1, mass=1)
     with pytest.raises(TypeError, match=r"SpinAero\.Cnr"):

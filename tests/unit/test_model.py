@@ -16,7 +16,7 @@ from symrv.model import Aero, FlightCondition, ParameterError, Vehicle
 
 
 def test_aero_none_defaults_make_an_axisymmetric_body():
-    # API.md: CY_beta, CZ_alpha -> -CN_alpha; Cn_beta -> -Cm_alpha; Cn_r -> Cm_q;
+    # docs/api.md: CY_beta, CZ_alpha -> -CN_alpha; Cn_beta -> -Cm_alpha; Cn_r -> Cm_q;
     # Cn_betadot -> -Cm_alphadot; Cn_p_alpha -> Cm_p_beta.
     a = Aero(CN_alpha=2.0, Cm_alpha=-0.3, Cm_q=-1.5, Cm_alphadot=-0.25, Cm_p_beta=0.01)
     assert a.CY_beta == -2.0

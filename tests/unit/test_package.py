@@ -44,7 +44,7 @@ def _public_modules():
 
 
 PHYSICS_PACKAGES = ("symrv.symbolic",)
-CITATION_WORDS = ("seed", "thesis", "Eq.", "Eqs.", "API.md", "Table")
+CITATION_WORDS = ("seed", "thesis", "Eq.", "Eqs.", "docs/api.md", "Table")
 
 
 @pytest.mark.parametrize("modname", sorted(_public_modules()))
