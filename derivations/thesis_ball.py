@@ -406,8 +406,7 @@ def locked_block_check(vehicle, ball, cond, phi, zero_products: bool):
     """θ-block of the reduced model vs the unreduced locked-ball body (J zeroed or not)."""
     import casadi
 
-    from symrv.numeric.models import parameter_vector, six_dof_function
-    from symrv.symbolic.two_body import fixed_ball_vehicle
+    from symrv.numeric.models import fixed_ball_vehicle, parameter_vector, six_dof_function
 
     fv = fixed_ball_vehicle(vehicle, ball.mass, ball.station, ball.radius, phi,
                             lateral_inertia=not zero_products)
@@ -474,7 +473,7 @@ def polynomial_section() -> str:
         "",
         "Where the residual comes from (λ = 0.5): the reduced θ-block s² + Es + F of the "
         "vehicle with the ball held at φ_eq against the unreduced rigid body of vehicle + "
-        "fixed ball (symrv.symbolic.two_body.fixed_ball_vehicle, roll rate frozen):",
+        "fixed ball (symrv.numeric.models.fixed_ball_vehicle, roll rate frozen):",
         "",
         "| model | roots [1/s] | max rel. error vs reduced |",
         "|---|---|---|",

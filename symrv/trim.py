@@ -29,7 +29,7 @@ import sympy as sp
 
 from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
-from symrv.symbolic.symbols import SYM
+from symrv.symbolic.symbols import SYM, ratio_symbols
 
 __all__ = [
     "TrimRatios",
@@ -57,26 +57,6 @@ def trim_symbolic() -> sp.Expr:
 
     eq = complex_aoa_equation()
     return eq.C / eq.B
-
-
-def ratio_symbols() -> dict[str, sp.Symbol]:
-    """Symbols of the ratio form: ``lam, mu, alpha_TR, beta_TR, delta_alpha, delta_beta``.
-
-    Seed 001 Eqs. 3–5 notation.
-
-    Returns
-    -------
-    dict
-        Name → symbol (``lam`` positive; the others real).
-    """
-    return {
-        "lam": sp.Symbol("lam", positive=True),
-        "mu": sp.Symbol("mu", real=True),
-        "alpha_TR": sp.Symbol("alpha_TR", real=True),
-        "beta_TR": sp.Symbol("beta_TR", real=True),
-        "delta_alpha": sp.Symbol("delta_alpha", real=True),
-        "delta_beta": sp.Symbol("delta_beta", real=True),
-    }
 
 
 @derived("the reference trims (seed 001 Eq. 5)")

@@ -24,12 +24,20 @@ from typing import TYPE_CHECKING
 
 import casadi
 import numpy as np
+import sympy as sp
 
 from symrv.cache import derived
 from symrv.model import Vehicle
 from symrv.numeric.bridge import to_casadi, to_sx
 from symrv.symbolic.six_dof import parameter_symbols, six_dof
 from symrv.symbolic.symbols import SYM
+from symrv.symbolic.two_body import (
+    EQUIVALENT_NAMES,
+    check_ball,
+    fixed_ball_body,
+    mass_substitutions,
+    two_body_equations,
+)
 
 if TYPE_CHECKING:  # SymPy is used through the bridge only
     import sympy as sp
@@ -41,6 +49,7 @@ __all__ = [
     "ball_state_equilibrium",
     "ball_state_function",
     "ball_state_jacobian",
+    "fixed_ball_vehicle",
     "hold_roll",
     "pair_state_matrix",
     "parameter_values",
@@ -145,8 +154,6 @@ def two_body_function() -> casadi.Function:
         followed by ``(m_b, x_b, rho_b, h_b)``
         (:func:`symrv.symbolic.two_body.two_body_equations`).
     """
-    from symrv.symbolic.two_body import two_body_equations
-
     model = two_body_equations()
     return to_casadi(
         {"xdot": model.rhs},
@@ -462,3 +469,79 @@ def ball_state_equilibrium(
     """
     values = np.concatenate([[velocity, roll_rate], _ball_theta(vehicle, density, ball)])
     return _state_equilibrium(ball_state_function(), values, z0, tol, "ball equilibrium")
+
+
+# ---------------------------------------------------------------------------
+# A ball fixed in its race: the equivalent rigid vehicle
+# ---------------------------------------------------------------------------
+@derived("the compiled fixed-ball functions")
+def _fixed_ball_functions(lateral_inertia: bool):
+    S = SYM
+    params = fixed_ball_body().parameters
+    tau = 1 if lateral_inertia else 0
+    names = [*EQUIVALENT_NAMES, "CZ_alpha", "CY_beta"]
+    inputs = [*parameter_symbols(), S.m_b, S.x_b, S.rho_b, S.phi_b]
+    exprs = [
+        params.get(S[n], S[n]).xreplace({S.tau: tau}).xreplace(mass_substitutions()) for n in names
+    ]
+    return names, sp.lambdify(inputs, exprs, "math")
+
+
+def fixed_ball_vehicle(
+    vehicle,
+    m_b: float,
+    x_b: float,
+    rho_b: float,
+    phi_b: float,
+    *,
+    body_radius: float | None = None,
+    lateral_inertia: bool = True,
+):
+    """Return the rigid vehicle equivalent to vehicle + ball fixed at ``φ_b`` (X-9).
+
+    The derived map of :func:`~symrv.symbolic.two_body.fixed_ball_body` evaluated: total mass, c.g.
+    offset ``y_cg + (m_b/m_t) ρ_b cos φ_b`` …, inertia about the system
+    c.g. and the aerodynamic coefficients referred to it (thesis Eqs.
+    4-16/4-17).
+
+    Parameters
+    ----------
+    vehicle : symrv.model.Vehicle
+        The vehicle alone (mass properties about its own c.g.).
+    m_b, x_b, rho_b, phi_b : float
+        Ball mass (kg), race station (m, from the vehicle c.g. along X), race
+        radius (m) and ball angle (rad, from +Y toward +Z).
+    body_radius : float or None, optional
+        Body radius at the race, m (checked by :func:`~symrv.symbolic.two_body.check_ball`).
+    lateral_inertia : bool, optional
+        Keep the ``m_r ρ_b²`` terms (``ΔI_x``, ``I_Y ≠ I_Z``, ``J_YZ``);
+        ``False`` gives the thesis's ``I_A = I + m_r x_b²`` body of Eqs.
+        4-16/4-17 without ``α_c, β_c``.
+
+    Returns
+    -------
+    symrv.model.Vehicle
+        The equivalent rigid vehicle (moments about the system c.g.).
+
+    Raises
+    ------
+    ValueError
+        For bad ball parameters (:func:`~symrv.symbolic.two_body.check_ball`).
+    """
+    check_ball(vehicle, m_b, rho_b, body_radius=body_radius)
+    names, fn = _fixed_ball_functions(bool(lateral_inertia))
+    theta = parameter_vector(vehicle, 1.0)
+    values = dict(zip(names, fn(*theta, m_b, x_b, rho_b, phi_b), strict=True))
+    aero = {f"aero__{n}": values[n] for n in ("Cm_alpha", "Cn_beta", "Cm0", "Cn0")}
+    return vehicle.replace(
+        mass=values["m"],
+        Ix=values["Ix"],
+        Iy=values["Iy"],
+        Iz=values["Iz"],
+        Jxy=values["Jxy"],
+        Jxz=values["Jxz"],
+        Jyz=values["Jyz"],
+        y_cg=values["y_cg"],
+        z_cg=values["z_cg"],
+        **aero,
+    )

@@ -47,7 +47,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-__all__ = ["GLOSSARY", "SYM", "SymbolInfo", "latex_names", "tags"]
+__all__ = ["GLOSSARY", "SYM", "SymbolInfo", "latex_names", "ratio_symbols", "tags"]
 
 
 @dataclass(frozen=True)
@@ -216,6 +216,26 @@ class _Symbols:
 
 
 SYM = _Symbols()
+
+
+def ratio_symbols() -> dict[str, sp.Symbol]:
+    """Symbols of the ratio form: ``lam, mu, alpha_TR, beta_TR, delta_alpha, delta_beta``.
+
+    Seed 001 Eqs. 3–5 notation.
+
+    Returns
+    -------
+    dict
+        Name → symbol (``lam`` positive; the others real).
+    """
+    return {
+        "lam": sp.Symbol("lam", positive=True),
+        "mu": sp.Symbol("mu", real=True),
+        "alpha_TR": sp.Symbol("alpha_TR", real=True),
+        "beta_TR": sp.Symbol("beta_TR", real=True),
+        "delta_alpha": sp.Symbol("delta_alpha", real=True),
+        "delta_beta": sp.Symbol("delta_beta", real=True),
+    }
 
 
 def tags() -> tuple[sp.Symbol, sp.Symbol, sp.Symbol, sp.Symbol]:

@@ -89,7 +89,7 @@ from symrv.cache import derived
 from symrv.symbolic.aero import aero_loads
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, translation_residual
 from symrv.symbolic.six_dof import parameter_symbols
-from symrv.symbolic.symbols import SYM
+from symrv.symbolic.symbols import SYM, ratio_symbols
 
 __all__ = [
     "BallEquation",
@@ -112,7 +112,6 @@ __all__ = [
     "ball_trim_form",
     "check_ball",
     "fixed_ball_body",
-    "fixed_ball_vehicle",
     "mass_substitutions",
     "moment_equations",
     "near_steady_ball_equation",
@@ -551,8 +550,6 @@ def _trig_tidy(expr: sp.Expr, over: tuple[sp.Symbol, ...]) -> sp.Expr:
 
 
 def _ratio_lam_mu() -> tuple[sp.Symbol, sp.Symbol]:
-    from symrv.trim import ratio_symbols
-
     r = ratio_symbols()
     return r["lam"], r["mu"]
 
@@ -734,7 +731,8 @@ def ball_forcing() -> BallForcing:
 # ---------------------------------------------------------------------------
 # A stationary ball is one rigid body (thesis Eqs. 4-16, 4-17; docs/equations.md X-9)
 # ---------------------------------------------------------------------------
-_EQUIVALENT_NAMES = ("m Ix Iy Iz Jxy Jxz Jyz y_cg z_cg Cm_alpha Cn_beta Cm0 Cn0").split()
+#: Fields of the equivalent rigid vehicle of a fixed ball (:func:`fixed_ball_body`).
+EQUIVALENT_NAMES = ("m Ix Iy Iz Jxy Jxz Jyz y_cg z_cg Cm_alpha Cn_beta Cm0 Cn0").split()
 
 
 @dataclass(frozen=True)
@@ -1160,7 +1158,7 @@ class BallTrimForm:
 
     ``θ = β + iα = θ_T + H (C − iD) e^{iφ_b}`` with ``C = 1 − λ²``, ``D =
     μλ`` (``λ``, ``μ`` the symbols ``lam``, ``mu`` of
-    :func:`symrv.trim.ratio_symbols`).
+    :func:`symrv.symbolic.symbols.ratio_symbols`).
 
     Attributes
     ----------
@@ -1315,76 +1313,3 @@ def check_ball(
         raise ValueError(f"h_b = {h_b!r} N*s: the race damping must be ≥ 0")
 
 
-@derived("the compiled fixed-ball functions")
-def _fixed_ball_functions(lateral_inertia: bool):
-    S = SYM
-    params = fixed_ball_body().parameters
-    tau = 1 if lateral_inertia else 0
-    names = [*_EQUIVALENT_NAMES, "CZ_alpha", "CY_beta"]
-    inputs = [*parameter_symbols(), S.m_b, S.x_b, S.rho_b, S.phi_b]
-    exprs = [
-        params.get(S[n], S[n]).xreplace({S.tau: tau}).xreplace(mass_substitutions()) for n in names
-    ]
-    return names, sp.lambdify(inputs, exprs, "math")
-
-
-def fixed_ball_vehicle(
-    vehicle,
-    m_b: float,
-    x_b: float,
-    rho_b: float,
-    phi_b: float,
-    *,
-    body_radius: float | None = None,
-    lateral_inertia: bool = True,
-):
-    """Return the rigid vehicle equivalent to vehicle + ball fixed at ``φ_b`` (X-9).
-
-    The derived map of :func:`fixed_ball_body` evaluated: total mass, c.g.
-    offset ``y_cg + (m_b/m_t) ρ_b cos φ_b`` …, inertia about the system
-    c.g. and the aerodynamic coefficients referred to it (thesis Eqs.
-    4-16/4-17).
-
-    Parameters
-    ----------
-    vehicle : symrv.model.Vehicle
-        The vehicle alone (mass properties about its own c.g.).
-    m_b, x_b, rho_b, phi_b : float
-        Ball mass (kg), race station (m, from the vehicle c.g. along X), race
-        radius (m) and ball angle (rad, from +Y toward +Z).
-    body_radius : float or None, optional
-        Body radius at the race, m (checked by :func:`check_ball`).
-    lateral_inertia : bool, optional
-        Keep the ``m_r ρ_b²`` terms (``ΔI_x``, ``I_Y ≠ I_Z``, ``J_YZ``);
-        ``False`` gives the thesis's ``I_A = I + m_r x_b²`` body of Eqs.
-        4-16/4-17 without ``α_c, β_c``.
-
-    Returns
-    -------
-    symrv.model.Vehicle
-        The equivalent rigid vehicle (moments about the system c.g.).
-
-    Raises
-    ------
-    ValueError
-        For bad ball parameters (:func:`check_ball`).
-    """
-    from symrv.numeric.models import parameter_vector
-
-    check_ball(vehicle, m_b, rho_b, body_radius=body_radius)
-    names, fn = _fixed_ball_functions(bool(lateral_inertia))
-    theta = parameter_vector(vehicle, 1.0)
-    values = dict(zip(names, fn(*theta, m_b, x_b, rho_b, phi_b), strict=True))
-    aero = {f"aero__{n}": values[n] for n in ("Cm_alpha", "Cn_beta", "Cm0", "Cn0")}
-    return vehicle.replace(
-        mass=values["m"],
-        Ix=values["Ix"],
-        Iy=values["Iy"],
-        Iz=values["Iz"],
-        Jxy=values["Jxy"],
-        Jxz=values["Jxz"],
-        Jyz=values["Jyz"],
-        y_cg=values["y_cg"],
-        z_cg=values["z_cg"],
-        **aero,
-    )

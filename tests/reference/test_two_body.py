@@ -17,6 +17,7 @@ import sympy as sp
 
 import symrv
 from symrv import trim
+from symrv.numeric.models import fixed_ball_vehicle
 from symrv.symbolic import two_body as TB
 from symrv.symbolic.aero import aero_loads
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, translation_residual
@@ -458,7 +459,7 @@ def test_fixed_ball_is_seed001_cg_offset_plus_product_of_inertia(p, phi):
     got = complex(fn(*[vals[x] for x in syms]))
     assert abs(got - ref) <= 1e-10 * abs(ref)
     # and the derived equivalent vehicle (numeric helper) gives the same trim
-    w = TB.fixed_ball_vehicle(veh, m_b, x_b, rho_b, phi, lateral_inertia=False)
+    w = fixed_ball_vehicle(veh, m_b, x_b, rho_b, phi, lateral_inertia=False)
     assert abs(trim.trim_angle(w, cond) - ref) <= 1e-10 * abs(ref)
 
 
@@ -492,7 +493,7 @@ def test_fixed_ball_vehicle_is_the_locked_two_body_system():
         m_b, x_b, rho_b, phi = 0.03 * veh.mass, rng.uniform(-1, 1), 0.15, rng.uniform(-3, 3)
         state = [rng.uniform(2000, 6000), *rng.uniform(-200, 200, 2), 0.0, 0.0, 0.0]
         rho = 0.02
-        w = TB.fixed_ball_vehicle(veh, m_b, x_b, rho_b, phi)
+        w = fixed_ball_vehicle(veh, m_b, x_b, rho_b, phi)
         xdot6 = np.array(f6(*state, *parameter_vector(w, rho)), float).ravel()
         theta = [*parameter_vector(veh, rho), m_b, x_b, rho_b, 0.0]
         args = [*state, phi, 0.0, *theta]
@@ -634,7 +635,7 @@ def test_bad_ball_parameters_raise(kwargs, match):
         TB.check_ball(veh, **kwargs)
     if "h_b" not in kwargs:
         with pytest.raises(ValueError, match=match):
-            TB.fixed_ball_vehicle(
+            fixed_ball_vehicle(
                 veh,
                 kwargs["m_b"],
                 -0.3,
