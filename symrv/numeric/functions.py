@@ -257,17 +257,23 @@ SYMRV_EXPORT int symrv_grid_simd(void) {{
 
 /* The copies in and out of the work arrays are not inlined: inlined, with
    their vectorised loops and epilogues, they multiply the compile time of a
-   kernel with many inputs, and a call per block costs nothing measurable. */
+   kernel with many inputs, and a call per block costs nothing measurable.
+   A variant need not call all three (symrv_fill only writes outputs fixed
+   for the call or structurally zero): marked unused, they compile without
+   -Wunused-function. */
 #if defined(__GNUC__)
 #define SYMRV_NOINLINE __attribute__((noinline))
+#define SYMRV_MAYBE_UNUSED __attribute__((unused))
 #else
 #define SYMRV_NOINLINE
+#define SYMRV_MAYBE_UNUSED
 #endif
 
 /* Points k0 .. k0 + count - 1 of input `src` into a full block; the tail of a
    short block repeats the block's first point (computed, never stored). */
-static SYMRV_NOINLINE void symrv_load(double* restrict dst, const double* restrict src,
-                                      long long stride, long long k0, long long count) {{
+static SYMRV_NOINLINE SYMRV_MAYBE_UNUSED void symrv_load(
+    double* restrict dst, const double* restrict src, long long stride, long long k0,
+    long long count) {{
   long long j;
   if (stride == 0) {{
     const double x = src[0];
@@ -283,12 +289,13 @@ static SYMRV_NOINLINE void symrv_load(double* restrict dst, const double* restri
   for (; j < SYMRV_B; ++j) dst[j] = src[0];
 }}
 
-static SYMRV_NOINLINE void symrv_store(double* restrict dst, const double* restrict src,
-                                       long long count) {{
+static SYMRV_NOINLINE SYMRV_MAYBE_UNUSED void symrv_store(
+    double* restrict dst, const double* restrict src, long long count) {{
   memcpy(dst, src, sizeof(double) * (size_t) count);
 }}
 
-static SYMRV_NOINLINE void symrv_fill(double* restrict dst, double x, long long count) {{
+static SYMRV_NOINLINE SYMRV_MAYBE_UNUSED void symrv_fill(
+    double* restrict dst, double x, long long count) {{
   long long j;
   for (j = 0; j < count; ++j) dst[j] = x;
 }}
@@ -664,10 +671,12 @@ def _block_source(program: Sequence[_Instruction], n_out: int, varying: Sequence
     for number, chunk in enumerate(chunks):
         reads = set().union(*(item[2] for item in chunk)) if chunk else set()
         unpack = [f"  const double c{k} = s[{shared[k]}];" for k in sorted(reads)]
+        # The loop counter only where a loop is (no -Wunused-variable otherwise).
+        loops = any(line.startswith("  for (j ") for item in chunk for line in item[0])
         text = [
             "SYMRV_CLONES",
             f"static void symrv_part{number}{signature} {{",
-            "  long long j;",
+            *(["  long long j;"] if loops else []),
             "  (void) w; (void) in; (void) stride; (void) out; (void) k0; (void) count; (void) s;",
             *unpack,
             *(line for item in chunk for line in item[0]),
