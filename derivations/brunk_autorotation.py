@@ -25,9 +25,16 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from symrv import atmosphere, plotting_autorotation
+from symrv import atmosphere
 from symrv import autorotation as A
 from symrv.config import load_vehicle_data
+from symrv.plotting.autorotation import (
+    plot_attitude_vs_yaw_rate,
+    plot_cg_effect,
+    plot_reentry,
+    plot_spin_history,
+    plot_yaw_damping,
+)
 from symrv.report import Erratum, ReportContext
 from symrv.symbolic import fixed_plane as F
 from symrv.symbolic import strip_theory as T
@@ -308,7 +315,7 @@ def fig19(ctx: ReportContext) -> dict[str, float]:
     f = {"r": np.array([abs(s.r) for s in flap]),
          "theta": np.array([math.degrees(s.theta) for s in flap]),
          "flap_length": e["flap_length_calibers"] * np.abs(cmzo) / abs(e["CMzo_flap_sub"])}
-    fig = plotting_autorotation.plot_attitude_vs_yaw_rate(
+    fig = plot_attitude_vs_yaw_rate(
         m, f, title="Booster, vertical descent at sea level (228 ft/s), basic c.g.")
     ctx.add_figure(fig, "brunk_fig19.png", title="Brunk Fig. 19: autorotation attitude vs yaw rate",
                  group=GROUP, description="Derived Eqs. 1-4; Magnus: pd/2V parameter, C_Mπ/2 = "
@@ -348,7 +355,7 @@ def fig20(ctx: ReportContext) -> dict[str, float]:
             curves[name]["theta"].append(math.degrees(res.theta) if res else float("nan"))
             curves[name]["r"].append(abs(res.r) if res else float("nan"))
     arr = {k: {kk: np.array(vv) for kk, vv in v.items()} for k, v in curves.items()}
-    fig = plotting_autorotation.plot_cg_effect(
+    fig = plot_cg_effect(
         x, arr, title="Booster at sea level: strip-theory C_nr, C_Mpπ/2, C_Mπ/2 per c.g.")
     ctx.add_figure(fig, "brunk_fig20.png", title="Brunk Fig. 20: effect of c.g. position",
                  group=GROUP, description=f"Strip theory (C_DC = 1.15; η = {eta:.3f} on the "
@@ -370,7 +377,7 @@ def fig37(ctx: ReportContext) -> None:
     rh = np.linspace(0.005, 1.5, 300)
     curves = {"exact strip theory": f(rh) / rh, "C_nr (linear)": np.full_like(rh, cnr),
               "C_nr + C_nr3 (rd/2V)²": cnr + cnr3 * rh**2}
-    fig = plotting_autorotation.plot_yaw_damping(
+    fig = plot_yaw_damping(
         rh, curves, title="Fineness-8 circular cylinder, C_DC = 1.2, c.g. at mid-length")
     ctx.add_figure(fig, "brunk_fig37.png", title="Brunk Fig. 37: theoretical yaw damping",
                  group=GROUP, description="Derived strip theory; the non-linearity sets in "
@@ -380,7 +387,7 @@ def fig37(ctx: ReportContext) -> None:
 def fig15(ctx: ReportContext, hist: dict[str, Any]) -> None:
     """Fig. 15: θ and r of the 6-DOF near the steady state, case 1."""
     h, th = hist["case1"]
-    fig = plotting_autorotation.plot_spin_history(
+    fig = plot_spin_history(
         h.t, np.degrees(h.states["theta"]), h.states["r_fp"], theta_ss_deg=math.degrees(th.theta),
         r_ss=th.r, title="Cone-cylinder case 1: 6-DOF vs steady state")
     ctx.add_figure(fig, "brunk_fig15.png",
@@ -412,7 +419,7 @@ def reentry(ctx: ReportContext) -> dict[str, dict[str, float]]:
     plot = {k: {"altitude_kft": s["altitude"] / FT / 1e3, "velocity_fps": s["velocity"] / FT,
                 "q_psf": s["q"] / PSF, "heating": s["heating"] / HEAT_UNIT}
             for k, s in shown.items()}
-    fig = plotting_autorotation.plot_reentry(
+    fig = plot_reentry(
         plot, title="Booster, 30° re-entry at 6910 ft/s from 191,000 ft (to M = 1.2)")
     ctx.add_figure(fig, "brunk_reentry.png", title="Brunk Figs. 33-35: re-entry comparison",
                  group=GROUP, description="Planar point mass; tail-first α = π, tumbling pitch "

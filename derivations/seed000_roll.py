@@ -21,8 +21,9 @@ import math
 import numpy as np
 import sympy as sp
 
-from symrv import plotting_roll, roll
+from symrv import roll
 from symrv.model import FlightCondition
+from symrv.plotting.roll import plot_curves_with_roots
 from symrv.report import Erratum, ReportContext, residual
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import paper_forms_glover as PG
@@ -91,7 +92,7 @@ def fig3_data():
 
 def fig3(ctx: ReportContext) -> None:
     x, curves, roots = fig3_data()
-    fig = plotting_roll.plot_curves_with_roots(
+    fig = plot_curves_with_roots(
         x, curves, roots, xlabel="B/E  (= λ²)", ylabel="G = ṗ / ṗ₀",
         title=f"Seed 000 Fig. 3: roll amplification, D = {FIG3_D}",
         vlines=[(1.0, "resonance B/E = 1")], ylim=(-60.0, 60.0),

@@ -38,9 +38,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from symrv import modes, plotting, plotting_simulation, roll, stability
+from symrv import modes, plotting, roll, stability
 from symrv.linear import linear_model
 from symrv.model import FlightCondition, Vehicle
+from symrv.plotting.simulation import plot_histories
 from symrv.report import Erratum, ReportContext, residual, significant
 from symrv.simulate import InitialState, Trajectory, six_dof
 from symrv.trim import trim_angle
@@ -695,7 +696,7 @@ def fig4_figure(ctx: ReportContext, results: dict[float, Fig4Result]) -> None:
     curves = {f"G = {G:.2f}": (fig4_run(G).t, np.degrees(fig4_run(G).states["total_alpha"]))
               for G in FIG4_G}
     r0, r1, r2 = (results[G] for G in FIG4_G)
-    fig = plotting_simulation.plot_histories(
+    fig = plot_histories(
         curves, xlabel="time, s", ylabel="total angle of attack, deg",
         title="Seed 004 Fig. 4: RVRTV, p = 18.85 rad/s, straight entry (6-DOF)",
         vlines=[(r0.t_p, "λ_p = λ_y = 1 (G = 1.0)"), (r1.t_y, "λ_y = 1 (G = 1.15)"),

@@ -26,8 +26,8 @@ import numpy as np
 import sympy as sp
 
 import symrv
-from symrv import plotting_variable
 from symrv import variable_asymmetry as VA
+from symrv.plotting.variable import plot_equilibrium_ratios, plot_stability_regions
 from symrv.report import Erratum, ReportContext, significant
 from symrv.report import residual as round_off
 from symrv.simulate import Ball, InitialState, six_dof
@@ -156,7 +156,7 @@ def fig56(ctx: ReportContext) -> str:
                 pts.append((r["lam"], abs(th) / r["theta_T"],
                             wrap_deg(math.degrees(r["phi_T"] - math.atan2(th.imag, th.real))),
                             "unreduced equilibrium, unstable", False))
-        fig = plotting_variable.plot_equilibrium_ratios(
+        fig = plot_equilibrium_ratios(
             LAM, curves, endpoints=ends, points=pts, ratio_limit=4.0,
             title=f"Thesis Fig. {fig_no}: m_b/m_v = {ratio:g} (N > 0 branch; * end of real N)")
         name = f"thesis_fig{fig_no}.png"
@@ -345,7 +345,7 @@ def run9_section(ctx: ReportContext) -> str:
     for r in rows:
         if r.get("exact"):
             checks.append((r["lam"], P.RUN9_Q_PSF, bool(r["exact"][1].real.max() < 0)))
-    fig = plotting_variable.plot_stability_regions(
+    fig = plot_stability_regions(
         RUN9_LAM, RUN9_Q, nec, stab, ylabel="Q, lb/ft²", checks=checks,
         title="Run 9 (m_b/m_v = 0.03, C_no = −0.001, h = 0.3): N > 0 branch")
     ctx.add_figure(fig, "thesis_run9_stability.png",

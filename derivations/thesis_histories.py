@@ -29,9 +29,9 @@ from functools import lru_cache
 import numpy as np
 
 from derivations import thesis_ball as TB
-from symrv import plotting_variable
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition
+from symrv.plotting.variable import plot_roll_histories
 from symrv.report import ReportContext
 from symrv.simulate import InitialState, six_dof
 from tests.oracles import paper_forms_variable as P
@@ -187,7 +187,7 @@ def running_direction(run: int, fall: dict[str, float]) -> tuple[int, int]:
 # Report section
 # ---------------------------------------------------------------------------
 def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
-    fig = plotting_variable.plot_roll_histories(
+    fig = plot_roll_histories(
         {f"Run {r}": (hs[r].t, hs[r].lam) for r in RUNS_FIG7},
         ylabel="λ = p/p_cr (system)", extra={"|μ| (Run 4)": (hs[4].t, np.abs(hs[4].mu))},
         title="Fig. 7: roll-rate ratio and damping parameter", hlines=(1.0, -1.0))
@@ -199,13 +199,13 @@ def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
                      "ball loses its equilibrium and runs; Run 7 is spun through zero; Run 8 "
                      "locks and unlocks repeatedly — the behaviour the thesis describes "
                      "(see thesis_histories.md for the comparison and the assumptions)."))
-    fig = plotting_variable.plot_roll_histories(
+    fig = plot_roll_histories(
         {f"Run {r}": (hs[r].t, hs[r].p) for r in RUNS_FIG7}, ylabel="p [rad/s]",
         extra={"p_cr (system)": (hs[4].t, hs[4].p_cr)}, title="Fig. 8: roll rate", hlines=(0.0,))
     ctx.add_figure(fig, "thesis_fig8.png",
                    title="Fig. 8: roll rate against time, Runs 13, 4, 11, 7, 8",
                  group=GROUP, description="Roll rate with the system's p_cr (dashed).")
-    fig = plotting_variable.plot_roll_histories(
+    fig = plot_roll_histories(
         {f"Run {r}": (hs[r].t, hs[r].lam) for r in RUNS_FIG9}, ylabel="λ = p/p_cr (system)",
         title="Fig. 9: resident C_no with no ball, m_b/m_v = 0.01 and 0.03", hlines=(1.0,))
     ctx.add_figure(fig, "thesis_fig9.png",

@@ -736,7 +736,7 @@ class StabilityMap:
         matplotlib.figure.Figure
             The figure (write it with :func:`symrv.plotting.save`).
         """
-        from symrv.plotting_maps import plot_stability_map
+        from symrv.plotting.maps import plot_stability_map
 
         return plot_stability_map(self, ax=ax)
 

@@ -11,6 +11,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
+from matplotlib.figure import Figure
 
 __all__ = [
     "plot_attitude_vs_yaw_rate",
@@ -22,8 +23,6 @@ __all__ = [
 
 
 def _figure(rows: int, cols: int, width: float, height: float) -> tuple[Any, Any]:
-    from matplotlib.figure import Figure
-
     fig = Figure(figsize=(width, height), dpi=120)
     axes = fig.subplots(rows, cols, squeeze=False)
     return fig, axes

@@ -1,11 +1,13 @@
-"""All matplotlib lives here: figures a paper could print.
+"""Shared figure machinery of :mod:`symrv.plotting`: new figures, generic plots, saving, data.
 
 Every function takes computed data (never computes physics itself) and
 returns the :class:`matplotlib.figure.Figure`; :func:`save` writes it
 atomically and deterministically for a given machine (no software name or
 date in the PNG, PDF or SVG metadata) and, on request, the data it draws
 (:func:`figure_data`): the PNG's pixels depend on the machine's floating
-point, the plotted series are what can be compared between machines.
+point, the plotted series are what can be compared between machines. The
+topic modules (:mod:`symrv.plotting.maps` and the others) build on
+:func:`figure` and :func:`plot_curves`.
 """
 
 from __future__ import annotations
@@ -18,7 +20,15 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+import matplotlib
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import LineCollection, PathCollection, QuadMesh
+from matplotlib.contour import ContourSet
+from matplotlib.figure import Figure
+from matplotlib.path import Path as MPath
+
+from symrv.io import atomic_write_bytes, atomic_write_text
 
 __all__ = [
     "figure",
@@ -57,8 +67,6 @@ def figure(width: float = 6.0, height: float = 4.0) -> Any:
     matplotlib.figure.Figure
         The figure; ``fig.axes[0]`` is its axes.
     """
-    from matplotlib.figure import Figure
-
     fig = Figure(figsize=(width, height), dpi=120)
     fig.add_subplot(1, 1, 1)
     return fig
@@ -192,8 +200,6 @@ def plot_trajectory(t: np.ndarray, states: Mapping[str, np.ndarray], *, title: s
     matplotlib.figure.Figure
         The figure.
     """
-    from matplotlib.figure import Figure
-
     fig = Figure(figsize=(6.0, 6.5), dpi=120)
     axes = fig.subplots(3, 1, sharex=True)
     axes[0].plot(t, np.degrees(states["total_alpha"]), "k-", lw=0.8)
@@ -238,11 +244,6 @@ def save(
     pathlib.Path
         The written figure.
     """
-    import matplotlib
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-
-    from symrv.io import atomic_write_bytes, atomic_write_text
-
     fmt = Path(path).suffix.lower().lstrip(".") or "png"
     if fmt not in _METADATA:
         raise ValueError(f"save.path = {os.fspath(path)!r}: expected a .png, .pdf or .svg file")
@@ -293,8 +294,6 @@ def _label(artist: Any) -> str:
 
 def _path_segments(path: Any, transform: Any = None) -> list[dict[str, list[Any]]]:
     """Vertices of a Matplotlib path, one ``{"x", "y"}`` per connected segment."""
-    from matplotlib.path import Path as MPath
-
     if transform is not None:
         path = transform.transform_path(path)
     segments: list[dict[str, list[Any]]] = []
@@ -312,9 +311,6 @@ def _path_segments(path: Any, transform: Any = None) -> list[dict[str, list[Any]
 
 
 def _collection(c: Any) -> dict[str, Any]:
-    from matplotlib.collections import LineCollection, PathCollection, QuadMesh
-    from matplotlib.contour import ContourSet
-
     out: dict[str, Any] = {"type": type(c).__name__, "label": _label(c)}
     if isinstance(c, ContourSet):
         out["levels"] = _series(c.levels)

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from symrv.plotting import plot_curves
+from symrv.plotting.common import plot_curves
 
 __all__ = ["plot_curves_with_roots"]
 

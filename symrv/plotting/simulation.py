@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from symrv.plotting import figure
+from symrv.plotting.common import figure
 
 __all__ = ["plot_histories"]
 

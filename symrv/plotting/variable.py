@@ -10,6 +10,9 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
+from matplotlib.colors import ListedColormap
+from matplotlib.figure import Figure
+from matplotlib.patches import Patch
 
 __all__ = ["plot_equilibrium_ratios", "plot_roll_histories", "plot_stability_regions"]
 
@@ -49,8 +52,6 @@ def plot_equilibrium_ratios(
     matplotlib.figure.Figure
         Two stacked panels.
     """
-    from matplotlib.figure import Figure
-
     fig = Figure(figsize=(6.4, 6.6), dpi=120)
     ax1, ax2 = fig.subplots(2, 1, sharex=True)
     for k, (label, (ratio, phase)) in enumerate(curves.items()):
@@ -120,10 +121,6 @@ def plot_stability_regions(
     matplotlib.figure.Figure
         The figure.
     """
-    from matplotlib.colors import ListedColormap
-    from matplotlib.figure import Figure
-    from matplotlib.patches import Patch
-
     fig = Figure(figsize=(6.4, 4.4), dpi=120)
     ax = fig.add_subplot(1, 1, 1)
     code = np.zeros(necessary.shape)
@@ -176,8 +173,6 @@ def plot_roll_histories(
     matplotlib.figure.Figure
         The figure.
     """
-    from matplotlib.figure import Figure
-
     fig = Figure(figsize=(6.4, 4.4), dpi=120)
     ax = fig.add_subplot(1, 1, 1)
     for k, (label, (t, y)) in enumerate(histories.items()):

@@ -15,7 +15,8 @@ import json
 import numpy as np
 import pytest
 
-from symrv import plotting, plotting_simulation
+from symrv import plotting
+from symrv.plotting.simulation import plot_histories
 from tests.oracles.report_data import compare_data, compare_reports, curve_distance
 
 RTOL = 1e-6
@@ -56,7 +57,7 @@ def test_figure_data_holds_every_series_label_and_text(data):
 
 
 def test_figure_data_of_bands_contours_and_meshes():
-    fig = plotting_simulation.plot_histories(
+    fig = plot_histories(
         {"G = 1": (np.arange(4.0), np.arange(4.0) ** 2)},
         xlabel="t, s",
         ylabel="α, deg",
