@@ -19,7 +19,9 @@ scanner below fails with ``file:line`` on
   ``reports/``, ``docs/``, ``benchmarks/``) ending ``.py``, ``.md``, ``.toml`` or
   ``.tex`` that does not exist.
 
-The self-tests plant bad references to show the scanner can fail.
+Every catalogue-style ID cited anywhere else (a bare ``X-9`` in a docstring too) must be
+an entry of the catalogue. The self-tests plant bad references to show the scanner can
+fail.
 """
 
 from __future__ import annotations
@@ -230,6 +232,50 @@ def scan() -> list[str]:
 def test_every_reference_resolves():
     problems = scan()
     assert not problems, "unresolved references:\n" + "\n".join(problems)
+
+
+#: IDs the catalogue carries as entries (quantitative claims ``*-Q*`` and ``IC-*`` it does not).
+CATALOGUE_ID = re.compile(r"^(?:(?:GL|HC|TH|BR|H4)-(?:EQ|V|T)|X-|OI-)")
+
+
+def cited_ids() -> list[str]:
+    """``file:line: ID`` of every catalogue ID cited anywhere that is not an entry."""
+    ids, _ = catalogue()
+    own = {"docs/equations.md", "tests/unit/test_references.py"}
+    found = []
+    for path in sorted(_files()):
+        rel = path.relative_to(ROOT).as_posix()
+        if rel in own:
+            continue
+        text = path.read_text(encoding="utf-8", errors="replace")
+        for n, line in enumerate(text.splitlines(), 1):
+            found += [f"{rel}:{n}: {t}" for t in unknown_ids(line, ids)]
+    return found
+
+
+def unknown_ids(line: str, ids: frozenset[str]) -> list[str]:
+    """Catalogue-style IDs in ``line`` that are not entries of ``ids``."""
+    if "-" not in line:
+        return []
+    out = []
+    for m in ID_TOKEN.finditer(line):
+        before = line[m.start() - 1 : m.start()]
+        bound = not before or not (before.isalnum() or before in "-_")
+        if bound and CATALOGUE_ID.match(m[0]) and not _id_resolves(m[0], ids):
+            out.append(m[0])
+    return out
+
+
+def test_every_cited_id_is_in_the_catalogue():
+    """Not only after ``docs/equations.md``: a bare ``X-9`` or ``GL-EQ-16`` in a docstring too."""
+    missing = cited_ids()
+    assert not missing, "IDs without an entry in docs/equations.md:\n" + "\n".join(missing)
+
+
+def test_bare_id_scan_can_fail():
+    ids, _ = catalogue()
+    assert unknown_ids("as in X-99 and GL-EQ-11, HC-EQ-2..7", ids) == ["X-99"]
+    assert unknown_ids("see TH-EQ-4-8..4-99 or BR-Q6, IC-2, FOO-X-9", ids) == ["TH-EQ-4-8..4-99"]
 
 
 def test_catalogue_and_api_exist_with_the_cited_sections():
