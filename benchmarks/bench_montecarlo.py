@@ -11,10 +11,15 @@ compiled model in every worker, the cluster start), as a user sees them.
 
 Baseline: the plain Python loop a user would otherwise write — the same
 samples' vehicles and initial states, ``scipy.integrate.solve_ivp``
-(DOP853, rtol = atol = 1e-8) on the ``sympy.lambdify`` right-hand side of
-:mod:`benchmarks.scipy_baseline` (full mode, exponential atmosphere — a
-cheaper density than the study's US 1976 table), one after another; a
-subset is timed and the time per trajectory scaled. Targets (printed, not
+(DOP853, rtol = atol = 1e-8, the study's output times, stopping at its
+``stop_altitude``) on the independent textbook right-hand side of
+:mod:`benchmarks.scipy_baseline` (3-2-1 Euler angles, scalar Python; full
+mode, exponential atmosphere — a cheaper density than the study's US 1976
+table), one after another; a subset is timed and the time per trajectory
+scaled. Its agreement with symrv (``six_dof`` in the same full mode and
+atmosphere) on the first sample is printed: the largest relative state-group
+difference over the outputs above the ground at rtol 1e-12, and each code's
+error at the study's tolerances. Targets (printed, not
 asserted): ≥ 1000 trajectories per minute on this 2-core machine, ≥ 50× the
 solve_ivp loop, Dask with 2 workers ≥ 1.7× one worker.
 
@@ -30,9 +35,12 @@ import sys
 import time
 from importlib import resources
 
-from benchmarks.scipy_baseline import solve_baseline
+import numpy as np
+
+from benchmarks.scipy_baseline import group_errors, solve_baseline
 from symrv.montecarlo_config import MonteCarloConfig
 from symrv.numeric.montecarlo import run_montecarlo
+from symrv.simulate import six_dof
 
 TARGET_RATE = 1000.0  # trajectories per minute
 TARGET_LOOP = 50.0
@@ -60,12 +68,46 @@ def _config(samples: int, mode: str) -> MonteCarloConfig:
 def _baseline_seconds(cfg: MonteCarloConfig, n: int) -> float:
     """Seconds per trajectory of a plain solve_ivp loop over the first ``n`` samples."""
     draws = cfg.draw()
-    t_end = cfg.simulation.t_end
+    sim = cfg.simulation
+    grid = np.linspace(0.0, sim.t_end, sim.n_out)
     t0 = time.perf_counter()
     for i in range(n):
         vehicle, initial = cfg.sample_inputs({k: float(v[i]) for k, v in draws.items()})
-        solve_baseline(vehicle, initial, t_end, method="DOP853", rtol=1e-8, atol=1e-8)
+        solve_baseline(vehicle, initial, sim.t_end, grid, method="DOP853", rtol=sim.rtol,
+                       atol=sim.atol, stop_altitude=sim.stop_altitude)
     return (time.perf_counter() - t0) / n
+
+
+def _baseline_agreement(cfg: MonteCarloConfig) -> dict[str, dict[str, float]]:
+    """Baseline vs ``six_dof`` on the first sample: agreement and each one's error.
+
+    Both in the full mode with the exponential atmosphere at the study's
+    output times, over the outputs above the ground; the largest relative
+    state-group difference of the two codes at rtol = atol = 1e-12
+    (``"agreement"``), and of each at the study's tolerances against the
+    baseline at 1e-12 (``"symrv"``, ``"baseline"``).
+    """
+    draws = cfg.draw()
+    sim = cfg.simulation
+    vehicle, initial = cfg.sample_inputs({k: float(v[0]) for k, v in draws.items()})
+    common = dict(mode="full", atmosphere="exponential", earth="flat", n_out=sim.n_out,
+                  stop_altitude=None, max_total_alpha=None)
+    tight = six_dof(vehicle, initial, sim.t_end, integrator="cvodes", method="adams",
+                    rtol=1e-12, atol=1e-12, **common)
+    traj = six_dof(vehicle, initial, sim.t_end, rtol=sim.rtol, atol=sim.atol, **common)
+    runs = {tol: solve_baseline(vehicle, initial, sim.t_end, traj.t, method="DOP853",
+                                rtol=tol, atol=tol) for tol in (1e-12, sim.rtol)}
+    for run in runs.values():
+        if not run.success:
+            raise RuntimeError(f"baseline failed: {run.message}")
+    ref = runs[1e-12].x
+    above = (tight.x[:, 2] < 0) & (ref[:, 2] < 0)
+
+    def worst(x):
+        return {k: float(v.max()) for k, v in group_errors(x[above], ref[above]).items()}
+
+    return {"agreement": worst(tight.x), "symrv": worst(traj.x),
+            "baseline": worst(runs[sim.rtol].x)}
 
 
 def _dask_warm_rate(cfg: MonteCarloConfig, workers: int) -> float:
@@ -113,8 +155,17 @@ def main(argv: list[str] | None = None) -> int:
     dask_ratio = rates[("full", "dask LocalCluster x2")] / rates[("full", "dask LocalCluster x1")]
     cfg = _config(args.samples, "full")
     warm = {k: _dask_warm_rate(cfg, k) for k in (1, 2)}
-    print(f"solve_ivp loop (DOP853, rtol 1e-8, full mode, {args.baseline} runs): "
-          f"{per_traj:.3f} s per trajectory = {loop_rate:.0f} traj/min")
+    agreement = _baseline_agreement(cfg)
+    print(f"solve_ivp loop (DOP853, rtol {cfg.simulation.rtol:g}, full mode, {args.baseline} "
+          f"runs): {per_traj:.3f} s per trajectory = {loop_rate:.0f} traj/min")
+    def groups(d: dict[str, float]) -> str:
+        return ", ".join(f"{k} {v:.1e}" for k, v in d.items())
+
+    print("baseline vs symrv six_dof on sample 0 (full mode, exponential atmosphere), largest "
+          "relative state-group difference above the ground: at rtol 1e-12 "
+          f"{groups(agreement['agreement'])}; at rtol {cfg.simulation.rtol:g}, error against "
+          f"the baseline at 1e-12: symrv {groups(agreement['symrv'])}; baseline "
+          f"{groups(agreement['baseline'])}")
     print(f"best symrv (full mode): {best:.0f} traj/min = {best / loop_rate:.0f}x the loop "
           f"(target {TARGET_LOOP:g}x); ≥ {TARGET_RATE:g} traj/min: "
           f"{'met' if best >= TARGET_RATE else 'NOT met'}")

@@ -1,4 +1,4 @@
-"""6-DOF re-entry: symrv's six_dof vs solve_ivp on a sympy.lambdify right-hand side.
+"""6-DOF re-entry: symrv's six_dof vs solve_ivp on an independent textbook right-hand side.
 
 The RVRTV re-entry from 180,000 ft (21,600 ft/s, γ = −20.6°, α₀ = 10°, p =
 18.85 rad/s) over 30 s, down to about 1.5 km through the peak dynamic
@@ -6,26 +6,29 @@ pressure, in the full 13-state flat-Earth flight equations with the
 exponential atmosphere, is integrated by :func:`symrv.simulate.six_dof` (the
 compiled extrapolation integrator, CVODES Adams and BDF, fixed-step RK4) and
 by ``scipy.integrate.solve_ivp`` (DOP853, RK45, LSODA, Radau, BDF) on the
-``sympy.lambdify`` NumPy right-hand side of
-:mod:`benchmarks.scipy_baseline`, over a sweep of tolerances (step counts
-for RK4), in one run. Tolerances mean different things to different methods,
-so the methods are compared at matched accuracy: each run's error is the
-largest relative state-group error (position, quaternion, body velocity,
-body rates) of its final state against a reference (DOP853 at rtol 1e-13,
-cross-checked against CVODES Adams at 1e-14); for each method, the time
-needed for a given final error is interpolated (log-log) on its error-vs-
-time front, and symrv's fastest method is set against SciPy's fastest at
-final errors 1e-4, 1e-6 and 1e-8.
+right-hand side of :mod:`benchmarks.scipy_baseline` — what a user would write
+without symrv: 3-2-1 Euler angles, Newton and Euler equations and the linear
+aerodynamics in scalar Python floating point, sharing no code with symrv —
+over a sweep of tolerances (step counts for RK4), in one run. Tolerances mean
+different things to different methods, so the methods are compared at matched
+accuracy: each run's error is the largest relative state-group error
+(position, quaternion, body velocity, body rates) of its final state against a
+reference (the baseline's DOP853 at rtol 1e-13, cross-checked against CVODES
+Adams at 1e-14 over the whole run: the printed agreement of the two
+independent codes); for each method, the time needed for a given final error
+is interpolated (log-log) on its error-vs-time front, and symrv's fastest
+method is set against SciPy's fastest at final errors 1e-4, 1e-6 and 1e-8.
 Target: symrv ≥ 20× faster than the best SciPy method.
 
 Times are warm per-trajectory wall times (best of up to ``--repeats`` runs,
 rounds interleaved over all methods so that they see the same machine load;
-runs longer than a second are timed once); the one-time costs — the
-symbolic model, symrv's first call (CasADi set-up; for the extrapolation
-integrator also the C compilation, or loading it from the disk cache),
-lambdify — are printed separately. A SciPy method's sweep stops after its first run longer than
-``--cap`` seconds. CPU/wall is the process CPU time over the wall time of the
-best run (1.0: the single-threaded run had a core to itself).
+runs longer than a second are timed once); the one-time costs — symrv's
+symbolic model and first call (CasADi set-up; for the extrapolation integrator
+also the C compilation, or loading it from the disk cache), the baseline's
+first call — are printed separately. A SciPy method's sweep stops after its
+first run longer than ``--cap`` seconds. CPU/wall is the process CPU time over
+the wall time of the best run (1.0: the single-threaded run had a core to
+itself).
 Run: ``python -m benchmarks.bench_simulate [--repeats 3] [--cap 4] [--check]``.
 """
 
@@ -45,12 +48,8 @@ import numpy as np
 import scipy
 import sympy as sp
 
-from benchmarks.scipy_baseline import (
-    group_errors,
-    lambdify_flight_equations,
-    rvrtv_entry,
-    solve_baseline,
-)
+from benchmarks.cases import rvrtv_entry
+from benchmarks.scipy_baseline import GROUPS, group_errors, solve_baseline
 from symrv.simulate import six_dof
 from symrv.symbolic.flight import flight_equations
 
@@ -58,6 +57,7 @@ TARGET = 20.0
 T_END = 30.0
 LEVELS = (1e-4, 1e-6, 1e-8)
 ONCE = 1.0  # s: runs longer than this are timed once
+N_AGREE = 61  # outputs (every 0.5 s) of the agreement check
 
 
 @dataclass
@@ -195,12 +195,8 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     six_dof(vehicle, initial, rtol=1e-8, atol=1e-8, integrator="extrapolation", **common)
     t_first_extrapolation = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    lambdify_flight_equations("flat")
-    t_lambdify = time.perf_counter() - t0
     _, t_first_scipy, _ = _timed(lambda: solve_baseline(vehicle, initial, 1e-3).x[-1])
 
-    # reference
     def scipy_final(method: str, tol: float) -> np.ndarray:
         with warnings.catch_warnings(), np.errstate(all="ignore"):
             warnings.simplefilter("ignore")
@@ -218,9 +214,18 @@ def main(argv: list[str] | None = None) -> int:
         return six_dof(vehicle, initial, integrator="rk", steps_per_output=int(steps),
                        **common).x[-1]
 
-    reference, t_ref, _ = _timed(lambda: scipy_final("DOP853", 1e-13))
-    check, t_check, _ = _timed(lambda: symrv_final(1e-14, "adams"))
-    cross = {k: float(v[0]) for k, v in group_errors(check, reference).items()}
+    # reference, and the agreement of the two independent codes over the run
+    grid = np.linspace(0.0, T_END, N_AGREE)
+    ref_run, t_ref, _ = _timed(lambda: solve_baseline(vehicle, initial, T_END, grid,
+                                                      rtol=1e-13, atol=1e-13))
+    check_run, t_check, _ = _timed(lambda: six_dof(
+        vehicle, initial, rtol=1e-14, atol=1e-14, method="adams", **dict(common, n_out=N_AGREE)))
+    if not ref_run.success or not np.allclose(check_run.t, ref_run.t, rtol=0, atol=1e-12):
+        raise RuntimeError(f"reference runs failed or differ in output times: {ref_run.message}")
+    reference, check = ref_run.x[-1], check_run.x[-1]
+    along = group_errors(check_run.x, ref_run.x)
+    cross = {k: float(v[-1]) for k, v in along.items()}
+    worst = {k: float(v.max()) for k, v in along.items()}
     floor = max(cross.values())
 
     def error(x: np.ndarray) -> float:
@@ -273,16 +278,24 @@ def main(argv: list[str] | None = None) -> int:
         print()
 
     print(
-        f"one-time costs: symbolic model {t_symbolic:.2f} s (shared); symrv first call "
+        f"one-time costs: symrv symbolic model {t_symbolic:.2f} s; symrv first call "
         f"{t_first:.2f} s (warm {t_warm:.3f} s, so set-up {t_first - t_warm:.2f} s), "
         f"extrapolation first call {t_first_extrapolation:.2f} s (compile or cache load); "
-        f"lambdify (cse) {t_lambdify:.2f} s, first SciPy call {t_first_scipy * 1e3:.1f} ms"
+        f"first SciPy call {t_first_scipy * 1e3:.1f} ms"
     )
     print(
-        f"reference: DOP853 rtol 1e-13 ({t_ref:.1f} s) vs CVODES Adams 1e-14 "
-        f"({t_check:.2f} s): "
+        f"agreement of the independent baseline with symrv: baseline DOP853 rtol 1e-13 "
+        f"({t_ref:.1f} s) vs symrv CVODES Adams 1e-14 ({t_check:.2f} s), relative "
+        "state-group difference, final state: "
         + ", ".join(f"{k} {v:.1e}" for k, v in cross.items())
-        + f"; errors below ~{10 * floor:.0e} are not resolved"
+        + f"; largest over the {N_AGREE} outputs: "
+        + ", ".join(f"{k} {v:.1e}" for k, v in worst.items())
+        + "; largest final |Δx|: "
+        + ", ".join(f"{k} {np.abs(check[g] - reference[g]).max():.1e} {unit}".rstrip()
+                    for (k, g), unit in zip(GROUPS.items(), ("m", "", "m/s", "rad/s"),
+                                            strict=True))
+        + f" (the reference is the baseline run; errors below ~{10 * floor:.0e} are not "
+        "resolved)"
     )
     print(f"sweep: {t_sweep:.0f} s\n")
 

@@ -1,15 +1,38 @@
-"""Independent SciPy integration of the full flight equations (the simulator's baseline).
+"""Independent SciPy baseline of the 6-DOF re-entry simulator: textbook equations, solve_ivp.
 
-The right-hand side is :func:`symrv.symbolic.flight.flight_equations` turned
-into NumPy code by ``sympy.lambdify`` (with common sub-expression
-elimination); the density of the exponential atmosphere is evaluated here
-from its formula ρ = ρ0 exp(−h/H); ``scipy.integrate.solve_ivp`` integrates
-it. The initial state is built here from the documented convention of
-:class:`symrv.simulate.InitialState` by quaternion products, not by the
-simulator's own routine, so that this path shares with
-:func:`symrv.simulate.six_dof` only the symbolic model and the parameter
-vector. The reference test (``tests/integration/test_simulate_reference.py``)
-and the benchmark (``benchmarks/bench_simulate.py``) both use it.
+What a performance-aware user would write without symrv, from the standard
+rigid-body flight equations (flat, non-rotating Earth, still air, uniform
+gravity ``g0`` down, exponential atmosphere ρ = ρ0 exp(−h/H)), so that it
+shares no code — and so no mistake — with :func:`symrv.simulate.six_dof`:
+
+* state ``(x_N, y_E, z_D, ψ, θ, φ, u, v, w, p, q, r)``: position in
+  north-east-down axes, **3-2-1 Euler angles** (yaw ψ, pitch θ, roll φ;
+  body → NED ``C = R_z(ψ) R_y(θ) R_x(φ)``) instead of symrv's norm-controlled
+  quaternion, body-axis velocity and body rates;
+* kinematics ``ṙ = C v_b``; ``φ̇ = p + (q sin φ + r cos φ) tan θ``,
+  ``θ̇ = q cos φ − r sin φ``, ``ψ̇ = (q sin φ + r cos φ)/cos θ``;
+* Newton in body axes ``v̇_b = F/m + g_b − ω × v_b`` with
+  ``g_b = g0 (−sin θ, sin φ cos θ, cos φ cos θ)``; Euler
+  ``ω̇ = I⁻¹ (M − ω × I ω)`` with the full inertia tensor
+  ``[[Ix, −Jxy, −Jxz], [−Jxy, Iy, −Jyz], [−Jxz, −Jyz, Iz]]`` (inverted once);
+* the linear aerodynamics of the RVRTV model (:class:`symrv.model.Aero`,
+  thesis Eqs. 2-7..2-12) in ``α = w/V``, ``β = v/V``, with ``α̇``, ``β̇``
+  from ``v̇_b`` (gravity included), moments transferred from the axis point
+  to the c.g. at ``(y_cg, z_cg)``: ``M_cg = M_ref + (0, −y_cg, −z_cg) × F``.
+
+The right-hand side is scalar Python floating point (``math``) — for 12
+states faster than small NumPy arrays; numba is not a dependency — and
+``scipy.integrate.solve_ivp`` integrates it. Only the vehicle's numbers are
+read (:class:`symrv.model.Vehicle`, :class:`symrv.atmosphere.ExponentialAtmosphere`);
+nothing comes from ``symrv.simulate``, ``symrv.numeric`` or ``symrv.symbolic``.
+The initial attitude is built from the convention documented on
+``symrv.simulate.InitialState`` (any object with its attributes will do).
+For comparison with the simulator the Euler angles are turned into the
+scalar-first body → NED quaternion at the output times (sign continuous,
+``e0 ≥ 0`` at t = 0): :attr:`BaselineRun.x` has symrv's 13-state layout.
+The 3-2-1 angles are singular at θ = ±90°: a run stops there (``success``
+false). The reference test (``tests/integration/test_simulate_reference.py``)
+and the benchmarks (``bench_simulate``, ``bench_montecarlo``) use it.
 """
 
 from __future__ import annotations
@@ -17,152 +40,183 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
-import sympy as sp
 from scipy.integrate import solve_ivp
 
-import symrv
 from symrv.atmosphere import ExponentialAtmosphere
 from symrv.model import Vehicle
-from symrv.numeric.models import parameter_vector
-from symrv.simulate import InitialState
-from symrv.symbolic.flight import flight_equations
 
 __all__ = [
-    "FT",
     "G0",
     "GROUPS",
     "BaselineRun",
+    "euler_from_matrix",
+    "flight_rhs",
     "group_errors",
+    "initial_euler_state",
     "initial_state_vector",
-    "lambdified_rhs",
-    "lambdify_flight_equations",
-    "quaternion_product",
+    "quaternion_from_euler",
     "rotation_matrix",
-    "rvrtv_entry",
     "solve_baseline",
     "velocity_direction",
 ]
 
-FT = 0.3048
 #: Standard gravity of the flat Earth, m/s².
 G0 = 9.80665
-#: Index of the density in :func:`symrv.numeric.models.parameter_vector`.
-RHO_INDEX = 11
-#: State groups (columns of the 13-state vector) for the error norms.
+#: State groups (columns of the 13-state comparison vector) for the error norms.
 GROUPS: dict[str, slice] = {
     "position": slice(0, 3),
     "quaternion": slice(3, 7),
     "velocity": slice(7, 10),
     "rates": slice(10, 13),
 }
+#: |cos θ| below which a run stops (θ within 0.06° of ±90°).
+_GIMBAL = 1e-3
 
 
-def rvrtv_entry() -> tuple[Vehicle, InitialState]:
-    """The RVRTV and its reference entry: 21,600 ft/s, γ = −20.6°, 180,000 ft, α = 10°.
+def _turn(axis: int, angle: float) -> np.ndarray:
+    """Active rotation by ``angle`` about body axis ``axis`` (Rodrigues' formula)."""
+    k = np.zeros(3)
+    k[axis] = 1.0
+    K = np.cross(np.eye(3), k)  # K v = k × v
+    return np.eye(3) + math.sin(angle) * K + (1.0 - math.cos(angle)) * (K @ K)
 
-    Returns
-    -------
-    tuple of (Vehicle, InitialState)
-        The symmetric RVRTV and the initial state (roll rate 18.85 rad/s).
+
+def _entry_attitude(initial) -> np.ndarray:
+    """Body → NED matrix of an initial state.
+
+    Wind axes: heading χ, flight-path angle γ, bank μ about the velocity
+    (``R_z(χ) R_y(γ) R_x(μ)``); body from wind: sideslip ``asin(v/V)`` about
+    −z, then ``atan2(w, u)`` about y.
     """
-    vehicle = symrv.load_vehicle("rvrtv")
-    initial = InitialState(
-        altitude=180000 * FT,
-        velocity=21600 * FT,
-        flight_path_angle=math.radians(-20.6),
-        alpha=math.radians(10.0),
-        p=18.85,
-    )
-    return vehicle, initial
+    u, _, w = _body_velocity(initial)
+    turns = ((2, initial.heading), (1, initial.flight_path_angle), (0, initial.bank),
+             (2, -math.asin(initial.beta)), (1, math.atan2(w, u)))
+    C = np.eye(3)
+    for axis, angle in turns:
+        C = C @ _turn(axis, angle)
+    return C
 
 
-def quaternion_product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Hamilton product ``a ⊗ b`` of scalar-first quaternions.
+def _body_velocity(initial) -> np.ndarray:
+    a, b = initial.alpha, initial.beta
+    return initial.velocity * np.array([math.sqrt(1.0 - a * a - b * b), b, a])
+
+
+def euler_from_matrix(C: np.ndarray) -> tuple[float, float, float]:
+    """3-2-1 Euler angles ``(ψ, θ, φ)`` of a body → NED matrix ``C = R_z(ψ) R_y(θ) R_x(φ)``.
 
     Parameters
     ----------
-    a, b : numpy.ndarray
-        Quaternions ``(e0, e1, e2, e3)``.
+    C : numpy.ndarray
+        Direction cosines ``v_NED = C v_b``.
+
+    Returns
+    -------
+    tuple of float
+        Yaw, pitch (|θ| ≤ π/2) and roll, rad.
+    """
+    theta = math.asin(min(1.0, max(-1.0, -float(C[2, 0]))))
+    return math.atan2(C[1, 0], C[0, 0]), theta, math.atan2(C[2, 1], C[2, 2])
+
+
+def quaternion_from_euler(psi, theta, phi) -> np.ndarray:
+    """Scalar-first quaternion ``q_z(ψ) ⊗ q_y(θ) ⊗ q_x(φ)`` of 3-2-1 Euler angles.
+
+    Continuous in the angles, so along an integrated (unwrapped) history it
+    is the continuous quaternion of the motion.
+
+    Parameters
+    ----------
+    psi, theta, phi : float or numpy.ndarray
+        Yaw, pitch and roll, rad.
 
     Returns
     -------
     numpy.ndarray
-        The product.
+        ``(e0, e1, e2, e3)`` along the first axis.
     """
-    a0, av = a[0], np.asarray(a[1:])
-    b0, bv = b[0], np.asarray(b[1:])
-    return np.concatenate([[a0 * b0 - av @ bv], a0 * bv + b0 * av + np.cross(av, bv)])
-
-
-def _axis_quaternion(axis: int, angle: float) -> np.ndarray:
-    e = np.zeros(4)
-    e[0] = math.cos(angle / 2)
-    e[1 + axis] = math.sin(angle / 2)
-    return e
+    cy, sy = np.cos(np.multiply(psi, 0.5)), np.sin(np.multiply(psi, 0.5))
+    cp, sp = np.cos(np.multiply(theta, 0.5)), np.sin(np.multiply(theta, 0.5))
+    cr, sr = np.cos(np.multiply(phi, 0.5)), np.sin(np.multiply(phi, 0.5))
+    return np.array([
+        cr * cp * cy + sr * sp * sy,
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+    ])
 
 
 def rotation_matrix(e: np.ndarray) -> np.ndarray:
-    """Rotation matrix of the unit quaternion ``e`` (``v_rotated = C v``).
+    """Rotation matrix of a quaternion: ``(e0² − |ε|²) I + 2 ε εᵀ + 2 e0 [ε×]``.
 
     Parameters
     ----------
     e : numpy.ndarray
-        Scalar-first quaternion; normalised here.
+        Scalar-first quaternion ``(e0, ε)``; normalised here.
 
     Returns
     -------
     numpy.ndarray
-        3×3 matrix, ``C v = e ⊗ (0, v) ⊗ e*``.
+        3×3 matrix ``C`` with ``v_NED = C v_b`` for a body → NED quaternion.
     """
     e = np.asarray(e, dtype=float) / np.linalg.norm(e)
-    conj = e * np.array([1.0, -1.0, -1.0, -1.0])
-    columns = [quaternion_product(quaternion_product(e, np.r_[0.0, col]), conj)[1:]
-               for col in np.eye(3)]
-    return np.column_stack(columns)
+    s, eps = e[0], e[1:]
+    cross = np.cross(np.eye(3), eps)  # [ε×]: cross @ v = ε × v
+    return (s * s - eps @ eps) * np.eye(3) + 2.0 * np.outer(eps, eps) + 2.0 * s * cross
 
 
-def initial_state_vector(initial: InitialState) -> np.ndarray:
-    """The 13 flat-Earth states of an initial state, from the documented convention.
-
-    Body → NED is the wind axes' yaw ``χ``, pitch ``γ`` and bank ``μ``
-    followed by the body's turn from the wind axes, ``β_s = asin(v/V)``
-    about −z and ``α_s = atan2(w, u)`` about y (``u = V(1 − α² − β²)^½``,
-    ``v = Vβ``, ``w = Vα``). The quaternion is the product of the five
-    elementary rotations, sign chosen with ``e0 ≥ 0``; position
-    ``(0, 0, −h)``.
+def initial_euler_state(initial) -> np.ndarray:
+    """The 12 integration states ``(x_N, y_E, z_D, ψ, θ, φ, u, v, w, p, q, r)`` at t = 0.
 
     Parameters
     ----------
-    initial : InitialState
-        The state.
+    initial : symrv.simulate.InitialState
+        Or any object with its attributes (altitude, velocity,
+        flight_path_angle, heading, alpha, beta, p, q, r, bank).
 
     Returns
     -------
     numpy.ndarray
-        ``(x, y, z, e0, e1, e2, e3, u, v, w, p, q, r)``.
+        Position ``(0, 0, −h)``, Euler angles, ``V((1 − α² − β²)^½, β, α)``, rates.
     """
-    V, a, b = initial.velocity, initial.alpha, initial.beta
-    vel = V * np.array([math.sqrt(1.0 - a * a - b * b), b, a])
-    alpha_s = math.atan2(vel[2], vel[0])
-    beta_s = math.asin(b)
-    e = np.array([1.0, 0.0, 0.0, 0.0])
-    for axis, angle in ((2, initial.heading), (1, initial.flight_path_angle),
-                        (0, initial.bank), (2, -beta_s), (1, alpha_s)):
-        e = quaternion_product(e, _axis_quaternion(axis, angle))
-    e = e if e[0] >= 0 else -e
-    pos = np.array([0.0, 0.0, -initial.altitude])
-    return np.concatenate([pos, e, vel, [initial.p, initial.q, initial.r]])
+    angles = euler_from_matrix(_entry_attitude(initial))
+    return np.concatenate([[0.0, 0.0, -initial.altitude], angles, _body_velocity(initial),
+                           [initial.p, initial.q, initial.r]])
 
 
-def velocity_direction(initial: InitialState) -> np.ndarray:
+def _comparison_states(y: np.ndarray, y0: np.ndarray) -> np.ndarray:
+    """Rows of 12 baseline states → rows of symrv's 13 (the quaternion's sign: e0 ≥ 0 at ``y0``)."""
+    y = np.atleast_2d(y)
+    e = quaternion_from_euler(y[:, 3], y[:, 4], y[:, 5]).T
+    sign = 1.0 if quaternion_from_euler(*y0[3:6])[0] >= 0 else -1.0
+    return np.column_stack([y[:, 0:3], sign * e, y[:, 6:12]])
+
+
+def initial_state_vector(initial) -> np.ndarray:
+    """The 13 states of symrv's layout at t = 0, from the documented convention.
+
+    Parameters
+    ----------
+    initial : symrv.simulate.InitialState
+        The state (:func:`initial_euler_state`).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(x, y, z, e0, e1, e2, e3, u, v, w, p, q, r)`` with ``e0 ≥ 0``.
+    """
+    y0 = initial_euler_state(initial)
+    return _comparison_states(y0, y0)[0]
+
+
+def velocity_direction(initial) -> np.ndarray:
     """Velocity direction in NED of an initial state: ``(cos γ cos χ, cos γ sin χ, −sin γ)``.
 
     Parameters
     ----------
-    initial : InitialState
+    initial : symrv.simulate.InitialState
         The state.
 
     Returns
@@ -174,56 +228,97 @@ def velocity_direction(initial: InitialState) -> np.ndarray:
     return np.array([math.cos(g) * math.cos(chi), math.cos(g) * math.sin(chi), -math.sin(g)])
 
 
-@lru_cache(maxsize=2)
-def lambdify_flight_equations(earth: str = "flat") -> Callable[..., list]:
-    """``sympy.lambdify`` (NumPy, common sub-expressions eliminated) of the flight equations.
-
-    Parameters
-    ----------
-    earth : str, optional
-        Earth model of :func:`symrv.symbolic.flight.flight_equations`.
-
-    Returns
-    -------
-    callable
-        ``f(*state, *parameters)`` → list of the 13 state derivatives.
-    """
-    eq = flight_equations(earth)
-    return sp.lambdify((*eq.state, *eq.parameters), list(eq.rhs), modules="numpy", cse=True)
-
-
-def lambdified_rhs(vehicle: Vehicle, quaternion_gain: float = 1.0,
-                   atmosphere: ExponentialAtmosphere | None = None,
-                   ) -> Callable[[float, np.ndarray], np.ndarray]:
-    """``f(t, x)`` of the flat-Earth flight equations for ``solve_ivp``.
+def flight_rhs(vehicle: Vehicle, atmosphere: ExponentialAtmosphere | None = None,
+               g0: float = G0) -> Callable[[float, np.ndarray], np.ndarray]:
+    """``f(t, y)`` of the 12-state flat-Earth flight equations (module docstring) for ``solve_ivp``.
 
     Parameters
     ----------
     vehicle : Vehicle
-        The vehicle.
-    quaternion_gain : float, optional
-        Norm-control gain ``k_q``, 1/s.
+        The vehicle (its numbers only).
     atmosphere : ExponentialAtmosphere, optional
-        Density model (default: the thesis's ρ0, H).
+        ρ0 and H (default: the thesis's).
+    g0 : float, optional
+        Gravity, m/s².
 
     Returns
     -------
     callable
-        The right-hand side; the density ρ0 exp(z_E/H) replaces the
-        parameter vector's density entry at every call.
+        The right-hand side.
     """
     atm = atmosphere or ExponentialAtmosphere()
     rho0, H = atm.rho0, atm.scale_height
-    fn = lambdify_flight_equations("flat")
-    theta = np.concatenate([parameter_vector(vehicle, rho0), [G0, quaternion_gain]])
-    before = tuple(theta[:RHO_INDEX].tolist())
-    after = tuple(theta[RHO_INDEX + 1:].tolist())
+    a = vehicle.aero
+    m, S, d = vehicle.mass, vehicle.S, vehicle.d
+    ycg, zcg = vehicle.y_cg, vehicle.z_cg
+    inertia = np.array([[vehicle.Ix, -vehicle.Jxy, -vehicle.Jxz],
+                        [-vehicle.Jxy, vehicle.Iy, -vehicle.Jyz],
+                        [-vehicle.Jxz, -vehicle.Jyz, vehicle.Iz]])
+    (i11, i12, i13), (i21, i22, i23), (i31, i32, i33) = inertia.tolist()
+    (j11, j12, j13), (j21, j22, j23), (j31, j32, j33) = np.linalg.inv(inertia).tolist()
+    CA, CYb, CZa, CY0, CZ0 = a.CA, a.CY_beta, a.CZ_alpha, a.CY0, a.CZ0
+    Clp, Cl0 = a.Cl_p, a.Cl0
+    Cma, Cmq, Cmad, Cmpb, Cm0 = a.Cm_alpha, a.Cm_q, a.Cm_alphadot, a.Cm_p_beta, a.Cm0
+    Cnb, Cnr, Cnbd, Cnpa, Cn0 = a.Cn_beta, a.Cn_r, a.Cn_betadot, a.Cn_p_alpha, a.Cn0
+    sin, cos, sqrt, exp = math.sin, math.cos, math.sqrt, math.exp
 
-    def rhs(t: float, x: np.ndarray) -> np.ndarray:
-        rho = rho0 * math.exp(x[2] / H)  # altitude h = −z_E
-        return np.array(fn(*x, *before, rho, *after))
+    def rhs(t: float, y: np.ndarray) -> np.ndarray:
+        _, _, zD, psi, th, ph, u, v, w, p, q, r = y.tolist()
+        sps, cps, sth, cth, sph, cph = sin(psi), cos(psi), sin(th), cos(th), sin(ph), cos(ph)
+        V2 = u * u + v * v + w * w
+        V = sqrt(V2)
+        qS = 0.5 * rho0 * exp(zD / H) * V2 * S  # altitude h = −z_D
+        al, be = w / V, v / V
+        X = -CA * qS
+        Y = (CYb * be + CY0) * qS
+        Z = (CZa * al + CZ0) * qS
+        udot = X / m - g0 * sth + r * v - q * w
+        vdot = Y / m + g0 * sph * cth + p * w - r * u
+        wdot = Z / m + g0 * cph * cth + q * u - p * v
+        Vdot = (u * udot + v * vdot + w * wdot) / V
+        aldot, bedot = (wdot - al * Vdot) / V, (vdot - be * Vdot) / V
+        k, qSd = d / (2.0 * V), qS * d
+        L = (Clp * p * k + Cl0) * qSd - ycg * Z + zcg * Y
+        M = (Cma * al + (Cmq * q + Cmad * aldot + Cmpb * p * be) * k + Cm0) * qSd - zcg * X
+        N = (Cnb * be + (Cnr * r + Cnbd * bedot + Cnpa * p * al) * k + Cn0) * qSd + ycg * X
+        hx = i11 * p + i12 * q + i13 * r
+        hy = i21 * p + i22 * q + i23 * r
+        hz = i31 * p + i32 * q + i33 * r
+        tx, ty, tz = L - (q * hz - r * hy), M - (r * hx - p * hz), N - (p * hy - q * hx)
+        # body → NED direction cosines of R_z(ψ) R_y(θ) R_x(φ)
+        c11, c12, c13 = cth * cps, sph * sth * cps - cph * sps, cph * sth * cps + sph * sps
+        c21, c22, c23 = cth * sps, sph * sth * sps + cph * cps, cph * sth * sps - sph * cps
+        turn = q * sph + r * cph
+        return np.array([
+            c11 * u + c12 * v + c13 * w,
+            c21 * u + c22 * v + c23 * w,
+            -sth * u + sph * cth * v + cph * cth * w,
+            turn / cth,
+            q * cph - r * sph,
+            p + turn * sth / cth,
+            udot, vdot, wdot,
+            j11 * tx + j12 * ty + j13 * tz,
+            j21 * tx + j22 * ty + j23 * tz,
+            j31 * tx + j32 * ty + j33 * tz,
+        ])
 
     return rhs
+
+
+def _gimbal(t: float, y: np.ndarray) -> float:
+    return abs(math.cos(y[4])) - _GIMBAL
+
+
+_gimbal.terminal = True  # type: ignore[attr-defined]
+
+
+def _ground(stop_altitude: float) -> Callable[[float, np.ndarray], float]:
+    def altitude_above(t: float, y: np.ndarray) -> float:
+        return -y[2] - stop_altitude
+
+    altitude_above.terminal = True  # type: ignore[attr-defined]
+    altitude_above.direction = -1  # type: ignore[attr-defined]
+    return altitude_above
 
 
 @dataclass(frozen=True)
@@ -233,36 +328,40 @@ class BaselineRun:
     Attributes
     ----------
     t : numpy.ndarray
-        Output times, s.
+        The ``t_eval`` reached, s.
     x : numpy.ndarray
-        States at those times, shape ``(len(t), 13)``.
+        Rows of symrv's 13-state layout at ``t``, shape ``(len(t), 13)``.
+    y : numpy.ndarray
+        The integrated states (Euler angles), shape ``(len(t), 12)``.
     nfev : int
         Right-hand-side evaluations.
     success : bool
-        ``solve_ivp``'s status.
+        ``solve_ivp``'s status, false also when the run stopped at θ = ±90°.
     message : str
         Its message.
     """
 
     t: np.ndarray
     x: np.ndarray
+    y: np.ndarray
     nfev: int
     success: bool
     message: str
 
 
-def solve_baseline(vehicle: Vehicle, initial: InitialState, t_end: float,
+def solve_baseline(vehicle: Vehicle, initial, t_end: float,
                    t_eval: Sequence[float] | None = None, *, method: str = "DOP853",
                    rtol: float = 1e-10, atol: float | np.ndarray = 1e-10,
-                   quaternion_gain: float = 1.0, **options) -> BaselineRun:
+                   atmosphere: ExponentialAtmosphere | None = None,
+                   stop_altitude: float | None = None, **options) -> BaselineRun:
     """Integrate the flat-Earth flight equations with ``scipy.integrate.solve_ivp``.
 
     Parameters
     ----------
     vehicle : Vehicle
         The vehicle.
-    initial : InitialState
-        Initial state (:func:`initial_state_vector`).
+    initial : symrv.simulate.InitialState
+        Initial state (:func:`initial_euler_state`).
     t_end : float
         Final time, s.
     t_eval : sequence of float, optional
@@ -270,9 +369,12 @@ def solve_baseline(vehicle: Vehicle, initial: InitialState, t_end: float,
     method : str, optional
         ``solve_ivp`` method.
     rtol, atol : float, optional
-        Its tolerances (``atol`` may be per state).
-    quaternion_gain : float, optional
-        ``k_q``, 1/s.
+        Its tolerances (``atol`` may be given per integration state, 12 values).
+    atmosphere : ExponentialAtmosphere, optional
+        ρ0 and H (default: the thesis's).
+    stop_altitude : float, optional
+        Stop where the altitude falls to this, m (None: never), as
+        ``six_dof``'s option of that name; the outputs end there.
     **options
         Further ``solve_ivp`` options (e.g. ``max_step``).
 
@@ -281,12 +383,18 @@ def solve_baseline(vehicle: Vehicle, initial: InitialState, t_end: float,
     BaselineRun
         The solution at ``t_eval``.
     """
-    rhs = lambdified_rhs(vehicle, quaternion_gain)
     t_eval = np.array([0.0, t_end] if t_eval is None else t_eval, dtype=float)
-    sol = solve_ivp(rhs, (0.0, t_end), initial_state_vector(initial), method=method,
-                    t_eval=t_eval, rtol=rtol, atol=atol, **options)
-    return BaselineRun(t=sol.t, x=sol.y.T, nfev=int(sol.nfev), success=bool(sol.success),
-                       message=str(sol.message))
+    events = [_gimbal] if stop_altitude is None else [_gimbal, _ground(stop_altitude)]
+    y0 = initial_euler_state(initial)
+    sol = solve_ivp(flight_rhs(vehicle, atmosphere), (0.0, t_end), y0, method=method,
+                    t_eval=t_eval, rtol=rtol, atol=atol, events=events, **options)
+    y = sol.y.T
+    stopped = sol.status == 1 and len(sol.t_events[0]) > 0
+    message = ("stopped: pitch attitude at ±90° (3-2-1 Euler angles singular)" if stopped
+               else str(sol.message))
+    x = _comparison_states(y, y0) if len(y) else np.empty((0, 13))
+    return BaselineRun(t=sol.t, x=x, y=y, nfev=int(sol.nfev),
+                       success=bool(sol.success) and not stopped, message=message)
 
 
 def group_errors(x: np.ndarray, reference: np.ndarray) -> dict[str, np.ndarray]:
@@ -299,7 +407,7 @@ def group_errors(x: np.ndarray, reference: np.ndarray) -> dict[str, np.ndarray]:
     Parameters
     ----------
     x, reference : numpy.ndarray
-        States, shape ``(n, 13)`` or ``(13,)``.
+        States in the 13-state layout, shape ``(n, 13)`` or ``(13,)``.
 
     Returns
     -------

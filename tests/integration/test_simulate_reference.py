@@ -1,17 +1,18 @@
-"""The 6-DOF simulator against an independent SciPy integration of the same equations.
+"""The 6-DOF simulator against an independent SciPy integration of the same flight.
 
 ``symrv.simulate.six_dof`` (CasADi-compiled right-hand side, CVODES) must
-agree with ``scipy.integrate.solve_ivp`` (DOP853, rtol 1e-10) on a
-``sympy.lambdify`` NumPy version of
-:func:`symrv.symbolic.flight.flight_equations` to 1e-6 relative, state
-group by state group, on the final state and at every 0.5 s output of an
-RVRTV re-entry from 180,000 ft (21,600 ft/s, γ = −20.6°, α₀ = 10°,
-p = 18.85 rad/s). The run lasts 30 s: down to about 1.5 km, through the peak
-dynamic pressure (≈ 2.4 MPa near 20 s) and the damping of the initial
-10° incidence. The baseline (:mod:`benchmarks.scipy_baseline`) shares with
-the simulator only the symbolic model and the parameter vector: it builds
-its own initial state from the documented convention, its own density
-(exponential atmosphere, ρ0 exp(−h/H)) and its own numerical code.
+agree with ``scipy.integrate.solve_ivp`` (DOP853, rtol 1e-10) on the
+textbook flight equations of :mod:`benchmarks.scipy_baseline` to 1e-6
+relative, state group by state group, on the final state and at every 0.5 s
+output of an RVRTV re-entry from 180,000 ft (21,600 ft/s, γ = −20.6°,
+α₀ = 10°, p = 18.85 rad/s). The run lasts 30 s: down to about 1.5 km,
+through the peak dynamic pressure (≈ 2.4 MPa near 20 s) and the damping of
+the initial 10° incidence. The baseline shares no code with the simulator:
+it reads the vehicle's numbers only and writes its own right-hand side
+(3-2-1 Euler-angle kinematics instead of the quaternion, its own Newton and
+Euler equations, aerodynamics and exponential density), its own initial
+attitude from the documented convention and its own quaternion for the
+comparison.
 
 Error norm: for each state group (position, quaternion, body velocity, body
 rates) ``‖x_g − x_g,ref‖ / ‖x_g,ref‖`` at the same time; the quaternion's
@@ -29,12 +30,12 @@ import math
 import numpy as np
 import pytest
 
+from benchmarks.cases import rvrtv_entry
 from benchmarks.scipy_baseline import (
     GROUPS,
     group_errors,
     initial_state_vector,
     rotation_matrix,
-    rvrtv_entry,
     solve_baseline,
     velocity_direction,
 )
