@@ -39,8 +39,9 @@ import sympy as sp
 
 import symrv
 from benchmarks.timing import best_interleaved
-from symrv import maps, modes
+from symrv import maps
 from symrv.numeric.models import parameter_values
+from symrv.stability import modes
 from symrv.symbolic.symbols import SYM as s
 
 TARGET_THROUGHPUT = 5.0

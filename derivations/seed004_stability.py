@@ -16,9 +16,10 @@ import numpy as np
 import sympy as sp
 
 import symrv
-from symrv import modes, plotting
+from symrv import plotting
 from symrv.numeric.functions import GridEvaluator
 from symrv.report import Erratum, ReportContext, significant
+from symrv.stability import modes
 from symrv.trajectory import StraightEntry
 from tests.oracles import paper_forms as P
 
@@ -41,7 +42,8 @@ def table1() -> str:
         "RVRTV (catalogue) with −C_mα = 0.353, C_nβ = 0.267 (the values quoted after Eq. 34;",
         "G = 1.150), p = 18.85 rad/s, on the straight reference entry (21,600 ft/s, γ = −20.6°,",
         "180,000 ft, no gravity, US 1976 atmosphere, Allen–Eggers speed). 'approx' is the seed's",
-        "closed form (Eqs. 31-34) derived by symrv.modes; 'exact' the roots of the derived",
+        "closed form (Eqs. 31-34) derived by symrv.stability.modes; 'exact' the roots of the "
+        "derived",
         "quartic.",
         "Frequencies are signed as in Eqs. 44-45 (ω_s < 0 above resonance).",
         "",

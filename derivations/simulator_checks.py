@@ -38,12 +38,13 @@ from functools import lru_cache
 
 import numpy as np
 
-from symrv import modes, plotting, roll, stability
+from symrv import plotting, roll, stability
 from symrv.linear import linear_model
 from symrv.model import FlightCondition, Vehicle
 from symrv.plotting.simulation import plot_histories
 from symrv.report import Erratum, ReportContext, residual, significant
 from symrv.simulate import InitialState, Trajectory, six_dof
+from symrv.stability import modes
 from symrv.trim import trim_angle
 from tests.oracles.simulator_cases import (
     CONSERVATION_MAX_STEPS,
@@ -196,7 +197,7 @@ def _crossing(t: np.ndarray, y: np.ndarray, level: float) -> float:
 def resonance_times(G: float) -> tuple[float, float]:
     """Times at which ``λ_p = 1`` and ``λ_y = Gλ_p = 1`` along the Fig. 4 run.
 
-    ``λ_p = p/p_crp`` of :func:`symrv.modes.critical_frequencies` (seed 004
+    ``λ_p = p/p_crp`` of :func:`symrv.stability.modes.critical_frequencies` (seed 004
     Eqs. 13–16) evaluated at the integrated speed and density.
     """
     traj = fig4_run(G)

@@ -355,7 +355,6 @@ def _cmd_stability(args: argparse.Namespace) -> int:
 
     from symrv import load_vehicle
     from symrv.linear import linear_model
-    from symrv.modes import critical_frequencies
     from symrv.stability import (
         epicyclic_modes,
         hurwitz_conditions,
@@ -363,6 +362,7 @@ def _cmd_stability(args: argparse.Namespace) -> int:
         quartic_roots,
         routh_array,
     )
+    from symrv.stability.modes import critical_frequencies
 
     vehicle = load_vehicle(args.vehicle)
     condition, info = _condition(args)
@@ -716,7 +716,7 @@ def _warm_up() -> list[tuple[str, Any]]:
 
     def linear() -> None:
         from symrv.linear import linear_model
-        from symrv.modes import critical_frequencies, epicyclic_modes
+        from symrv.stability.modes import critical_frequencies, epicyclic_modes
 
         cond = FlightCondition(6000.0, 0.02, 18.85)
         for name in names():
@@ -965,8 +965,8 @@ def _parser() -> argparse.ArgumentParser:
             "characteristic quartic [1, c, f, k, ℓ] (seed 004 Eq. 7, symrv.linear), its roots, "
             "the Routh first column with the stable/unstable verdict (Eq. 39, "
             "symrv.stability), the epicyclic modes λ_f, ω_f, λ_s, ω_s (Eqs. 27-34) and the "
-            "critical roll rates p_cr with λ = p/p_cr (Eqs. 12-18, symrv.modes). Quantities "
-            "are SI numbers or 'number unit' strings."
+            "critical roll rates p_cr with λ = p/p_cr (Eqs. 12-18, symrv.stability.modes). "
+            "Quantities are SI numbers or 'number unit' strings."
         ),
         epilog=(
             'example: symrv stability rvrtv --altitude "30 km" --velocity "21600 ft/s" '

@@ -251,8 +251,8 @@ def _trim_equations() -> list[DerivedEquation]:
 
 
 def _quartic_equations() -> list[DerivedEquation]:
-    from symrv import modes
     from symrv.linear import characteristic_quartic
+    from symrv.stability import modes
 
     q = characteristic_quartic()
     names = {"c": "c", "f": "f", "k": "k", "l": r"\ell"}

@@ -26,7 +26,7 @@ Criteria (:func:`criteria` lists them):
   ``ṗ_cr/p_cr`` the parameter ``pcr_rate``, default 0): lock-in lies on ``λ̇ = 0``;
 * ratio criteria, in the dimensionless parameters of a seed: ``static_ratio``
   (seed 004 Eq. 40, ``ℓ`` over its positive factor in ``λ_p, G, μ_p, μ_y``,
-  :func:`symrv.modes.static_boundary`), ``trim_magnification``
+  :func:`symrv.stability.modes.static_boundary`), ``trim_magnification``
   (``|ξ_T/ξ_TR|``, seed 001 Eqs. 3–4, :func:`symrv.trim.ratio_form`),
   ``ball_N2`` (the sign of ``N²``, thesis Ch. VI:
   :func:`symrv.variable_asymmetry.real_N_polynomial`; ball equilibria exist
@@ -233,7 +233,7 @@ def _vehicle_substitutions() -> dict[Any, Any]:
 def _vehicle_resonances() -> dict[str, Any]:
     import sympy as sp
 
-    from symrv.modes import critical_parameters
+    from symrv.stability.modes import critical_parameters
 
     cp = critical_parameters()
     sub = _vehicle_substitutions()
@@ -311,7 +311,7 @@ def _build_ratio(name: str) -> _Built:
     import sympy as sp
 
     if name == "static_ratio":
-        from symrv.modes import static_boundary
+        from symrv.stability.modes import static_boundary
 
         b = static_boundary()
         params = {

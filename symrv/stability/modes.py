@@ -36,6 +36,8 @@ import sympy as sp
 from symrv.cache import derived
 from symrv.linear import linear_model, pair_symbols, quartic_in_pair_coefficients
 from symrv.model import FlightCondition, Vehicle
+from symrv.symbolic.reduce import pitch_yaw_equations
+from symrv.symbolic.six_dof import parameter_symbols
 from symrv.symbolic.symbols import SYM
 
 __all__ = [
@@ -177,8 +179,6 @@ def critical_parameters() -> dict[str, sp.Expr]:
         ``p_crp``, ``p_cry``, ``G``, ``lambda_p``, ``lambda_y``, ``mu_p``,
         ``mu_y`` in the glossary symbols (``J_YZ = 0``).
     """
-    from symrv.symbolic.reduce import pitch_yaw_equations
-
     s = SYM
     pair = pitch_yaw_equations().coefficients
     p_crp = sp.sqrt(-s.Cm_alpha * s.qbar * s.S * s.d / (s.Iz - s.Ix))
@@ -399,7 +399,6 @@ class CriticalFrequencies:
 @derived("the compiled critical roll rates (seed 004 Eqs. 8-18)")
 def _critical_function():
     from symrv.numeric.bridge import to_casadi
-    from symrv.symbolic.six_dof import parameter_symbols
 
     s = SYM
     cp = critical_parameters()

@@ -122,8 +122,8 @@ def _error(run: subprocess.CompletedProcess[str], command: str) -> str:
 
 def test_stability_json_matches_the_api(runs):
     from symrv.linear import linear_model
-    from symrv.modes import critical_frequencies
     from symrv.stability import epicyclic_modes, is_stable
+    from symrv.stability.modes import critical_frequencies
 
     doc = json.loads(_ok(runs["stability_json"]))
     vehicle = symrv.load_vehicle("rvrtv")

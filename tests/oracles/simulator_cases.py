@@ -32,9 +32,9 @@ from dataclasses import dataclass
 import numpy as np
 
 import symrv
-from symrv import modes
 from symrv.model import FlightCondition, Vehicle
 from symrv.simulate import InitialState, Trajectory
+from symrv.stability import modes
 
 FT = 0.3048
 

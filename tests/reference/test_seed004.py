@@ -1,6 +1,6 @@
 """Seed 004 (Hodapp, unsymmetrical stability derivatives): quartic and its solution.
 
-Derived forms (symrv.linear, symrv.modes) against the printed ones
+Derived forms (symrv.linear, symrv.stability.modes) against the printed ones
 (tests/oracles/paper_forms.py), and the closed forms against the exact roots.
 """
 
@@ -11,13 +11,13 @@ import pytest
 import sympy as sp
 
 import symrv
-from symrv import modes
 from symrv.linear import (
     characteristic_quartic,
     linear_model,
     pair_symbols,
     quartic_in_pair_coefficients,
 )
+from symrv.stability import modes
 from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
 from symrv.trajectory import StraightEntry
@@ -122,7 +122,7 @@ def test_eqs31_34_damping_split(name):
     """Seed 004 Eqs. 31-34: the derived split of the modal damping (the truncated Q of the
     depressed quartic) equals the printed λ_0, Δλ and λ_A.
 
-    ω_0, Δω and ω_A are not compared here: symrv.modes writes them in the printed form, so
+    ω_0, Δω and ω_A are not compared here: symrv.stability.modes writes them in the printed form, so
     such a comparison could not fail; they are checked against the exact roots below.
     """
     derived = modes.approximate_modes_symbolic()[name]
@@ -177,7 +177,7 @@ def _modes_against_exact_roots(forms: dict[str, sp.Expr], eps: float) -> np.ndar
 @pytest.mark.parametrize("source", ["derived", "printed"])
 def test_eqs31_34_are_the_quartic_roots_to_their_order(source):
     """Seed 004 Eqs. 31-34 against the exact roots of Eq. 7, for the derived forms
-    (symrv.modes) and the printed ones alike.
+    (symrv.stability.modes) and the printed ones alike.
 
     Without damping (ε = 0) the factored frequencies are exact: ω_f,s² = (ω_0 ± Δω)² + ω_A
     are the roots of m⁴ + (B_α + B_β − D_αD_β)m² + B_αB_β.  With the damping terms of
@@ -409,7 +409,7 @@ def test_symmetric_limit_of_the_approximations_is_nelson():
 
 
 def test_stability_entry_point_is_the_modes_function():
-    """docs/api.md: symrv.stability.epicyclic_modes gives the same modes as symrv.modes."""
+    """docs/api.md: symrv.stability.epicyclic_modes is symrv.stability.modes.epicyclic_modes."""
     from symrv import stability
 
     vehicle, h, V, p = CASES["rvrtv-G1.15"]

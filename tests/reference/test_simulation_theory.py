@@ -18,10 +18,11 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from symrv import modes, roll, stability
+from symrv import roll, stability
 from symrv.linear import linear_model
 from symrv.model import FlightCondition
 from symrv.simulate import InitialState, Trajectory, six_dof
+from symrv.stability import modes
 from symrv.trajectory import StraightEntry
 from symrv.trim import trim_angle
 from tests.oracles import simulator_cases as SC

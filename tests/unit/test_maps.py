@@ -12,7 +12,7 @@ import symrv
 from symrv import maps, plotting
 from symrv.linear import linear_model
 from symrv.model import FlightCondition, ParameterError
-from symrv.modes import critical_frequencies
+from symrv.stability.modes import critical_frequencies
 
 
 @pytest.fixture(scope="module")
@@ -193,7 +193,7 @@ def test_lock_in_criterion_is_the_roll_ratio_rate_of_thesis_eq_3_2():
     import symrv
     from symrv.lockin import lock_in_equilibria, roll_ratio_rate
     from symrv.model import FlightCondition
-    from symrv.modes import critical_frequencies
+    from symrv.stability.modes import critical_frequencies
 
     rv = symrv.load_vehicle("rvrtv").replace(z_cg=0.001, aero__Cm0=0.0005)
     h = np.array([25e3, 30e3, 40e3])
