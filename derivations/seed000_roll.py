@@ -177,7 +177,7 @@ def _identity_table() -> list[str]:
         "## Derived forms against the printed equations",
         "",
         "Glover's quantities are written in symrv's symbols through the equivalent vehicle",
-        "of `derivations/paper_forms_glover.py` (F_α = C_Nα q'S, M_q = q'S d² C_mq/2V,",
+        "of `tests/oracles/paper_forms_glover.py` (F_α = C_Nα q'S, M_q = q'S d² C_mq/2V,",
         "Δx = −C_mα d/C_Nα, δΔx = y_cg, g_X W = −C_A q'S). 'max rel. diff.' is over 200",
         "seeded random points with physical signs (C_mα, C_mq < 0, I_X < I); 'symbolic' is",
         "SymPy's cancellation of the difference or of the squares ('points only' where it",

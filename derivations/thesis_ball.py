@@ -15,7 +15,7 @@ Reproduces, with symrv's derived expressions (symrv.variable_asymmetry):
 
 The thesis's example data leave the units of the race and its damping and
 the vehicle's size, mass and inertia open; the reading used here is stated in
-the report (derivations/paper_forms_variable.py holds it).
+the report (tests/oracles/paper_forms_variable.py holds it).
 """
 
 from __future__ import annotations

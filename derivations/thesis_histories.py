@@ -11,7 +11,7 @@ Fig. 9: Runs 12 (resident C_no only), 5 (0.01) and 9 (0.03).
 What had to be assumed (the thesis gives neither the vehicle's size, mass and
 inertia nor the initial roll rate): the vehicle of ``thesis_table1.toml``
 (RVRTV size, ballistic coefficient 1100 lb/ft², solid-cone I_x, I = 10 I_x), the
-race read in feet and h in lb·s (derivations/paper_forms_variable.py), the
+race read in feet and h in lb·s (tests/oracles/paper_forms_variable.py), the
 vehicle's C_mα set so that the system keeps the 0.03 d static margin, the ball at
 rest at φ = 0 at t = 0, and one initial roll rate for all runs: Runs 4 and 7 both
 list λ = 1.75 at μ = 0.08 in Table II, so p_0 = 1.75 p_cr at the altitude where
