@@ -33,9 +33,12 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+import sympy
 
 from symrv.cache import derived
 from symrv.model import STANDARD_GRAVITY, Vehicle
+from symrv.stability import hurwitz_conditions
+from symrv.symbolic import fixed_plane
 
 __all__ = [
     "NoAutorotation",
@@ -50,6 +53,7 @@ __all__ = [
     "descent_velocity",
     "oscillation_fit",
     "reentry_trajectory",
+    "routh_criteria",
     "settled_average",
     "similarity_parameters",
     "simulate_large_angle",
@@ -57,6 +61,28 @@ __all__ = [
     "steady_state",
     "strip_coefficients",
 ]
+
+def routh_criteria(law: str = "magnus") -> list[sympy.Expr]:
+    """Routh/Hurwitz conditions (each > 0) of the characteristic cubic (seed 003 §V.B).
+
+    The cubic is :func:`symrv.symbolic.fixed_plane.characteristic_cubic`. Static:
+    ``c3 > 0``; dynamic: ``c1 > 0`` and ``c1 c2 − c3 > 0``; from
+    :func:`symrv.stability.hurwitz_conditions`.
+
+    Parameters
+    ----------
+    law : str, optional
+        Angle-of-attack law (:data:`symrv.symbolic.fixed_plane.ALPHA_LAWS`).
+
+    Returns
+    -------
+    list of sympy.Expr
+        The expressions that must all be positive.
+    """
+    return [
+        sympy.expand(e) for e in hurwitz_conditions(list(fixed_plane.characteristic_cubic(law)))
+    ]
+
 
 def _finite(owner: str, name: str, value: Any, positive: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):

@@ -71,7 +71,6 @@ __all__ = [
     "large_angle_equations",
     "linearised_matrix",
     "magnus_static_condition",
-    "routh_criteria",
     "similarity_forms",
     "sin_fit",
     "steady_state_aligned",
@@ -469,27 +468,6 @@ def characteristic_cubic(law: str = "magnus") -> tuple[sp.Expr, sp.Expr, sp.Expr
     poly = sp.Poly(sp.expand((FP.lam * sp.eye(3) - A).det()), FP.lam)
     coeffs = poly.all_coeffs()
     return tuple(sp.cancel(sp.expand(c)) for c in coeffs)  # type: ignore[return-value]
-
-
-def routh_criteria(law: str = "magnus") -> list[sp.Expr]:
-    """Routh/Hurwitz conditions (each > 0) of the characteristic cubic (seed 003 §V.B).
-
-    Static: ``c3 > 0``; dynamic: ``c1 > 0`` and ``c1 c2 − c3 > 0``; from
-    :func:`symrv.stability.hurwitz_conditions`.
-
-    Parameters
-    ----------
-    law : str, optional
-        Angle-of-attack law (:data:`ALPHA_LAWS`).
-
-    Returns
-    -------
-    list of sympy.Expr
-        The expressions that must all be positive.
-    """
-    from symrv.stability import hurwitz_conditions
-
-    return [sp.expand(e) for e in hurwitz_conditions(list(characteristic_cubic(law)))]
 
 
 @derived("the Magnus static condition (seed 003)")

@@ -336,7 +336,7 @@ def test_routh_verdicts_agree_with_roots():
         assert st.stable == (st.static_stable and st.dynamic_stable)
         n_unstable += not st.stable
     assert n_unstable > 10
-    crit = F.routh_criteria()
+    crit = A.routh_criteria()
     c = F.characteristic_cubic()
     assert any(sp.expand(k - (c[1] * c[2] - c[3])) == 0 for k in crit)
 
