@@ -14,7 +14,7 @@ import pytest
 
 from symrv import atmosphere, load_vehicle, vehicles
 from symrv.config import load_vehicle_data
-from symrv.newtonian import (
+from symrv.vehicles.newtonian import (
     SphereCone,
     axial_force_coefficient,
     center_of_pressure,
@@ -212,7 +212,7 @@ def test_rvrtv_geometry_from_the_papers():
 
 
 def test_rvrtv_values_recomputed_with_newtonian_theory():
-    """The derivation in rvrtv.toml's header, redone with symrv.newtonian."""
+    """The derivation in rvrtv.toml's header, redone with symrv.vehicles.newtonian."""
     data = load_vehicle_data("rvrtv")
     v, g = data.vehicle, data.geometry
     ref = _slender_cone_design(1.25, 0.0167, 1100.0)
