@@ -27,7 +27,7 @@ import sympy as sp
 
 from benchmarks.timing import best_interleaved
 from symrv.numeric.bridge import to_casadi
-from symrv.numeric.functions import GridEvaluator
+from symrv.numeric.codegen import GridEvaluator
 
 TARGET_RATIO = 5.0  # the C back end must beat lambdify + NumPy by at least this
 

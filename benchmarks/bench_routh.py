@@ -29,7 +29,7 @@ import sympy as sp
 import symrv
 from benchmarks.timing import best_interleaved
 from symrv.linear import characteristic_quartic
-from symrv.numeric.functions import GridEvaluator
+from symrv.numeric.codegen import GridEvaluator
 from symrv.numeric.models import parameter_values
 from symrv.stability import routh_array
 from symrv.symbolic.symbols import SYM as s

@@ -17,7 +17,7 @@ import sympy as sp
 
 import symrv
 from symrv import plotting
-from symrv.numeric.functions import GridEvaluator
+from symrv.numeric.codegen import GridEvaluator
 from symrv.report import Erratum, ReportContext, significant
 from symrv.stability import modes
 from symrv.trajectory import StraightEntry

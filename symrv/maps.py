@@ -1,7 +1,7 @@
 """Stability maps: criteria over two named parameters, with traced exact boundaries.
 
 A *criterion* is a SymPy expression derived elsewhere in symrv, compiled once
-(:class:`symrv.numeric.functions.GridEvaluator`, generated C over NumPy
+(:class:`symrv.numeric.codegen.GridEvaluator`, generated C over NumPy
 buffers) and evaluated over a grid of two parameters chosen by name; its
 zero set (or level set) is then traced by pseudo-arclength continuation
 (:mod:`symrv.numeric.continuation`) to a requested tolerance, instead of
@@ -629,7 +629,7 @@ def _finite(name: str, value: Any) -> float:
 @cache
 def _grid_evaluator(name: str, backend: str, resonances: bool = True,
                     threads: int | None = None):
-    from symrv.numeric.functions import GridEvaluator
+    from symrv.numeric.codegen import GridEvaluator
 
     outputs = criterion_expressions(name)
     if not resonances:
@@ -855,7 +855,7 @@ def stability_map(
         Histories named like the parameters (``altitude``, ``p`` or
         ``roll_rate``, ...) to overlay.
     backend : str, optional
-        :class:`~symrv.numeric.functions.GridEvaluator` back end.
+        :class:`~symrv.numeric.codegen.GridEvaluator` back end.
 
     Returns
     -------

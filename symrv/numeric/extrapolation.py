@@ -271,7 +271,7 @@ class ExtrapolationIntegrator:
         into the same library and evaluated along a trajectory by
         :meth:`outputs`.
     compiler : str, optional
-        C compiler (default: :func:`symrv.numeric.functions.find_c_compiler`).
+        C compiler (default: :func:`symrv.numeric.codegen.find_c_compiler`).
     cache_dir : str or pathlib.Path, optional
         Library directory (default: the symrv cache, :mod:`symrv.cache`).
 
@@ -283,7 +283,7 @@ class ExtrapolationIntegrator:
 
     def __init__(self, ode: casadi.Function, outputs: casadi.Function | None = None, *,
                  compiler: str | None = None, cache_dir: str | Path | None = None) -> None:
-        from symrv.numeric.functions import (
+        from symrv.numeric.codegen.build import (
             _BASE_FLAGS,
             compile_cached,
             find_c_compiler,

@@ -1,9 +1,9 @@
 """Golden files of the generated C (regenerate with ``--update-golden``).
 
 symrv compiles C from two generators, both through
-:func:`symrv.numeric.functions.compile_cached`: its own block-vectorised grid
-C (:func:`symrv.numeric.functions._block_source`, the ``"c"`` back end of
-:class:`~symrv.numeric.functions.GridEvaluator`) and CasADi's
+:func:`symrv.numeric.codegen.build.compile_cached`: its own block-vectorised grid
+C (:func:`symrv.numeric.codegen.emit._block_source`, the ``"c"`` back end of
+:class:`~symrv.numeric.codegen.GridEvaluator`) and CasADi's
 ``CodeGenerator`` (the ``"c-scalar"`` grid back end and the simulator's
 :class:`~symrv.numeric.extrapolation.ExtrapolationIntegrator`), each followed
 by a small symrv driver. A few representative sources are kept in
@@ -35,7 +35,7 @@ version-specific (no version, date, path or host; ``casadi_int`` and
 A different CasADi version may still generate different code: the diff then
 shows it.
 
-Compilation (``cc``/``gcc``, as :func:`~symrv.numeric.functions.find_c_compiler`
+Compilation (``cc``/``gcc``, as :func:`~symrv.numeric.codegen.find_c_compiler`
 finds it) uses ``-std=c99 -Wall -Wextra -Werror -c`` and, for the library
 form, production's first working flag set (``-O3 -shared -fPIC ...``,
 OpenMP and target clones where the compiler has them) plus ``-Wall -Wextra
@@ -66,7 +66,7 @@ import pytest
 
 from symrv.io import atomic_write_bytes
 from symrv.numeric import extrapolation
-from symrv.numeric import functions as fn
+from symrv.numeric.codegen import build, emit, grid, ir
 
 GOLDEN_DIR = Path(__file__).with_name("codegen")
 ROOT = Path(__file__).resolve().parents[2]
@@ -124,10 +124,12 @@ class _Recorder:
         return self.calls[0]
 
 
-def _captured(build) -> tuple[str, tuple[tuple[str, ...], ...]]:
+def _captured(make) -> tuple[str, tuple[tuple[str, ...], ...]]:
     recorder = _Recorder()
-    with unittest.mock.patch.object(fn, "compile_cached", recorder):
-        build()
+    # build.compile_cached is the name both callers look up: build._load_or_compile (the
+    # grid libraries) and ExtrapolationIntegrator (imports it from build when constructed).
+    with unittest.mock.patch.object(build, "compile_cached", recorder):
+        make()
     return recorder.only()
 
 
@@ -141,22 +143,22 @@ def _criterion_function() -> tuple[casadi.Function, tuple[str, ...]]:
     """The CasADi Function ``GridEvaluator`` builds for the map criterion ``static``."""
     from symrv import maps
 
-    grid = maps._grid_evaluator.__wrapped__("static", "numpy")  # a fresh one, not the cached
-    return grid.function, grid.input_names
+    evaluator = maps._grid_evaluator.__wrapped__("static", "numpy")  # a fresh one, not the cached
+    return evaluator.function, evaluator.input_names
 
 
 def _grid_block(name: str, varying_names: tuple[str, ...] | None) -> Generated:
     function, names = _criterion_function()
-    program = fn._read_algorithm(function)
+    program = ir._read_algorithm(function)
     varying = tuple(varying_names is None or n in varying_names for n in names)
     source, attempts = _captured(
-        lambda: fn._build_block_library(program, function.n_out(), varying, "cc", None)
+        lambda: grid._build_block_library(program, function.n_out(), varying, "cc", None)
     )
     which = "every input an array" if varying_names is None else (
         f"specialised: {', '.join(varying_names)} varying along the grid, the other inputs fixed")
     return Generated(
         name=name,
-        generator="symrv.numeric.functions._block_source (symrv's block-vectorised grid C)",
+        generator="symrv.numeric.codegen.emit._block_source (symrv's block-vectorised grid C)",
         what=f"the map criterion 'static' (symrv.maps), {which}",
         source=source,
         attempts=attempts,
@@ -166,15 +168,15 @@ def _grid_block(name: str, varying_names: tuple[str, ...] | None) -> Generated:
 
 def _grid_scalar() -> Generated:
     function, _ = _criterion_function()
-    source, attempts = _captured(lambda: fn._build_scalar_library(function, "cc", None))
+    source, attempts = _captured(lambda: grid._build_scalar_library(function, "cc", None))
     return Generated(
         name="grid_scalar_static",
-        generator="casadi.CodeGenerator, then symrv.numeric.functions._DRIVER "
+        generator="casadi.CodeGenerator, then symrv.numeric.codegen.emit._DRIVER "
                   "(GridEvaluator backend 'c-scalar')",
         what="the map criterion 'static' (symrv.maps), one point per call",
         source=source,
         attempts=attempts,
-        casadi_chars=source.rindex(_literal_prefix(fn._DRIVER)),
+        casadi_chars=source.rindex(_literal_prefix(emit._DRIVER)),
     )
 
 
@@ -284,7 +286,7 @@ _DIAGNOSTIC = re.compile(r"^(?P<file>[^:\n]+):(?P<line>\d+):(?:\d+:)? (?P<kind>w
 
 @pytest.fixture(scope="module")
 def compiler():
-    path = fn.find_c_compiler()
+    path = build.find_c_compiler()
     if path is None:
         pytest.skip("no C compiler")
     return path

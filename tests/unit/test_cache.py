@@ -228,7 +228,7 @@ def test_a_symbolic_link_is_not_followed(cache_dir, tmp_path):
 
 def _planted_library(tmp_path: Path, marker: Path) -> bytes:
     """A shared library that, if ever loaded, writes ``marker`` from its constructor."""
-    from symrv.numeric.functions import find_c_compiler
+    from symrv.numeric.codegen import find_c_compiler
 
     compiler = find_c_compiler()
     if compiler is None:
@@ -251,13 +251,13 @@ def _planted_library(tmp_path: Path, marker: Path) -> bytes:
 def test_a_planted_library_is_never_loaded_and_is_rebuilt(cache_dir, tmp_path, sidecar):
     import sympy
 
-    from symrv.numeric.functions import GridEvaluator
+    from symrv.numeric.codegen import GridEvaluator
 
     # compiled in another process, so that this one has never loaded the library
     out = _run(
         """
         import sympy
-        from symrv.numeric.functions import GridEvaluator
+        from symrv.numeric.codegen import GridEvaluator
         x = sympy.Symbol("x")
         print(GridEvaluator({"y": x**2}, [x], backend="c-scalar").library_path)
         """,

@@ -8,8 +8,8 @@ import casadi
 import numpy as np
 import pytest
 
+from symrv.numeric.codegen import find_c_compiler
 from symrv.numeric.extrapolation import ExtrapolationIntegrator
-from symrv.numeric.functions import find_c_compiler
 
 pytestmark = pytest.mark.skipif(find_c_compiler() is None, reason="needs a C compiler")
 

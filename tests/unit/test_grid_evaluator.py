@@ -12,16 +12,20 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from symrv.numeric import functions
 from symrv.numeric.bridge import to_casadi
-from symrv.numeric.functions import (
+from symrv.numeric.codegen import (
     BLOCK_SIZE,
     CompilationError,
     GridEvaluator,
     UnsupportedOperationError,
+    build,
     default_cache_dir,
+    emit,
     find_c_compiler,
+    ir,
+    ops,
 )
+from symrv.numeric.codegen import grid as grid_module
 
 needs_cc = pytest.mark.skipif(find_c_compiler() is None, reason="no C compiler on this machine")
 C_BACKENDS = [pytest.param("c", marks=needs_cc), pytest.param("c-scalar", marks=needs_cc)]
@@ -138,7 +142,7 @@ def test_cache_files_are_written_atomically(cache_dir, monkeypatch):
         moves.append((Path(src), Path(dst)))
         real_replace(src, dst)
 
-    monkeypatch.setattr(functions.os, "replace", recording_replace)
+    monkeypatch.setattr(build.os, "replace", recording_replace)
     evaluator = GridEvaluator(EXPRESSIONS, [lam, mu, d], backend="c")
     assert evaluator.library_path in [dst for _, dst in moves]
     for src, dst in moves:
@@ -392,9 +396,9 @@ def test_block_agrees_with_per_point_c_and_numpy(name, battery, monkeypatch):
     reference = numpy_(values)
     # Unspecialised library first (too few points to specialise), then the
     # library compiled for this pattern of scalar and array inputs.
-    monkeypatch.setattr(functions, "_SPECIALISE_MIN_POINTS", 10**12)
+    monkeypatch.setattr(grid_module, "_SPECIALISE_MIN_POINTS", 10**12)
     generic = block(values)
-    monkeypatch.setattr(functions, "_SPECIALISE_MIN_POINTS", 0)
+    monkeypatch.setattr(grid_module, "_SPECIALISE_MIN_POINTS", 0)
     specialised = block(values)
     varying = tuple(k for k in "xyza" if np.size(values[k]) > 1)
     assert varying in block.variants
@@ -412,7 +416,7 @@ def test_block_agrees_bit_for_bit_at_special_values(battery, monkeypatch):
     specials = np.array([np.nan, np.inf, -np.inf, -0.0, 0.0, 5e-324, 1e-310, 1e308, -1e308, 1.0])
     mesh = np.meshgrid(specials, specials, specials, specials, indexing="ij")
     everywhere = dict(zip("xyza", mesh, strict=True))
-    monkeypatch.setattr(functions, "_SPECIALISE_MIN_POINTS", 0)
+    monkeypatch.setattr(grid_module, "_SPECIALISE_MIN_POINTS", 0)
     for fixed in (np.nan, -np.inf, -0.0):  # the parameter as a call scalar: hoisted
         values = {"x": mesh[0][..., 0], "y": mesh[1][..., 0], "z": mesh[2][..., 0], "a": fixed}
         for inputs in (everywhere, values):
@@ -450,8 +454,8 @@ def test_block_sizes_around_the_block_and_thread_thresholds(n, both_c):
 @needs_cc
 def test_fused_runs_and_kernel_parts_split_anywhere(monkeypatch, battery):
     """Tiny fusion and part limits: every value crosses a loop or function boundary."""
-    monkeypatch.setattr(functions, "_FUSE_MAX", 2)
-    monkeypatch.setattr(functions, "_PART_OPS", 3)
+    monkeypatch.setattr(emit, "_FUSE_MAX", 2)
+    monkeypatch.setattr(emit, "_PART_OPS", 3)
     values = patterns()["all arrays"]
     split = GridEvaluator(BATTERY, BATTERY_INPUTS, backend="c")
     assert split.library_path != battery["c"].library_path  # another source, another library
@@ -462,7 +466,7 @@ def test_fused_runs_and_kernel_parts_split_anywhere(monkeypatch, battery):
 
 @needs_cc
 def test_block_variants_are_compiled_per_pattern_and_cached(cache_dir, monkeypatch):
-    monkeypatch.setattr(functions, "_SPECIALISE_MIN_POINTS", 0)
+    monkeypatch.setattr(grid_module, "_SPECIALISE_MIN_POINTS", 0)
     rows = np.linspace(-2.0, 2.0, 40).reshape(-1, 1)
     cols = np.linspace(-1.5, 1.5, 50).reshape(1, -1)
     evaluator = GridEvaluator(EXPRESSIONS, [lam, mu, d], backend="c")
@@ -512,9 +516,9 @@ def test_small_calls_use_the_unspecialised_library():
 
 @needs_cc
 def test_unsupported_operation_errors_or_falls_back_to_per_point_c(monkeypatch):
-    ops = dict(functions._BLOCK_OPS)
-    del ops[casadi.OP_SIN]
-    monkeypatch.setattr(functions, "_BLOCK_OPS", ops)
+    table = dict(ops._BLOCK_OPS)
+    del table[casadi.OP_SIN]
+    monkeypatch.setattr(ir, "_BLOCK_OPS", table)  # the table _read_algorithm reads
     expressions = {"s": sp.sin(lam) + mu}
     with pytest.raises(UnsupportedOperationError, match="does not support OP_SIN"):
         GridEvaluator(expressions, [lam, mu], backend="c")
@@ -537,30 +541,30 @@ def test_block_emitter_matches_casadi_beyond_the_bridge(cache_dir):
         casadi.fmod(u, v), casadi.remainder(u, v), casadi.erf(u), casadi.fmin(u, v) * v,
     ]  # fmt: skip
     f = casadi.Function("extra", [u, v], outputs)
-    program = functions._read_algorithm(f)
+    program = ir._read_algorithm(f)
     compiler = find_c_compiler()
     assert compiler is not None
-    kernel, _ = functions._build_block_library(
+    kernel, _ = grid_module._build_block_library(
         program, f.n_out(), (True, False), compiler, cache_dir
     )
     n = 3 * BLOCK_SIZE + 1
     points = np.linspace(-3.0, 3.0, n)
     got = [np.empty(n) for _ in outputs]
-    functions._run_kernel(kernel, [points, np.array([0.7])], [1, 0], got, n, 2)
+    grid_module._run_kernel(kernel, [points, np.array([0.7])], [1, 0], got, n, 2)
     want = f.map(n)(points.reshape(1, -1), 0.7)
     for mine, theirs in zip(got, want, strict=True):
         np.testing.assert_allclose(mine, np.asarray(theirs).ravel(), rtol=1e-15, atol=0)
     with pytest.raises(UnsupportedOperationError, match="OP_ERFINV"):
-        functions._read_algorithm(casadi.Function("g", [u], [casadi.erfinv(u)]))
+        ir._read_algorithm(casadi.Function("g", [u], [casadi.erfinv(u)]))
 
 
 def test_block_source_is_deterministic_and_names_its_pattern():
     f = to_casadi(BATTERY, BATTERY_INPUTS)
-    program = functions._read_algorithm(f)
-    first = functions._block_source(program, f.n_out(), (True, False, True, False))
-    assert first == functions._block_source(program, f.n_out(), (True, False, True, False))
+    program = ir._read_algorithm(f)
+    first = emit._block_source(program, f.n_out(), (True, False, True, False))
+    assert first == emit._block_source(program, f.n_out(), (True, False, True, False))
     assert "varying along the grid in this variant: inputs 0, 2" in first
-    assert first != functions._block_source(program, f.n_out(), (True, True, True, True))
+    assert first != emit._block_source(program, f.n_out(), (True, True, True, True))
     assert "-march=native" not in first and 'target_clones("avx2", "default")' in first
 
 
@@ -570,23 +574,23 @@ def test_repeated_operations_are_kept_once():
     f = casadi.Function(
         "f", [u, v], [u * v + casadi.sin(v * u), casadi.exp(u - v) * casadi.exp(u - v)]
     )
-    ops = [functions._op_name(i.op) for i in functions._read_algorithm(f)]
-    assert ops.count("OP_MUL") == 2 and ops.count("OP_SUB") == 1 and ops.count("OP_EXP") == 1
-    assert len(ops) < f.n_instructions()
+    names = [ops._op_name(i.op) for i in ir._read_algorithm(f)]
+    assert names.count("OP_MUL") == 2 and names.count("OP_SUB") == 1 and names.count("OP_EXP") == 1
+    assert len(names) < f.n_instructions()
 
 
 @needs_cc
 def test_a_failed_specialisation_falls_back_to_the_unspecialised_library(monkeypatch):
     evaluator = GridEvaluator(EXPRESSIONS, [lam, mu, d], backend="c")
-    real = functions._build_block_library
+    real = grid_module._build_block_library
 
     def failing(program, n_out, varying, compiler, cache_dir):
         if not all(varying):
             raise CompilationError("simulated failure")
         return real(program, n_out, varying, compiler, cache_dir)
 
-    monkeypatch.setattr(functions, "_build_block_library", failing)
-    monkeypatch.setattr(functions, "_SPECIALISE_MIN_POINTS", 0)
+    monkeypatch.setattr(grid_module, "_build_block_library", failing)
+    monkeypatch.setattr(grid_module, "_SPECIALISE_MIN_POINTS", 0)
     values = {"lambda": np.linspace(-1, 1, 50), "mu": 0.5, "d": 0.2}
     with pytest.warns(RuntimeWarning, match="simulated failure"):
         got = evaluator(values)

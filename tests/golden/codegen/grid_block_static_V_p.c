@@ -1,6 +1,6 @@
 /* DO NOT EDIT: golden file of generated C, checked by
    tests/golden/test_codegen_golden.py.
-   Generator: symrv.numeric.functions._block_source (symrv's block-vectorised grid C).
+   Generator: symrv.numeric.codegen.emit._block_source (symrv's block-vectorised grid C).
    Content: the map criterion 'static' (symrv.maps), specialised: V, p varying along the grid, the other inputs fixed.
    Regenerate: pytest tests/golden/test_codegen_golden.py --update-golden
    (written with CasADi 3.8.2; only the text below the header is

@@ -1,6 +1,6 @@
 /* DO NOT EDIT: golden file of generated C, checked by
    tests/golden/test_codegen_golden.py.
-   Generator: casadi.CodeGenerator, then symrv.numeric.functions._DRIVER (GridEvaluator backend 'c-scalar').
+   Generator: casadi.CodeGenerator, then symrv.numeric.codegen.emit._DRIVER (GridEvaluator backend 'c-scalar').
    Content: the map criterion 'static' (symrv.maps), one point per call.
    Regenerate: pytest tests/golden/test_codegen_golden.py --update-golden
    (written with CasADi 3.8.2; only the text below the header is
