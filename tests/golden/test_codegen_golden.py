@@ -181,9 +181,9 @@ def _grid_scalar() -> Generated:
 
 
 def _ode() -> Generated:
-    from symrv import simulate
+    from symrv.simulate.models import _full_model
 
-    model = simulate._full_model("flat", "constant")
+    model = _full_model("flat", "constant")
     # Any executable passes the compiler look-up: the recorder compiles nothing.
     source, attempts = _captured(lambda: extrapolation.ExtrapolationIntegrator(
         model.ode, model.outputs, compiler=sys.executable))

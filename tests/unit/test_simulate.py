@@ -11,6 +11,8 @@ import symrv
 import symrv.numeric.models
 from symrv import simulate as S
 from symrv.simulate import InitialState, IntegrationError, six_dof
+from symrv.simulate.integrators import _Stepper
+from symrv.simulate.models import _full_model
 
 FT = 0.3048
 
@@ -87,7 +89,7 @@ def test_six_dof_rejects_bad_arguments_before_integrating(rvrtv, kwargs, words, 
     def no_integration(*args, **kw):
         raise AssertionError("integration started despite bad input")
 
-    monkeypatch.setattr(S._Stepper, "run", no_integration)
+    monkeypatch.setattr(_Stepper, "run", no_integration)
     with pytest.raises(ValueError) as info:
         six_dof(rvrtv, entry(), 1.0, **kwargs)
     assert words in str(info.value)
@@ -307,7 +309,7 @@ def test_spherical_earth_gravity_bends_the_path_like_a_point_mass(rvrtv):
 def test_compiled_outputs_equal_the_casadi_outputs(rvrtv):
     tr = six_dof(rvrtv.replace(z_cg=0.003), entry(beta=0.03), 1.0, n_out=11,
                  integrator="extrapolation")
-    model = S._full_model("flat", "us1976")
+    model = _full_model("flat", "us1976")
     theta = np.concatenate([symrv.numeric.models.parameter_vector(rvrtv.replace(z_cg=0.003), 1.0),
                             [S.G0, 1.0]])
     y = np.array(model.outputs.map(tr.t.size)(tr.x.T, theta, tr.t)).T

@@ -1,0 +1,403 @@
+"""Which compiled model, parameters and initial state a run integrates.
+
+The four trajectory modes (:mod:`symrv.simulate`) are compiled CasADi
+functions ``ode(x, θ, t)`` and ``outputs(x, θ, t)`` (``_Model``), cached on
+disk by :func:`symrv.cache.derived`:
+
+- ``_full_model(earth, atmosphere)`` — the 13-state flight equations of
+  :mod:`symrv.symbolic.flight` (position, quaternion, body velocity and
+  rates) with density from the altitude;
+- ``_straight_model(atmosphere, ball)`` — the seeds' reference entry
+  (constant flight-path angle, no gravity) with the angular states;
+- ``_frozen_model(ball, held)`` — frozen ``V``, ``q'`` and ``p``;
+- ``_prescribed_model(t, q', V)`` — a prescribed dynamic-pressure history
+  (not cached: the tables are arrays).
+
+The angular states of the last three obey the full rigid-body equations of
+:mod:`symrv.symbolic.six_dof` (or, with a ball, :mod:`symrv.symbolic.two_body`)
+through :mod:`symrv.numeric.models`. ``_select_model`` picks the model of a
+run and fills its parameter vector and initial state (``_Run``).
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import casadi
+import numpy as np
+
+from symrv.atmosphere import density
+from symrv.cache import derived
+from symrv.model import Vehicle
+from symrv.numeric.bridge import to_casadi
+from symrv.numeric.extrapolation import ExtrapolationIntegrator
+from symrv.numeric.models import hold_roll, parameter_vector, six_dof_function, two_body_function
+from symrv.quasi_steady import density_expression
+from symrv.simulate.state import (
+    Ball,
+    InitialState,
+    body_to_ned,
+    body_velocity,
+    quaternion_from_matrix,
+)
+from symrv.symbolic.flight import flight_equations
+
+__all__ = ["ATMOSPHERES", "EARTH_MODELS", "G0", "MODES", "MU_EARTH", "R_EARTH"]
+
+MODES = ("full", "straight", "prescribed", "frozen")
+EARTH_MODELS = ("none", "flat", "spherical")
+ATMOSPHERES = ("us1976", "exponential")
+
+#: Standard gravity (m/s²), the flat Earth's ``g0``.
+G0 = 9.80665
+#: Earth's gravitational parameter (m³/s², WGS 84).
+MU_EARTH = 3.986004418e14
+#: Mean Earth radius (m), the spherical Earth's altitude datum.
+R_EARTH = 6.371e6
+#: Highest altitude of the US 1976 table (m).
+_US1976_TOP = 81000.0
+
+#: Serialises the one-time compilation of the extrapolation library between threads.
+_BUILD_LOCK = threading.Lock()
+
+_STATE_NAMES = {
+    "full": ("x", "y", "z", "e0", "e1", "e2", "e3", "u", "v", "w", "p", "q", "r"),
+    "straight": ("altitude", "velocity", "alpha", "beta", "p", "q", "r"),
+    "prescribed": ("alpha", "beta", "p", "q", "r"),
+    "frozen": ("alpha", "beta", "q", "r"),
+}
+
+
+
+@dataclass(frozen=True)
+class _Model:
+    """A compiled mode: ``ode(x, theta, t)`` and ``outputs(x, theta, t)``."""
+
+    ode: casadi.Function
+    outputs: casadi.Function
+    output_names: tuple[str, ...]
+    n_theta: int
+    compiled: dict[str, Any] = field(default_factory=dict, compare=False, repr=False)
+
+    def extrapolation(self) -> Any:
+        """The compiled extrapolation integrator of :attr:`ode` (built once)."""
+        with _BUILD_LOCK:
+            if "extrapolation" not in self.compiled:
+                self.compiled["extrapolation"] = ExtrapolationIntegrator(self.ode, self.outputs)
+        return self.compiled["extrapolation"]
+
+
+def _density(h, atmosphere: str, rho_param):
+    if atmosphere == "constant":
+        return rho_param
+    return density_expression(h, atmosphere)
+
+
+def _critical(theta, qbar, p, V):
+    """``p_cr`` and ``λ`` from the parameter vector (Iy, Iz, Ix, Cm_alpha, S, d)."""
+    Ix, Iy, Iz, d, S, Cm_alpha = theta[1], theta[2], theta[3], theta[9], theta[10], theta[15]
+    p_cr2 = -Cm_alpha * qbar * S * d / ((Iy + Iz) / 2 - Ix)
+    p_cr = casadi.if_else(p_cr2 > 0, casadi.sqrt(casadi.fmax(p_cr2, 0)), np.nan)
+    return p_cr, p / p_cr
+
+
+def _outputs(names_values: Mapping[str, Any], x, theta, t) -> tuple[casadi.Function, tuple]:
+    names = tuple(names_values)
+    fn = casadi.Function("outputs", [x, theta, t], [casadi.vertcat(*names_values.values())])
+    return fn, names
+
+
+@derived("the compiled full flight model")
+def _full_model(earth: str, atmosphere: str) -> _Model:
+    eq = flight_equations(earth)
+    f = to_casadi(
+        {"xdot": eq.rhs, "h": eq.altitude},
+        {"x": list(eq.state), "theta": list(eq.parameters)},
+        name=f"flight_{earth}",
+    )
+    x = casadi.SX.sym("x", len(eq.state))
+    theta = casadi.SX.sym("theta", len(eq.parameters))
+    t = casadi.SX.sym("t")
+    h = f(x, theta)[1]
+    rho = _density(h, atmosphere, theta[11])
+    th = casadi.vertcat(theta[:11], rho, theta[12:])
+    xdot = f(x, th)[0]
+    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
+
+    pos, e, vel, w = x[0:3], x[3:7], x[7:10], x[10:13]
+    V = casadi.norm_2(vel)
+    qbar = 0.5 * rho * V**2
+    p_cr, lam = _critical(theta, qbar, w[0], V)
+    n2 = casadi.sumsqr(e)
+    e0, e1, e2, e3 = (e[i] / casadi.sqrt(n2) for i in range(4))
+    C = casadi.vertcat(
+        casadi.horzcat(e0**2 + e1**2 - e2**2 - e3**2, 2 * (e1 * e2 - e0 * e3),
+                       2 * (e1 * e3 + e0 * e2)),
+        casadi.horzcat(2 * (e1 * e2 + e0 * e3), e0**2 - e1**2 + e2**2 - e3**2,
+                       2 * (e2 * e3 - e0 * e1)),
+        casadi.horzcat(2 * (e1 * e3 - e0 * e2), 2 * (e2 * e3 + e0 * e1),
+                       e0**2 - e1**2 - e2**2 + e3**2),
+    )
+    vE = C @ vel
+    if earth == "spherical":
+        gamma = casadi.asin(casadi.dot(pos, vE) / (casadi.norm_2(pos) * V))
+    else:
+        gamma = casadi.asin(-vE[2] / V)
+    out: dict[str, Any] = {
+        "alpha": vel[2] / V,
+        "beta": vel[1] / V,
+        "total_alpha": casadi.acos(casadi.fmin(vel[0] / V, 1)),
+        "p": w[0],
+        "q": w[1],
+        "r": w[2],
+        "altitude": h,
+        "velocity": V,
+        "dynamic_pressure": qbar,
+        "density": rho,
+        "p_cr": p_cr,
+        "lambda": lam,
+        "flight_path_angle": gamma,
+        "x": pos[0],
+        "y": pos[1],
+        "z": pos[2],
+        "e0": x[3],
+        "e1": x[4],
+        "e2": x[5],
+        "e3": x[6],
+        "quaternion_norm": casadi.sqrt(n2),
+        "u": vel[0],
+        "v": vel[1],
+        "w": vel[2],
+    }
+    if earth != "spherical":
+        out["psi"] = casadi.atan2(C[1, 0], C[0, 0])
+        out["theta"] = casadi.asin(casadi.fmin(casadi.fmax(-C[2, 0], -1), 1))
+        out["phi"] = casadi.atan2(C[2, 1], C[2, 2])
+    fn, names = _outputs(out, x, theta, t)
+    return _Model(ode, fn, names, len(eq.parameters))
+
+
+def _angle_rhs(alpha, beta, p, q, r, V, rho, theta6, ball=None, held=False):
+    """Full rigid-body rates in the angle state at speed ``V`` and density ``rho``.
+
+    ``ball = (phi_b, phidot_b, m_b, x_b, rho_b, h_b)`` adds the mass in the race
+    (thesis Ch. IV); the ball's ``(φ̇_b, φ̈_b)`` are then appended.  ``held``
+    holds the roll rate by a roll torque (:func:`symrv.numeric.models.hold_roll`).
+    """
+    u = V * casadi.sqrt(1 - alpha**2 - beta**2)
+    v, w = V * beta, V * alpha
+    th = casadi.vertcat(theta6[:11], rho, theta6[12:29])
+    if ball is None:
+        xdot = six_dof_function()(casadi.vertcat(u, v, w, p, q, r), th)
+    else:
+        phi, phidot, *ball_params = ball
+        xdot = two_body_function()(
+            casadi.vertcat(u, v, w, p, q, r, phi, phidot), casadi.vertcat(th, *ball_params)
+        )
+    if held:
+        xdot = hold_roll(xdot, theta6)
+    Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
+    alphadot = (xdot[2] * V - w * Vdot) / V**2
+    betadot = (xdot[1] * V - v * Vdot) / V**2
+    rates = (alphadot, betadot, xdot[3], xdot[4], xdot[5])
+    return rates if ball is None else (*rates, xdot[6], xdot[7])
+
+
+def _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta):
+    qbar = 0.5 * rho * V**2
+    p_cr, lam = _critical(theta, qbar, p, V)
+    return {
+        "alpha": alpha,
+        "beta": beta,
+        "total_alpha": casadi.asin(casadi.fmin(casadi.sqrt(alpha**2 + beta**2), 1)),
+        "p": p,
+        "q": q,
+        "r": r,
+        "altitude": h,
+        "velocity": V,
+        "dynamic_pressure": qbar,
+        "density": rho,
+        "p_cr": p_cr,
+        "lambda": lam,
+    }
+
+
+@derived("the compiled straight-entry model")
+def _straight_model(atmosphere: str, ball: bool = False) -> _Model:
+    # theta = vehicle parameters (29) + flight-path angle gamma [+ m_b, x_b, rho_b, h_b]
+    nx, nth = (9, 34) if ball else (7, 30)
+    x = casadi.SX.sym("x", nx)
+    theta = casadi.SX.sym("theta", nth)
+    t = casadi.SX.sym("t")
+    h, V, alpha, beta, p, q, r = (x[i] for i in range(7))
+    rho = _density(h, atmosphere, theta[11])
+    gamma, CA, m, S = theta[29], theta[12], theta[0], theta[10]
+    extra = (x[7], x[8], *(theta[30 + i] for i in range(4))) if ball else None
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta, extra)
+    Vdot = -CA * 0.5 * rho * V**2 * S / m
+    xdot = casadi.vertcat(V * casadi.sin(gamma), Vdot, *rates)
+    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
+    out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta)
+    if ball:
+        out.update(phi_b=x[7], phidot_b=x[8])
+    fn, names = _outputs(out, x, theta, t)
+    return _Model(ode, fn, names, nth)
+
+
+@derived("the compiled frozen-condition model")
+def _frozen_model(ball: bool = False, held: bool = False) -> _Model:
+    # theta = vehicle parameters with rho (29) + V, p, altitude [+ m_b, x_b, rho_b, h_b]
+    nx, nth = (6, 36) if ball else (4, 32)
+    x = casadi.SX.sym("x", nx)
+    theta = casadi.SX.sym("theta", nth)
+    t = casadi.SX.sym("t")
+    alpha, beta, q, r = (x[i] for i in range(4))
+    V, p, h, rho = theta[29], theta[30], theta[31], theta[11]
+    extra = (x[4], x[5], *(theta[32 + i] for i in range(4))) if ball else None
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta, extra, held=held)
+    xdot = casadi.vertcat(rates[0], rates[1], rates[3], rates[4], *rates[5:])
+    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
+    out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta)
+    if ball:
+        out.update(phi_b=x[4], phidot_b=x[5])
+    fn, names = _outputs(out, x, theta, t)
+    return _Model(ode, fn, names, nth)
+
+
+def _prescribed_model(t_table: np.ndarray, qbar_table: np.ndarray, V_table: np.ndarray) -> _Model:
+    x = casadi.SX.sym("x", 5)
+    theta = casadi.SX.sym("theta", 29)
+    t = casadi.SX.sym("t")
+    alpha, beta, p, q, r = (x[i] for i in range(5))
+    qbar_of_t = casadi.interpolant("qbar_t", "linear", [t_table], qbar_table)
+    V_of_t = casadi.interpolant("V_t", "linear", [t_table], V_table)
+    V = V_of_t(t)
+    rho = 2 * qbar_of_t(t) / V**2
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta)
+    xdot = casadi.vertcat(*rates)
+    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
+    out = _angle_outputs(alpha, beta, p, q, r, casadi.SX(np.nan), V, rho, theta)
+    fn, names = _outputs(out, x, theta, t)
+    return _Model(ode, fn, names, 29)
+
+
+# ---------------------------------------------------------------------------
+# initial states
+# ---------------------------------------------------------------------------
+
+
+
+# ---------------------------------------------------------------------------
+# the model, parameters and initial state of a run
+# ---------------------------------------------------------------------------
+
+
+#: Earth-centred axes of the local NED frame at the initial point (equator, lon 0).
+_NED_TO_ECI = np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])
+
+
+def _full_initial(initial: InitialState, earth: str) -> np.ndarray:
+    C = body_to_ned(initial)
+    if earth == "spherical":
+        pos = np.array([R_EARTH + initial.altitude, 0.0, 0.0])
+        C = _NED_TO_ECI @ C
+    else:
+        pos = np.array([0.0, 0.0, -initial.altitude])
+    return np.concatenate(
+        [pos, quaternion_from_matrix(C), body_velocity(initial), [initial.p, initial.q, initial.r]]
+    )
+
+
+# ---------------------------------------------------------------------------
+# integration driver
+# ---------------------------------------------------------------------------
+
+
+def _prescribed_tables(dynamic_pressure, velocity_history, velocity: float, t_end: float):
+    if dynamic_pressure is None:
+        raise ValueError("six_dof: mode='prescribed' needs dynamic_pressure=(times, values)")
+    t_tab = np.asarray(dynamic_pressure[0], dtype=float)
+    q_tab = np.asarray(dynamic_pressure[1], dtype=float)
+    if t_tab.ndim != 1 or t_tab.size < 2 or q_tab.shape != t_tab.shape:
+        raise ValueError(
+            "six_dof: dynamic_pressure = (times, values): expected two 1-D arrays of the "
+            f"same length ≥ 2, got shapes {t_tab.shape} and {q_tab.shape}"
+        )
+    if not (np.all(np.isfinite(t_tab)) and np.all(np.isfinite(q_tab))):
+        raise ValueError("six_dof: dynamic_pressure contains a non-finite value")
+    if np.any(np.diff(t_tab) <= 0):
+        raise ValueError("six_dof: dynamic_pressure times must increase strictly")
+    if np.any(q_tab < 0):
+        raise ValueError("six_dof: dynamic_pressure values must be ≥ 0 Pa")
+    if t_tab[0] > 0 or t_tab[-1] < t_end:
+        raise ValueError(
+            f"six_dof: dynamic_pressure covers [{t_tab[0]}, {t_tab[-1]}] s, expected it to "
+            f"cover [0, t_end = {t_end}] s"
+        )
+    if velocity_history is None:
+        V_tab = np.full(t_tab.shape, velocity)
+    else:
+        V_tab = np.asarray(velocity_history, dtype=float)
+        if V_tab.shape != t_tab.shape or not np.all(np.isfinite(V_tab)) or np.any(V_tab <= 0):
+            raise ValueError(
+                "six_dof: velocity_history: expected finite speeds > 0 m/s at the times of "
+                "dynamic_pressure"
+            )
+    return t_tab, q_tab, V_tab
+
+
+@dataclass(frozen=True, eq=False)
+class _Run:
+    """The compiled model of one run, its parameter vector and its initial state."""
+
+    model: _Model
+    theta: np.ndarray
+    x0: np.ndarray
+    mode: str
+    ball: bool
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        """Names of the integrated states (with a ball, its angle and rate last)."""
+        return _STATE_NAMES[self.mode] + (("phi_b", "phidot_b") if self.ball else ())
+
+
+def _select_model(vehicle: Vehicle, initial: InitialState, t_end: float, *, mode: str,
+                  atm_key: str, rho_value: float, earth: str, quaternion_gain: float,
+                  ball: Ball | None, held: bool,
+                  dynamic_pressure: tuple[Sequence[float], Sequence[float]] | None,
+                  velocity_history: Sequence[float] | None) -> _Run:
+    """The model of a run (mode, Earth, atmosphere, ball, roll held) with θ and x₀.
+
+    ``atm_key`` is an atmosphere name or ``"constant"`` (density ``rho_value``).
+    """
+    theta6 = parameter_vector(vehicle, rho_value)
+    with_ball = ball is not None
+    ball_theta = ball.parameters() if with_ball else np.zeros(0)
+    ball_x0 = np.array([ball.phi, ball.phidot]) if with_ball else np.zeros(0)
+    if mode == "full":
+        model = _full_model(earth, atm_key)
+        constants = {"spherical": [MU_EARTH, R_EARTH], "flat": [G0], "none": []}[earth]
+        theta = np.concatenate([theta6, constants, [quaternion_gain]])
+        x0 = _full_initial(initial, earth)
+    elif mode == "straight":
+        model = _straight_model(atm_key, with_ball)
+        theta = np.concatenate([theta6, [initial.flight_path_angle], ball_theta])
+        i = initial
+        x0 = np.array([i.altitude, i.velocity, i.alpha, i.beta, i.p, i.q, i.r, *ball_x0])
+    elif mode == "frozen":
+        if atm_key != "constant":
+            theta6[11] = float(density(initial.altitude, atm_key))
+        model = _frozen_model(with_ball, held)
+        theta = np.concatenate([theta6, [initial.velocity, initial.p, initial.altitude],
+                                ball_theta])
+        x0 = np.array([initial.alpha, initial.beta, initial.q, initial.r, *ball_x0])
+    else:
+        model = _prescribed_model(*_prescribed_tables(dynamic_pressure, velocity_history,
+                                                      initial.velocity, t_end))
+        theta = theta6
+        x0 = np.array([initial.alpha, initial.beta, initial.p, initial.q, initial.r])
+    return _Run(model, theta, x0, mode, with_ball)

@@ -1,0 +1,263 @@
+"""The simulation entry point :func:`six_dof`: validate, select, integrate, assemble.
+
+:func:`six_dof` runs four named steps: ``_validate`` (every argument,
+before anything is compiled), :func:`symrv.simulate.models._select_model`
+(the compiled model, parameter vector and initial state of the run),
+:func:`symrv.simulate.integrators._integrate` (the chunked run with its
+stop events and failure reports) and
+:func:`symrv.simulate.trajectory._trajectory` (the named outputs).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from symrv.model import Vehicle
+from symrv.simulate.integrators import (
+    INTEGRATORS,
+    MAX_STEPS,
+    _integrate,
+    _output_function,
+    _solver_options,
+    _stepper,
+    _StopEvents,
+)
+from symrv.simulate.models import _US1976_TOP, ATMOSPHERES, EARTH_MODELS, MODES, _select_model
+from symrv.simulate.state import Ball, InitialState, _check_positive, _finite, _short
+from symrv.simulate.trajectory import Trajectory, _trajectory
+
+__all__ = ["MAX_N_OUT", "six_dof"]
+
+#: Most output times of one run (13 states: about 100 MB of output).
+MAX_N_OUT = 1_000_000
+
+
+def six_dof(
+    vehicle: Vehicle,
+    initial: InitialState,
+    t_end: float,
+    *,
+    mode: str = "full",
+    atmosphere: str | float = "us1976",
+    earth: str = "flat",
+    integrator: str = "cvodes",
+    method: str = "adams",
+    rtol: float = 1e-10,
+    atol: float = 1e-10,
+    n_out: int = 1001,
+    chunk: int = 100,
+    steps_per_output: int = 20,
+    stop_altitude: float | None = 0.0,
+    max_total_alpha: float | None = math.radians(80.0),
+    dynamic_pressure: tuple[Sequence[float], Sequence[float]] | None = None,
+    velocity_history: Sequence[float] | None = None,
+    quaternion_gain: float = 1.0,
+    ball: Ball | None = None,
+    hold_roll: bool = False,
+    integrator_options: Mapping[str, Any] | None = None,
+    max_steps: int = MAX_STEPS,
+) -> Trajectory:
+    """Integrate the full nonlinear rigid-body equations of a vehicle.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (full inertia tensor, c.g. offset, all ``Aero`` terms).
+    initial : InitialState
+        Initial state.  ``"straight"`` keeps ``flight_path_angle`` constant;
+        ``"frozen"`` holds ``velocity``, ``p`` and the density at
+        ``altitude``; ``"prescribed"`` uses only the angles and rates.
+    t_end : float
+        Final time, s (> 0).
+    mode : str, optional
+        ``"full"`` (default), ``"straight"``, ``"prescribed"`` or
+        ``"frozen"`` (:mod:`symrv.simulate`).
+    atmosphere : str or float, optional
+        ``"us1976"`` (default, 0–81 km), ``"exponential"`` (the thesis's
+        ρ0 exp(−h/H)) or a constant density in kg/m³ (0 for vacuum).
+    earth : str, optional
+        ``"flat"`` (uniform gravity, default), ``"spherical"`` (inverse
+        square, non-rotating) or ``"none"`` (no gravity); ``"full"`` only.
+    integrator : str, optional
+        ``"cvodes"`` (default), ``"idas"``, ``"rk"`` or ``"collocation"``.
+    method : str, optional
+        CVODES multistep method: ``"adams"`` (default; functional iteration,
+        suits the non-stiff oscillatory motion) or ``"bdf"`` (Newton).
+    rtol, atol : float, optional
+        Relative and absolute tolerances of the variable-step integrators.
+    n_out : int, optional
+        Number of equally spaced output times over ``[0, t_end]``.
+    chunk : int, optional
+        Output intervals per integrator call (events are checked between
+        calls).
+    steps_per_output : int, optional
+        Steps per output interval of ``"rk"`` and ``"collocation"``.
+    stop_altitude : float or None, optional
+        Stop when the altitude falls to this value, m (``"full"`` and
+        ``"straight"``; ``None``: never).
+    max_total_alpha : float or None, optional
+        Stop when the total angle of attack exceeds this bound, rad
+        (divergence; default 80°, where the linear aerodynamics is long
+        meaningless).
+    dynamic_pressure : (times, values), optional
+        ``"prescribed"`` mode: the history ``q'(t)`` (s, Pa), linearly
+        interpolated.
+    velocity_history : sequence of float, optional
+        ``"prescribed"`` mode: ``V`` at the same times (default: constant
+        ``initial.velocity``).
+    quaternion_gain : float, optional
+        Norm-control gain ``k_q`` (1/s) of the quaternion equation.
+    ball : Ball, optional
+        A mass in a circular race (thesis Ch. IV): its angle and rate join
+        the state (``phi_b``, ``phidot_b``); modes ``"straight"`` (the
+        thesis's App. B trajectory) and ``"frozen"``.
+    hold_roll : bool, optional
+        ``"frozen"`` mode only: hold the roll rate by a roll torque, so that
+        ``ṗ = 0`` acts on every equation (the quasi-steady condition of the
+        thesis's Eq. 4-24); needs a positive density. Default: ``ṗ`` from
+        the roll equation acts on the other rates, ``p`` is not integrated.
+    integrator_options : mapping, optional
+        Extra CasADi integrator options.
+    max_steps : int, optional
+        Work limit of the adaptive integrators (``"cvodes"``, ``"idas"``,
+        ``"extrapolation"``): the most steps the whole run may take (and one
+        integrator call). The README's 40 s entry takes about 8,000 at the
+        default tolerances; an absurd input (a rate of 10⁷ rad/s) then fails
+        within seconds with :class:`IntegrationError` instead of running for
+        minutes.
+
+    Returns
+    -------
+    Trajectory
+        The integrated trajectory.
+
+    Raises
+    ------
+    ValueError
+        For an invalid argument, before any integration.
+    IntegrationError
+        If the integrator fails; it carries the time, state and partial
+        trajectory reached.
+    """
+    checked = _validate(
+        vehicle, initial, t_end, mode=mode, atmosphere=atmosphere, earth=earth,
+        integrator=integrator, method=method, rtol=rtol, atol=atol, n_out=n_out, chunk=chunk,
+        steps_per_output=steps_per_output, stop_altitude=stop_altitude,
+        max_total_alpha=max_total_alpha, dynamic_pressure=dynamic_pressure,
+        quaternion_gain=quaternion_gain, ball=ball, hold_roll=hold_roll, max_steps=max_steps,
+    )
+    run = _select_model(
+        vehicle, initial, checked.t_end, mode=mode, atm_key=checked.atm_key,
+        rho_value=checked.rho_value, earth=earth, quaternion_gain=checked.quaternion_gain,
+        ball=ball, held=hold_roll, dynamic_pressure=dynamic_pressure,
+        velocity_history=velocity_history,
+    )
+    opts = _solver_options(integrator, method, checked.rtol, checked.atol, steps_per_output,
+                           integrator_options, max_steps)
+    stepper = _stepper(run.model, integrator, opts, checked.rtol, checked.atol)
+    outputs = _output_function(run, integrator)
+    events = _StopEvents.of(run, checked.stop_altitude, checked.max_total_alpha)
+    t, x, termination = _integrate(run, stepper, outputs, events, checked.t_end, n_out, chunk,
+                                   max_steps)
+    return _trajectory(t, x, run, termination, outputs)
+
+
+@dataclass(frozen=True)
+class _Checked:
+    """The numbers of a :func:`six_dof` call as validated (floats, atmosphere key)."""
+
+    t_end: float
+    rtol: float
+    atol: float
+    quaternion_gain: float
+    stop_altitude: float | None
+    max_total_alpha: float | None
+    atm_key: str  # an atmosphere name, or "constant" (density rho_value)
+    rho_value: float
+
+
+def _validate(vehicle: Any, initial: Any, t_end: Any, *, mode: Any, atmosphere: Any, earth: Any,
+              integrator: Any, method: Any, rtol: Any, atol: Any, n_out: Any, chunk: Any,
+              steps_per_output: Any, stop_altitude: Any, max_total_alpha: Any,
+              dynamic_pressure: Any, quaternion_gain: Any, ball: Any, hold_roll: Any,
+              max_steps: Any) -> _Checked:
+    """Check every argument of :func:`six_dof` (TypeError, ValueError) before any compiling."""
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"six_dof: vehicle must be a symrv.Vehicle, got {type(vehicle).__name__}")
+    if not isinstance(initial, InitialState):
+        raise TypeError(
+            f"six_dof: initial must be a symrv.simulate.InitialState, got {type(initial).__name__}"
+        )
+    for name, value, valid in (
+        ("mode", mode, MODES),
+        ("earth", earth, EARTH_MODELS),
+        ("integrator", integrator, INTEGRATORS),
+        ("method", method, ("adams", "bdf")),
+    ):
+        if value not in valid:
+            raise ValueError(f"six_dof: {name} = {value!r}: expected one of {', '.join(valid)}")
+    t_end = _check_positive("t_end", t_end)
+    rtol = _check_positive("rtol", rtol)
+    atol = _check_positive("atol", atol)
+    quaternion_gain = _check_positive("quaternion_gain", quaternion_gain)
+    for name, value in (("n_out", n_out), ("chunk", chunk), ("steps_per_output", steps_per_output),
+                        ("max_steps", max_steps)):
+        if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
+            raise ValueError(f"six_dof: {name} = {value!r}: expected a positive integer")
+    if not 2 <= n_out <= MAX_N_OUT:
+        raise ValueError(
+            f"six_dof: n_out = {_short(n_out)}: expected from 2 to {MAX_N_OUT:_} output times"
+        )
+    if max_total_alpha is not None:
+        max_total_alpha = _check_positive("max_total_alpha", max_total_alpha)
+    if stop_altitude is not None:
+        stop_altitude = _finite("six_dof", "stop_altitude", stop_altitude, "m")
+
+    if isinstance(atmosphere, str):
+        if atmosphere not in ATMOSPHERES:
+            raise ValueError(
+                f"six_dof: atmosphere = {atmosphere!r}: expected one of "
+                f"{', '.join(ATMOSPHERES)} or a constant density in kg/m³"
+            )
+        if atmosphere == "us1976" and initial.altitude > _US1976_TOP and mode != "prescribed":
+            raise ValueError(
+                f"InitialState.altitude = {initial.altitude!r}: the us1976 atmosphere ends at "
+                f"{_US1976_TOP:.0f} m; use atmosphere='exponential' above it"
+            )
+        atm_key, rho_value = atmosphere, 1.0
+    else:
+        rho_value = _finite("six_dof", "atmosphere", atmosphere, "kg/m³")
+        if rho_value < 0:
+            raise ValueError(f"six_dof: atmosphere = {atmosphere!r}: expected a density ≥ 0 kg/m³")
+        atm_key = "constant"
+
+    if not isinstance(hold_roll, bool):
+        raise TypeError(f"six_dof: hold_roll = {hold_roll!r}: expected True or False")
+    if hold_roll and mode != "frozen":
+        raise ValueError(f"six_dof: hold_roll=True with mode = {mode!r}: expected mode 'frozen'")
+    if hold_roll and atm_key == "constant" and rho_value <= 0:
+        raise ValueError(
+            f"six_dof: hold_roll=True with atmosphere = {atmosphere!r}: the holding torque is "
+            "found from the aerodynamic roll response, expected a density > 0 kg/m³"
+        )
+
+    if ball is not None:
+        if not isinstance(ball, Ball):
+            raise TypeError(
+                f"six_dof: ball must be a symrv.simulate.Ball, got {type(ball).__name__}"
+            )
+        if mode not in ("straight", "frozen"):
+            raise ValueError(
+                f"six_dof: mode = {mode!r} with a ball: expected 'straight' or 'frozen' (the "
+                "thesis's two-body model has no gravity)"
+            )
+        ball.check(vehicle)
+    if mode != "prescribed" and dynamic_pressure is not None:
+        raise ValueError("six_dof: dynamic_pressure is only used with mode='prescribed'")
+    return _Checked(t_end, rtol, atol, quaternion_gain, stop_altitude, max_total_alpha, atm_key,
+                    rho_value)

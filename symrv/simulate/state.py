@@ -1,0 +1,284 @@
+"""The inputs of a simulation: initial state, ball, and the validation of numbers.
+
+:class:`InitialState` (altitude, speed, flight path, incidence, rates) and
+:class:`Ball` (a mass in a circular race, thesis Ch. IV) check their
+fields on construction; :func:`body_velocity`, :func:`body_to_ned` and
+:func:`quaternion_from_matrix` turn an initial state into body-axis
+velocity and attitude. The helpers ``_finite``, ``_short`` and
+``_check_positive`` word the validation errors of the whole simulator.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from symrv.model import MAX_SPEED, Vehicle
+
+__all__ = [
+    "Ball",
+    "InitialState",
+    "body_to_ned",
+    "body_velocity",
+    "quaternion_from_matrix",
+]
+
+
+def _finite(owner: str, name: str, value: Any, unit: str) -> float:
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"{owner}.{name} = {_short(value)}: expected a real number in {unit}"
+        ) from None
+    except OverflowError:  # an integer beyond the float range
+        x = math.inf
+    if isinstance(value, bool) or not math.isfinite(x):
+        raise ValueError(
+            f"{owner}.{name} = {_short(value)}: expected a finite real number in {unit}"
+        )
+    return x
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    """``repr(value)`` cut to ``limit`` characters (huge integers, long strings)."""
+    text = repr(value) if not isinstance(value, int) or value.bit_length() < 200 else (
+        f"<an integer of {len(str(abs(value)))} digits>"
+    )
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
+def _check_positive(name: str, value: Any) -> float:
+    x = _finite("six_dof", name, value, "")
+    if x <= 0:
+        raise ValueError(f"six_dof: {name} = {value!r}: expected a number > 0")
+    return x
+
+
+@dataclass(frozen=True)
+class InitialState:
+    """Initial flight state (SI, radians).
+
+    Parameters
+    ----------
+    altitude : float
+        Altitude above the datum, m (≥ 0).
+    velocity : float
+        Air-relative speed, m/s (> 0).
+    flight_path_angle : float, optional
+        γ, positive climbing (re-entry: negative), rad.
+    heading : float, optional
+        Azimuth of the velocity from north, rad (``"full"`` mode).
+    alpha, beta : float, optional
+        Incidence ``w/V`` and ``v/V``; ``α² + β² < 1``.
+    p, q, r : float, optional
+        Body rates, rad/s.
+    bank : float, optional
+        Rotation of the body about the velocity vector, rad (``"full"``).
+    """
+
+    altitude: float
+    velocity: float
+    flight_path_angle: float = 0.0
+    heading: float = 0.0
+    alpha: float = 0.0
+    beta: float = 0.0
+    p: float = 0.0
+    q: float = 0.0
+    r: float = 0.0
+    bank: float = 0.0
+
+    def __post_init__(self) -> None:
+        units = {"altitude": "m", "velocity": "m/s", "p": "rad/s", "q": "rad/s", "r": "rad/s"}
+        for name in self.__dataclass_fields__:
+            value = _finite("InitialState", name, getattr(self, name), units.get(name, "rad"))
+            object.__setattr__(self, name, value)
+        if self.altitude < 0:
+            raise ValueError(
+                f"InitialState.altitude = {self.altitude!r}: expected an altitude ≥ 0 m"
+            )
+        if not 0 < self.velocity <= MAX_SPEED:
+            raise ValueError(
+                f"InitialState.velocity = {self.velocity!r}: expected a speed > 0 and "
+                f"≤ {MAX_SPEED:g} m/s"
+            )
+        if math.hypot(self.alpha, self.beta) >= 1:
+            raise ValueError(
+                f"InitialState.alpha, beta = {self.alpha!r}, {self.beta!r}: expected "
+                "alpha² + beta² < 1 (alpha = w/V, beta = v/V)"
+            )
+
+
+@dataclass(frozen=True)
+class Ball:
+    """A point mass free to run in a circular race (thesis Ch. IV, Table I).
+
+    The race is perpendicular to the body axis at station ``station``
+    (body X, from the vehicle c.g., negative aft) with radius ``radius``;
+    the ball's angle ``phi`` runs from +Y toward +Z.  The race resists the
+    ball's motion with the tangential force ``−damping · φ̇`` (thesis 4-19).
+
+    Parameters
+    ----------
+    mass : float
+        Ball mass, kg (> 0, less than the vehicle's).
+    station : float
+        Race station from the vehicle c.g. along X, m.
+    radius : float
+        Race radius, m (> 0; inside the body: ≤ ``body_radius``).
+    damping : float
+        Viscous race damping ``h``, N·s (force per rad/s of ``φ̇``; ≥ 0).
+    phi, phidot : float, optional
+        Initial ball angle (rad) and rate (rad/s).
+    body_radius : float or None, optional
+        Body radius at the race, m (default: half the reference length).
+    """
+
+    mass: float
+    station: float
+    radius: float
+    damping: float
+    phi: float = 0.0
+    phidot: float = 0.0
+    body_radius: float | None = None
+
+    def __post_init__(self) -> None:
+        units = {"mass": "kg", "station": "m", "radius": "m", "damping": "N*s", "phi": "rad",
+                 "phidot": "rad/s", "body_radius": "m"}
+        for name, unit in units.items():
+            value = getattr(self, name)
+            if name == "body_radius" and value is None:
+                continue
+            object.__setattr__(self, name, _finite("Ball", name, value, unit))
+        if self.mass <= 0:
+            raise ValueError(f"Ball.mass = {self.mass!r}: expected a mass > 0 kg")
+        if self.radius <= 0:
+            raise ValueError(f"Ball.radius = {self.radius!r}: expected a race radius > 0 m")
+        if self.damping < 0:
+            raise ValueError(f"Ball.damping = {self.damping!r}: expected a damping ≥ 0 N*s")
+        if self.body_radius is not None and self.body_radius <= 0:
+            raise ValueError(f"Ball.body_radius = {self.body_radius!r}: expected a radius > 0 m")
+
+    def check(self, vehicle: Vehicle) -> None:
+        """Raise ValueError unless the ball fits the vehicle (mass below, race inside)."""
+        if self.mass >= vehicle.mass:
+            raise ValueError(
+                f"Ball.mass = {self.mass!r}: expected less than the vehicle mass "
+                f"{vehicle.mass!r} kg"
+            )
+        body = self.body_radius if self.body_radius is not None else 0.5 * vehicle.d
+        if self.radius > body:
+            raise ValueError(
+                f"Ball.radius = {self.radius!r}: the race lies outside the body (body radius "
+                f"{body:.6g} m); expected a radius ≤ {body:.6g} m"
+            )
+
+    def parameters(self) -> np.ndarray:
+        """``(m_b, x_b, rho_b, h_b)`` in the order of the two-body model."""
+        return np.array([self.mass, self.station, self.radius, self.damping])
+
+
+
+# ---------------------------------------------------------------------------
+# attitude and body velocity of an initial state
+# ---------------------------------------------------------------------------
+
+
+def _rx(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def _ry(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def _rz(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def body_velocity(initial: InitialState) -> np.ndarray:
+    """Body-axis velocity ``(u, v, w)`` of an initial state (``α = w/V``, ``β = v/V``).
+
+    Parameters
+    ----------
+    initial : InitialState
+        The state.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``V ((1 − α² − β²)^½, β, α)``.
+    """
+    a, b, V = initial.alpha, initial.beta, initial.velocity
+    return V * np.array([math.sqrt(1 - a * a - b * b), b, a])
+
+
+def body_to_ned(initial: InitialState) -> np.ndarray:
+    """Rotation matrix body → local north-east-down axes of an initial state.
+
+    The wind axes are the velocity direction ``(χ, γ)`` banked by ``bank``
+    (yaw–pitch–roll ``R_z(χ) R_y(γ) R_x(bank)``); the body axes are turned
+    from them by the aerodynamic angles ``atan2(w, u)`` and ``asin(v/V)``.
+
+    Parameters
+    ----------
+    initial : InitialState
+        The state.
+
+    Returns
+    -------
+    numpy.ndarray
+        3×3 matrix ``C`` with ``v_NED = C v_b``.
+    """
+    u, v, w = body_velocity(initial)
+    V = initial.velocity
+    a, b = math.atan2(w, u), math.asin(v / V)
+    ca, sa, cb, sb = math.cos(a), math.sin(a), math.cos(b), math.sin(b)
+    wind_to_body = np.array(
+        [[ca * cb, -ca * sb, -sa], [sb, cb, 0.0], [sa * cb, -sa * sb, ca]]
+    )
+    wind_to_ned = _rz(initial.heading) @ _ry(initial.flight_path_angle) @ _rx(initial.bank)
+    return wind_to_ned @ wind_to_body.T
+
+
+def quaternion_from_matrix(C: np.ndarray) -> np.ndarray:
+    """Unit quaternion (scalar first, ``e0 ≥ 0``) of a rotation matrix (Shepperd's method).
+
+    Parameters
+    ----------
+    C : numpy.ndarray
+        3×3 rotation matrix.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(e0, e1, e2, e3)``.
+    """
+    tr = np.trace(C)
+    cands = np.array([tr, C[0, 0], C[1, 1], C[2, 2]])
+    k = int(np.argmax(cands))
+    if k == 0:
+        e0 = 0.5 * math.sqrt(1 + tr)
+        e = [e0, (C[2, 1] - C[1, 2]) / (4 * e0), (C[0, 2] - C[2, 0]) / (4 * e0),
+             (C[1, 0] - C[0, 1]) / (4 * e0)]
+    elif k == 1:
+        e1 = 0.5 * math.sqrt(1 + 2 * C[0, 0] - tr)
+        e = [(C[2, 1] - C[1, 2]) / (4 * e1), e1, (C[0, 1] + C[1, 0]) / (4 * e1),
+             (C[0, 2] + C[2, 0]) / (4 * e1)]
+    elif k == 2:
+        e2 = 0.5 * math.sqrt(1 + 2 * C[1, 1] - tr)
+        e = [(C[0, 2] - C[2, 0]) / (4 * e2), (C[0, 1] + C[1, 0]) / (4 * e2), e2,
+             (C[1, 2] + C[2, 1]) / (4 * e2)]
+    else:
+        e3 = 0.5 * math.sqrt(1 + 2 * C[2, 2] - tr)
+        e = [(C[1, 0] - C[0, 1]) / (4 * e3), (C[0, 2] + C[2, 0]) / (4 * e3),
+             (C[1, 2] + C[2, 1]) / (4 * e3), e3]
+    e = np.array(e)
+    return e if e[0] >= 0 else -e
+

@@ -1,0 +1,150 @@
+"""The result of a simulation: :class:`Trajectory`, its CSV, JSON and plot output.
+
+:class:`IntegrationError` carries the partial trajectory of a failed run;
+``_trajectory`` assembles a :class:`Trajectory` from the integrated states
+of a run (:class:`symrv.simulate.models._Run`) and its compiled outputs.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from symrv.io import atomic_write_text
+
+if TYPE_CHECKING:
+    from symrv.simulate.models import _Run
+
+__all__ = ["IntegrationError", "Trajectory"]
+
+
+class IntegrationError(RuntimeError):
+    """The integrator failed; the partial trajectory is kept.
+
+    Attributes
+    ----------
+    t : float
+        Last time reached, s.
+    state : dict
+        Integrated state at ``t`` (name → value).
+    trajectory : Trajectory
+        Everything computed up to ``t``.
+    """
+
+    def __init__(self, message: str, t: float, state: dict[str, float], trajectory: Trajectory):
+        self.t = t
+        self.state = state
+        self.trajectory = trajectory
+        super().__init__(message)
+
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A simulated trajectory.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Output times, s.
+    states : dict of str to numpy.ndarray
+        Named histories: ``alpha`` (w/V), ``beta`` (v/V),
+        ``total_alpha`` (angle between the velocity and the body axis),
+        ``p``, ``q``, ``r``, ``altitude``, ``velocity``,
+        ``dynamic_pressure``, ``p_cr`` (critical roll rate
+        ``[−C_mα q'Sd/(I − I_X)]^½``, NaN where statically unstable),
+        ``lambda`` (``p/p_cr``), ``density``; ``"full"`` mode adds the
+        position, quaternion and its norm, ``flight_path_angle`` and (flat
+        Earth) the Euler angles ``psi, theta, phi``.
+    mode : str
+        The trajectory mode.
+    termination : str
+        ``"t_end"``, ``"altitude"`` or ``"divergence"``.
+    state_names : tuple of str
+        Names of the integrated states (columns of :attr:`x`).
+    x : numpy.ndarray
+        Integrated states, shape ``(len(t), n)``.
+    """
+
+    t: np.ndarray
+    states: dict[str, np.ndarray]
+    mode: str
+    termination: str
+    state_names: tuple[str, ...]
+    x: np.ndarray = field(repr=False)
+
+    @property
+    def final(self) -> dict[str, float]:
+        """The named states at the last time."""
+        return {k: float(v[-1]) for k, v in self.states.items()}
+
+    def to_csv(self, path: str | Path) -> Path:
+        """Write ``t`` and every named state as CSV (SI units), atomically.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path
+            Output file.
+
+        Returns
+        -------
+        pathlib.Path
+            The written file.
+        """
+        names = ["t", *self.states]
+        columns = [self.t, *self.states.values()]
+        lines = [",".join(names)]
+        lines += [",".join(repr(float(c[i])) for c in columns) for i in range(self.t.size)]
+        return atomic_write_text(path, "\n".join(lines) + "\n")
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready summary: mode, termination, final state, extremes."""
+        s = self.states
+        return {
+            "mode": self.mode,
+            "termination": self.termination,
+            "t_final": float(self.t[-1]),
+            "final": self.final,
+            "max_total_alpha": float(np.nanmax(s["total_alpha"])),
+            "p_min": float(np.nanmin(s["p"])),
+            "p_max": float(np.nanmax(s["p"])),
+        }
+
+    def plot(self, path: str | Path | None = None) -> Any:
+        """Plot total angle of attack, roll rate with ±p_cr, and altitude against time.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path, optional
+            Save the figure there (PNG) as well.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            The figure.
+        """
+        # matplotlib only for figures: importing symrv.simulate (the CLI, every Monte Carlo
+        # worker) does not load it, as StabilityMap.plot in symrv.maps
+        from symrv.plotting import plot_trajectory, save
+
+        fig = plot_trajectory(self.t, self.states, title=self.mode)
+        if path is not None:
+            save(fig, path)
+        return fig
+
+
+def _trajectory(T: np.ndarray, X: np.ndarray, run: _Run, termination: str,
+                outputs: Callable[[np.ndarray, np.ndarray], np.ndarray]) -> Trajectory:
+    """The :class:`Trajectory` of a run from its times ``T`` and integrated states ``X``."""
+    Y = outputs(X, T)
+    states = {name: Y[:, i] for i, name in enumerate(run.model.output_names)}
+    if run.mode == "frozen":
+        states["p"] = np.full(T.size, run.theta[30])
+    return Trajectory(
+        t=T, states=states, mode=run.mode, termination=termination,
+        state_names=run.state_names, x=X,
+    )
