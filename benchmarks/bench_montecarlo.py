@@ -4,7 +4,7 @@ The example dispersion study (``symrv/examples/montecarlo_rvrtv.toml``: RVRTV
 from 180,000 ft, 40 s, asymmetries and entry conditions dispersed,
 rtol = atol = 1e-8, 401 output times) in the 13-state ``full`` mode (flat
 Earth, gravity) and the ``straight`` mode, run by
-:func:`symrv.numeric.montecarlo.run_montecarlo` on every executor: serial,
+:func:`symrv.montecarlo.run_montecarlo` on every executor: serial,
 threads, processes and a Dask ``LocalCluster`` with one and two workers.
 Wall times include each executor's start-up (process spawn, loading the
 compiled model in every worker, the cluster start), as a user sees them.
@@ -38,8 +38,7 @@ from importlib import resources
 import numpy as np
 
 from benchmarks.scipy_baseline import group_errors, solve_baseline
-from symrv.montecarlo_config import MonteCarloConfig
-from symrv.numeric.montecarlo import run_montecarlo
+from symrv.montecarlo import MonteCarloConfig, run_montecarlo
 from symrv.simulate import six_dof
 
 TARGET_RATE = 1000.0  # trajectories per minute

@@ -212,7 +212,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 def _cmd_montecarlo(args: argparse.Namespace) -> int:
     """Run a study; exit 0, 1 when every sample failed, 130 when interrupted (2: bad input)."""
-    from symrv.numeric.montecarlo import (
+    from symrv.montecarlo import (
         MonteCarloFailedError,
         MonteCarloInterrupted,
         run_montecarlo,
@@ -921,7 +921,7 @@ def _parser() -> argparse.ArgumentParser:
         help="run a dispersion study of roll lock-in",
         description=(
             "Draw asymmetries and initial conditions from the distributions of a TOML "
-            "configuration (symrv.montecarlo_config), integrate every sample and print the "
+            "configuration (symrv.montecarlo.study), integrate every sample and print the "
             "statistics: probability of roll lock-in with its confidence interval, peak total "
             "angle of attack, roll-rate excursion."
         ),

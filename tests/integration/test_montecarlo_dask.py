@@ -7,8 +7,7 @@ import importlib.util
 import numpy as np
 import pytest
 
-from symrv.montecarlo_config import MonteCarloConfig
-from symrv.numeric.montecarlo import run_montecarlo
+from symrv.montecarlo import MonteCarloConfig, run_montecarlo
 
 # find_spec locates the package without importing it (a second of collection time)
 pytestmark = pytest.mark.skipif(

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import pytest
 
-from symrv.numeric.montecarlo import run_montecarlo
+from symrv.montecarlo import run_montecarlo
 
 pytestmark = pytest.mark.skipif(
     not Path("/proc/self/stat").exists() or os.name != "posix",
@@ -203,7 +203,7 @@ def test_the_watchdog_alone_ends_an_orphaned_worker():
     """Without prctl (not Linux), the worker's thread notices its parent has gone."""
     code = """
 import os, sys, time
-from symrv.numeric import montecarlo as mc
+from symrv.montecarlo import run as mc
 parent = os.getpid()
 r, w = os.pipe()
 child = os.fork()

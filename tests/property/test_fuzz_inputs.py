@@ -34,7 +34,7 @@ from hypothesis import seed as hypothesis_seed
 from hypothesis import strategies as st
 
 from symrv.config import ConfigError, load_vehicle, parse_quantity
-from symrv.montecarlo_config import DISTRIBUTIONS, PARAMETERS, MonteCarloConfig
+from symrv.montecarlo import DISTRIBUTIONS, PARAMETERS, MonteCarloConfig
 from symrv.vehicles import names, path
 
 SUITE_EXAMPLES = 150

@@ -16,9 +16,17 @@ import numpy as np
 import pytest
 
 from symrv import ConfigError
-from symrv.montecarlo_config import Dispersion, LockInCriterion, MonteCarloConfig
-from symrv.numeric import montecarlo as mc
-from symrv.numeric.montecarlo import detect_lock_in, run_montecarlo, trajectory_metrics
+from symrv import montecarlo as mc
+from symrv.montecarlo import (
+    Dispersion,
+    LockInCriterion,
+    MonteCarloConfig,
+    detect_lock_in,
+    run_montecarlo,
+    trajectory_metrics,
+)
+from symrv.montecarlo import result as mc_result
+from symrv.montecarlo import run as mc_run
 
 # A short, cheap study: the RVRTV with Hodapp & Clark's c.g. offset, straight
 # entry for 10 s (through roll resonance near 5 s), principal-axis tilts wide
@@ -366,9 +374,9 @@ def test_principal_axis_tilt_is_the_exact_inclination():
 
 
 def test_clopper_pearson_interval():
-    assert mc._interval(0, 10, 0.95) == [0.0, pytest.approx(1 - 0.025 ** (1 / 10))]
-    assert mc._interval(10, 10, 0.95) == [pytest.approx(0.025 ** (1 / 10)), 1.0]
-    low, high = mc._interval(5, 10, 0.95)
+    assert mc_result._interval(0, 10, 0.95) == [0.0, pytest.approx(1 - 0.025 ** (1 / 10))]
+    assert mc_result._interval(10, 10, 0.95) == [pytest.approx(0.025 ** (1 / 10)), 1.0]
+    low, high = mc_result._interval(5, 10, 0.95)
     assert (low, high) == (pytest.approx(0.187086, abs=1e-6), pytest.approx(0.812914, abs=1e-6))
 
 
@@ -387,7 +395,7 @@ def test_statistics_of_a_run(reference):
     assert s["lock_in"]["count"] == int(locked.sum())
     assert 0 < locked.sum() < 24  # the tilts put some samples in, some out
     assert s["lock_in"]["probability"] == locked.mean()
-    assert s["lock_in"]["interval"] == mc._interval(int(locked.sum()), 24, 0.95)
+    assert s["lock_in"]["interval"] == mc_result._interval(int(locked.sum()), 24, 0.95)
     assert s["metrics"]["peak_total_alpha"]["max"] == reference.samples["peak_total_alpha"].max()
     # lock-in spins the vehicle up with the pitch frequency
     excursion = reference.samples["roll_rate_excursion"]
@@ -456,7 +464,7 @@ def test_failed_samples_are_reported_and_counted(monkeypatch):
 
 def test_interrupted_run_resumes_and_equals_an_uninterrupted_run(tmp_path, monkeypatch, reference):
     out = tmp_path / "mc"
-    real = mc._run_chunk
+    real = mc_run._run_chunk
     calls = []
 
     def interrupted(config, chunk, indices, values):
@@ -465,7 +473,7 @@ def test_interrupted_run_resumes_and_equals_an_uninterrupted_run(tmp_path, monke
         calls.append(chunk)
         return real(config, chunk, indices, values)
 
-    monkeypatch.setattr(mc, "_run_chunk", interrupted)
+    monkeypatch.setattr(mc_run, "_run_chunk", interrupted)
     with pytest.raises(KeyboardInterrupt):
         run_montecarlo(study(), executor="serial", out_dir=out, progress=False)
     files = sorted(p.name for p in (out / "chunks").iterdir())
@@ -477,7 +485,7 @@ def test_interrupted_run_resumes_and_equals_an_uninterrupted_run(tmp_path, monke
         return real(config, chunk, indices, values)
 
     calls.clear()
-    monkeypatch.setattr(mc, "_run_chunk", counting)
+    monkeypatch.setattr(mc_run, "_run_chunk", counting)
     resumed = run_montecarlo(study(), executor="serial", out_dir=out, progress=False)
     assert sorted(calls) == [2, 3, 4]
     assert (resumed.chunks_computed, resumed.chunks_loaded) == (3, 2)

@@ -8,8 +8,7 @@ import math
 import pytest
 
 from symrv import ConfigError
-from symrv.montecarlo_config import LIMITS, MonteCarloConfig, SimulationSettings
-from symrv.numeric.montecarlo import run_montecarlo
+from symrv.montecarlo import LIMITS, MonteCarloConfig, SimulationSettings, run_montecarlo
 
 #: The study: table → key → TOML text of the value.
 BASE = {
