@@ -39,7 +39,7 @@ from symrv.montecarlo.sampling import (
     _apply,
 )
 from symrv.montecarlo.settings import _MODES, LIMITS, LockInCriterion, SimulationSettings
-from symrv.simulate import _US1976_TOP, ATMOSPHERES, EARTH_MODELS, INTEGRATORS, InitialState
+from symrv.simulate import ATMOSPHERES, EARTH_MODELS, INTEGRATORS, US1976_TOP, InitialState
 
 __all__ = ["parse_value", "study_fields"]
 
@@ -393,12 +393,12 @@ def study_fields(data: Mapping[str, Any], source: str, base_dir: Path | None) ->
     initial = _initial(source, _table(source, data, "initial", True))
     simulation = _simulation(source, _table(source, data, "simulation", True))
     lock_in = _lock_in(source, _table(source, data, "lock_in", False))
-    if simulation.atmosphere == "us1976" and initial.altitude > _US1976_TOP:
+    if simulation.atmosphere == "us1976" and initial.altitude > US1976_TOP:
         raise ConfigError(
             source,
             "initial.altitude",
             data["initial"].get("altitude"),
-            f"an altitude ≤ {_US1976_TOP:.0f} m, the top of the us1976 atmosphere "
+            f"an altitude ≤ {US1976_TOP:.0f} m, the top of the us1976 atmosphere "
             '(or simulation.atmosphere = "exponential")',
         )
     stop = simulation.stop_altitude

@@ -112,7 +112,7 @@ from symrv.model import Vehicle
 from symrv.montecarlo.parsing import parse_value, study_fields
 from symrv.montecarlo.sampling import _TILTS, DISTRIBUTIONS, PARAMETERS, Dispersion, _apply
 from symrv.montecarlo.settings import LIMITS, LockInCriterion, SimulationSettings
-from symrv.simulate import _US1976_TOP, InitialState
+from symrv.simulate import US1976_TOP, InitialState
 
 __all__ = [
     "DISTRIBUTIONS",
@@ -293,10 +293,10 @@ class MonteCarloConfig:
         """
         vehicle, initial = _apply(self.vehicle, self.initial, values)
         sim = self.simulation
-        if sim.atmosphere == "us1976" and initial.altitude > _US1976_TOP:
+        if sim.atmosphere == "us1976" and initial.altitude > US1976_TOP:
             raise ValueError(
                 f"InitialState.altitude = {initial.altitude!r}: expected an altitude ≤ "
-                f"{_US1976_TOP:.0f} m, the top of the us1976 atmosphere"
+                f"{US1976_TOP:.0f} m, the top of the us1976 atmosphere"
             )
         if sim.mode in ("full", "straight"):
             if sim.stop_altitude is not None and not initial.altitude > sim.stop_altitude:

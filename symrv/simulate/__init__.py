@@ -81,15 +81,13 @@ from symrv.model import MAX_SPEED as MAX_SPEED
 from symrv.model import Vehicle as Vehicle
 from symrv.simulate.integrators import INTEGRATORS as INTEGRATORS
 from symrv.simulate.integrators import MAX_STEPS as MAX_STEPS
-
-# _US1976_TOP (private) lives in symrv.simulate.models; symrv.montecarlo still imports it here
-from symrv.simulate.models import _US1976_TOP as _US1976_TOP
 from symrv.simulate.models import ATMOSPHERES as ATMOSPHERES
 from symrv.simulate.models import EARTH_MODELS as EARTH_MODELS
 from symrv.simulate.models import G0 as G0
 from symrv.simulate.models import MODES as MODES
 from symrv.simulate.models import MU_EARTH as MU_EARTH
 from symrv.simulate.models import R_EARTH as R_EARTH
+from symrv.simulate.models import US1976_TOP as US1976_TOP
 from symrv.simulate.run import MAX_N_OUT as MAX_N_OUT
 from symrv.simulate.run import six_dof as six_dof
 from symrv.simulate.state import Ball as Ball
@@ -105,6 +103,7 @@ __all__ = [
     "EARTH_MODELS",
     "INTEGRATORS",
     "MODES",
+    "US1976_TOP",
     "Ball",
     "InitialState",
     "IntegrationError",

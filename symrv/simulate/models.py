@@ -57,8 +57,8 @@ G0 = 9.80665
 MU_EARTH = 3.986004418e14
 #: Mean Earth radius (m), the spherical Earth's altitude datum.
 R_EARTH = 6.371e6
-#: Highest altitude of the US 1976 table (m).
-_US1976_TOP = 81000.0
+#: Highest altitude of the US 1976 table the simulator interpolates (m).
+US1976_TOP = 81000.0
 
 #: Serialises the one-time compilation of the extrapolation library between threads.
 _BUILD_LOCK = threading.Lock()

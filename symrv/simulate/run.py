@@ -27,7 +27,7 @@ from symrv.simulate.integrators import (
     _stepper,
     _StopEvents,
 )
-from symrv.simulate.models import _US1976_TOP, ATMOSPHERES, EARTH_MODELS, MODES, _select_model
+from symrv.simulate.models import ATMOSPHERES, EARTH_MODELS, MODES, US1976_TOP, _select_model
 from symrv.simulate.state import Ball, InitialState, _check_positive, _finite, _short
 from symrv.simulate.trajectory import Trajectory, _trajectory
 
@@ -224,10 +224,10 @@ def _validate(vehicle: Any, initial: Any, t_end: Any, *, mode: Any, atmosphere: 
                 f"six_dof: atmosphere = {atmosphere!r}: expected one of "
                 f"{', '.join(ATMOSPHERES)} or a constant density in kg/m³"
             )
-        if atmosphere == "us1976" and initial.altitude > _US1976_TOP and mode != "prescribed":
+        if atmosphere == "us1976" and initial.altitude > US1976_TOP and mode != "prescribed":
             raise ValueError(
                 f"InitialState.altitude = {initial.altitude!r}: the us1976 atmosphere ends at "
-                f"{_US1976_TOP:.0f} m; use atmosphere='exponential' above it"
+                f"{US1976_TOP:.0f} m; use atmosphere='exponential' above it"
             )
         atm_key, rho_value = atmosphere, 1.0
     else:

@@ -12,6 +12,7 @@ SINGLE_MODULE_NAMES = [
     "MU_EARTH", "Mapping", "Path", "R_EARTH", "Sequence", "Trajectory", "Vehicle", "annotations",
     "body_to_ned", "body_velocity", "casadi", "dataclass", "derived", "field", "math", "np",
     "quaternion_from_matrix", "six_dof", "threading",
+    "US1976_TOP",  # public since symrv.montecarlo checks study altitudes against it
 ]  # fmt: skip
 SUBMODULES = ["integrators", "models", "run", "state", "trajectory"]
 
@@ -36,11 +37,12 @@ def test_api_names_come_from_the_topic_modules():
     assert s.IntegrationError is trajectory.IntegrationError
     assert s.INTEGRATORS is integrators.INTEGRATORS
     assert s.MAX_STEPS is integrators.MAX_STEPS
-    for name in ("MODES", "EARTH_MODELS", "ATMOSPHERES", "G0", "MU_EARTH", "R_EARTH"):
+    for name in ("MODES", "EARTH_MODELS", "ATMOSPHERES", "G0", "MU_EARTH", "R_EARTH",
+                 "US1976_TOP"):
         assert getattr(s, name) is getattr(models, name)
     assert sorted(s.__all__) == sorted(
         ["ATMOSPHERES", "EARTH_MODELS", "INTEGRATORS", "MODES", "Ball", "InitialState",
-         "IntegrationError", "Trajectory", "six_dof"]
+         "IntegrationError", "Trajectory", "US1976_TOP", "six_dof"]
     )  # fmt: skip
 
 
