@@ -56,8 +56,10 @@ class _Tee(io.TextIOBase):
 def _record(name: str, text: str, status: int) -> Path:
     RESULTS.mkdir(exist_ok=True)
     stamp = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC")
-    header = (f"# {name}: run {stamp} on {platform.machine()}, {os.cpu_count()} CPUs, "
-              f"Python {platform.python_version()}; exit status {status}\n")
+    header = (
+        f"# {name}: run {stamp} on {platform.machine()}, {os.cpu_count()} CPUs, "
+        f"Python {platform.python_version()}; exit status {status}\n"
+    )
     path = RESULTS / f"{name}.txt"
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     tmp.write_text(header + text, encoding="utf-8")

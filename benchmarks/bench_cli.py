@@ -28,12 +28,42 @@ CONDITION = ["--altitude", "100000 ft", "--velocity", "21600 ft/s", "--roll-rate
 COMMANDS: dict[str, list[str]] = {
     "vehicles": ["vehicles"],
     "stability": ["stability", "rvrtv", *CONDITION],
-    "trim": ["trim", "thesis_table1", "--altitude", "30 km", "--velocity", "6583.7",
-             "--roll-rate", "3 rad/s"],
-    "simulate": ["simulate", "rvrtv", "--altitude", "180000 ft", "--velocity", "21600 ft/s",
-                 "--gamma", "-20.6 deg", "--alpha", "10 deg", "--roll-rate", "18.85"],
-    "map": ["map", "rvrtv", "--x", "altitude", "--y", "roll-rate", "--criterion", "static",
-            "--n", "41"],
+    "trim": [
+        "trim",
+        "thesis_table1",
+        "--altitude",
+        "30 km",
+        "--velocity",
+        "6583.7",
+        "--roll-rate",
+        "3 rad/s",
+    ],
+    "simulate": [
+        "simulate",
+        "rvrtv",
+        "--altitude",
+        "180000 ft",
+        "--velocity",
+        "21600 ft/s",
+        "--gamma",
+        "-20.6 deg",
+        "--alpha",
+        "10 deg",
+        "--roll-rate",
+        "18.85",
+    ],
+    "map": [
+        "map",
+        "rvrtv",
+        "--x",
+        "altitude",
+        "--y",
+        "roll-rate",
+        "--criterion",
+        "static",
+        "--n",
+        "41",
+    ],
     "cache info": ["cache", "info"],
     "derive": ["derive"],
 }
@@ -86,8 +116,10 @@ def main(argv: list[str] | None = None) -> int:
             rows.append((name, cold, warm))
             print(f"  {name}: cold {cold:.2f} s, warm {warm:.3f} s", flush=True)
     print()
-    print(f"python-control baseline (import control, poles of the 4×4 A): {base:.3f} s wall, "
-          f"median of {args.repeats}")
+    print(
+        f"python-control baseline (import control, poles of the 4×4 A): {base:.3f} s wall, "
+        f"median of {args.repeats}"
+    )
     print()
     print(f"{'command':<12} {'cold, s':>9} {'warm, s':>9} {'warm / baseline':>16}")
     for name, cold, warm in rows:

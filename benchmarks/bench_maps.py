@@ -88,8 +88,16 @@ def throughput(points: int, repeats: int) -> float:
             shape = np.broadcast_shapes(rho.shape, p.shape)
 
             def compiled(name=name, rho=rho, p=p, threads=None):
-                return maps.criterion_values(vehicle, name, "density", "roll_rate", rho, p,
-                                             fixed={"velocity": V}, threads=threads)
+                return maps.criterion_values(
+                    vehicle,
+                    name,
+                    "density",
+                    "roll_rate",
+                    rho,
+                    p,
+                    fixed={"velocity": V},
+                    threads=threads,
+                )
 
             def numpy_path(lam=lam, args=args):
                 with np.errstate(all="ignore"):
@@ -102,8 +110,10 @@ def throughput(points: int, repeats: int) -> float:
             methods[f"{name}, {case}: lambdify + NumPy (cse)"] = numpy_path
             results[name, case] = (compiled(), np.broadcast_to(numpy_path()[0], shape))
     times, cores = best_interleaved(methods, repeats)
-    print(f"-- throughput: {n:,} criterion evaluations per call ('points': independent random "
-          f"(ρ, p); 'grid': {points}² from broadcast axes), {os.cpu_count()} cores")
+    print(
+        f"-- throughput: {n:,} criterion evaluations per call ('points': independent random "
+        f"(ρ, p); 'grid': {points}² from broadcast axes), {os.cpu_count()} cores"
+    )
     print(f"{'method':<48}{'ns/point':>10}{'CPU/wall':>10}")
     for label, t in times.items():
         print(f"{label:<48}{1e9 * t / n:>10.1f}{cores[label]:>10.2f}")
@@ -115,16 +125,20 @@ def throughput(points: int, repeats: int) -> float:
         one = base / times[f"{name}, {case}: maps (compiled C), 1 thread"]
         if case == "points":
             worst = min(worst, all_cores)
-        print(f"{name}, {case}: compiled vs lambdify {all_cores:.1f}x ({os.cpu_count()} threads), "
-              f"{one:.1f}x (1 thread, like NumPy); median relative difference "
-              f"{np.median(rel):.1e}")
+        print(
+            f"{name}, {case}: compiled vs lambdify {all_cores:.1f}x ({os.cpu_count()} threads), "
+            f"{one:.1f}x (1 thread, like NumPy); median relative difference "
+            f"{np.median(rel):.1e}"
+        )
     verdict = "meets" if worst >= TARGET_THROUGHPUT else "BELOW"
-    print(f"throughput ratio on 10⁶ independent evaluations, symrv as it runs by default "
-          f"(all cores; NumPy's element-wise evaluation uses one) against lambdify + NumPy "
-          f"(smallest over the criteria): {worst:.1f}x ({verdict} the {TARGET_THROUGHPUT:g}x "
-          "target); the one-thread ratios are printed above. CPU/wall below the thread count "
-          "means other work held the cores. On the broadcast grid NumPy evaluates the "
-          "sub-expressions of one axis once per row (less than 10⁶ evaluations).")
+    print(
+        f"throughput ratio on 10⁶ independent evaluations, symrv as it runs by default "
+        f"(all cores; NumPy's element-wise evaluation uses one) against lambdify + NumPy "
+        f"(smallest over the criteria): {worst:.1f}x ({verdict} the {TARGET_THROUGHPUT:g}x "
+        "target); the one-thread ratios are printed above. CPU/wall below the thread count "
+        "means other work held the cores. On the broadcast grid NumPy evaluates the "
+        "sub-expressions of one axis once per row (less than 10⁶ evaluations)."
+    )
     return worst
 
 
@@ -135,7 +149,7 @@ def grid_boundary(f, side: int, block_rows: int = 512) -> tuple[float, float]:
     t0 = time.perf_counter()
     crossings = []
     for start in range(0, side, block_rows):
-        g = G[start:start + block_rows, None]
+        g = G[start : start + block_rows, None]
         with np.errstate(all="ignore"):
             v = f(lam[None, :], g, MU, MU)
         i, j = np.nonzero(np.sign(v[:, :-1]) * np.sign(v[:, 1:]) < 0)
@@ -148,13 +162,15 @@ def grid_boundary(f, side: int, block_rows: int = 512) -> tuple[float, float]:
 
 def boundary(repeats: int, max_side: int) -> float:
     b = modes.static_boundary()
-    f = sp.lambdify([b["lambda_p"], b["G"], b["mu_p"], b["mu_y"]], b["ell_over_factor"],
-                    "numpy", cse=True)
+    f = sp.lambdify(
+        [b["lambda_p"], b["G"], b["mu_p"], b["mu_y"]], b["ell_over_factor"], "numpy", cse=True
+    )
     fixed = {"mu_p": MU, "mu_y": MU}
 
     def trace():
-        return maps.trace_boundary(None, "static_ratio", "lambda_p", "G", *BOX, n=11,
-                                   fixed=fixed, tol=1e-10)
+        return maps.trace_boundary(
+            None, "static_ratio", "lambda_p", "G", *BOX, n=11, fixed=fixed, tol=1e-10
+        )
 
     trace()  # compile / load the evaluator
     best = math.inf
@@ -165,9 +181,11 @@ def boundary(repeats: int, max_side: int) -> float:
     trace_err = max(lambda_error(c.points) for c in curves)
     evals = 11 * 11 + sum(c.evaluations for c in curves)
     print(f"-- boundary to {ACCURACY:g} in λ_p (seed 004 Eq. 41), box λ_p {BOX[0]}, G {BOX[1]}")
-    print(f"tracing: {best * 1e3:.2f} ms, {len(curves)} curves, "
-          f"{sum(len(c.points) for c in curves)} points, {evals} evaluations, "
-          f"error {trace_err:.1e}")
+    print(
+        f"tracing: {best * 1e3:.2f} ms, {len(curves)} curves, "
+        f"{sum(len(c.points) for c in curves)} points, {evals} evaluations, "
+        f"error {trace_err:.1e}"
+    )
     total = 0.0
     side = 100.0
     final = None
@@ -184,9 +202,11 @@ def boundary(repeats: int, max_side: int) -> float:
         return total / best
     ratio = final / best
     verdict = "meets" if ratio >= TARGET_BOUNDARY and trace_err <= ACCURACY else "BELOW"
-    print(f"boundary: tracing {ratio:.0f}x faster than the first grid within {ACCURACY:g} "
-          f"({total / best:.0f}x counting the whole refinement) ({verdict} the "
-          f"{TARGET_BOUNDARY:g}x target)")
+    print(
+        f"boundary: tracing {ratio:.0f}x faster than the first grid within {ACCURACY:g} "
+        f"({total / best:.0f}x counting the whole refinement) ({verdict} the "
+        f"{TARGET_BOUNDARY:g}x target)"
+    )
     return ratio
 
 

@@ -72,8 +72,16 @@ def _baseline_seconds(cfg: MonteCarloConfig, n: int) -> float:
     t0 = time.perf_counter()
     for i in range(n):
         vehicle, initial = cfg.sample_inputs({k: float(v[i]) for k, v in draws.items()})
-        solve_baseline(vehicle, initial, sim.t_end, grid, method="DOP853", rtol=sim.rtol,
-                       atol=sim.atol, stop_altitude=sim.stop_altitude)
+        solve_baseline(
+            vehicle,
+            initial,
+            sim.t_end,
+            grid,
+            method="DOP853",
+            rtol=sim.rtol,
+            atol=sim.atol,
+            stop_altitude=sim.stop_altitude,
+        )
     return (time.perf_counter() - t0) / n
 
 
@@ -89,13 +97,31 @@ def _baseline_agreement(cfg: MonteCarloConfig) -> dict[str, dict[str, float]]:
     draws = cfg.draw()
     sim = cfg.simulation
     vehicle, initial = cfg.sample_inputs({k: float(v[0]) for k, v in draws.items()})
-    common = dict(mode="full", atmosphere="exponential", earth="flat", n_out=sim.n_out,
-                  stop_altitude=None, max_total_alpha=None)
-    tight = six_dof(vehicle, initial, sim.t_end, integrator="cvodes", method="adams",
-                    rtol=1e-12, atol=1e-12, **common)
+    common = dict(
+        mode="full",
+        atmosphere="exponential",
+        earth="flat",
+        n_out=sim.n_out,
+        stop_altitude=None,
+        max_total_alpha=None,
+    )
+    tight = six_dof(
+        vehicle,
+        initial,
+        sim.t_end,
+        integrator="cvodes",
+        method="adams",
+        rtol=1e-12,
+        atol=1e-12,
+        **common,
+    )
     traj = six_dof(vehicle, initial, sim.t_end, rtol=sim.rtol, atol=sim.atol, **common)
-    runs = {tol: solve_baseline(vehicle, initial, sim.t_end, traj.t, method="DOP853",
-                                rtol=tol, atol=tol) for tol in (1e-12, sim.rtol)}
+    runs = {
+        tol: solve_baseline(
+            vehicle, initial, sim.t_end, traj.t, method="DOP853", rtol=tol, atol=tol
+        )
+        for tol in (1e-12, sim.rtol)
+    }
     for run in runs.values():
         if not run.success:
             raise RuntimeError(f"baseline failed: {run.message}")
@@ -105,16 +131,20 @@ def _baseline_agreement(cfg: MonteCarloConfig) -> dict[str, dict[str, float]]:
     def worst(x):
         return {k: float(v.max()) for k, v in group_errors(x[above], ref[above]).items()}
 
-    return {"agreement": worst(tight.x), "symrv": worst(traj.x),
-            "baseline": worst(runs[sim.rtol].x)}
+    return {
+        "agreement": worst(tight.x),
+        "symrv": worst(traj.x),
+        "baseline": worst(runs[sim.rtol].x),
+    }
 
 
 def _dask_warm_rate(cfg: MonteCarloConfig, workers: int) -> float:
     """Trajectories per minute on a running LocalCluster (start-up and first load excluded)."""
     from distributed import LocalCluster
 
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                      dashboard_address=None) as cluster:
+    with LocalCluster(
+        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
         warm = dataclasses.replace(cfg, samples=4 * workers)
         run_montecarlo(warm, scheduler=cluster.scheduler_address, progress=False)
         t0 = time.perf_counter()
@@ -129,8 +159,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--baseline", type=int, default=8, help="solve_ivp runs timed")
     args = parser.parse_args(argv)
     load = os.getloadavg()[0]
-    print(f"{os.cpu_count()} CPUs, load average {load:.2f}; {args.samples} samples per run; "
-          "wall time including executor start-up\n")
+    print(
+        f"{os.cpu_count()} CPUs, load average {load:.2f}; {args.samples} samples per run; "
+        "wall time including executor start-up\n"
+    )
     rates: dict[tuple[str, str], float] = {}
     for mode in ("full", "straight"):
         cfg = _config(args.samples, mode)
@@ -143,9 +175,12 @@ def main(argv: list[str] | None = None) -> int:
             rates[(mode, label)] = rate
             same = reference is None or result.statistics == reference.statistics
             reference = reference or result
-            print(f"{mode:<9} {label:<22} {wall:7.2f} s {rate:8.0f} traj/min  "
-                  f"P(lock-in) {result.statistics['lock_in']['probability']:.3f}  "
-                  f"{'identical statistics' if same else 'STATISTICS DIFFER'}", flush=True)
+            print(
+                f"{mode:<9} {label:<22} {wall:7.2f} s {rate:8.0f} traj/min  "
+                f"P(lock-in) {result.statistics['lock_in']['probability']:.3f}  "
+                f"{'identical statistics' if same else 'STATISTICS DIFFER'}",
+                flush=True,
+            )
         print()
 
     per_traj = _baseline_seconds(_config(args.samples, "full"), args.baseline)
@@ -155,22 +190,31 @@ def main(argv: list[str] | None = None) -> int:
     cfg = _config(args.samples, "full")
     warm = {k: _dask_warm_rate(cfg, k) for k in (1, 2)}
     agreement = _baseline_agreement(cfg)
-    print(f"solve_ivp loop (DOP853, rtol {cfg.simulation.rtol:g}, full mode, {args.baseline} "
-          f"runs): {per_traj:.3f} s per trajectory = {loop_rate:.0f} traj/min")
+    print(
+        f"solve_ivp loop (DOP853, rtol {cfg.simulation.rtol:g}, full mode, {args.baseline} "
+        f"runs): {per_traj:.3f} s per trajectory = {loop_rate:.0f} traj/min"
+    )
+
     def groups(d: dict[str, float]) -> str:
         return ", ".join(f"{k} {v:.1e}" for k, v in d.items())
 
-    print("baseline vs symrv six_dof on sample 0 (full mode, exponential atmosphere), largest "
-          "relative state-group difference above the ground: at rtol 1e-12 "
-          f"{groups(agreement['agreement'])}; at rtol {cfg.simulation.rtol:g}, error against "
-          f"the baseline at 1e-12: symrv {groups(agreement['symrv'])}; baseline "
-          f"{groups(agreement['baseline'])}")
-    print(f"best symrv (full mode): {best:.0f} traj/min = {best / loop_rate:.0f}x the loop "
-          f"(target {TARGET_LOOP:g}x); ≥ {TARGET_RATE:g} traj/min: "
-          f"{'met' if best >= TARGET_RATE else 'NOT met'}")
-    print(f"Dask LocalCluster 2 workers / 1 worker (full mode): {dask_ratio:.2f}x with start-up, "
-          f"{warm[2] / warm[1]:.2f}x on running clusters ({warm[1]:.0f} and {warm[2]:.0f} "
-          f"traj/min; target {TARGET_DASK:g}x; the machine has {os.cpu_count()} cores)")
+    print(
+        "baseline vs symrv six_dof on sample 0 (full mode, exponential atmosphere), largest "
+        "relative state-group difference above the ground: at rtol 1e-12 "
+        f"{groups(agreement['agreement'])}; at rtol {cfg.simulation.rtol:g}, error against "
+        f"the baseline at 1e-12: symrv {groups(agreement['symrv'])}; baseline "
+        f"{groups(agreement['baseline'])}"
+    )
+    print(
+        f"best symrv (full mode): {best:.0f} traj/min = {best / loop_rate:.0f}x the loop "
+        f"(target {TARGET_LOOP:g}x); ≥ {TARGET_RATE:g} traj/min: "
+        f"{'met' if best >= TARGET_RATE else 'NOT met'}"
+    )
+    print(
+        f"Dask LocalCluster 2 workers / 1 worker (full mode): {dask_ratio:.2f}x with start-up, "
+        f"{warm[2] / warm[1]:.2f}x on running clusters ({warm[1]:.0f} and {warm[2]:.0f} "
+        f"traj/min; target {TARGET_DASK:g}x; the machine has {os.cpu_count()} cores)"
+    )
     return 0
 
 

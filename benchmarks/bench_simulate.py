@@ -165,14 +165,25 @@ def main(argv: list[str] | None = None) -> int:
     """Run the sweeps, print the tables; with ``--check``, 1 if below the target."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3, help="timing rounds (best of)")
-    parser.add_argument("--cap", type=float, default=4.0,
-                        help="s: stop a SciPy method's sweep after a run longer than this")
+    parser.add_argument(
+        "--cap",
+        type=float,
+        default=4.0,
+        help="s: stop a SciPy method's sweep after a run longer than this",
+    )
     parser.add_argument("--check", action="store_true", help="exit 1 if below the target")
     args = parser.parse_args(argv)
 
     vehicle, initial = rvrtv_entry()
-    common = dict(t_end=T_END, mode="full", atmosphere="exponential", earth="flat",
-                  stop_altitude=None, max_total_alpha=None, n_out=2)
+    common = dict(
+        t_end=T_END,
+        mode="full",
+        atmosphere="exponential",
+        earth="flat",
+        stop_altitude=None,
+        max_total_alpha=None,
+        n_out=2,
+    )
     print(
         f"machine: {platform.machine()}, {platform.python_implementation()} "
         f"{platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
@@ -207,19 +218,25 @@ def main(argv: list[str] | None = None) -> int:
         return six_dof(vehicle, initial, rtol=tol, atol=tol, method=method, **common).x[-1]
 
     def extrapolation_final(tol: float) -> np.ndarray:
-        return six_dof(vehicle, initial, rtol=tol, atol=tol, integrator="extrapolation",
-                       **common).x[-1]
+        return six_dof(
+            vehicle, initial, rtol=tol, atol=tol, integrator="extrapolation", **common
+        ).x[-1]
 
     def rk_final(steps: float) -> np.ndarray:
-        return six_dof(vehicle, initial, integrator="rk", steps_per_output=int(steps),
-                       **common).x[-1]
+        return six_dof(vehicle, initial, integrator="rk", steps_per_output=int(steps), **common).x[
+            -1
+        ]
 
     # reference, and the agreement of the two independent codes over the run
     grid = np.linspace(0.0, T_END, N_AGREE)
-    ref_run, t_ref, _ = _timed(lambda: solve_baseline(vehicle, initial, T_END, grid,
-                                                      rtol=1e-13, atol=1e-13))
-    check_run, t_check, _ = _timed(lambda: six_dof(
-        vehicle, initial, rtol=1e-14, atol=1e-14, method="adams", **dict(common, n_out=N_AGREE)))
+    ref_run, t_ref, _ = _timed(
+        lambda: solve_baseline(vehicle, initial, T_END, grid, rtol=1e-13, atol=1e-13)
+    )
+    check_run, t_check, _ = _timed(
+        lambda: six_dof(
+            vehicle, initial, rtol=1e-14, atol=1e-14, method="adams", **dict(common, n_out=N_AGREE)
+        )
+    )
     if not ref_run.success or not np.allclose(check_run.t, ref_run.t, rtol=0, atol=1e-12):
         raise RuntimeError(f"reference runs failed or differ in output times: {ref_run.message}")
     reference, check = ref_run.x[-1], check_run.x[-1]
@@ -236,14 +253,19 @@ def main(argv: list[str] | None = None) -> int:
     tols = tuple(10.0**-k for k in range(3, 13))
     methods = [
         Method("symrv extrapolation", "symrv", (*tols, 1e-13), extrapolation_final),
-        Method("symrv CVODES Adams", "symrv", (*tols, 1e-13),
-               lambda tol: symrv_final(tol, "adams")),
+        Method(
+            "symrv CVODES Adams", "symrv", (*tols, 1e-13), lambda tol: symrv_final(tol, "adams")
+        ),
         Method("symrv CVODES BDF", "symrv", (*tols, 1e-13), lambda tol: symrv_final(tol, "bdf")),
-        Method("symrv RK4 fixed step", "symrv", tuple(2000.0 * 2**j for j in range(6)), rk_final,
-               setting_name="steps"),
+        Method(
+            "symrv RK4 fixed step",
+            "symrv",
+            tuple(2000.0 * 2**j for j in range(6)),
+            rk_final,
+            setting_name="steps",
+        ),
         *(
-            Method(f"SciPy {name}", "scipy", tols,
-                   lambda tol, name=name: scipy_final(name, tol))
+            Method(f"SciPy {name}", "scipy", tols, lambda tol, name=name: scipy_final(name, tol))
             for name in ("DOP853", "RK45", "LSODA", "Radau", "BDF")
         ),
     ]
@@ -271,8 +293,10 @@ def main(argv: list[str] | None = None) -> int:
             setting = f"{int(s)}" if m.setting_name == "steps" else f"{s:.0e}"
             err = m.error[s]
             shown = "failed" if not np.isfinite(err) else f"{err:.2e}"
-            print(f"{m.label:<24}{m.setting_name + ' ' + setting:>12}{m.wall[s]:>10.4f}"
-                  f"{shown:>13}{m.cores[s]:>10.2f}")
+            print(
+                f"{m.label:<24}{m.setting_name + ' ' + setting:>12}{m.wall[s]:>10.4f}"
+                f"{shown:>13}{m.cores[s]:>10.2f}"
+            )
         if m.capped:
             print(f"{'':<24}(tighter tolerances skipped: the last run took over {args.cap:g} s)")
         print()
@@ -291,9 +315,10 @@ def main(argv: list[str] | None = None) -> int:
         + f"; largest over the {N_AGREE} outputs: "
         + ", ".join(f"{k} {v:.1e}" for k, v in worst.items())
         + "; largest final |Δx|: "
-        + ", ".join(f"{k} {np.abs(check[g] - reference[g]).max():.1e} {unit}".rstrip()
-                    for (k, g), unit in zip(GROUPS.items(), ("m", "", "m/s", "rad/s"),
-                                            strict=True))
+        + ", ".join(
+            f"{k} {np.abs(check[g] - reference[g]).max():.1e} {unit}".rstrip()
+            for (k, g), unit in zip(GROUPS.items(), ("m", "", "m/s", "rad/s"), strict=True)
+        )
         + f" (the reference is the baseline run; errors below ~{10 * floor:.0e} are not "
         "resolved)"
     )

@@ -91,8 +91,13 @@ def _entry_attitude(initial) -> np.ndarray:
     −z, then ``atan2(w, u)`` about y.
     """
     u, _, w = _body_velocity(initial)
-    turns = ((2, initial.heading), (1, initial.flight_path_angle), (0, initial.bank),
-             (2, -math.asin(initial.beta)), (1, math.atan2(w, u)))
+    turns = (
+        (2, initial.heading),
+        (1, initial.flight_path_angle),
+        (0, initial.bank),
+        (2, -math.asin(initial.beta)),
+        (1, math.atan2(w, u)),
+    )
     C = np.eye(3)
     for axis, angle in turns:
         C = C @ _turn(axis, angle)
@@ -140,12 +145,14 @@ def quaternion_from_euler(psi, theta, phi) -> np.ndarray:
     cy, sy = np.cos(np.multiply(psi, 0.5)), np.sin(np.multiply(psi, 0.5))
     cp, sp = np.cos(np.multiply(theta, 0.5)), np.sin(np.multiply(theta, 0.5))
     cr, sr = np.cos(np.multiply(phi, 0.5)), np.sin(np.multiply(phi, 0.5))
-    return np.array([
-        cr * cp * cy + sr * sp * sy,
-        sr * cp * cy - cr * sp * sy,
-        cr * sp * cy + sr * cp * sy,
-        cr * cp * sy - sr * sp * cy,
-    ])
+    return np.array(
+        [
+            cr * cp * cy + sr * sp * sy,
+            sr * cp * cy - cr * sp * sy,
+            cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy,
+        ]
+    )
 
 
 def rotation_matrix(e: np.ndarray) -> np.ndarray:
@@ -182,8 +189,14 @@ def initial_euler_state(initial) -> np.ndarray:
         Position ``(0, 0, −h)``, Euler angles, ``V((1 − α² − β²)^½, β, α)``, rates.
     """
     angles = euler_from_matrix(_entry_attitude(initial))
-    return np.concatenate([[0.0, 0.0, -initial.altitude], angles, _body_velocity(initial),
-                           [initial.p, initial.q, initial.r]])
+    return np.concatenate(
+        [
+            [0.0, 0.0, -initial.altitude],
+            angles,
+            _body_velocity(initial),
+            [initial.p, initial.q, initial.r],
+        ]
+    )
 
 
 def _comparison_states(y: np.ndarray, y0: np.ndarray) -> np.ndarray:
@@ -228,8 +241,9 @@ def velocity_direction(initial) -> np.ndarray:
     return np.array([math.cos(g) * math.cos(chi), math.cos(g) * math.sin(chi), -math.sin(g)])
 
 
-def flight_rhs(vehicle: Vehicle, atmosphere: ExponentialAtmosphere | None = None,
-               g0: float = G0) -> Callable[[float, np.ndarray], np.ndarray]:
+def flight_rhs(
+    vehicle: Vehicle, atmosphere: ExponentialAtmosphere | None = None, g0: float = G0
+) -> Callable[[float, np.ndarray], np.ndarray]:
     """``f(t, y)`` of the 12-state flat-Earth flight equations (module docstring) for ``solve_ivp``.
 
     Parameters
@@ -251,9 +265,13 @@ def flight_rhs(vehicle: Vehicle, atmosphere: ExponentialAtmosphere | None = None
     a = vehicle.aero
     m, S, d = vehicle.mass, vehicle.S, vehicle.d
     ycg, zcg = vehicle.y_cg, vehicle.z_cg
-    inertia = np.array([[vehicle.Ix, -vehicle.Jxy, -vehicle.Jxz],
-                        [-vehicle.Jxy, vehicle.Iy, -vehicle.Jyz],
-                        [-vehicle.Jxz, -vehicle.Jyz, vehicle.Iz]])
+    inertia = np.array(
+        [
+            [vehicle.Ix, -vehicle.Jxy, -vehicle.Jxz],
+            [-vehicle.Jxy, vehicle.Iy, -vehicle.Jyz],
+            [-vehicle.Jxz, -vehicle.Jyz, vehicle.Iz],
+        ]
+    )
     (i11, i12, i13), (i21, i22, i23), (i31, i32, i33) = inertia.tolist()
     (j11, j12, j13), (j21, j22, j23), (j31, j32, j33) = np.linalg.inv(inertia).tolist()
     CA, CYb, CZa, CY0, CZ0 = a.CA, a.CY_beta, a.CZ_alpha, a.CY0, a.CZ0
@@ -289,18 +307,22 @@ def flight_rhs(vehicle: Vehicle, atmosphere: ExponentialAtmosphere | None = None
         c11, c12, c13 = cth * cps, sph * sth * cps - cph * sps, cph * sth * cps + sph * sps
         c21, c22, c23 = cth * sps, sph * sth * sps + cph * cps, cph * sth * sps - sph * cps
         turn = q * sph + r * cph
-        return np.array([
-            c11 * u + c12 * v + c13 * w,
-            c21 * u + c22 * v + c23 * w,
-            -sth * u + sph * cth * v + cph * cth * w,
-            turn / cth,
-            q * cph - r * sph,
-            p + turn * sth / cth,
-            udot, vdot, wdot,
-            j11 * tx + j12 * ty + j13 * tz,
-            j21 * tx + j22 * ty + j23 * tz,
-            j31 * tx + j32 * ty + j33 * tz,
-        ])
+        return np.array(
+            [
+                c11 * u + c12 * v + c13 * w,
+                c21 * u + c22 * v + c23 * w,
+                -sth * u + sph * cth * v + cph * cth * w,
+                turn / cth,
+                q * cph - r * sph,
+                p + turn * sth / cth,
+                udot,
+                vdot,
+                wdot,
+                j11 * tx + j12 * ty + j13 * tz,
+                j21 * tx + j22 * ty + j23 * tz,
+                j31 * tx + j32 * ty + j33 * tz,
+            ]
+        )
 
     return rhs
 
@@ -349,11 +371,19 @@ class BaselineRun:
     message: str
 
 
-def solve_baseline(vehicle: Vehicle, initial, t_end: float,
-                   t_eval: Sequence[float] | None = None, *, method: str = "DOP853",
-                   rtol: float = 1e-10, atol: float | np.ndarray = 1e-10,
-                   atmosphere: ExponentialAtmosphere | None = None,
-                   stop_altitude: float | None = None, **options) -> BaselineRun:
+def solve_baseline(
+    vehicle: Vehicle,
+    initial,
+    t_end: float,
+    t_eval: Sequence[float] | None = None,
+    *,
+    method: str = "DOP853",
+    rtol: float = 1e-10,
+    atol: float | np.ndarray = 1e-10,
+    atmosphere: ExponentialAtmosphere | None = None,
+    stop_altitude: float | None = None,
+    **options,
+) -> BaselineRun:
     """Integrate the flat-Earth flight equations with ``scipy.integrate.solve_ivp``.
 
     Parameters
@@ -386,15 +416,33 @@ def solve_baseline(vehicle: Vehicle, initial, t_end: float,
     t_eval = np.array([0.0, t_end] if t_eval is None else t_eval, dtype=float)
     events = [_gimbal] if stop_altitude is None else [_gimbal, _ground(stop_altitude)]
     y0 = initial_euler_state(initial)
-    sol = solve_ivp(flight_rhs(vehicle, atmosphere), (0.0, t_end), y0, method=method,
-                    t_eval=t_eval, rtol=rtol, atol=atol, events=events, **options)
+    sol = solve_ivp(
+        flight_rhs(vehicle, atmosphere),
+        (0.0, t_end),
+        y0,
+        method=method,
+        t_eval=t_eval,
+        rtol=rtol,
+        atol=atol,
+        events=events,
+        **options,
+    )
     y = sol.y.T
     stopped = sol.status == 1 and len(sol.t_events[0]) > 0
-    message = ("stopped: pitch attitude at ±90° (3-2-1 Euler angles singular)" if stopped
-               else str(sol.message))
+    message = (
+        "stopped: pitch attitude at ±90° (3-2-1 Euler angles singular)"
+        if stopped
+        else str(sol.message)
+    )
     x = _comparison_states(y, y0) if len(y) else np.empty((0, 13))
-    return BaselineRun(t=sol.t, x=x, y=y, nfev=int(sol.nfev),
-                       success=bool(sol.success) and not stopped, message=message)
+    return BaselineRun(
+        t=sol.t,
+        x=x,
+        y=y,
+        nfev=int(sol.nfev),
+        success=bool(sol.success) and not stopped,
+        message=message,
+    )
 
 
 def group_errors(x: np.ndarray, reference: np.ndarray) -> dict[str, np.ndarray]:

@@ -16,7 +16,7 @@ RESULTS = Path(__file__).resolve().parents[1] / "benchmarks" / "results"
 WHAT = {
     "bench_grid": "grid evaluation: lambdify + NumPy vs CasADi map vs the compiled C evaluator",
     "bench_maps": "stability maps: criterion throughput and time to a 1e-8 boundary (tracing "
-                  "vs grid refinement)",
+    "vs grid refinement)",
     "bench_montecarlo": "Monte Carlo: trajectories per minute, executors, solve_ivp loop",
     "bench_routh": "Routh/Hurwitz criteria of the derived quartic over 10⁶ points",
     "bench_simulate": "single trajectory: error-vs-time fronts against SciPy and CVODES",
@@ -38,7 +38,18 @@ def run(ctx: ReportContext) -> None:
         lines.append("No benchmark run is recorded: run `make bench`.")
     for path in records:
         name = path.stem
-        lines += [f"## {name}: {WHAT.get(name, '')}".rstrip(": "), "", "```text",
-                  path.read_text(encoding="utf-8").rstrip(), "```", ""]
-    ctx.write_text("benchmarks.md", "\n".join(lines) + "\n", title="Benchmark results",
-                   group="benchmarks", description="the latest recorded run of every benchmark")
+        lines += [
+            f"## {name}: {WHAT.get(name, '')}".rstrip(": "),
+            "",
+            "```text",
+            path.read_text(encoding="utf-8").rstrip(),
+            "```",
+            "",
+        ]
+    ctx.write_text(
+        "benchmarks.md",
+        "\n".join(lines) + "\n",
+        title="Benchmark results",
+        group="benchmarks",
+        description="the latest recorded run of every benchmark",
+    )

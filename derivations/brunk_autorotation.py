@@ -55,16 +55,33 @@ def cone_case(case: int) -> tuple[Any, ...]:
     e = data.extra
     body = A.SpinBody.from_vehicle(data.vehicle)
     if case == 1:
-        aero = A.SpinAero(Cnr=e["Cnr_1"], CMq=e["CMq_1"], CM_pi2=e["CM_pi2_1"],
-                          CMp_pi2=e["CMp_pi2_1"], CMpr=e["CMpr_1"])
+        aero = A.SpinAero(
+            Cnr=e["Cnr_1"],
+            CMq=e["CMq_1"],
+            CM_pi2=e["CM_pi2_1"],
+            CMp_pi2=e["CMp_pi2_1"],
+            CMpr=e["CMpr_1"],
+        )
         col, alt, V, p = "1", e["altitude_ft_1"], e["velocity_fps_1"], e["roll_rate_1"]
     else:
-        aero = A.SpinAero(Cnr=e["Cnr_3"], CMq=e["CMq_3"], CM_pi2=e["CM_pi2_23_candidate"],
-                          CMp_pi2=e["CMp_pi2_3"], CMpr=e["CMpr_3"])
+        aero = A.SpinAero(
+            Cnr=e["Cnr_3"],
+            CMq=e["CMq_3"],
+            CM_pi2=e["CM_pi2_23_candidate"],
+            CMp_pi2=e["CMp_pi2_3"],
+            CMpr=e["CMpr_3"],
+        )
         col, alt, V, p = "23", e["altitude_ft_23"], e["velocity_fps_23"], e["roll_rate_23"]
-    series = A.SeriesAero(CN1=e[f"CN_a1_{col}"], CN3=e[f"CN_a3_{col}"], CN5=e[f"CN_a5_{col}"],
-                          Cx0=e["Cx0"], Cx2=e["Cx2"], CNp1=e[f"CNp_1_{col}"],
-                          CNp3=e[f"CNp_3_{col}"], CNp5=e[f"CNp_5_{col}"])
+    series = A.SeriesAero(
+        CN1=e[f"CN_a1_{col}"],
+        CN3=e[f"CN_a3_{col}"],
+        CN5=e[f"CN_a5_{col}"],
+        Cx0=e["Cx0"],
+        Cx2=e["Cx2"],
+        CNp1=e[f"CNp_1_{col}"],
+        CNp3=e[f"CNp_3_{col}"],
+        CNp5=e[f"CNp_5_{col}"],
+    )
     return body, aero, series, atmosphere.density(alt * FT), V * FT, p
 
 
@@ -76,10 +93,16 @@ def booster() -> tuple[Any, Any, Any]:
 
 def _booster_aero(e: Any, kind: str) -> A.SpinAero:
     if kind == "magnus":
-        return A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"],
-                          CMp_pi2=e["CMp_pi2_sub"], CMpr=e["CMpr"])
-    return A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_flap"],
-                      CMzo=e["CMzo_flap_sub"])
+        return A.SpinAero(
+            Cnr=e["Cnr_sub"],
+            CMq=e["CMq_sub"],
+            CM_pi2=e["CM_pi2_sub"],
+            CMp_pi2=e["CMp_pi2_sub"],
+            CMpr=e["CMpr"],
+        )
+    return A.SpinAero(
+        Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_flap"], CMzo=e["CMzo_flap_sub"]
+    )
 
 
 # ---------------------------------------------------------------------------
@@ -94,24 +117,39 @@ def derived_forms() -> str:
     st = T.strip_derivatives()
     lx = sp.latex
     rows = [
-        ("Eq. 1 (Magnus azimuth rate)", rf"\dot\psi_{{ss}} = {lx(mag.psidot)},\quad "
-         rf"r_{{ss}} = \dot\psi_{{ss}}\cos\theta_{{ss}}"),
+        (
+            "Eq. 1 (Magnus azimuth rate)",
+            rf"\dot\psi_{{ss}} = {lx(mag.psidot)},\quad "
+            rf"r_{{ss}} = \dot\psi_{{ss}}\cos\theta_{{ss}}",
+        ),
         ("Eq. 2 (Magnus attitude)", rf"\sin\theta_{{ss}} = {lx(mag.sin_theta)}"),
-        ("Special case p = −ψ̇ sin θ", rf"\sin\theta_{{ss}} = {lx(ali.sin_theta)},\quad "
-         rf"\dot\psi_{{ss}}^2 = {lx(sp.simplify(ali.psidot**2))}"),
+        (
+            "Special case p = −ψ̇ sin θ",
+            rf"\sin\theta_{{ss}} = {lx(ali.sin_theta)},\quad "
+            rf"\dot\psi_{{ss}}^2 = {lx(sp.simplify(ali.psidot**2))}",
+        ),
         ("Eq. 3 (flap yaw rate)", rf"r_{{ss}} = {lx(flap.r)}"),
         ("Eq. 4 (flap attitude)", rf"\sin\theta_{{ss}} = {lx(flap.sin_theta)}"),
         ("Eq. 4 (V-free form, = 0)", lx(flap.relation)),
-        ("cubic c1", lx(c[1])), ("cubic c2", lx(c[2])), ("cubic c3", lx(c[3])),
+        ("cubic c1", lx(c[1])),
+        ("cubic c2", lx(c[2])),
+        ("cubic c3", lx(c[3])),
         ("Eq. 6 (c3 at the Magnus state, C_Mπ/2 = 0)", lx(c3)),
         ("Eq. 7", rf"\lambda_1 \approx {lx(l1)}"),
         ("Eq. 8", rf"\lambda_{{2,3}} \approx {lx(sp.re(l2.subs(FP.r, 0)))} \pm i\,r_{{ss}}"),
-        ("strip C_nr", lx(st.Cnr)), ("strip C_nr3", lx(st.Cnr3)), ("strip C_Mq", lx(st.CMq)),
-        ("strip C_Mpπ/2", lx(st.CMp_pi2)), ("strip C_Mpr", lx(st.CMpr)),
+        ("strip C_nr", lx(st.Cnr)),
+        ("strip C_nr3", lx(st.Cnr3)),
+        ("strip C_Mq", lx(st.CMq)),
+        ("strip C_Mpπ/2", lx(st.CMp_pi2)),
+        ("strip C_Mpr", lx(st.CMpr)),
         ("strip C_Mπ/2", lx(st.CM_pi2)),
     ]
-    out = ["## Derived forms (fixed-plane axes; signs as in symrv.symbolic.fixed_plane)", "",
-           "| result | derived |", "|---|---|"]
+    out = [
+        "## Derived forms (fixed-plane axes; signs as in symrv.symbolic.fixed_plane)",
+        "",
+        "| result | derived |",
+        "|---|---|",
+    ]
     out += [f"| {a} | ${b}$ |" for a, b in rows]
     return "\n".join(out) + "\n"
 
@@ -123,50 +161,105 @@ def surviving_numbers() -> tuple[list[tuple[str, str, str, str]], dict[str, floa
     Sp = g["length"] * b.d
     rows: list[tuple[str, str, str, str]] = []
     vals: dict[str, float] = {}
-    for h_ft, printed in ((0.0, e["descent_velocity_sl_fps"]),
-                          (e["descent_altitude_ft"], e["descent_velocity_fps"])):
+    for h_ft, printed in (
+        (0.0, e["descent_velocity_sl_fps"]),
+        (e["descent_altitude_ft"], e["descent_velocity_fps"]),
+    ):
         V = A.descent_velocity(b.mass, atmosphere.density(h_ft * FT), Sp, e["C_DC"])
-        rows.append((f"booster descent speed at {h_ft:,.0f} ft", f"{printed:.0f} ft/s",
-                     f"{V / FT:.2f} ft/s", "S_p = l d, C_DC = 1.15, US 1976"))
+        rows.append(
+            (
+                f"booster descent speed at {h_ft:,.0f} ft",
+                f"{printed:.0f} ft/s",
+                f"{V / FT:.2f} ft/s",
+                "S_p = l d, C_DC = 1.15, US 1976",
+            )
+        )
     V = e["descent_velocity_fps"] * FT
     rho = atmosphere.density(e["descent_altitude_ft"] * FT)
     p = e["surface_speed_ratio_max"] * 2 * V / b.d
     ss = A.steady_state(b, _booster_aero(e, "magnus"), rho, V, p)
     vals["psidot_315"], vals["r_315"] = ss.psidot, ss.r
-    rows.append(("booster Magnus r_ss at 20,000 ft, pd/2V = 0.3", "≈ 3.15 rad/s (r₀ = −3.15)",
-                 f"ψ̇_ss = {ss.psidot:.4f} rad/s (fixed-plane r = {ss.r:.3f}), "
-                 f"θ_ss = {math.degrees(ss.theta):.1f}°",
-                 "C_Mpπ/2 = 7.796 (needs 7.792 … 7.817), C_nr = −14.1, V = 313 ft/s"))
-    ser = A.SeriesAero(CN1=e["CN_a1_sub"], CN3=e["CN_a3_sub"], CN5=e["CN_a5_sub"],
-                       Cx0=e["Cx0_sub"], Cx2=e["Cx2_sub"])
-    h = A.simulate_large_angle(b, _booster_aero(e, "magnus"), ser, rho, theta0=0.0, r0=0.0,
-                               p0=0.2 * 2 * V / b.d, velocity0=V, t_end=12.0, n_out=2401)
+    rows.append(
+        (
+            "booster Magnus r_ss at 20,000 ft, pd/2V = 0.3",
+            "≈ 3.15 rad/s (r₀ = −3.15)",
+            f"ψ̇_ss = {ss.psidot:.4f} rad/s (fixed-plane r = {ss.r:.3f}), "
+            f"θ_ss = {math.degrees(ss.theta):.1f}°",
+            "C_Mpπ/2 = 7.796 (needs 7.792 … 7.817), C_nr = −14.1, V = 313 ft/s",
+        )
+    )
+    ser = A.SeriesAero(
+        CN1=e["CN_a1_sub"],
+        CN3=e["CN_a3_sub"],
+        CN5=e["CN_a5_sub"],
+        Cx0=e["Cx0_sub"],
+        Cx2=e["Cx2_sub"],
+    )
+    h = A.simulate_large_angle(
+        b,
+        _booster_aero(e, "magnus"),
+        ser,
+        rho,
+        theta0=0.0,
+        r0=0.0,
+        p0=0.2 * 2 * V / b.d,
+        velocity0=V,
+        t_end=12.0,
+        n_out=2401,
+    )
     psi = np.degrees(np.unwrap(h.states["psi"]))
-    rows.append(("Fig. 22: Magnus spin from r₀ = 0, α₀ = 90°, pd/2V = 0.2 (20,000 ft)",
-                 "nose swings to ψ = +140° before yawing the steady way",
-                 f"max ψ = {psi.max():.0f}° at t = {h.t[np.argmax(psi)]:.1f} s, then ψ̇ < 0",
-                 "6-DOF, frozen density, Table II subsonic data"))
+    rows.append(
+        (
+            "Fig. 22: Magnus spin from r₀ = 0, α₀ = 90°, pd/2V = 0.2 (20,000 ft)",
+            "nose swings to ψ = +140° before yawing the steady way",
+            f"max ψ = {psi.max():.0f}° at t = {h.t[np.argmax(psi)]:.1f} s, then ψ̇ < 0",
+            "6-DOF, frozen density, Table II subsonic data",
+        )
+    )
     Vr = e["reentry_velocity_fps"] * FT
-    fl = A.SpinAero(Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"],
-                    CMzo=e["CMzo_sup_mod"])
+    fl = A.SpinAero(
+        Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
+    )
     ssr = A.steady_state(b, fl, atmosphere.density(e["reentry_altitude_ft"] * FT), Vr, None)
-    rows.append(("booster flap r_ss at re-entry start (6910 ft/s, 191,000 ft)", "≈ 3.4 rad/s",
-                 f"{ssr.r:.4f} rad/s", "Eq. 3, C_Mzo = 0.2, C_nr = −25.0"))
+    rows.append(
+        (
+            "booster flap r_ss at re-entry start (6910 ft/s, 191,000 ft)",
+            "≈ 3.4 rad/s",
+            f"{ssr.r:.4f} rad/s",
+            "Eq. 3, C_Mzo = 0.2, C_nr = −25.0",
+        )
+    )
     for case in (1, 3):
         body, aero, _, rho_c, Vc, pc = cone_case(case)
         s = A.steady_state(body, aero, rho_c, Vc, pc)
         st = A.stability(body, aero, s)
         ce = load_vehicle_data("brunk_cone_cylinder").extra
         pr = P.TABLE_V[case]
-        rows.append((f"cone-cylinder case {case}: r_ss, θ_ss", f"r₀ = {ce[f'table_IV_r0_{case}']}"
-                     " rad/s (Table IV)", f"r_ss = {s.r:.3f}, ψ̇_ss = {s.psidot:.3f} rad/s, "
-                     f"θ_ss = {math.degrees(s.theta):.2f}°", "Table I/V inputs (vehicle file)"))
-        rows.append((f"Table V case {case}: λ₁ approx / exact", f"{pr['lambda1'][0]} / "
-                     f"{pr['lambda1'][1]}", f"{st.approximate[0].real:.4f} / "
-                     f"{st.roots[0].real:.4f}", "KL at US 1976 density"))
-        rows.append((f"Table V case {case}: λ₂,₃ approx / exact",
-                     f"{_cp(pr['lambda23'][0])} / {_cp(pr['lambda23'][1])}",
-                     f"{_c(st.approximate[1])} / {_c(st.roots[1])}", ""))
+        rows.append(
+            (
+                f"cone-cylinder case {case}: r_ss, θ_ss",
+                f"r₀ = {ce[f'table_IV_r0_{case}']} rad/s (Table IV)",
+                f"r_ss = {s.r:.3f}, ψ̇_ss = {s.psidot:.3f} rad/s, "
+                f"θ_ss = {math.degrees(s.theta):.2f}°",
+                "Table I/V inputs (vehicle file)",
+            )
+        )
+        rows.append(
+            (
+                f"Table V case {case}: λ₁ approx / exact",
+                f"{pr['lambda1'][0]} / {pr['lambda1'][1]}",
+                f"{st.approximate[0].real:.4f} / {st.roots[0].real:.4f}",
+                "KL at US 1976 density",
+            )
+        )
+        rows.append(
+            (
+                f"Table V case {case}: λ₂,₃ approx / exact",
+                f"{_cp(pr['lambda23'][0])} / {_cp(pr['lambda23'][1])}",
+                f"{_c(st.approximate[1])} / {_c(st.roots[1])}",
+                "",
+            )
+        )
         vals[f"lambda1_err_{case}"] = abs(st.approximate[0] / st.roots[0] - 1)
         vals[f"lambda2_err_{case}"] = abs(st.approximate[1] - st.roots[1]) / abs(st.roots[1])
         vals[f"theta_{case}"] = s.theta
@@ -184,12 +277,27 @@ def surviving_numbers() -> tuple[list[tuple[str, str, str, str]], dict[str, floa
 def law_table(vals: dict[str, float]) -> str:
     """Table V case 1 under the two sin α laws."""
     rows = [("printed (Table V)", "26.60", "27.0", "yes (text, §V.B)")]
-    for law, r, ex in (("C_Mπ/2, C_Mpπ/2 ∝ sin α (default)", vals["r_1"], vals["exact_1"]),
-                       ("all six coefficients ∝ sin α", vals["all_r_1"], vals["all_exact_1"])):
-        rows.append((law, f"{abs(r):.3f}", f"{abs(ex.imag):.3f}",
-                     "yes" if law.endswith("(default)") else "no (tan θ_ss always finite)"))
-    return _table(("case 1, law", "approximation Im λ₂,₃ (= r_ss magnitude)", "exact Im λ₂,₃",
-                   "Eq. 6 ⇔ sin θ_ss ≤ 1"), rows)
+    for law, r, ex in (
+        ("C_Mπ/2, C_Mpπ/2 ∝ sin α (default)", vals["r_1"], vals["exact_1"]),
+        ("all six coefficients ∝ sin α", vals["all_r_1"], vals["all_exact_1"]),
+    ):
+        rows.append(
+            (
+                law,
+                f"{abs(r):.3f}",
+                f"{abs(ex.imag):.3f}",
+                "yes" if law.endswith("(default)") else "no (tan θ_ss always finite)",
+            )
+        )
+    return _table(
+        (
+            "case 1, law",
+            "approximation Im λ₂,₃ (= r_ss magnitude)",
+            "exact Im λ₂,₃",
+            "Eq. 6 ⇔ sin θ_ss ≤ 1",
+        ),
+        rows,
+    )
 
 
 def _cp(z: complex) -> str:
@@ -207,15 +315,20 @@ def table_iii() -> list[tuple[str, float, float, float]]:
     sd = e["small_body_d_ft"] * FT
     sI = e["small_body_I"] * SLUG * FT**2
     vol = math.pi / 4 * sd**2 * e["fineness_ratio"] * sd
-    small = b.replace(d=sd, S=math.pi / 4 * sd**2, I=sI, Ix=b.Ix / b.I * sI,
-                      mass=e["small_body_rho_B"] * SLUG / FT**3 * vol)
+    small = b.replace(
+        d=sd,
+        S=math.pi / 4 * sd**2,
+        I=sI,
+        Ix=b.Ix / b.I * sI,
+        mass=e["small_body_rho_B"] * SLUG / FT**3 * vol,
+    )
     am = _booster_aero(e, "magnus")
     af = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"])
     out = []
-    for name, body, pm, pf in (("small", small, e["table_III_magnus_small_deg"],
-                                e["table_III_flap_small_deg"]),
-                               ("large", b, e["table_III_magnus_large_deg"],
-                                e["table_III_flap_large_deg"])):
+    for name, body, pm, pf in (
+        ("small", small, e["table_III_magnus_small_deg"], e["table_III_flap_small_deg"]),
+        ("large", b, e["table_III_magnus_large_deg"], e["table_III_flap_large_deg"]),
+    ):
         V = A.descent_velocity(body.mass, rho, e["fineness_ratio"] * body.d**2, e["C_DC"])
         p = 0.3 * 2 * V / body.d
         m = A.steady_state(body, am, rho, V, p)
@@ -233,15 +346,30 @@ def six_dof_comparisons() -> tuple[list[tuple[str, ...]], dict[str, Any]]:
         body, aero, series, rho, _, p = cone_case(case)
         Veq = math.sqrt(2 * body.mass * 9.80665 / (rho * series.normal_force_pi2() * body.S))
         ss = A.steady_state(body, aero, rho, Veq, p)
-        h = A.simulate_large_angle(body, aero, series, rho, theta0=ss.theta, r0=ss.r, p0=p,
-                                   velocity0=Veq, t_end=12.0, n_out=6001)
+        h = A.simulate_large_angle(
+            body,
+            aero,
+            series,
+            rho,
+            theta0=ss.theta,
+            r0=ss.r,
+            p0=p,
+            velocity0=Veq,
+            t_end=12.0,
+            n_out=6001,
+        )
         avg = A.settled_average(h, 6.0)
         th = A.steady_state(body, aero, rho, avg["speed"], p)
         rows.append((f"cone-cylinder case {case}", *_settled_cells(avg, th)))
         hist[f"case{case}"] = (h, th)
     _, b, e = booster()
-    ser = A.SeriesAero(CN1=e["CN_a1_sub"], CN3=e["CN_a3_sub"], CN5=e["CN_a5_sub"],
-                       Cx0=e["Cx0_sub"], Cx2=e["Cx2_sub"])
+    ser = A.SeriesAero(
+        CN1=e["CN_a1_sub"],
+        CN3=e["CN_a3_sub"],
+        CN5=e["CN_a5_sub"],
+        Cx0=e["Cx0_sub"],
+        Cx2=e["Cx2_sub"],
+    )
     rho = atmosphere.density(0.0)
     Veq = math.sqrt(2 * b.mass * 9.80665 / (rho * ser.normal_force_pi2() * b.S))
     for kind in ("flap", "magnus"):
@@ -250,9 +378,19 @@ def six_dof_comparisons() -> tuple[list[tuple[str, ...]], dict[str, Any]]:
         ss = A.steady_state(b, aero, rho, Veq, pin)
         for frozen in (False, True):
             body = b.replace(mass=1e6 * b.mass) if frozen else b
-            h = A.simulate_large_angle(body, aero, ser, rho, theta0=ss.theta, r0=ss.r, p0=ss.p,
-                                       velocity0=Veq, t_end=150.0, n_out=3001,
-                                       gravity=9.80665e-6 if frozen else 9.80665)
+            h = A.simulate_large_angle(
+                body,
+                aero,
+                ser,
+                rho,
+                theta0=ss.theta,
+                r0=ss.r,
+                p0=ss.p,
+                velocity0=Veq,
+                t_end=150.0,
+                n_out=3001,
+                gravity=9.80665e-6 if frozen else 9.80665,
+            )
             avg = A.settled_average(h, 75.0)
             th = A.steady_state(b, aero, rho, avg["speed"], ss.p)  # constant p, as in the 6-DOF
             label = f"booster {kind}, sea level" + (", translation frozen" if frozen else "")
@@ -268,9 +406,14 @@ def _settled_cells(avg: dict[str, float], th: Any) -> tuple[str, ...]:
     another machine's floating point makes): two decimals for them and one for the
     differences in % (which move by 2e-4 %); the steady state is a root solve and keeps four.
     """
-    return (f"{math.degrees(avg['theta']):.2f}", f"{math.degrees(th.theta):.4f}",
-            f"{100 * (avg['theta'] / th.theta - 1):+.1f}", f"{avg['r_fp']:.2f}",
-            f"{th.r:.4f}", f"{100 * (avg['r_fp'] / th.r - 1):+.1f}")
+    return (
+        f"{math.degrees(avg['theta']):.2f}",
+        f"{math.degrees(th.theta):.4f}",
+        f"{100 * (avg['theta'] / th.theta - 1):+.1f}",
+        f"{avg['r_fp']:.2f}",
+        f"{th.r:.4f}",
+        f"{100 * (avg['r_fp'] / th.r - 1):+.1f}",
+    )
 
 
 def damping_fits() -> list[tuple[str, ...]]:
@@ -281,16 +424,30 @@ def damping_fits() -> list[tuple[str, ...]]:
         ss = A.steady_state(body, aero, rho, V, p)
         st = A.stability(body, aero, ss)
         T_end = 60.0 if case == 1 else 15.0
-        kw = dict(theta0=ss.theta + math.radians(1.0), r0=ss.r, p0=p, velocity0=V,
-                  t_end=T_end, n_out=30001)
+        kw = dict(
+            theta0=ss.theta + math.radians(1.0),
+            r0=ss.r,
+            p0=p,
+            velocity0=V,
+            t_end=T_end,
+            n_out=30001,
+        )
         free = A.simulate_large_angle(body, aero, series, rho, **kw)
-        frozen = A.simulate_large_angle(body.replace(mass=1e6 * body.mass), aero, series, rho,
-                                        gravity=9.80665e-6, **kw)
+        frozen = A.simulate_large_angle(
+            body.replace(mass=1e6 * body.mass), aero, series, rho, gravity=9.80665e-6, **kw
+        )
         ff = A.oscillation_fit(free.t, free.states["theta"])
         fz = A.oscillation_fit(frozen.t, frozen.states["theta"])
         pr = P.TABLE_V[case]["lambda23"][2]
-        rows.append((f"case {case}", f"{pr.real} ± {pr.imag}i", _c(st.roots[1]),
-                     f"{fz[0]:.4f} ± {fz[1]:.3f}i", f"{ff[0]:.4f} ± {ff[1]:.3f}i"))
+        rows.append(
+            (
+                f"case {case}",
+                f"{pr.real} ± {pr.imag}i",
+                _c(st.roots[1]),
+                f"{fz[0]:.4f} ± {fz[1]:.3f}i",
+                f"{ff[0]:.4f} ± {ff[1]:.3f}i",
+            )
+        )
     return rows
 
 
@@ -300,29 +457,41 @@ def fig19(ctx: ReportContext) -> dict[str, float]:
     rho = atmosphere.density(0.0)
     V = A.descent_velocity(b.mass, rho, data.geometry["length"] * b.d, e["C_DC"])
     s_hat = np.linspace(0.05, 0.5, 46)
-    mag_all = [A.steady_state(b, _booster_aero(e, "magnus"), rho, V, s * 2 * V / b.d)
-               for s in s_hat]
+    mag_all = [
+        A.steady_state(b, _booster_aero(e, "magnus"), rho, V, s * 2 * V / b.d) for s in s_hat
+    ]
     s_hat = np.array([s for s, m_ in zip(s_hat, mag_all, strict=True) if m_])
     mag = [m_ for m_ in mag_all if m_]
     cmzo = np.linspace(0.4, 4.0, 46) * e["CMzo_flap_sub"] / abs(e["CMzo_flap_sub"])
-    flap = [A.steady_state(b, _booster_aero(e, "flap").replace(CMzo=c), rho, V, None)
-            for c in cmzo]
+    flap = [A.steady_state(b, _booster_aero(e, "flap").replace(CMzo=c), rho, V, None) for c in cmzo]
     cmzo = np.array([c for c, f_ in zip(cmzo, flap, strict=True) if f_])
     flap = [f_ for f_ in flap if f_]
-    m = {"r": np.array([abs(s.r) for s in mag]), "theta": np.array([math.degrees(s.theta)
-                                                                   for s in mag]),
-         "spin_ratio": s_hat}
-    f = {"r": np.array([abs(s.r) for s in flap]),
-         "theta": np.array([math.degrees(s.theta) for s in flap]),
-         "flap_length": e["flap_length_calibers"] * np.abs(cmzo) / abs(e["CMzo_flap_sub"])}
+    m = {
+        "r": np.array([abs(s.r) for s in mag]),
+        "theta": np.array([math.degrees(s.theta) for s in mag]),
+        "spin_ratio": s_hat,
+    }
+    f = {
+        "r": np.array([abs(s.r) for s in flap]),
+        "theta": np.array([math.degrees(s.theta) for s in flap]),
+        "flap_length": e["flap_length_calibers"] * np.abs(cmzo) / abs(e["CMzo_flap_sub"]),
+    }
     fig = plot_attitude_vs_yaw_rate(
-        m, f, title="Booster, vertical descent at sea level (228 ft/s), basic c.g.")
-    ctx.add_figure(fig, "brunk_fig19.png", title="Brunk Fig. 19: autorotation attitude vs yaw rate",
-                 group=GROUP, description="Derived Eqs. 1-4; Magnus: pd/2V parameter, C_Mπ/2 = "
-                 "4.45; flap: C_Mzo ∝ flap length (−3.02 for 0.8 d), C_Mπ/2 = 5.35.")
+        m, f, title="Booster, vertical descent at sea level (228 ft/s), basic c.g."
+    )
+    ctx.add_figure(
+        fig,
+        "brunk_fig19.png",
+        title="Brunk Fig. 19: autorotation attitude vs yaw rate",
+        group=GROUP,
+        description="Derived Eqs. 1-4; Magnus: pd/2V parameter, C_Mπ/2 = "
+        "4.45; flap: C_Mzo ∝ flap length (−3.02 for 0.8 d), C_Mπ/2 = 5.35.",
+    )
     r_common = 2.0
-    return {"magnus_theta_r2": float(np.interp(r_common, m["r"], m["theta"])),
-            "flap_theta_r2": float(np.interp(r_common, f["r"], f["theta"]))}
+    return {
+        "magnus_theta_r2": float(np.interp(r_common, m["r"], m["theta"])),
+        "flap_theta_r2": float(np.interp(r_common, f["r"], f["theta"])),
+    }
 
 
 def fig20(ctx: ReportContext) -> dict[str, float]:
@@ -337,29 +506,45 @@ def fig20(ctx: ReportContext) -> dict[str, float]:
     cfp = e["CMp_pi2_sub"] / sb["CMp_pi2"]  # section Magnus coefficient giving 7.796
     lever_basic = length - basic - 0.5 * e["flap_length_calibers"] * b.d
     x = np.linspace(0.04, 0.46, 85)
-    curves: dict[str, dict[str, list[float]]] = {"Magnus, pd/2V = 0.3": {"theta": [], "r": []},
-                                                 "flap, C_Mzo ∝ lever": {"theta": [], "r": []}}
+    curves: dict[str, dict[str, list[float]]] = {
+        "Magnus, pd/2V = 0.3": {"theta": [], "r": []},
+        "flap, C_Mzo ∝ lever": {"theta": [], "r": []},
+    }
     for xi in x:
         xcg = xi * length
         s1 = A.strip_coefficients(length, b.d, b.S, xcg, e["C_DC"], 1.0, cfp)
         s2 = A.strip_coefficients(length, b.d, b.S, xcg, e["C_DC"], eta, cfp)
         cm = s1["CM_pi2"] if s1["CM_pi2"] != 0 else 1e-12
-        mag = A.SpinAero(Cnr=s2["Cnr"], CMq=s2["CMq"], CM_pi2=cm, CMp_pi2=s1["CMp_pi2"],
-                         CMpr=e["CMpr"] * s2["Cnr"] / (eta * sb["Cnr"]))
+        mag = A.SpinAero(
+            Cnr=s2["Cnr"],
+            CMq=s2["CMq"],
+            CM_pi2=cm,
+            CMp_pi2=s1["CMp_pi2"],
+            CMpr=e["CMpr"] * s2["Cnr"] / (eta * sb["Cnr"]),
+        )
         lever = length - xcg - 0.5 * e["flap_length_calibers"] * b.d
-        fl = A.SpinAero(Cnr=s2["Cnr"], CMq=s2["CMq"], CM_pi2=cm,
-                        CMzo=e["CMzo_flap_sub"] * lever / lever_basic)
+        fl = A.SpinAero(
+            Cnr=s2["Cnr"], CMq=s2["CMq"], CM_pi2=cm, CMzo=e["CMzo_flap_sub"] * lever / lever_basic
+        )
         names = list(curves)
-        for name, res in ((names[0], A.steady_state(b, mag, rho, V, 0.3 * 2 * V / b.d)),
-                          (names[1], A.steady_state(b, fl, rho, V, None))):
+        for name, res in (
+            (names[0], A.steady_state(b, mag, rho, V, 0.3 * 2 * V / b.d)),
+            (names[1], A.steady_state(b, fl, rho, V, None)),
+        ):
             curves[name]["theta"].append(math.degrees(res.theta) if res else float("nan"))
             curves[name]["r"].append(abs(res.r) if res else float("nan"))
     arr = {k: {kk: np.array(vv) for kk, vv in v.items()} for k, v in curves.items()}
     fig = plot_cg_effect(
-        x, arr, title="Booster at sea level: strip-theory C_nr, C_Mpπ/2, C_Mπ/2 per c.g.")
-    ctx.add_figure(fig, "brunk_fig20.png", title="Brunk Fig. 20: effect of c.g. position",
-                 group=GROUP, description=f"Strip theory (C_DC = 1.15; η = {eta:.3f} on the "
-                 f"damping, C_Fp = {cfp:.3f}) recomputed for each c.g.; derived Eqs. 1-4.")
+        x, arr, title="Booster at sea level: strip-theory C_nr, C_Mpπ/2, C_Mπ/2 per c.g."
+    )
+    ctx.add_figure(
+        fig,
+        "brunk_fig20.png",
+        title="Brunk Fig. 20: effect of c.g. position",
+        group=GROUP,
+        description=f"Strip theory (C_DC = 1.15; η = {eta:.3f} on the "
+        f"damping, C_Fp = {cfp:.3f}) recomputed for each c.g.; derived Eqs. 1-4.",
+    )
     mg = arr[next(iter(arr))]
     i_r = int(np.nanargmax(mg["r"]))
     i_t = int(np.nanargmin(np.where(mg["theta"] > 0, mg["theta"], np.nan)))
@@ -375,40 +560,64 @@ def fig37(ctx: ReportContext) -> None:
     st = T.strip_derivatives()
     cnr, cnr3 = float(st.Cnr.subs(vals)), float(st.Cnr3.subs(vals))
     rh = np.linspace(0.005, 1.5, 300)
-    curves = {"exact strip theory": f(rh) / rh, "C_nr (linear)": np.full_like(rh, cnr),
-              "C_nr + C_nr3 (rd/2V)²": cnr + cnr3 * rh**2}
+    curves = {
+        "exact strip theory": f(rh) / rh,
+        "C_nr (linear)": np.full_like(rh, cnr),
+        "C_nr + C_nr3 (rd/2V)²": cnr + cnr3 * rh**2,
+    }
     fig = plot_yaw_damping(
-        rh, curves, title="Fineness-8 circular cylinder, C_DC = 1.2, c.g. at mid-length")
-    ctx.add_figure(fig, "brunk_fig37.png", title="Brunk Fig. 37: theoretical yaw damping",
-                 group=GROUP, description="Derived strip theory; the non-linearity sets in "
-                 "near rl/2V ≈ 1, i.e. rd/2V ≈ 0.12 here (text: tip speed ratios above 1).")
+        rh, curves, title="Fineness-8 circular cylinder, C_DC = 1.2, c.g. at mid-length"
+    )
+    ctx.add_figure(
+        fig,
+        "brunk_fig37.png",
+        title="Brunk Fig. 37: theoretical yaw damping",
+        group=GROUP,
+        description="Derived strip theory; the non-linearity sets in "
+        "near rl/2V ≈ 1, i.e. rd/2V ≈ 0.12 here (text: tip speed ratios above 1).",
+    )
 
 
 def fig15(ctx: ReportContext, hist: dict[str, Any]) -> None:
     """Fig. 15: θ and r of the 6-DOF near the steady state, case 1."""
     h, th = hist["case1"]
     fig = plot_spin_history(
-        h.t, np.degrees(h.states["theta"]), h.states["r_fp"], theta_ss_deg=math.degrees(th.theta),
-        r_ss=th.r, title="Cone-cylinder case 1: 6-DOF vs steady state")
-    ctx.add_figure(fig, "brunk_fig15.png",
-                   title="Brunk Fig. 15: 6-DOF vs steady state", group=GROUP,
-                 description="Large-angle 6-DOF (power-series C_N, sin α fit) started at the "
-                 "derived steady state.")
+        h.t,
+        np.degrees(h.states["theta"]),
+        h.states["r_fp"],
+        theta_ss_deg=math.degrees(th.theta),
+        r_ss=th.r,
+        title="Cone-cylinder case 1: 6-DOF vs steady state",
+    )
+    ctx.add_figure(
+        fig,
+        "brunk_fig15.png",
+        title="Brunk Fig. 15: 6-DOF vs steady state",
+        group=GROUP,
+        description="Large-angle 6-DOF (power-series C_N, sin α fit) started at the "
+        "derived steady state.",
+    )
 
 
 def reentry(ctx: ReportContext) -> dict[str, dict[str, float]]:
     """Figs. 33-35: tail-first, tumbling and autorotative 30° re-entries."""
     _, b, e = booster()
     ser = A.SeriesAero(CN1=e["CN_a1_sup"], CN3=e["CN_a3_sup"], CN5=e["CN_a5_sup"])
-    kw = dict(velocity0=e["reentry_velocity_fps"] * FT, altitude0=e["reentry_altitude_ft"] * FT,
-              gamma0=math.radians(e["reentry_gamma_deg"]), CN_pi2=ser.normal_force_pi2(),
-              CA_pi=e["Cx0_sup"])
-    spin = A.SpinAero(Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"],
-                      CMzo=e["CMzo_sup_mod"])
+    kw = dict(
+        velocity0=e["reentry_velocity_fps"] * FT,
+        altitude0=e["reentry_altitude_ft"] * FT,
+        gamma0=math.radians(e["reentry_gamma_deg"]),
+        CN_pi2=ser.normal_force_pi2(),
+        CA_pi=e["Cx0_sup"],
+    )
+    spin = A.SpinAero(
+        Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
+    )
     runs = {
         "tail-first": A.reentry_trajectory(b, "tail_first", **kw),
-        "tumbling": A.reentry_trajectory(b, "tumbling", CM_pi2=e["CM_pi2_sup_mod"],
-                                         CMq=e["CMq_sup"], **kw),
+        "tumbling": A.reentry_trajectory(
+            b, "tumbling", CM_pi2=e["CM_pi2_sup_mod"], CMq=e["CMq_sup"], **kw
+        ),
         "autorotative": A.reentry_trajectory(b, "autorotative", spin=spin, **kw),
     }
     # The integrator (LSODA, rtol 1e-8) returns its own steps, which move with the machine's
@@ -416,23 +625,40 @@ def reentry(ctx: ReportContext) -> dict[str, dict[str, float]]:
     # grid, so they carry the trajectory and not the step placement.
     fine = {k: _resampled(r, REENTRY_FINE_STEP) for k, r in runs.items()}
     shown = {k: _resampled(r, None) for k, r in runs.items()}
-    plot = {k: {"altitude_kft": s["altitude"] / FT / 1e3, "velocity_fps": s["velocity"] / FT,
-                "q_psf": s["q"] / PSF, "heating": s["heating"] / HEAT_UNIT}
-            for k, s in shown.items()}
+    plot = {
+        k: {
+            "altitude_kft": s["altitude"] / FT / 1e3,
+            "velocity_fps": s["velocity"] / FT,
+            "q_psf": s["q"] / PSF,
+            "heating": s["heating"] / HEAT_UNIT,
+        }
+        for k, s in shown.items()
+    }
     fig = plot_reentry(
-        plot, title="Booster, 30° re-entry at 6910 ft/s from 191,000 ft (to M = 1.2)")
-    ctx.add_figure(fig, "brunk_reentry.png", title="Brunk Figs. 33-35: re-entry comparison",
-                 group=GROUP, description="Planar point mass; tail-first α = π, tumbling pitch "
-                 "dynamics from α = 90° (modified c.p.), autorotative α = π/2 + θ_ss of the "
-                 "flap spin (C_Mzo = 0.2).")
+        plot, title="Booster, 30° re-entry at 6910 ft/s from 191,000 ft (to M = 1.2)"
+    )
+    ctx.add_figure(
+        fig,
+        "brunk_reentry.png",
+        title="Brunk Figs. 33-35: re-entry comparison",
+        group=GROUP,
+        description="Planar point mass; tail-first α = π, tumbling pitch "
+        "dynamics from α = 90° (modified c.p.), autorotative α = π/2 + θ_ss of the "
+        "flap spin (C_Mzo = 0.2).",
+    )
     out = {}
     for k, s in fine.items():
         q_max, h_q = _peak(s["q"], s["altitude"])
         heat_max, _ = _peak(s["heating"], s["altitude"])
         alpha_max, _ = _peak(s["alpha"], s["altitude"])
         decel_max, _ = _peak(s["decel"], s["altitude"])
-        out[k] = {"q_psf": q_max / PSF, "h_kft": h_q / FT / 1e3, "heat": heat_max / HEAT_UNIT,
-                  "alpha_max": math.degrees(alpha_max), "decel_g": decel_max / 9.80665}
+        out[k] = {
+            "q_psf": q_max / PSF,
+            "h_kft": h_q / FT / 1e3,
+            "heat": heat_max / HEAT_UNIT,
+            "alpha_max": math.degrees(alpha_max),
+            "decel_g": decel_max / 9.80665,
+        }
     return out
 
 
@@ -454,16 +680,24 @@ def _resampled(r: Any, step: float | None) -> dict[str, np.ndarray]:
     t = np.asarray(r.t, dtype=float)
     keep = np.concatenate([[True], np.diff(t) > 0])  # an event may repeat the last time
     t = t[keep]
-    grid = (np.linspace(t[0], t[-1], REENTRY_POINTS) if step is None
-            else np.append(np.arange(t[0], t[-1], step), t[-1]))
+    grid = (
+        np.linspace(t[0], t[-1], REENTRY_POINTS)
+        if step is None
+        else np.append(np.arange(t[0], t[-1], step), t[-1])
+    )
     h = CubicSpline(t, np.asarray(r.altitude, dtype=float)[keep])(grid)
     v_spline = CubicSpline(t, np.asarray(r.velocity, dtype=float)[keep])
     V = v_spline(grid)
     rho = np.asarray(atmosphere.density(np.clip(h, 0.0, 80000.0)), dtype=float)
-    return {"t": grid, "altitude": h, "velocity": V, "q": 0.5 * rho * V**2,
-            "heating": np.sqrt(rho) * V**3,
-            "alpha": CubicSpline(t, np.asarray(r.alpha, dtype=float)[keep])(grid),
-            "decel": -v_spline(grid, 1)}
+    return {
+        "t": grid,
+        "altitude": h,
+        "velocity": V,
+        "q": 0.5 * rho * V**2,
+        "heating": np.sqrt(rho) * V**3,
+        "alpha": CubicSpline(t, np.asarray(r.alpha, dtype=float)[keep])(grid),
+        "decel": -v_spline(grid, 1),
+    }
 
 
 def _peak(y: np.ndarray, at: np.ndarray) -> tuple[float, float]:
@@ -499,147 +733,227 @@ def run(ctx: ReportContext) -> None:
     fig15(ctx, hist)
     re = reentry(ctx)
 
-    md = ["# Brunk 1963 (seed 003): large-angle autorotation", "",
-          "Theory derived in `symrv.symbolic.fixed_plane` (Euler's equations of the rolling "
-          "body rotated into fixed-plane axes, moments ∝ sin α × their 90° values) and "
-          "`symrv.symbolic.strip_theory`; numbers from `symrv.autorotation`. Sign convention: "
-          "θ > 0 nose up, α = π/2 + θ, C_Mpπ/2 > 0 for a positive Magnus force ahead of the "
-          "c.g. (its yawing moment is −C_Mpπ/2 (pd/2V) sin α). Assumed inputs: vehicle files.",
-          "", derived_forms(), "## Surviving numbers", "",
-          _table(("quantity", "printed", "derived", "inputs"), rows),
-          "## Which coefficients vary as sin α", "",
-          "The printed Eq. 1 (no cos θ) and the rebuilt Eq. 2 (with cos θ) are what the "
-          "derivation gives when *every* coefficient is sin α times its 90° value; Table V's "
-          "numbers and the remark that Eq. 6 is equivalent to sin θ_ss ≤ 1 fit the law with only "
-          "C_Mπ/2 and C_Mpπ/2 ∝ sin α (the report's 6-DOF comparison, §V.A), used by default:",
-          "", law_table(vals),
-          "## Table III (attitude, deg; pd/2V = 0.3 and the flap with the same moment at 90°)",
-          "", _table(("body / type", "printed", "derived", "C_Mzo"),
-                     [(a, f"{p_:.1f}", f"{d_:.2f}", f"{c_:.3f}") for a, p_, d_, c_ in t3]),
-          "Ordering reproduced (large > small, Magnus > flap); the flap ratio "
-          f"{math.tan(math.radians(t3[3][2])) / math.tan(math.radians(t3[1][2])):.2f} vs printed "
-          "4.9/0.7 = 7.0 (Eq. 4: ∝ ρSd³/I). The printed magnitudes are not reproduced: the "
-          "Table III inputs (pd/2V, flap moment, small-body I_x) are not in the file.", "",
-          "## Steady state vs large-angle 6-DOF (settled averages)", "",
-          _table(("case", "θ 6-DOF, deg", "θ_ss, deg", "Δ %", "r 6-DOF", "r_ss", "Δ %"), six),
-          "The cone-cylinder cases (fast spins) agree within 0.2 %, as the report claims (≈ 1 %). "
-          "The slowly spinning booster does not: its c.g. follows a helix (the normal force tilts "
-          "with θ and turns with ψ), which tilts the relative wind by about a degree; with the "
-          "translation frozen (mass × 10⁶, g / 10⁶) the 6-DOF returns to the two-moment steady "
-          "state within 0.2 %. The two-moment theory neglects exactly this translation (§V).", "",
-          "## Table V last column: θ damping and frequency from 6-DOF histories", "",
-          _table(("case", "printed (6-DOF)", "exact cubic root", "6-DOF, translation frozen",
-                  "6-DOF, translation free"), fits),
-          "## Approximate roots (Eqs. 7-8) vs exact", "",
-          f"- case 1: λ₁ {100 * vals['lambda1_err_1']:.2f} % (≈ sin²θ_ss), λ₂,₃ "
-          f"{100 * vals['lambda2_err_1']:.2f} %", f"- case 3: λ₁ {100 * vals['lambda1_err_3']:.2f}"
-          f" %, λ₂,₃ {100 * vals['lambda2_err_3']:.2f} %", "",
-          "## Figures 19/20", "",
-          f"- at |r_ss| = 2 rad/s: Magnus θ_ss = {f19['magnus_theta_r2']:.2f}°, flap "
-          f"{f19['flap_theta_r2']:.2f}° (flap flatter, as printed).",
-          f"- Magnus spins, strip theory per c.g.: max |r_ss| at {f20['x_max_r']:.3f} l and "
-          f"min θ_ss at {f20['x_min_theta']:.3f} l from the end (printed: about 0.3 l; basic "
-          "c.g. 0.307 l).", "",
-          "## Re-entry (30°, 6910 ft/s, 191,000 ft)", "",
-          _table(("motion", "max q′, lb/ft²", "at, 1000 ft", "max ρ^½V³ × 10⁻⁸", "max α, deg",
-                  "max decel, g"),
-                 [(k, f"{v['q_psf']:.0f}", f"{v['h_kft']:.1f}", f"{v['heat'] / 1e8:.2f}",
-                   f"{v['alpha_max']:.1f}", f"{v['decel_g']:.2f}") for k, v in re.items()]),
-          "Printed: tail-first 1225 lb/ft² at 65,000 ft and 14.0 × 10⁸; tumbling ≈ 75 % of "
-          "tail-first; autorotative 460 lb/ft² at 90,000 ft and 8.9 × 10⁸; max α ≈ 120°.", ""]
-    ctx.write_text("brunk_autorotation.md", "\n".join(md), title="Brunk 1963: autorotation "
-                   "theory and checks", group=GROUP, description="Derived forms, surviving "
-                   "numbers, 6-DOF comparisons, figures and re-entry maxima.")
+    md = [
+        "# Brunk 1963 (seed 003): large-angle autorotation",
+        "",
+        "Theory derived in `symrv.symbolic.fixed_plane` (Euler's equations of the rolling "
+        "body rotated into fixed-plane axes, moments ∝ sin α × their 90° values) and "
+        "`symrv.symbolic.strip_theory`; numbers from `symrv.autorotation`. Sign convention: "
+        "θ > 0 nose up, α = π/2 + θ, C_Mpπ/2 > 0 for a positive Magnus force ahead of the "
+        "c.g. (its yawing moment is −C_Mpπ/2 (pd/2V) sin α). Assumed inputs: vehicle files.",
+        "",
+        derived_forms(),
+        "## Surviving numbers",
+        "",
+        _table(("quantity", "printed", "derived", "inputs"), rows),
+        "## Which coefficients vary as sin α",
+        "",
+        "The printed Eq. 1 (no cos θ) and the rebuilt Eq. 2 (with cos θ) are what the "
+        "derivation gives when *every* coefficient is sin α times its 90° value; Table V's "
+        "numbers and the remark that Eq. 6 is equivalent to sin θ_ss ≤ 1 fit the law with only "
+        "C_Mπ/2 and C_Mpπ/2 ∝ sin α (the report's 6-DOF comparison, §V.A), used by default:",
+        "",
+        law_table(vals),
+        "## Table III (attitude, deg; pd/2V = 0.3 and the flap with the same moment at 90°)",
+        "",
+        _table(
+            ("body / type", "printed", "derived", "C_Mzo"),
+            [(a, f"{p_:.1f}", f"{d_:.2f}", f"{c_:.3f}") for a, p_, d_, c_ in t3],
+        ),
+        "Ordering reproduced (large > small, Magnus > flap); the flap ratio "
+        f"{math.tan(math.radians(t3[3][2])) / math.tan(math.radians(t3[1][2])):.2f} vs printed "
+        "4.9/0.7 = 7.0 (Eq. 4: ∝ ρSd³/I). The printed magnitudes are not reproduced: the "
+        "Table III inputs (pd/2V, flap moment, small-body I_x) are not in the file.",
+        "",
+        "## Steady state vs large-angle 6-DOF (settled averages)",
+        "",
+        _table(("case", "θ 6-DOF, deg", "θ_ss, deg", "Δ %", "r 6-DOF", "r_ss", "Δ %"), six),
+        "The cone-cylinder cases (fast spins) agree within 0.2 %, as the report claims (≈ 1 %). "
+        "The slowly spinning booster does not: its c.g. follows a helix (the normal force tilts "
+        "with θ and turns with ψ), which tilts the relative wind by about a degree; with the "
+        "translation frozen (mass × 10⁶, g / 10⁶) the 6-DOF returns to the two-moment steady "
+        "state within 0.2 %. The two-moment theory neglects exactly this translation (§V).",
+        "",
+        "## Table V last column: θ damping and frequency from 6-DOF histories",
+        "",
+        _table(
+            (
+                "case",
+                "printed (6-DOF)",
+                "exact cubic root",
+                "6-DOF, translation frozen",
+                "6-DOF, translation free",
+            ),
+            fits,
+        ),
+        "## Approximate roots (Eqs. 7-8) vs exact",
+        "",
+        f"- case 1: λ₁ {100 * vals['lambda1_err_1']:.2f} % (≈ sin²θ_ss), λ₂,₃ "
+        f"{100 * vals['lambda2_err_1']:.2f} %",
+        f"- case 3: λ₁ {100 * vals['lambda1_err_3']:.2f}"
+        f" %, λ₂,₃ {100 * vals['lambda2_err_3']:.2f} %",
+        "",
+        "## Figures 19/20",
+        "",
+        f"- at |r_ss| = 2 rad/s: Magnus θ_ss = {f19['magnus_theta_r2']:.2f}°, flap "
+        f"{f19['flap_theta_r2']:.2f}° (flap flatter, as printed).",
+        f"- Magnus spins, strip theory per c.g.: max |r_ss| at {f20['x_max_r']:.3f} l and "
+        f"min θ_ss at {f20['x_min_theta']:.3f} l from the end (printed: about 0.3 l; basic "
+        "c.g. 0.307 l).",
+        "",
+        "## Re-entry (30°, 6910 ft/s, 191,000 ft)",
+        "",
+        _table(
+            (
+                "motion",
+                "max q′, lb/ft²",
+                "at, 1000 ft",
+                "max ρ^½V³ × 10⁻⁸",
+                "max α, deg",
+                "max decel, g",
+            ),
+            [
+                (
+                    k,
+                    f"{v['q_psf']:.0f}",
+                    f"{v['h_kft']:.1f}",
+                    f"{v['heat'] / 1e8:.2f}",
+                    f"{v['alpha_max']:.1f}",
+                    f"{v['decel_g']:.2f}",
+                )
+                for k, v in re.items()
+            ],
+        ),
+        "Printed: tail-first 1225 lb/ft² at 65,000 ft and 14.0 × 10⁸; tumbling ≈ 75 % of "
+        "tail-first; autorotative 460 lb/ft² at 90,000 ft and 8.9 × 10⁸; max α ≈ 120°.",
+        "",
+    ]
+    ctx.write_text(
+        "brunk_autorotation.md",
+        "\n".join(md),
+        title="Brunk 1963: autorotation theory and checks",
+        group=GROUP,
+        description="Derived forms, surviving "
+        "numbers, 6-DOF comparisons, figures and re-entry maxima.",
+    )
     _errata(ctx, vals, re, six, fits, f20)
 
 
-def _errata(ctx: ReportContext, vals: dict[str, float], re: dict[str, dict[str, float]],
-            six: list[tuple[str, ...]], fits: list[tuple[str, ...]], f20: dict[str, float]) -> None:
+def _errata(
+    ctx: ReportContext,
+    vals: dict[str, float],
+    re: dict[str, dict[str, float]],
+    six: list[tuple[str, ...]],
+    fits: list[tuple[str, ...]],
+    f20: dict[str, float],
+) -> None:
     th1 = vals["theta_1"]
-    ctx.add_erratum(Erratum(
-        key="brunk-eq1-yaw-rate",
-        source="Brunk 1963 Eq. 1 (docs/equations.md BR-EQ-1)",
-        printed="r_ss = −(C_Mpπ/2/C_nr) p (docs/equations.md; the OCR shows no minus), "
-                "ψ̇_ss = r_ss/cos θ_ss",
-        derived="with only C_Mπ/2, C_Mpπ/2 ∝ sin α: ψ̇_ss = (C_Mpπ/2/C_nr) p exactly and the "
-                "fixed-plane r_ss = ψ̇_ss cos θ_ss; the printed form (no cos θ, no minus) is "
-                "exact only if C_nr (and C_Mzo) also vary as sin α",
-        evidence=f"case 1: (C_Mpπ/2/C_nr)p = {abs(vals['psidot_1']):.3f} rad/s vs derived r_ss = "
-                 f"{abs(vals['r_1']):.3f} (1 − cos θ_ss = {100 * (1 - math.cos(th1)):.2f} %); "
-                 "Table V's approximation uses r_ss = 26.60 and its exact Im λ is 27.0: the "
-                 f"default law gives {abs(vals['r_1']):.2f} / {abs(vals['exact_1'].imag):.2f}, "
-                 f"the all-sin α law {abs(vals['all_r_1']):.2f} / "
-                 f"{abs(vals['all_exact_1'].imag):.2f}; the report's remark that Eq. 6 is "
-                 "equivalent to sin θ_ss ≤ 1 holds only for the default law; the 6-DOF settles on "
-                 f"the derived r_ss to {six[0][6]} %. The printed 'r_ss ≈ 3.15' of the booster is "
-                 f"ψ̇_ss (fixed-plane r = {abs(vals['r_315']):.3f}). Sign: the minus of "
-                 "docs/equations.md contradicts Table IV's r₀ signs (−26.6 with C_Mpπ/2 > 0, "
-                 "+51.0 with the negative critical-Re Magnus force)."))
-    ctx.add_erratum(Erratum(
-        key="brunk-eq2-cos",
-        source="Brunk 1963 Eq. 2 (docs/equations.md BR-EQ-2)",
-        printed="sin θ_ss = K C_Mπ/2/ψ̇² − (C_nr/C_Mpπ/2)(I_x/I − KL²C_Mpr) cos θ_ss",
-        derived="default law: sin θ_ss = K C_Mπ/2/ψ̇_ss² − (C_nr/C_Mpπ/2)(I_x/I − KL²C_Mpr), no "
-                "cos θ (the cos θ of r = ψ̇ cos θ cancels); all-sin α law: the printed form but "
-                "with KL²C_Mpr cos θ_ss inside the bracket",
-        evidence=f"6-DOF settled θ agrees with the derived θ_ss to {six[0][3]} % (case 1) and "
-                 f"{six[1][3]} % (case 3); the two forms differ by 1 − cos θ_ss ≈ "
-                 f"{100 * (1 - math.cos(th1)):.1f} % in the second term (case 1); symbolic "
-                 "equality with the printed form for C_Mpr = 0 under the all-sin α law (tests)."))
-    ctx.add_erratum(Erratum(
-        key="brunk-eq4-cmpr",
-        source="Brunk 1963 Eq. 4 (docs/equations.md BR-EQ-4)",
-        printed="sin θ_ss = K C_Mπ/2/(ψ̇²(1 − I_x/I))",
-        derived="sin θ_ss = K C_Mπ/2/(ψ̇²(1 − I_x/I + KL² C_Mpr)): with p = −ψ̇ sin θ the C_Mpr "
-                "moment K L² C_Mpr p r enters like the gyroscopic term",
-        evidence="equal for C_Mpr = 0 (symbolic, tests); the flap 6-DOF run of the booster "
-                 f"(C_Mpr = 0) with translation frozen agrees to {six[3][3]} % in θ."))
-    ctx.add_erratum(Erratum(
-        key="brunk-table5-6dof-damping",
-        source="Brunk 1963 Table V, column 'from motion histories'",
-        printed=f"{fits[0][1]} (case 1), {fits[1][1]} (case 3): θ damping ≈ the two-moment "
-                "roots",
-        derived=f"6-DOF with free translation: {fits[0][4]} and {fits[1][4]}; with translation "
-                f"frozen: {fits[0][3]} and {fits[1][3]} = the exact cubic roots {fits[0][2]}, "
-                f"{fits[1][2]}",
-        evidence="the normal force C_N(π/2) tilts with θ, so pitching couples with horizontal "
-                 "translation and adds plunge damping of order ρVS C_N(π/2)/(4m) that the "
-                 "two-moment theory omits; freezing translation (m × 10⁶, g / 10⁶) recovers the "
-                 "cubic roots to < 0.2 %. The steady state itself is hardly affected for the fast "
-                 "cone-cylinder spins (settled averages)."))
-    ctx.add_erratum(Erratum(
-        key="brunk-table5-exact-columns",
-        source="Brunk 1963 Table V exact roots (docs/equations.md BR-V3)",
-        printed="case 1 exact λ₁ = −0.0840 (= approximation); case 3 exact Im λ₂,₃ = 51.00 < "
-                "51.02",
-        derived=f"case 1 exact λ₁ = {vals['exact1_1']:.4f} = KL C_nr (1 − sin²θ_ss) to first "
-                f"order; case 3 exact Im λ₂,₃ = {vals['exact_3'].imag:.3f} ≈ ψ̇_ss = "
-                "r_ss/cos θ_ss > r_ss",
-        evidence="cubic roots = CasADi Jacobian eigenvalues to 1e-9 and = 6-DOF (translation "
-                 "frozen) damping and frequency to 1 %; case 3 inputs are inferred from the "
-                 "approximation column, so its 4th-figure differences are inside the inference."))
+    ctx.add_erratum(
+        Erratum(
+            key="brunk-eq1-yaw-rate",
+            source="Brunk 1963 Eq. 1 (docs/equations.md BR-EQ-1)",
+            printed="r_ss = −(C_Mpπ/2/C_nr) p (docs/equations.md; the OCR shows no minus), "
+            "ψ̇_ss = r_ss/cos θ_ss",
+            derived="with only C_Mπ/2, C_Mpπ/2 ∝ sin α: ψ̇_ss = (C_Mpπ/2/C_nr) p exactly and the "
+            "fixed-plane r_ss = ψ̇_ss cos θ_ss; the printed form (no cos θ, no minus) is "
+            "exact only if C_nr (and C_Mzo) also vary as sin α",
+            evidence=f"case 1: (C_Mpπ/2/C_nr)p = {abs(vals['psidot_1']):.3f} rad/s vs "
+            "derived r_ss = "
+            f"{abs(vals['r_1']):.3f} (1 − cos θ_ss = {100 * (1 - math.cos(th1)):.2f} %); "
+            "Table V's approximation uses r_ss = 26.60 and its exact Im λ is 27.0: the "
+            f"default law gives {abs(vals['r_1']):.2f} / {abs(vals['exact_1'].imag):.2f}, "
+            f"the all-sin α law {abs(vals['all_r_1']):.2f} / "
+            f"{abs(vals['all_exact_1'].imag):.2f}; the report's remark that Eq. 6 is "
+            "equivalent to sin θ_ss ≤ 1 holds only for the default law; the 6-DOF settles on "
+            f"the derived r_ss to {six[0][6]} %. The printed 'r_ss ≈ 3.15' of the booster is "
+            f"ψ̇_ss (fixed-plane r = {abs(vals['r_315']):.3f}). Sign: the minus of "
+            "docs/equations.md contradicts Table IV's r₀ signs (−26.6 with C_Mpπ/2 > 0, "
+            "+51.0 with the negative critical-Re Magnus force).",
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="brunk-eq2-cos",
+            source="Brunk 1963 Eq. 2 (docs/equations.md BR-EQ-2)",
+            printed="sin θ_ss = K C_Mπ/2/ψ̇² − (C_nr/C_Mpπ/2)(I_x/I − KL²C_Mpr) cos θ_ss",
+            derived="default law: sin θ_ss = K C_Mπ/2/ψ̇_ss² − (C_nr/C_Mpπ/2)(I_x/I − KL²C_Mpr), no "
+            "cos θ (the cos θ of r = ψ̇ cos θ cancels); all-sin α law: the printed form but "
+            "with KL²C_Mpr cos θ_ss inside the bracket",
+            evidence=f"6-DOF settled θ agrees with the derived θ_ss to {six[0][3]} % (case 1) and "
+            f"{six[1][3]} % (case 3); the two forms differ by 1 − cos θ_ss ≈ "
+            f"{100 * (1 - math.cos(th1)):.1f} % in the second term (case 1); symbolic "
+            "equality with the printed form for C_Mpr = 0 under the all-sin α law (tests).",
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="brunk-eq4-cmpr",
+            source="Brunk 1963 Eq. 4 (docs/equations.md BR-EQ-4)",
+            printed="sin θ_ss = K C_Mπ/2/(ψ̇²(1 − I_x/I))",
+            derived="sin θ_ss = K C_Mπ/2/(ψ̇²(1 − I_x/I + KL² C_Mpr)): with p = −ψ̇ sin θ the C_Mpr "
+            "moment K L² C_Mpr p r enters like the gyroscopic term",
+            evidence="equal for C_Mpr = 0 (symbolic, tests); the flap 6-DOF run of the booster "
+            f"(C_Mpr = 0) with translation frozen agrees to {six[3][3]} % in θ.",
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="brunk-table5-6dof-damping",
+            source="Brunk 1963 Table V, column 'from motion histories'",
+            printed=f"{fits[0][1]} (case 1), {fits[1][1]} (case 3): θ damping ≈ the two-moment "
+            "roots",
+            derived=f"6-DOF with free translation: {fits[0][4]} and {fits[1][4]}; with translation "
+            f"frozen: {fits[0][3]} and {fits[1][3]} = the exact cubic roots {fits[0][2]}, "
+            f"{fits[1][2]}",
+            evidence="the normal force C_N(π/2) tilts with θ, so pitching couples with horizontal "
+            "translation and adds plunge damping of order ρVS C_N(π/2)/(4m) that the "
+            "two-moment theory omits; freezing translation (m × 10⁶, g / 10⁶) recovers the "
+            "cubic roots to < 0.2 %. The steady state itself is hardly affected for the fast "
+            "cone-cylinder spins (settled averages).",
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="brunk-table5-exact-columns",
+            source="Brunk 1963 Table V exact roots (docs/equations.md BR-V3)",
+            printed="case 1 exact λ₁ = −0.0840 (= approximation); case 3 exact Im λ₂,₃ = 51.00 < "
+            "51.02",
+            derived=f"case 1 exact λ₁ = {vals['exact1_1']:.4f} = KL C_nr (1 − sin²θ_ss) to first "
+            f"order; case 3 exact Im λ₂,₃ = {vals['exact_3'].imag:.3f} ≈ ψ̇_ss = "
+            "r_ss/cos θ_ss > r_ss",
+            evidence="cubic roots = CasADi Jacobian eigenvalues to 1e-9 and = 6-DOF (translation "
+            "frozen) damping and frequency to 1 %; case 3 inputs are inferred from the "
+            "approximation column, so its 4th-figure differences are inside the inference.",
+        )
+    )
     tf = re["tail-first"]
     au = re["autorotative"]
-    ctx.add_erratum(Erratum(
-        key="brunk-reentry-tail-first-qmax",
-        source="Brunk 1963 §VI.D (Figs. 34-35)",
-        printed="tail-first max q′ = 1225 lb/ft² at 65,000 ft, max ρ^½V³ = 14.0 × 10⁸; "
-                "C_DS(90°)/C_DS(180°) = 6.2",
-        derived=f"tail-first (C_D S = C_x0 S = 1.06 S = C_N(π/2)S/6.2): {tf['q_psf']:.0f} "
-                f"lb/ft² at {tf['h_kft']:.1f} kft, {tf['heat'] / 1e8:.1f} × 10⁸",
-        evidence=f"the same integration gives the autorotative {au['q_psf']:.0f} lb/ft² at "
-                 f"{au['h_kft']:.1f} kft and {au['heat'] / 1e8:.2f} × 10⁸ (printed 460 at 90,000 "
-                 "and 8.9 × 10⁸); Allen-Eggers makes max q′ ∝ m/(C_D S), so the printed "
-                 "drag-area ratio 6.2 implies a ratio ≈ 6 in max q′, not the printed "
-                 "1225/460 = 2.7."))
-    ctx.add_erratum(Erratum(
-        key="brunk-fig20-cg",
-        source="Brunk 1963 §VI.B (Fig. 20)",
-        printed="Magnus spins: minimum attitude and maximum yaw rate at a c.g. about 0.3 body "
-                "lengths from the end",
-        derived=f"linear strip theory (constant C_Fp, C_nr ∝ ∫x²): max |r_ss| at "
-                f"{f20['x_max_r']:.3f} l (analytically (3 − √3)/6 = 0.211 l), min θ_ss at "
-                f"{f20['x_min_theta']:.3f} l",
-        evidence="ψ̇_ss ∝ C_Mpπ/2/C_nr ∝ ∫x dx/∫x² dx, maximal at 0.211 l; the minimum "
-                 "attitude does fall near the printed 0.3 l. The report's curves (not in the file) "
-                 "may include the non-linear C_nr and end-reduced Magnus force it mentions."))
+    ctx.add_erratum(
+        Erratum(
+            key="brunk-reentry-tail-first-qmax",
+            source="Brunk 1963 §VI.D (Figs. 34-35)",
+            printed="tail-first max q′ = 1225 lb/ft² at 65,000 ft, max ρ^½V³ = 14.0 × 10⁸; "
+            "C_DS(90°)/C_DS(180°) = 6.2",
+            derived=f"tail-first (C_D S = C_x0 S = 1.06 S = C_N(π/2)S/6.2): {tf['q_psf']:.0f} "
+            f"lb/ft² at {tf['h_kft']:.1f} kft, {tf['heat'] / 1e8:.1f} × 10⁸",
+            evidence=f"the same integration gives the autorotative {au['q_psf']:.0f} lb/ft² at "
+            f"{au['h_kft']:.1f} kft and {au['heat'] / 1e8:.2f} × 10⁸ (printed 460 at 90,000 "
+            "and 8.9 × 10⁸); Allen-Eggers makes max q′ ∝ m/(C_D S), so the printed "
+            "drag-area ratio 6.2 implies a ratio ≈ 6 in max q′, not the printed "
+            "1225/460 = 2.7.",
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="brunk-fig20-cg",
+            source="Brunk 1963 §VI.B (Fig. 20)",
+            printed="Magnus spins: minimum attitude and maximum yaw rate at a c.g. about 0.3 body "
+            "lengths from the end",
+            derived=f"linear strip theory (constant C_Fp, C_nr ∝ ∫x²): max |r_ss| at "
+            f"{f20['x_max_r']:.3f} l (analytically (3 − √3)/6 = 0.211 l), min θ_ss at "
+            f"{f20['x_min_theta']:.3f} l",
+            evidence="ψ̇_ss ∝ C_Mpπ/2/C_nr ∝ ∫x dx/∫x² dx, maximal at 0.211 l; the minimum "
+            "attitude does fall near the printed 0.3 l. The report's curves (not in the file) "
+            "may include the non-linear C_nr and end-reduced Magnus force it mentions.",
+        )
+    )

@@ -29,8 +29,10 @@ def eq41(G: float) -> list[float]:
     disc = b**2 - 4 * G**2
     if disc < 0:
         return []
-    return [math.sqrt((b - math.sqrt(disc)) / (2 * G**2)),
-            math.sqrt((b + math.sqrt(disc)) / (2 * G**2))]
+    return [
+        math.sqrt((b - math.sqrt(disc)) / (2 * G**2)),
+        math.sqrt((b + math.sqrt(disc)) / (2 * G**2)),
+    ]
 
 
 def lambda_error(points: np.ndarray) -> float:
@@ -50,8 +52,9 @@ def grid_contour_error(cost: int) -> float:
     lam = np.linspace(*BOX[0], side)
     G = np.linspace(*BOX[1], side)
     fixed = {"mu_p": math.sqrt(MM), "mu_y": math.sqrt(MM)}
-    ell = maps.criterion_values(None, "static_ratio", "lambda_p", "G", lam[None, :], G[:, None],
-                                fixed=fixed)
+    ell = maps.criterion_values(
+        None, "static_ratio", "lambda_p", "G", lam[None, :], G[:, None], fixed=fixed
+    )
     lines = contourpy.contour_generator(lam, G, ell).lines(0.0)
     vertices = np.concatenate(lines)
     return lambda_error(vertices[np.isin(vertices[:, 1], G)])
@@ -61,24 +64,32 @@ def run(ctx: ReportContext) -> None:
     v = vehicle_g115()
     h = np.linspace(60e3, 0.0, 241)
     entry = {"altitude": h, "roll_rate": np.full_like(h, 18.85)}
-    m = maps.stability_map(v, "static", "altitude", "roll_rate", (0.0, 60e3), (0.0, 40.0),
-                           n=121, trajectory=entry)
+    m = maps.stability_map(
+        v, "static", "altitude", "roll_rate", (0.0, 60e3), (0.0, 40.0), n=121, trajectory=entry
+    )
     fig = m.plot()
     fig.axes[0].set_title("ℓ < 0: RVRTV with G = 1.15 (seed 004 Table 1 asymmetry)", fontsize=10)
     ctx.add_figure(
-        fig, "map_rvrtv_static.png",
-        title="Static-instability band over altitude and roll rate", group=GROUP, description=(
+        fig,
+        "map_rvrtv_static.png",
+        title="Static-instability band over altitude and roll rate",
+        group=GROUP,
+        description=(
             "ℓ of the derived quartic (compiled, 121² grid) for the RVRTV with the seed's "
             "−C_mα = 0.353, C_nβ = 0.267 (G = 1.15); the boundary is traced by "
             f"pseudo-arclength continuation to 1e-10 of the box ({len(m.boundaries)} curves). "
             "The reference entry at p = 18.85 rad/s crosses the band between λ_p = 1 and "
-            "Gλ_p = 1, where the seed places the statically unstable interval."))
+            "Gλ_p = 1, where the seed places the statically unstable interval."
+        ),
+    )
 
     fixed = {"mu_p": math.sqrt(MM), "mu_y": math.sqrt(MM)}
-    r = maps.stability_map(None, "static_ratio", "lambda_p", "G", *BOX, n=21, fixed=fixed,
-                           tol=1e-13)
-    shown = maps.stability_map(None, "static_ratio", "lambda_p", "G", *BOX, n=201,
-                               fixed=fixed, tol=1e-13)  # the same, shaded on a finer grid
+    r = maps.stability_map(
+        None, "static_ratio", "lambda_p", "G", *BOX, n=21, fixed=fixed, tol=1e-13
+    )
+    shown = maps.stability_map(
+        None, "static_ratio", "lambda_p", "G", *BOX, n=201, fixed=fixed, tol=1e-13
+    )  # the same, shaded on a finer grid
     fig = shown.plot()
     fig.axes[0].set_title(f"ℓ < 0 in (λ_p, G), μ_pμ_y = {MM}: traced boundary", fontsize=10)
     trace_err = max(lambda_error(c.points) for c in r.boundaries)
@@ -86,13 +97,17 @@ def run(ctx: ReportContext) -> None:
     grid_err = grid_contour_error(cost)
     ctx.add_figure(
         fig,
-        "map_seed004_traced.png", title="Seed 004 static band in (λ_p, G), traced",
-        group=GROUP, description=(
+        "map_seed004_traced.png",
+        title="Seed 004 static band in (λ_p, G), traced",
+        group=GROUP,
+        description=(
             f"Traced from a 21² seeding grid (shaded here on 201²): largest λ_p error "
             f"against Eq. 41 {residual(trace_err, TRACE_BOUND)} along both branches ({cost} "
             f"evaluations of ℓ in all); a grid contour at the same cost misses by "
             f"{grid_err:.1e}, {_times(grid_err, trace_err)}. The turning points are the "
-            "band's ends G± of Eq. 42."))
+            "band's ends G± of Eq. 42."
+        ),
+    )
 
 
 #: 1e-12: the trace is corrected to tol = 1e-13 and Eq. 41 is evaluated in double

@@ -61,8 +61,16 @@ def integrate_torque_free(p_i, R, Ix, Iy, Iz, periods: float = 6.0):
         return x[2]
 
     T = periods * math.pi / (abs(p_i) * (1 - Ix / Iy))
-    sol = solve_ivp(rhs, (0.0, T), [p_i, 0.0, -R], method="DOP853", rtol=1e-10, atol=1e-12,
-                    events=r_zero, dense_output=True)
+    sol = solve_ivp(
+        rhs,
+        (0.0, T),
+        [p_i, 0.0, -R],
+        method="DOP853",
+        rtol=1e-10,
+        atol=1e-12,
+        events=r_zero,
+        dense_output=True,
+    )
     t_min = sol.t_events[0]
     p_min = np.array([sol.sol(tk)[0] for tk in t_min])
     tt = np.linspace(0.0, T, 20001)
@@ -93,27 +101,37 @@ def fig3_data():
 def fig3(ctx: ReportContext) -> None:
     x, curves, roots = fig3_data()
     fig = plot_curves_with_roots(
-        x, curves, roots, xlabel="B/E  (= λ²)", ylabel="G = ṗ / ṗ₀",
+        x,
+        curves,
+        roots,
+        xlabel="B/E  (= λ²)",
+        ylabel="G = ṗ / ṗ₀",
         title=f"Seed 000 Fig. 3: roll amplification, D = {FIG3_D}",
-        vlines=[(1.0, "resonance B/E = 1")], ylim=(-60.0, 60.0),
+        vlines=[(1.0, "resonance B/E = 1")],
+        ylim=(-60.0, 60.0),
     )
     zeros = ", ".join(f"{r[0]:.4f}" for r in roots.values())
-    ctx.add_figure(fig, "seed000_fig3.png",
-                   title="Fig. 3: roll amplification G vs B/E", group=GROUP,
-                 description=(
-                     "The paper's Fig. 3 shows typical variations of Glover's roll amplification "
-                     "factor G (Eq. 11) with B/E: G = 1 at p = 0, a large positive or negative "
-                     "peak near roll-yaw resonance B/E = 1 whose sign depends on ±D cot ψ0, a zero "
-                     "(the roll equilibrium) close to resonance, and G → 0⁻ far above it. The "
-                     "paper's figure itself is not in the available copy, so only these "
-                     "features can be compared. symrv's curves come from the derived G "
-                     "(quasi-steady trim of the derived complex angle-of-attack equation, times "
-                     "the roll torque of the c.g. offset), drawn for D = 0.06 and "
-                     f"±D cot ψ0 = {', '.join(f'{k:g}' for k in FIG3_K)}, and show every "
-                     "feature the text describes: G(0) = 1, G(1) = −(±cot ψ0)/D, zeros "
-                     "(circles, Eq. 16) at "
-                     f"B/E = {zeros}, below resonance for ±D cot ψ0 > 0 and above it for "
-                     "±D cot ψ0 < 0, and G < 0 for B/E beyond the zero."))
+    ctx.add_figure(
+        fig,
+        "seed000_fig3.png",
+        title="Fig. 3: roll amplification G vs B/E",
+        group=GROUP,
+        description=(
+            "The paper's Fig. 3 shows typical variations of Glover's roll amplification "
+            "factor G (Eq. 11) with B/E: G = 1 at p = 0, a large positive or negative "
+            "peak near roll-yaw resonance B/E = 1 whose sign depends on ±D cot ψ0, a zero "
+            "(the roll equilibrium) close to resonance, and G → 0⁻ far above it. The "
+            "paper's figure itself is not in the available copy, so only these "
+            "features can be compared. symrv's curves come from the derived G "
+            "(quasi-steady trim of the derived complex angle-of-attack equation, times "
+            "the roll torque of the c.g. offset), drawn for D = 0.06 and "
+            f"±D cot ψ0 = {', '.join(f'{k:g}' for k in FIG3_K)}, and show every "
+            "feature the text describes: G(0) = 1, G(1) = −(±cot ψ0)/D, zeros "
+            "(circles, Eq. 16) at "
+            f"B/E = {zeros}, below resonance for ±D cot ψ0 > 0 and above it for "
+            "±D cot ψ0 < 0, and G < 0 for B/E beyond the zero."
+        ),
+    )
 
 
 # ---------------------------------------------------------------------------
@@ -137,24 +155,40 @@ def _printed_identities():
         ("Eq. 13, E", tr.E, _to_model(PG.eq13_E())),
         ("Eq. 14, D (no Magnus)", tr.D.xreplace(NO_MAGNUS), _to_model(PG.eq14_D())),
         ("Eq. 15, cot ψ0", tr.cot_psi0.xreplace(plane), _to_model(PG.eq15_cot_psi0())),
-        ("Eq. 9, ṗ0 × E/ω²", (tr.pdot0 * tr.E / omega2).xreplace(plane),
-         _to_model(PG.eq9_pdot0())),
-        ("Eq. 9, ṗ0 (first-order truncation)", first.pdot0.xreplace(plane),
-         _to_model(PG.eq9_pdot0())),
+        ("Eq. 9, ṗ0 × E/ω²", (tr.pdot0 * tr.E / omega2).xreplace(plane), _to_model(PG.eq9_pdot0())),
+        (
+            "Eq. 9, ṗ0 (first-order truncation)",
+            first.pdot0.xreplace(plane),
+            _to_model(PG.eq9_pdot0()),
+        ),
     ]
     for sign in (1, -1):
-        rows.append((f"Eq. 11, G (sign {sign:+d})", amp.G.subs(sg, sign),
-                     PG.eq11_G(X, D, c, sign)))
-        rows.append((f"Eq. 16, (B/E)_e (sign {sign:+d})", amp.equilibrium.subs(amp.k, sign * D * c),
-                     PG.eq16_equilibrium(D, c, sign)))
-        rows.append((f"Eq. 17 (sign {sign:+d})", amp.equilibrium_small.subs(amp.k, sign * D * c),
-                     PG.eq17_equilibrium(D, c, sign)))
+        rows.append((f"Eq. 11, G (sign {sign:+d})", amp.G.subs(sg, sign), PG.eq11_G(X, D, c, sign)))
+        rows.append(
+            (
+                f"Eq. 16, (B/E)_e (sign {sign:+d})",
+                amp.equilibrium.subs(amp.k, sign * D * c),
+                PG.eq16_equilibrium(D, c, sign),
+            )
+        )
+        rows.append(
+            (
+                f"Eq. 17 (sign {sign:+d})",
+                amp.equilibrium_small.subs(amp.k, sign * D * c),
+                PG.eq17_equilibrium(D, c, sign),
+            )
+        )
     # Eq. 18: ṗ = v ṗ0∥ at C_m0 = 0 with the model's B/E and D.
     p_pos = sp.Symbol("p_pos", positive=True)
     eq18_model = _eq18_derived(p_pos) * tr.E / omega2
     eq18_printed = _to_model(PG.eq18_pdot(PG.eq12_B() / PG.eq13_E(), PG.eq14_D(), 1))
-    rows.append(("Eq. 18, ṗ × E/ω² (C_m0 = 0, p > 0)", eq18_model.xreplace(NO_MAGNUS),
-                 eq18_printed.xreplace({s.Cm0: 0}).subs(s.p, p_pos)))
+    rows.append(
+        (
+            "Eq. 18, ṗ × E/ω² (C_m0 = 0, p > 0)",
+            eq18_model.xreplace(NO_MAGNUS),
+            eq18_printed.xreplace({s.Cm0: 0}).subs(s.p, p_pos),
+        )
+    )
     t, p_i, R, Ix, Iy, Iz = osc.t, osc.p_i, osc.R, osc.Ix, osc.Iy, osc.Iz
     rows += [
         ("Eq. 19, q", osc.q, PG.eq19_20_rates(t, p_i, R, Ix, Iy)[0]),
@@ -264,8 +298,10 @@ def _six_dof_rows() -> list[str]:
         glover = roll.roll_acceleration(body, cond)
         drag = roll.roll_acceleration(body, cond, drag=True)
         errors[lam] = (abs(glover / ref - 1), abs(drag / ref - 1))
-        lines.append(f"| {lam:g} | {math.degrees(angle):.3f} | {ref:.6g} | {glover:.6g} | "
-                     f"{glover / ref - 1:.1e} | {drag:.6g} | {drag / ref - 1:.1e} |")
+        lines.append(
+            f"| {lam:g} | {math.degrees(angle):.3f} | {ref:.6g} | {glover:.6g} | "
+            f"{glover / ref - 1:.1e} | {drag:.6g} | {drag / ref - 1:.1e} |"
+        )
     far = [lam for lam in errors if abs(1 - lam**2) > 0.3]
     near = [lam for lam in errors if lam not in far]
     lines += [
@@ -299,7 +335,7 @@ def checks_markdown() -> str:
         f"{n['k_text']:.3f} (e.g. D = {n['k_text'] / PG.TEXT_COT_PSI0:.4f}) |",
         f"| (B/E)_e from Eq. 16 (exact), same inputs | — | {n['eq16']:.4f} | Eq. 17 is the "
         "first-order expansion; the exact root is higher by ≈ k²/2 |",
-        f"| p_e/ω at (B/E)_e (E = ω², I_X/I = {PG.TEXT_INERTIA_RATIO}) | \"p ≈ ω\" | "
+        f'| p_e/ω at (B/E)_e (E = ω², I_X/I = {PG.TEXT_INERTIA_RATIO}) | "p ≈ ω" | '
         f"{n['pe_over_omega_eq17']:.4f} | with the text's 0.893: "
         f"{n['pe_over_omega_text']:.4f} |",
         f"| resonance B/E = 1, p/ω = (1 − I_X/I)^−½ | {PG.TEXT_RESONANCE_P_OVER_OMEGA} | "
@@ -308,7 +344,7 @@ def checks_markdown() -> str:
         f"{n['body_E_over_omega2']:.6f} | the damping × lift product of Eq. 13 |",
         f"| same body: resonance p/ω | {PG.TEXT_RESONANCE_P_OVER_OMEGA} | "
         f"{n['body_pres_over_omega']:.4f} | |",
-        f"| same body: p_e/ω from Eq. 17 | \"p ≈ ω\" | {n['body_pe_over_omega']:.4f} | |",
+        f'| same body: p_e/ω from Eq. 17 | "p ≈ ω" | {n["body_pe_over_omega"]:.4f} | |',
         "",
         "## Limits of G (D = 0.06, cot ψ0 = 1.74, p > 0)",
         "",
@@ -353,70 +389,94 @@ def errata(ctx: ReportContext) -> None:
     Mq = _to_model(PG.M_q)
     F_alpha = _to_model(PG.F_alpha)
     glover_form = sp.factor(-F_alpha * Mq / (s.m * s.V * s.I))
-    ctx.add_erratum(Erratum(
-        key="seed000-eq13-M-sigma",
-        source="seed 000 Eq. 13 (OCR)",
-        printed="E = ω² − F_α M_σ/(M V I)",
-        derived="E = ω² − F_α M_q/(M V I), M_q = q'S d² C_mq/(2V) (pitch damping per rate)",
-        evidence=(
-            "roll.trim_roll_symbolic() derives E = B̄(p = 0) from the pitch/yaw pair kept to "
-            f"second order in the rate terms: E − ω² = `{product}`, which equals "
-            f"−F_α M_q/(MVI) = `{glover_form}` "
-            f"({'identical' if sp.expand(product - glover_form) == 0 else 'NOT identical'}); "
-            "σ (the density) does not appear."),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="seed000-eq13-M-sigma",
+            source="seed 000 Eq. 13 (OCR)",
+            printed="E = ω² − F_α M_σ/(M V I)",
+            derived="E = ω² − F_α M_q/(M V I), M_q = q'S d² C_mq/(2V) (pitch damping per rate)",
+            evidence=(
+                "roll.trim_roll_symbolic() derives E = B̄(p = 0) from the pitch/yaw pair kept to "
+                f"second order in the rate terms: E − ω² = `{product}`, which equals "
+                f"−F_α M_q/(MVI) = `{glover_form}` "
+                f"({'identical' if sp.expand(product - glover_form) == 0 else 'NOT identical'}); "
+                "σ (the density) does not appear."
+            ),
+        )
+    )
     first = roll.trim_roll_symbolic(drag=False, second_order=False)
     alpha0 = sp.factor(first.alpha_T0.xreplace(GLOVER_PLANE))
     Fz0_dx = sp.factor(-s.CN_alpha * alpha0 * s.qbar * s.S * _to_model(PG.Delta_x))
-    ctx.add_erratum(Erratum(
-        key="seed000-eq5-Cm0",
-        source="seed 000 Eq. 5 (OCR)",
-        printed="m = F_Z Δx(1 − θδ) + C_mq q_D S d + M_q q",
-        derived="m = F_Z Δx(1 − θδ) + C_m0 q_D S d + M_q q",
-        evidence=(
-            "the derived p = 0 trim (damping neglected, as for Eq. 7) has α_T0 = "
-            f"`{alpha0}`, so F_Z0 Δx = `{Fz0_dx}` = −C_m0 q_D S d (Eq. 7, which the text "
-            "derives from Eq. 5); with C_mq in Eq. 5 the p = 0 trim would not depend on C_m0 "
-            "and Eqs. 7–9 could not follow."),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="seed000-eq5-Cm0",
+            source="seed 000 Eq. 5 (OCR)",
+            printed="m = F_Z Δx(1 − θδ) + C_mq q_D S d + M_q q",
+            derived="m = F_Z Δx(1 − θδ) + C_m0 q_D S d + M_q q",
+            evidence=(
+                "the derived p = 0 trim (damping neglected, as for Eq. 7) has α_T0 = "
+                f"`{alpha0}`, so F_Z0 Δx = `{Fz0_dx}` = −C_m0 q_D S d (Eq. 7, which the text "
+                "derives from Eq. 5); with C_mq in Eq. 5 the p = 0 trim would not depend on C_m0 "
+                "and Eqs. 7–9 could not follow."
+            ),
+        )
+    )
     body = glover_case_vehicle()
     rho = density_for_D(body, PG.TEXT_D)
     cond = FlightCondition(velocity=5000.0, density=rho, roll_rate=0.0)
     E = roll.stiffness_E(body, cond)
     w2 = -body.aero.Cm_alpha * cond.dynamic_pressure * body.S * body.d / body.Iy
     derived_p0 = roll.pdot0(body, cond)
-    eq9 = float(_to_model(PG.eq9_pdot0()).xreplace({
-        s.qbar: cond.dynamic_pressure, s.S: body.S, s.d: body.d, s.Cm0: body.aero.Cm0,
-        s.y_cg: body.y_cg, s.Cm_alpha: body.aero.Cm_alpha, s.CN_alpha: body.aero.CN_alpha,
-        s.Ix: body.Ix, s.CA: body.aero.CA}))
-    ctx.add_erratum(Erratum(
-        key="seed000-eq9-eq13-order",
-        source="seed 000 Eqs. 7, 9 vs Eqs. 11, 13",
-        printed="ṗ_0 from the p = 0 trim with the damping terms neglected (Eq. 7), "
-                "G from rolling trim with the damping × lift product kept in E (Eq. 13), G(0) = 1",
-        derived="the rolling trim at p = 0 is C̄/E, so M_X/I_X at p = 0 is Eq. 9 × ω²/E; "
-                "ṗ = (ω²/E) ṗ_0(Eq. 9) G to the order Eq. 13 keeps",
-        evidence=(
-            "symbolically, trim_roll_symbolic().pdot0 × E/ω² equals Eq. 9 (seed000_checks.md). "
-            f"For the catalogue glover_body at D = 0.06 (ρ = {rho:.4g} kg/m³) E/ω² − 1 = "
-            f"{E / w2 - 1:.2e}; derived ṗ_0 = {derived_p0:.6g} rad/s² vs Eq. 9 = {eq9:.6g} "
-            f"(ratio − 1 = {derived_p0 / eq9 - 1:.2e}). The inconsistency is of the order of "
-            "the term Eq. 13 adds, negligible in practice."),
-    ))
+    eq9 = float(
+        _to_model(PG.eq9_pdot0()).xreplace(
+            {
+                s.qbar: cond.dynamic_pressure,
+                s.S: body.S,
+                s.d: body.d,
+                s.Cm0: body.aero.Cm0,
+                s.y_cg: body.y_cg,
+                s.Cm_alpha: body.aero.Cm_alpha,
+                s.CN_alpha: body.aero.CN_alpha,
+                s.Ix: body.Ix,
+                s.CA: body.aero.CA,
+            }
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="seed000-eq9-eq13-order",
+            source="seed 000 Eqs. 7, 9 vs Eqs. 11, 13",
+            printed="ṗ_0 from the p = 0 trim with the damping terms neglected (Eq. 7), "
+            "G from rolling trim with the damping × lift product kept in E (Eq. 13), G(0) = 1",
+            derived="the rolling trim at p = 0 is C̄/E, so M_X/I_X at p = 0 is Eq. 9 × ω²/E; "
+            "ṗ = (ω²/E) ṗ_0(Eq. 9) G to the order Eq. 13 keeps",
+            evidence=(
+                "symbolically, trim_roll_symbolic().pdot0 × E/ω² equals Eq. 9 (seed000_checks.md). "
+                f"For the catalogue glover_body at D = 0.06 (ρ = {rho:.4g} kg/m³) E/ω² − 1 = "
+                f"{E / w2 - 1:.2e}; derived ṗ_0 = {derived_p0:.6g} rad/s² vs Eq. 9 = {eq9:.6g} "
+                f"(ratio − 1 = {derived_p0 / eq9 - 1:.2e}). The inconsistency is of the order of "
+                "the term Eq. 13 adds, negligible in practice."
+            ),
+        )
+    )
     n_lo = roll.equilibrium_B_over_E(0.065, 1.745, 1, exact=False)
     n_hi = roll.equilibrium_B_over_E(0.055, 1.735, 1, exact=False)
     value = roll.equilibrium_B_over_E(PG.TEXT_D, PG.TEXT_COT_PSI0, 1, exact=False)
-    ctx.add_erratum(Erratum(
-        key="seed000-eq17-example",
-        source="seed 000, text after Fig. 9 (t ≈ 34 s)",
-        printed="D ≈ 0.06, cot ψ0 ≈ 1.74, 'the equilibrium value of B/E from Eq. (17) is 0.893'",
-        derived=f"Eq. 17 with the printed inputs gives {value:.4f} (1 − 0.06 × 1.74)",
-        evidence=(
-            f"the printed value needs ±D cot ψ0 = {1 - PG.TEXT_EQUILIBRIUM:.3f}; the inputs "
-            f"as rounded in the text (D 0.055–0.065, cot ψ0 1.735–1.745) give "
-            f"{n_lo:.3f}–{n_hi:.3f}, which contains 0.893: a rounding of the inputs, not an "
-            "error in Eq. 17. The conclusion p ≈ ω holds either way (seed000_checks.md)."),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="seed000-eq17-example",
+            source="seed 000, text after Fig. 9 (t ≈ 34 s)",
+            printed="D ≈ 0.06, cot ψ0 ≈ 1.74, "
+            "'the equilibrium value of B/E from Eq. (17) is 0.893'",
+            derived=f"Eq. 17 with the printed inputs gives {value:.4f} (1 − 0.06 × 1.74)",
+            evidence=(
+                f"the printed value needs ±D cot ψ0 = {1 - PG.TEXT_EQUILIBRIUM:.3f}; the inputs "
+                f"as rounded in the text (D 0.055–0.065, cot ψ0 1.735–1.745) give "
+                f"{n_lo:.3f}–{n_hi:.3f}, which contains 0.893: a rounding of the inputs, not an "
+                "error in Eq. 17. The conclusion p ≈ ω holds either way (seed000_checks.md)."
+            ),
+        )
+    )
     osc = roll.roll_oscillation_symbolic()
     args = (osc.t, osc.p_i, osc.R, osc.Ix, osc.Iy, osc.Iz)
     qr = sp.lambdify(args, (osc.q, osc.r))
@@ -432,30 +492,40 @@ def errata(ctx: ReportContext) -> None:
         tq = math.radians((deg - 90.0) % 360.0) / w
         quadrant[name] = float(pdot(tq, *case))
     signs = ", ".join(f"{k}: {'+' if v > 0 else '−'}" for k, v in quadrant.items())
-    ctx.add_erratum(Erratum(
-        key="readingaid-GL-T6-quadrants",
-        source="reading aid GL-T6 / OI-9 on seed 000 Fig. 4 ('positive if R lies in quadrants "
-               "I or III' for I_Z > I_Y)",
-        printed="the quadrant rule conflicts with sign((I_Y − I_Z) q r) under standard (q, r) "
-                "quadrants, so Fig. 4's axes must differ",
-        derived="with Fig. 4 drawn looking along +X (+Y right, +Z down, right-handed), "
-                "both the quadrant rule and the text's 'R rotates counterclockwise' follow from "
-                "Eqs. 1, 19, 20",
-        evidence=(
-            "derived Eqs. 19–20 (roll_oscillation_symbolic) for p_i > 0: in the +Y-right, "
-            f"+Z-down drawing R turns by {turn:+.2f}° in the first 0.01 s (counterclockwise, as "
-            "the text says; in a +Z-up drawing it would be clockwise). Sign of the derived ṗ "
-            f"(Eq. 1 torque) for I_Z > I_Y with R in the middle of each drawn quadrant: {signs} "
-            "— positive in I and III as printed."),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="readingaid-GL-T6-quadrants",
+            source="reading aid GL-T6 / OI-9 on seed 000 Fig. 4 ('positive if R lies in quadrants "
+            "I or III' for I_Z > I_Y)",
+            printed="the quadrant rule conflicts with sign((I_Y − I_Z) q r) under standard (q, r) "
+            "quadrants, so Fig. 4's axes must differ",
+            derived="with Fig. 4 drawn looking along +X (+Y right, +Z down, right-handed), "
+            "both the quadrant rule and the text's 'R rotates counterclockwise' follow from "
+            "Eqs. 1, 19, 20",
+            evidence=(
+                "derived Eqs. 19–20 (roll_oscillation_symbolic) for p_i > 0: in the +Y-right, "
+                f"+Z-down drawing R turns by {turn:+.2f}° in the first 0.01 s (counterclockwise, "
+                "as the text says; in a +Z-up drawing it would be clockwise). Sign of the "
+                "derived ṗ (Eq. 1 torque) for I_Z > I_Y with R in the middle of each drawn "
+                f"quadrant: {signs} "
+                "— positive in I and III as printed."
+            ),
+        )
+    )
 
 
 def run(ctx: ReportContext) -> None:
     """Write seed 000's Fig. 3, the checks table and the errata."""
     fig3(ctx)
-    ctx.write_text("seed000_checks.md", checks_markdown(), title="Eq. 16/17, resonance and Eq. 21 "
-                   "checks", group=GROUP,
-                   description=("the text's equilibrium and resonance numbers, the limits of G, "
-                                "Eq. 21 vs integration, every derived form vs the printed one, and "
-                                "ṗ vs the 6-DOF trim"))
+    ctx.write_text(
+        "seed000_checks.md",
+        checks_markdown(),
+        title="Eq. 16/17, resonance and Eq. 21 checks",
+        group=GROUP,
+        description=(
+            "the text's equilibrium and resonance numbers, the limits of G, "
+            "Eq. 21 vs integration, every derived form vs the printed one, and "
+            "ṗ vs the 6-DOF trim"
+        ),
+    )
     errata(ctx)

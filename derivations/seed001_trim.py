@@ -46,8 +46,13 @@ def fig3(ctx: ReportContext, mu: float = 0.1) -> None:
         title=f"Seed 001 Fig. 3a: trim magnitude (μ = {mu})",
         ylim=(0, 11),
     )
-    ctx.add_figure(fig, "seed001_fig3a.png", title="Fig. 3a: trim magnitude vs λ", group=GROUP,
-                   description=text)
+    ctx.add_figure(
+        fig,
+        "seed001_fig3a.png",
+        title="Fig. 3a: trim magnitude vs λ",
+        group=GROUP,
+        description=text,
+    )
     phi_a = np.degrees(trim.trim_orientation(lam, mu, 1j * DELTA, 0))
     phi_i = np.degrees(trim.trim_orientation(lam, mu, 0, 1j * DELTA))
     fig = plotting.plot_curves(
@@ -57,8 +62,13 @@ def fig3(ctx: ReportContext, mu: float = 0.1) -> None:
         ylabel="orientation φ [deg]",
         title=f"Seed 001 Fig. 3b: trim orientation (μ = {mu})",
     )
-    ctx.add_figure(fig, "seed001_fig3b.png", title="Fig. 3b: trim orientation vs λ",
-                   group=GROUP, description=text)
+    ctx.add_figure(
+        fig,
+        "seed001_fig3b.png",
+        title="Fig. 3b: trim orientation vs λ",
+        group=GROUP,
+        description=text,
+    )
 
 
 def thesis_fig3(ctx: ReportContext, mu: float = 0.2) -> None:
@@ -72,7 +82,9 @@ def thesis_fig3(ctx: ReportContext, mu: float = 0.2) -> None:
         title=f"Thesis Fig. 3: trim components vs λ (μ = {mu})",
         hlines=[(0.0, "")],
     )
-    ctx.add_figure(fig, "thesis_fig3.png",
+    ctx.add_figure(
+        fig,
+        "thesis_fig3.png",
         title="Thesis Fig. 3: trim components vs λ",
         group=GROUP,
         description=(
@@ -145,7 +157,9 @@ def roll_histories(ctx: ReportContext) -> None:
         ax.legend(fontsize=7)
         fig.tight_layout()
         name = f"seed001_roll_{orient.replace('-', '_')}.png"
-        ctx.add_figure(fig, name,
+        ctx.add_figure(
+            fig,
+            name,
             title=f"Roll histories, {orient} asymmetries (Figs. 4-7 style)",
             group=GROUP,
             description=(
@@ -178,34 +192,59 @@ def errata(ctx: ReportContext) -> None:
 
     r = trim.ratio_symbols()
     da, db = lockin.trim_derivatives()
-    pa, pb = P.thesis_trim_derivatives(r["lam"], r["mu"], r["beta_TR"], r["alpha_TR"],
-                                       r["delta_beta"], r["delta_alpha"], printed=True)
-    point = {r["lam"]: 0.9, r["mu"]: 0.2, r["beta_TR"]: 0.003, r["alpha_TR"]: -0.002,
-             r["delta_beta"]: 0.001, r["delta_alpha"]: 0.004}
-    vals = {k: float(sp.N(v.subs(point))) for k, v in
-            {"da": da, "db": db, "pa": pa, "pb": pb}.items()}
-    ctx.add_erratum(Erratum(
-        key="thesis-3-4-derivatives",
-        source="thesis Eq. 3-4, ∂α/∂λ and ∂β/∂λ",
-        printed=("'∂α/∂λ' = −(2λA − μB + 2λβ_J C + 2λα_J D)/S₂ + …; "
-                 "'∂β/∂λ' = −(2λB + μA + 2λα_J C + 2λβ_J D)/S₂ + …"),
-        derived=("∂β/∂λ is the first printed expression; ∂α/∂λ = −(2λB + μA + 2λα_J C − "
-                 "2λβ_J D)/S₂ + (BC − AD)(4λC − 2μD)/S₂²"),
-        evidence=(
-            "symrv.lockin.trim_derivatives() differentiates the derived trim; at λ = 0.9, "
-            f"μ = 0.2 (and small reference trims) it gives ∂α/∂λ = {vals['da']:.6g}, "
-            f"∂β/∂λ = {vals['db']:.6g}, while the printed labels give {vals['pa']:.6g} and "
-            f"{vals['pb']:.6g}; the printed '∂α/∂λ' equals the derived ∂β/∂λ."),
-    ))
-    ctx.add_erratum(Erratum(
-        key="seed001-beta-TR",
-        source="seed 001, reference trims after Eq. 5",
-        printed="β_TR = β_0 − C_A y_cg/(C_mo d)",
-        derived="β_TR = β_0 − C_A y_cg/(C_mα d)",
-        evidence=("symrv.trim.ratio_form() eliminates every vehicle parameter from the derived "
-                  "C̄/B̄ only with C_mα in the denominator (as in α_TR); with C_m0 the "
-                  "elimination leaves C_m0 behind and the ratio form does not close."),
-    ))
+    pa, pb = P.thesis_trim_derivatives(
+        r["lam"],
+        r["mu"],
+        r["beta_TR"],
+        r["alpha_TR"],
+        r["delta_beta"],
+        r["delta_alpha"],
+        printed=True,
+    )
+    point = {
+        r["lam"]: 0.9,
+        r["mu"]: 0.2,
+        r["beta_TR"]: 0.003,
+        r["alpha_TR"]: -0.002,
+        r["delta_beta"]: 0.001,
+        r["delta_alpha"]: 0.004,
+    }
+    vals = {
+        k: float(sp.N(v.subs(point))) for k, v in {"da": da, "db": db, "pa": pa, "pb": pb}.items()
+    }
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-3-4-derivatives",
+            source="thesis Eq. 3-4, ∂α/∂λ and ∂β/∂λ",
+            printed=(
+                "'∂α/∂λ' = −(2λA − μB + 2λβ_J C + 2λα_J D)/S₂ + …; "
+                "'∂β/∂λ' = −(2λB + μA + 2λα_J C + 2λβ_J D)/S₂ + …"
+            ),
+            derived=(
+                "∂β/∂λ is the first printed expression; ∂α/∂λ = −(2λB + μA + 2λα_J C − "
+                "2λβ_J D)/S₂ + (BC − AD)(4λC − 2μD)/S₂²"
+            ),
+            evidence=(
+                "symrv.lockin.trim_derivatives() differentiates the derived trim; at λ = 0.9, "
+                f"μ = 0.2 (and small reference trims) it gives ∂α/∂λ = {vals['da']:.6g}, "
+                f"∂β/∂λ = {vals['db']:.6g}, while the printed labels give {vals['pa']:.6g} and "
+                f"{vals['pb']:.6g}; the printed '∂α/∂λ' equals the derived ∂β/∂λ."
+            ),
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="seed001-beta-TR",
+            source="seed 001, reference trims after Eq. 5",
+            printed="β_TR = β_0 − C_A y_cg/(C_mo d)",
+            derived="β_TR = β_0 − C_A y_cg/(C_mα d)",
+            evidence=(
+                "symrv.trim.ratio_form() eliminates every vehicle parameter from the derived "
+                "C̄/B̄ only with C_mα in the denominator (as in α_TR); with C_m0 the "
+                "elimination leaves C_m0 behind and the ratio form does not close."
+            ),
+        )
+    )
 
 
 def run(ctx: ReportContext) -> None:

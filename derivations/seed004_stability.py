@@ -93,26 +93,39 @@ def band_figure(ctx: ReportContext) -> None:
     G = np.linspace(0.4, 3.0, 521)
     curves = {}
     for mm in (0.0, 0.01, 0.05, 0.1):
-        expr = b["band_condition"].subs(b["mu_p"] * b["mu_y"], mm).subs(
-            {b["mu_p"]: np.sqrt(mm), b["mu_y"]: np.sqrt(mm)}
+        expr = (
+            b["band_condition"]
+            .subs(b["mu_p"] * b["mu_y"], mm)
+            .subs({b["mu_p"]: np.sqrt(mm), b["mu_y"]: np.sqrt(mm)})
         )
         f = sp.lambdify(b["G"], expr, "numpy")
         curves[f"μ_pμ_y = {mm:g}"] = f(G)
     fig = plotting.plot_curves(
-        G, curves, xlabel="G", ylabel="2G / (G² − G μ_p μ_y + 1)",
+        G,
+        curves,
+        xlabel="G",
+        ylabel="2G / (G² − G μ_p μ_y + 1)",
         title="Seed 004 Fig. 3: static stability within the resonance region",
-        hlines=[(1.0, "boundary (Eq. 42)")], ylim=(0.6, 1.15),
-        annotations=[(1.9, 1.07, "stable within resonances"),
-                     (1.9, 0.64, "unstable within resonances")],
+        hlines=[(1.0, "boundary (Eq. 42)")],
+        ylim=(0.6, 1.15),
+        annotations=[
+            (1.9, 1.07, "stable within resonances"),
+            (1.9, 0.64, "unstable within resonances"),
+        ],
     )
-    ctx.add_figure(fig, "seed004_fig3.png",
-                   title="Fig. 3: static-stability parameter vs G", group=GROUP,
-                 description=(
-                     "The seed plots the left side of Eq. 42 against G for μ_pμ_y = 0 … 0.1; "
-                     "symrv derives it from ℓ = 0 of its own quartic. Each curve with "
-                     "μ_pμ_y > 0 crosses 1 at G₋ and G₊ = 1/G₋; between them the vehicle stays "
-                     "statically stable through the resonances, and the range widens with "
-                     "μ_pμ_y (lower altitude), as the paper states."))
+    ctx.add_figure(
+        fig,
+        "seed004_fig3.png",
+        title="Fig. 3: static-stability parameter vs G",
+        group=GROUP,
+        description=(
+            "The seed plots the left side of Eq. 42 against G for μ_pμ_y = 0 … 0.1; "
+            "symrv derives it from ℓ = 0 of its own quartic. Each curve with "
+            "μ_pμ_y > 0 crosses 1 at G₋ and G₊ = 1/G₋; between them the vehicle stays "
+            "statically stable through the resonances, and the range widens with "
+            "μ_pμ_y (lower altitude), as the paper states."
+        ),
+    )
 
 
 def instability_map(ctx: ReportContext, mm: float = 0.02) -> None:
@@ -125,8 +138,10 @@ def instability_map(ctx: ReportContext, mm: float = 0.02) -> None:
     LP, GG = np.meshgrid(lp, Gs)
     unstable = grid(lambda_p=LP, G=GG)["ell"] < 0
     # exact boundary from the derived Eq. 41 roots, for the G where they are real
-    roots = [sp.lambdify(G, r.subs({b["mu_p"]: np.sqrt(mm), b["mu_y"]: np.sqrt(mm)}), "numpy")
-             for r in b["roots"]]
+    roots = [
+        sp.lambdify(G, r.subs({b["mu_p"]: np.sqrt(mm), b["mu_y"]: np.sqrt(mm)}), "numpy")
+        for r in b["roots"]
+    ]
     Gb = np.linspace(0.6, 1.6, 2001)
     with np.errstate(invalid="ignore"):
         r = [np.sqrt(np.real_if_close(f(Gb.astype(complex)))) for f in roots]
@@ -135,19 +150,34 @@ def instability_map(ctx: ReportContext, mm: float = 0.02) -> None:
     edges = np.flatnonzero(np.diff(np.concatenate([[0], real.astype(int), [0]])))
     for start, stop in zip(edges[::2], edges[1::2], strict=True):
         run = slice(start, stop)
-        segments.append((np.concatenate([np.real(r[0])[run], np.real(r[1])[run][::-1]]),
-                         np.concatenate([Gb[run], Gb[run][::-1]])))
+        segments.append(
+            (
+                np.concatenate([np.real(r[0])[run], np.real(r[1])[run][::-1]]),
+                np.concatenate([Gb[run], Gb[run][::-1]]),
+            )
+        )
     fig = plotting.plot_region_map(
-        lp, Gs, unstable, xlabel="λ_p = p / p_crp", ylabel="G = p_crp / p_cry",
+        lp,
+        Gs,
+        unstable,
+        xlabel="λ_p = p / p_crp",
+        ylabel="G = p_crp / p_cry",
         title=f"Statically unstable region (ℓ < 0), μ_pμ_y = {mm}",
-        boundaries={"Eq. 41": segments}, vlines=[(1.0, "λ_p = 1")],
+        boundaries={"Eq. 41": segments},
+        vlines=[(1.0, "λ_p = 1")],
         curves={"G λ_p = 1": (1.0 / Gs, Gs)},
     )
-    ctx.add_figure(fig, "seed004_static_map.png", title="Statically unstable region in (λ_p, G)",
-                 group=GROUP, description=(
-                     "ℓ < 0 evaluated on a 401×401 grid (compiled evaluator) from the derived "
-                     "quartic; black: the derived Eq. 41 boundary. The band lies between the "
-                     "undamped resonances λ_p = 1 and Gλ_p = 1, as the paper states."))
+    ctx.add_figure(
+        fig,
+        "seed004_static_map.png",
+        title="Statically unstable region in (λ_p, G)",
+        group=GROUP,
+        description=(
+            "ℓ < 0 evaluated on a 401×401 grid (compiled evaluator) from the derived "
+            "quartic; black: the derived Eq. 41 boundary. The band lies between the "
+            "undamped resonances λ_p = 1 and Gλ_p = 1, as the paper states."
+        ),
+    )
 
 
 def errata(ctx: ReportContext) -> None:
@@ -156,17 +186,23 @@ def errata(ctx: ReportContext) -> None:
     cond = traj.condition(200e3 * FT, 18.85)
     lam = modes.critical_frequencies(vehicle, cond).lambda_p
     ws = modes.epicyclic_modes(vehicle, cond).omega_s
-    ctx.add_erratum(Erratum(
-        key="seed004-table1-omega-sign",
-        source="seed 004 Table 1 vs Eqs. 44-45",
-        printed="ω_s = +13.039 (200,000 ft) and +4.1384 (150,000 ft), negative below 100,000 ft",
-        derived="ω_s < 0 above first resonance (λ_p > 1), > 0 below, as the text of Eq. 45 says",
-        evidence=(
-            f"at 200,000 ft the derived λ_p = {lam:.2f} > 1 (super-resonant) and the slow root "
-            f"turns against the roll (ω_s = {ws:.3f} rad/s); the table's magnitudes and the sign "
-            "change between 150,000 and 100,000 ft (first resonance) agree, so the table uses "
-            "the opposite sign convention. symrv follows the text (Eq. 45)."),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="seed004-table1-omega-sign",
+            source="seed 004 Table 1 vs Eqs. 44-45",
+            printed="ω_s = +13.039 (200,000 ft) and +4.1384 (150,000 ft), "
+            "negative below 100,000 ft",
+            derived="ω_s < 0 above first resonance (λ_p > 1), > 0 below, "
+            "as the text of Eq. 45 says",
+            evidence=(
+                f"at 200,000 ft the derived λ_p = {lam:.2f} > 1 (super-resonant) and the slow root "
+                f"turns against the roll (ω_s = {ws:.3f} rad/s); the table's magnitudes and the "
+                "sign "
+                "change between 150,000 and 100,000 ft (first resonance) agree, so the table uses "
+                "the opposite sign convention. symrv follows the text (Eq. 45)."
+            ),
+        )
+    )
     cond25 = traj.condition(25e3 * FT, 18.85)
     ex = modes.epicyclic_modes(vehicle, cond25, "exact")
     ap = modes.epicyclic_modes(vehicle, cond25, "approx")
@@ -176,29 +212,35 @@ def errata(ctx: ReportContext) -> None:
     # ω_f = |ω_s| + 2Δω with Δω ≈ p(1 − I_X/2I) ≈ 18.85·0.95
     wf_paper = 59.446 + 2 * 18.85 * 0.95
     law_paper = 0.5 * (3.0028 / wf_paper) ** 2
-    ctx.add_erratum(Erratum(
-        key="seed004-omega-f-accuracy",
-        source="seed 004, Numerical Analysis: ω_f 'accurate to within 0.04 % over the complete "
-               "altitude range' of Table 1",
-        printed="|Δω_f/ω_f| ≤ 0.04 % down to 5,000 ft",
-        derived="|Δω_f/ω_f| ≈ ½(λ_f/ω_f)²: Eq. 33 drops the damping term (A_αA_β − 6(c/4)²) "
-                "of Λ; ≤ 0.04 % only where (λ_f/ω_f)² < 8e-4",
-        evidence=(
-            f"RVRTV (catalogue) at 25,000 ft: measured {err:.2e}, law {law:.2e}; with the "
-            f"paper's own Table 1 values at 25,000 ft (λ = −3.0028, ω_f ≈ {wf_paper:.1f}) the "
-            f"law gives {law_paper:.2e} > 4e-4. symrv's test pins 0.04 % down to 50,000 ft and "
-            "the error law below."),
-    ))
-    ctx.add_erratum(Erratum(
-        key="seed004-G-definition",
-        source="seed 004, Numerical Analysis: 'G = 1.15 (C_nβ = −1.3 C_mα)'",
-        printed="C_nβ = −1.3 C_mα",
-        derived="−C_mα = 1.3225 C_nβ (G² = −C_mα/C_nβ for I_Y = I_Z, Eq. 12)",
-        evidence=(
-            "Eq. 12 with I_Y = I_Z gives G² = −C_mα/C_nβ, so G = 1.15 needs −C_mα/C_nβ = "
-            "1.3225; the text's own values (C_nβ = 0.267, C_mα = −0.353, average 0.31) give "
-            f"G = {np.sqrt(0.353 / 0.267):.4f}. The printed relation inverts the ratio."),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="seed004-omega-f-accuracy",
+            source="seed 004, Numerical Analysis: ω_f 'accurate to within 0.04 % over the complete "
+            "altitude range' of Table 1",
+            printed="|Δω_f/ω_f| ≤ 0.04 % down to 5,000 ft",
+            derived="|Δω_f/ω_f| ≈ ½(λ_f/ω_f)²: Eq. 33 drops the damping term (A_αA_β − 6(c/4)²) "
+            "of Λ; ≤ 0.04 % only where (λ_f/ω_f)² < 8e-4",
+            evidence=(
+                f"RVRTV (catalogue) at 25,000 ft: measured {err:.2e}, law {law:.2e}; with the "
+                f"paper's own Table 1 values at 25,000 ft (λ = −3.0028, ω_f ≈ {wf_paper:.1f}) the "
+                f"law gives {law_paper:.2e} > 4e-4. symrv's test pins 0.04 % down to 50,000 ft and "
+                "the error law below."
+            ),
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="seed004-G-definition",
+            source="seed 004, Numerical Analysis: 'G = 1.15 (C_nβ = −1.3 C_mα)'",
+            printed="C_nβ = −1.3 C_mα",
+            derived="−C_mα = 1.3225 C_nβ (G² = −C_mα/C_nβ for I_Y = I_Z, Eq. 12)",
+            evidence=(
+                "Eq. 12 with I_Y = I_Z gives G² = −C_mα/C_nβ, so G = 1.15 needs −C_mα/C_nβ = "
+                "1.3225; the text's own values (C_nβ = 0.267, C_mα = −0.353, average 0.31) give "
+                f"G = {np.sqrt(0.353 / 0.267):.4f}. The printed relation inverts the ratio."
+            ),
+        )
+    )
 
 
 def routh_latex() -> str:
@@ -219,13 +261,22 @@ def routh_latex() -> str:
     for power, row in zip(powers, arr.rows, strict=True):
         cells = " & ".join("$" + sp.latex(sp.factor(e), symbol_names=names) + "$" for e in row)
         lines.append(f"${power}$ & {cells}{newline}")
-    lines += [r"\end{tabular}", "", "% Hurwitz conditions (all > 0 for stability)",
-              r"\begin{align*}"]
-    conds = [sp.latex(sp.factor(e), symbol_names=names) for e in hurwitz_conditions(
-        [1, c, f, k, ell])]
+    lines += [
+        r"\end{tabular}",
+        "",
+        "% Hurwitz conditions (all > 0 for stability)",
+        r"\begin{align*}",
+    ]
+    conds = [
+        sp.latex(sp.factor(e), symbol_names=names) for e in hurwitz_conditions([1, c, f, k, ell])
+    ]
     lines.append((newline + "\n").join(f"& {e} > 0" for e in conds))
-    lines += [r"\end{align*}", "", "% Eq. 7 coefficients (products with C_alpha, C_beta dropped)",
-              r"\begin{align*}"]
+    lines += [
+        r"\end{align*}",
+        "",
+        "% Eq. 7 coefficients (products with C_alpha, C_beta dropped)",
+        r"\begin{align*}",
+    ]
     q = quartic_in_pair_coefficients(False)
     pair_names = {}
     for e in q.values():
@@ -243,12 +294,20 @@ def routh_latex() -> str:
 
 def run(ctx: ReportContext) -> None:
     """Write the seed-004 stability table, figures and errata."""
-    ctx.write_text("seed004_routh.tex", routh_latex(), title="Routh array of the quartic (Eq. 39)",
-                   group=GROUP, description="derived Routh array, Hurwitz conditions and Eq. 7 "
-                   "coefficients, LaTeX")
-    ctx.write_text("seed004_table1.md", table1(), title="Table 1: damping and frequency",
-                   group=GROUP,
-                   description="analytic vs exact λ, ω along the reference trajectory")
+    ctx.write_text(
+        "seed004_routh.tex",
+        routh_latex(),
+        title="Routh array of the quartic (Eq. 39)",
+        group=GROUP,
+        description="derived Routh array, Hurwitz conditions and Eq. 7 coefficients, LaTeX",
+    )
+    ctx.write_text(
+        "seed004_table1.md",
+        table1(),
+        title="Table 1: damping and frequency",
+        group=GROUP,
+        description="analytic vs exact λ, ω along the reference trajectory",
+    )
     band_figure(ctx)
     instability_map(ctx)
     errata(ctx)

@@ -118,12 +118,12 @@ def frozen_modes(case: FrozenCase) -> tuple[np.ndarray, np.ndarray]:
         exponent fitted to the integrated ``α(t)``, ``β(t)``.
     """
     a = case.amplitude
-    init = InitialState(case.altitude, case.velocity, alpha=a, beta=0.5 * a, q=20 * a,
-                        r=-10 * a, p=case.roll_rate)
+    init = InitialState(
+        case.altitude, case.velocity, alpha=a, beta=0.5 * a, q=20 * a, r=-10 * a, p=case.roll_rate
+    )
     # atol 1e-7 of the perturbation: the 1e-6-rad case is integrated as accurately as the
     # 1e-3-rad ones (the default 1e-10 would be 1e-4 of it and dominate its fit)
-    traj = six_dof(case.vehicle, init, case.t_end, mode="frozen", n_out=1001,
-                   atol=FROZEN_ATOL * a)
+    traj = six_dof(case.vehicle, init, case.t_end, mode="frozen", n_out=1001, atol=FROZEN_ATOL * a)
     fitted = matrix_pencil(traj.t, [traj.states["alpha"], traj.states["beta"]])
     theory = linear_model(case.vehicle, case.condition).eigenvalues()
     return theory, nearest(theory, fitted)
@@ -174,15 +174,23 @@ def settled_trim(vehicle: Vehicle, roll_rate: float) -> TrimResult:
 @lru_cache(maxsize=32)
 def fig4_run(G: float, orientation: float = 0.0) -> Trajectory:
     """The straight-entry run of seed 004 Fig. 4 (exponential atmosphere, no trim, M_X = 0)."""
-    return six_dof(vehicle_with_G(G), fig4_initial(orientation), FIG4_T_END, mode="straight",
-                   atmosphere="exponential", n_out=FIG4_N_OUT)
+    return six_dof(
+        vehicle_with_G(G),
+        fig4_initial(orientation),
+        FIG4_T_END,
+        mode="straight",
+        atmosphere="exponential",
+        n_out=FIG4_N_OUT,
+    )
 
 
 def _condition_at(traj: Trajectory, t: float) -> FlightCondition:
     s = traj.states
-    return FlightCondition(velocity=float(np.interp(t, traj.t, s["velocity"])),
-                           density=float(np.interp(t, traj.t, s["density"])),
-                           roll_rate=FIG4_ROLL_RATE)
+    return FlightCondition(
+        velocity=float(np.interp(t, traj.t, s["velocity"])),
+        density=float(np.interp(t, traj.t, s["density"])),
+        roll_rate=FIG4_ROLL_RATE,
+    )
 
 
 def _crossing(t: np.ndarray, y: np.ndarray, level: float) -> float:
@@ -224,8 +232,7 @@ def quasi_steady_gain(G: float, t0: float, t1: float, n: int = 201) -> float:
     traj = fig4_run(G)
     v = vehicle_with_G(G)
     ts = np.linspace(t0, t1, n)
-    sigma = np.array([linear_model(v, _condition_at(traj, t)).eigenvalues().real.max()
-                      for t in ts])
+    sigma = np.array([linear_model(v, _condition_at(traj, t)).eigenvalues().real.max() for t in ts])
     return float(np.exp(np.sum(0.5 * (sigma[1:] + sigma[:-1]) * np.diff(ts))))
 
 
@@ -287,9 +294,11 @@ def fig4_result(G: float, orientation: float = 0.0) -> Fig4Result:
     j = int(np.argmax(np.where(window, amp, -np.inf)))
     late = traj.t >= 1.0
     return Fig4Result(
-        t_p=t_p, t_y=t_y,
+        t_p=t_p,
+        t_y=t_y,
         slow_entry=float(np.interp(t_p, traj.t, amp)),
-        slow_peak=float(amp[j]), t_peak=float(traj.t[j]),
+        slow_peak=float(amp[j]),
+        t_peak=float(traj.t[j]),
         slow_final=float(np.mean(amp[-50:])),
         total_peak=float(np.degrees(np.max(traj.states["total_alpha"][late]))),
         termination=traj.termination,
@@ -327,9 +336,19 @@ def eq21_run() -> Trajectory:
     c = EQ21_CASE
     T = EQ21_PERIODS * eq21_printed()[1]
     init = InitialState(1000.0, 100.0, p=c["p_i"], q=0.0, r=-c["R"])
-    return six_dof(eq21_vehicle(), init, T, mode="full", atmosphere=0.0, earth="none",
-                   n_out=6001, rtol=1e-11, atol=1e-12, max_total_alpha=None,
-                   stop_altitude=None)
+    return six_dof(
+        eq21_vehicle(),
+        init,
+        T,
+        mode="full",
+        atmosphere=0.0,
+        earth="none",
+        n_out=6001,
+        rtol=1e-11,
+        atol=1e-12,
+        max_total_alpha=None,
+        stop_altitude=None,
+    )
 
 
 def _refined_min(t: np.ndarray, y: np.ndarray) -> float:
@@ -374,9 +393,20 @@ def conservation_run() -> ConservationResult:
     T = CONSERVATION_PERIODS * coning_period(vehicle)
     p, q, r = CONSERVATION_RATES
     init = InitialState(1000.0, 100.0, p=p, q=q, r=r)
-    traj = six_dof(vehicle, init, T, mode="full", atmosphere=0.0, earth="none", n_out=2001,
-                   rtol=1e-12, atol=1e-12, max_total_alpha=None, stop_altitude=None,
-                   max_steps=CONSERVATION_MAX_STEPS)
+    traj = six_dof(
+        vehicle,
+        init,
+        T,
+        mode="full",
+        atmosphere=0.0,
+        earth="none",
+        n_out=2001,
+        rtol=1e-12,
+        atol=1e-12,
+        max_total_alpha=None,
+        stop_altitude=None,
+        max_steps=CONSERVATION_MAX_STEPS,
+    )
     s = traj.states
     inertia = vehicle.inertia_tensor
     w = np.stack([s["p"], s["q"], s["r"]], axis=1)
@@ -418,8 +448,7 @@ def after_band_ratio(G: float, orientation: float = 0.0) -> float:
     t = r.t_y + 1.0
     amp = slow_amplitude(fig4_run(G, orientation), vehicle_with_G(G))
     ref = slow_amplitude(fig4_run(1.0), vehicle_with_G(1.0))
-    return float(np.interp(t, fig4_run(G, orientation).t, amp) / np.interp(t, fig4_run(1.0).t,
-                                                                            ref))
+    return float(np.interp(t, fig4_run(G, orientation).t, amp) / np.interp(t, fig4_run(1.0).t, ref))
 
 
 def orientation_scan() -> list[OrientationRow]:
@@ -428,12 +457,14 @@ def orientation_scan() -> list[OrientationRow]:
     for deg in FIG4_ORIENTATIONS_DEG:
         phi = math.radians(deg)
         res = {G: fig4_result(G, phi) for G in FIG4_G[1:]}
-        rows.append(OrientationRow(
-            orientation_deg=float(deg),
-            growth={G: r.growth for G, r in res.items()},
-            after_band_ratio={G: after_band_ratio(G, phi) for G in res},
-            total_peak={G: r.total_peak for G, r in res.items()},
-        ))
+        rows.append(
+            OrientationRow(
+                orientation_deg=float(deg),
+                growth={G: r.growth for G, r in res.items()},
+                after_band_ratio={G: after_band_ratio(G, phi) for G in res},
+                total_peak={G: r.total_peak for G, r in res.items()},
+            )
+        )
     return rows
 
 
@@ -456,7 +487,7 @@ def _frozen_section() -> list[str]:
     lines = [
         "## 1. Frozen conditions: decay rates and frequencies",
         "",
-        "`six_dof(mode=\"frozen\")` (V, density and p frozen, the unreduced equations in",
+        '`six_dof(mode="frozen")` (V, density and p frozen, the unreduced equations in',
         "α, β, q, r) from α = a, β = a/2, q = 20a, r = −10a 1/s (a = 1e-3 rad, 1e-6 rad in",
         "the statically unstable case), 1001 samples; the exponents are fitted to α(t), β(t)",
         "by a two-channel matrix pencil (NumPy only) and compared with",
@@ -467,8 +498,15 @@ def _frozen_section() -> list[str]:
         f"(\\|Δ Re\\| / \\|m\\| {residual(0.0, FROZEN_RE_BOUND)}, i.e. \\|Δ Re\\| / \\|Re m\\| "
         f"{residual(0.0, FROZEN_RE_BOUND)} × \\|m\\| / \\|Re m\\|) as that bound.",
         "",
-        _row("case", "theory m [1/s]", "fit [1/s]", "\\|Δ Re\\| / \\|m\\|",
-             "\\|Δ Im\\| / \\|m\\|", "\\|Δ Re\\| / \\|Re m\\|", "tolerance"),
+        _row(
+            "case",
+            "theory m [1/s]",
+            "fit [1/s]",
+            "\\|Δ Re\\| / \\|m\\|",
+            "\\|Δ Im\\| / \\|m\\|",
+            "\\|Δ Re\\| / \\|Re m\\|",
+            "tolerance",
+        ),
         "|---|---|---|---|---|---|---|",
     ]
     worst_im, worst_re = 0.0, 0.0
@@ -487,11 +525,17 @@ def _frozen_section() -> list[str]:
             # The fit moves by up to 3e-6 1/s in Re and 4e-6 1/s in Im when the integrator's
             # tolerances change by a factor 3: one decimal fewer than the theory's in Re,
             # two in Im. Differences to one significant digit: they are sizes of errors.
-            lines.append(_row(
-                name, _c(m), _c(f, 4, 3), residual(d_re / abs(m), FROZEN_RE_BOUND, 1),
-                significant(d_im / abs(m), 1),
-                residual(d_re / abs(m.real), _ceil1(FROZEN_RE_BOUND * abs(m) / abs(m.real)), 1),
-                "1e-2"))
+            lines.append(
+                _row(
+                    name,
+                    _c(m),
+                    _c(f, 4, 3),
+                    residual(d_re / abs(m), FROZEN_RE_BOUND, 1),
+                    significant(d_im / abs(m), 1),
+                    residual(d_re / abs(m.real), _ceil1(FROZEN_RE_BOUND * abs(m) / abs(m.real)), 1),
+                    "1e-2",
+                )
+            )
     lines += [
         "",
         "The differences are the terms the derived pair drops (its linearised kinematics and",
@@ -508,16 +552,24 @@ def _trim_section() -> list[str]:
     lines = [
         "## 2. Quasi-steady trim against the settled integration",
         "",
-        f"`six_dof(mode=\"frozen\")` at {TRIM_ALTITUDE / 1000:.0f} km, {TRIM_VELOCITY:.0f} m/s, "
+        f'`six_dof(mode="frozen")` at {TRIM_ALTITUDE / 1000:.0f} km, {TRIM_VELOCITY:.0f} m/s, '
         f"from zero incidence for {TRIM_T_END:.0f} s;",
         f"ξ = β + iα averaged over the last {TRIM_AVERAGE:.0f} s (its peak-to-peak there is the",
         "'spread'). Theory: `trim.trim_angle` (static part of the derived pair). Tolerance:",
         "2 % on \\|ξ\\|, 0.02 rad on the phase. The Newton equilibrium of the unreduced",
         "equations (`numeric.models.angle_state_equilibrium`) is a third path.",
         "",
-        _row("vehicle", "p [rad/s]", "λ_p", "\\|ξ_T\\| theory [deg]", "\\|ξ\\| settled [deg]",
-             "Δ\\|ξ\\| / \\|ξ_T\\|", "Δ phase [rad]", "\\|settled − Newton\\| / \\|ξ\\|",
-             "spread / \\|ξ\\|"),
+        _row(
+            "vehicle",
+            "p [rad/s]",
+            "λ_p",
+            "\\|ξ_T\\| theory [deg]",
+            "\\|ξ\\| settled [deg]",
+            "Δ\\|ξ\\| / \\|ξ_T\\|",
+            "Δ phase [rad]",
+            "\\|settled − Newton\\| / \\|ξ\\|",
+            "spread / \\|ξ\\|",
+        ),
         "|---|---|---|---|---|---|---|---|---|",
     ]
     worst = 0.0
@@ -532,12 +584,19 @@ def _trim_section() -> list[str]:
             # makes) moves the settled phase by up to 2e-7 rad, the settled − Newton
             # difference by 3e-7 and the spread by 1e-4 of |ξ|: below the bounds (a factor
             # 30-50 above those) the numbers are that noise, printed as the bound.
-            lines.append(_row(
-                name, f"{p:g}", f"{r.lambda_p:.2f}", f"{math.degrees(abs(r.theory)):.5f}",
-                f"{math.degrees(abs(r.simulation)):.5f}", significant(d_mag, 1),
-                residual(d_phase, 1e-5, 1),
-                residual(abs(r.simulation - r.newton) / abs(r.newton), 1e-5, 1),
-                residual(r.spread / abs(r.simulation), 1e-3, 1)))
+            lines.append(
+                _row(
+                    name,
+                    f"{p:g}",
+                    f"{r.lambda_p:.2f}",
+                    f"{math.degrees(abs(r.theory)):.5f}",
+                    f"{math.degrees(abs(r.simulation)):.5f}",
+                    significant(d_mag, 1),
+                    residual(d_phase, 1e-5, 1),
+                    residual(abs(r.simulation - r.newton) / abs(r.newton), 1e-5, 1),
+                    residual(r.spread / abs(r.simulation), 1e-3, 1),
+                )
+            )
     lines += [
         "",
         f"The quasi-steady trim agrees with the settled integration to {worst:.0e} or better",
@@ -555,7 +614,7 @@ def _fig4_section() -> tuple[list[str], dict[float, Fig4Result]]:
     lines = [
         "## 3. Seed 004 Fig. 4: resonance passage with unsymmetrical static moments",
         "",
-        "`six_dof(mode=\"straight\", atmosphere=\"exponential\")`: U_i = 21,600 ft/s, γ = −20.6°,",
+        '`six_dof(mode="straight", atmosphere="exponential")`: U_i = 21,600 ft/s, γ = −20.6°,',
         "h_i = 180,000 ft, p = 18.85 rad/s (C_lp = 0, no products of inertia, no trim",
         "asymmetry, so p stays constant), α_i = 10°, q_i = r_i = 0; RVRTV with −C_mα, C_nβ",
         "set for G at the average slope 0.31. t_p, t_y: times of λ_p = 1 and λ_y = Gλ_p = 1",
@@ -566,9 +625,19 @@ def _fig4_section() -> tuple[list[str], dict[float, Fig4Result]]:
         "'quasi-steady gain' = exp ∫ max Re m dt from t_p to that peak (frozen-coefficient",
         "growth).",
         "",
-        _row("G", "t_p [s]", "t_y [s]", "ℓ, RHP roots at mid-band", "ℓ > 0 outside",
-             "slow vector at t_p [deg]", "peak [deg] (t [s])", "growth", "quasi-steady gain",
-             "peak total α after 1 s [deg]", "termination"),
+        _row(
+            "G",
+            "t_p [s]",
+            "t_y [s]",
+            "ℓ, RHP roots at mid-band",
+            "ℓ > 0 outside",
+            "slow vector at t_p [deg]",
+            "peak [deg] (t [s])",
+            "growth",
+            "quasi-steady gain",
+            "peak total α after 1 s [deg]",
+            "termination",
+        ),
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for G, r in results.items():
@@ -576,11 +645,21 @@ def _fig4_section() -> tuple[list[str], dict[float, Fig4Result]]:
         ell, rhp = static_criterion(G, mid)
         outside = all(static_criterion(G, t)[0] > 0 for t in (r.t_p - 0.2, r.t_y + 0.2))
         gain = quasi_steady_gain(G, r.t_p, r.t_peak)
-        lines.append(_row(
-            f"{G:.2f}", f"{r.t_p:.3f}", f"{r.t_y:.3f}", f"{ell:.3e}, {rhp}",
-            "yes" if outside else "no", f"{r.slow_entry:.2f}",
-            f"{r.slow_peak:.2f} ({r.t_peak:.2f})", f"{r.growth:.2f}", f"{gain:.2f}",
-            f"{r.total_peak:.2f}", r.termination))
+        lines.append(
+            _row(
+                f"{G:.2f}",
+                f"{r.t_p:.3f}",
+                f"{r.t_y:.3f}",
+                f"{ell:.3e}, {rhp}",
+                "yes" if outside else "no",
+                f"{r.slow_entry:.2f}",
+                f"{r.slow_peak:.2f} ({r.t_peak:.2f})",
+                f"{r.growth:.2f}",
+                f"{gain:.2f}",
+                f"{r.total_peak:.2f}",
+                r.termination,
+            )
+        )
     g_lo, g_hi = band_edges_G(r0.t_p)
     lines += [
         "",
@@ -613,16 +692,28 @@ def _orientation_section(scan: Sequence[OrientationRow]) -> list[str]:
         "paper does not state. 'After band' is the slow vector 1 s after λ_y = 1 over that",
         "of G = 1.0 at the same time (G = 1.0 is axisymmetric: independent of orientation).",
         "",
-        _row("orientation [deg]", "growth G = 1.15", "after band G = 1.15",
-             "peak total α G = 1.15 [deg]", "growth G = 1.20", "after band G = 1.20",
-             "peak total α G = 1.20 [deg]"),
+        _row(
+            "orientation [deg]",
+            "growth G = 1.15",
+            "after band G = 1.15",
+            "peak total α G = 1.15 [deg]",
+            "growth G = 1.20",
+            "after band G = 1.20",
+            "peak total α G = 1.20 [deg]",
+        ),
         "|---|---|---|---|---|---|---|",
     ]
     for row in scan:
-        lines.append(_row(
-            f"{row.orientation_deg:.0f}",
-            *(f"{v:.2f}" for G in FIG4_G[1:] for v in (row.growth[G], row.after_band_ratio[G],
-                                                       row.total_peak[G]))))
+        lines.append(
+            _row(
+                f"{row.orientation_deg:.0f}",
+                *(
+                    f"{v:.2f}"
+                    for G in FIG4_G[1:]
+                    for v in (row.growth[G], row.after_band_ratio[G], row.total_peak[G])
+                ),
+            )
+        )
     lines.append("")
     return lines
 
@@ -635,23 +726,43 @@ def _eq21_section() -> list[str]:
     return [
         "## 4. Seed 000 Eq. 21: roll oscillation of I_Y ≠ I_Z",
         "",
-        "`six_dof(mode=\"full\", atmosphere=0.0, earth=\"none\")`, I_X = 0.1, I_Y = 1, I_Z = 1.02",
+        '`six_dof(mode="full", atmosphere=0.0, earth="none")`, I_X = 0.1, I_Y = 1, I_Z = 1.02',
         "(the RVRTV's inertias rescaled), p_i = 10 rad/s, q_i = 0, r_i = −150°/s, six",
         "periods, rtol 1e-11. Amplitude: the minimum of p − p_i; period: spacing of the",
         "minima (zeros of r).",
         "",
         _row("quantity", "theory", "simulation", "theory / simulation − 1", "tolerance"),
         "|---|---|---|---|---|",
-        _row("amplitude, Eq. 21 as printed [rad/s]", f"{amp_printed:.5f}", f"{amp_sim:.5f}",
-             f"{amp_printed / amp_sim - 1:+.2%}", "3 %"),
-        _row("amplitude, Eq. 21 derived (`roll.roll_oscillation`)", f"{osc.amplitude:.5f}",
-             f"{amp_sim:.5f}", f"{osc.amplitude / amp_sim - 1:+.2%}", "3 %"),
-        _row("amplitude, exact (energy and momentum integrals)", f"{exact:.7f}",
-             # 1e-8: 1e3 × the run's rtol 1e-11; the difference (measured 2e-10, 3e-9 with
-             # the tolerances × 3) is the integration error, not a digit to print
-             f"{amp_sim:.7f}", residual(exact / amp_sim - 1, 1e-8), "1e-6"),
-        _row("period, Eq. 21 [s]", f"{period_printed:.5f}", f"{period_sim:.5f}",
-             f"{period_printed / period_sim - 1:+.2%}", "0.5 %"),
+        _row(
+            "amplitude, Eq. 21 as printed [rad/s]",
+            f"{amp_printed:.5f}",
+            f"{amp_sim:.5f}",
+            f"{amp_printed / amp_sim - 1:+.2%}",
+            "3 %",
+        ),
+        _row(
+            "amplitude, Eq. 21 derived (`roll.roll_oscillation`)",
+            f"{osc.amplitude:.5f}",
+            f"{amp_sim:.5f}",
+            f"{osc.amplitude / amp_sim - 1:+.2%}",
+            "3 %",
+        ),
+        _row(
+            "amplitude, exact (energy and momentum integrals)",
+            f"{exact:.7f}",
+            # 1e-8: 1e3 × the run's rtol 1e-11; the difference (measured 2e-10, 3e-9 with
+            # the tolerances × 3) is the integration error, not a digit to print
+            f"{amp_sim:.7f}",
+            residual(exact / amp_sim - 1, 1e-8),
+            "1e-6",
+        ),
+        _row(
+            "period, Eq. 21 [s]",
+            f"{period_printed:.5f}",
+            f"{period_sim:.5f}",
+            f"{period_printed / period_sim - 1:+.2%}",
+            "0.5 %",
+        ),
         "",
         "Eq. 21 is first order in I_Y − I_Z (I_Y where the exact motion has I_Z, p held at",
         f"p_i in the coning rate): its amplitude is {abs(amp_printed / amp_sim - 1):.1%} low "
@@ -667,7 +778,7 @@ def _conservation_section() -> list[str]:
     return [
         "## 5. Torque-free motion: conservation",
         "",
-        "`six_dof(mode=\"full\", atmosphere=0.0, earth=\"none\")`, I_X = 0.85, I_Y = 1,",
+        '`six_dof(mode="full", atmosphere=0.0, earth="none")`, I_X = 0.85, I_Y = 1,',
         "I_Z = 1.05, J_XY = 0.03, J_XZ = −0.02, J_YZ = 0.04 kg·m², ω_i = (10, 1.5, −1) rad/s,",
         f"{r.periods:.0f} coning periods (2π I/\\|H\\|), rtol = atol = 1e-12. H and the",
         "velocity are rotated to Earth axes with the integrated quaternion; with no force",
@@ -682,8 +793,9 @@ def _conservation_section() -> list[str]:
         # times above those; a drift above its bound is printed as a value.
         _row("\\|H\\| (relative)", residual(r.momentum, 1e-11), "1e-8"),
         _row("kinetic energy (relative)", residual(r.energy, 1e-11), "1e-8"),
-        _row("H in Earth axes, \\|ΔH_E\\| / \\|H\\|", residual(r.momentum_direction, 1e-10),
-             "1e-8"),
+        _row(
+            "H in Earth axes, \\|ΔH_E\\| / \\|H\\|", residual(r.momentum_direction, 1e-10), "1e-8"
+        ),
         _row("velocity in Earth axes, \\|Δv_E\\| / V", residual(r.velocity, 1e-7), "1e-7"),
         _row("quaternion norm − 1", residual(r.quaternion_norm, 1e-11), "1e-10"),
         "",
@@ -694,43 +806,64 @@ def _conservation_section() -> list[str]:
 
 
 def fig4_figure(ctx: ReportContext, results: dict[float, Fig4Result]) -> None:
-    curves = {f"G = {G:.2f}": (fig4_run(G).t, np.degrees(fig4_run(G).states["total_alpha"]))
-              for G in FIG4_G}
+    curves = {
+        f"G = {G:.2f}": (fig4_run(G).t, np.degrees(fig4_run(G).states["total_alpha"]))
+        for G in FIG4_G
+    }
     r0, r1, r2 = (results[G] for G in FIG4_G)
     fig = plot_histories(
-        curves, xlabel="time, s", ylabel="total angle of attack, deg",
+        curves,
+        xlabel="time, s",
+        ylabel="total angle of attack, deg",
         title="Seed 004 Fig. 4: RVRTV, p = 18.85 rad/s, straight entry (6-DOF)",
-        vlines=[(r0.t_p, "λ_p = λ_y = 1 (G = 1.0)"), (r1.t_y, "λ_y = 1 (G = 1.15)"),
-                (r2.t_y, "λ_y = 1 (G = 1.20)")],
-        spans=[(r2.t_p, r2.t_y, "ℓ < 0, G = 1.20", "tab:red"),
-               (r1.t_p, r1.t_y, "ℓ < 0, G = 1.15", "tab:blue")],
+        vlines=[
+            (r0.t_p, "λ_p = λ_y = 1 (G = 1.0)"),
+            (r1.t_y, "λ_y = 1 (G = 1.15)"),
+            (r2.t_y, "λ_y = 1 (G = 1.20)"),
+        ],
+        spans=[
+            (r2.t_p, r2.t_y, "ℓ < 0, G = 1.20", "tab:red"),
+            (r1.t_p, r1.t_y, "ℓ < 0, G = 1.15", "tab:blue"),
+        ],
     )
-    ctx.add_figure(fig, "simulator_fig4.png",
-                   title="Seed 004 Fig. 4 reproduced (6-DOF)", group=GROUP,
+    ctx.add_figure(
+        fig,
+        "simulator_fig4.png",
+        title="Seed 004 Fig. 4 reproduced (6-DOF)",
+        group=GROUP,
         description=(
             "total angle of attack against time for G = 1.0, 1.15, 1.20 on the reference "
             "entry, α_i = 10°; shaded: the statically unstable interval ℓ < 0, which starts "
             f"at λ_p = 1 and ends at λ_y = 1. G = 1.0 converges through resonance; the slow "
             f"vector grows by {r1.growth:.1f}× (G = 1.15) and {r2.growth:.1f}× (G = 1.20) in "
             f"and just after the band, the total angle reaching {r2.total_peak:.1f}° for "
-            "G = 1.20"))
+            "G = 1.20"
+        ),
+    )
 
 
 def eq21_figure(ctx: ReportContext) -> None:
     traj = eq21_run()
     osc = roll.roll_oscillation(**EQ21_CASE)
     fig = plotting.plot_curves(
-        traj.t, {"6-DOF (full, vacuum)": traj.states["p"], "Eq. 21": osc(traj.t)},
-        xlabel="time, s", ylabel="roll rate p, rad/s",
+        traj.t,
+        {"6-DOF (full, vacuum)": traj.states["p"], "Eq. 21": osc(traj.t)},
+        xlabel="time, s",
+        ylabel="roll rate p, rad/s",
         title="Seed 000 Eq. 21: roll oscillation, I_X = 0.1, I_Y = 1, I_Z = 1.02",
     )
-    ctx.add_figure(fig, "simulator_eq21.png",
-                   title="Seed 000 Eq. 21 against the 6-DOF", group=GROUP,
-                 description="p(t) of torque-free coning with I_Y ≠ I_Z: integration and Eq. 21")
+    ctx.add_figure(
+        fig,
+        "simulator_eq21.png",
+        title="Seed 000 Eq. 21 against the 6-DOF",
+        group=GROUP,
+        description="p(t) of torque-free coning with I_Y ≠ I_Z: integration and Eq. 21",
+    )
 
 
-def errata(ctx: ReportContext, results: dict[float, Fig4Result],
-           scan: Sequence[OrientationRow]) -> None:
+def errata(
+    ctx: ReportContext, results: dict[float, Fig4Result], scan: Sequence[OrientationRow]
+) -> None:
     r0 = results[1.0]
     ratio = after_band_ratio(1.15)
     ratios = [row.after_band_ratio[1.15] for row in scan]
@@ -738,30 +871,35 @@ def errata(ctx: ReportContext, results: dict[float, Fig4Result],
     hi = max(scan, key=lambda row: row.after_band_ratio[1.15])
     g_lo, g_hi = band_edges_G(r0.t_p)
     cf = modes.critical_frequencies(vehicle_with_G(1.0), _condition_at(fig4_run(1.0), r0.t_p))
-    ctx.add_erratum(Erratum(
-        key="seed004-fig4-g115-amplitude",
-        source="seed 004, Numerical Analysis (Fig. 4): the G = 1.15 divergence 'causes the "
-               "magnitude of the total angle of attack to become slightly greater than that of "
-               "the G = 1.0 reference curve'",
-        printed="after the resonance band the G = 1.15 angle is slightly above the G = 1.0 "
-                "curve",
-        derived=(f"with α_i = 10° (the reading of 'σ_i = 10°') the G = 1.15 slow vector is "
-                 f"{ratio:.1f}× that of G = 1.0 one second after λ_y = 1; over the "
-                 f"orientations of the initial 10° the ratio ranges from {min(ratios):.2f} "
-                 f"({lo.orientation_deg:.0f}°) to {max(ratios):.2f} "
-                 f"({hi.orientation_deg:.0f}°)"),
-        evidence=(
-            "6-DOF straight entry of the catalogue RVRTV (simulator.md §3). The mechanism is "
-            "the paper's: ℓ < 0 with one real positive root exactly between λ_p = 1 and "
-            "λ_y = 1, and the slow vector grows there. How much depends on the orientation of "
-            "the slow vector entering the band (the unstable direction is fixed in the "
-            "body), which the paper's initial condition does not fix, and on the damping "
-            "ratios, which it does not publish: its stability limits at this encounter, "
-            f"G = {PAPER_G_LIMITS[0]} and {PAPER_G_LIMITS[1]}, imply μ_pμ_y = "
-            f"{paper_mu_product():.2e} by Eq. 42, against {cf.mu_p * cf.mu_y:.2e} for the "
-            f"catalogue RVRTV (limits {g_lo:.4f}, {g_hi:.4f}). 'Slightly greater' holds for "
-            "some orientations only."),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="seed004-fig4-g115-amplitude",
+            source="seed 004, Numerical Analysis (Fig. 4): the G = 1.15 divergence 'causes the "
+            "magnitude of the total angle of attack to become slightly greater than that of "
+            "the G = 1.0 reference curve'",
+            printed="after the resonance band the G = 1.15 angle is slightly above the G = 1.0 "
+            "curve",
+            derived=(
+                f"with α_i = 10° (the reading of 'σ_i = 10°') the G = 1.15 slow vector is "
+                f"{ratio:.1f}× that of G = 1.0 one second after λ_y = 1; over the "
+                f"orientations of the initial 10° the ratio ranges from {min(ratios):.2f} "
+                f"({lo.orientation_deg:.0f}°) to {max(ratios):.2f} "
+                f"({hi.orientation_deg:.0f}°)"
+            ),
+            evidence=(
+                "6-DOF straight entry of the catalogue RVRTV (simulator.md §3). The mechanism is "
+                "the paper's: ℓ < 0 with one real positive root exactly between λ_p = 1 and "
+                "λ_y = 1, and the slow vector grows there. How much depends on the orientation of "
+                "the slow vector entering the band (the unstable direction is fixed in the "
+                "body), which the paper's initial condition does not fix, and on the damping "
+                "ratios, which it does not publish: its stability limits at this encounter, "
+                f"G = {PAPER_G_LIMITS[0]} and {PAPER_G_LIMITS[1]}, imply μ_pμ_y = "
+                f"{paper_mu_product():.2e} by Eq. 42, against {cf.mu_p * cf.mu_y:.2e} for the "
+                f"catalogue RVRTV (limits {g_lo:.4f}, {g_hi:.4f}). 'Slightly greater' holds for "
+                "some orientations only."
+            ),
+        )
+    )
 
 
 def report_markdown() -> tuple[str, dict[float, Fig4Result], list[OrientationRow]]:
@@ -776,18 +914,30 @@ def report_markdown() -> tuple[str, dict[float, Fig4Result], list[OrientationRow
         "checks run in `tests/reference/test_simulation_theory.py`).",
         "",
     ]
-    lines += (_frozen_section() + _trim_section() + fig4_lines + _orientation_section(scan)
-              + _eq21_section() + _conservation_section())
+    lines += (
+        _frozen_section()
+        + _trim_section()
+        + fig4_lines
+        + _orientation_section(scan)
+        + _eq21_section()
+        + _conservation_section()
+    )
     return "\n".join(lines), results, scan
 
 
 def run(ctx: ReportContext) -> None:
     """Write ``simulator.md``, the Fig. 4 and Eq. 21 figures and the errata."""
     text, results, scan = report_markdown()
-    ctx.write_text("simulator.md", text, title="Simulator checks: theory against the 6-DOF",
-                   group=GROUP, description=(
-                       "frozen-condition modes, quasi-steady trim, seed 004 Fig. 4, seed 000 "
-                       "Eq. 21 and torque-free conservation, each with its tolerance"))
+    ctx.write_text(
+        "simulator.md",
+        text,
+        title="Simulator checks: theory against the 6-DOF",
+        group=GROUP,
+        description=(
+            "frozen-condition modes, quasi-steady trim, seed 004 Fig. 4, seed 000 "
+            "Eq. 21 and torque-free conservation, each with its tolerance"
+        ),
+    )
     fig4_figure(ctx, results)
     eq21_figure(ctx)
     errata(ctx, results, scan)

@@ -62,12 +62,32 @@ FT, LBF, PSF = P.FT, P.LBF, P.PSF
 # ---------------------------------------------------------------------------
 def simulate_settle(vehicle, ball, cond, altitude, z0, t_end=30.0, kick=0.05, hold_roll=False):
     """Frozen-mode simulation from z0 with the ball displaced by ``kick`` rad."""
-    b = Ball(mass=ball.mass, station=ball.station, radius=ball.radius, damping=ball.damping,
-             phi=float(z0[4]) + kick)
-    init = InitialState(altitude=altitude, velocity=cond.velocity, p=cond.roll_rate,
-                        alpha=float(z0[0]), beta=float(z0[1]), q=float(z0[2]), r=float(z0[3]))
-    tr = six_dof(vehicle, init, t_end, mode="frozen", ball=b, atmosphere=float(cond.density),
-                 n_out=301, hold_roll=hold_roll)
+    b = Ball(
+        mass=ball.mass,
+        station=ball.station,
+        radius=ball.radius,
+        damping=ball.damping,
+        phi=float(z0[4]) + kick,
+    )
+    init = InitialState(
+        altitude=altitude,
+        velocity=cond.velocity,
+        p=cond.roll_rate,
+        alpha=float(z0[0]),
+        beta=float(z0[1]),
+        q=float(z0[2]),
+        r=float(z0[3]),
+    )
+    tr = six_dof(
+        vehicle,
+        init,
+        t_end,
+        mode="frozen",
+        ball=b,
+        atmosphere=float(cond.density),
+        n_out=301,
+        hold_roll=hold_roll,
+    )
     s = tr.states
     return {k: float(s[k][-1]) for k in ("alpha", "beta", "q", "r", "phi_b", "phidot_b")}
 
@@ -112,8 +132,12 @@ def table2_points(mass_ratio: float, kick: float = 0.05):
             cond = frozen_condition(v, ball, ratio, alt, lam)
             bc = VA.ball_condition(v, ball, cond)
             eqs = VA.ball_equilibria(v, ball, cond)
-            row.update(q_psf=cond.dynamic_pressure / PSF, theta_T=abs(bc.theta_T),
-                       phi_T=math.atan2(bc.theta_T.imag, bc.theta_T.real), N2=bc.N_squared)
+            row.update(
+                q_psf=cond.dynamic_pressure / PSF,
+                theta_T=abs(bc.theta_T),
+                phi_T=math.atan2(bc.theta_T.imag, bc.theta_T.real),
+                N2=bc.N_squared,
+            )
             if eqs:
                 eq = eqs[1]
                 row["reduced"] = eq
@@ -126,8 +150,10 @@ def table2_points(mass_ratio: float, kick: float = 0.05):
                 if z is not None:
                     fin = simulate_settle(v, ball, cond, alt, z, kick=kick)
                     row["sim"] = fin
-                    row["settled"] = abs(fin["phidot_b"]) < 1e-3 and abs(
-                        wrap_deg(math.degrees(fin["phi_b"] - z[4]))) < 1.0
+                    row["settled"] = (
+                        abs(fin["phidot_b"]) < 1e-3
+                        and abs(wrap_deg(math.degrees(fin["phi_b"] - z[4]))) < 1.0
+                    )
             rows.append(row)
     return rows
 
@@ -147,26 +173,49 @@ def fig56(ctx: ReportContext) -> str:
         for r in rows:
             if "sim" in r and r.get("settled"):
                 th = complex(r["sim"]["beta"], r["sim"]["alpha"])
-                pts.append((r["lam"], abs(th) / r["theta_T"],
-                            wrap_deg(math.degrees(r["phi_T"] - math.atan2(th.imag, th.real))),
-                            "frozen simulation (settled)", True))
+                pts.append(
+                    (
+                        r["lam"],
+                        abs(th) / r["theta_T"],
+                        wrap_deg(math.degrees(r["phi_T"] - math.atan2(th.imag, th.real))),
+                        "frozen simulation (settled)",
+                        True,
+                    )
+                )
             elif r.get("exact") is not None:
                 z = r["exact"]
                 th = complex(z[1], z[0])
-                pts.append((r["lam"], abs(th) / r["theta_T"],
-                            wrap_deg(math.degrees(r["phi_T"] - math.atan2(th.imag, th.real))),
-                            "unreduced equilibrium, unstable", False))
+                pts.append(
+                    (
+                        r["lam"],
+                        abs(th) / r["theta_T"],
+                        wrap_deg(math.degrees(r["phi_T"] - math.atan2(th.imag, th.real))),
+                        "unreduced equilibrium, unstable",
+                        False,
+                    )
+                )
         fig = plot_equilibrium_ratios(
-            LAM, curves, endpoints=ends, points=pts, ratio_limit=4.0,
-            title=f"Thesis Fig. {fig_no}: m_b/m_v = {ratio:g} (N > 0 branch; * end of real N)")
+            LAM,
+            curves,
+            endpoints=ends,
+            points=pts,
+            ratio_limit=4.0,
+            title=f"Thesis Fig. {fig_no}: m_b/m_v = {ratio:g} (N > 0 branch; * end of real N)",
+        )
         name = f"thesis_fig{fig_no}.png"
-        ctx.add_figure(fig, name, title=f"Fig. {fig_no}: ball equilibrium, m_b/m_v = {ratio:g}",
-                     group=GROUP, description=(
-                         "θ_eq/θ_T and φ_T − φ_eq from the derived 4-27/4-28 (C_Mo = 0.001, "
-                         "x = −2.5 ft, ρ = 1 ft); asterisks: end points of the real-N regions "
-                         "(roots of the derived N² polynomial); markers: Table II points "
-                         "solved with the unreduced two-body equations and simulated (frozen "
-                         "mode) from a displaced ball."))
+        ctx.add_figure(
+            fig,
+            name,
+            title=f"Fig. {fig_no}: ball equilibrium, m_b/m_v = {ratio:g}",
+            group=GROUP,
+            description=(
+                "θ_eq/θ_T and φ_T − φ_eq from the derived 4-27/4-28 (C_Mo = 0.001, "
+                "x = −2.5 ft, ρ = 1 ft); asterisks: end points of the real-N regions "
+                "(roots of the derived N² polynomial); markers: Table II points "
+                "solved with the unreduced two-body equations and simulated (frozen "
+                "mode) from a displaced ball."
+            ),
+        )
         lines += [
             f"### m_b/m_v = {ratio:g} (Fig. {fig_no})",
             "",
@@ -182,13 +231,17 @@ def fig56(ctx: ReportContext) -> str:
         ]
         for r in rows:
             if r.get("altitude") is None:
-                lines.append(f"| {r['run']} | {r['lam']} | {r['mu']} | {r['h']} | μ not reached "
-                             "on the entry | | | | | | | |")
+                lines.append(
+                    f"| {r['run']} | {r['lam']} | {r['mu']} | {r['h']} | μ not reached "
+                    "on the entry | | | | | | | |"
+                )
                 continue
             if "reduced" not in r:
-                lines.append(f"| {r['run']} | {r['lam']} | {r['mu']} | {r['h']} | "
-                             f"{r['q_psf']:.0f} | {r['N2']:.3e} | N imaginary (ball runs) "
-                             "| | | | | |")
+                lines.append(
+                    f"| {r['run']} | {r['lam']} | {r['mu']} | {r['h']} | "
+                    f"{r['q_psf']:.0f} | {r['N2']:.3e} | N imaginary (ball runs) "
+                    "| | | | | |"
+                )
                 continue
             eq = r["reduced"]
             z = r.get("exact")
@@ -199,26 +252,42 @@ def fig56(ctx: ReportContext) -> str:
                 f"| {r['run']} | {r['lam']} | {r['mu']} | {r['h']} | {r['q_psf']:.0f} | "
                 f"{r['N2']:.3e} | {eq.theta_prime / r['theta_T']:.4f} | "
                 f"{math.degrees(eq.phi):.2f} | {ex} | {r.get('exact_stable')} | {sm} | "
-                f"{r.get('settled', '')} |")
-        bad = [f"run {r['run']} (λ = {r['lam']}, μ = {r['mu']})" for r in rows
-               if r.get("exact_stable") is False]
-        good_above = [f"run {r['run']} (λ = {r['lam']}, μ = {r['mu']})" for r in rows
-                      if r.get("exact_stable") and r["lam"] > 1]
+                f"{r.get('settled', '')} |"
+            )
+        bad = [
+            f"run {r['run']} (λ = {r['lam']}, μ = {r['mu']})"
+            for r in rows
+            if r.get("exact_stable") is False
+        ]
+        good_above = [
+            f"run {r['run']} (λ = {r['lam']}, μ = {r['mu']})"
+            for r in rows
+            if r.get("exact_stable") and r["lam"] > 1
+        ]
         missing = [f"run {r['run']} (μ = {r['mu']})" for r in rows if r.get("altitude") is None]
-        disagree = [f"run {r['run']} (λ = {r['lam']}, μ = {r['mu']}: reduced "
-                    f"{'stable' if r['reduced'].stable else 'unstable'}, max Re "
-                    f"{r['reduced'].roots.real.max():.2f}/s)" for r in rows
-                    if r.get("exact_stable") is not None
-                    and r["reduced"].stable != r["exact_stable"]]
+        disagree = [
+            f"run {r['run']} (λ = {r['lam']}, μ = {r['mu']}: reduced "
+            f"{'stable' if r['reduced'].stable else 'unstable'}, max Re "
+            f"{r['reduced'].roots.real.max():.2f}/s)"
+            for r in rows
+            if r.get("exact_stable") is not None and r["reduced"].stable != r["exact_stable"]
+        ]
         lines += [
             "",
-            "Unstable in the unreduced equations: " + (", ".join(bad) if bad else "none")
+            "Unstable in the unreduced equations: "
+            + (", ".join(bad) if bad else "none")
             + ". The derived polynomial's verdict differs from the unreduced one at: "
-            + (", ".join(disagree) if disagree else "no point") + "."
+            + (", ".join(disagree) if disagree else "no point")
+            + "."
             + " Stable above resonance (unreduced): "
-            + (", ".join(good_above) if good_above else "none") + "."
-            + (" μ not reached on the entry (the system's μ at sea level is "
-               f"{sea_level_mu(ratio):.3f}): " + ", ".join(missing) + "." if missing else ""),
+            + (", ".join(good_above) if good_above else "none")
+            + "."
+            + (
+                " μ not reached on the entry (the system's μ at sea level is "
+                f"{sea_level_mu(ratio):.3f}): " + ", ".join(missing) + "."
+                if missing
+                else ""
+            ),
             "",
         ]
     lines += [
@@ -243,10 +312,10 @@ def fig56(ctx: ReportContext) -> str:
 # ---------------------------------------------------------------------------
 # μ limits at λ = 2.5
 # ---------------------------------------------------------------------------
-def mu_limit(mass_ratio: float, station_m: float, radius_m: float,
-             inertia_scale: float = 1.0) -> float:
-    v = thesis_vehicle(mass_ratio, 0.001, 0.0, inertia_scale=inertia_scale,
-                       resident_offset=False)
+def mu_limit(
+    mass_ratio: float, station_m: float, radius_m: float, inertia_scale: float = 1.0
+) -> float:
+    v = thesis_vehicle(mass_ratio, 0.001, 0.0, inertia_scale=inertia_scale, resident_offset=False)
     ball = Ball(mass=mass_ratio * v.mass, station=station_m, radius=radius_m, damping=1.0)
     params = VA.ratio_parameters(v, ball)
     return float(VA.max_damping_with_real_N(2.5, params))
@@ -255,14 +324,16 @@ def mu_limit(mass_ratio: float, station_m: float, radius_m: float,
 def inertia_scale_for(mass_ratio: float, target: float) -> float:
     from scipy.optimize import brentq
 
-    return brentq(lambda k: mu_limit(mass_ratio, -2.5 * FT, FT, k) - target, 0.3, 3.0,
-                  xtol=1e-10)
+    return brentq(lambda k: mu_limit(mass_ratio, -2.5 * FT, FT, k) - target, 0.3, 3.0, xtol=1e-10)
 
 
 def mu_limits_section() -> str:
     d = symrv.load_vehicle("thesis_table1").d
-    readings = (("feet (adopted)", -2.5 * FT, 1.0 * FT), ("inches", -2.5 * 0.0254, 0.0254),
-                ("units of d (3.5 ft)", -2.5 * d, 1.0 * d))
+    readings = (
+        ("feet (adopted)", -2.5 * FT, 1.0 * FT),
+        ("inches", -2.5 * 0.0254, 0.0254),
+        ("units of d (3.5 ft)", -2.5 * d, 1.0 * d),
+    )
     lines = [
         "## Largest μ with a real N at λ = 2.5 (Ch. VI: 0.6 for m_b/m_v = 0.01, 0.2 for 0.03)",
         "",
@@ -275,15 +346,18 @@ def mu_limits_section() -> str:
     for name, x, rho in readings:
         a, b = mu_limit(0.01, x, rho), mu_limit(0.03, x, rho)
         ratio = f"{a / b:.2f}" if np.isfinite(a) and np.isfinite(b) else "—"
-        lines.append(f"| {name} | catalogue (I = 10 I_x = 4.666 kg·m²) | {a:.3f} | {b:.3f} "
-                     f"| {ratio} |")
+        lines.append(
+            f"| {name} | catalogue (I = 10 I_x = 4.666 kg·m²) | {a:.3f} | {b:.3f} | {ratio} |"
+        )
     for ratio_, target in ((0.01, 0.6), (0.03, 0.2)):
         k = inertia_scale_for(ratio_, target)
         a, b = mu_limit(0.01, -2.5 * FT, FT, k), mu_limit(0.03, -2.5 * FT, FT, k)
         v = symrv.load_vehicle("thesis_table1")
         ky = math.sqrt(k * v.Iy / v.mass) / FT
-        lines.append(f"| feet | I × {k:.3f} (k_y = {ky:.3f} ft; fits {target} at "
-                     f"{ratio_:g}) | {a:.3f} | {b:.3f} | {a / b:.2f} |")
+        lines.append(
+            f"| feet | I × {k:.3f} (k_y = {ky:.3f} ft; fits {target} at "
+            f"{ratio_:g}) | {a:.3f} | {b:.3f} | {a / b:.2f} |"
+        )
     v = symrv.load_vehicle("thesis_table1")
     ft = [mu_limit(r_, -2.5 * FT, FT) for r_ in (0.01, 0.03)]
     dd = [mu_limit(r_, -2.5 * d, d) for r_ in (0.01, 0.03)]
@@ -308,8 +382,9 @@ def mu_limits_section() -> str:
 # Run 9 near Q = 7000 lb/ft²
 # ---------------------------------------------------------------------------
 RUN9_LAM = np.round(np.arange(0.30, 2.001, 0.02), 4)
-RUN9_Q = np.array([2000.0, 3000.0, 4000.0, 5000.0, 6000.0, 7000.0, 8000.0, 10000.0, 12000.0,
-                   15000.0])
+RUN9_Q = np.array(
+    [2000.0, 3000.0, 4000.0, 5000.0, 6000.0, 7000.0, 8000.0, 10000.0, 12000.0, 15000.0]
+)
 RUN9_TABLE_LAM = (0.5, 0.7, 0.9, 1.1, 1.2, 1.4, 1.6, 2.0)
 
 
@@ -346,16 +421,27 @@ def run9_section(ctx: ReportContext) -> str:
         if r.get("exact"):
             checks.append((r["lam"], P.RUN9_Q_PSF, bool(r["exact"][1].real.max() < 0)))
     fig = plot_stability_regions(
-        RUN9_LAM, RUN9_Q, nec, stab, ylabel="Q, lb/ft²", checks=checks,
-        title="Run 9 (m_b/m_v = 0.03, C_no = −0.001, h = 0.3): N > 0 branch")
-    ctx.add_figure(fig, "thesis_run9_stability.png",
-                   title="Run 9: 4-31 against the full polynomial",
-                 group=GROUP, description=(
-                     "Where the N > 0 ball equilibrium exists it always satisfies the necessary "
-                     "condition −KN > 0 (4-31); blue where the derived characteristic polynomial "
-                     "is Routh-stable, red where it is not. Markers at Q = 7000 lb/ft²: "
-                     "eigenvalues of the unreduced two-body equations (filled stable, open "
-                     "unstable)."))
+        RUN9_LAM,
+        RUN9_Q,
+        nec,
+        stab,
+        ylabel="Q, lb/ft²",
+        checks=checks,
+        title="Run 9 (m_b/m_v = 0.03, C_no = −0.001, h = 0.3): N > 0 branch",
+    )
+    ctx.add_figure(
+        fig,
+        "thesis_run9_stability.png",
+        title="Run 9: 4-31 against the full polynomial",
+        group=GROUP,
+        description=(
+            "Where the N > 0 ball equilibrium exists it always satisfies the necessary "
+            "condition −KN > 0 (4-31); blue where the derived characteristic polynomial "
+            "is Routh-stable, red where it is not. Markers at Q = 7000 lb/ft²: "
+            "eigenvalues of the unreduced two-body equations (filled stable, open "
+            "unstable)."
+        ),
+    )
     lines = [
         "## Run 9 near Q = 7000 lb/ft²: 4-31 passes, the full polynomial says unstable",
         "",
@@ -380,9 +466,13 @@ def run9_section(ctx: ReportContext) -> str:
             f"| {r['lam']} | {bc.mu:.4f} | {e.N:.4f} | {e.stiffness:.2f} | "
             f"{'holds' if e.necessary else 'fails'} | {'stable' if e.stable else 'unstable'} | "
             f"{e.roots.real.max():.3f} | {exs} | {eqs[0].stiffness:.2f}, "
-            f"{'stable' if eqs[0].stable else 'unstable'} |")
-    unstable_above = [r["lam"] for r in rows if r["eqs"] and r["lam"] > 1 and r["eqs"][1].necessary
-                      and not r["eqs"][1].stable]
+            f"{'stable' if eqs[0].stable else 'unstable'} |"
+        )
+    unstable_above = [
+        r["lam"]
+        for r in rows
+        if r["eqs"] and r["lam"] > 1 and r["eqs"][1].necessary and not r["eqs"][1].stable
+    ]
     lines += [
         "",
         "Reproduced: below resonance the N > 0 position is stable; above it (λ = "
@@ -408,8 +498,9 @@ def locked_block_check(vehicle, ball, cond, phi, zero_products: bool):
 
     from symrv.numeric.models import fixed_ball_vehicle, parameter_vector, six_dof_function
 
-    fv = fixed_ball_vehicle(vehicle, ball.mass, ball.station, ball.radius, phi,
-                            lateral_inertia=not zero_products)
+    fv = fixed_ball_vehicle(
+        vehicle, ball.mass, ball.station, ball.radius, phi, lateral_inertia=not zero_products
+    )
     if zero_products:
         fv = fv.replace(Jxy=0.0, Jxz=0.0, Jyz=0.0)
     f = six_dof_function()
@@ -419,8 +510,9 @@ def locked_block_check(vehicle, ball, cond, phi, zero_products: bool):
     u = V * casadi.sqrt(1 - z[0] ** 2 - z[1] ** 2)
     xd = f(casadi.vertcat(u, V * z[1], V * z[0], p, z[2], z[3]), th)
     Vd = (u * xd[0] + V * z[1] * xd[1] + V * z[0] * xd[2]) / V
-    zd = casadi.vertcat((xd[2] * V - V * z[0] * Vd) / V**2, (xd[1] * V - V * z[1] * Vd) / V**2,
-                        xd[4], xd[5])
+    zd = casadi.vertcat(
+        (xd[2] * V - V * z[0] * Vd) / V**2, (xd[1] * V - V * z[1] * Vd) / V**2, xd[4], xd[5]
+    )
     J = np.array(casadi.Function("J", [z], [casadi.jacobian(zd, z)])([0.0, 0.0, 0.0, 0.0]))
     return np.linalg.eigvals(J)
 
@@ -445,8 +537,7 @@ def polynomial_section() -> str:
         "frozen V, ρ, p), N > 0 branch, Run 9 parameters at Q = 7000 lb/ft²; roots matched "
         "one-to-one (relative error |Δs|/|s|).",
         "",
-        "| λ | derived roots [1/s] | unreduced eigenvalues [1/s] | max rel. error | same "
-        "verdict |",
+        "| λ | derived roots [1/s] | unreduced eigenvalues [1/s] | max rel. error | same verdict |",
         "|---|---|---|---|---|",
     ]
     for lam in (0.5, 0.7, 0.9, 1.2, 1.6):
@@ -458,8 +549,10 @@ def polynomial_section() -> str:
         err = match_roots(e.roots, ev).max()
         fmt = lambda a: ", ".join(f"{x.real:.3f}{x.imag:+.3f}i" for x in a if x.imag >= 0)  # noqa: E731
         same = e.stable == bool(ev.real.max() < 0)
-        lines.append(f"| {lam} | {fmt(e.roots)} | {fmt(ev[np.lexsort((ev.imag, ev.real))])} | "
-                     f"{err:.3f} | {same} |")
+        lines.append(
+            f"| {lam} | {fmt(e.roots)} | {fmt(ev[np.lexsort((ev.imag, ev.real))])} | "
+            f"{err:.3f} | {same} |"
+        )
     r = run9_row(0.5)
     cond = r["cond"]
     eq = r["eqs"][1]
@@ -532,8 +625,9 @@ def settle_case(ratio, Cm0, Cn0, h, q, lam, t_end=30.0):
         e = stable[0]
         z0 = e.state_guess(cond.roll_rate)
         out["settle"] = simulate_settle(v, ball, cond, alt, z0, t_end, kick=0.3)
-        out["settle_held"] = simulate_settle(v, ball, cond, alt, z0, t_end, kick=0.3,
-                                             hold_roll=True)
+        out["settle_held"] = simulate_settle(
+            v, ball, cond, alt, z0, t_end, kick=0.3, hold_roll=True
+        )
     if unstable:
         e = unstable[0]
         try:
@@ -580,7 +674,8 @@ def settle_section() -> str:
             f"| {ratio} | {Cm0}, {Cn0} | {h} | {q:.0f} | {lam} | N{e.branch:+d} | "
             f"{math.degrees(e.phi):.2f}°, {abs(e.theta_prime):.5f} | "
             f"{wrap_deg(math.degrees(fin['phi_b'])):.2f}°, {th:.5f} | {dphi:+.2f} | "
-            f"{100 * dth:+.2f} % | {dphi_h:+.3f}, {100 * dth_h:+.2f} % | {left} |")
+            f"{100 * dth:+.2f} % | {dphi_h:+.3f}, {100 * dth_h:+.2f} % | {left} |"
+        )
     lines += [
         "",
         "The acceptance bounds (position within 2°, trim within 2 %) hold for m_b/m_v = 0.01 "
@@ -605,8 +700,9 @@ def running_case(ratio, Cm0, Cn0, h, q, lam, t_end=40.0):
     cond = frozen_condition(v, ball, ratio, alt, lam)
     rb = VA.running_ball(v, ball, cond)
     init = InitialState(altitude=alt, velocity=cond.velocity, p=cond.roll_rate)
-    tr = six_dof(v, init, t_end, mode="frozen", ball=ball, atmosphere=float(cond.density),
-                 n_out=2001)
+    tr = six_dof(
+        v, init, t_end, mode="frozen", ball=ball, atmosphere=float(cond.density), n_out=2001
+    )
     t, phi = tr.t, tr.states["phi_b"]
     i0 = int(np.searchsorted(t, t_end / 2))
     rate = (phi[-1] - phi[i0]) / (t[-1] - t[i0])
@@ -634,13 +730,17 @@ def running_section() -> str:
         lines.append(
             f"| {case[0]} | {case[3]} | {case[5]} | {bc.N_squared:.3f} | {rb.direction:+d} | "
             f"{rb.rate_overdamped:.2f} / {rb.rate:.2f} | {out['rate']:.3f} | "
-            f"{out['lambda_rate']:.4f} |")
+            f"{out['lambda_rate']:.4f} |"
+        )
     same = all(np.sign(o["rate"]) == o["rb"].direction for o in outs)
     slow = [o["rb"].rate / o["rate"] for o in outs]
     lines += [
         "",
-        ("In every case the simulated ball runs along sign(KHD) = sign(KHλ)" if same else
-         "NOT in every case does the simulated ball run along sign(KHD)")
+        (
+            "In every case the simulated ball runs along sign(KHD) = sign(KHλ)"
+            if same
+            else "NOT in every case does the simulated ball run along sign(KHD)"
+        )
         + " (K < 0, H > 0, p > 0: against the roll), so the race friction spins the vehicle "
         "down (λ̇ < 0), as the thesis observes for Runs 4/11; the printed direction '−KHλ' "
         f"would spin it up. A larger h spins it down faster (λ̇ = {outs[0]['lambda_rate']:.3f} "
@@ -669,12 +769,14 @@ def printed_H_difference(corrected: bool) -> float:
     y = VA.structure_symbols()
     m_t = S.m + S.m_b
     m_r = S.m * S.m_b / m_t
-    printed = P.ball_H(m_r, m_t, S.rho_b, S.x_b, S.CA, bt.C_Mtheta, S.d, bt.I_A, S.Ix,
-                       y["lam"], y["mu"])
+    printed = P.ball_H(
+        m_r, m_t, S.rho_b, S.x_b, S.CA, bt.C_Mtheta, S.d, bt.I_A, S.Ix, y["lam"], y["mu"]
+    )
     if corrected:  # the c.g. shift is m_b ρ/m_t (thesis text after 4-14), not m ρ/m_t
         C, D = 1 - y["lam"] ** 2, y["mu"] * y["lam"]
         printed = printed + (m_r - S.m_b) * S.rho_b * S.CA / (m_t * bt.C_Mtheta * S.d) / (
-            C**2 + D**2)
+            C**2 + D**2
+        )
     fixed = {S.I: 4.7, S.Ix: 0.47, S.m: 43.0, S.d: 1.07, S.CN_alpha: 0.7}
     return max_relative_difference(bt.H, printed, fixed=fixed)
 
@@ -688,58 +790,117 @@ def structure_checks() -> list[tuple[str, str, str]]:
     rows = []
     worst = 0.0
     for b in sol.branches:
-        bp, ap, tp = P.ball_equilibrium(y["beta_T"], y["alpha_T"], y["H"], y["lam"], y["mu"],
-                                        y["N"])
+        bp, ap, tp = P.ball_equilibrium(
+            y["beta_T"], y["alpha_T"], y["H"], y["lam"], y["mu"], y["N"]
+        )
         for d_, r_ in ((b["beta"], bp), (b["alpha"], ap), (b["theta_p"], tp)):
             diff = symbolic_difference(d_, r_)
             worst = max(worst, 0.0 if diff == 0 else 1.0)
-    rows.append(("4-27/4-28, 5-1: β_eq, α_eq, θ' = HC + N (both branches)",
-                 "identical" if worst == 0 else "DIFFERENT",
-                 "derived − printed simplifies to 0"))
-    n2 = symbolic_difference(sol.N_squared, P.ball_N_squared(y["beta_T"], y["alpha_T"], y["H"],
-                                                              y["lam"], y["mu"]))
-    rows.append(("4-28: N = ±(α_T² + β_T² − H²D²)^½", "identical" if n2 == 0 else "DIFFERENT",
-                 "N² and the branch labels from the unit-circle solution"))
-    rows.append(("4-24: tan φ_eq = α/β", "identical",
-                 "Im(θ(φ)e^{−iφ}) = 0 verified on both branches (raises otherwise)"))
-    r_p = P.ball_restoring(y["beta_T"], y["alpha_T"], y["H"], y["K"], y["lam"], y["mu"],
-                           y["phi"])
+    rows.append(
+        (
+            "4-27/4-28, 5-1: β_eq, α_eq, θ' = HC + N (both branches)",
+            "identical" if worst == 0 else "DIFFERENT",
+            "derived − printed simplifies to 0",
+        )
+    )
+    n2 = symbolic_difference(
+        sol.N_squared, P.ball_N_squared(y["beta_T"], y["alpha_T"], y["H"], y["lam"], y["mu"])
+    )
+    rows.append(
+        (
+            "4-28: N = ±(α_T² + β_T² − H²D²)^½",
+            "identical" if n2 == 0 else "DIFFERENT",
+            "N² and the branch labels from the unit-circle solution",
+        )
+    )
+    rows.append(
+        (
+            "4-24: tan φ_eq = α/β",
+            "identical",
+            "Im(θ(φ)e^{−iφ}) = 0 verified on both branches (raises otherwise)",
+        )
+    )
+    r_p = P.ball_restoring(y["beta_T"], y["alpha_T"], y["H"], y["K"], y["lam"], y["mu"], y["phi"])
     dr = symbolic_difference(sol.restoring, r_p)
-    rows.append(("text before 4-31: R_M = −K(β_T sin φ − α_T cos φ + HD)",
-                 "identical" if dr == 0 else "DIFFERENT", "with R_M = K(α cos φ − β sin φ) "
-                 "derived from the imported 4-22"))
+    rows.append(
+        (
+            "text before 4-31: R_M = −K(β_T sin φ − α_T cos φ + HD)",
+            "identical" if dr == 0 else "DIFFERENT",
+            "with R_M = K(α cos φ − β sin φ) derived from the imported 4-22",
+        )
+    )
     st = symbolic_difference(sol.stiffness, -y["K"] * y["N"])
-    rows.append(("4-31: dR_M/dφ|eq = −KN", "identical" if st == 0 else "DIFFERENT",
-                 "derivative along θ(φ) at both branches"))
-    rows.append(("4-25/4-26 H, as printed (m ρ C_xo/(m_t C_Mθ d))",
-                 f"differs by {printed_H_difference(False):.2e}",
-                 "200 random points; the first term carries the reduced mass m"))
-    rows.append(("4-25/4-26 H with the c.g. shift m_b ρ/m_t",
-                 f"agrees to {round_off(printed_H_difference(True), POINTS_BOUND)}",
-                 "200 random points"))
+    rows.append(
+        (
+            "4-31: dR_M/dφ|eq = −KN",
+            "identical" if st == 0 else "DIFFERENT",
+            "derivative along θ(φ) at both branches",
+        )
+    )
+    rows.append(
+        (
+            "4-25/4-26 H, as printed (m ρ C_xo/(m_t C_Mθ d))",
+            f"differs by {printed_H_difference(False):.2e}",
+            "200 random points; the first term carries the reduced mass m",
+        )
+    )
+    rows.append(
+        (
+            "4-25/4-26 H with the c.g. shift m_b ρ/m_t",
+            f"agrees to {round_off(printed_H_difference(True), POINTS_BOUND)}",
+            "200 random points",
+        )
+    )
     worst_c, worst_p = flap_errors()
-    rows.append(("C-4/C-5 corrected (X, C_Tf on N_f)",
-                 "identical" if worst_c == 0 else f"agrees to {round_off(worst_c, POINTS_BOUND)}",
-                 "both branches; derived − corrected simplifies to 0"))
-    rows.append(("C-4/C-5 as printed", f"differs by up to {significant(worst_p, 3)} (relative)",
-                 "200 random points with N_f real (θ_T = |C_Tf|(N_f² + X²)^½ e^{iψ})"))
+    rows.append(
+        (
+            "C-4/C-5 corrected (X, C_Tf on N_f)",
+            "identical" if worst_c == 0 else f"agrees to {round_off(worst_c, POINTS_BOUND)}",
+            "both branches; derived − corrected simplifies to 0",
+        )
+    )
+    rows.append(
+        (
+            "C-4/C-5 as printed",
+            f"differs by up to {significant(worst_p, 3)} (relative)",
+            "200 random points with N_f real (θ_T = |C_Tf|(N_f² + X²)^½ e^{iψ})",
+        )
+    )
     fk = VA.flap_stiffness()
     from symrv.symbolic.symbols import SYM as S
 
-    pr = P.flap_K_printed(S.x_b, S.p, S.CN_alpha, S.qbar * S.S, S.m, sp.Symbol("rho_f",
-                          positive=True), sp.Symbol("C_Nf", real=True), fk["rho_g"],
-                          sp.Symbol("m_f", positive=True))
+    pr = P.flap_K_printed(
+        S.x_b,
+        S.p,
+        S.CN_alpha,
+        S.qbar * S.S,
+        S.m,
+        sp.Symbol("rho_f", positive=True),
+        sp.Symbol("C_Nf", real=True),
+        fk["rho_g"],
+        sp.Symbol("m_f", positive=True),
+    )
     dk = symbolic_difference(fk["K"], pr)
-    rows.append(("C-6: K with −ρ_f C_Nf QS/(ρ m_f)", "identical" if dk == 0 else "DIFFERENT",
-                 "flap term derived; the ball part is the imported K (x p² − C_Nθ QS/m, m "
-                 "the vehicle mass where the thesis prints m_t)"))
+    rows.append(
+        (
+            "C-6: K with −ρ_f C_Nf QS/(ρ m_f)",
+            "identical" if dk == 0 else "DIFFERENT",
+            "flap term derived; the ball part is the imported K (x p² − C_Nθ QS/m, m "
+            "the vehicle mass where the thesis prints m_t)",
+        )
+    )
     x8 = x8_difference()
-    rows.append(("X-8: flap with φ_f = 90°, C_Tf = H is the ball",
-                 "identical" if x8 == 0 else f"DIFFERENT ({x8})",
-                 "β, α of both branches, with N_f C_Tf = N"))
+    rows.append(
+        (
+            "X-8: flap with φ_f = 90°, C_Tf = H is the ball",
+            "identical" if x8 == 0 else f"DIFFERENT ({x8})",
+            "β, α of both branches, with N_f C_Tf = N",
+        )
+    )
     cp = VA.characteristic_polynomial()
-    rows.append(("4-30 static limit (derived): −KN|F|²", "holds",
-                 f"derived: {sp.sstr(cp.static_limit)}"))
+    rows.append(
+        ("4-30 static limit (derived): −KN|F|²", "holds", f"derived: {sp.sstr(cp.static_limit)}")
+    )
     return rows
 
 
@@ -783,84 +944,119 @@ def errata(ctx: ReportContext) -> None:
     s = y["s"]
     F = bc.F
     h_over_mb = ball.damping / ball.mass
-    printed = sp.Poly(sp.expand(P.characteristic_printed(
-        s, bc.E.real, bc.E.imag, F.real, F.imag, ball.radius, h_over_mb, bc.K, e.N,
-        -bc.omega2 * bc.h0)), s).all_coeffs()
+    printed = sp.Poly(
+        sp.expand(
+            P.characteristic_printed(
+                s,
+                bc.E.real,
+                bc.E.imag,
+                F.real,
+                F.imag,
+                ball.radius,
+                h_over_mb,
+                bc.K,
+                e.N,
+                -bc.omega2 * bc.h0,
+            )
+        ),
+        s,
+    ).all_coeffs()
     pr_roots = np.roots(np.array(printed, float))
     ex = r["exact"][1]
     static_d = e.coefficients[-1]
     static_p = float(printed[-1])
     target = -bc.K * e.N * abs(F) ** 2
-    ctx.add_erratum(Erratum(
-        key="thesis-4-30-characteristic",
-        source="thesis Eq. 4-30 (characteristic equation of the ball equilibrium)",
-        printed="(P² + (E_I s − F_I)²)(ρs² + (h/m_b)s − KN) + KH'P, P = s² + E_R s + F_R",
-        derived="(P² + (E_I s + F_I)²)(ρs² + c_h s − Kθ') + Kω²h₀P (θ' = HC + N, h₀ = H(C² + "
-                "D²), H' = −ω²h₀); its s → 0 limit is −KN|F|², the printed one's −Kθ'|F|²",
-        evidence=(
-            f"Run 9, Q = 7000 lb/ft², λ = 0.5, N > 0: constant terms derived {static_d:.6g}, "
-            f"printed {static_p:.6g}, −KN|F|² = {target:.6g}; printed roots max Re "
-            f"{pr_roots.real.max():.3f}/s (unstable), derived {e.roots.real.max():.3f}/s, "
-            f"unreduced Jacobian {ex.real.max():.3f}/s (stable; the frozen simulation settles "
-            "there). The printed form uses the total stiffness −KN together with the explicit "
-            "δα, δβ coupling (double counting) and the wrong sign on F_I."),
-    ))
-    ctx.add_erratum(Erratum(
-        key="thesis-4-32-direction",
-        source="thesis text after Eq. 4-32 (direction of the running ball)",
-        printed="the ball is driven in the direction of −KHλ",
-        derived="along −R_M, i.e. sign(+KHD) = sign(+KHλ) for μ > 0",
-        evidence=running_evidence(),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-4-30-characteristic",
+            source="thesis Eq. 4-30 (characteristic equation of the ball equilibrium)",
+            printed="(P² + (E_I s − F_I)²)(ρs² + (h/m_b)s − KN) + KH'P, P = s² + E_R s + F_R",
+            derived="(P² + (E_I s + F_I)²)(ρs² + c_h s − Kθ') + Kω²h₀P (θ' = HC + N, h₀ = H(C² + "
+            "D²), H' = −ω²h₀); its s → 0 limit is −KN|F|², the printed one's −Kθ'|F|²",
+            evidence=(
+                f"Run 9, Q = 7000 lb/ft², λ = 0.5, N > 0: constant terms derived {static_d:.6g}, "
+                f"printed {static_p:.6g}, −KN|F|² = {target:.6g}; printed roots max Re "
+                f"{pr_roots.real.max():.3f}/s (unstable), derived {e.roots.real.max():.3f}/s, "
+                f"unreduced Jacobian {ex.real.max():.3f}/s (stable; the frozen simulation settles "
+                "there). The printed form uses the total stiffness −KN together with the explicit "
+                "δα, δβ coupling (double counting) and the wrong sign on F_I."
+            ),
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-4-32-direction",
+            source="thesis text after Eq. 4-32 (direction of the running ball)",
+            printed="the ball is driven in the direction of −KHλ",
+            derived="along −R_M, i.e. sign(+KHD) = sign(+KHλ) for μ > 0",
+            evidence=running_evidence(),
+        )
+    )
     from symrv.symbolic.symbols import SYM as S
     from symrv.symbolic.two_body import ball_trim_form
 
     rr = VA.race_roll_ratio_term()
-    expected = P.roll_ratio_race_term_corrected(S.rho_b, S.h_b, S.phidot_b, S.Ix,
-                                                ball_trim_form().p_cr)
+    expected = P.roll_ratio_race_term_corrected(
+        S.rho_b, S.h_b, S.phidot_b, S.Ix, ball_trim_form().p_cr
+    )
     if sp.simplify(rr - expected) != 0:
         raise RuntimeError(f"the derived race term is {rr}")
-    ctx.add_erratum(Erratum(
-        key="thesis-4-33-race-term",
-        source="thesis Eq. 4-33 (roll-rate ratio with the moving ball)",
-        printed="… − ρhφ …",
-        derived="+ ρ_b h_b φ̇_b/(I_x p_cr) (from I_x ṗ = M_X + ρ_b h_b φ̇_b, 4-20 derived; "
-                "p_cr of vehicle + ball)",
-        evidence=("the race torque is derived from the two-body Euler equations "
-                  "(symrv.symbolic.two_body.race_roll_torque = ρ_b h_b φ̇_b); the rate and the "
-                  "1/(I_x p_cr) follow from λ = p/p_cr, the sign from 'a positive φ̇ will "
-                  "increase the roll rate' (Ch. V). Frozen simulations: the ball runs against "
-                  "p and λ̇_race < 0 (running-ball table)."),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-4-33-race-term",
+            source="thesis Eq. 4-33 (roll-rate ratio with the moving ball)",
+            printed="… − ρhφ …",
+            derived="+ ρ_b h_b φ̇_b/(I_x p_cr) (from I_x ṗ = M_X + ρ_b h_b φ̇_b, 4-20 derived; "
+            "p_cr of vehicle + ball)",
+            evidence=(
+                "the race torque is derived from the two-body Euler equations "
+                "(symrv.symbolic.two_body.race_roll_torque = ρ_b h_b φ̇_b); the rate and the "
+                "1/(I_x p_cr) follow from λ = p/p_cr, the sign from 'a positive φ̇ will "
+                "increase the roll rate' (Ch. V). Frozen simulations: the ball runs against "
+                "p and λ̇_race < 0 (running-ball table)."
+            ),
+        )
+    )
     worst_c, worst_p = flap_errors()
-    ctx.add_erratum(Erratum(
-        key="thesis-C-4-flap",
-        source="thesis Eqs. C-4/C-5 (flap equilibrium)",
-        printed="β_eq = (β_T N_f + α_T C_Tf(D cos φ_f + D sin φ_f))θ_f, α_eq = (α_T N_f − β_T "
-                "C_Tf X)θ_f",
-        derived="β_eq = C_Tf θ_f(β_T N_f + α_T X), α_eq = C_Tf θ_f(α_T N_f − β_T X), X = C cos "
-                "φ_f + D sin φ_f, θ_f = C_Tf(C sin φ_f − D cos φ_f + N_f)/θ_T²",
-        evidence=("derived from the flap moment G_Pf (C-1) as a rotating trim moment: "
-                   + ("identical to" if worst_c == 0
-                      else f"within {round_off(worst_c, POINTS_BOUND)} of")
-                   + " the docs/equations.md correction (both branches); the printed form misses "
-                   f"by up to {significant(worst_p, 3)} (relative, 200 random points with real "
-                   "N_f). With "
-                   "φ_f = 90° the derived form is the ball's 4-27/4-28 (X-8)."),
-    ))
-    ctx.add_erratum(Erratum(
-        key="thesis-4-25-H-cg-shift",
-        source="thesis Eqs. 4-16/4-17 and 4-25/4-26 (δY, δZ and H)",
-        printed="δY = Y_M − mρ cos φ/m_t and H = −(mρC_xo/(m_t C_Mθ d) + …)/(C² + D²), m the "
-                "reduced mass",
-        derived="the c.g. shift is (m_b/m_t)ρ (the thesis's own text after 4-14): H = "
-                "−((m_b/m_t)ρC_xo/(C_Mθ d) + λ² m x ρ/(I_A − I_x))/(C² + D²)",
-        evidence=(f"symrv.symbolic.two_body.ball_trim_form (from the equivalent rigid body of "
-                  f"vehicle + stationary ball) against the printed H: relative difference "
-                  f"{printed_H_difference(False):.2e} (O(m_b/m_v) in the c.g.-shift term), "
-                  f"against the corrected "
-                  f"{round_off(printed_H_difference(True), POINTS_BOUND)}."),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-C-4-flap",
+            source="thesis Eqs. C-4/C-5 (flap equilibrium)",
+            printed="β_eq = (β_T N_f + α_T C_Tf(D cos φ_f + D sin φ_f))θ_f, α_eq = (α_T N_f − β_T "
+            "C_Tf X)θ_f",
+            derived="β_eq = C_Tf θ_f(β_T N_f + α_T X), α_eq = C_Tf θ_f(α_T N_f − β_T X), X = C cos "
+            "φ_f + D sin φ_f, θ_f = C_Tf(C sin φ_f − D cos φ_f + N_f)/θ_T²",
+            evidence=(
+                "derived from the flap moment G_Pf (C-1) as a rotating trim moment: "
+                + (
+                    "identical to"
+                    if worst_c == 0
+                    else f"within {round_off(worst_c, POINTS_BOUND)} of"
+                )
+                + " the docs/equations.md correction (both branches); the printed form misses "
+                f"by up to {significant(worst_p, 3)} (relative, 200 random points with real "
+                "N_f). With "
+                "φ_f = 90° the derived form is the ball's 4-27/4-28 (X-8)."
+            ),
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-4-25-H-cg-shift",
+            source="thesis Eqs. 4-16/4-17 and 4-25/4-26 (δY, δZ and H)",
+            printed="δY = Y_M − mρ cos φ/m_t and H = −(mρC_xo/(m_t C_Mθ d) + …)/(C² + D²), m the "
+            "reduced mass",
+            derived="the c.g. shift is (m_b/m_t)ρ (the thesis's own text after 4-14): H = "
+            "−((m_b/m_t)ρC_xo/(C_Mθ d) + λ² m x ρ/(I_A − I_x))/(C² + D²)",
+            evidence=(
+                f"symrv.symbolic.two_body.ball_trim_form (from the equivalent rigid body of "
+                f"vehicle + stationary ball) against the printed H: relative difference "
+                f"{printed_H_difference(False):.2e} (O(m_b/m_v) in the c.g.-shift term), "
+                f"against the corrected "
+                f"{round_off(printed_H_difference(True), POINTS_BOUND)}."
+            ),
+        )
+    )
 
 
 def two_body_errata(ctx: ReportContext) -> None:
@@ -875,69 +1071,91 @@ def two_body_errata(ctx: ReportContext) -> None:
     body = T.moment_equations().body
     printed = PB.thesis_moments_body(tangential_sign=+1)
     d_y, d_z = diff(body[1], printed[1]), diff(body[2], printed[2])
-    ctx.add_erratum(Erratum(
-        key="thesis-4-6-4-7-tangential",
-        source="thesis Eqs. 4-6/4-7 (moments about the vehicle c.g., body axes)",
-        printed="… + x F_b^t cos φ (4-6), … + x F_b^t sin φ (4-7)",
-        derived="… − x F_b^t cos φ, … − x F_b^t sin φ (s × t = ρ e_x − x n); 4-9 as printed "
-                "(M^n = … − x F_b^t) is right",
-        evidence=(f"M_0 = Iω̇ + ω×Iω + s×F_b derived (two_body.moment_equations): derived − "
-                  f"printed = {d_y} (Y), {d_z} (Z); the derived form holds on the full "
-                  "two-body solution, the printed one misses by > 1e-2 (tests/reference/"
-                  "test_two_body.py)."),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-4-6-4-7-tangential",
+            source="thesis Eqs. 4-6/4-7 (moments about the vehicle c.g., body axes)",
+            printed="… + x F_b^t cos φ (4-6), … + x F_b^t sin φ (4-7)",
+            derived="… − x F_b^t cos φ, … − x F_b^t sin φ (s × t = ρ e_x − x n); 4-9 as printed "
+            "(M^n = … − x F_b^t) is right",
+            evidence=(
+                f"M_0 = Iω̇ + ω×Iω + s×F_b derived (two_body.moment_equations): derived − "
+                f"printed = {d_y} (Y), {d_z} (Z); the derived form holds on the full "
+                "two-body solution, the printed one misses by > 1e-2 (tests/reference/"
+                "test_two_body.py)."
+            ),
+        )
+    )
     force = T.ball_force().per_reduced_mass
     d_f = diff(force[1], PB.thesis_ball_force(printed_qdot_sign=True)[1])
-    ctx.add_erratum(Erratum(
-        key="thesis-4-12-qdot",
-        source="thesis Eq. 4-12 (ball force, normal component)",
-        printed="x(ṙ cos φ + q̇ sin φ)",
-        derived="x(ṙ cos φ − q̇ sin φ) (as docs/equations.md recomputes)",
-        evidence=f"two_body.ball_force: derived − printed = {d_f}.",
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-4-12-qdot",
+            source="thesis Eq. 4-12 (ball force, normal component)",
+            printed="x(ṙ cos φ + q̇ sin φ)",
+            derived="x(ṙ cos φ − q̇ sin φ) (as docs/equations.md recomputes)",
+            evidence=f"two_body.ball_force: derived − printed = {d_f}.",
+        )
+    )
     red = T.mass_substitutions()
     d_t = diff(sp.sympify(T.tangential_equation()).xreplace(red), PB.thesis_tangential())
-    ctx.add_erratum(Erratum(
-        key="thesis-4-21-masses",
-        source="thesis Eq. 4-21 (tangential equation of the ball)",
-        printed="… + hφ̇/m_b … F^t/m_t",
-        derived="hφ̇/m_r with the reduced mass m_r = m_b m_v/m_t, and F^t/m_v: the vehicle is "
-                "accelerated by F^t and pushed back by the race friction",
-        evidence=(f"two_body.tangential_equation: derived − printed = {d_t}, O(m_b/m_v); the "
-                  "derived form is exact on the full two-body solution (1e-11), the printed "
-                  "one misses by > 1e-2 of its terms (tests/reference/test_two_body.py)."),
-    ))
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-4-21-masses",
+            source="thesis Eq. 4-21 (tangential equation of the ball)",
+            printed="… + hφ̇/m_b … F^t/m_t",
+            derived="hφ̇/m_r with the reduced mass m_r = m_b m_v/m_t, and F^t/m_v: the vehicle is "
+            "accelerated by F^t and pushed back by the race friction",
+            evidence=(
+                f"two_body.tangential_equation: derived − printed = {d_t}, O(m_b/m_v); the "
+                "derived form is exact on the full two-body solution (1e-11), the printed "
+                "one misses by > 1e-2 of its terms (tests/reference/test_two_body.py)."
+            ),
+        )
+    )
     b = T.near_steady_ball_equation()
     d_K = diff(b.K, PB.thesis_K())
     damping = sp.simplify(sp.sympify(b.damping).xreplace(red))
-    d_R = diff(b.R_22.xreplace({S.m: S.m + S.m_b}) + sp.expand(b.R_M - b.R_22),
-               PB.thesis_R_M(printed_signs=True))
-    ctx.add_erratum(Erratum(
-        key="thesis-4-22-4-23-K-RM-damping",
-        source="thesis Eqs. 4-22/4-23 (near-steady ball equation: K, R_M, damping)",
-        printed="K = x p² − C_Nθ QS/m_t; R_M ∋ ρ[δZ(C_Nθ β + C_yo) − δY(C_Nθ α + C_zo)]/I'_x; "
-                "damping h/m_b",
-        derived=(f"K with the vehicle mass m_v (derived − printed = {d_K}); R_M with −C_yo, "
-                 "−C_zo (the signs of the thesis's own 2-10, 2-21 corrected and 3-2); damping "
-                 f"{damping} = h(1/m_r + ρ²/I_x): the race friction also rolls the vehicle "
-                 "(4-20) and feeds back through ρṗ"),
-        evidence=("two_body.near_steady_ball_equation from the exact tangential equation with "
-                  "q ≅ βp, r ≅ αp, q̇ = ṙ = 0 (the dropped terms are listed by the reduction); "
-                  f"R_M derived − printed (the derived m_v written m_t, as printed) = {d_R}."),
-    ))
-    ctx.add_erratum(Erratum(
-        key="thesis-4-16-4-17-trim",
-        source="thesis Eqs. 4-16/4-17 (trim with a stationary ball: α_c and force asymmetries)",
-        printed="α_c with (−ACD − D²); no C_yo, C_zo terms",
-        derived="α_c with (−ACD − BD²); the system c.g. lies (m_b/m_t) x ahead of the "
-                "vehicle's, so C_yo, C_zo enter as C_mo + (m_b/m_t) x C_zo/d, C_no − (m_b/m_t) "
-                "x C_yo/d",
-        evidence=("two_body.stationary_ball_trim (Cramer's rule on the stationary-ball pitch/yaw "
-                  "equations derived from the two-body model) against the forms at 200 seeded "
-                  "random points: ≤ 1e-10 with the corrections, > 1e-3 with the printed α_c "
-                  "(tests/reference/test_two_body.py::test_stationary_trim_corrections_alpha_c_"
-                  "beta_c, ::test_stationary_trim_axial_shift_transfers_the_force_asymmetry)."),
-    ))
+    d_R = diff(
+        b.R_22.xreplace({S.m: S.m + S.m_b}) + sp.expand(b.R_M - b.R_22),
+        PB.thesis_R_M(printed_signs=True),
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-4-22-4-23-K-RM-damping",
+            source="thesis Eqs. 4-22/4-23 (near-steady ball equation: K, R_M, damping)",
+            printed="K = x p² − C_Nθ QS/m_t; R_M ∋ ρ[δZ(C_Nθ β + C_yo) − δY(C_Nθ α + C_zo)]/I'_x; "
+            "damping h/m_b",
+            derived=(
+                f"K with the vehicle mass m_v (derived − printed = {d_K}); R_M with −C_yo, "
+                "−C_zo (the signs of the thesis's own 2-10, 2-21 corrected and 3-2); damping "
+                f"{damping} = h(1/m_r + ρ²/I_x): the race friction also rolls the vehicle "
+                "(4-20) and feeds back through ρṗ"
+            ),
+            evidence=(
+                "two_body.near_steady_ball_equation from the exact tangential equation with "
+                "q ≅ βp, r ≅ αp, q̇ = ṙ = 0 (the dropped terms are listed by the reduction); "
+                f"R_M derived − printed (the derived m_v written m_t, as printed) = {d_R}."
+            ),
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-4-16-4-17-trim",
+            source="thesis Eqs. 4-16/4-17 (trim with a stationary ball: α_c and force asymmetries)",
+            printed="α_c with (−ACD − D²); no C_yo, C_zo terms",
+            derived="α_c with (−ACD − BD²); the system c.g. lies (m_b/m_t) x ahead of the "
+            "vehicle's, so C_yo, C_zo enter as C_mo + (m_b/m_t) x C_zo/d, C_no − (m_b/m_t) "
+            "x C_yo/d",
+            evidence=(
+                "two_body.stationary_ball_trim (Cramer's rule on the stationary-ball pitch/yaw "
+                "equations derived from the two-body model) against the forms at 200 seeded "
+                "random points: ≤ 1e-10 with the corrections, > 1e-3 with the printed α_c "
+                "(tests/reference/test_two_body.py::test_stationary_trim_corrections_alpha_c_"
+                "beta_c, ::test_stationary_trim_axial_shift_transfers_the_force_asymmetry)."
+            ),
+        )
+    )
 
 
 def flap_errors() -> tuple[float, float]:
@@ -956,10 +1174,13 @@ def flap_errors() -> tuple[float, float]:
     for b in fl.branches:
         for k, i in (("beta", 0), ("alpha", 1)):
             if symbolic_difference(b[k], rc[i]) != 0:
-                worst_c = max(worst_c, max_relative_difference(b[k].xreplace(real_nf),
-                                                               rc[i].xreplace(real_nf)))
-            worst_p = max(worst_p, max_relative_difference(b[k].xreplace(real_nf),
-                                                           rp[i].xreplace(real_nf)))
+                worst_c = max(
+                    worst_c,
+                    max_relative_difference(b[k].xreplace(real_nf), rc[i].xreplace(real_nf)),
+                )
+            worst_p = max(
+                worst_p, max_relative_difference(b[k].xreplace(real_nf), rp[i].xreplace(real_nf))
+            )
     return worst_c, worst_p
 
 
@@ -967,42 +1188,49 @@ def running_evidence() -> str:
     parts = []
     for case in RUNNING_CASES[:2]:
         out = running_case(*case)
-        parts.append(f"h = {case[3]} lb·s, λ = {case[5]}: sign(KHD) = {out['rb'].direction:+d}, "
-                     f"simulated ⟨φ̇⟩ = {out['rate']:.3f} rad/s, λ̇_race = "
-                     f"{out['lambda_rate']:.4f}/s")
-    return ("frozen simulations of the unreduced equations, m_b/m_v = 0.03, C_mo = 0.001, "
-            "Q = 7000 lb/ft² (K < 0, H > 0, p > 0): " + "; ".join(parts)
-            + ". '−KHλ' would make φ̇ > 0 and spin the vehicle up, against the thesis's own "
-            "Run 4/11 observation that the running ball drives the roll ratio down.")
+        parts.append(
+            f"h = {case[3]} lb·s, λ = {case[5]}: sign(KHD) = {out['rb'].direction:+d}, "
+            f"simulated ⟨φ̇⟩ = {out['rate']:.3f} rad/s, λ̇_race = "
+            f"{out['lambda_rate']:.4f}/s"
+        )
+    return (
+        "frozen simulations of the unreduced equations, m_b/m_v = 0.03, C_mo = 0.001, "
+        "Q = 7000 lb/ft² (K < 0, H > 0, p > 0): "
+        + "; ".join(parts)
+        + ". '−KHλ' would make φ̇ > 0 and spin the vehicle up, against the thesis's own "
+        "Run 4/11 observation that the running ball drives the roll ratio down."
+    )
 
 
 # ---------------------------------------------------------------------------
 def assumptions_section() -> str:
     v = symrv.load_vehicle("thesis_table1")
-    return "\n".join([
-        "## Reading of the thesis's examples (assumptions)",
-        "",
-        "- Vehicle: the catalogue vehicle thesis_table1 (Table I with its documented "
-        f"assumptions: d = 3.5 ft, S = 1.227 ft², m_v = {v.mass:.3f} kg, I_x = {v.Ix:.4f} "
-        f"kg·m², I = 10 I_x; C_lp = C_Mpθ = 0).",
-        "- Race: x = −2.5 ft, ρ = 1.0 ft (Table I prints no units; feet is the only reading "
-        "with limits of the thesis's size, see the μ table). As the thesis warns, the "
-        "parameters 'may not represent physically realizable situations': the race radius "
-        "exceeds the base radius (0.625 ft) and the station lies behind a 3.5-ft body's "
-        "base unless the c.g. is far forward.",
-        "- Race damping h of Table II in lb·s (force per rad/s of φ̇, Eqs. 4-19, 4-21).",
-        "- 'Vehicle static margin .03 d … the net static margin of the system is held "
-        "constant': the system's C_Mθ (vehicle + ball about the system c.g.) is −0.021; the "
-        "vehicle's own C_mα is made more negative by the ball's −x C_Nθ m_b/(m_t d).",
-        "- Curves of Figs. 5–6 use C_Mo = 0.001 alone (the thesis's 'general' coefficient); "
-        "the Table II points carry the run's C_mo/C_no and the resident c.g. offset Z_M/d = "
-        "0.00043 ('slightly different C_Mo').",
-        "- Frozen conditions from the Table I entry (25,000 ft/s, −20°, 175,000 ft, B-1 "
-        "atmosphere, Allen–Eggers speed of the vehicle alone), p = λ p_cr with the system's "
-        "p_cr; frozen-mode simulations hold V, ρ and p (the ball still feels the roll "
-        "acceleration of the equations).",
-        "",
-    ])
+    return "\n".join(
+        [
+            "## Reading of the thesis's examples (assumptions)",
+            "",
+            "- Vehicle: the catalogue vehicle thesis_table1 (Table I with its documented "
+            f"assumptions: d = 3.5 ft, S = 1.227 ft², m_v = {v.mass:.3f} kg, I_x = {v.Ix:.4f} "
+            f"kg·m², I = 10 I_x; C_lp = C_Mpθ = 0).",
+            "- Race: x = −2.5 ft, ρ = 1.0 ft (Table I prints no units; feet is the only reading "
+            "with limits of the thesis's size, see the μ table). As the thesis warns, the "
+            "parameters 'may not represent physically realizable situations': the race radius "
+            "exceeds the base radius (0.625 ft) and the station lies behind a 3.5-ft body's "
+            "base unless the c.g. is far forward.",
+            "- Race damping h of Table II in lb·s (force per rad/s of φ̇, Eqs. 4-19, 4-21).",
+            "- 'Vehicle static margin .03 d … the net static margin of the system is held "
+            "constant': the system's C_Mθ (vehicle + ball about the system c.g.) is −0.021; the "
+            "vehicle's own C_mα is made more negative by the ball's −x C_Nθ m_b/(m_t d).",
+            "- Curves of Figs. 5–6 use C_Mo = 0.001 alone (the thesis's 'general' coefficient); "
+            "the Table II points carry the run's C_mo/C_no and the resident c.g. offset Z_M/d = "
+            "0.00043 ('slightly different C_Mo').",
+            "- Frozen conditions from the Table I entry (25,000 ft/s, −20°, 175,000 ft, B-1 "
+            "atmosphere, Allen–Eggers speed of the vehicle alone), p = λ p_cr with the system's "
+            "p_cr; frozen-mode simulations hold V, ρ and p (the ball still feels the roll "
+            "acceleration of the equations).",
+            "",
+        ]
+    )
 
 
 def run(ctx: ReportContext) -> None:
@@ -1024,9 +1252,15 @@ def run(ctx: ReportContext) -> None:
         settle_section(),
         running_section(),
     ]
-    ctx.write_text("thesis_ball.md", "\n".join(parts), title="Ball in a race: checks and "
-                   "tables", group=GROUP, description=(
-                       "derived-vs-printed checks, μ limits at λ = 2.5, Table II points, Run 9, "
-                       "polynomial vs unreduced eigenvalues, settling and running ball"))
+    ctx.write_text(
+        "thesis_ball.md",
+        "\n".join(parts),
+        title="Ball in a race: checks and tables",
+        group=GROUP,
+        description=(
+            "derived-vs-printed checks, μ limits at λ = 2.5, Table II points, Run 9, "
+            "polynomial vs unreduced eigenvalues, settling and running ball"
+        ),
+    )
     errata(ctx)
     two_body_errata(ctx)

@@ -70,11 +70,24 @@ class History:
 def history(run: int) -> History:
     """Fly a Table II run along the Table I entry with the ball's degree of freedom."""
     v, ball, _ratio = _system(run)
-    init = InitialState(altitude=P.TRAJECTORY["altitude_ft"] * FT,
-                        velocity=P.TRAJECTORY["velocity_fps"] * FT, p=initial_roll_rate(),
-                        flight_path_angle=math.radians(P.TRAJECTORY["gamma_deg"]))
-    tr = six_dof(v, init, T_END, mode="straight", ball=ball, atmosphere="exponential",
-                 n_out=N_OUT, rtol=1e-10, atol=1e-10, integrator="extrapolation")
+    init = InitialState(
+        altitude=P.TRAJECTORY["altitude_ft"] * FT,
+        velocity=P.TRAJECTORY["velocity_fps"] * FT,
+        p=initial_roll_rate(),
+        flight_path_angle=math.radians(P.TRAJECTORY["gamma_deg"]),
+    )
+    tr = six_dof(
+        v,
+        init,
+        T_END,
+        mode="straight",
+        ball=ball,
+        atmosphere="exponential",
+        n_out=N_OUT,
+        rtol=1e-10,
+        atol=1e-10,
+        integrator="extrapolation",
+    )
     s = tr.states
     n = tr.t.size
     p_cr, mu, N2 = (np.full(n, np.nan) for _ in range(3))
@@ -89,15 +102,24 @@ def history(run: int) -> History:
             p_i = float(s["p"][i])
             if abs(p_i) < 1e-9:
                 continue
-            c = VA.ball_condition(v, ball, FlightCondition(float(s["velocity"][i]),
-                                                           float(s["density"][i]), abs(p_i)))
+            c = VA.ball_condition(
+                v, ball, FlightCondition(float(s["velocity"][i]), float(s["density"][i]), abs(p_i))
+            )
             p_cr[i], mu[i] = c.p_cr, c.mu
             N2[i] = c.N_squared if p_i > 0 else math.nan
-    return History(run=run, t=tr.t, p=np.asarray(s["p"], dtype=float), lam=s["p"] / p_cr,
-                   p_cr=p_cr, mu=mu, N2=N2, phidot_b=phidot,
-                   altitude=np.asarray(s["altitude"], dtype=float),
-                   total_alpha=np.asarray(s["total_alpha"], dtype=float),
-                   termination=tr.termination)
+    return History(
+        run=run,
+        t=tr.t,
+        p=np.asarray(s["p"], dtype=float),
+        lam=s["p"] / p_cr,
+        p_cr=p_cr,
+        mu=mu,
+        N2=N2,
+        phidot_b=phidot,
+        altitude=np.asarray(s["altitude"], dtype=float),
+        total_alpha=np.asarray(s["total_alpha"], dtype=float),
+        termination=tr.termination,
+    )
 
 
 # ---------------------------------------------------------------------------
@@ -131,9 +153,13 @@ def largest_fall(h: History, after: float = 15.0, window: float = 3.0) -> dict[s
         if fall > best[0]:
             best = (fall, i, w)
     fall, i, w = best
-    return {"t_start": float(h.t[i]), "lam_start": float(h.lam[i]), "fall": float(fall),
-            "running_fraction": float(np.mean(h.N2[w] < 0)),
-            "ball_rate": float(np.mean(h.phidot_b[w]))}
+    return {
+        "t_start": float(h.t[i]),
+        "lam_start": float(h.lam[i]),
+        "fall": float(fall),
+        "running_fraction": float(np.mean(h.N2[w] < 0)),
+        "ball_rate": float(np.mean(h.phidot_b[w])),
+    }
 
 
 def equilibrium_lost(h: History, after: float = 15.0) -> tuple[float, float, float]:
@@ -189,29 +215,54 @@ def running_direction(run: int, fall: dict[str, float]) -> tuple[int, int]:
 def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
     fig = plot_roll_histories(
         {f"Run {r}": (hs[r].t, hs[r].lam) for r in RUNS_FIG7},
-        ylabel="λ = p/p_cr (system)", extra={"|μ| (Run 4)": (hs[4].t, np.abs(hs[4].mu))},
-        title="Fig. 7: roll-rate ratio and damping parameter", hlines=(1.0, -1.0))
-    ctx.add_figure(fig, "thesis_fig7.png",
-                   title="Fig. 7: λ and μ against time, Runs 13, 4, 11, 7, 8",
-                 group=GROUP, description=(
-                     "6-DOF with the ball's degree of freedom along the Table I entry. Run 13 "
-                     "(resident C_mo only) passes λ = 1; Runs 4/11 hold λ near 1 until the "
-                     "ball loses its equilibrium and runs; Run 7 is spun through zero; Run 8 "
-                     "locks and unlocks repeatedly — the behaviour the thesis describes "
-                     "(see thesis_histories.md for the comparison and the assumptions)."))
+        ylabel="λ = p/p_cr (system)",
+        extra={"|μ| (Run 4)": (hs[4].t, np.abs(hs[4].mu))},
+        title="Fig. 7: roll-rate ratio and damping parameter",
+        hlines=(1.0, -1.0),
+    )
+    ctx.add_figure(
+        fig,
+        "thesis_fig7.png",
+        title="Fig. 7: λ and μ against time, Runs 13, 4, 11, 7, 8",
+        group=GROUP,
+        description=(
+            "6-DOF with the ball's degree of freedom along the Table I entry. Run 13 "
+            "(resident C_mo only) passes λ = 1; Runs 4/11 hold λ near 1 until the "
+            "ball loses its equilibrium and runs; Run 7 is spun through zero; Run 8 "
+            "locks and unlocks repeatedly — the behaviour the thesis describes "
+            "(see thesis_histories.md for the comparison and the assumptions)."
+        ),
+    )
     fig = plot_roll_histories(
-        {f"Run {r}": (hs[r].t, hs[r].p) for r in RUNS_FIG7}, ylabel="p [rad/s]",
-        extra={"p_cr (system)": (hs[4].t, hs[4].p_cr)}, title="Fig. 8: roll rate", hlines=(0.0,))
-    ctx.add_figure(fig, "thesis_fig8.png",
-                   title="Fig. 8: roll rate against time, Runs 13, 4, 11, 7, 8",
-                 group=GROUP, description="Roll rate with the system's p_cr (dashed).")
+        {f"Run {r}": (hs[r].t, hs[r].p) for r in RUNS_FIG7},
+        ylabel="p [rad/s]",
+        extra={"p_cr (system)": (hs[4].t, hs[4].p_cr)},
+        title="Fig. 8: roll rate",
+        hlines=(0.0,),
+    )
+    ctx.add_figure(
+        fig,
+        "thesis_fig8.png",
+        title="Fig. 8: roll rate against time, Runs 13, 4, 11, 7, 8",
+        group=GROUP,
+        description="Roll rate with the system's p_cr (dashed).",
+    )
     fig = plot_roll_histories(
-        {f"Run {r}": (hs[r].t, hs[r].lam) for r in RUNS_FIG9}, ylabel="λ = p/p_cr (system)",
-        title="Fig. 9: resident C_no with no ball, m_b/m_v = 0.01 and 0.03", hlines=(1.0,))
-    ctx.add_figure(fig, "thesis_fig9.png",
-                   title="Fig. 9: λ against time, Runs 12, 5, 9", group=GROUP,
-                 description=("The resident C_no alone locks just below λ = 1; the ball lowers "
-                              "the λ of trajectory equilibrium, more for the heavier ball."))
+        {f"Run {r}": (hs[r].t, hs[r].lam) for r in RUNS_FIG9},
+        ylabel="λ = p/p_cr (system)",
+        title="Fig. 9: resident C_no with no ball, m_b/m_v = 0.01 and 0.03",
+        hlines=(1.0,),
+    )
+    ctx.add_figure(
+        fig,
+        "thesis_fig9.png",
+        title="Fig. 9: λ against time, Runs 12, 5, 9",
+        group=GROUP,
+        description=(
+            "The resident C_no alone locks just below λ = 1; the ball lowers "
+            "the λ of trajectory equilibrium, more for the heavier ball."
+        ),
+    )
 
 
 def run(ctx: ReportContext) -> None:
@@ -258,9 +309,13 @@ def run(ctx: ReportContext) -> None:
         f"corrected: sign(KHD) = {dir4:+d}, i.e. against the roll); Run "
         f"11: {d11['lam_start']:.2f} at {d11['t_start']:.1f} s falls by {d11['fall']:.2f} in 3 s |",
         "| Run 11 (h = 1.0) is driven down faster than Run 4 (h = 0.3) | "
-        + ("yes" if d11["fall"] > d4["fall"] else
-           f"no: Run 11's fall starts later (t = {d11['t_start']:.1f} s against "
-           f"{d4['t_start']:.1f} s), from a higher λ, and is smaller") + " |",
+        + (
+            "yes"
+            if d11["fall"] > d4["fall"]
+            else f"no: Run 11's fall starts later (t = {d11['t_start']:.1f} s against "
+            f"{d4['t_start']:.1f} s), from a higher λ, and is smaller"
+        )
+        + " |",
         f"| Run 7 (h = 3.0): roll rate goes negative; equilibrium at λ = "
         f"{P.RUN7_NEGATIVE_LAMBDA} | p < 0 from t = {neg7:.1f} s (min {p7:.1f} rad/s); held "
         f"within ±0.3 of λ = −0.3 for {hold7:.1f} s (mean {mean7:.2f}) |",
@@ -270,7 +325,8 @@ def run(ctx: ReportContext) -> None:
         f"lost {cyc8} times after t = 10 s |",
         "| Fig. 9: Run 12 locks just below λ = 1; the ball lowers the λ of trajectory "
         "equilibrium | longest hold (mean λ): "
-        + ", ".join(f"Run {r} {eq9[r][0]:.1f} s ({eq9[r][1]:.3f})" for r in RUNS_FIG9) + " |",
+        + ", ".join(f"Run {r} {eq9[r][0]:.1f} s ({eq9[r][1]:.3f})" for r in RUNS_FIG9)
+        + " |",
         "",
         "Table II's λ at its μ points against the simulated λ where the system's μ takes that "
         "value on the descent. Below resonance the histories pass through the thesis's "
@@ -286,8 +342,11 @@ def run(ctx: ReportContext) -> None:
         lams, mus = P.TABLE2[r][0], P.TABLE2[r][1]
         for lam, mu in zip(lams, mus, strict=True):
             sim = lambda_at_mu(hs[r], mu)
-            text = f"{sim:.2f}" if math.isfinite(sim) else (
-                f"not reached (μ ≤ {np.nanmax(hs[r].mu):.2f} on this entry)")
+            text = (
+                f"{sim:.2f}"
+                if math.isfinite(sim)
+                else (f"not reached (μ ≤ {np.nanmax(hs[r].mu):.2f} on this entry)")
+            )
             lines.append(f"| {r} | {mu} | {lam} | {text} |")
     lines += [
         "",
@@ -300,6 +359,9 @@ def run(ctx: ReportContext) -> None:
         "equilibrium and so on the assumed vehicle and p_0.",
         "",
     ]
-    ctx.write_text("thesis_histories.md", "\n".join(lines),
-                   title="Figs. 7–9: roll-rate histories against the thesis's statements",
-                   group=GROUP)
+    ctx.write_text(
+        "thesis_histories.md",
+        "\n".join(lines),
+        title="Figs. 7–9: roll-rate histories against the thesis's statements",
+        group=GROUP,
+    )

@@ -62,6 +62,7 @@ __all__ = [
     "strip_coefficients",
 ]
 
+
 def routh_criteria(law: str = "magnus") -> list[sympy.Expr]:
     """Routh/Hurwitz conditions (each > 0) of the characteristic cubic (seed 003 §V.B).
 
@@ -168,8 +169,14 @@ class SpinBody:
                     f"Vehicle.{n} = {value!r} m: the fixed-plane autorotation theory (seed 003) "
                     "needs the c.g. on the axis of symmetry (0 expected)"
                 )
-        return cls(Ix=vehicle.Ix, I=vehicle.Iy, d=vehicle.d, S=float(vehicle.S),
-                   mass=vehicle.mass, name=vehicle.name)
+        return cls(
+            Ix=vehicle.Ix,
+            I=vehicle.Iy,
+            d=vehicle.d,
+            S=float(vehicle.S),
+            mass=vehicle.mass,
+            name=vehicle.name,
+        )
 
     def replace(self, **changes: Any) -> SpinBody:
         """Return a copy with some fields changed.
@@ -226,11 +233,15 @@ class SpinAero:
         for n in ("Cnr", "CMq", "CM_pi2", "CMp_pi2", "CMpr", "CMzo"):
             object.__setattr__(self, n, _finite("SpinAero", n, getattr(self, n)))
         if self.alpha_law not in ("magnus", "all"):
-            raise ValueError(f"SpinAero.alpha_law = {self.alpha_law!r}: expected 'magnus' or "
-                             "'all' (seed 003 sin α laws)")
+            raise ValueError(
+                f"SpinAero.alpha_law = {self.alpha_law!r}: expected 'magnus' or "
+                "'all' (seed 003 sin α laws)"
+            )
         if self.Cnr == 0.0:
-            raise ValueError("SpinAero.Cnr = 0.0: the steady yaw rate is forcing/damping, "
-                             "a non-zero C_nr is required (seed 003 Eqs. 1, 3)")
+            raise ValueError(
+                "SpinAero.Cnr = 0.0: the steady yaw rate is forcing/damping, "
+                "a non-zero C_nr is required (seed 003 Eqs. 1, 3)"
+            )
 
     def replace(self, **changes: Any) -> SpinAero:
         """Return a copy with some coefficients changed.
@@ -245,8 +256,10 @@ class SpinAero:
         SpinAero
             The modified copy.
         """
-        values = {n: getattr(self, n)
-                  for n in ("Cnr", "CMq", "CM_pi2", "CMp_pi2", "CMpr", "CMzo", "alpha_law")}
+        values = {
+            n: getattr(self, n)
+            for n in ("Cnr", "CMq", "CM_pi2", "CMp_pi2", "CMpr", "CMzo", "alpha_law")
+        }
         values.update(changes)
         return SpinAero(**values)
 
@@ -295,22 +308,35 @@ def _compiled(law: str = "magnus") -> dict[str, Any]:
         "ali_psidot2_c": fn(ali.psidot**2, [s.c]),
     }
     if closed:
-        out.update({
-            "mag_psidot": fn(mag.psidot, [s.p]),
-            "mag_sin": fn(mag.sin_theta, [s.p]),
-            "flap_sin": fn(sp.Matrix(sp.solve(sp.expand(flap.relation.subs(s.c**2, 1 - s.s**2)),
-                                              s.s)), []),
-            "ali_sin": fn(ali.sin_theta, []),
-            "ali_psidot2": fn(ali.psidot**2, []),
-        })
+        out.update(
+            {
+                "mag_psidot": fn(mag.psidot, [s.p]),
+                "mag_sin": fn(mag.sin_theta, [s.p]),
+                "flap_sin": fn(
+                    sp.Matrix(sp.solve(sp.expand(flap.relation.subs(s.c**2, 1 - s.s**2)), s.s)), []
+                ),
+                "ali_sin": fn(ali.sin_theta, []),
+                "ali_psidot2": fn(ali.psidot**2, []),
+            }
+        )
     return out
 
 
 def _args(body: SpinBody, aero: SpinAero, density: float, velocity: float) -> list[float]:
     K = density * velocity**2 * body.S * body.d / (2.0 * body.I)
     L = body.d / (2.0 * velocity)
-    return [body.I, body.Ix, K, L, aero.CM_pi2, aero.CMp_pi2, aero.Cnr, aero.CMq,
-            aero.CMpr, aero.CMzo]
+    return [
+        body.I,
+        body.Ix,
+        K,
+        L,
+        aero.CM_pi2,
+        aero.CMp_pi2,
+        aero.Cnr,
+        aero.CMq,
+        aero.CMpr,
+        aero.CMzo,
+    ]
 
 
 # ---------------------------------------------------------------------------
@@ -389,12 +415,22 @@ def _validate_condition(density: Any, velocity: Any, roll_rate: Any) -> tuple[fl
     return rho, V, roll_rate
 
 
-def _state(kind: str, psidot: float, s: float, p: float, rho: float, V: float,
-           a: list[float]) -> SteadyAutorotation:
+def _state(
+    kind: str, psidot: float, s: float, p: float, rho: float, V: float, a: list[float]
+) -> SteadyAutorotation:
     theta = math.asin(s)
-    return SteadyAutorotation(kind=kind, psidot=float(psidot), r=float(psidot * math.cos(theta)),
-                              theta=theta, alpha=0.5 * math.pi + theta, p=float(p),
-                              density=rho, velocity=V, K=a[2], L=a[3])
+    return SteadyAutorotation(
+        kind=kind,
+        psidot=float(psidot),
+        r=float(psidot * math.cos(theta)),
+        theta=theta,
+        alpha=0.5 * math.pi + theta,
+        p=float(p),
+        density=rho,
+        velocity=V,
+        K=a[2],
+        L=a[3],
+    )
 
 
 def _roots_in(g: Any, lo: float, hi: float, n: int = 4001) -> list[float]:
@@ -452,8 +488,11 @@ def steady_state(
         return NoAutorotation("magnus", "no propelling moment: C_Mpπ/2·p = 0 and C_Mzo = 0")
     if p is None and aero.CMp_pi2 == 0.0 and aero.CMzo == 0.0:
         return NoAutorotation("flap", "no propelling moment: C_Mzo = 0 and C_Mpπ/2 = 0")
-    kind = ("magnus" if aero.CMzo == 0.0 else "general") if p is not None else (
-        "flap" if aero.CMp_pi2 == 0.0 else "aligned" if aero.CMzo == 0.0 else "general")
+    kind = (
+        ("magnus" if aero.CMzo == 0.0 else "general")
+        if p is not None
+        else ("flap" if aero.CMp_pi2 == 0.0 else "aligned" if aero.CMzo == 0.0 else "general")
+    )
     if not f["closed"]:
         return _general(kind, f, a, p, rho, V)
     if p is not None and aero.CMzo == 0.0:
@@ -464,7 +503,9 @@ def steady_state(
                 "magnus",
                 f"the steady state requires sin θ_ss = {s:.6g}, |sin θ_ss| > 1 "
                 "(Eq. 6 static condition |C_Mpπ/2| > |C_nr|(I_x/I − KL² C_Mpr) violated or "
-                "overturning moment too large)", s)
+                "overturning moment too large)",
+                s,
+            )
         return _state("magnus", psidot, s, p, rho, V, a)
     if p is None and aero.CMp_pi2 == 0.0:
         r = float(f["flap_r"](*a))
@@ -484,37 +525,46 @@ def steady_state(
             return NoAutorotation(
                 "aligned",
                 f"p = −ψ̇ sin θ requires sin θ_ss = −C_nr/C_Mpπ/2 = {s:.6g}, |sin θ_ss| > 1",
-                s)
+                s,
+            )
         w2 = float(f["ali_psidot2"](*a))
         if not w2 > 0.0:
             return NoAutorotation(
                 "aligned",
                 f"p = −ψ̇ sin θ with sin θ_ss = {s:.6g} needs ψ̇² = {w2:.6g} > 0: the pitching "
-                "moment C_Mπ/2 must have the sign of sin θ_ss")
+                "moment C_Mπ/2 must have the sign of sin θ_ss",
+            )
         psidot = math.sqrt(w2)
         return _state("aligned", psidot, s, -psidot * s, rho, V, a)
     return _general("general", f, a, p, rho, V)
 
 
-def _general(kind: str, f: dict[str, Any], a: list[float], p: float | None, rho: float,
-             V: float) -> SteadyAutorotation | NoAutorotation:
+def _general(
+    kind: str, f: dict[str, Any], a: list[float], p: float | None, rho: float, V: float
+) -> SteadyAutorotation | NoAutorotation:
     """Yaw equation (linear in ψ̇) eliminated, pitch residual solved for sin θ."""
     if kind == "aligned":  # the yaw equation fixes sin θ, the pitch equation ψ̇²
+
         def h(x: float) -> float:
             return x - float(f["ali_sin_c"](*a, math.sqrt(1.0 - x * x)))
 
         roots = _roots_in(h, -1.0 + 1e-9, 1.0 - 1e-9)
         if not roots:
-            return NoAutorotation(kind, "p = −ψ̇ sin θ: the yaw equation has no root with "
-                                  "|sin θ| < 1")
+            return NoAutorotation(
+                kind, "p = −ψ̇ sin θ: the yaw equation has no root with |sin θ| < 1"
+            )
         s = min(roots, key=abs)
         w2 = float(f["ali_psidot2_c"](*a, math.sqrt(1.0 - s * s)))
         if not w2 > 0.0:
-            return NoAutorotation(kind, f"p = −ψ̇ sin θ with sin θ_ss = {s:.6g} needs ψ̇² = "
-                                  f"{w2:.6g} > 0: C_Mπ/2 must have the sign of sin θ_ss")
+            return NoAutorotation(
+                kind,
+                f"p = −ψ̇ sin θ with sin θ_ss = {s:.6g} needs ψ̇² = "
+                f"{w2:.6g} > 0: C_Mπ/2 must have the sign of sin θ_ss",
+            )
         w = math.sqrt(w2)
         return _state(kind, w, s, -w * s, rho, V, a)
     if p is not None:
+
         def psid(x: float) -> float:
             return float(f["psidot_c"](*a, p, x, math.sqrt(1.0 - x * x)))
 
@@ -522,6 +572,7 @@ def _general(kind: str, f: dict[str, Any], a: list[float], p: float | None, rho:
             c = math.sqrt(1.0 - x * x)
             return float(f["pitch_c"](*a, p, x, c, psid(x)))
     else:
+
         def psid(x: float) -> float:
             return float(f["psidot_a"](*a, x, math.sqrt(1.0 - x * x)))
 
@@ -531,8 +582,9 @@ def _general(kind: str, f: dict[str, Any], a: list[float], p: float | None, rho:
 
     roots = [x for x in _roots_in(g, -1.0 + 1e-9, 1.0 - 1e-9) if np.isfinite(psid(x))]
     if not roots:
-        return NoAutorotation(kind, "the steady pitch and yaw equations have no solution "
-                              "with |sin θ| < 1")
+        return NoAutorotation(
+            kind, "the steady pitch and yaw equations have no solution with |sin θ| < 1"
+        )
     s = min(roots, key=abs)
     w = psid(s)
     return _state(kind, w, s, p if p is not None else -w * s, rho, V, a)
@@ -596,9 +648,13 @@ class SimilarityParameters:
     yaw_ratio: float
 
 
-def similarity_parameters(body: SpinBody, density: float, velocity: float,
-                          roll_rate: float = 0.0,
-                          psidot: float = float("nan")) -> SimilarityParameters:
+def similarity_parameters(
+    body: SpinBody,
+    density: float,
+    velocity: float,
+    roll_rate: float = 0.0,
+    psidot: float = float("nan"),
+) -> SimilarityParameters:
     """The similarity parameters of the steady spin (seed 003 §V.A).
 
     With ``ψ̇ = ω̂/L``, ``p = p̂/L`` and ``K = μ/L²`` the derived steady states
@@ -712,9 +768,16 @@ def stability(body: SpinBody, aero: SpinAero, state: SteadyAutorotation) -> Spin
     static = bool(c3 > 0)
     dynamic = bool(c1 > 0 and c1 * c2 - c3 > 0)
     stable = is_stable(list(cubic))
-    return SpinStability(A=A, cubic=cubic, roots=roots, approximate=approx,
-                         static_stable=static, dynamic_stable=dynamic, stable=bool(stable),
-                         routh=routh_array(list(cubic)))
+    return SpinStability(
+        A=A,
+        cubic=cubic,
+        roots=roots,
+        approximate=approx,
+        static_stable=static,
+        dynamic_stable=dynamic,
+        stable=bool(stable),
+        routh=routh_array(list(cubic)),
+    )
 
 
 # ---------------------------------------------------------------------------
@@ -789,8 +852,10 @@ def _six_dof_function() -> tuple[Any, Any, tuple[str, ...], tuple[str, ...]]:
     eq = large_angle_equations()
     x = casadi.SX.sym("x", len(eq.state))
     par = casadi.SX.sym("par", len(eq.parameters))
-    mapping = {**{s: x[i] for i, s in enumerate(eq.state)},
-               **{s: par[i] for i, s in enumerate(eq.parameters)}}
+    mapping = {
+        **{s: x[i] for i, s in enumerate(eq.state)},
+        **{s: par[i] for i, s in enumerate(eq.parameters)},
+    }
     rhs = to_sx(eq.rhs, mapping)
     names = tuple(eq.outputs)
     out = casadi.vertcat(*[to_sx(eq.outputs[n], mapping) for n in names])
@@ -857,11 +922,30 @@ def simulate_large_angle(
     dae, f_out, names, state_names = _six_dof_function()
     a3, a5 = series.CN3 / series.CN1, series.CN5 / series.CN1
     values = {
-        "m": body.mass, "I": body.I, "Ix": body.Ix, "d": body.d, "S": body.S, "rho": density,
-        "g": gravity, "CN1": series.CN1, "CN3": series.CN3, "CN5": series.CN5,
-        "Cx0": series.Cx0, "Cx2": series.Cx2, "CNp1": series.CNp1, "CNp3": series.CNp3,
-        "CNp5": series.CNp5, "a3": a3, "a5": a5, "CM": aero.CM_pi2, "CMp": aero.CMp_pi2,
-        "Cnr": aero.Cnr, "CMq": aero.CMq, "CMpr": aero.CMpr, "CMzo": aero.CMzo, "k_q": k_q,
+        "m": body.mass,
+        "I": body.I,
+        "Ix": body.Ix,
+        "d": body.d,
+        "S": body.S,
+        "rho": density,
+        "g": gravity,
+        "CN1": series.CN1,
+        "CN3": series.CN3,
+        "CN5": series.CN5,
+        "Cx0": series.Cx0,
+        "Cx2": series.Cx2,
+        "CNp1": series.CNp1,
+        "CNp3": series.CNp3,
+        "CNp5": series.CNp5,
+        "a3": a3,
+        "a5": a5,
+        "CM": aero.CM_pi2,
+        "CMp": aero.CMp_pi2,
+        "Cnr": aero.Cnr,
+        "CMq": aero.CMq,
+        "CMpr": aero.CMpr,
+        "CMzo": aero.CMzo,
+        "k_q": k_q,
     }
     flag = 1.0 if aero.alpha_law == "all" else 0.0
     values.update({"sCnr": flag, "sCMq": flag, "sCMpr": flag, "sCMzo": flag})
@@ -873,8 +957,14 @@ def simulate_large_angle(
     vel = [-velocity0 * math.sin(theta0), 0.0, velocity0 * math.cos(theta0)]
     x0 = np.array([0.0, 0.0, 0.0, *quat, *vel, p0, q0, r0])
     grid = np.linspace(0.0, float(t_end), int(n_out))
-    F = casadi.integrator("brunk_6dof", "cvodes", dae, 0.0, grid[1:],
-                          {"abstol": atol, "reltol": rtol, "max_num_steps": 10_000_000})
+    F = casadi.integrator(
+        "brunk_6dof",
+        "cvodes",
+        dae,
+        0.0,
+        grid[1:],
+        {"abstol": atol, "reltol": rtol, "max_num_steps": 10_000_000},
+    )
     sol = F(x0=x0, p=par)
     X = np.hstack([x0[:, None], np.array(sol["xf"])])
     Y = np.array(f_out.map(X.shape[1])(X, np.tile(par[:, None], (1, X.shape[1]))))
@@ -933,8 +1023,15 @@ def _strip_compiled() -> Any:
     return names, sp.lambdify(args, [getattr(st, n) for n in names], "math")
 
 
-def strip_coefficients(length: float, d: float, S: float, x_cg_from_base: float, C_DC: float,
-                       eta: float = 1.0, C_Fp: float = 0.0) -> dict[str, float]:
+def strip_coefficients(
+    length: float,
+    d: float,
+    S: float,
+    x_cg_from_base: float,
+    C_DC: float,
+    eta: float = 1.0,
+    C_Fp: float = 0.0,
+) -> dict[str, float]:
     """Strip-theory derivatives of a circular cylinder at α = 90° (seed 003 App. I).
 
     Parameters
@@ -964,8 +1061,10 @@ def strip_coefficients(length: float, d: float, S: float, x_cg_from_base: float,
         _finite("strip_coefficients", n, v, positive=True)
     xb = _finite("strip_coefficients", "x_cg_from_base", x_cg_from_base)
     if not 0.0 < xb < length:
-        raise ValueError(f"strip_coefficients.x_cg_from_base = {x_cg_from_base!r} m: expected "
-                         f"a station inside the body, 0 < x < length = {length!r} m")
+        raise ValueError(
+            f"strip_coefficients.x_cg_from_base = {x_cg_from_base!r} m: expected "
+            f"a station inside the body, 0 < x < length = {length!r} m"
+        )
     names, f = _strip_compiled()
     values = f(length - xb, xb, d, S, C_DC, eta, _finite("strip_coefficients", "C_Fp", C_Fp))
     return {n: float(v) for n, v in zip(names, values, strict=True)}
@@ -1002,8 +1101,12 @@ class ReentryResult:
         """
         i = int(np.argmax(self.dynamic_pressure))
         j = int(np.argmax(self.heating))
-        return {"q_max": float(self.dynamic_pressure[i]), "h_q_max": float(self.altitude[i]),
-                "heating_max": float(self.heating[j]), "h_heating_max": float(self.altitude[j])}
+        return {
+            "q_max": float(self.dynamic_pressure[i]),
+            "h_q_max": float(self.altitude[i]),
+            "heating_max": float(self.heating[j]),
+            "h_heating_max": float(self.altitude[j]),
+        }
 
 
 def reentry_trajectory(
@@ -1063,8 +1166,10 @@ def reentry_trajectory(
     if kind not in kinds:
         raise ValueError(f"reentry_trajectory.kind = {kind!r}: expected one of {kinds}")
     if kind == "autorotative" and spin is None:
-        raise ValueError("reentry_trajectory.spin = None: the autorotative re-entry needs the "
-                         "spin coefficients (C_nr, C_Mzo, C_Mπ/2)")
+        raise ValueError(
+            "reentry_trajectory.spin = None: the autorotative re-entry needs the "
+            "spin coefficients (C_nr, C_Mzo, C_Mπ/2)"
+        )
     g0 = STANDARD_GRAVITY
     m, S, d, Iy = body.mass, body.S, body.d, body.I
 
@@ -1083,8 +1188,11 @@ def reentry_trajectory(
         qbar = 0.5 * rho * V * V
         CD = CN_pi2 * math.sin(a) ** 2 + CA_pi * math.cos(a) ** 2
         CL = (CN_pi2 - CA_pi) * math.sin(a) * math.cos(a)
-        out = [V * math.sin(gam), -qbar * S * CD / m - g0 * math.sin(gam),
-               qbar * S * CL / (m * V) - g0 * math.cos(gam) / V]
+        out = [
+            V * math.sin(gam),
+            -qbar * S * CD / m - g0 * math.sin(gam),
+            qbar * S * CL / (m * V) - g0 * math.cos(gam) / V,
+        ]
         if kind == "tumbling":
             q = y[4]
             M = qbar * S * d * (CM_pi2 * math.sin(a) + CMq * q * d / (2 * V))
@@ -1099,13 +1207,29 @@ def reentry_trajectory(
     y0 = [altitude0, velocity0, gamma0]
     if kind == "tumbling":
         y0 += [gamma0 + 0.5 * math.pi, 0.0]
-    sol = solve_ivp(rhs, (0.0, 3000.0), y0, method="LSODA", max_step=max_step, rtol=1e-8,
-                    atol=1e-8, events=slow, dense_output=False)
+    sol = solve_ivp(
+        rhs,
+        (0.0, 3000.0),
+        y0,
+        method="LSODA",
+        max_step=max_step,
+        rtol=1e-8,
+        atol=1e-8,
+        events=slow,
+        dense_output=False,
+    )
     h, V = sol.y[0], sol.y[1]
     rho = np.asarray(atmosphere.density(np.clip(h, 0.0, 80000.0)), dtype=float)
     alpha = np.array([alpha_of(t, sol.y[:, i], rho[i], V[i]) for i, t in enumerate(sol.t)])
-    return ReentryResult(kind=kind, t=sol.t, altitude=h, velocity=V, alpha=alpha,
-                         dynamic_pressure=0.5 * rho * V**2, heating=np.sqrt(rho) * V**3)
+    return ReentryResult(
+        kind=kind,
+        t=sol.t,
+        altitude=h,
+        velocity=V,
+        alpha=alpha,
+        dynamic_pressure=0.5 * rho * V**2,
+        heating=np.sqrt(rho) * V**3,
+    )
 
 
 def oscillation_fit(t: np.ndarray, y: np.ndarray) -> tuple[float, float]:

@@ -372,8 +372,11 @@ def load_bytes(name: str) -> bytes | None:
     try:
         return _unpack(data)
     except ValueError as exc:
-        warnings.warn(f"symrv cache entry {path} is damaged ({exc}); rebuilding it",
-                      CacheWarning, stacklevel=2)
+        warnings.warn(
+            f"symrv cache entry {path} is damaged ({exc}); rebuilding it",
+            CacheWarning,
+            stacklevel=2,
+        )
         with contextlib.suppress(OSError):
             path.unlink()
         return None
@@ -485,8 +488,11 @@ def trusted_library(path: Path) -> bool:
         if hashlib.sha256(data).hexdigest() != recorded.decode(errors="replace").strip():
             raise _UntrustedError("does not match the digest recorded when it was compiled")
     except _UntrustedError as exc:
-        warnings.warn(f"symrv cache library {path} not loaded: it {exc}; rebuilding",
-                      CacheWarning, stacklevel=2)
+        warnings.warn(
+            f"symrv cache library {path} not loaded: it {exc}; rebuilding",
+            CacheWarning,
+            stacklevel=2,
+        )
         return False
     except OSError:
         return False
@@ -631,9 +637,7 @@ class _NoStableKeyError(Exception):
     """An argument (a lambda) that cannot key a disk entry."""
 
 
-def derived(
-    description: str, *, log: bool = True
-) -> Callable[[Callable[P, R]], Callable[P, R]]:
+def derived(description: str, *, log: bool = True) -> Callable[[Callable[P, R]], Callable[P, R]]:
     """Memoise a derivation in memory and in the persistent cache.
 
     The decorated function must be deterministic in its arguments (bool,
@@ -702,8 +706,14 @@ def derived(
                 if key is None:  # memory only
                     result = fn(*args, **kwargs)
                 else:
-                    result = _load_or_build(fn, args, kwargs, entry_name(key), description,
-                                            logging.INFO if log else logging.DEBUG)
+                    result = _load_or_build(
+                        fn,
+                        args,
+                        kwargs,
+                        entry_name(key),
+                        description,
+                        logging.INFO if log else logging.DEBUG,
+                    )
                 memory[memory_key] = result
                 return result
 
@@ -735,8 +745,12 @@ def _shown_arguments(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict
 
 
 def _load_or_build(
-    fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, Any], name: str,
-    description: str, level: int,
+    fn: Callable[..., Any],
+    args: tuple[Any, ...],
+    kwargs: dict[str, Any],
+    name: str,
+    description: str,
+    level: int,
 ) -> Any:
     store = _store()
     glob = name.rsplit("--", 2)[0] + "--" + name.rsplit("--", 2)[1] + "--*.pkl"
@@ -748,8 +762,11 @@ def _load_or_build(
         try:
             return True, pickle.loads(payload)  # trusted entry, digest checked
         except Exception as exc:  # a class renamed since: rebuild
-            warnings.warn(f"symrv cache entry {name} cannot be loaded ({exc}); rebuilding",
-                          CacheWarning, stacklevel=4)
+            warnings.warn(
+                f"symrv cache entry {name} cannot be loaded ({exc}); rebuilding",
+                CacheWarning,
+                stacklevel=4,
+            )
             return False, None
 
     found, value = load()

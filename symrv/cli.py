@@ -132,8 +132,9 @@ def _output_path(path: str | None, option: str) -> None:
         with tempfile.NamedTemporaryFile(dir=parent, prefix=".symrv-probe-"):
             pass
     except OSError as exc:
-        raise ValueError(f"{option} {path}: cannot write in {parent} "
-                         f"({exc.strerror or exc})") from None
+        raise ValueError(
+            f"{option} {path}: cannot write in {parent} ({exc.strerror or exc})"
+        ) from None
 
 
 def _quantity(text: str, kind: str, option: str) -> float:
@@ -288,8 +289,18 @@ def _cmd_montecarlo(args: argparse.Namespace) -> int:
 #: Criteria of ``symrv map`` for the help text (:func:`symrv.maps.criteria`, not imported
 #: here to keep the start-up light; tests check that the two agree).
 _MAP_CRITERIA = (
-    "static", "c", "theta1", "psi1", "hurwitz", "max_real_eig", "roll_torque", "lock_in",
-    "static_ratio", "trim_magnification", "ball_N2", "roll_amplification",
+    "static",
+    "c",
+    "theta1",
+    "psi1",
+    "hurwitz",
+    "max_real_eig",
+    "roll_torque",
+    "lock_in",
+    "static_ratio",
+    "trim_magnification",
+    "ball_N2",
+    "roll_amplification",
 )
 
 
@@ -374,15 +385,27 @@ def _cmd_stability(args: argparse.Namespace) -> int:
     modes: dict[str, Any]
     try:
         m = epicyclic_modes(vehicle, condition, method=args.method)
-        modes = {"method": m.method, "lambda_f": m.lambda_f, "omega_f": m.omega_f,
-                 "lambda_s": m.lambda_s, "omega_s": m.omega_s}
+        modes = {
+            "method": m.method,
+            "lambda_f": m.lambda_f,
+            "omega_f": m.omega_f,
+            "lambda_s": m.lambda_s,
+            "omega_s": m.omega_s,
+        }
     except ValueError as exc:
         modes = {"error": str(exc)}
     critical: dict[str, Any]
     try:
         cf = critical_frequencies(vehicle, condition)
-        critical = {"p_crp": cf.p_crp, "p_cry": cf.p_cry, "G": cf.G, "lambda_p": cf.lambda_p,
-                    "lambda_y": cf.lambda_y, "mu_p": cf.mu_p, "mu_y": cf.mu_y}
+        critical = {
+            "p_crp": cf.p_crp,
+            "p_cry": cf.p_cry,
+            "G": cf.G,
+            "lambda_p": cf.lambda_p,
+            "lambda_y": cf.lambda_y,
+            "mu_p": cf.mu_p,
+            "mu_y": cf.mu_y,
+        }
     except ValueError as exc:
         critical = {"error": str(exc)}
     first = [_number(e) for e in routh.first_column]
@@ -482,8 +505,7 @@ def _cmd_trim(args: argparse.Namespace) -> int:
             "mu": r.mu,
             "magnification": None if den == 0 else 1.0 / abs(den),  # None: unbounded
             "ref_aero": {"beta_TR": r.ref_aero.real, "alpha_TR": r.ref_aero.imag},
-            "ref_inertia": {"delta_beta": r.ref_inertia.real,
-                            "delta_alpha": r.ref_inertia.imag},
+            "ref_inertia": {"delta_beta": r.ref_inertia.real, "delta_alpha": r.ref_inertia.imag},
         }
     except ValueError as exc:
         ratios = {"error": str(exc)}
@@ -492,8 +514,13 @@ def _cmd_trim(args: argparse.Namespace) -> int:
         roll = {"pdot": roll_acceleration(vehicle, condition)}
     except ValueError as exc:
         roll = {"error": str(exc)}
-    doc = {"vehicle": vehicle.name or str(args.vehicle), "condition": info, "trim": trim,
-           "ratios": ratios, "roll_acceleration": roll}
+    doc = {
+        "vehicle": vehicle.name or str(args.vehicle),
+        "condition": info,
+        "trim": trim,
+        "ratios": ratios,
+        "roll_acceleration": roll,
+    }
     if args.json:
         print(json.dumps(doc, indent=2))
         return 0
@@ -527,8 +554,14 @@ def _cmd_trim(args: argparse.Namespace) -> int:
 
 #: Unit of a map parameter (symrv.maps.parameters) → kind of symrv.config.parse_quantity.
 _UNIT_KINDS = {
-    "m": "length", "m/s": "speed", "rad/s": "angular_rate", "kg/m³": "density",
-    "kg": "mass", "kg·m²": "inertia", "m²": "area", "": "coefficient",
+    "m": "length",
+    "m/s": "speed",
+    "rad/s": "angular_rate",
+    "kg/m³": "density",
+    "kg": "mass",
+    "kg·m²": "inertia",
+    "m²": "area",
+    "": "coefficient",
 }
 
 
@@ -560,8 +593,10 @@ def _cmd_map(args: argparse.Namespace) -> int:
     units = maps.parameters(args.criterion)  # an unknown criterion: ValueError listing them
     vehicle = None if args.vehicle.strip().lower() in ("-", "none") else args.vehicle
     ranges: list[tuple[float, float] | None] = []
-    for option, name, rng in (("--x-range", args.x, args.x_range),
-                              ("--y-range", args.y, args.y_range)):
+    for option, name, rng in (
+        ("--x-range", args.x, args.x_range),
+        ("--y-range", args.y, args.y_range),
+    ):
         if rng is None:
             ranges.append(None)
             continue
@@ -583,8 +618,7 @@ def _cmd_map(args: argparse.Namespace) -> int:
         kwargs["n"] = args.n
     if args.level is not None:
         kwargs["level"] = args.level
-    m = maps.stability_map(vehicle, args.criterion, args.x, args.y, ranges[0], ranges[1],
-                           **kwargs)
+    m = maps.stability_map(vehicle, args.criterion, args.x, args.y, ranges[0], ranges[1], **kwargs)
     if args.plot:
         from symrv.plotting import save
 
@@ -598,24 +632,32 @@ def _cmd_map(args: argparse.Namespace) -> int:
     for axis in ("x", "y"):
         a = doc[axis]
         unit = f" {a['unit']}" if a["unit"] else ""
-        print(f"  {axis}: {a['name']} from {a['lo']:.6g} to {a['hi']:.6g}{unit} "
-              f"({a['n']} points)")
+        print(f"  {axis}: {a['name']} from {a['lo']:.6g} to {a['hi']:.6g}{unit} ({a['n']} points)")
     if doc["fixed"]:
-        print("  fixed: " + ", ".join(f"{k} = {v:.6g} {units.get(k, '')}".rstrip()
-                                      for k, v in doc["fixed"].items()))
+        print(
+            "  fixed: "
+            + ", ".join(
+                f"{k} = {v:.6g} {units.get(k, '')}".rstrip() for k, v in doc["fixed"].items()
+            )
+        )
     fr = doc["fractions"]
     print(
         f"  region {doc['region']}: {100 * fr['region']:.4g} % of the grid; outside "
         f"{100 * fr['outside']:.4g} %; undefined {100 * fr['undefined']:.4g} %"
     )
     curves = doc["boundaries"]
-    print(f"  boundary {doc['criterion']} = {doc['level']:g}: {len(curves)} curve(s) traced "
-          f"(tolerance {doc['tolerance']:g} of the box)")
+    print(
+        f"  boundary {doc['criterion']} = {doc['level']:g}: {len(curves)} curve(s) traced "
+        f"(tolerance {doc['tolerance']:g} of the box)"
+    )
     for j, c in enumerate(curves, 1):
         pts = c["points"]
         shape = "closed" if c["closed"] else f"open, ends {c['ends'][0]}/{c['ends'][1]}"
-        where = f" from ({pts[0][0]:.6g}, {pts[0][1]:.6g}) to ({pts[-1][0]:.6g}, " \
-                f"{pts[-1][1]:.6g})" if pts else ""
+        where = (
+            f" from ({pts[0][0]:.6g}, {pts[0][1]:.6g}) to ({pts[-1][0]:.6g}, {pts[-1][1]:.6g})"
+            if pts
+            else ""
+        )
         print(f"    {j}: {len(pts)} points, {shape}{where}")
     if args.plot:
         print(f"  wrote plot to {args.plot}")
@@ -634,8 +676,10 @@ def _benchmarks_dir() -> Path:
             "the repository's benchmarks/ directory"
         )
     if not path.name.isidentifier():
-        raise ValueError(f"benchmarks directory {path}: its name must be a Python identifier "
-                         "(it is imported as a package)")
+        raise ValueError(
+            f"benchmarks directory {path}: its name must be a Python identifier "
+            "(it is imported as a package)"
+        )
     return path
 
 
@@ -738,8 +782,9 @@ def _warm_up() -> list[tuple[str, Any]]:
 
     def simulate() -> None:
         vehicle = load_vehicle("rvrtv")
-        start = InitialState(altitude=54864.0, velocity=6583.7, flight_path_angle=-0.36,
-                             alpha=0.1, p=18.85)
+        start = InitialState(
+            altitude=54864.0, velocity=6583.7, flight_path_angle=-0.36, alpha=0.1, p=18.85
+        )
         for mode in ("full", "straight"):
             six_dof(vehicle, start, 0.01, mode=mode)
 
@@ -776,9 +821,18 @@ def _cmd_cache(args: argparse.Namespace) -> int:
             print(f" {time.perf_counter() - start:.1f} s", file=sys.stderr)
     state = cache.info()
     if args.json:
-        print(json.dumps({"directory": str(state.directory), "usable": state.usable,
-                          "reason": state.reason, "derivations": state.derivations,
-                          "libraries": state.libraries, "bytes": state.size}))
+        print(
+            json.dumps(
+                {
+                    "directory": str(state.directory),
+                    "usable": state.usable,
+                    "reason": state.reason,
+                    "derivations": state.derivations,
+                    "libraries": state.libraries,
+                    "bytes": state.size,
+                }
+            )
+        )
     else:
         print(state)
     return 0
@@ -811,8 +865,11 @@ def _parser() -> argparse.ArgumentParser:
         formatter_class=_Formatter,
     )
     shown = parser.add_mutually_exclusive_group()
-    shown.add_argument("--progress", action="store_true",
-                       help="print the derivation stages of a first run to stderr")
+    shown.add_argument(
+        "--progress",
+        action="store_true",
+        help="print the derivation stages of a first run to stderr",
+    )
     shown.add_argument("--quiet", action="store_true", help="print no derivation stages")
     sub = parser.add_subparsers(dest="command", required=True)
 
@@ -869,9 +926,12 @@ def _parser() -> argparse.ArgumentParser:
         ),
         epilog="example: symrv report --out reports",
     )
-    p.add_argument("--out", default="reports", metavar="DIR",
-                   help="output directory: absent, empty or a previous report "
-                   "(default reports)")
+    p.add_argument(
+        "--out",
+        default="reports",
+        metavar="DIR",
+        help="output directory: absent, empty or a previous report (default reports)",
+    )
     p.add_argument("--json", action="store_true", help="print one JSON document")
     p.set_defaults(func=_cmd_report)
 
@@ -898,15 +958,29 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--alpha", default="0", help="initial angle of attack w/V (rad)")
     p.add_argument("--beta", default="0", help="initial sideslip v/V (rad)")
     p.add_argument("--t-end", default="40", help="final time (s, default 40)")
-    p.add_argument("--mode", default="full", choices=["full", "straight", "frozen"],
-                   help="trajectory mode (default full)")
-    p.add_argument("--atmosphere", default="us1976",
-                   help="us1976 (default), exponential, or a constant density")
-    p.add_argument("--earth", default="flat", choices=["flat", "spherical", "none"],
-                   help="gravity model of the full mode (default flat)")
-    p.add_argument("--integrator", default="cvodes",
-                   choices=["cvodes", "idas", "rk", "collocation", "extrapolation"],
-                   help="integration method (default cvodes)")
+    p.add_argument(
+        "--mode",
+        default="full",
+        choices=["full", "straight", "frozen"],
+        help="trajectory mode (default full)",
+    )
+    p.add_argument(
+        "--atmosphere",
+        default="us1976",
+        help="us1976 (default), exponential, or a constant density",
+    )
+    p.add_argument(
+        "--earth",
+        default="flat",
+        choices=["flat", "spherical", "none"],
+        help="gravity model of the full mode (default flat)",
+    )
+    p.add_argument(
+        "--integrator",
+        default="cvodes",
+        choices=["cvodes", "idas", "rk", "collocation", "extrapolation"],
+        help="integration method (default cvodes)",
+    )
     p.add_argument("--rtol", type=float, default=1e-10, help="relative tolerance")
     p.add_argument("--atol", type=float, default=1e-10, help="absolute tolerance")
     p.add_argument("--n-out", type=int, default=1001, help="number of output times")
@@ -932,28 +1006,49 @@ def _parser() -> argparse.ArgumentParser:
         ),
     )
     p.add_argument("config", metavar="CONFIG.toml", help="the study's configuration file")
-    p.add_argument("--executor", choices=["processes", "threads", "serial", "dask"],
-                   help="where samples run (default processes; dask with --scheduler)")
-    p.add_argument("--workers", type=int, metavar="N",
-                   help="processes, threads or local Dask workers (default: CPUs)")
-    p.add_argument("--scheduler", metavar="ADDRESS",
-                   help="address of a Dask scheduler, e.g. tcp://10.0.0.5:8786")
-    p.add_argument("--out", metavar="DIR",
-                   help="write each finished chunk there; a rerun resumes from it")
+    p.add_argument(
+        "--executor",
+        choices=["processes", "threads", "serial", "dask"],
+        help="where samples run (default processes; dask with --scheduler)",
+    )
+    p.add_argument(
+        "--workers",
+        type=int,
+        metavar="N",
+        help="processes, threads or local Dask workers (default: CPUs)",
+    )
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="address of a Dask scheduler, e.g. tcp://10.0.0.5:8786",
+    )
+    p.add_argument(
+        "--out", metavar="DIR", help="write each finished chunk there; a rerun resumes from it"
+    )
     p.add_argument("--json", action="store_true", help="print one JSON document")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.set_defaults(func=_cmd_montecarlo)
 
     def condition_options(p: argparse.ArgumentParser) -> None:
         p.add_argument("vehicle", help="catalogue name (symrv vehicles) or TOML file")
-        p.add_argument("--altitude", help="altitude (m or e.g. '30 km', '98000 ft'); "
-                       "not needed with a constant-density --atmosphere")
+        p.add_argument(
+            "--altitude",
+            help="altitude (m or e.g. '30 km', '98000 ft'); "
+            "not needed with a constant-density --atmosphere",
+        )
         p.add_argument("--velocity", required=True, help="speed (m/s or e.g. '21600 ft/s')")
-        p.add_argument("--roll-rate", required=True,
-                       help="roll rate p (rad/s or e.g. '3 revolution/s', '1080 deg/s')")
-        p.add_argument("--atmosphere", default="us1976", metavar="MODEL|DENSITY",
-                       help="us1976 (default), exponential, or a constant density "
-                       "(kg/m³ or e.g. '0.0027 slug/ft**3')")
+        p.add_argument(
+            "--roll-rate",
+            required=True,
+            help="roll rate p (rad/s or e.g. '3 revolution/s', '1080 deg/s')",
+        )
+        p.add_argument(
+            "--atmosphere",
+            default="us1976",
+            metavar="MODEL|DENSITY",
+            help="us1976 (default), exponential, or a constant density "
+            "(kg/m³ or e.g. '0.0027 slug/ft**3')",
+        )
         p.add_argument("--json", action="store_true", help="print one JSON document")
 
     p = sub.add_parser(
@@ -974,9 +1069,12 @@ def _parser() -> argparse.ArgumentParser:
         ),
     )
     condition_options(p)
-    p.add_argument("--method", default="exact", choices=["exact", "approx"],
-                   help="epicyclic modes from the quartic's roots (default) or the seed's "
-                   "closed forms")
+    p.add_argument(
+        "--method",
+        default="exact",
+        choices=["exact", "approx"],
+        help="epicyclic modes from the quartic's roots (default) or the seed's closed forms",
+    )
     p.set_defaults(func=_cmd_stability)
 
     p = sub.add_parser(
@@ -1024,18 +1122,32 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("vehicle", help="catalogue name, TOML file, or '-' for ratio criteria")
     p.add_argument("--x", required=True, metavar="NAME", help="parameter of the x axis")
     p.add_argument("--y", required=True, metavar="NAME", help="parameter of the y axis")
-    p.add_argument("--criterion", required=True, metavar="NAME",
-                   help="criterion (" + ", ".join(_MAP_CRITERIA) + ")")
-    p.add_argument("--x-range", nargs=2, metavar=("LO", "HI"),
-                   help="x range (default: the parameter's)")
-    p.add_argument("--y-range", nargs=2, metavar=("LO", "HI"),
-                   help="y range (default: the parameter's)")
+    p.add_argument(
+        "--criterion",
+        required=True,
+        metavar="NAME",
+        help="criterion (" + ", ".join(_MAP_CRITERIA) + ")",
+    )
+    p.add_argument(
+        "--x-range", nargs=2, metavar=("LO", "HI"), help="x range (default: the parameter's)"
+    )
+    p.add_argument(
+        "--y-range", nargs=2, metavar=("LO", "HI"), help="y range (default: the parameter's)"
+    )
     p.add_argument("--n", type=int, metavar="N", help="grid points per axis (default 201)")
-    p.add_argument("--fixed", action="append", metavar="NAME=VALUE",
-                   help="value of a parameter not mapped (repeatable)")
+    p.add_argument(
+        "--fixed",
+        action="append",
+        metavar="NAME=VALUE",
+        help="value of a parameter not mapped (repeatable)",
+    )
     p.add_argument("--level", type=float, help="boundary level (default the criterion's)")
-    p.add_argument("--atmosphere", default="us1976", choices=list(_ATMOSPHERES),
-                   help="atmosphere model for the altitude (default us1976)")
+    p.add_argument(
+        "--atmosphere",
+        default="us1976",
+        choices=list(_ATMOSPHERES),
+        help="atmosphere model for the altitude (default us1976)",
+    )
     p.add_argument("--plot", metavar="FILE", help="write a PNG of the map")
     p.add_argument("--json", action="store_true", help="print one JSON document")
     p.set_defaults(func=_cmd_map)

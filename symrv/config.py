@@ -331,8 +331,9 @@ def _unit_factor(unit_text: str, kind: str) -> tuple[float, str | None]:
     spec = _KINDS[kind]
     for power in _POWER.findall(unit_text):
         if abs(int(power)) > _MAX_POWER:
-            return math.nan, (f"{unit_text!r} raises a unit to the power {power} "
-                              f"(at most ±{_MAX_POWER})")
+            return math.nan, (
+                f"{unit_text!r} raises a unit to the power {power} (at most ±{_MAX_POWER})"
+            )
     constants = _constant_names()
     for name in _UNIT_NAME.findall(unit_text):
         if name in constants:
@@ -517,8 +518,12 @@ def vehicle_data_from_mapping(
 
     allow = data.get("allow", [])
     if not isinstance(allow, list) or any(a not in _WAIVERS for a in allow):
-        raise ConfigError(source, "allow", allow,
-                          f"a list of checks to waive, from {', '.join(map(repr, _WAIVERS))}")
+        raise ConfigError(
+            source,
+            "allow",
+            allow,
+            f"a list of checks to waive, from {', '.join(map(repr, _WAIVERS))}",
+        )
     tables = {t: _table(source, data, t, t in _TABLES_REQUIRED) for t in _TOP_LEVEL[3:]}
     mass = _quantities(source, tables["mass_properties"], "mass_properties", _MASS_FIELDS)
     geometry = _quantities(source, tables["geometry"], "geometry", _GEOMETRY_FIELDS)
@@ -611,27 +616,48 @@ def _check_plausible(
     allow: list[str],
 ) -> None:
     """Physical plausibility of a vehicle file beyond what the model itself requires."""
-    values = {**{f"mass_properties.{k}": v for k, v in mass.items()},
-              **{f"geometry.{k}": v for k, v in geometry.items()}}
+    values = {
+        **{f"mass_properties.{k}": v for k, v in mass.items()},
+        **{f"geometry.{k}": v for k, v in geometry.items()},
+    }
     for key, (lo, hi, unit) in _RANGES.items():
         if key in values and not lo <= values[key] <= hi:
-            raise ConfigError(source, key, raw_of.get(key, values[key]),
-                              f"a value from {lo:g} to {hi:g} {unit} (a physical vehicle)")
+            raise ConfigError(
+                source,
+                key,
+                raw_of.get(key, values[key]),
+                f"a value from {lo:g} to {hi:g} {unit} (a physical vehicle)",
+            )
     if vehicle.aero.CA < 0 and "negative_CA" not in allow:
-        raise ConfigError(source, "aero.CA", raw_of.get("aero.CA"),
-                          "a non-negative axial-force coefficient (drag); list "
-                          "'negative_CA' in the top-level 'allow' to use thrust")
+        raise ConfigError(
+            source,
+            "aero.CA",
+            raw_of.get("aero.CA"),
+            "a non-negative axial-force coefficient (drag); list "
+            "'negative_CA' in the top-level 'allow' to use thrust",
+        )
     radius = 0.5 * geometry.get("base_diameter", vehicle.d)
     offset = math.hypot(vehicle.y_cg, vehicle.z_cg)
     if not offset < radius:
-        key = "mass_properties.z_cg" if abs(vehicle.z_cg) >= abs(vehicle.y_cg) else \
-            "mass_properties.y_cg"
-        raise ConfigError(source, key, raw_of.get(key),
-                          f"a c.g. offset inside the body: √(y_cg² + z_cg²) = {offset:.4g} m "
-                          f"must be below the body radius {radius:.4g} m")
+        key = (
+            "mass_properties.z_cg"
+            if abs(vehicle.z_cg) >= abs(vehicle.y_cg)
+            else "mass_properties.y_cg"
+        )
+        raise ConfigError(
+            source,
+            key,
+            raw_of.get(key),
+            f"a c.g. offset inside the body: √(y_cg² + z_cg²) = {offset:.4g} m "
+            f"must be below the body radius {radius:.4g} m",
+        )
     if "x_cg" in geometry and "length" in geometry and not geometry["x_cg"] <= geometry["length"]:
-        raise ConfigError(source, "geometry.x_cg", raw_of.get("geometry.x_cg"),
-                          f"a c.g. station within the body length ({geometry['length']:.4g} m)")
+        raise ConfigError(
+            source,
+            "geometry.x_cg",
+            raw_of.get("geometry.x_cg"),
+            f"a c.g. station within the body length ({geometry['length']:.4g} m)",
+        )
 
 
 def vehicle_from_mapping(data: Mapping[str, Any], source: str = "<mapping>") -> Vehicle:
@@ -729,25 +755,42 @@ def read_toml(path: str | os.PathLike[str]) -> dict[str, Any]:
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise ConfigError(label, "(encoding)", data[max(exc.start - 10, 0) : exc.end + 10],
-                          f"UTF-8 text (byte {exc.start} is not)") from None
+        raise ConfigError(
+            label,
+            "(encoding)",
+            data[max(exc.start - 10, 0) : exc.end + 10],
+            f"UTF-8 text (byte {exc.start} is not)",
+        ) from None
     for run in _NOT_KEY_TEXT.split(text):  # linear time, unlike TOML's dotted keys
         if run.count(".") >= _MAX_KEY_PARTS:
-            raise ConfigError(label, "(structure)", run.strip()[:60],
-                              f"keys of at most {_MAX_KEY_PARTS} dotted parts")
+            raise ConfigError(
+                label,
+                "(structure)",
+                run.strip()[:60],
+                f"keys of at most {_MAX_KEY_PARTS} dotted parts",
+            )
     try:
         parsed = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(label, "(syntax)", str(exc), "valid TOML") from None
     except ValueError as exc:  # an integer literal of more than 4300 digits
-        raise ConfigError(label, "(syntax)", _clip(str(exc), 80),
-                          "numbers of a sensible size") from None
+        raise ConfigError(
+            label, "(syntax)", _clip(str(exc), 80), "numbers of a sensible size"
+        ) from None
     except RecursionError:
-        raise ConfigError(label, "(structure)", "deeply nested arrays or tables",
-                          f"nesting of at most {_MAX_DEPTH} levels") from None
+        raise ConfigError(
+            label,
+            "(structure)",
+            "deeply nested arrays or tables",
+            f"nesting of at most {_MAX_DEPTH} levels",
+        ) from None
     if _depth(parsed) > _MAX_DEPTH:
-        raise ConfigError(label, "(structure)", "deeply nested arrays or tables",
-                          f"nesting of at most {_MAX_DEPTH} levels")
+        raise ConfigError(
+            label,
+            "(structure)",
+            "deeply nested arrays or tables",
+            f"nesting of at most {_MAX_DEPTH} levels",
+        )
     return parsed
 
 
@@ -767,28 +810,33 @@ def _read_capped(label: str) -> bytes:
     except FileNotFoundError:
         raise ConfigError(label, "(file)", label, "an existing TOML file") from None
     except OSError as exc:
-        raise ConfigError(label, "(file)", label,
-                          f"a readable TOML file ({exc.strerror or exc})") from None
+        raise ConfigError(
+            label, "(file)", label, f"a readable TOML file ({exc.strerror or exc})"
+        ) from None
     try:
         st = os.fstat(fd)
         if not stat.S_ISREG(st.st_mode):
-            raise ConfigError(label, "(file)", label,
-                              "a regular file (not a directory, device or pipe)")
+            raise ConfigError(
+                label, "(file)", label, "a regular file (not a directory, device or pipe)"
+            )
         if st.st_size > MAX_FILE_BYTES:
-            raise ConfigError(label, "(file)", f"{st.st_size} bytes",
-                              f"a file of at most {MAX_FILE_BYTES} bytes")
+            raise ConfigError(
+                label, "(file)", f"{st.st_size} bytes", f"a file of at most {MAX_FILE_BYTES} bytes"
+            )
         with os.fdopen(fd, "rb") as fh:
             fd = -1
             data = fh.read(MAX_FILE_BYTES + 1)
     except OSError as exc:
-        raise ConfigError(label, "(file)", label,
-                          f"a readable TOML file ({exc.strerror or exc})") from None
+        raise ConfigError(
+            label, "(file)", label, f"a readable TOML file ({exc.strerror or exc})"
+        ) from None
     finally:
         if fd >= 0:
             os.close(fd)
     if len(data) > MAX_FILE_BYTES:
-        raise ConfigError(label, "(file)", "more bytes",
-                          f"a file of at most {MAX_FILE_BYTES} bytes")
+        raise ConfigError(
+            label, "(file)", "more bytes", f"a file of at most {MAX_FILE_BYTES} bytes"
+        )
     return data
 
 

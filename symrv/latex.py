@@ -104,13 +104,29 @@ def _terms_latex(expr: sp.Expr) -> list[str]:
 
 
 #: LaTeX of the dimensionless symbols of the ratio forms (thesis Ch. III–IV), by name.
-_RATIO_NAMES = {"lam": r"\lambda", "mu": r"\mu", "theta_p": r"\theta'", "omega2": r"\omega^2",
-                "E_R": "E_R", "E_I": "E_I", "c_h": "c_h"}
+_RATIO_NAMES = {
+    "lam": r"\lambda",
+    "mu": r"\mu",
+    "theta_p": r"\theta'",
+    "omega2": r"\omega^2",
+    "E_R": "E_R",
+    "E_I": "E_I",
+    "c_h": "c_h",
+}
 
 #: LaTeX of the fixed-plane theory's symbols (seed 003), by attribute of ``fixed_plane.FP``.
-_FIXED_PLANE_NAMES = {"CM": r"C_{M\pi/2}", "CMp": r"C_{Mp\pi/2}", "Cnr": "C_{nr}",
-                      "CMq": "C_{Mq}", "CMpr": "C_{Mpr}", "CMzo": "C_{Mzo}", "I": "I",
-                      "psidot": r"\dot\psi", "s": r"\sin\theta", "c": r"\cos\theta"}
+_FIXED_PLANE_NAMES = {
+    "CM": r"C_{M\pi/2}",
+    "CMp": r"C_{Mp\pi/2}",
+    "Cnr": "C_{nr}",
+    "CMq": "C_{Mq}",
+    "CMpr": "C_{Mpr}",
+    "CMzo": "C_{Mzo}",
+    "I": "I",
+    "psidot": r"\dot\psi",
+    "s": r"\sin\theta",
+    "c": r"\cos\theta",
+}
 
 
 def _named(expr: sp.Expr) -> dict[sp.Symbol, str]:
@@ -121,8 +137,9 @@ def _named(expr: sp.Expr) -> dict[sp.Symbol, str]:
             names[x] = _RATIO_NAMES[x.name]
     if "symrv.symbolic.fixed_plane" in sys.modules:  # only its own symbol objects
         fp = sys.modules["symrv.symbolic.fixed_plane"].FP
-        names.update({getattr(fp, a): t for a, t in _FIXED_PLANE_NAMES.items()
-                      if getattr(fp, a) in free})
+        names.update(
+            {getattr(fp, a): t for a, t in _FIXED_PLANE_NAMES.items() if getattr(fp, a) in free}
+        )
     return names
 
 
@@ -241,12 +258,20 @@ def _trim_equations() -> list[DerivedEquation]:
     from symrv import trim
 
     return [
-        DerivedEquation(key="trim-xi", title="Quasi-steady trim of the complex angle of attack",
-                        source="seed 001 Eqs. 2-3", lhs=sp.Symbol(r"\xi_T"),
-                        rhs=trim.trim_symbolic()),
-        DerivedEquation(key="trim-ratio", title="Trim in ratio form (λ, μ, reference trims)",
-                        source="seed 001 Eqs. 3-4; thesis Eq. 3-1", lhs=sp.Symbol(r"\xi_T"),
-                        rhs=trim.ratio_form()),
+        DerivedEquation(
+            key="trim-xi",
+            title="Quasi-steady trim of the complex angle of attack",
+            source="seed 001 Eqs. 2-3",
+            lhs=sp.Symbol(r"\xi_T"),
+            rhs=trim.trim_symbolic(),
+        ),
+        DerivedEquation(
+            key="trim-ratio",
+            title="Trim in ratio form (λ, μ, reference trims)",
+            source="seed 001 Eqs. 3-4; thesis Eq. 3-1",
+            lhs=sp.Symbol(r"\xi_T"),
+            rhs=trim.ratio_form(),
+        ),
     ]
 
 
@@ -257,19 +282,35 @@ def _quartic_equations() -> list[DerivedEquation]:
     q = characteristic_quartic()
     names = {"c": "c", "f": "f", "k": "k", "l": r"\ell"}
     out = [
-        DerivedEquation(key=f"quartic-{k}", title=f"Quartic coefficient ${names[k]}$",
-                        source="seed 004 Eq. 7", lhs=sp.Symbol(names[k]), rhs=v)
+        DerivedEquation(
+            key=f"quartic-{k}",
+            title=f"Quartic coefficient ${names[k]}$",
+            source="seed 004 Eq. 7",
+            lhs=sp.Symbol(names[k]),
+            rhs=v,
+        )
         for k, v in q.items()
     ]
     b = modes.static_boundary()
-    out.append(DerivedEquation(key="static-ell-ratio", title="Static criterion in (λ_p, G)",
-                               source="seed 004 Eq. 40", lhs=sp.Symbol(r"\ell'"),
-                               rhs=b["ell_over_factor"]))
+    out.append(
+        DerivedEquation(
+            key="static-ell-ratio",
+            title="Static criterion in (λ_p, G)",
+            source="seed 004 Eq. 40",
+            lhs=sp.Symbol(r"\ell'"),
+            rhs=b["ell_over_factor"],
+        )
+    )
     for k, root in enumerate(b["roots"], 1):
-        out.append(DerivedEquation(key=f"static-boundary-{k}",
-                                   title=f"Static-instability boundary, root {k}",
-                                   source="seed 004 Eq. 41", lhs=sp.Symbol(f"\\lambda_{{p,{k}}}^2"),
-                                   rhs=root))
+        out.append(
+            DerivedEquation(
+                key=f"static-boundary-{k}",
+                title=f"Static-instability boundary, root {k}",
+                source="seed 004 Eq. 41",
+                lhs=sp.Symbol(f"\\lambda_{{p,{k}}}^2"),
+                rhs=root,
+            )
+        )
     return out
 
 
@@ -277,8 +318,15 @@ def _amplification_equations() -> list[DerivedEquation]:
     from symrv.roll import amplification_symbolic
 
     a = amplification_symbolic()
-    return [DerivedEquation(key="glover-G", title="Roll amplification factor G",
-                            source="seed 000 Eq. 11", lhs=sp.Symbol("G"), rhs=a.G)]
+    return [
+        DerivedEquation(
+            key="glover-G",
+            title="Roll amplification factor G",
+            source="seed 000 Eq. 11",
+            lhs=sp.Symbol("G"),
+            rhs=a.G,
+        )
+    ]
 
 
 def _ball_equations() -> list[DerivedEquation]:
@@ -290,19 +338,48 @@ def _ball_equations() -> list[DerivedEquation]:
     sol = va.equilibrium_solution()
     flap = va.flap_stiffness()
     return [
-        DerivedEquation(key="ball-H", title="Ball amplitude factor H", source="thesis Eq. 4-25",
-                        lhs=sp.Symbol("H"), rhs=form.H),
-        DerivedEquation(key="ball-K", title="Ball stiffness K", source="thesis Eq. 4-23",
-                        lhs=sp.Symbol("K"), rhs=near.K),
-        DerivedEquation(key="ball-damping", title="Race damping of the ball equation",
-                        source="thesis Eqs. 4-21, 4-23", lhs=sp.Symbol("c_h"),
-                        rhs=near.damping),
-        DerivedEquation(key="ball-N2", title="Ball equilibria: N²", source="thesis Eq. 4-27",
-                        lhs=sp.Symbol("N^2"), rhs=sol.N_squared),
-        DerivedEquation(key="ball-restoring", title="Ball restoring term at the equilibrium",
-                        source="thesis Eq. 4-31", lhs=sp.Symbol("R'_M"), rhs=sol.stiffness),
-        DerivedEquation(key="flap-K", title="Ball-race stiffness with the flap term",
-                        source="thesis Eq. C-6", lhs=sp.Symbol("K_f"), rhs=flap["K"]),
+        DerivedEquation(
+            key="ball-H",
+            title="Ball amplitude factor H",
+            source="thesis Eq. 4-25",
+            lhs=sp.Symbol("H"),
+            rhs=form.H,
+        ),
+        DerivedEquation(
+            key="ball-K",
+            title="Ball stiffness K",
+            source="thesis Eq. 4-23",
+            lhs=sp.Symbol("K"),
+            rhs=near.K,
+        ),
+        DerivedEquation(
+            key="ball-damping",
+            title="Race damping of the ball equation",
+            source="thesis Eqs. 4-21, 4-23",
+            lhs=sp.Symbol("c_h"),
+            rhs=near.damping,
+        ),
+        DerivedEquation(
+            key="ball-N2",
+            title="Ball equilibria: N²",
+            source="thesis Eq. 4-27",
+            lhs=sp.Symbol("N^2"),
+            rhs=sol.N_squared,
+        ),
+        DerivedEquation(
+            key="ball-restoring",
+            title="Ball restoring term at the equilibrium",
+            source="thesis Eq. 4-31",
+            lhs=sp.Symbol("R'_M"),
+            rhs=sol.stiffness,
+        ),
+        DerivedEquation(
+            key="flap-K",
+            title="Ball-race stiffness with the flap term",
+            source="thesis Eq. C-6",
+            lhs=sp.Symbol("K_f"),
+            rhs=flap["K"],
+        ),
     ]
 
 
@@ -310,35 +387,84 @@ def _autorotation_equations() -> list[DerivedEquation]:
     from symrv.symbolic import fixed_plane as fp
 
     x = fp.FP
-    magnus, flap, aligned = fp.steady_state_magnus(), fp.steady_state_flap(), \
-        fp.steady_state_aligned()
+    magnus, flap, aligned = (
+        fp.steady_state_magnus(),
+        fp.steady_state_flap(),
+        fp.steady_state_aligned(),
+    )
     V, _inputs = fp.descent_velocity_expr()
     cubic = fp.characteristic_cubic()
     lam1, lam2 = fp.approximate_roots()
     psi, sin = sp.Symbol(r"\dot\psi_{ss}"), sp.Symbol(r"\sin\theta_{ss}")
     out = [
-        DerivedEquation(key="brunk-eq1", title="Magnus autorotation: azimuth rate",
-                        source="seed 003 Eq. 1", lhs=psi, rhs=magnus.psidot),
-        DerivedEquation(key="brunk-eq2", title="Magnus autorotation: attitude",
-                        source="seed 003 Eq. 2", lhs=sin, rhs=magnus.sin_theta),
-        DerivedEquation(key="brunk-eq2a", title="Spin aligned with the velocity, p = −ψ̇ sin θ",
-                        source="seed 003 Eq. 2a", lhs=sin, rhs=aligned.sin_theta),
-        DerivedEquation(key="brunk-eq3", title="Flap autorotation: yaw rate",
-                        source="seed 003 Eq. 3", lhs=sp.Symbol("r_{ss}"), rhs=flap.r),
-        DerivedEquation(key="brunk-eq4", title="Flap autorotation: attitude",
-                        source="seed 003 Eq. 4", lhs=sin, rhs=flap.sin_theta),
-        DerivedEquation(key="brunk-descent", title="Equilibrium vertical descent velocity",
-                        source="seed 003 §VI", lhs=x.V, rhs=V),
+        DerivedEquation(
+            key="brunk-eq1",
+            title="Magnus autorotation: azimuth rate",
+            source="seed 003 Eq. 1",
+            lhs=psi,
+            rhs=magnus.psidot,
+        ),
+        DerivedEquation(
+            key="brunk-eq2",
+            title="Magnus autorotation: attitude",
+            source="seed 003 Eq. 2",
+            lhs=sin,
+            rhs=magnus.sin_theta,
+        ),
+        DerivedEquation(
+            key="brunk-eq2a",
+            title="Spin aligned with the velocity, p = −ψ̇ sin θ",
+            source="seed 003 Eq. 2a",
+            lhs=sin,
+            rhs=aligned.sin_theta,
+        ),
+        DerivedEquation(
+            key="brunk-eq3",
+            title="Flap autorotation: yaw rate",
+            source="seed 003 Eq. 3",
+            lhs=sp.Symbol("r_{ss}"),
+            rhs=flap.r,
+        ),
+        DerivedEquation(
+            key="brunk-eq4",
+            title="Flap autorotation: attitude",
+            source="seed 003 Eq. 4",
+            lhs=sin,
+            rhs=flap.sin_theta,
+        ),
+        DerivedEquation(
+            key="brunk-descent",
+            title="Equilibrium vertical descent velocity",
+            source="seed 003 §VI",
+            lhs=x.V,
+            rhs=V,
+        ),
     ]
     for k, c in enumerate(cubic[1:], 1):
-        out.append(DerivedEquation(key=f"brunk-cubic-{k}", title=f"Characteristic cubic, c_{k}",
-                                   source="seed 003 App. III (linearised two-moment equations)",
-                                   lhs=sp.Symbol(f"c_{k}"), rhs=c))
+        out.append(
+            DerivedEquation(
+                key=f"brunk-cubic-{k}",
+                title=f"Characteristic cubic, c_{k}",
+                source="seed 003 App. III (linearised two-moment equations)",
+                lhs=sp.Symbol(f"c_{k}"),
+                rhs=c,
+            )
+        )
     out += [
-        DerivedEquation(key="brunk-eq7", title="Approximate yaw-rate root",
-                        source="seed 003 Eq. 7", lhs=sp.Symbol(r"\lambda_1"), rhs=lam1),
-        DerivedEquation(key="brunk-eq8", title="Approximate pitch roots",
-                        source="seed 003 Eq. 8", lhs=sp.Symbol(r"\lambda_{2,3}"), rhs=lam2),
+        DerivedEquation(
+            key="brunk-eq7",
+            title="Approximate yaw-rate root",
+            source="seed 003 Eq. 7",
+            lhs=sp.Symbol(r"\lambda_1"),
+            rhs=lam1,
+        ),
+        DerivedEquation(
+            key="brunk-eq8",
+            title="Approximate pitch roots",
+            source="seed 003 Eq. 8",
+            lhs=sp.Symbol(r"\lambda_{2,3}"),
+            rhs=lam2,
+        ),
     ]
     return out
 

@@ -144,8 +144,9 @@ class Parameter:
             from symrv.atmosphere import density
 
             dh = 0.5
-            return float((density(value + dh, atmosphere) - density(value - dh, atmosphere))
-                         / (2 * dh))
+            return float(
+                (density(value + dh, atmosphere) - density(value - dh, atmosphere)) / (2 * dh)
+            )
         return 1.0
 
 
@@ -181,17 +182,32 @@ class Criterion:
 
 
 _VEHICLE_FIELDS = {
-    "mass": ("m", "kg"), "Ix": ("Ix", "kg·m²"), "Iy": ("Iy", "kg·m²"), "Iz": ("Iz", "kg·m²"),
-    "Jxy": ("Jxy", "kg·m²"), "Jxz": ("Jxz", "kg·m²"), "Jyz": ("Jyz", "kg·m²"),
-    "y_cg": ("y_cg", "m"), "z_cg": ("z_cg", "m"), "d": ("d", "m"), "S": ("S", "m²"),
+    "mass": ("m", "kg"),
+    "Ix": ("Ix", "kg·m²"),
+    "Iy": ("Iy", "kg·m²"),
+    "Iz": ("Iz", "kg·m²"),
+    "Jxy": ("Jxy", "kg·m²"),
+    "Jxz": ("Jxz", "kg·m²"),
+    "Jyz": ("Jyz", "kg·m²"),
+    "y_cg": ("y_cg", "m"),
+    "z_cg": ("z_cg", "m"),
+    "d": ("d", "m"),
+    "S": ("S", "m²"),
 }
 _AERO_FIELDS = (
     "CA CY_beta CZ_alpha Cm_alpha Cn_beta Cm_q Cn_r Cm_alphadot Cn_betadot "
     "Cm_p_beta Cn_p_alpha Cl_p Cl0 Cm0 Cn0 CY0 CZ0"
 ).split()
 _ALIASES = {
-    "h": "altitude", "p": "roll_rate", "roll": "roll_rate", "v": "velocity", "speed": "velocity",
-    "rho": "density", "m": "mass", "lambda": "lambda_p", "lam_p": "lambda_p",
+    "h": "altitude",
+    "p": "roll_rate",
+    "roll": "roll_rate",
+    "v": "velocity",
+    "speed": "velocity",
+    "rho": "density",
+    "m": "mass",
+    "lambda": "lambda_p",
+    "lam_p": "lambda_p",
 }
 
 
@@ -237,8 +253,10 @@ def _vehicle_resonances() -> dict[str, Any]:
 
     cp = critical_parameters()
     sub = _vehicle_substitutions()
-    return {"λ_p = 1": sp.Abs(cp["lambda_p"].xreplace(sub)),
-            "Gλ_p = 1": sp.Abs(cp["lambda_y"].xreplace(sub))}
+    return {
+        "λ_p = 1": sp.Abs(cp["lambda_p"].xreplace(sub)),
+        "Gλ_p = 1": sp.Abs(cp["lambda_y"].xreplace(sub)),
+    }
 
 
 @derived("the Routh elements of the quartic")
@@ -259,8 +277,10 @@ def _routh_elements() -> dict[str, Any]:
     c, f, k, ell = sp.symbols("c f k l")
     first = routh_array([1, c, f, k, ell]).first_column
     coeffs = {c: quartic["c"], f: quartic["f"], k: quartic["k"], ell: quartic["l"]}
-    out = {n: sp.sympify(e).xreplace(coeffs)
-           for n, e in zip(("c", "theta1", "psi1", "static"), first[1:], strict=True)}
+    out = {
+        n: sp.sympify(e).xreplace(coeffs)
+        for n, e in zip(("c", "theta1", "psi1", "static"), first[1:], strict=True)
+    }
     out["hurwitz"] = (c * f * k - k**2 - c**2 * ell).xreplace(coeffs)
     out.update({f"coeff_{n}": quartic[n] for n in "cfkl"})
     return out
@@ -294,10 +314,15 @@ def _build_vehicle(name: str) -> _Built:
 
         symmetric = {s.I: s.Iy, s.CN_alpha: -s.CZ_alpha}
         p_cr = _definitions()["p_cr"]
-        expr = (roll_ratio_equation(True).xreplace({LAM: s.p / p_cr}).xreplace(symmetric)
-                .xreplace(_vehicle_substitutions()))
-        return _Built({"value": expr}, {**params, **_extra_vehicle_parameters(name)},
-                      _vehicle_resonances())
+        expr = (
+            roll_ratio_equation(True)
+            .xreplace({LAM: s.p / p_cr})
+            .xreplace(symmetric)
+            .xreplace(_vehicle_substitutions())
+        )
+        return _Built(
+            {"value": expr}, {**params, **_extra_vehicle_parameters(name)}, _vehicle_resonances()
+        )
     if name == "roll_torque":
         from symrv.roll import quasi_steady_pdot
 
@@ -367,41 +392,120 @@ def _build_ratio(name: str) -> _Built:
 _CRITERIA: dict[str, Criterion] = {
     c.name: c
     for c in (
-        Criterion("static", "ℓ = θ₂, last Routh element of the quartic (seed 004 Eqs. 7, 39): "
-                  "static instability where ℓ < 0", "1/s⁴", "statically unstable (ℓ < 0)",
-                  "<", 0.0, "vehicle"),
-        Criterion("c", "c, second Routh element (seed 004 Eq. 39)", "1/s", "c < 0", "<", 0.0,
-                  "vehicle"),
-        Criterion("theta1", "θ₁ = f − k/c (seed 004 Eq. 39)", "1/s²", "θ₁ < 0", "<", 0.0,
-                  "vehicle"),
-        Criterion("psi1", "ψ₁ = k − cℓ/θ₁, the dynamic criterion (seed 004 Eq. 39)", "1/s³",
-                  "dynamically unstable (ψ₁ < 0)", "<", 0.0, "vehicle"),
-        Criterion("hurwitz", "cfk − k² − c²ℓ, Hurwitz determinant (seed 004 Eq. 39)", "1/s⁶",
-                  "cfk − k² − c²ℓ < 0", "<", 0.0, "vehicle"),
-        Criterion("max_real_eig", "largest real part of the quartic's roots (seed 004 Eq. 7)",
-                  "1/s", "unstable (max Re m > 0)", ">", 0.0, "vehicle"),
-        Criterion("roll_torque", "quasi-steady roll acceleration ṗ at the trim (seed 001 Eq. 6)",
-                  "rad/s²", "roll torque negative (ṗ < 0)", "<", 0.0, "vehicle"),
-        Criterion("lock_in", "roll-rate-ratio rate λ̇ at λ = p/p_cr, quasi-steady trim "
-                  "(thesis Eq. 3-2, ṗ_cr/p_cr = pcr_rate): roll lock-in (trajectory "
-                  "equilibrium) on λ̇ = 0", "1/s", "roll ratio falling (λ̇ < 0)", "<", 0.0,
-                  "vehicle"),
-        Criterion("static_ratio", "ℓ over its positive factor in λ_p, G, μ_p, μ_y "
-                  "(seed 004 Eq. 40)", "", "statically unstable (ℓ < 0)", "<", 0.0, "ratio"),
-        Criterion("trim_magnification", "trim magnification |ξ_T/ξ_TR| (seed 001 Eqs. 3-4)", "",
-                  "trim magnified (|ξ_T/ξ_TR| > level)", ">", 1.0, "ratio"),
-        Criterion("ball_N2", "polynomial with the sign of N² (thesis Ch. VI): ball equilibria "
-                  "exist where N² ≥ 0", "", "ball equilibria exist (N² > 0)", ">", 0.0, "ratio"),
-        Criterion("roll_amplification", "Glover's roll amplification G = ṗ/ṗ_0 (seed 000 "
-                  "Eq. 11); G = 0 is the roll (lock-in) equilibrium of Eq. 16, thesis Eq. 3-3 "
-                  "with ṗ_cr = 0 (X-14)", "", "roll torque reversed (G < 0)", "<", 0.0,
-                  "ratio"),
+        Criterion(
+            "static",
+            "ℓ = θ₂, last Routh element of the quartic (seed 004 Eqs. 7, 39): "
+            "static instability where ℓ < 0",
+            "1/s⁴",
+            "statically unstable (ℓ < 0)",
+            "<",
+            0.0,
+            "vehicle",
+        ),
+        Criterion(
+            "c", "c, second Routh element (seed 004 Eq. 39)", "1/s", "c < 0", "<", 0.0, "vehicle"
+        ),
+        Criterion(
+            "theta1", "θ₁ = f − k/c (seed 004 Eq. 39)", "1/s²", "θ₁ < 0", "<", 0.0, "vehicle"
+        ),
+        Criterion(
+            "psi1",
+            "ψ₁ = k − cℓ/θ₁, the dynamic criterion (seed 004 Eq. 39)",
+            "1/s³",
+            "dynamically unstable (ψ₁ < 0)",
+            "<",
+            0.0,
+            "vehicle",
+        ),
+        Criterion(
+            "hurwitz",
+            "cfk − k² − c²ℓ, Hurwitz determinant (seed 004 Eq. 39)",
+            "1/s⁶",
+            "cfk − k² − c²ℓ < 0",
+            "<",
+            0.0,
+            "vehicle",
+        ),
+        Criterion(
+            "max_real_eig",
+            "largest real part of the quartic's roots (seed 004 Eq. 7)",
+            "1/s",
+            "unstable (max Re m > 0)",
+            ">",
+            0.0,
+            "vehicle",
+        ),
+        Criterion(
+            "roll_torque",
+            "quasi-steady roll acceleration ṗ at the trim (seed 001 Eq. 6)",
+            "rad/s²",
+            "roll torque negative (ṗ < 0)",
+            "<",
+            0.0,
+            "vehicle",
+        ),
+        Criterion(
+            "lock_in",
+            "roll-rate-ratio rate λ̇ at λ = p/p_cr, quasi-steady trim "
+            "(thesis Eq. 3-2, ṗ_cr/p_cr = pcr_rate): roll lock-in (trajectory "
+            "equilibrium) on λ̇ = 0",
+            "1/s",
+            "roll ratio falling (λ̇ < 0)",
+            "<",
+            0.0,
+            "vehicle",
+        ),
+        Criterion(
+            "static_ratio",
+            "ℓ over its positive factor in λ_p, G, μ_p, μ_y (seed 004 Eq. 40)",
+            "",
+            "statically unstable (ℓ < 0)",
+            "<",
+            0.0,
+            "ratio",
+        ),
+        Criterion(
+            "trim_magnification",
+            "trim magnification |ξ_T/ξ_TR| (seed 001 Eqs. 3-4)",
+            "",
+            "trim magnified (|ξ_T/ξ_TR| > level)",
+            ">",
+            1.0,
+            "ratio",
+        ),
+        Criterion(
+            "ball_N2",
+            "polynomial with the sign of N² (thesis Ch. VI): ball equilibria exist where N² ≥ 0",
+            "",
+            "ball equilibria exist (N² > 0)",
+            ">",
+            0.0,
+            "ratio",
+        ),
+        Criterion(
+            "roll_amplification",
+            "Glover's roll amplification G = ṗ/ṗ_0 (seed 000 "
+            "Eq. 11); G = 0 is the roll (lock-in) equilibrium of Eq. 16, thesis Eq. 3-3 "
+            "with ṗ_cr = 0 (X-14)",
+            "",
+            "roll torque reversed (G < 0)",
+            "<",
+            0.0,
+            "ratio",
+        ),
     )
 }
-_CRITERION_ALIASES = {"ell": "static", "theta2": "static", "l": "static", "dynamic": "psi1",
-                      "max_real_part": "max_real_eig", "eigenvalues": "max_real_eig",
-                      "lockin": "lock_in", "magnification": "trim_magnification",
-                      "n2": "ball_N2"}
+_CRITERION_ALIASES = {
+    "ell": "static",
+    "theta2": "static",
+    "l": "static",
+    "dynamic": "psi1",
+    "max_real_part": "max_real_eig",
+    "eigenvalues": "max_real_eig",
+    "lockin": "lock_in",
+    "magnification": "trim_magnification",
+    "n2": "ball_N2",
+}
 
 
 def criteria() -> dict[str, str]:
@@ -437,8 +541,9 @@ def _built(name: str) -> _Built:
 def _extra_vehicle_parameters(name: str) -> dict[str, Parameter]:
     """Inputs a vehicle criterion has besides the vehicle and the flight condition."""
     if name == "lock_in":
-        return {"pcr_rate": Parameter("pcr_rate", "pcr_rate", "1/s", "ṗ_cr/p_cr, 1/s",
-                                      (-0.5, 0.5), 0.0)}
+        return {
+            "pcr_rate": Parameter("pcr_rate", "pcr_rate", "1/s", "ṗ_cr/p_cr, 1/s", (-0.5, 0.5), 0.0)
+        }
     return {}
 
 
@@ -487,19 +592,25 @@ def _check_axis(field: str, rng: Any, n: Any, p: Parameter) -> tuple[float, floa
     unit = f" ({p.unit})" if p.unit else ""
     if rng is None:
         if p.default_range is None:
-            raise ParameterError("stability_map", field, rng,
-                                 f"a range (lo, hi) for {p.name!r}{unit}: it has no default")
+            raise ParameterError(
+                "stability_map",
+                field,
+                rng,
+                f"a range (lo, hi) for {p.name!r}{unit}: it has no default",
+            )
         rng = p.default_range
     try:
         lo, hi = (float(v) for v in rng)
     except (TypeError, ValueError):
-        raise ParameterError("stability_map", field, rng,
-                             f"a pair (lo, hi) of finite numbers{unit}") from None
+        raise ParameterError(
+            "stability_map", field, rng, f"a pair (lo, hi) of finite numbers{unit}"
+        ) from None
     if not (math.isfinite(lo) and math.isfinite(hi)):
         raise ParameterError("stability_map", field, rng, f"finite lo and hi{unit}")
     if not lo < hi:
-        raise ParameterError("stability_map", field, rng, f"lo < hi{unit} (an empty or "
-                             "inverted range)")
+        raise ParameterError(
+            "stability_map", field, rng, f"lo < hi{unit} (an empty or inverted range)"
+        )
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 2:
         raise ParameterError("stability_map", f"n ({p.name})", n, "an integer ≥ 2 (grid points)")
     return lo, hi, int(n)
@@ -509,8 +620,9 @@ def _resolve_vehicle(vehicle: Vehicle | str | None, criterion: Criterion) -> Veh
     if criterion.space != "vehicle":
         return None
     if vehicle is None:
-        raise ValueError(f"criterion {criterion.name!r} needs a vehicle (a Vehicle or a "
-                         "catalogue name)")
+        raise ValueError(
+            f"criterion {criterion.name!r} needs a vehicle (a Vehicle or a catalogue name)"
+        )
     if isinstance(vehicle, str):
         from symrv.config import load_vehicle
 
@@ -523,16 +635,24 @@ def _resolve_vehicle(vehicle: Vehicle | str | None, criterion: Criterion) -> Veh
 class _Evaluator:
     """Inputs, compiled grid evaluation and point function of one criterion for one map."""
 
-    def __init__(self, criterion: Criterion, vehicle: Vehicle | None,
-                 fixed: Mapping[str, float], atmosphere: str, backend: str,
-                 resonances: bool = True, threads: int | None = None) -> None:
+    def __init__(
+        self,
+        criterion: Criterion,
+        vehicle: Vehicle | None,
+        fixed: Mapping[str, float],
+        atmosphere: str,
+        backend: str,
+        resonances: bool = True,
+        threads: int | None = None,
+    ) -> None:
         self.criterion = criterion
         self.built = _built(criterion.name)
         self.table = _parameter_table(criterion)
         self.atmosphere = atmosphere
         self.grid = _grid_evaluator(criterion.name, backend, resonances, threads)
-        self.fixed = {_parameter(k, self.table, criterion).name: _finite(k, v)
-                      for k, v in fixed.items()}
+        self.fixed = {
+            _parameter(k, self.table, criterion).name: _finite(k, v) for k, v in fixed.items()
+        }
         self.base = self._base_inputs(vehicle)
 
     def _base_inputs(self, vehicle: Vehicle | None) -> dict[str, float]:
@@ -541,16 +661,24 @@ class _Evaluator:
             from symrv.numeric.models import parameter_values
 
             assert vehicle is not None
-            cond = {**DEFAULT_CONDITION, **{k: v for k, v in self.fixed.items()
-                                            if k in DEFAULT_CONDITION}}
+            cond = {
+                **DEFAULT_CONDITION,
+                **{k: v for k, v in self.fixed.items() if k in DEFAULT_CONDITION},
+            }
             rho = self.fixed.get("density", float(density(cond["altitude"], self.atmosphere)))
             base = {str(k): float(v) for k, v in parameter_values(vehicle, rho).items()}
             base.update(V=cond["velocity"], p=cond["roll_rate"])
-            base.update({p.symbol: float(p.default) for p in self.table.values()
-                         if p.default is not None and p.symbol not in base})
+            base.update(
+                {
+                    p.symbol: float(p.default)
+                    for p in self.table.values()
+                    if p.default is not None and p.symbol not in base
+                }
+            )
         else:
-            base = {p.symbol: float(p.default) for p in self.table.values()
-                    if p.default is not None}
+            base = {
+                p.symbol: float(p.default) for p in self.table.values() if p.default is not None
+            }
         for name, value in self.fixed.items():
             p = self.table[name]
             if name not in ("altitude", "density"):
@@ -558,8 +686,7 @@ class _Evaluator:
         return base
 
     def inputs(self, px: Parameter, x: Any, py: Parameter, y: Any) -> dict[str, Any]:
-        values: dict[str, Any] = {k: v for k, v in self.base.items()
-                                  if k in self.grid.input_names}
+        values: dict[str, Any] = {k: v for k, v in self.base.items() if k in self.grid.input_names}
         for p, v in ((px, x), (py, y)):
             if p.symbol in self.grid.input_names:
                 values[p.symbol] = p.to_input(v, self.atmosphere)
@@ -584,8 +711,11 @@ class _Evaluator:
                     v = self.evaluate(px, xs, py, ys)["value"]
                 except ValueError:  # e.g. an altitude outside the atmosphere model
                     return math.nan, math.nan, math.nan
-                return (float(v[0]) - level, float(v[1] - v[2]) / (2 * hx),
-                        float(v[3] - v[4]) / (2 * hy))
+                return (
+                    float(v[0]) - level,
+                    float(v[1] - v[2]) / (2 * hx),
+                    float(v[3] - v[4]) / (2 * hy),
+                )
 
             fd.box_step = box_step  # type: ignore[attr-defined]
             return fd
@@ -619,16 +749,16 @@ def _finite(name: str, value: Any) -> float:
     try:
         out = float(value)
     except (TypeError, ValueError):
-        raise ParameterError("stability_map", f"fixed[{name!r}]", value, "a finite number") \
-            from None
+        raise ParameterError(
+            "stability_map", f"fixed[{name!r}]", value, "a finite number"
+        ) from None
     if not math.isfinite(out):
         raise ParameterError("stability_map", f"fixed[{name!r}]", value, "a finite number")
     return out
 
 
 @cache
-def _grid_evaluator(name: str, backend: str, resonances: bool = True,
-                    threads: int | None = None):
+def _grid_evaluator(name: str, backend: str, resonances: bool = True, threads: int | None = None):
     from symrv.numeric.codegen import GridEvaluator
 
     outputs = criterion_expressions(name)
@@ -652,7 +782,8 @@ def _gradient_function(name: str):
     F = f(v)
     g = casadi.gradient(F, v)
     return casadi.Function(f"map_{name}_grad", [v], [F, g], ["v"], ["F", "grad"]), tuple(
-        str(s) for s in symbols)
+        str(s) for s in symbols
+    )
 
 
 @dataclass(frozen=True)
@@ -753,8 +884,14 @@ class StabilityMap:
         inside = int(np.count_nonzero(self.region & ok))
 
         def axis(name: str, unit: str, v: np.ndarray) -> dict[str, Any]:
-            return {"name": name, "unit": unit, "lo": float(v[0]), "hi": float(v[-1]),
-                    "n": int(v.size), "values": [float(t) for t in v]}
+            return {
+                "name": name,
+                "unit": unit,
+                "lo": float(v[0]),
+                "hi": float(v[-1]),
+                "n": int(v.size),
+                "values": [float(t) for t in v],
+            }
 
         return {
             "criterion": self.criterion.name,
@@ -792,8 +929,12 @@ def _trajectory_xy(trajectory: Any, px: Parameter, py: Parameter) -> tuple[np.nd
     states = getattr(trajectory, "states", trajectory)
     if not isinstance(states, Mapping):
         raise TypeError("trajectory must be a mapping of named arrays or have .states")
-    names = {"roll_rate": ("roll_rate", "p"), "velocity": ("velocity", "V"),
-             "density": ("density", "rho"), "altitude": ("altitude", "h")}
+    names = {
+        "roll_rate": ("roll_rate", "p"),
+        "velocity": ("velocity", "V"),
+        "density": ("density", "rho"),
+        "altitude": ("altitude", "h"),
+    }
 
     def find(p: Parameter) -> np.ndarray:
         for key in (*names.get(p.name, ()), p.name, p.symbol):
@@ -892,8 +1033,11 @@ def stability_map(
     xs, ys = np.linspace(x0, x1, nx), np.linspace(y0, y1, ny)
     out = ev.evaluate(px, xs[None, :], py, ys[:, None])
     values = np.broadcast_to(out["value"], (ny, nx)).copy()
-    resonances = {k.removeprefix("resonance "): np.broadcast_to(v, (ny, nx)).copy()
-                  for k, v in out.items() if k.startswith("resonance ")}
+    resonances = {
+        k.removeprefix("resonance "): np.broadcast_to(v, (ny, nx)).copy()
+        for k, v in out.items()
+        if k.startswith("resonance ")
+    }
     with np.errstate(invalid="ignore"):
         region = values < lev if crit.region_when == "<" else values > lev
     boundaries: tuple[Curve, ...] = ()
@@ -901,16 +1045,37 @@ def stability_map(
         boundaries = tuple(_trace(ev, px, py, xs, ys, values, lev, tol))
     traj = _trajectory_xy(trajectory, px, py) if trajectory is not None else None
     return StabilityMap(
-        criterion=crit, x_name=px.name, y_name=py.name, x=xs, y=ys, values=values, level=lev,
-        region=region, boundaries=boundaries, resonances=resonances, x_unit=px.unit,
-        y_unit=py.unit, x_label=px.label, y_label=py.label,
-        vehicle=None if veh is None else (veh.name or "vehicle"), fixed=dict(ev.fixed),
-        trajectory=traj, tol=float(tol),
+        criterion=crit,
+        x_name=px.name,
+        y_name=py.name,
+        x=xs,
+        y=ys,
+        values=values,
+        level=lev,
+        region=region,
+        boundaries=boundaries,
+        resonances=resonances,
+        x_unit=px.unit,
+        y_unit=py.unit,
+        x_label=px.label,
+        y_label=py.label,
+        vehicle=None if veh is None else (veh.name or "vehicle"),
+        fixed=dict(ev.fixed),
+        trajectory=traj,
+        tol=float(tol),
     )
 
 
-def _trace(ev: _Evaluator, px: Parameter, py: Parameter, xs: np.ndarray, ys: np.ndarray,
-           values: np.ndarray, level: float, tol: float) -> list[Curve]:
+def _trace(
+    ev: _Evaluator,
+    px: Parameter,
+    py: Parameter,
+    xs: np.ndarray,
+    ys: np.ndarray,
+    values: np.ndarray,
+    level: float,
+    tol: float,
+) -> list[Curve]:
     fun = ev.point_function(px, py, level)
     if hasattr(fun, "box_step"):
         fun.box_step.update(x=1e-6 * (xs[-1] - xs[0]), y=1e-6 * (ys[-1] - ys[0]))
@@ -982,8 +1147,15 @@ def criterion_values(
     crit = _criterion(criterion)
     table = _parameter_table(crit)
     px, py = _parameter(x, table, crit), _parameter(y, table, crit)
-    ev = _Evaluator(crit, _resolve_vehicle(vehicle, crit), dict(fixed or {}), atmosphere, backend,
-                    resonances=False, threads=threads)
+    ev = _Evaluator(
+        crit,
+        _resolve_vehicle(vehicle, crit),
+        dict(fixed or {}),
+        atmosphere,
+        backend,
+        resonances=False,
+        threads=threads,
+    )
     xv, yv = np.asarray(x_values, dtype=float), np.asarray(y_values, dtype=float)
     shape = np.broadcast_shapes(xv.shape, yv.shape)
     value = ev.evaluate(px, xv, py, yv)["value"]
@@ -1036,6 +1208,18 @@ def trace_boundary(
     list of Curve
         The boundary branches in the box.
     """
-    m = stability_map(vehicle, criterion, x, y, x_range, y_range, n=n, fixed=fixed,
-                      level=level, trace=True, tol=tol, atmosphere=atmosphere)
+    m = stability_map(
+        vehicle,
+        criterion,
+        x,
+        y,
+        x_range,
+        y_range,
+        n=n,
+        fixed=fixed,
+        level=level,
+        trace=True,
+        tol=tol,
+        atmosphere=atmosphere,
+    )
     return list(m.boundaries)

@@ -404,7 +404,9 @@ class Vehicle:
         products = abs(self.Jxy) + abs(self.Jxz) + abs(self.Jyz)
         if not math.isfinite(total + products):
             raise ParameterError(
-                "Vehicle", "Ix", self.Ix,
+                "Vehicle",
+                "Ix",
+                self.Ix,
                 "moments and products of inertia whose sum is finite (kg·m²)",
             )
         tol = 1e-12 * total
@@ -596,9 +598,7 @@ class FlightCondition:
         object.__setattr__(self, "density", rho)
         p = _real(own, "roll_rate", self.roll_rate, "rad/s")
         if abs(p) > MAX_ROLL_RATE:
-            raise ParameterError(
-                own, "roll_rate", self.roll_rate, f"|p| ≤ {MAX_ROLL_RATE:g} rad/s"
-            )
+            raise ParameterError(own, "roll_rate", self.roll_rate, f"|p| ≤ {MAX_ROLL_RATE:g} rad/s")
         object.__setattr__(self, "roll_rate", p)
 
     @property

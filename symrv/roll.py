@@ -373,9 +373,9 @@ def amplification_symbolic() -> AmplificationDerivation:
 
     a0, b0, us, vs = sp.symbols("a0 b0 u_ v_", real=True)
     M = sp.expand(
-        roll_equation().M_X.xreplace(symmetric_vehicle_substitutions()).xreplace(
-            _glover_asymmetries()
-        )
+        roll_equation()
+        .M_X.xreplace(symmetric_vehicle_substitutions())
+        .xreplace(_glover_asymmetries())
     )
 
     def at(z: sp.Expr) -> sp.Expr:
@@ -643,12 +643,23 @@ def _values(vehicle: Vehicle, condition: FlightCondition) -> list[float]:
                 f"value {symmetric} (seed 001 assumption c)"
             )
     numbers = {
-        "m": vehicle.mass, "Ix": vehicle.Ix, "I": vehicle.Iy, "d": vehicle.d, "S": vehicle.S,
-        "qbar": condition.dynamic_pressure, "V": condition.velocity, "p": condition.roll_rate,
-        "y_cg": vehicle.y_cg, "z_cg": vehicle.z_cg, "Jxy": vehicle.Jxy, "Jxz": vehicle.Jxz,
+        "m": vehicle.mass,
+        "Ix": vehicle.Ix,
+        "I": vehicle.Iy,
+        "d": vehicle.d,
+        "S": vehicle.S,
+        "qbar": condition.dynamic_pressure,
+        "V": condition.velocity,
+        "p": condition.roll_rate,
+        "y_cg": vehicle.y_cg,
+        "z_cg": vehicle.z_cg,
+        "Jxy": vehicle.Jxy,
+        "Jxz": vehicle.Jxz,
     }
-    return [float(numbers[x.name]) if x.name in numbers else float(getattr(a, x.name))
-            for x in _input_symbols()]
+    return [
+        float(numbers[x.name]) if x.name in numbers else float(getattr(a, x.name))
+        for x in _input_symbols()
+    ]
 
 
 @derived("the compiled trim roll torque (seed 001)")
@@ -670,12 +681,21 @@ def _vehicle_numeric(drag: bool, second_order: bool) -> Any:
         sp.expand(tr.B / s.p**2),
         sp.expand(_real_imag(tr.B_bar)[1] / s.p),  # Im B̄ / p = D [E(1 − I_X/I)]^½
     ]
-    return to_casadi({"out": sp.Matrix(outputs)}, {"x": list(_input_symbols())},
-                     name="trim_roll")
+    return to_casadi({"out": sp.Matrix(outputs)}, {"x": list(_input_symbols())}, name="trim_roll")
 
 
-_OUT = ("E", "B", "pdot0", "pdot0_in_plane", "pdot", "pdot_roll_moments", "alpha_T", "beta_T",
-        "spin", "damping")
+_OUT = (
+    "E",
+    "B",
+    "pdot0",
+    "pdot0_in_plane",
+    "pdot",
+    "pdot_roll_moments",
+    "alpha_T",
+    "beta_T",
+    "spin",
+    "damping",
+)
 
 
 def _evaluate(
@@ -772,9 +792,7 @@ def damping_D(vehicle: Vehicle, condition: FlightCondition) -> float:
     """
     out = _evaluate(vehicle, condition.replace(roll_rate=1.0))
     if not out["E"] > 0 or not out["spin"] > 0:
-        raise ValueError(
-            f"E = {out['E']}, 1 − I_X/I = {out['spin']}: D needs E > 0 and I_X < I"
-        )
+        raise ValueError(f"E = {out['E']}, 1 − I_X/I = {out['spin']}: D needs E > 0 and I_X < I")
     return out["damping"] / math.sqrt(out["E"] * out["spin"])
 
 
@@ -987,8 +1005,16 @@ def amplification_parameters(
         cot = p0_in / p0
         G = amplification_G(X, D, cot, sign)
     return AmplificationParameters(
-        B=out["B"], E=out["E"], B_over_E=X, D=D, cot_psi0=cot, pdot0=p0,
-        pdot0_in_plane=p0_in, sign=sign, G=G, pdot=p0 * G_plane + p0_in * G_in,
+        B=out["B"],
+        E=out["E"],
+        B_over_E=X,
+        D=D,
+        cot_psi0=cot,
+        pdot0=p0,
+        pdot0_in_plane=p0_in,
+        sign=sign,
+        G=G,
+        pdot=p0 * G_plane + p0_in * G_in,
     )
 
 
@@ -1148,8 +1174,18 @@ def roll_oscillation_symbolic() -> RollOscillationDerivation:
     period = sp.simplify(period_w.subs(w, sp.Abs(coning)))
     amplitude = sp.simplify(delta_p.subs(t, sp.pi / (2 * coning)))
     return RollOscillationDerivation(
-        t=t, p_i=p_i, R=R, Ix=Ix, Iy=Iy, Iz=Iz, q=qr0[0], r=qr0[1], delta_p=delta_p,
-        amplitude=amplitude, period=period, coning_rate=coning,
+        t=t,
+        p_i=p_i,
+        R=R,
+        Ix=Ix,
+        Iy=Iy,
+        Iz=Iz,
+        q=qr0[0],
+        r=qr0[1],
+        delta_p=delta_p,
+        amplitude=amplitude,
+        period=period,
+        coning_rate=coning,
     )
 
 
@@ -1246,8 +1282,13 @@ def roll_oscillation(p_i: float, R: float, Ix: float, Iy: float, Iz: float) -> R
         raise ValueError(f"Ix = {Ix}, Iy = {Iy}: the coning solution (Eqs. 19, 20) needs I_X < I_Y")
     amplitude, period = _oscillation_numeric()["constants"](p_i, R, Ix, Iy, Iz)
     return RollOscillation(
-        p_i=float(p_i), R=float(R), Ix=float(Ix), Iy=float(Iy), Iz=float(Iz),
-        amplitude=float(amplitude), period=float(period),
+        p_i=float(p_i),
+        R=float(R),
+        Ix=float(Ix),
+        Iy=float(Iy),
+        Iz=float(Iz),
+        amplitude=float(amplitude),
+        period=float(period),
     )
 
 

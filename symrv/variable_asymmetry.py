@@ -137,8 +137,21 @@ def structure_symbols() -> dict[str, sp.Symbol]:
         "omega2": sp.Symbol("omega2", positive=True),
         "c_h": sp.Symbol("c_h", positive=True),
     }
-    for name in ("beta_T", "alpha_T", "H", "K", "N", "theta_p", "E_R", "E_I", "C_Tf", "phi_f",
-                 "N_f", "h_a", "h_b"):
+    for name in (
+        "beta_T",
+        "alpha_T",
+        "H",
+        "K",
+        "N",
+        "theta_p",
+        "E_R",
+        "E_I",
+        "C_Tf",
+        "phi_f",
+        "N_f",
+        "h_a",
+        "h_b",
+    ):
         out[name] = sp.Symbol(name, **real)
     return out
 
@@ -305,8 +318,14 @@ def equilibrium_solution() -> EquilibriumSolution:
     R_phi = ball_restoring_form().xreplace({S.alpha: sp.im(theta_phi), S.beta: sp.re(theta_phi)})
     R_phi = sp.simplify(sp.expand(sp.trigsimp(sp.expand(R_phi))))
     slope = sp.diff(R_phi, phi).xreplace(on_circle)
-    stiff = {sp.simplify(sp.expand(slope.xreplace({c: b["cos"], s: b["sin"]})).subs(
-        aT**2, Nsym**2 + H**2 * D**2 - bT**2)) for b in branches}
+    stiff = {
+        sp.simplify(
+            sp.expand(slope.xreplace({c: b["cos"], s: b["sin"]})).subs(
+                aT**2, Nsym**2 + H**2 * D**2 - bT**2
+            )
+        )
+        for b in branches
+    }
     if len(stiff) != 1:
         raise RuntimeError(f"the stiffness differs between the branches: {stiff}")
     return EquilibriumSolution(
@@ -584,8 +603,11 @@ def flap_trim_form() -> dict[str, sp.Expr]:
     CTf = CMf / (bt.C_Mtheta * (C**2 + D**2))
     y = structure_symbols()
     structure = -sp.I * y["C_Tf"] * (C - sp.I * D) * sp.exp(sp.I * (y["phi"] + y["phi_f"]))
-    check = sp.simplify(sp.expand_complex(
-        inc - structure.xreplace({y["C_Tf"]: CTf, y["phi_f"]: phi_f, y["phi"]: S.phi_b})))
+    check = sp.simplify(
+        sp.expand_complex(
+            inc - structure.xreplace({y["C_Tf"]: CTf, y["phi_f"]: phi_f, y["phi"]: S.phi_b})
+        )
+    )
     if check != 0:
         raise RuntimeError(f"the flap's trim increment is not −iC_Tf(C − iD)e^(iψ): {check}")
     return {"increment": inc, "C_Tf": CTf, "structure": structure}
@@ -644,7 +666,8 @@ def flap_equilibrium_solution() -> FlapSolution:
     c, s = sp.symbols("c_phi s_phi", real=True)
     trim = bT + sp.I * aT + flap_trim_form()["structure"]
     theta = sp.expand(sp.expand_trig(sp.expand(sp.expand_complex(trim)))).xreplace(
-        {sp.cos(phi): c, sp.sin(phi): s})
+        {sp.cos(phi): c, sp.sin(phi): s}
+    )
     beta, alpha = sp.re(theta), sp.im(theta)
     cross = sp.expand(sp.expand(alpha * c - beta * s).subs(s**2, 1 - c**2))
     sols = sp.solve([cross, c**2 + s**2 - 1], [c, s], dict=True)
@@ -669,8 +692,16 @@ def flap_equilibrium_solution() -> FlapSolution:
         sin_e = sp.cancel(sp.expand(sol[s].xreplace(rep)))
         amp = sp.expand((beta * c + alpha * s).xreplace({c: cos_e, s: sin_e}))
         amp = sp.cancel(sp.expand(amp).subs(Nf**2, t2 / CTf**2 - X**2))
-        branches.append({"sign": sign, "cos": cos_e, "sin": sin_e, "amplitude": amp,
-                         "beta": amp * cos_e, "alpha": amp * sin_e})
+        branches.append(
+            {
+                "sign": sign,
+                "cos": cos_e,
+                "sin": sin_e,
+                "amplitude": amp,
+                "beta": amp * cos_e,
+                "alpha": amp * sin_e,
+            }
+        )
     if sorted(b["sign"] for b in branches) != [-1, 1]:
         raise RuntimeError("expected the two flap branches N_f = ±√(θ_T²/C_Tf² − X²)")
     branches.sort(key=lambda b: b["sign"])
@@ -706,11 +737,16 @@ def flap_stiffness() -> dict[str, sp.Expr]:
     be = near_steady_ball_equation()
     R22 = be.R_22.xreplace({S.CY0: 0, S.CZ0: 0})
     aero = CNf * S.qbar * S.S * (S.alpha * sp.cos(S.phi_b) - S.beta * sp.sin(S.phi_b))
-    R_f = sp.expand(R22 - rho_f * aero / (S.rho_b * m_f)).xreplace({S.rho_b: sp.Symbol("rho_g",
-                                                                                        positive=True)})
+    R_f = sp.expand(R22 - rho_f * aero / (S.rho_b * m_f)).xreplace(
+        {S.rho_b: sp.Symbol("rho_g", positive=True)}
+    )
     K_f = sp.expand(R_f.coeff(S.alpha).coeff(sp.cos(S.phi_b)))
-    return {"K": K_f, "K_ball": be.K, "increment": sp.expand(K_f - be.K),
-            "rho_g": sp.Symbol("rho_g", positive=True)}
+    return {
+        "K": K_f,
+        "K_ball": be.K,
+        "increment": sp.expand(K_f - be.K),
+        "rho_g": sp.Symbol("rho_g", positive=True),
+    }
 
 
 # ===========================================================================
@@ -836,12 +872,48 @@ def physical_coefficients() -> dict[str, sp.Expr]:
     return {k: v.xreplace(ms) for k, v in out.items()}
 
 
-_VEHICLE_FIELDS = ("m", "Ix", "I", "d", "S", "CA", "CN_alpha", "Cm_alpha", "Cm_q", "Cm_p_beta",
-                   "Cm0", "Cn0", "CY0", "CZ0", "y_cg", "z_cg")
+_VEHICLE_FIELDS = (
+    "m",
+    "Ix",
+    "I",
+    "d",
+    "S",
+    "CA",
+    "CN_alpha",
+    "Cm_alpha",
+    "Cm_q",
+    "Cm_p_beta",
+    "Cm0",
+    "Cn0",
+    "CY0",
+    "CZ0",
+    "y_cg",
+    "z_cg",
+)
 _BALL_FIELDS = ("m_b", "x_b", "rho_b", "h_b")
 _FLIGHT_FIELDS = ("qbar", "V", "p")
-_OUTPUTS = ("lam", "mu", "p_cr", "beta_T", "alpha_T", "H", "h0", "K", "c_h", "E_R", "E_I", "F_R",
-            "F_I", "omega2", "beta_TR", "alpha_TR", "h_a", "h_b", "I_A", "C_Mtheta")
+_OUTPUTS = (
+    "lam",
+    "mu",
+    "p_cr",
+    "beta_T",
+    "alpha_T",
+    "H",
+    "h0",
+    "K",
+    "c_h",
+    "E_R",
+    "E_I",
+    "F_R",
+    "F_I",
+    "omega2",
+    "beta_TR",
+    "alpha_TR",
+    "h_a",
+    "h_b",
+    "I_A",
+    "C_Mtheta",
+)
 
 
 @derived("the compiled ball coefficients (thesis Ch. IV)")
@@ -879,10 +951,22 @@ def _vehicle_values(vehicle: Vehicle) -> list[float]:
             "I_Y = I_Z, axisymmetric aerodynamics and no alphadot damping"
         )
     values = {
-        "m": vehicle.mass, "Ix": vehicle.Ix, "I": vehicle.Iy, "d": vehicle.d, "S": vehicle.S,
-        "CA": a.CA, "CN_alpha": a.CN_alpha, "Cm_alpha": a.Cm_alpha, "Cm_q": a.Cm_q,
-        "Cm_p_beta": a.Cm_p_beta, "Cm0": a.Cm0, "Cn0": a.Cn0, "CY0": a.CY0, "CZ0": a.CZ0,
-        "y_cg": vehicle.y_cg, "z_cg": vehicle.z_cg,
+        "m": vehicle.mass,
+        "Ix": vehicle.Ix,
+        "I": vehicle.Iy,
+        "d": vehicle.d,
+        "S": vehicle.S,
+        "CA": a.CA,
+        "CN_alpha": a.CN_alpha,
+        "Cm_alpha": a.Cm_alpha,
+        "Cm_q": a.Cm_q,
+        "Cm_p_beta": a.Cm_p_beta,
+        "Cm0": a.Cm0,
+        "Cn0": a.Cn0,
+        "CY0": a.CY0,
+        "CZ0": a.CZ0,
+        "y_cg": vehicle.y_cg,
+        "z_cg": vehicle.z_cg,
     }
     return [float(values[n]) for n in _VEHICLE_FIELDS]
 
@@ -996,10 +1080,20 @@ def ball_condition(vehicle: Vehicle, ball: Any, condition: FlightCondition) -> B
     v = _evaluate(vehicle, ball, condition)
     lam, mu = v["lam"], v["mu"]
     return BallCondition(
-        lam=lam, mu=mu, p_cr=v["p_cr"], C=1 - lam**2, D=mu * lam,
-        theta_T=complex(v["beta_T"], v["alpha_T"]), H=v["H"], h0=v["h0"], K=v["K"],
-        c_h=v["c_h"], rho_b=float(_ball_values(vehicle, ball)[2]),
-        E=complex(v["E_R"], v["E_I"]), F=complex(v["F_R"], v["F_I"]), omega2=v["omega2"],
+        lam=lam,
+        mu=mu,
+        p_cr=v["p_cr"],
+        C=1 - lam**2,
+        D=mu * lam,
+        theta_T=complex(v["beta_T"], v["alpha_T"]),
+        H=v["H"],
+        h0=v["h0"],
+        K=v["K"],
+        c_h=v["c_h"],
+        rho_b=float(_ball_values(vehicle, ball)[2]),
+        E=complex(v["E_R"], v["E_I"]),
+        F=complex(v["F_R"], v["F_I"]),
+        omega2=v["omega2"],
     )
 
 
@@ -1058,8 +1152,9 @@ class BallEquilibrium:
         numpy.ndarray
             Guess for :func:`symrv.numeric.models.ball_state_equilibrium`.
         """
-        return np.array([self.alpha, self.beta, roll_rate * self.beta, roll_rate * self.alpha,
-                         self.phi, 0.0])
+        return np.array(
+            [self.alpha, self.beta, roll_rate * self.beta, roll_rate * self.alpha, self.phi, 0.0]
+        )
 
 
 @derived("the compiled ball characteristic polynomial (thesis App. C)")
@@ -1071,13 +1166,24 @@ def _compiled_polynomial():
     y = structure_symbols()
     cp = characteristic_polynomial()
     names = ("lam", "mu", "H", "K", "theta_p", "omega2", "E_R", "E_I", "c_h", "rho_b")
-    return to_casadi({"c": sp.Matrix(cp.coefficients)}, {n: y[n] for n in names},
-                     name="ball_characteristic")
+    return to_casadi(
+        {"c": sp.Matrix(cp.coefficients)}, {n: y[n] for n in names}, name="ball_characteristic"
+    )
 
 
 def _polynomial_coefficients(cond: BallCondition, theta_p: float) -> np.ndarray:
-    c = _compiled_polynomial()(cond.lam, cond.mu, cond.H, cond.K, theta_p, cond.omega2,
-                               cond.E.real, cond.E.imag, cond.c_h, cond.rho_b)
+    c = _compiled_polynomial()(
+        cond.lam,
+        cond.mu,
+        cond.H,
+        cond.K,
+        theta_p,
+        cond.omega2,
+        cond.E.real,
+        cond.E.imag,
+        cond.c_h,
+        cond.rho_b,
+    )
     return np.array(c).ravel()
 
 
@@ -1128,10 +1234,17 @@ def ball_equilibria(
         coeffs = _polynomial_coefficients(cond, theta_p)
         out.append(
             BallEquilibrium(
-                branch=sign, N=N, theta_prime=theta_p, phi=math.atan2(e_phi.imag, e_phi.real),
-                alpha=theta.imag, beta=theta.real, stiffness=-cond.K * N,
-                necessary=bool(-cond.K * N > 0), coefficients=coeffs,
-                roots=_sorted_roots(coeffs), stable=bool(is_stable(list(coeffs))),
+                branch=sign,
+                N=N,
+                theta_prime=theta_p,
+                phi=math.atan2(e_phi.imag, e_phi.real),
+                alpha=theta.imag,
+                beta=theta.real,
+                stiffness=-cond.K * N,
+                necessary=bool(-cond.K * N > 0),
+                coefficients=coeffs,
+                roots=_sorted_roots(coeffs),
+                stable=bool(is_stable(list(coeffs))),
                 hurwitz=tuple(float(h) for h in hurwitz_conditions(list(coeffs))),
             )
         )
@@ -1187,8 +1300,9 @@ def _running_orbit_rate(rho: float, c_h: float, K: float, HD: float, theta_T: fl
     period = 2 * math.pi / abs(w0)
     for _ in range(60):  # laps until the rate at ψ ≡ 0 (mod 2π) repeats
         target = [state[0] + (2 * math.pi if w0 > 0 else -2 * math.pi)]
-        sol = solve_ivp(rhs, (0.0, 50 * period), state, events=lap, rtol=1e-11, atol=1e-12,
-                        method="DOP853")
+        sol = solve_ivp(
+            rhs, (0.0, 50 * period), state, events=lap, rtol=1e-11, atol=1e-12, method="DOP853"
+        )
         t_lap = float(sol.t_events[0][0])
         new = [float(v) for v in sol.y_events[0][0]]
         converged = abs(new[1] - state[1]) <= 1e-10 * abs(w0)
@@ -1226,8 +1340,14 @@ def running_ball(vehicle: Vehicle, ball: Any, condition: FlightCondition) -> Run
     fast = cond.K * HD / cond.c_h
     rate = _running_orbit_rate(rho, cond.c_h, cond.K, HD, abs(cond.theta_T))
     torque = rho * h * rate
-    return RunningBall(direction=direction, rate_overdamped=over, rate_fast=fast, rate=rate,
-                       roll_torque=torque, lambda_rate=torque / (vehicle.Ix * cond.p_cr))
+    return RunningBall(
+        direction=direction,
+        rate_overdamped=over,
+        rate_fast=fast,
+        rate=rate,
+        roll_torque=torque,
+        lambda_rate=torque / (vehicle.Ix * cond.p_cr),
+    )
 
 
 # ===========================================================================
@@ -1269,8 +1389,9 @@ def ratio_parameters(vehicle: Vehicle, ball: Any) -> RatioParameters:
     f = _compiled_coefficients()
     out = np.array(f(_vehicle_values(vehicle), _ball_values(vehicle, ball), [1.0, 1.0, 1.0]))
     v = dict(zip(_OUTPUTS, out.ravel(), strict=True))
-    return RatioParameters(theta_TR=complex(v["beta_TR"], v["alpha_TR"]), h_a=float(v["h_a"]),
-                           h_b=float(v["h_b"]))
+    return RatioParameters(
+        theta_TR=complex(v["beta_TR"], v["alpha_TR"]), h_a=float(v["h_a"]), h_b=float(v["h_b"])
+    )
 
 
 @derived("the compiled ball ratio functions (thesis)")
@@ -1326,16 +1447,29 @@ def ratio_equilibria(
     f = _compiled_ratio()
     tag = "p" if branch > 0 else "m"
     fm = f.map(n)
-    base = [lam_f[None, :], mu_f[None, :], np.full((1, n), params.theta_TR.real),
-            np.full((1, n), params.theta_TR.imag), np.full((1, n), params.h_a),
-            np.full((1, n), params.h_b)]
-    res0 = fm.call({**dict(zip(("lam", "mu", "beta_TR", "alpha_TR", "h_a", "h_b"), base,
-                               strict=True)), "N": np.zeros((1, n))})
+    base = [
+        lam_f[None, :],
+        mu_f[None, :],
+        np.full((1, n), params.theta_TR.real),
+        np.full((1, n), params.theta_TR.imag),
+        np.full((1, n), params.h_a),
+        np.full((1, n), params.h_b),
+    ]
+    res0 = fm.call(
+        {
+            **dict(zip(("lam", "mu", "beta_TR", "alpha_TR", "h_a", "h_b"), base, strict=True)),
+            "N": np.zeros((1, n)),
+        }
+    )
     N2 = np.array(res0["N2"]).ravel()
     with np.errstate(invalid="ignore"):
         N = branch * np.sqrt(N2)
-    res = fm.call({**dict(zip(("lam", "mu", "beta_TR", "alpha_TR", "h_a", "h_b"), base,
-                              strict=True)), "N": N[None, :]})
+    res = fm.call(
+        {
+            **dict(zip(("lam", "mu", "beta_TR", "alpha_TR", "h_a", "h_b"), base, strict=True)),
+            "N": N[None, :],
+        }
+    )
     get = {k: np.array(v).ravel() for k, v in res.items()}
     thp = get[f"thp_{tag}"]
     cos_b, sin_b = get[f"cos_{tag}"], get[f"sin_{tag}"]
@@ -1389,8 +1523,11 @@ def real_N_boundaries(mu: float, params: RatioParameters, lam_max: float = 10.0)
         Sorted positive roots of :func:`real_N_polynomial` below ``lam_max``
         (simple roots: ``N²`` changes sign there).
     """
-    c = np.array(_real_N_coefficients()(mu, params.theta_TR.real, params.theta_TR.imag,
-                                        params.h_a, params.h_b)).ravel()
+    c = np.array(
+        _real_N_coefficients()(
+            mu, params.theta_TR.real, params.theta_TR.imag, params.h_a, params.h_b
+        )
+    ).ravel()
     c = np.trim_zeros(c, "f")
     r = np.roots(c)
     tol = 1e-9 * max(1.0, float(np.max(np.abs(r)))) if r.size else 0.0
@@ -1441,8 +1578,11 @@ def _compiled_flap():
         outputs[f"sin_{tag}"] = b["sin"]
         outputs[f"amp_{tag}"] = b["amplitude"]
     names = ("lam", "mu", "beta_T", "alpha_T", "C_Tf", "phi_f", "N_f")
-    return to_casadi({k: sp.sympify(v) for k, v in outputs.items()}, {n: y[n] for n in names},
-                     name="flap_equilibria")
+    return to_casadi(
+        {k: sp.sympify(v) for k, v in outputs.items()},
+        {n: y[n] for n in names},
+        name="flap_equilibria",
+    )
 
 
 def flap_equilibria(
@@ -1476,9 +1616,23 @@ def flap_equilibria(
     out = []
     for sign, tag in ((-1, "m"), (1, "p")):
         nf = sign * math.sqrt(nf2)
-        res = f.call(dict(zip(("lam", "mu", "beta_T", "alpha_T", "C_Tf", "phi_f", "N_f"),
-                              [*args, nf], strict=True)))
+        res = f.call(
+            dict(
+                zip(
+                    ("lam", "mu", "beta_T", "alpha_T", "C_Tf", "phi_f", "N_f"),
+                    [*args, nf],
+                    strict=True,
+                )
+            )
+        )
         c, s_, amp = (float(res[f"{k}_{tag}"]) for k in ("cos", "sin", "amp"))
-        out.append({"N_f": nf, "amplitude": amp, "beta": amp * c, "alpha": amp * s_,
-                    "phi": math.atan2(s_, c)})
+        out.append(
+            {
+                "N_f": nf,
+                "amplitude": amp,
+                "beta": amp * c,
+                "alpha": amp * s_,
+                "phi": math.atan2(s_, c),
+            }
+        )
     return tuple(out)

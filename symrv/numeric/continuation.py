@@ -310,9 +310,13 @@ def _turning_points(
             chord = b - a
             t_chord = chord / math.hypot(chord[0], chord[1])
 
-            def component(s: float, a: np.ndarray = a, chord: np.ndarray = chord,
-                          t_chord: np.ndarray = t_chord,
-                          k: int = k) -> tuple[float, np.ndarray] | None:
+            def component(
+                s: float,
+                a: np.ndarray = a,
+                chord: np.ndarray = chord,
+                t_chord: np.ndarray = t_chord,
+                k: int = k,
+            ) -> tuple[float, np.ndarray] | None:
                 res = _corrector(f, a + s * chord, t_chord, tol, 12)
                 if res is None:
                     return None
@@ -396,17 +400,40 @@ def trace_curve(
     u0, ok = _project(f, f.to_unit(np.asarray(start, dtype=float)), min(tol, 1e-9))
     if not ok:
         raise ValueError(f"no point of the zero set found from start {tuple(start)}")
-    return _trace_from(f, u0, tol=tol, step=step, min_step=min_step, max_step=max_step,
-                       max_angle=max_angle, max_points=max_points)
+    return _trace_from(
+        f,
+        u0,
+        tol=tol,
+        step=step,
+        min_step=min_step,
+        max_step=max_step,
+        max_angle=max_angle,
+        max_points=max_points,
+    )
 
 
-def _trace_from(f: _Scaled, u0: np.ndarray, *, tol: float, step: float, min_step: float,
-                max_step: float, max_angle: float, max_points: int) -> Curve:
+def _trace_from(
+    f: _Scaled,
+    u0: np.ndarray,
+    *,
+    tol: float,
+    step: float,
+    min_step: float,
+    max_step: float,
+    max_angle: float,
+    max_points: int,
+) -> Curve:
     calls0 = f.calls
     _, g0 = f(u0)
     t0 = _tangent(g0)
-    kw = dict(step=step, min_step=min_step, max_step=max_step, max_angle=max_angle,
-              tol=max(tol, 1e-12), max_points=max_points)
+    kw = dict(
+        step=step,
+        min_step=min_step,
+        max_step=max_step,
+        max_angle=max_angle,
+        tol=max(tol, 1e-12),
+        max_points=max_points,
+    )
     forward = _march(f, u0, t0, allow_close=True, **kw)
     if forward.end == "closed":
         pts, tans, ends, closed = forward.points, forward.tangents, ("closed", "closed"), True
@@ -467,8 +494,9 @@ def grid_crossings(x: np.ndarray, y: np.ndarray, values: np.ndarray) -> np.ndarr
     """
     x, y, v = np.asarray(x, float), np.asarray(y, float), np.asarray(values, float)
     if v.shape != (y.size, x.size):
-        raise ValueError(f"values must have shape (len(y), len(x)) = {(y.size, x.size)}, "
-                         f"got {v.shape}")
+        raise ValueError(
+            f"values must have shape (len(y), len(x)) = {(y.size, x.size)}, got {v.shape}"
+        )
     out = []
     with np.errstate(invalid="ignore", divide="ignore"):
         a, b = v[:, :-1], v[:, 1:]
@@ -575,11 +603,20 @@ def trace_zero_set(
         if not ok or np.any(u0 < -1e-9) or np.any(u0 > 1 + 1e-9):
             continue
         # a start on a traced curve whose edge the polyline just missed (chord error)
-        if curves and _distance_to_curves(u0, curves, f) <= min(0.25 * max_step * max_angle,
-                                                                0.25 * cell):
+        if curves and _distance_to_curves(u0, curves, f) <= min(
+            0.25 * max_step * max_angle, 0.25 * cell
+        ):
             continue
-        curve = _trace_from(f, u0, tol=tol, step=h0, min_step=1e-7, max_step=max_step,
-                            max_angle=max_angle, max_points=20000)
+        curve = _trace_from(
+            f,
+            u0,
+            tol=tol,
+            step=h0,
+            min_step=1e-7,
+            max_step=max_step,
+            max_angle=max_angle,
+            max_points=20000,
+        )
         curves.append(curve)
         idx = np.flatnonzero(open_)
         if idx.size:

@@ -281,8 +281,14 @@ class ExtrapolationIntegrator:
         If no C compiler is found.
     """
 
-    def __init__(self, ode: casadi.Function, outputs: casadi.Function | None = None, *,
-                 compiler: str | None = None, cache_dir: str | Path | None = None) -> None:
+    def __init__(
+        self,
+        ode: casadi.Function,
+        outputs: casadi.Function | None = None,
+        *,
+        compiler: str | None = None,
+        cache_dir: str | Path | None = None,
+    ) -> None:
         from symrv.numeric.codegen.build import (
             _BASE_FLAGS,
             compile_cached,
@@ -296,8 +302,8 @@ class ExtrapolationIntegrator:
         self.ntheta = ode.size1_in(1)
         fn = casadi.Function("symrv_ode", ode.sx_in(), ode.call(ode.sx_in()))
         gen = casadi.CodeGenerator(
-            "symrv_ode.c", {"with_header": False, "casadi_real": "double",
-                            "casadi_int": "long long int"}
+            "symrv_ode.c",
+            {"with_header": False, "casadi_real": "double", "casadi_int": "long long int"},
         )
         gen.add(fn)
         self.ny = 0
@@ -306,25 +312,50 @@ class ExtrapolationIntegrator:
             gen.add(out)
             self.ny = out.size1_out(0)
         source = gen.dump() + _DRIVER.format(
-            nx=self.nx, nth=self.ntheta, kmax=_K_MAX, sz_arg=fn.sz_arg(), sz_res=fn.sz_res(),
-            sz_iw=fn.sz_iw(), sz_w=fn.sz_w(), fname="symrv_ode",
+            nx=self.nx,
+            nth=self.ntheta,
+            kmax=_K_MAX,
+            sz_arg=fn.sz_arg(),
+            sz_res=fn.sz_res(),
+            sz_iw=fn.sz_iw(),
+            sz_w=fn.sz_w(),
+            fname="symrv_ode",
         )
         if outputs is not None:
             source += _OUTPUT_DRIVER.format(
-                sz_arg=out.sz_arg(), sz_res=out.sz_res(), sz_iw=out.sz_iw(), sz_w=out.sz_w(),
-                nx=self.nx, ny=self.ny, fname="symrv_out",
+                sz_arg=out.sz_arg(),
+                sz_res=out.sz_res(),
+                sz_iw=out.sz_iw(),
+                sz_w=out.sz_w(),
+                nx=self.nx,
+                ny=self.ny,
+                fname="symrv_out",
             )
         flags = [f for f in _BASE_FLAGS if f != "-std=c99"] + ["-std=gnu99"]
         self._lib, self.compiled = compile_cached(
-            source, path, Path(cache_dir) if cache_dir else None, [flags],
+            source,
+            path,
+            Path(cache_dir) if cache_dir else None,
+            [flags],
             prefix="ode",
         )
         dp = ctypes.POINTER(ctypes.c_double)
         f = self._lib.symrv_extrapolate
         f.restype = ctypes.c_int
-        f.argtypes = [dp, dp, ctypes.c_double, dp, ctypes.c_longlong, ctypes.c_double,
-                      ctypes.c_double, ctypes.c_double, ctypes.c_longlong, dp, dp,
-                      ctypes.POINTER(ctypes.c_longlong)]
+        f.argtypes = [
+            dp,
+            dp,
+            ctypes.c_double,
+            dp,
+            ctypes.c_longlong,
+            ctypes.c_double,
+            ctypes.c_double,
+            ctypes.c_double,
+            ctypes.c_longlong,
+            dp,
+            dp,
+            ctypes.POINTER(ctypes.c_longlong),
+        ]
         self._f = f
         if outputs is not None:
             g = self._lib.symrv_outputs
@@ -358,14 +389,28 @@ class ExtrapolationIntegrator:
             raise ValueError("x rows, t and theta do not match the compiled function")
         y = np.empty((x.shape[0], self.ny))
         dp = ctypes.POINTER(ctypes.c_double)
-        if self._g(x.ctypes.data_as(dp), theta.ctypes.data_as(dp), t.ctypes.data_as(dp),
-                   x.shape[0], y.ctypes.data_as(dp)):
+        if self._g(
+            x.ctypes.data_as(dp),
+            theta.ctypes.data_as(dp),
+            t.ctypes.data_as(dp),
+            x.shape[0],
+            y.ctypes.data_as(dp),
+        ):
             raise RuntimeError("the output function could not be evaluated")
         return y
 
-    def integrate(self, x0: np.ndarray, theta: np.ndarray, t0: float, t_out: np.ndarray, *,
-                  rtol: float = 1e-10, atol: float = 1e-10, h0: float = 0.0,
-                  max_steps: int = 10**7) -> ExtrapolationResult:
+    def integrate(
+        self,
+        x0: np.ndarray,
+        theta: np.ndarray,
+        t0: float,
+        t_out: np.ndarray,
+        *,
+        rtol: float = 1e-10,
+        atol: float = 1e-10,
+        h0: float = 0.0,
+        max_steps: int = 10**7,
+    ) -> ExtrapolationResult:
         """Integrate from ``(t0, x0)`` through the output times.
 
         Parameters
@@ -404,14 +449,28 @@ class ExtrapolationIntegrator:
         done = ctypes.c_longlong(0)
         dp = ctypes.POINTER(ctypes.c_double)
         status = self._f(
-            x0.ctypes.data_as(dp), theta.ctypes.data_as(dp), float(t0), t_out.ctypes.data_as(dp),
-            n, float(rtol), float(atol), float(h0), int(max_steps), xout.ctypes.data_as(dp),
-            info.ctypes.data_as(dp), ctypes.byref(done),
+            x0.ctypes.data_as(dp),
+            theta.ctypes.data_as(dp),
+            float(t0),
+            t_out.ctypes.data_as(dp),
+            n,
+            float(rtol),
+            float(atol),
+            float(h0),
+            int(max_steps),
+            xout.ctypes.data_as(dp),
+            info.ctypes.data_as(dp),
+            ctypes.byref(done),
         )
         k = int(done.value)
         x_reached = xout[k].copy() if status else xout[k - 1].copy()
         return ExtrapolationResult(
-            x=xout[:k].copy(), status=int(status), message=_STATUS.get(int(status), ""),
-            t_reached=float(info[3]), x_reached=x_reached, steps=int(info[0]),
-            rejected=int(info[1]), nfev=int(info[2]),
+            x=xout[:k].copy(),
+            status=int(status),
+            message=_STATUS.get(int(status), ""),
+            t_reached=float(info[3]),
+            x_reached=x_reached,
+            steps=int(info[0]),
+            rejected=int(info[1]),
+            nfev=int(info[2]),
         )

@@ -206,19 +206,23 @@ def _state_jacobian(g: casadi.Function, values: np.ndarray, z0: Sequence[float])
     """Exact ``∂ż/∂z`` of ``g(z, V, p, θ)`` at ``z0``, ``values = (V, p, θ…)``."""
     z = casadi.SX.sym("z", g.size1_in(0))
     par = casadi.SX.sym("par", 2 + g.size1_in(3))
-    jac = casadi.Function(f"{g.name()}_jacobian", [z, par],
-                          [casadi.jacobian(g(z, par[0], par[1], par[2:]), z)])
+    jac = casadi.Function(
+        f"{g.name()}_jacobian", [z, par], [casadi.jacobian(g(z, par[0], par[1], par[2:]), z)]
+    )
     return np.array(jac(np.asarray(z0, float), values))
 
 
-def _state_equilibrium(g: casadi.Function, values: np.ndarray, z0: Sequence[float], tol: float,
-                       what: str) -> np.ndarray:
+def _state_equilibrium(
+    g: casadi.Function, values: np.ndarray, z0: Sequence[float], tol: float, what: str
+) -> np.ndarray:
     """Newton (CasADi ``rootfinder``, exact Jacobian) on ``g(z, V, p, θ) = 0`` from ``z0``."""
     z = casadi.SX.sym("z", g.size1_in(0))
     par = casadi.SX.sym("par", 2 + g.size1_in(3))
     res = casadi.Function(f"{g.name()}_residual", [z, par], [g(z, par[0], par[1], par[2:])])
     solver = casadi.rootfinder(
-        f"{g.name()}_newton", "newton", res,
+        f"{g.name()}_newton",
+        "newton",
+        res,
         {"abstol": tol, "max_iter": 50, "error_on_fail": True},
     )
     try:

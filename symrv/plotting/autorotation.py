@@ -191,8 +191,9 @@ def plot_spin_history(
     return fig
 
 
-def plot_yaw_damping(rhat: Sequence[float], curves: Mapping[str, np.ndarray], *,
-                     title: str = "") -> Any:
+def plot_yaw_damping(
+    rhat: Sequence[float], curves: Mapping[str, np.ndarray], *, title: str = ""
+) -> Any:
     """Strip-theory yaw damping against tip speed ratio (seed 003 Fig. 37).
 
     Parameters

@@ -46,13 +46,20 @@ def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
         ax.contourf(m.x, m.y, region, levels=[0.5, 1.5], colors=["#f4a582"], alpha=0.8)
     ax.plot([], [], "s", color="#f4a582", label=m.criterion.region)
     for k, curve in enumerate(m.boundaries):
-        ax.plot(curve.points[:, 0], curve.points[:, 1], "k-", lw=1.2, zorder=3,
-                label="traced boundary" if k == 0 else None)
+        ax.plot(
+            curve.points[:, 0],
+            curve.points[:, 1],
+            "k-",
+            lw=1.2,
+            zorder=3,
+            label="traced boundary" if k == 0 else None,
+        )
     for (label, field), style in zip(m.resonances.items(), _RESONANCE_STYLES * 4, strict=False):
         finite = field[np.isfinite(field)]
         if finite.size and finite.min() < 1.0 < finite.max():
-            ax.contour(m.x, m.y, field, levels=[1.0], colors=["b"], linewidths=0.8,
-                       linestyles=[style])
+            ax.contour(
+                m.x, m.y, field, levels=[1.0], colors=["b"], linewidths=0.8, linestyles=[style]
+            )
             ax.plot([], [], "b", ls=style, lw=0.8, label=label)
     if m.trajectory is not None:
         tx, ty = m.trajectory

@@ -56,8 +56,9 @@ def plot_curves_with_roots(
     matplotlib.figure.Figure
         The figure.
     """
-    fig = plot_curves(x, curves, xlabel=xlabel, ylabel=ylabel, title=title, hlines=hlines,
-                      ylim=ylim)
+    fig = plot_curves(
+        x, curves, xlabel=xlabel, ylabel=ylabel, title=title, hlines=hlines, ylim=ylim
+    )
     ax = fig.axes[0]
     colours = {line.get_label(): line.get_color() for line in ax.get_lines()}
     for label, xs in roots.items():

@@ -61,8 +61,7 @@ def plot_histories(
         colour = span[3] if len(span) > 3 else colours[(k + 2) % len(colours)]
         ax.axvspan(x0, x1, color=colour, alpha=0.12, lw=0, label=label or None)
     for k, (label, (x, y)) in enumerate(curves.items()):
-        ax.plot(np.asarray(x), np.asarray(y), color=colours[k % len(colours)], lw=0.8,
-                label=label)
+        ax.plot(np.asarray(x), np.asarray(y), color=colours[k % len(colours)], lw=0.8, label=label)
     styles = (":", "--", "-.")
     for k, (value, label) in enumerate(vlines):
         ax.axvline(value, color="k", lw=0.7, ls=styles[k % len(styles)], label=label or None)

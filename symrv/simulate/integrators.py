@@ -31,16 +31,26 @@ INTEGRATORS = ("cvodes", "idas", "rk", "collocation", "extrapolation")
 MAX_STEPS = 200_000
 
 
-def _solver_options(integrator: str, method: str, rtol: float, atol: float,
-                    steps_per_output: int, extra: Mapping[str, Any] | None,
-                    max_steps: int = 10**7) -> dict[str, Any]:
+def _solver_options(
+    integrator: str,
+    method: str,
+    rtol: float,
+    atol: float,
+    steps_per_output: int,
+    extra: Mapping[str, Any] | None,
+    max_steps: int = 10**7,
+) -> dict[str, Any]:
     if integrator == "extrapolation":
         return {"max_steps": int(max_steps), **(extra or {})}
     if integrator in ("cvodes", "idas"):
         # SUNDIALS' own messages ("At t = …, mxstep steps taken …") would go to stdout,
         # into a --json document: a failure is reported once, as an IntegrationError
-        opts: dict[str, Any] = {"abstol": atol, "reltol": rtol, "max_num_steps": int(max_steps),
-                                "disable_internal_warnings": True}
+        opts: dict[str, Any] = {
+            "abstol": atol,
+            "reltol": rtol,
+            "max_num_steps": int(max_steps),
+            "disable_internal_warnings": True,
+        }
         if integrator == "cvodes":
             if method == "adams":
                 opts["linear_multistep_method"] = "adams"
@@ -80,8 +90,9 @@ class _Stepper:
     extrapolation integrator takes the output times directly.
     """
 
-    def __init__(self, model: _Model, integrator: str, opts: dict[str, Any],
-                 rtol: float, atol: float) -> None:
+    def __init__(
+        self, model: _Model, integrator: str, opts: dict[str, Any], rtol: float, atol: float
+    ) -> None:
         self._integrator = integrator
         self._rtol, self._atol = rtol, atol
         self._cache: dict[int, casadi.Function] = {}
@@ -117,9 +128,16 @@ class _Stepper:
         """States at ``t0 + dt, …, t0 + k dt`` (rows); :class:`_StepError` if it stops early."""
         if self._integrator == "extrapolation":
             t_out = t0 + dt * np.arange(1, k + 1)
-            res = self._compiled.integrate(x0, theta, t0, t_out, rtol=self._rtol,
-                                           atol=self._atol, h0=self._h,
-                                           max_steps=self._max_steps)
+            res = self._compiled.integrate(
+                x0,
+                theta,
+                t0,
+                t_out,
+                rtol=self._rtol,
+                atol=self._atol,
+                h0=self._h,
+                max_steps=self._max_steps,
+            )
             self.last_steps = int(res.steps)
             if res.status:
                 raise _StepError(res.message, res.x, res.t_reached, res.x_reached)
@@ -132,8 +150,14 @@ class _Stepper:
         return np.array(out).T
 
 
-def _locate(stepper: _Stepper, g: Callable[[np.ndarray], float], x0: np.ndarray,
-            theta: np.ndarray, t0: float, dt: float) -> tuple[float, np.ndarray]:
+def _locate(
+    stepper: _Stepper,
+    g: Callable[[np.ndarray], float],
+    x0: np.ndarray,
+    theta: np.ndarray,
+    t0: float,
+    dt: float,
+) -> tuple[float, np.ndarray]:
     """Time in ``(t0, t0 + dt]`` where ``g`` crosses zero (Illinois secant)."""
     a, ga = 0.0, g(x0)
     b = dt
@@ -158,9 +182,9 @@ def _locate(stepper: _Stepper, g: Callable[[np.ndarray], float], x0: np.ndarray,
     return t0 + b, xb
 
 
-
-def _stepper(model: _Model, integrator: str, opts: dict[str, Any], rtol: float,
-             atol: float) -> _Stepper:
+def _stepper(
+    model: _Model, integrator: str, opts: dict[str, Any], rtol: float, atol: float
+) -> _Stepper:
     """The :class:`_Stepper` of a model for these options, built once and kept on the model."""
     # CasADi integrators are built once per model, options and thread (a CasADi
     # integrator must not be evaluated by two threads at once); the compiled
@@ -195,12 +219,17 @@ class _StopEvents:
     max_total_alpha: float | None
 
     @classmethod
-    def of(cls, run: _Run, stop_altitude: float | None,
-           max_total_alpha: float | None) -> _StopEvents:
+    def of(
+        cls, run: _Run, stop_altitude: float | None, max_total_alpha: float | None
+    ) -> _StopEvents:
         """The events of ``run``: the altitude stop only in the ``"full"``, ``"straight"`` modes."""
         names = run.model.output_names
-        return cls(names.index("altitude"), names.index("total_alpha"),
-                   stop_altitude if run.mode in ("full", "straight") else None, max_total_alpha)
+        return cls(
+            names.index("altitude"),
+            names.index("total_alpha"),
+            stop_altitude if run.mode in ("full", "straight") else None,
+            max_total_alpha,
+        )
 
     def __call__(self, row: np.ndarray) -> list[tuple[str, float]]:
         g = []
@@ -215,10 +244,16 @@ class _StopEvents:
 _Failure = tuple[str, float, np.ndarray, BaseException | None]
 
 
-def _integrate(run: _Run, stepper: _Stepper,
-               outputs: Callable[[np.ndarray, np.ndarray], np.ndarray], events: _StopEvents,
-               t_end: float, n_out: int, chunk: int,
-               max_steps: int) -> tuple[np.ndarray, np.ndarray, str]:
+def _integrate(
+    run: _Run,
+    stepper: _Stepper,
+    outputs: Callable[[np.ndarray, np.ndarray], np.ndarray],
+    events: _StopEvents,
+    t_end: float,
+    n_out: int,
+    chunk: int,
+    max_steps: int,
+) -> tuple[np.ndarray, np.ndarray, str]:
     """Integrate a run over ``n_out`` output times in chunks; ``(t, x, termination)``.
 
     Raises :class:`ValueError` if the initial state meets a stop event and
@@ -237,18 +272,24 @@ def _integrate(run: _Run, stepper: _Stepper,
     while i0 < n_out - 1:
         k = min(chunk, n_out - 1 - i0)
         x_start = xs[-1][-1]
-        t_block = t_grid[i0 + 1: i0 + 1 + k]
+        t_block = t_grid[i0 + 1 : i0 + 1 + k]
         block, failure = _run_chunk(stepper, theta, x_start, t_grid, i0, k, dt, max_steps)
         steps += stepper.last_steps
         if failure is None and steps > max_steps:
-            failure = (f"more than max_steps = {max_steps} integrator steps by "
-                       f"t = {t_block[-1]:.9g} s (the motion is too fast for the tolerances; "
-                       "raise max_steps if intended)", float(t_block[-1]), block[-1], None)
+            failure = (
+                f"more than max_steps = {max_steps} integrator steps by "
+                f"t = {t_block[-1]:.9g} s (the motion is too fast for the tolerances; "
+                "raise max_steps if intended)",
+                float(t_block[-1]),
+                block[-1],
+                None,
+            )
         t_block = t_block[: block.shape[0]]
         n_y = len(run.model.output_names)
         y = outputs(block, t_block) if block.shape[0] else np.zeros((0, n_y))
-        block, t_block, y, diverged = _cut_non_finite(block, t_block, y, events, x_start,
-                                                      float(t_grid[i0]))
+        block, t_block, y, diverged = _cut_non_finite(
+            block, t_block, y, events, x_start, float(t_grid[i0])
+        )
         failure = diverged or failure
         hit = _first_event(y, events)
         if hit is None:
@@ -280,8 +321,16 @@ def _integrate(run: _Run, stepper: _Stepper,
     return np.concatenate(ts), np.vstack(xs), "t_end"
 
 
-def _run_chunk(stepper: _Stepper, theta: np.ndarray, x_start: np.ndarray, t_grid: np.ndarray,
-               i0: int, k: int, dt: float, max_steps: int) -> tuple[np.ndarray, _Failure | None]:
+def _run_chunk(
+    stepper: _Stepper,
+    theta: np.ndarray,
+    x_start: np.ndarray,
+    t_grid: np.ndarray,
+    i0: int,
+    k: int,
+    dt: float,
+    max_steps: int,
+) -> tuple[np.ndarray, _Failure | None]:
     """The states of ``k`` output intervals from ``t_grid[i0]``, and the failure if it stopped."""
     try:
         return stepper.run(x_start, theta, t_grid[i0], dt, k), None
@@ -289,16 +338,26 @@ def _run_chunk(stepper: _Stepper, theta: np.ndarray, x_start: np.ndarray, t_grid
         return exc.block, (str(exc), exc.t, exc.x, exc)
     except RuntimeError as exc:
         if _too_much_work(exc):  # no interval-by-interval rerun: it would take as long
-            failure = (f"more than max_steps = {max_steps} integrator steps in one call "
-                       "(the motion is too fast for the tolerances; raise max_steps if "
-                       "intended)", float(t_grid[i0]), x_start, exc)
+            failure = (
+                f"more than max_steps = {max_steps} integrator steps in one call "
+                "(the motion is too fast for the tolerances; raise max_steps if "
+                "intended)",
+                float(t_grid[i0]),
+                x_start,
+                exc,
+            )
             return np.zeros((0, x_start.size)), failure
         return _rerun_to_failure(exc, stepper, theta, x_start, t_grid, i0, k, dt)
 
 
-def _cut_non_finite(block: np.ndarray, t_block: np.ndarray, y: np.ndarray, events: _StopEvents,
-                    x_start: np.ndarray, t_start: float,
-                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, _Failure | None]:
+def _cut_non_finite(
+    block: np.ndarray,
+    t_block: np.ndarray,
+    y: np.ndarray,
+    events: _StopEvents,
+    x_start: np.ndarray,
+    t_start: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, _Failure | None]:
     """A chunk cut before its first non-finite state or stop-event value, and that failure."""
     # the state and the stop-event values must stay finite (other outputs, such as λ in
     # vacuum or p_cr of a statically unstable body, may legitimately be NaN or inf)
@@ -312,9 +371,13 @@ def _cut_non_finite(block: np.ndarray, t_block: np.ndarray, y: np.ndarray, event
     t_bad = float(t_block[j])
     block, t_block, y = block[:j], t_block[:j], y[:j]
     x_last = block[-1] if j else x_start
-    failure = (f"the state became non-finite (NaN or inf) by t = {t_bad:.9g} s: the "
-               "integration diverged (for 'rk' and 'collocation', more steps_per_output)",
-               float(t_block[-1]) if j else t_start, x_last, None)
+    failure = (
+        f"the state became non-finite (NaN or inf) by t = {t_bad:.9g} s: the "
+        "integration diverged (for 'rk' and 'collocation', more steps_per_output)",
+        float(t_block[-1]) if j else t_start,
+        x_last,
+        None,
+    )
     return block, t_block, y, failure
 
 
@@ -362,15 +425,23 @@ def _rerun_to_failure(exc, stepper, theta, x_start, t_grid, i0, k, dt):
     return block, (message, t_last, x, exc)
 
 
-
-def _raise_failure(message: str, t_last: float, x: np.ndarray, run: _Run, xs: list[np.ndarray],
-                   ts: list[np.ndarray], outputs: Callable[[np.ndarray, np.ndarray], np.ndarray],
-                   exc: BaseException | None) -> None:
+def _raise_failure(
+    message: str,
+    t_last: float,
+    x: np.ndarray,
+    run: _Run,
+    xs: list[np.ndarray],
+    ts: list[np.ndarray],
+    outputs: Callable[[np.ndarray, np.ndarray], np.ndarray],
+    exc: BaseException | None,
+) -> None:
     """Raise :class:`IntegrationError` with the trajectory up to ``t_last`` and the state there."""
     traj = _trajectory(np.concatenate(ts), np.vstack(xs), run, "failure", outputs)
     state = dict(zip(run.state_names, map(float, x), strict=True))
     shown = ", ".join(f"{n}={v:.6g}" for n, v in state.items())
     raise IntegrationError(
         f"six_dof: the integrator failed at t = {t_last:.9g} s (state {shown}): {message}",
-        t_last, state, traj,
+        t_last,
+        state,
+        traj,
     ) from exc

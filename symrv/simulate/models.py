@@ -71,7 +71,6 @@ _STATE_NAMES = {
 }
 
 
-
 @dataclass(frozen=True)
 class _Model:
     """A compiled mode: ``ode(x, theta, t)`` and ``outputs(x, theta, t)``."""
@@ -134,12 +133,15 @@ def _full_model(earth: str, atmosphere: str) -> _Model:
     n2 = casadi.sumsqr(e)
     e0, e1, e2, e3 = (e[i] / casadi.sqrt(n2) for i in range(4))
     C = casadi.vertcat(
-        casadi.horzcat(e0**2 + e1**2 - e2**2 - e3**2, 2 * (e1 * e2 - e0 * e3),
-                       2 * (e1 * e3 + e0 * e2)),
-        casadi.horzcat(2 * (e1 * e2 + e0 * e3), e0**2 - e1**2 + e2**2 - e3**2,
-                       2 * (e2 * e3 - e0 * e1)),
-        casadi.horzcat(2 * (e1 * e3 - e0 * e2), 2 * (e2 * e3 + e0 * e1),
-                       e0**2 - e1**2 - e2**2 + e3**2),
+        casadi.horzcat(
+            e0**2 + e1**2 - e2**2 - e3**2, 2 * (e1 * e2 - e0 * e3), 2 * (e1 * e3 + e0 * e2)
+        ),
+        casadi.horzcat(
+            2 * (e1 * e2 + e0 * e3), e0**2 - e1**2 + e2**2 - e3**2, 2 * (e2 * e3 - e0 * e1)
+        ),
+        casadi.horzcat(
+            2 * (e1 * e3 - e0 * e2), 2 * (e2 * e3 + e0 * e1), e0**2 - e1**2 - e2**2 + e3**2
+        ),
     )
     vE = C @ vel
     if earth == "spherical":
@@ -289,7 +291,6 @@ def _prescribed_model(t_table: np.ndarray, qbar_table: np.ndarray, V_table: np.n
 # ---------------------------------------------------------------------------
 
 
-
 # ---------------------------------------------------------------------------
 # the model, parameters and initial state of a run
 # ---------------------------------------------------------------------------
@@ -365,11 +366,21 @@ class _Run:
         return _STATE_NAMES[self.mode] + (("phi_b", "phidot_b") if self.ball else ())
 
 
-def _select_model(vehicle: Vehicle, initial: InitialState, t_end: float, *, mode: str,
-                  atm_key: str, rho_value: float, earth: str, quaternion_gain: float,
-                  ball: Ball | None, held: bool,
-                  dynamic_pressure: tuple[Sequence[float], Sequence[float]] | None,
-                  velocity_history: Sequence[float] | None) -> _Run:
+def _select_model(
+    vehicle: Vehicle,
+    initial: InitialState,
+    t_end: float,
+    *,
+    mode: str,
+    atm_key: str,
+    rho_value: float,
+    earth: str,
+    quaternion_gain: float,
+    ball: Ball | None,
+    held: bool,
+    dynamic_pressure: tuple[Sequence[float], Sequence[float]] | None,
+    velocity_history: Sequence[float] | None,
+) -> _Run:
     """The model of a run (mode, Earth, atmosphere, ball, roll held) with θ and x₀.
 
     ``atm_key`` is an atmosphere name or ``"constant"`` (density ``rho_value``).
@@ -392,12 +403,14 @@ def _select_model(vehicle: Vehicle, initial: InitialState, t_end: float, *, mode
         if atm_key != "constant":
             theta6[11] = float(density(initial.altitude, atm_key))
         model = _frozen_model(with_ball, held)
-        theta = np.concatenate([theta6, [initial.velocity, initial.p, initial.altitude],
-                                ball_theta])
+        theta = np.concatenate(
+            [theta6, [initial.velocity, initial.p, initial.altitude], ball_theta]
+        )
         x0 = np.array([initial.alpha, initial.beta, initial.q, initial.r, *ball_x0])
     else:
-        model = _prescribed_model(*_prescribed_tables(dynamic_pressure, velocity_history,
-                                                      initial.velocity, t_end))
+        model = _prescribed_model(
+            *_prescribed_tables(dynamic_pressure, velocity_history, initial.velocity, t_end)
+        )
         theta = theta6
         x0 = np.array([initial.alpha, initial.beta, initial.p, initial.q, initial.r])
     return _Run(model, theta, x0, mode, with_ball)

@@ -145,25 +145,56 @@ def six_dof(
         trajectory reached.
     """
     checked = _validate(
-        vehicle, initial, t_end, mode=mode, atmosphere=atmosphere, earth=earth,
-        integrator=integrator, method=method, rtol=rtol, atol=atol, n_out=n_out, chunk=chunk,
-        steps_per_output=steps_per_output, stop_altitude=stop_altitude,
-        max_total_alpha=max_total_alpha, dynamic_pressure=dynamic_pressure,
-        quaternion_gain=quaternion_gain, ball=ball, hold_roll=hold_roll, max_steps=max_steps,
+        vehicle,
+        initial,
+        t_end,
+        mode=mode,
+        atmosphere=atmosphere,
+        earth=earth,
+        integrator=integrator,
+        method=method,
+        rtol=rtol,
+        atol=atol,
+        n_out=n_out,
+        chunk=chunk,
+        steps_per_output=steps_per_output,
+        stop_altitude=stop_altitude,
+        max_total_alpha=max_total_alpha,
+        dynamic_pressure=dynamic_pressure,
+        quaternion_gain=quaternion_gain,
+        ball=ball,
+        hold_roll=hold_roll,
+        max_steps=max_steps,
     )
     run = _select_model(
-        vehicle, initial, checked.t_end, mode=mode, atm_key=checked.atm_key,
-        rho_value=checked.rho_value, earth=earth, quaternion_gain=checked.quaternion_gain,
-        ball=ball, held=hold_roll, dynamic_pressure=dynamic_pressure,
+        vehicle,
+        initial,
+        checked.t_end,
+        mode=mode,
+        atm_key=checked.atm_key,
+        rho_value=checked.rho_value,
+        earth=earth,
+        quaternion_gain=checked.quaternion_gain,
+        ball=ball,
+        held=hold_roll,
+        dynamic_pressure=dynamic_pressure,
         velocity_history=velocity_history,
     )
-    opts = _solver_options(integrator, method, checked.rtol, checked.atol, steps_per_output,
-                           integrator_options, max_steps)
+    opts = _solver_options(
+        integrator,
+        method,
+        checked.rtol,
+        checked.atol,
+        steps_per_output,
+        integrator_options,
+        max_steps,
+    )
     stepper = _stepper(run.model, integrator, opts, checked.rtol, checked.atol)
     outputs = _output_function(run, integrator)
     events = _StopEvents.of(run, checked.stop_altitude, checked.max_total_alpha)
-    t, x, termination = _integrate(run, stepper, outputs, events, checked.t_end, n_out, chunk,
-                                   max_steps)
+    t, x, termination = _integrate(
+        run, stepper, outputs, events, checked.t_end, n_out, chunk, max_steps
+    )
     return _trajectory(t, x, run, termination, outputs)
 
 
@@ -181,11 +212,29 @@ class _Checked:
     rho_value: float
 
 
-def _validate(vehicle: Any, initial: Any, t_end: Any, *, mode: Any, atmosphere: Any, earth: Any,
-              integrator: Any, method: Any, rtol: Any, atol: Any, n_out: Any, chunk: Any,
-              steps_per_output: Any, stop_altitude: Any, max_total_alpha: Any,
-              dynamic_pressure: Any, quaternion_gain: Any, ball: Any, hold_roll: Any,
-              max_steps: Any) -> _Checked:
+def _validate(
+    vehicle: Any,
+    initial: Any,
+    t_end: Any,
+    *,
+    mode: Any,
+    atmosphere: Any,
+    earth: Any,
+    integrator: Any,
+    method: Any,
+    rtol: Any,
+    atol: Any,
+    n_out: Any,
+    chunk: Any,
+    steps_per_output: Any,
+    stop_altitude: Any,
+    max_total_alpha: Any,
+    dynamic_pressure: Any,
+    quaternion_gain: Any,
+    ball: Any,
+    hold_roll: Any,
+    max_steps: Any,
+) -> _Checked:
     """Check every argument of :func:`six_dof` (TypeError, ValueError) before any compiling."""
     if not isinstance(vehicle, Vehicle):
         raise TypeError(f"six_dof: vehicle must be a symrv.Vehicle, got {type(vehicle).__name__}")
@@ -205,8 +254,12 @@ def _validate(vehicle: Any, initial: Any, t_end: Any, *, mode: Any, atmosphere: 
     rtol = _check_positive("rtol", rtol)
     atol = _check_positive("atol", atol)
     quaternion_gain = _check_positive("quaternion_gain", quaternion_gain)
-    for name, value in (("n_out", n_out), ("chunk", chunk), ("steps_per_output", steps_per_output),
-                        ("max_steps", max_steps)):
+    for name, value in (
+        ("n_out", n_out),
+        ("chunk", chunk),
+        ("steps_per_output", steps_per_output),
+        ("max_steps", max_steps),
+    ):
         if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
             raise ValueError(f"six_dof: {name} = {value!r}: expected a positive integer")
     if not 2 <= n_out <= MAX_N_OUT:
@@ -259,5 +312,6 @@ def _validate(vehicle: Any, initial: Any, t_end: Any, *, mode: Any, atmosphere: 
         ball.check(vehicle)
     if mode != "prescribed" and dynamic_pressure is not None:
         raise ValueError("six_dof: dynamic_pressure is only used with mode='prescribed'")
-    return _Checked(t_end, rtol, atol, quaternion_gain, stop_altitude, max_total_alpha, atm_key,
-                    rho_value)
+    return _Checked(
+        t_end, rtol, atol, quaternion_gain, stop_altitude, max_total_alpha, atm_key, rho_value
+    )

@@ -45,8 +45,10 @@ def _finite(owner: str, name: str, value: Any, unit: str) -> float:
 
 def _short(value: Any, limit: int = 60) -> str:
     """``repr(value)`` cut to ``limit`` characters (huge integers, long strings)."""
-    text = repr(value) if not isinstance(value, int) or value.bit_length() < 200 else (
-        f"<an integer of {len(str(abs(value)))} digits>"
+    text = (
+        repr(value)
+        if not isinstance(value, int) or value.bit_length() < 200
+        else (f"<an integer of {len(str(abs(value)))} digits>")
     )
     return text if len(text) <= limit else text[: limit - 1] + "…"
 
@@ -146,8 +148,15 @@ class Ball:
     body_radius: float | None = None
 
     def __post_init__(self) -> None:
-        units = {"mass": "kg", "station": "m", "radius": "m", "damping": "N*s", "phi": "rad",
-                 "phidot": "rad/s", "body_radius": "m"}
+        units = {
+            "mass": "kg",
+            "station": "m",
+            "radius": "m",
+            "damping": "N*s",
+            "phi": "rad",
+            "phidot": "rad/s",
+            "body_radius": "m",
+        }
         for name, unit in units.items():
             value = getattr(self, name)
             if name == "body_radius" and value is None:
@@ -179,7 +188,6 @@ class Ball:
     def parameters(self) -> np.ndarray:
         """``(m_b, x_b, rho_b, h_b)`` in the order of the two-body model."""
         return np.array([self.mass, self.station, self.radius, self.damping])
-
 
 
 # ---------------------------------------------------------------------------
@@ -240,9 +248,7 @@ def body_to_ned(initial: InitialState) -> np.ndarray:
     V = initial.velocity
     a, b = math.atan2(w, u), math.asin(v / V)
     ca, sa, cb, sb = math.cos(a), math.sin(a), math.cos(b), math.sin(b)
-    wind_to_body = np.array(
-        [[ca * cb, -ca * sb, -sa], [sb, cb, 0.0], [sa * cb, -sa * sb, ca]]
-    )
+    wind_to_body = np.array([[ca * cb, -ca * sb, -sa], [sb, cb, 0.0], [sa * cb, -sa * sb, ca]])
     wind_to_ned = _rz(initial.heading) @ _ry(initial.flight_path_angle) @ _rx(initial.bank)
     return wind_to_ned @ wind_to_body.T
 
@@ -265,20 +271,35 @@ def quaternion_from_matrix(C: np.ndarray) -> np.ndarray:
     k = int(np.argmax(cands))
     if k == 0:
         e0 = 0.5 * math.sqrt(1 + tr)
-        e = [e0, (C[2, 1] - C[1, 2]) / (4 * e0), (C[0, 2] - C[2, 0]) / (4 * e0),
-             (C[1, 0] - C[0, 1]) / (4 * e0)]
+        e = [
+            e0,
+            (C[2, 1] - C[1, 2]) / (4 * e0),
+            (C[0, 2] - C[2, 0]) / (4 * e0),
+            (C[1, 0] - C[0, 1]) / (4 * e0),
+        ]
     elif k == 1:
         e1 = 0.5 * math.sqrt(1 + 2 * C[0, 0] - tr)
-        e = [(C[2, 1] - C[1, 2]) / (4 * e1), e1, (C[0, 1] + C[1, 0]) / (4 * e1),
-             (C[0, 2] + C[2, 0]) / (4 * e1)]
+        e = [
+            (C[2, 1] - C[1, 2]) / (4 * e1),
+            e1,
+            (C[0, 1] + C[1, 0]) / (4 * e1),
+            (C[0, 2] + C[2, 0]) / (4 * e1),
+        ]
     elif k == 2:
         e2 = 0.5 * math.sqrt(1 + 2 * C[1, 1] - tr)
-        e = [(C[0, 2] - C[2, 0]) / (4 * e2), (C[0, 1] + C[1, 0]) / (4 * e2), e2,
-             (C[1, 2] + C[2, 1]) / (4 * e2)]
+        e = [
+            (C[0, 2] - C[2, 0]) / (4 * e2),
+            (C[0, 1] + C[1, 0]) / (4 * e2),
+            e2,
+            (C[1, 2] + C[2, 1]) / (4 * e2),
+        ]
     else:
         e3 = 0.5 * math.sqrt(1 + 2 * C[2, 2] - tr)
-        e = [(C[1, 0] - C[0, 1]) / (4 * e3), (C[0, 2] + C[2, 0]) / (4 * e3),
-             (C[1, 2] + C[2, 1]) / (4 * e3), e3]
+        e = [
+            (C[1, 0] - C[0, 1]) / (4 * e3),
+            (C[0, 2] + C[2, 0]) / (4 * e3),
+            (C[1, 2] + C[2, 1]) / (4 * e3),
+            e3,
+        ]
     e = np.array(e)
     return e if e[0] >= 0 else -e
-

@@ -42,7 +42,6 @@ class IntegrationError(RuntimeError):
         super().__init__(message)
 
 
-
 @dataclass(frozen=True)
 class Trajectory:
     """A simulated trajectory.
@@ -137,14 +136,23 @@ class Trajectory:
         return fig
 
 
-def _trajectory(T: np.ndarray, X: np.ndarray, run: _Run, termination: str,
-                outputs: Callable[[np.ndarray, np.ndarray], np.ndarray]) -> Trajectory:
+def _trajectory(
+    T: np.ndarray,
+    X: np.ndarray,
+    run: _Run,
+    termination: str,
+    outputs: Callable[[np.ndarray, np.ndarray], np.ndarray],
+) -> Trajectory:
     """The :class:`Trajectory` of a run from its times ``T`` and integrated states ``X``."""
     Y = outputs(X, T)
     states = {name: Y[:, i] for i, name in enumerate(run.model.output_names)}
     if run.mode == "frozen":
         states["p"] = np.full(T.size, run.theta[30])
     return Trajectory(
-        t=T, states=states, mode=run.mode, termination=termination,
-        state_names=run.state_names, x=X,
+        t=T,
+        states=states,
+        mode=run.mode,
+        termination=termination,
+        state_names=run.state_names,
+        x=X,
     )

@@ -109,15 +109,23 @@ def aero_loads(
     Fz = (s.CZ_alpha * alpha + eta * s.CZ0) * qS
     l_ref = (eps * s.Cl_p * p * L + eta * s.Cl0) * qS * s.d
     m_ref = (
-        s.Cm_alpha * alpha
-        + eps * (s.Cm_q * q + s.Cm_alphadot * alphadot + s.Cm_p_beta * p * beta) * L
-        + eta * s.Cm0
-    ) * qS * s.d
+        (
+            s.Cm_alpha * alpha
+            + eps * (s.Cm_q * q + s.Cm_alphadot * alphadot + s.Cm_p_beta * p * beta) * L
+            + eta * s.Cm0
+        )
+        * qS
+        * s.d
+    )
     n_ref = (
-        s.Cn_beta * beta
-        + eps * (s.Cn_r * r + s.Cn_betadot * betadot + s.Cn_p_alpha * p * alpha) * L
-        + eta * s.Cn0
-    ) * qS * s.d
+        (
+            s.Cn_beta * beta
+            + eps * (s.Cn_r * r + s.Cn_betadot * betadot + s.Cn_p_alpha * p * alpha) * L
+            + eta * s.Cn0
+        )
+        * qS
+        * s.d
+    )
 
     force = sp.Matrix([Fx, Fy, Fz])
     moment_ref = sp.Matrix([l_ref, m_ref, n_ref])

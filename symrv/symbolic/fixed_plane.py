@@ -223,9 +223,12 @@ def euler_fixed_plane(axisymmetric: bool = True) -> sp.Matrix:
             s2 = sp.Symbol("s2_")
             num = sp.expand(sp.Poly(num, sp.sin(a)).as_expr().subs(sp.sin(a) ** 2, s2))
             sa = sp.sin(a)
-            num = sp.expand(num.replace(
-                lambda x, sa=sa: x.is_Pow and x.base == sa,
-                lambda x, sa=sa, s2=s2: sa ** (x.exp % 2) * s2 ** (x.exp // 2)))
+            num = sp.expand(
+                num.replace(
+                    lambda x, sa=sa: x.is_Pow and x.base == sa,
+                    lambda x, sa=sa, s2=s2: sa ** (x.exp % 2) * s2 ** (x.exp // 2),
+                )
+            )
             num = sp.expand(num.subs(s2, 1 - sp.cos(a) ** 2))
         return sp.expand(sp.cancel(num / den))
 
@@ -286,10 +289,20 @@ def two_moment_equations(law: str = "magnus") -> TwoMomentEquations:
     def f(name: str) -> sp.Expr:
         return sin_alpha if name in scaled else sp.Integer(1)
 
-    My = FP.I * FP.K * (FP.CM * f("CM") + FP.CMq * f("CMq") * FP.L * FP.q
-                        + FP.CMpr * f("CMpr") * FP.L**2 * FP.p * FP.r)
-    Mz = FP.I * FP.K * (-FP.CMp * f("CMp") * FP.L * FP.p + FP.Cnr * f("Cnr") * FP.L * FP.r
-                        + FP.CMzo * f("CMzo"))
+    My = (
+        FP.I
+        * FP.K
+        * (
+            FP.CM * f("CM")
+            + FP.CMq * f("CMq") * FP.L * FP.q
+            + FP.CMpr * f("CMpr") * FP.L**2 * FP.p * FP.r
+        )
+    )
+    Mz = (
+        FP.I
+        * FP.K
+        * (-FP.CMp * f("CMp") * FP.L * FP.p + FP.Cnr * f("Cnr") * FP.L * FP.r + FP.CMzo * f("CMzo"))
+    )
     res = res.subs({fn["M_x"]: 0, fn["M_y"]: My, fn["M_z"]: Mz}).subs(plain)
     sol = sp.solve([res[1], res[2]], [dq, dr], dict=True)[0]
     rhs = sp.Matrix([FP.q, sp.expand(sol[dq]), sp.expand(sol[dr])])
@@ -301,8 +314,9 @@ def two_moment_equations(law: str = "magnus") -> TwoMomentEquations:
     )
 
 
-def steady_state_residuals(p: sp.Expr | None = None,
-                           law: str = "magnus") -> tuple[sp.Expr, sp.Expr]:
+def steady_state_residuals(
+    p: sp.Expr | None = None, law: str = "magnus"
+) -> tuple[sp.Expr, sp.Expr]:
     """Steady spin (``q = 0``, ``ṙ = q̇ = 0``) in ``s = sin θ``, ``c = cos θ``, ``ψ̇`` (seed 003).
 
     Parameters
@@ -372,8 +386,9 @@ def steady_state_magnus(law: str = "magnus") -> SteadyState:
     yaw = yaw.subs(FP.CMzo, 0)
     psidot = sp.solve(yaw, FP.psidot)[0]
     sin_theta = sp.solve(pitch.subs(FP.psidot, psidot), FP.s)[0]
-    return SteadyState(psidot=sp.simplify(psidot), r=sp.simplify(psidot) * FP.c,
-                       sin_theta=sp.simplify(sin_theta))
+    return SteadyState(
+        psidot=sp.simplify(psidot), r=sp.simplify(psidot) * FP.c, sin_theta=sp.simplify(sin_theta)
+    )
 
 
 @derived("the steady flap spin (seed 003)")
@@ -399,8 +414,12 @@ def steady_state_flap(law: str = "magnus") -> SteadyState:
     sin_theta = sp.solve(pitch.subs(FP.CMp, 0), FP.s)
     sin_theta = next(e for e in sin_theta if e != 0)
     relation = sp.numer(sp.together(FP.s - sin_theta.subs(FP.psidot, psidot)))
-    return SteadyState(psidot=sp.simplify(psidot), r=r_ss, sin_theta=sp.simplify(sin_theta),
-                       relation=sp.expand(relation))
+    return SteadyState(
+        psidot=sp.simplify(psidot),
+        r=r_ss,
+        sin_theta=sp.simplify(sin_theta),
+        relation=sp.expand(relation),
+    )
 
 
 @derived("the aligned Magnus spin (seed 003)")
@@ -487,21 +506,25 @@ def magnus_static_condition(law: str = "magnus") -> tuple[sp.Expr, sp.Expr]:
         (tests compare with Eq. 6).
     """
     if law != "magnus":
-        raise ValueError(f"magnus_static_condition: law {law!r} has an implicit steady state "
-                         "(sin θ_ss depends on cos θ_ss); evaluate c3 numerically "
-                         "(symrv.autorotation.stability)")
+        raise ValueError(
+            f"magnus_static_condition: law {law!r} has an implicit steady state "
+            "(sin θ_ss depends on cos θ_ss); evaluate c3 numerically "
+            "(symrv.autorotation.stability)"
+        )
     ss = steady_state_magnus(law)
     c3 = characteristic_cubic(law)[3]
     sub = {FP.CM: 0, FP.CMzo: 0}
     c3 = c3.subs(sub)
     s = ss.sin_theta.subs(sub)
-    c3_theta = c3.subs(FP.r, ss.psidot * sp.cos(FP.theta)).subs(FP.p, sp.solve(
-        ss.psidot - FP.psidot, FP.p)[0])
+    c3_theta = c3.subs(FP.r, ss.psidot * sp.cos(FP.theta)).subs(
+        FP.p, sp.solve(ss.psidot - FP.psidot, FP.p)[0]
+    )
     sn, cs = sp.sin(FP.theta), sp.cos(FP.theta)
     c3_theta = sp.expand(sp.together(c3_theta.subs(sp.tan(FP.theta), sn / cs)))
     c3_theta = sp.factor(sp.expand(c3_theta.subs(cs**2, 1 - sn**2)))
     c3_coeff = c3.subs(sp.tan(FP.theta), FP.s / FP.c).subs(
-        {sp.sin(FP.theta): FP.s, sp.cos(FP.theta): FP.c})
+        {sp.sin(FP.theta): FP.s, sp.cos(FP.theta): FP.c}
+    )
     c3_coeff = c3_coeff.subs(FP.r, ss.psidot * FP.c).subs(FP.s, s)
     c3_coeff = sp.factor(sp.simplify(c3_coeff.subs(FP.c, sp.sqrt(1 - s**2))))
     return c3_theta, c3_coeff
@@ -632,10 +655,34 @@ class LargeAngleEquations:
 
 
 PARAMETER_NAMES = (
-    "m", "I", "Ix", "d", "S", "rho", "g",
-    "CN1", "CN3", "CN5", "Cx0", "Cx2", "CNp1", "CNp3", "CNp5",
-    "a3", "a5", "CM", "CMp", "Cnr", "CMq", "CMpr", "CMzo", "k_q",
-    "sCnr", "sCMq", "sCMpr", "sCMzo",
+    "m",
+    "I",
+    "Ix",
+    "d",
+    "S",
+    "rho",
+    "g",
+    "CN1",
+    "CN3",
+    "CN5",
+    "Cx0",
+    "Cx2",
+    "CNp1",
+    "CNp3",
+    "CNp5",
+    "a3",
+    "a5",
+    "CM",
+    "CMp",
+    "Cnr",
+    "CMq",
+    "CMpr",
+    "CMzo",
+    "k_q",
+    "sCnr",
+    "sCMq",
+    "sCMpr",
+    "sCMzo",
 )
 
 
@@ -691,23 +738,42 @@ def large_angle_equations() -> LargeAngleEquations:
     def law(flag: str) -> sp.Expr:  # 1, or the sin α fit when the flag is 1 (ALPHA_LAWS)
         return 1 + sy[flag] * (sigma - 1)
 
-    moment = Q * S * d * (
-        (sy["CM"] * sigma + sy["CMq"] * law("sCMq") * L * q_a
-         + sy["CMpr"] * law("sCMpr") * L**2 * p * r_a) * ey
-        + (-sy["CMp"] * sigma * spin + sy["Cnr"] * law("sCnr") * L * r_a
-           + sy["CMzo"] * law("sCMzo")) * ez
+    moment = (
+        Q
+        * S
+        * d
+        * (
+            (
+                sy["CM"] * sigma
+                + sy["CMq"] * law("sCMq") * L * q_a
+                + sy["CMpr"] * law("sCMpr") * L**2 * p * r_a
+            )
+            * ey
+            + (
+                -sy["CMp"] * sigma * spin
+                + sy["Cnr"] * law("sCnr") * L * r_a
+                + sy["CMzo"] * law("sCMzo")
+            )
+            * ez
+        )
     )
     inertia = inertia_tensor(sy["Ix"], sy["I"], sy["I"])
     om_dot = rotational_acceleration(inertia, om, moment)
     vel_dot = force / sy["m"] - om.cross(vel)
     e0, e1, e2, e3 = e
     pq, qq, rq = om
-    e_dot = sp.Matrix([
-        -e1 * pq - e2 * qq - e3 * rq,
-        e0 * pq + e2 * rq - e3 * qq,
-        e0 * qq + e3 * pq - e1 * rq,
-        e0 * rq + e1 * qq - e2 * pq,
-    ]) / 2 + sy["k_q"] * (1 - e.dot(e)) * e
+    e_dot = (
+        sp.Matrix(
+            [
+                -e1 * pq - e2 * qq - e3 * rq,
+                e0 * pq + e2 * rq - e3 * qq,
+                e0 * qq + e3 * pq - e1 * rq,
+                e0 * rq + e1 * qq - e2 * pq,
+            ]
+        )
+        / 2
+        + sy["k_q"] * (1 - e.dot(e)) * e
+    )
     rhs = sp.Matrix([*(C * vel), *e_dot, *vel_dot, *om_dot])
     # Fixed-plane outputs: body axis, horizontal y, z in the vertical plane.
     xb = C[:, 0]

@@ -96,14 +96,17 @@ def _quaternion_rate(e: sp.Matrix, omega: sp.Matrix) -> sp.Matrix:
     """``½ e ⊗ (0, ω)``: the rate of a body-to-Earth quaternion."""
     e0, e1, e2, e3 = e
     p, q, r = omega
-    return sp.Matrix(
-        [
-            -e1 * p - e2 * q - e3 * r,
-            e0 * p + e2 * r - e3 * q,
-            e0 * q + e3 * p - e1 * r,
-            e0 * r + e1 * q - e2 * p,
-        ]
-    ) / 2
+    return (
+        sp.Matrix(
+            [
+                -e1 * p - e2 * q - e3 * r,
+                e0 * p + e2 * r - e3 * q,
+                e0 * q + e3 * p - e1 * r,
+                e0 * r + e1 * q - e2 * p,
+            ]
+        )
+        / 2
+    )
 
 
 @derived("the full flight equations")

@@ -283,9 +283,7 @@ def linearised_pitch_yaw(drag: bool = True) -> _Linearised:
     omega = sp.Matrix([p, q, r])
     omega_dot = omega.diff(t)  # V and rho are constant symbols: frozen coefficients
     loads = aero_loads(kin.alpha, kin.beta, p, q, r, kin.alpha.diff(t), kin.beta.diff(t), s.V)
-    inertia = inertia_tensor(
-        s.Ix, s.Iy, s.Iz, s.eta * s.Jxy, s.eta * s.Jxz, s.sigma * s.Jyz
-    )
+    inertia = inertia_tensor(s.Ix, s.Iy, s.Iz, s.eta * s.Jxy, s.eta * s.Jxz, s.sigma * s.Jyz)
     res = euler_residual(inertia, omega, omega_dot, loads.moment)
     pitch = _to_symbols(res[1], kin)
     yaw = _to_symbols(res[2], kin)
@@ -510,9 +508,7 @@ def _complex_combination(coefficients: Mapping[str, sp.Expr]) -> ComplexAngleEqu
     resid = (b_eq.lhs - b_eq.rhs) + sp.I * (a_eq.lhs - a_eq.rhs)
     xi, xb = s.xi, s.xibar
     reps = {}
-    for k, (z, zb) in enumerate(
-        ((xi, xb), (s.xidot, s.xibardot), (s.xiddot, s.xibarddot))
-    ):
+    for k, (z, zb) in enumerate(((xi, xb), (s.xidot, s.xibardot), (s.xiddot, s.xibarddot))):
         suffix = ("", "dot", "ddot")[k]
         reps[s["beta" + suffix]] = (z + zb) / 2
         reps[s["alpha" + suffix]] = (z - zb) / (2 * sp.I)

@@ -105,9 +105,7 @@ def euler_residual(
     return inertia * omega_dot + omega.cross(inertia * omega) - moment
 
 
-def rotational_acceleration(
-    inertia: sp.Matrix, omega: sp.Matrix, moment: sp.Matrix
-) -> sp.Matrix:
+def rotational_acceleration(inertia: sp.Matrix, omega: sp.Matrix, moment: sp.Matrix) -> sp.Matrix:
     """Solve Euler's equations (thesis Eqs. 2-4..2-6) for ``ω̇ = I⁻¹ (M − ω × I ω)``.
 
     Parameters

@@ -82,8 +82,10 @@ def _section_moment_coefficients() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     v_s = sp.Matrix([0, r * x, s.V - q * x])
     speed = sp.sqrt(v_s.dot(v_s))
     ex = sp.Matrix([1, 0, 0])
-    dF = -s.rho * s.d * s.CDC * s.eta * speed * v_s / 2 + s.rho * s.d**2 * s.CFp * p * ex.cross(
-        v_s) / 4
+    dF = (
+        -s.rho * s.d * s.CDC * s.eta * speed * v_s / 2
+        + s.rho * s.d**2 * s.CFp * p * ex.cross(v_s) / 4
+    )
     dM = (x * ex).cross(dF)
     norm = s.rho * s.V**2 * s.S * s.d / 2
     return dM[1] / norm, dM[2] / norm, -dF[2] / (s.rho * s.V**2 * s.S / 2)
@@ -119,8 +121,9 @@ def strip_derivatives() -> StripDerivatives:
     CMpr = integral(deriv(cM, s.phat, s.rhat))
     CN = integral(cN.subs(zero))
     CM = integral(cM.subs(zero))
-    return StripDerivatives(Cnr=Cnr, Cnr3=Cnr3, CMq=CMq, CMp_pi2=CMp, CMpr=CMpr, CN_pi2=CN,
-                            CM_pi2=CM)
+    return StripDerivatives(
+        Cnr=Cnr, Cnr3=Cnr3, CMq=CMq, CMp_pi2=CMp, CMpr=CMpr, CN_pi2=CN, CM_pi2=CM
+    )
 
 
 @derived("the strip-theory yawing moment (seed 003)")

@@ -172,7 +172,10 @@ _ENTRIES: tuple[SymbolInfo, ...] = (
         "x_b", "x_b", "m", "race station along +X from the vehicle c.g. (thesis x; < 0 aft)"
     ),
     SymbolInfo(
-        "rho_b", r"\rho_b", "m", "race radius about the X axis through the vehicle c.g.",
+        "rho_b",
+        r"\rho_b",
+        "m",
+        "race radius about the X axis through the vehicle c.g.",
         positive=True,
     ),
     SymbolInfo(

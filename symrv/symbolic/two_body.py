@@ -1311,5 +1311,3 @@ def check_ball(
             )
     if h_b < 0:
         raise ValueError(f"h_b = {h_b!r} N*s: the race damping must be ≥ 0")
-
-

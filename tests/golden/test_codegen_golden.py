@@ -154,8 +154,14 @@ def _grid_block(name: str, varying_names: tuple[str, ...] | None) -> Generated:
     source, attempts = _captured(
         lambda: grid._build_block_library(program, function.n_out(), varying, "cc", None)
     )
-    which = "every input an array" if varying_names is None else (
-        f"specialised: {', '.join(varying_names)} varying along the grid, the other inputs fixed")
+    which = (
+        "every input an array"
+        if varying_names is None
+        else (
+            f"specialised: {', '.join(varying_names)} varying along the grid, "
+            "the other inputs fixed"
+        )
+    )
     return Generated(
         name=name,
         generator="symrv.numeric.codegen.emit._block_source (symrv's block-vectorised grid C)",
@@ -172,7 +178,7 @@ def _grid_scalar() -> Generated:
     return Generated(
         name="grid_scalar_static",
         generator="casadi.CodeGenerator, then symrv.numeric.codegen.emit._DRIVER "
-                  "(GridEvaluator backend 'c-scalar')",
+        "(GridEvaluator backend 'c-scalar')",
         what="the map criterion 'static' (symrv.maps), one point per call",
         source=source,
         attempts=attempts,
@@ -185,14 +191,17 @@ def _ode() -> Generated:
 
     model = _full_model("flat", "constant")
     # Any executable passes the compiler look-up: the recorder compiles nothing.
-    source, attempts = _captured(lambda: extrapolation.ExtrapolationIntegrator(
-        model.ode, model.outputs, compiler=sys.executable))
+    source, attempts = _captured(
+        lambda: extrapolation.ExtrapolationIntegrator(
+            model.ode, model.outputs, compiler=sys.executable
+        )
+    )
     return Generated(
         name="ode_full_flat_constant",
         generator="casadi.CodeGenerator, then symrv.numeric.extrapolation._DRIVER and "
-                  "_OUTPUT_DRIVER (ExtrapolationIntegrator)",
+        "_OUTPUT_DRIVER (ExtrapolationIntegrator)",
         what="the simulator's full 6-DOF right-hand side and outputs (symrv.simulate, "
-             "mode 'full', flat Earth, constant density)",
+        "mode 'full', flat Earth, constant density)",
         source=source,
         attempts=attempts,
         casadi_chars=source.rindex(_literal_prefix(extrapolation._DRIVER)),
@@ -210,8 +219,12 @@ def generate_all() -> tuple[Generated, ...]:
     )
 
 
-NAMES = ("grid_block_static", "grid_block_static_V_p", "grid_scalar_static",
-         "ode_full_flat_constant")
+NAMES = (
+    "grid_block_static",
+    "grid_block_static_V_p",
+    "grid_scalar_static",
+    "ode_full_flat_constant",
+)
 
 
 def _generated(name: str) -> Generated:
@@ -228,9 +241,15 @@ def _split(text: str) -> tuple[str, str] | None:
 def _diff_excerpt(header: str, old: str, new: str, name: str) -> str:
     """Unified diff of the bodies, numbered as lines of the golden file."""
     pad = header.splitlines(keepends=True)
-    lines = list(difflib.unified_diff(pad + old.splitlines(keepends=True),
-                                      pad + new.splitlines(keepends=True),
-                                      f"golden/{name}", f"generated/{name}", n=3))
+    lines = list(
+        difflib.unified_diff(
+            pad + old.splitlines(keepends=True),
+            pad + new.splitlines(keepends=True),
+            f"golden/{name}",
+            f"generated/{name}",
+            n=3,
+        )
+    )
     excerpt = "".join(lines[:DIFF_LINES])
     if len(lines) > DIFF_LINES:
         excerpt += f"\n... {len(lines) - DIFF_LINES} more diff lines\n"
@@ -280,8 +299,11 @@ def test_generation_is_deterministic_within_a_process():
 # compilation
 # ---------------------------------------------------------------------------
 
-_DIAGNOSTIC = re.compile(r"^(?P<file>[^:\n]+):(?P<line>\d+):(?:\d+:)? (?P<kind>warning|error): "
-                         r"(?P<message>.*?)(?: \[(?P<flag>-W[^\]]+)\])?$", re.MULTILINE)
+_DIAGNOSTIC = re.compile(
+    r"^(?P<file>[^:\n]+):(?P<line>\d+):(?:\d+:)? (?P<kind>warning|error): "
+    r"(?P<message>.*?)(?: \[(?P<flag>-W[^\]]+)\])?$",
+    re.MULTILINE,
+)
 
 
 @pytest.fixture(scope="module")
@@ -312,8 +334,15 @@ def test_generated_code_compiles_without_warnings(name, compiler, tmp_path):
     """``-std=c99 -Wall -Wextra -Werror -c``, then the library as production builds it."""
     generated = _generated(name)
     source = _write(generated, tmp_path)
-    obj = [compiler, *WARNINGS, *_extra(generated), "-c", str(source),
-           "-o", str(tmp_path / "out.o")]
+    obj = [
+        compiler,
+        *WARNINGS,
+        *_extra(generated),
+        "-c",
+        str(source),
+        "-o",
+        str(tmp_path / "out.o"),
+    ]
     proc = _run(obj)
     assert proc.returncode == 0, f"{' '.join(obj)}:\n{proc.stderr}"
 
@@ -321,8 +350,16 @@ def test_generated_code_compiles_without_warnings(name, compiler, tmp_path):
     # support (fails even without -Werror) is skipped, as production skips it.
     tried = []
     for flags in generated.attempts:
-        lib = [compiler, *flags, *WARNINGS[1:], *_extra(generated), "-o",
-               str(tmp_path / "out.so"), str(source), "-lm"]
+        lib = [
+            compiler,
+            *flags,
+            *WARNINGS[1:],
+            *_extra(generated),
+            "-o",
+            str(tmp_path / "out.so"),
+            str(source),
+            "-lm",
+        ]
         proc = _run(lib)
         if proc.returncode == 0:
             return
@@ -342,8 +379,11 @@ def test_casadi_warnings_are_only_unused_parameters(name, compiler, tmp_path):
     cmd = [compiler, *WARNINGS[:-1], "-c", str(source), "-o", str(tmp_path / "out.o")]
     proc = _run(cmd)
     assert proc.returncode == 0, proc.stderr
-    last_casadi_line = generated.header().count("\n") + 1 + (
-        generated.source[: generated.casadi_chars].count("\n"))
+    last_casadi_line = (
+        generated.header().count("\n")
+        + 1
+        + (generated.source[: generated.casadi_chars].count("\n"))
+    )
     unexpected = []
     for m in _DIAGNOSTIC.finditer(proc.stderr):
         allowed = (
@@ -380,10 +420,22 @@ def test_generation_is_deterministic_across_hash_seeds(tmp_path):
     golden C."""
     runs = []
     for seed in ("0", "12345"):
-        env = {**os.environ, "PYTHONHASHSEED": seed, "PYTHONIOENCODING": "utf-8",
-               "SYMRV_CACHE": "off", "SYMRV_CACHE_DIR": str(tmp_path / f"cache-{seed}")}
-        runs.append(subprocess.Popen([sys.executable, "-c", _DUMP], cwd=ROOT, env=env,
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE))
+        env = {
+            **os.environ,
+            "PYTHONHASHSEED": seed,
+            "PYTHONIOENCODING": "utf-8",
+            "SYMRV_CACHE": "off",
+            "SYMRV_CACHE_DIR": str(tmp_path / f"cache-{seed}"),
+        }
+        runs.append(
+            subprocess.Popen(
+                [sys.executable, "-c", _DUMP],
+                cwd=ROOT,
+                env=env,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.PIPE,
+            )
+        )
     outputs = []
     for proc in runs:
         out, err = proc.communicate(timeout=1800)

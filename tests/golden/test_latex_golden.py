@@ -32,10 +32,22 @@ def test_latex_is_deterministic_across_hash_seeds(tmp_path):
     code = "import sys; from symrv import latex; sys.stdout.write(latex.document())"
     runs = []
     for seed in ("0", "12345"):
-        env = {**os.environ, "PYTHONHASHSEED": seed, "PYTHONIOENCODING": "utf-8",
-               "SYMRV_CACHE": "off", "SYMRV_CACHE_DIR": str(tmp_path / f"cache-{seed}")}
-        runs.append(subprocess.Popen([sys.executable, "-c", code], cwd=ROOT, env=env,
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE))
+        env = {
+            **os.environ,
+            "PYTHONHASHSEED": seed,
+            "PYTHONIOENCODING": "utf-8",
+            "SYMRV_CACHE": "off",
+            "SYMRV_CACHE_DIR": str(tmp_path / f"cache-{seed}"),
+        }
+        runs.append(
+            subprocess.Popen(
+                [sys.executable, "-c", code],
+                cwd=ROOT,
+                env=env,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.PIPE,
+            )
+        )
     outputs = []
     for proc in runs:
         out, err = proc.communicate(timeout=1800)

@@ -21,15 +21,56 @@ from tests.oracles.compare import random_points
 #: a static list so that collection derives nothing (test_exported_keys_are_the_static_list
 #: fails when the two drift apart).
 EXPORTED_KEYS = (
-    "pair-A_alpha", "pair-B_alpha", "pair-C_alpha", "pair-D_alpha", "pair-E_alpha", "pair-F_alpha",
-    "pair-A_beta", "pair-B_beta", "pair-C_beta", "pair-D_beta", "pair-E_beta", "pair-F_beta",
-    "hc-barA", "hc-barB", "hc-barC", "thesis-principal-E_P", "thesis-principal-F_P",
-    "thesis-principal-G_P", "thesis-geometric-E", "thesis-geometric-F", "thesis-geometric-G",
-    "roll-pdot", "roll-MX", "trim-xi", "trim-ratio", "quartic-c", "quartic-f", "quartic-k",
-    "quartic-l", "static-ell-ratio", "static-boundary-1", "static-boundary-2", "glover-G",
-    "ball-H", "ball-K", "ball-damping", "ball-N2", "ball-restoring", "flap-K", "brunk-eq1",
-    "brunk-eq2", "brunk-eq2a", "brunk-eq3", "brunk-eq4", "brunk-descent", "brunk-cubic-1",
-    "brunk-cubic-2", "brunk-cubic-3", "brunk-eq7", "brunk-eq8",
+    "pair-A_alpha",
+    "pair-B_alpha",
+    "pair-C_alpha",
+    "pair-D_alpha",
+    "pair-E_alpha",
+    "pair-F_alpha",
+    "pair-A_beta",
+    "pair-B_beta",
+    "pair-C_beta",
+    "pair-D_beta",
+    "pair-E_beta",
+    "pair-F_beta",
+    "hc-barA",
+    "hc-barB",
+    "hc-barC",
+    "thesis-principal-E_P",
+    "thesis-principal-F_P",
+    "thesis-principal-G_P",
+    "thesis-geometric-E",
+    "thesis-geometric-F",
+    "thesis-geometric-G",
+    "roll-pdot",
+    "roll-MX",
+    "trim-xi",
+    "trim-ratio",
+    "quartic-c",
+    "quartic-f",
+    "quartic-k",
+    "quartic-l",
+    "static-ell-ratio",
+    "static-boundary-1",
+    "static-boundary-2",
+    "glover-G",
+    "ball-H",
+    "ball-K",
+    "ball-damping",
+    "ball-N2",
+    "ball-restoring",
+    "flap-K",
+    "brunk-eq1",
+    "brunk-eq2",
+    "brunk-eq2a",
+    "brunk-eq3",
+    "brunk-eq4",
+    "brunk-descent",
+    "brunk-cubic-1",
+    "brunk-cubic-2",
+    "brunk-cubic-3",
+    "brunk-eq7",
+    "brunk-eq8",
 )
 
 
@@ -78,8 +119,9 @@ def test_bridge_jacobian_of_six_dof_matches_sympy():
     J_np = sp.lambdify([x, theta], J_sym, modules="numpy", cse=True)
     rng = np.random.default_rng(7)
     for _ in range(50):
-        state = np.array([rng.uniform(2000, 6000), *rng.uniform(-300, 300, 2),
-                          *rng.uniform(-20, 20, 3)])
+        state = np.array(
+            [rng.uniform(2000, 6000), *rng.uniform(-300, 300, 2), *rng.uniform(-20, 20, 3)]
+        )
         params = rng.uniform(0.5, 2.0, len(theta))
         for k, sym in enumerate(theta):  # signed coefficients and asymmetries
             if not sym.is_positive:

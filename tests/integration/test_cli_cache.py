@@ -16,8 +16,17 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-STABILITY = ["stability", "rvrtv", "--altitude", "100000 ft", "--velocity", "21600 ft/s",
-             "--roll-rate", "18.85", "--json"]
+STABILITY = [
+    "stability",
+    "rvrtv",
+    "--altitude",
+    "100000 ft",
+    "--velocity",
+    "21600 ft/s",
+    "--roll-rate",
+    "18.85",
+    "--json",
+]
 
 pytestmark = pytest.mark.slow
 
@@ -25,8 +34,15 @@ pytestmark = pytest.mark.slow
 def _symrv(args: list[str], cache_dir: Path, timeout: float = 600) -> subprocess.CompletedProcess:
     env = {**os.environ, "SYMRV_CACHE_DIR": str(cache_dir)}
     env.pop("SYMRV_CACHE", None)
-    return subprocess.run([sys.executable, "-m", "symrv.cli", *args], capture_output=True,
-                          text=True, env=env, cwd=ROOT, timeout=timeout, check=False)
+    return subprocess.run(
+        [sys.executable, "-m", "symrv.cli", *args],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=ROOT,
+        timeout=timeout,
+        check=False,
+    )
 
 
 def test_cold_run_prints_its_stages_and_the_warm_run_the_same_answer(tmp_path):
@@ -47,8 +63,10 @@ def test_cache_info_and_clear(tmp_path):
     cache_dir = tmp_path / "cache"
     cache_dir.mkdir(mode=0o700)
     (cache_dir / "mine.txt").write_text("not symrv's", encoding="utf-8")
-    out = _symrv(["trim", "rvrtv", "--altitude", "30 km", "--velocity", "6000",
-                  "--roll-rate", "10"], cache_dir)
+    out = _symrv(
+        ["trim", "rvrtv", "--altitude", "30 km", "--velocity", "6000", "--roll-rate", "10"],
+        cache_dir,
+    )
     assert out.returncode == 0, out.stderr
     info = json.loads(_symrv(["cache", "info", "--json"], cache_dir).stdout)
     assert info["directory"] == str(cache_dir) and info["usable"] is True

@@ -24,8 +24,17 @@ from symrv.model import FlightCondition
 
 FT = 0.3048
 REPO = Path(__file__).resolve().parents[2]
-SUBCOMMANDS = ("vehicles", "derive", "stability", "trim", "map", "simulate", "montecarlo",
-               "report", "bench")
+SUBCOMMANDS = (
+    "vehicles",
+    "derive",
+    "stability",
+    "trim",
+    "map",
+    "simulate",
+    "montecarlo",
+    "report",
+    "bench",
+)
 CONDITION = ["--altitude", "30 km", "--velocity", "21600 ft/s", "--roll-rate", "18.85"]
 DENSITY = 0.0184101  # kg/m³, a constant-density atmosphere
 FAKE_BENCH = '''"""A fake benchmark for the command-line tests."""
@@ -43,28 +52,141 @@ def _commands(tmp: Path) -> dict[str, tuple[list[str], dict[str, str]]]:
     table1 = str(REPO / "symrv" / "vehicles" / "thesis_table1.toml")
     cmds: dict[str, tuple[list[str], dict[str, str]]] = {
         "stability_json": (["stability", "rvrtv", *CONDITION, "--json"], {}),
-        "stability_unstable": (["stability", "brunk_booster", "--velocity", "2000",
-                                "--roll-rate", "1", "--atmosphere", str(DENSITY)], {}),
-        "trim_json": (["trim", table1, "--altitude", "30 km", "--velocity", "6583.7",
-                       "--roll-rate", "3 rad/s", "--json"], {}),
-        "map_json": (["map", "rvrtv", "--x", "altitude", "--y", "roll-rate", "--criterion",
-                      "static", "--json", "--n", "5"], {}),
-        "map_ratio": (["map", "-", "--x", "lambda_p", "--y", "G", "--criterion", "static_ratio",
-                       "--n", "21", "--plot", str(tmp / "map.png"), "--json"], {}),
-        "map_ratio_table": (["map", "none", "--x", "lambda_p", "--y", "G", "--criterion",
-                             "static_ratio", "--n", "21"], {}),
-        "bad_criterion": (["map", "rvrtv", "--x", "altitude", "--y", "roll-rate",
-                           "--criterion", "bogus"], {}),
-        "bad_parameter": (["map", "rvrtv", "--x", "altitude", "--y", "spin", "--criterion",
-                           "static"], {}),
-        "inverted_range": (["map", "rvrtv", "--x", "altitude", "--y", "roll-rate",
-                            "--criterion", "static", "--x-range", "50 km", "10 km"], {}),
-        "empty_range": (["map", "rvrtv", "--x", "altitude", "--y", "roll-rate", "--criterion",
-                         "static", "--y-range", "5", "5"], {}),
-        "bad_fixed": (["map", "rvrtv", "--x", "altitude", "--y", "roll-rate", "--criterion",
-                       "static", "--fixed", "velocity=7 kg"], {}),
-        "bad_velocity": (["stability", "rvrtv", "--altitude", "30 km", "--velocity", "7 kg",
-                          "--roll-rate", "1"], {}),
+        "stability_unstable": (
+            [
+                "stability",
+                "brunk_booster",
+                "--velocity",
+                "2000",
+                "--roll-rate",
+                "1",
+                "--atmosphere",
+                str(DENSITY),
+            ],
+            {},
+        ),
+        "trim_json": (
+            [
+                "trim",
+                table1,
+                "--altitude",
+                "30 km",
+                "--velocity",
+                "6583.7",
+                "--roll-rate",
+                "3 rad/s",
+                "--json",
+            ],
+            {},
+        ),
+        "map_json": (
+            [
+                "map",
+                "rvrtv",
+                "--x",
+                "altitude",
+                "--y",
+                "roll-rate",
+                "--criterion",
+                "static",
+                "--json",
+                "--n",
+                "5",
+            ],
+            {},
+        ),
+        "map_ratio": (
+            [
+                "map",
+                "-",
+                "--x",
+                "lambda_p",
+                "--y",
+                "G",
+                "--criterion",
+                "static_ratio",
+                "--n",
+                "21",
+                "--plot",
+                str(tmp / "map.png"),
+                "--json",
+            ],
+            {},
+        ),
+        "map_ratio_table": (
+            [
+                "map",
+                "none",
+                "--x",
+                "lambda_p",
+                "--y",
+                "G",
+                "--criterion",
+                "static_ratio",
+                "--n",
+                "21",
+            ],
+            {},
+        ),
+        "bad_criterion": (
+            ["map", "rvrtv", "--x", "altitude", "--y", "roll-rate", "--criterion", "bogus"],
+            {},
+        ),
+        "bad_parameter": (
+            ["map", "rvrtv", "--x", "altitude", "--y", "spin", "--criterion", "static"],
+            {},
+        ),
+        "inverted_range": (
+            [
+                "map",
+                "rvrtv",
+                "--x",
+                "altitude",
+                "--y",
+                "roll-rate",
+                "--criterion",
+                "static",
+                "--x-range",
+                "50 km",
+                "10 km",
+            ],
+            {},
+        ),
+        "empty_range": (
+            [
+                "map",
+                "rvrtv",
+                "--x",
+                "altitude",
+                "--y",
+                "roll-rate",
+                "--criterion",
+                "static",
+                "--y-range",
+                "5",
+                "5",
+            ],
+            {},
+        ),
+        "bad_fixed": (
+            [
+                "map",
+                "rvrtv",
+                "--x",
+                "altitude",
+                "--y",
+                "roll-rate",
+                "--criterion",
+                "static",
+                "--fixed",
+                "velocity=7 kg",
+            ],
+            {},
+        ),
+        "bad_velocity": (
+            ["stability", "rvrtv", "--altitude", "30 km", "--velocity", "7 kg", "--roll-rate", "1"],
+            {},
+        ),
         "no_altitude": (["trim", "rvrtv", "--velocity", "6583.7", "--roll-rate", "1"], {}),
         "bench_list": (["bench", "--list"], {}),
         "bench_list_json": (["bench", "--list", "--json", "maps", "bench_routh"], {}),
@@ -75,8 +197,11 @@ def _commands(tmp: Path) -> dict[str, tuple[list[str], dict[str, str]]]:
     }
     for cmd in ("stability", "trim", "map"):
         cmds[f"unknown_vehicle_{cmd}"] = (
-            [cmd, "no_such_vehicle", "--x", "altitude", "--y", "roll-rate", "--criterion",
-             "static"] if cmd == "map" else [cmd, "no_such_vehicle", *CONDITION], {})
+            [cmd, "no_such_vehicle", "--x", "altitude", "--y", "roll-rate", "--criterion", "static"]
+            if cmd == "map"
+            else [cmd, "no_such_vehicle", *CONDITION],
+            {},
+        )
     for cmd in SUBCOMMANDS:
         cmds[f"help_{cmd}"] = ([cmd, "--help"], {})
     return cmds
@@ -84,8 +209,12 @@ def _commands(tmp: Path) -> dict[str, tuple[list[str], dict[str, str]]]:
 
 def _run(args: list[str], env: dict[str, str]) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "symrv.cli", *args], capture_output=True, text=True, check=False,
-        env={**os.environ, "MPLBACKEND": "Agg", **env}, timeout=300,
+        [sys.executable, "-m", "symrv.cli", *args],
+        capture_output=True,
+        text=True,
+        check=False,
+        env={**os.environ, "MPLBACKEND": "Agg", **env},
+        timeout=300,
     )
 
 
@@ -135,6 +264,7 @@ def test_stability_json_matches_the_api(runs):
     assert doc["condition"]["density"] == pytest.approx(cond.density, rel=1e-12)
     np.testing.assert_allclose(doc["quartic"], expected, rtol=1e-10)
     assert doc["stable"] is is_stable(list(expected)) is True
+
     def key(z: complex) -> tuple[float, float]:
         return round(z.real, 6), z.imag
 
@@ -191,7 +321,8 @@ def test_trim_json_matches_the_api(runs):
     mag = 1 / abs(complex(1 - r.lam**2, r.mu * r.lam))
     assert doc["ratios"]["magnification"] == pytest.approx(mag, rel=1e-10)
     assert doc["roll_acceleration"]["pdot"] == pytest.approx(
-        roll_acceleration(vehicle, cond), rel=1e-10)
+        roll_acceleration(vehicle, cond), rel=1e-10
+    )
 
 
 def test_trim_table(capsys):
@@ -199,13 +330,26 @@ def test_trim_table(capsys):
     from symrv.cli import main
     from symrv.trim import trim_angle
 
-    xi = trim_angle(symrv.load_vehicle("thesis_table1"),
-                    FlightCondition.from_altitude(30_000.0, 6583.7, 3.0))
-    assert main(["trim", "thesis_table1", "--altitude", "30 km", "--velocity", "6583.7",
-                 "--roll-rate", "3 rad/s"]) == 0
+    xi = trim_angle(
+        symrv.load_vehicle("thesis_table1"), FlightCondition.from_altitude(30_000.0, 6583.7, 3.0)
+    )
+    assert (
+        main(
+            [
+                "trim",
+                "thesis_table1",
+                "--altitude",
+                "30 km",
+                "--velocity",
+                "6583.7",
+                "--roll-rate",
+                "3 rad/s",
+            ]
+        )
+        == 0
+    )
     text = capsys.readouterr().out
-    assert f"α_T = {math.degrees(xi.imag):.6g} deg, β_T = {math.degrees(xi.real):.6g} deg" \
-        in text
+    assert f"α_T = {math.degrees(xi.imag):.6g} deg, β_T = {math.degrees(xi.real):.6g} deg" in text
     assert "orientation φ" in text and "λ = p/p_cr" in text
     assert "quasi-steady roll acceleration ṗ" in text
 
@@ -213,10 +357,20 @@ def test_trim_table(capsys):
 def test_map_json_of_the_acceptance_command(runs):
     doc = json.loads(_ok(runs["map_json"]))
     assert doc["criterion"] == "static" and doc["vehicle"] == "rvrtv"
-    assert (doc["x"]["name"], doc["x"]["unit"], doc["x"]["lo"], doc["x"]["hi"], doc["x"]["n"]) \
-        == ("altitude", "m", 0.0, 60_000.0, 5)
-    assert (doc["y"]["name"], doc["y"]["unit"], doc["y"]["lo"], doc["y"]["hi"], doc["y"]["n"]) \
-        == ("roll_rate", "rad/s", 0.0, 40.0, 5)
+    assert (doc["x"]["name"], doc["x"]["unit"], doc["x"]["lo"], doc["x"]["hi"], doc["x"]["n"]) == (
+        "altitude",
+        "m",
+        0.0,
+        60_000.0,
+        5,
+    )
+    assert (doc["y"]["name"], doc["y"]["unit"], doc["y"]["lo"], doc["y"]["hi"], doc["y"]["n"]) == (
+        "roll_rate",
+        "rad/s",
+        0.0,
+        40.0,
+        5,
+    )
     assert isinstance(doc["boundaries"], list)
     assert sum(doc["fractions"].values()) == pytest.approx(1.0)
     assert doc["region"]
@@ -237,8 +391,9 @@ def test_map_of_a_ratio_criterion_without_vehicle(runs, tmp):
     text = _ok(runs["map_ratio_table"])
     assert "ratio parameters: criterion static_ratio" in text
     assert "x: lambda_p from 0.6 to 1.4 (21 points)" in text
-    assert f"region statically unstable (ℓ < 0): {100 * m.region_fraction:.4g} % of the grid" \
-        in text
+    assert (
+        f"region statically unstable (ℓ < 0): {100 * m.region_fraction:.4g} % of the grid" in text
+    )
     assert f"{len(m.boundaries)} curve(s) traced" in text
     for j, curve in enumerate(m.boundaries, 1):
         assert f"    {j}: {len(curve.points)} points, " in text
@@ -259,21 +414,27 @@ def test_bad_parameter_lists_the_valid_names(runs):
     assert "altitude" in line and "roll_rate" in line and "velocity" in line
 
 
-@pytest.mark.parametrize(("key", "words"), [
-    # the unit strings are converted to SI with the parameter's kind (a length)
-    ("inverted_range", "--x-range '50 km' '10 km': expected LO < HI, got 50000 to 10000"),
-    ("empty_range", "--y-range '5' '5': expected LO < HI, got 5 to 5"),
-])
+@pytest.mark.parametrize(
+    ("key", "words"),
+    [
+        # the unit strings are converted to SI with the parameter's kind (a length)
+        ("inverted_range", "--x-range '50 km' '10 km': expected LO < HI, got 50000 to 10000"),
+        ("empty_range", "--y-range '5' '5': expected LO < HI, got 5 to 5"),
+    ],
+)
 def test_empty_or_inverted_range_is_refused(runs, key, words):
     line = _error(runs[key], "map")
     assert words in line and "an empty or inverted range" in line
 
 
-@pytest.mark.parametrize(("key", "command", "words"), [
-    ("bad_velocity", "stability", "--velocity '7 kg': expected a speed"),
-    ("bad_fixed", "map", "--fixed velocity '7 kg': expected a speed"),
-    ("no_altitude", "trim", "--altitude is required"),
-])
+@pytest.mark.parametrize(
+    ("key", "command", "words"),
+    [
+        ("bad_velocity", "stability", "--velocity '7 kg': expected a speed"),
+        ("bad_fixed", "map", "--fixed velocity '7 kg': expected a speed"),
+        ("no_altitude", "trim", "--altitude is required"),
+    ],
+)
 def test_bad_quantities_exit_2(runs, key, command, words):
     assert words in _error(runs[key], command)
 
@@ -331,8 +492,19 @@ def test_stability_json_in_vacuum_is_plain_json(capsys):
     json cannot write."""
     from symrv.cli import main
 
-    status = main(["stability", "rvrtv", "--velocity", "6000", "--roll-rate", "1",
-                   "--atmosphere", "0", "--json"])
+    status = main(
+        [
+            "stability",
+            "rvrtv",
+            "--velocity",
+            "6000",
+            "--roll-rate",
+            "1",
+            "--atmosphere",
+            "0",
+            "--json",
+        ]
+    )
     assert status == 0
     routh = json.loads(capsys.readouterr().out)["routh"]
     assert (routh["rhp_roots"], routh["imaginary_axis_roots"]) == (0, 4)

@@ -14,8 +14,22 @@ import symrv
 from symrv.simulate import InitialState, six_dof
 
 FT = 0.3048
-ARGS = ["--altitude", "180000 ft", "--velocity", "21600 ft/s", "--gamma", "-20.6 deg",
-        "--alpha", "5 deg", "--roll-rate", "3 revolution/s", "--t-end", "2", "--n-out", "21"]
+ARGS = [
+    "--altitude",
+    "180000 ft",
+    "--velocity",
+    "21600 ft/s",
+    "--gamma",
+    "-20.6 deg",
+    "--alpha",
+    "5 deg",
+    "--roll-rate",
+    "3 revolution/s",
+    "--t-end",
+    "2",
+    "--n-out",
+    "21",
+]
 
 
 def _symrv(*args):
@@ -28,9 +42,13 @@ def test_simulate_json_matches_the_api(tmp_path):
     out = _symrv("simulate", "rvrtv", *ARGS, "--json", "--csv", str(tmp_path / "r.csv"))
     assert out.returncode == 0, out.stderr
     doc = json.loads(out.stdout)
-    init = InitialState(altitude=180000 * FT, velocity=21600 * FT,
-                        flight_path_angle=math.radians(-20.6), alpha=math.radians(5.0),
-                        p=6 * math.pi)
+    init = InitialState(
+        altitude=180000 * FT,
+        velocity=21600 * FT,
+        flight_path_angle=math.radians(-20.6),
+        alpha=math.radians(5.0),
+        p=6 * math.pi,
+    )
     traj = six_dof(symrv.load_vehicle("rvrtv"), init, 2.0, n_out=21)
     assert doc["vehicle"] == "rvrtv" and doc["termination"] == "t_end"
     # unit conversion changes the inputs in the last bit, hence the step sequence: compare
@@ -64,7 +82,7 @@ def test_simulate_bad_input_exits_2_with_one_line(change, words):
         if change[k] in args:
             args[args.index(change[k]) + 1] = change[k + 1]
         else:
-            args += change[k: k + 2]
+            args += change[k : k + 2]
     out = _symrv("simulate", "rvrtv", *args)
     assert out.returncode == 2
     lines = out.stderr.strip().splitlines()
@@ -97,8 +115,9 @@ def test_an_unwritable_output_is_refused_before_the_run(tmp_path, option):
     out = _symrv("simulate", "rvrtv", *ARGS, option, str(target))
     assert out.returncode == 2
     (line,) = out.stderr.strip().splitlines()
-    assert line == (f"symrv simulate: error: {option} {target}: the directory "
-                    f"{target.parent} does not exist")
+    assert line == (
+        f"symrv simulate: error: {option} {target}: the directory {target.parent} does not exist"
+    )
     assert ".tmp" not in line  # names the destination, never a temporary file
 
 

@@ -31,15 +31,18 @@ RHO = 0.0184  # kg/m³, about 30 km
 def _vehicles():
     rv = symrv.load_vehicle("rvrtv")
     yield "rvrtv", rv
-    yield "unsymmetric", rv.replace(
-        Iz=1.06 * rv.Iy,
-        aero__Cn_beta=-1.15**2 * rv.aero.Cm_alpha,
-        aero__CY_beta=-0.9 * rv.aero.CN_alpha,
-        aero__Cn_r=0.8 * rv.aero.Cm_q,
-        aero__Cm_alphadot=-0.4,
-        aero__Cn_betadot=0.3,
-        aero__Cm_p_beta=0.05,
-        aero__Cn_p_alpha=0.07,
+    yield (
+        "unsymmetric",
+        rv.replace(
+            Iz=1.06 * rv.Iy,
+            aero__Cn_beta=-(1.15**2) * rv.aero.Cm_alpha,
+            aero__CY_beta=-0.9 * rv.aero.CN_alpha,
+            aero__Cn_r=0.8 * rv.aero.Cm_q,
+            aero__Cm_alphadot=-0.4,
+            aero__Cn_betadot=0.3,
+            aero__Cm_p_beta=0.05,
+            aero__Cn_p_alpha=0.07,
+        ),
     )
     yield "with-Jyz", rv.replace(Iz=1.03 * rv.Iy, Jyz=0.01 * rv.Iy)
 
@@ -133,8 +136,15 @@ def test_truncation_drops_only_the_damping_lift_product_at_symmetric_trim(full_p
     no_asym = {s.Jyz: 0, s.Jxy: 0, s.Jxz: 0, s.CY0: 0, s.CZ0: 0}
     dB = sp.expand((full_pair["B_alpha"] - paper["B_alpha"]).subs(no_asym))
     expected = (
-        s.qbar * s.S * s.d**2 * (s.Cm_q) / (2 * s.V * s.Iy)
-        * s.qbar * s.S * (s.CA + s.CZ_alpha) / (s.m * s.V)
+        s.qbar
+        * s.S
+        * s.d**2
+        * (s.Cm_q)
+        / (2 * s.V * s.Iy)
+        * s.qbar
+        * s.S
+        * (s.CA + s.CZ_alpha)
+        / (s.m * s.V)
     )
     assert sp.simplify(dB - sp.expand(expected)) == 0
     for name in ("A_alpha", "D_alpha", "E_alpha", "A_beta", "D_beta", "E_beta"):

@@ -235,15 +235,30 @@ def test_an_unusable_cache_gives_every_sample_and_one_warning_line(tmp_path):
     blocked.write_text("", encoding="utf-8")
     study = tmp_path / "study.toml"
     study.write_text(
-        STUDY.format(samples=4).replace("t_end = \"60 s\"", "t_end = \"1 s\"")
+        STUDY.format(samples=4)
+        .replace('t_end = "60 s"', 't_end = "1 s"')
         .replace("chunk_size = 1", "chunk_size = 2"),
         encoding="utf-8",
     )
     env = {**os.environ, "SYMRV_CACHE_DIR": str(blocked)}
     proc = subprocess.run(
-        [sys.executable, "-m", "symrv.cli", "montecarlo", str(study), "--no-progress",
-         "--executor", "processes", "--workers", "2", "--json"],
-        capture_output=True, text=True, env=env, timeout=600,
+        [
+            sys.executable,
+            "-m",
+            "symrv.cli",
+            "montecarlo",
+            str(study),
+            "--no-progress",
+            "--executor",
+            "processes",
+            "--workers",
+            "2",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=600,
     )
     assert proc.returncode == 0, proc.stderr
     result = json.loads(proc.stdout)

@@ -54,10 +54,12 @@ def _run(code: str, where: str, tmp_path: Path, monkeypatch) -> str:
     return buffer.getvalue()
 
 
-@pytest.mark.parametrize(("doc", "index", "code", "shown"), BLOCKS,
-                         ids=[f"{d}[{k}]" for d, k, _, _ in BLOCKS])
-def test_example_prints_what_the_document_shows(doc, index, code, shown, tmp_path, monkeypatch,
-                                                request):
+@pytest.mark.parametrize(
+    ("doc", "index", "code", "shown"), BLOCKS, ids=[f"{d}[{k}]" for d, k, _, _ in BLOCKS]
+)
+def test_example_prints_what_the_document_shows(
+    doc, index, code, shown, tmp_path, monkeypatch, request
+):
     printed = _run(code, f"{doc}[python block {index}]", tmp_path, monkeypatch)
     assert printed.strip(), "every example prints something"
     if request.config.getoption("--update-golden"):

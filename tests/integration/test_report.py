@@ -33,13 +33,32 @@ COMMITTED = ROOT / "reports"
 #: Figures the issues name (stability, trim, simulator, variable asymmetry, maps,
 #: autorotation).
 REQUIRED = (
-    "seed004_fig3.png", "seed004_static_map.png", "seed004_table1.md", "seed004_routh.tex",
-    "seed001_fig3a.png", "seed001_fig3b.png", "thesis_fig3.png", "seed000_fig3.png",
-    "simulator_fig4.png", "simulator_eq21.png",
-    "thesis_fig5.png", "thesis_fig6.png", "thesis_fig7.png", "thesis_fig8.png",
-    "thesis_fig9.png", "thesis_histories.md", "map_rvrtv_static.png", "map_seed004_traced.png",
-    "brunk_autorotation.md", "brunk_fig19.png", "brunk_fig20.png", "brunk_reentry.png",
-    "derivations.tex", "errata.md", "benchmarks.md", "README.md",
+    "seed004_fig3.png",
+    "seed004_static_map.png",
+    "seed004_table1.md",
+    "seed004_routh.tex",
+    "seed001_fig3a.png",
+    "seed001_fig3b.png",
+    "thesis_fig3.png",
+    "seed000_fig3.png",
+    "simulator_fig4.png",
+    "simulator_eq21.png",
+    "thesis_fig5.png",
+    "thesis_fig6.png",
+    "thesis_fig7.png",
+    "thesis_fig8.png",
+    "thesis_fig9.png",
+    "thesis_histories.md",
+    "map_rvrtv_static.png",
+    "map_seed004_traced.png",
+    "brunk_autorotation.md",
+    "brunk_fig19.png",
+    "brunk_fig20.png",
+    "brunk_reentry.png",
+    "derivations.tex",
+    "errata.md",
+    "benchmarks.md",
+    "README.md",
 )
 
 # Tolerances of the plotted data: every value of a series within the tolerance times the
@@ -70,12 +89,34 @@ SPINNING = 1e-4
 DATA_TOLERANCES = {
     f"data/{stem}.json": tol
     for tol, stems in (
-        (CLOSED_FORM, ("seed004_fig3", "seed004_static_map", "seed001_fig3a", "seed001_fig3b",
-                       "thesis_fig3", "seed000_fig3", "brunk_fig19", "brunk_fig20",
-                       "brunk_fig37", "map_rvrtv_static", "map_seed004_traced",
-                       "thesis_run9_stability")),
-        (INTEGRATED, ("simulator_eq21", "thesis_fig5", "thesis_fig6", "thesis_fig7",
-                      "thesis_fig8", "thesis_fig9")),
+        (
+            CLOSED_FORM,
+            (
+                "seed004_fig3",
+                "seed004_static_map",
+                "seed001_fig3a",
+                "seed001_fig3b",
+                "thesis_fig3",
+                "seed000_fig3",
+                "brunk_fig19",
+                "brunk_fig20",
+                "brunk_fig37",
+                "map_rvrtv_static",
+                "map_seed004_traced",
+                "thesis_run9_stability",
+            ),
+        ),
+        (
+            INTEGRATED,
+            (
+                "simulator_eq21",
+                "thesis_fig5",
+                "thesis_fig6",
+                "thesis_fig7",
+                "thesis_fig8",
+                "thesis_fig9",
+            ),
+        ),
         (ROLL_HISTORIES, ("seed001_roll_in_plane", "seed001_roll_out_of_plane")),
         (AMPLIFIED, ("simulator_fig4", "brunk_reentry")),
         (SPINNING, ("brunk_fig15",)),
@@ -110,11 +151,16 @@ def built(tmp_path_factory):
     out = tmp_path_factory.mktemp("report") / "reports"
     env = {**os.environ, **VARIED_ENV}
     start = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-m", "symrv.cli", "report", "--out", str(out)],
-                          cwd=ROOT, env=env, capture_output=True, text=True, timeout=3600)
+    proc = subprocess.run(
+        [sys.executable, "-m", "symrv.cli", "report", "--out", str(out)],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=3600,
+    )
     assert proc.returncode == 0, proc.stderr[-4000:]
-    print(f"report built in {time.perf_counter() - start:.0f} s with {VARIED_ENV}",
-          file=sys.stderr)
+    print(f"report built in {time.perf_counter() - start:.0f} s with {VARIED_ENV}", file=sys.stderr)
     files = sorted(p for p in out.rglob("*") if p.is_file())
     return out, files
 
@@ -209,18 +255,22 @@ def test_derivations_pdf_is_compiled_when_a_tex_engine_exists(tmp_path, monkeypa
     bin_dir = tmp_path / "bin"
     bin_dir.mkdir()
     engine = bin_dir / "pdflatex"
-    engine.write_text('#!/bin/sh\nfor a; do f="$a"; done\nprintf "%%PDF-1.4 stand-in" > '
-                      '"${f%.tex}.pdf"\n', encoding="utf-8")
+    engine.write_text(
+        '#!/bin/sh\nfor a; do f="$a"; done\nprintf "%%PDF-1.4 stand-in" > "${f%.tex}.pdf"\n',
+        encoding="utf-8",
+    )
     engine.chmod(0o755)
     monkeypatch.setenv("PATH", str(bin_dir))
     tex = tmp_path / "derivations.tex"
-    tex.write_text("\\documentclass{article}\\begin{document}x\\end{document}\n",
-                   encoding="utf-8")
+    tex.write_text("\\documentclass{article}\\begin{document}x\\end{document}\n", encoding="utf-8")
     pdf = compile_pdf(tex)
     assert pdf == tmp_path / "derivations.pdf"
     assert pdf.read_bytes().startswith(b"%PDF")
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["bin", "derivations.pdf",
-                                                           "derivations.tex"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "bin",
+        "derivations.pdf",
+        "derivations.tex",
+    ]
     monkeypatch.setenv("PATH", str(tmp_path / "empty"))
     pdf.unlink()
     assert compile_pdf(tex) is None

@@ -85,12 +85,21 @@ def _asymmetric():
 
 def _runs(vehicle, initial):
     traj = six_dof(
-        vehicle, initial, T_END, mode="full", atmosphere="exponential", earth="flat",
-        integrator="cvodes", method="adams", rtol=1e-13, atol=1e-13, n_out=T_OUT.size,
-        stop_altitude=None, max_total_alpha=None,
+        vehicle,
+        initial,
+        T_END,
+        mode="full",
+        atmosphere="exponential",
+        earth="flat",
+        integrator="cvodes",
+        method="adams",
+        rtol=1e-13,
+        atol=1e-13,
+        n_out=T_OUT.size,
+        stop_altitude=None,
+        max_total_alpha=None,
     )
-    base = solve_baseline(vehicle, initial, T_END, T_OUT, method="DOP853", rtol=1e-10,
-                          atol=1e-10)
+    base = solve_baseline(vehicle, initial, T_END, T_OUT, method="DOP853", rtol=1e-10, atol=1e-10)
     assert base.success, base.message
     assert traj.termination == "t_end"
     np.testing.assert_allclose(traj.t, T_OUT, rtol=0, atol=1e-12)
@@ -109,8 +118,9 @@ def _check_agreement(traj, base):
     # small components against their own scale over the run
     transverse = np.abs(x[:, 11:13] - ref[:, 11:13]).max() / np.abs(ref[:, 11:13]).max()
     speed = np.linalg.norm(ref[:, 7:10], axis=1)
-    incidence = (x[:, 8:10] / np.linalg.norm(x[:, 7:10], axis=1)[:, None]
-                 - ref[:, 8:10] / speed[:, None])
+    incidence = (
+        x[:, 8:10] / np.linalg.norm(x[:, 7:10], axis=1)[:, None] - ref[:, 8:10] / speed[:, None]
+    )
     incidence_err = np.abs(incidence).max() / np.abs(ref[:, 8:10] / speed[:, None]).max()
     assert transverse < TOLERANCE
     assert incidence_err < TOLERANCE
@@ -121,8 +131,16 @@ def _check_agreement(traj, base):
     [
         rvrtv_entry()[1],
         _asymmetric()[1],
-        InitialState(altitude=1000.0, velocity=300.0, flight_path_angle=0.7, heading=-2.5,
-                     alpha=-0.3, beta=0.4, p=1.0, bank=-2.0),
+        InitialState(
+            altitude=1000.0,
+            velocity=300.0,
+            flight_path_angle=0.7,
+            heading=-2.5,
+            alpha=-0.3,
+            beta=0.4,
+            p=1.0,
+            bank=-2.0,
+        ),
     ],
     ids=["entry", "general", "steep-banked"],
 )
@@ -133,8 +151,15 @@ def test_initial_state_follows_the_documented_convention(initial):
     v_b = x0[7:10]
     V = initial.velocity
     assert np.linalg.norm(e) == pytest.approx(1.0, abs=1e-15)
-    np.testing.assert_allclose(v_b, [V * math.sqrt(1 - initial.alpha**2 - initial.beta**2),
-                                     V * initial.beta, V * initial.alpha], rtol=1e-15)
+    np.testing.assert_allclose(
+        v_b,
+        [
+            V * math.sqrt(1 - initial.alpha**2 - initial.beta**2),
+            V * initial.beta,
+            V * initial.alpha,
+        ],
+        rtol=1e-15,
+    )
     # velocity along (cos γ cos χ, cos γ sin χ, −sin γ) in north-east-down axes
     np.testing.assert_allclose(C @ v_b, V * velocity_direction(initial), atol=1e-12 * V)
     np.testing.assert_allclose(x0[:3], [0.0, 0.0, -initial.altitude], atol=0)
@@ -148,13 +173,20 @@ def test_bank_turns_the_body_about_the_velocity():
     # no sideslip: the body y axis is inclined to the horizontal by the bank, cos γ sin μ
     _, entry = rvrtv_entry()
     for bank in (0.0, 0.4, -1.2, 2.9):
-        banked = InitialState(altitude=entry.altitude, velocity=entry.velocity,
-                              flight_path_angle=entry.flight_path_angle, heading=0.3,
-                              alpha=entry.alpha, p=entry.p, bank=bank)
+        banked = InitialState(
+            altitude=entry.altitude,
+            velocity=entry.velocity,
+            flight_path_angle=entry.flight_path_angle,
+            heading=0.3,
+            alpha=entry.alpha,
+            p=entry.p,
+            bank=bank,
+        )
         C = rotation_matrix(initial_state_vector(banked)[3:7])
         y_down = C[2, 1]
-        assert y_down == pytest.approx(math.cos(entry.flight_path_angle) * math.sin(bank),
-                                       abs=1e-14)
+        assert y_down == pytest.approx(
+            math.cos(entry.flight_path_angle) * math.sin(bank), abs=1e-14
+        )
 
 
 def test_entry_pitch_attitude_is_gamma_plus_alpha():

@@ -38,7 +38,9 @@ def J() -> sp.Expr:
 
 
 def eq1_yaw_rate(sign: int = 1) -> sp.Expr:
-    """Eq. 1: ``r_ss = sign · (C_Mpπ/2/C_nr) p`` (``sign=+1`` as the OCR, −1 as docs/equations.md).
+    """Eq. 1: ``r_ss = sign · (C_Mpπ/2/C_nr) p``.
+
+    ``sign=+1`` as the OCR, −1 as docs/equations.md.
     """
     return sign * FP.CMp / FP.Cnr * FP.p
 

@@ -56,11 +56,7 @@ def report_files(root: Path) -> list[str]:
     list of str
         Sorted relative paths.
     """
-    return sorted(
-        p.relative_to(root).as_posix()
-        for p in root.rglob("*")
-        if p.is_file()
-    )
+    return sorted(p.relative_to(root).as_posix() for p in root.rglob("*") if p.is_file())
 
 
 def _is_number(x: Any) -> bool:

@@ -36,18 +36,35 @@ def cone_case(case: int):
     e = data.extra
     body = A.SpinBody.from_vehicle(data.vehicle)
     if case == 1:
-        aero = A.SpinAero(Cnr=e["Cnr_1"], CMq=e["CMq_1"], CM_pi2=e["CM_pi2_1"],
-                          CMp_pi2=e["CMp_pi2_1"], CMpr=e["CMpr_1"])
+        aero = A.SpinAero(
+            Cnr=e["Cnr_1"],
+            CMq=e["CMq_1"],
+            CM_pi2=e["CM_pi2_1"],
+            CMp_pi2=e["CMp_pi2_1"],
+            CMpr=e["CMpr_1"],
+        )
         rho = atmosphere.density(e["altitude_ft_1"] * FT)
         V, p, col = e["velocity_fps_1"] * FT, e["roll_rate_1"], "1"
     else:
-        aero = A.SpinAero(Cnr=e["Cnr_3"], CMq=e["CMq_3"], CM_pi2=e["CM_pi2_23_candidate"],
-                          CMp_pi2=e["CMp_pi2_3"], CMpr=e["CMpr_3"])
+        aero = A.SpinAero(
+            Cnr=e["Cnr_3"],
+            CMq=e["CMq_3"],
+            CM_pi2=e["CM_pi2_23_candidate"],
+            CMp_pi2=e["CMp_pi2_3"],
+            CMpr=e["CMpr_3"],
+        )
         rho = atmosphere.density(e["altitude_ft_23"] * FT)
         V, p, col = e["velocity_fps_23"] * FT, e["roll_rate_23"], "23"
-    series = A.SeriesAero(CN1=e[f"CN_a1_{col}"], CN3=e[f"CN_a3_{col}"], CN5=e[f"CN_a5_{col}"],
-                          Cx0=e["Cx0"], Cx2=e["Cx2"], CNp1=e[f"CNp_1_{col}"],
-                          CNp3=e[f"CNp_3_{col}"], CNp5=e[f"CNp_5_{col}"])
+    series = A.SeriesAero(
+        CN1=e[f"CN_a1_{col}"],
+        CN3=e[f"CN_a3_{col}"],
+        CN5=e[f"CN_a5_{col}"],
+        Cx0=e["Cx0"],
+        Cx2=e["Cx2"],
+        CNp1=e[f"CNp_1_{col}"],
+        CNp3=e[f"CNp_3_{col}"],
+        CNp5=e[f"CNp_5_{col}"],
+    )
     return body, aero, series, rho, V, p
 
 
@@ -60,11 +77,19 @@ def _random_points(n: int, seed: int):
     rng = np.random.default_rng(seed)
     for _ in range(n):
         yield {
-            FP.I: rng.uniform(0.5, 2.0), FP.Ix: rng.uniform(0.01, 0.3), FP.K: rng.uniform(0.1, 3),
-            FP.L: rng.uniform(1e-3, 0.05), FP.CM: rng.uniform(-1, 1), FP.CMp: rng.uniform(2, 20)
-            * rng.choice([-1, 1]), FP.Cnr: -rng.uniform(2, 60), FP.CMq: -rng.uniform(2, 60),
-            FP.CMpr: rng.uniform(-20, 5), FP.CMzo: rng.uniform(-1, 1), FP.p: rng.uniform(-100, 100),
-            FP.theta: rng.uniform(-1.2, 1.2), FP.psidot: rng.uniform(-30, 30),
+            FP.I: rng.uniform(0.5, 2.0),
+            FP.Ix: rng.uniform(0.01, 0.3),
+            FP.K: rng.uniform(0.1, 3),
+            FP.L: rng.uniform(1e-3, 0.05),
+            FP.CM: rng.uniform(-1, 1),
+            FP.CMp: rng.uniform(2, 20) * rng.choice([-1, 1]),
+            FP.Cnr: -rng.uniform(2, 60),
+            FP.CMq: -rng.uniform(2, 60),
+            FP.CMpr: rng.uniform(-20, 5),
+            FP.CMzo: rng.uniform(-1, 1),
+            FP.p: rng.uniform(-100, 100),
+            FP.theta: rng.uniform(-1.2, 1.2),
+            FP.psidot: rng.uniform(-30, 30),
             FP.r: rng.uniform(-30, 30),
         }
 
@@ -74,8 +99,10 @@ def _close(a: sp.Expr, b: sp.Expr, n: int = 200, seed: int = 3, rtol: float = 1e
     fb = sp.lambdify(list(FP.__dict__.values()), b, "math")
     for pt in _random_points(n, seed):
         args = [pt.get(s, 0.37) for s in FP.__dict__.values()]
-        args = [math.cos(pt[FP.theta]) if s is FP.c else math.sin(pt[FP.theta]) if s is FP.s
-                else v for s, v in zip(FP.__dict__.values(), args, strict=True)]
+        args = [
+            math.cos(pt[FP.theta]) if s is FP.c else math.sin(pt[FP.theta]) if s is FP.s else v
+            for s, v in zip(FP.__dict__.values(), args, strict=True)
+        ]
         x, y = complex(fa(*args)), complex(fb(*args))
         if abs(x - y) > rtol * max(1.0, abs(x), abs(y)):
             return False
@@ -224,14 +251,18 @@ def test_closed_forms_solve_the_two_moment_equations_numerically():
     body, aero, _, rho, V, p = cone_case(1)
     f = _rhs_function(body, aero, rho, V, p)
     ss = A.steady_state(body, aero, rho, V, p)
-    sol = fsolve(lambda z: np.array(f([z[0], 0.0, z[1]])).ravel()[1:],
-                 [ss.theta * 0.9, ss.r * 1.05], xtol=1e-14)
+    sol = fsolve(
+        lambda z: np.array(f([z[0], 0.0, z[1]])).ravel()[1:],
+        [ss.theta * 0.9, ss.r * 1.05],
+        xtol=1e-14,
+    )
     assert sol[0] == pytest.approx(ss.theta, rel=1e-10)
     assert sol[1] == pytest.approx(ss.r, rel=1e-10)
     data, b = _booster()
     e = data.extra
-    fl = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_flap"],
-                    CMzo=e["CMzo_flap_sub"])
+    fl = A.SpinAero(
+        Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_flap"], CMzo=e["CMzo_flap_sub"]
+    )
     rho0 = atmosphere.density(0.0)
     Vb = e["descent_velocity_sl_fps"] * FT
     fs = A.steady_state(b, fl, rho0, Vb, None)
@@ -245,8 +276,7 @@ def _rhs_function(body, aero, rho, V, p, law="magnus"):
     from symrv.numeric.bridge import to_casadi
 
     eq = F.two_moment_equations(law)
-    vals = dict(zip([getattr(FP, n) for n in A._PARAMS], A._args(body, aero, rho, V),
-                    strict=True))
+    vals = dict(zip([getattr(FP, n) for n in A._PARAMS], A._args(body, aero, rho, V), strict=True))
     vals[FP.p] = p
     rhs = eq.rhs.subs(vals)
     f = to_casadi({"f": rhs}, {"x": list(eq.state)}, "two_moment")
@@ -325,9 +355,13 @@ def test_routh_verdicts_agree_with_roots():
     rng = np.random.default_rng(11)
     n_unstable = 0
     for _ in range(200):
-        a = aero.replace(CM_pi2=rng.uniform(-3, 3), CMp_pi2=rng.uniform(-40, 40),
-                         Cnr=rng.uniform(-60, 20), CMq=rng.uniform(-60, 20),
-                         CMpr=rng.uniform(-200, 200))
+        a = aero.replace(
+            CM_pi2=rng.uniform(-3, 3),
+            CMp_pi2=rng.uniform(-40, 40),
+            Cnr=rng.uniform(-60, 20),
+            CMq=rng.uniform(-60, 20),
+            CMpr=rng.uniform(-200, 200),
+        )
         ss = A.steady_state(body, a, rho, V, rng.uniform(-150, 150))
         if not ss:
             continue
@@ -374,13 +408,16 @@ def test_booster_descent_velocities_228_and_313_fps():
     data, b = _booster()
     e, g = data.extra, data.geometry
     Sp = g["length"] * b.d
-    for h_ft, printed in ((0.0, e["descent_velocity_sl_fps"]),
-                          (e["descent_altitude_ft"], e["descent_velocity_fps"])):
+    for h_ft, printed in (
+        (0.0, e["descent_velocity_sl_fps"]),
+        (e["descent_altitude_ft"], e["descent_velocity_fps"]),
+    ):
         rho = atmosphere.density(h_ft * FT)
         V = A.descent_velocity(b.mass, rho, Sp, e["C_DC"])
         assert abs(V / FT - printed) < 0.5
-        assert V == pytest.approx(P.descent_velocity(b.mass * 9.80665, rho, Sp, e["C_DC"]),
-                                  rel=1e-12)
+        assert V == pytest.approx(
+            P.descent_velocity(b.mass * 9.80665, rho, Sp, e["C_DC"]), rel=1e-12
+        )
 
 
 def test_booster_magnus_rate_3_15_at_20000_ft():
@@ -392,8 +429,13 @@ def test_booster_magnus_rate_3_15_at_20000_ft():
     V = e["descent_velocity_fps"] * FT
     rho = atmosphere.density(e["descent_altitude_ft"] * FT)
     p = e["surface_speed_ratio_max"] * 2 * V / b.d
-    aero = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"],
-                      CMp_pi2=e["CMp_pi2_sub"], CMpr=e["CMpr"])
+    aero = A.SpinAero(
+        Cnr=e["Cnr_sub"],
+        CMq=e["CMq_sub"],
+        CM_pi2=e["CM_pi2_sub"],
+        CMp_pi2=e["CMp_pi2_sub"],
+        CMpr=e["CMpr"],
+    )
     ss = A.steady_state(b, aero, rho, V, p)
     assert round(abs(ss.psidot), 2) == e["descent_rss_printed"]
     assert ss.psidot < 0
@@ -408,8 +450,9 @@ def test_booster_flap_rate_3_4_at_reentry():
     e = data.extra
     V = e["reentry_velocity_fps"] * FT
     rho = atmosphere.density(e["reentry_altitude_ft"] * FT)
-    aero = A.SpinAero(Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"],
-                      CMzo=e["CMzo_sup_mod"])
+    aero = A.SpinAero(
+        Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
+    )
     ss = A.steady_state(b, aero, rho, V, None)
     assert round(ss.r, 1) == e["reentry_rss_printed"]
     assert ss.r == pytest.approx(2 * V / b.d * 0.2 / 25.0, rel=1e-12)
@@ -433,11 +476,21 @@ def test_table_iii_attitude_ordering():
     small_d = e["small_body_d_ft"] * FT
     small_I = e["small_body_I"] * P.SLUG * FT**2
     vol = math.pi / 4 * small_d**2 * e["fineness_ratio"] * small_d
-    small = b.replace(d=small_d, S=math.pi / 4 * small_d**2, I=small_I, Ix=0.1 * small_I,
-                      mass=e["small_body_rho_B"] * P.SLUG / FT**3 * vol)
+    small = b.replace(
+        d=small_d,
+        S=math.pi / 4 * small_d**2,
+        I=small_I,
+        Ix=0.1 * small_I,
+        mass=e["small_body_rho_B"] * P.SLUG / FT**3 * vol,
+    )
     Sp = lambda body: e["fineness_ratio"] * body.d**2  # noqa: E731
-    am = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"],
-                    CMp_pi2=e["CMp_pi2_sub"], CMpr=e["CMpr"])
+    am = A.SpinAero(
+        Cnr=e["Cnr_sub"],
+        CMq=e["CMq_sub"],
+        CM_pi2=e["CM_pi2_sub"],
+        CMp_pi2=e["CMp_pi2_sub"],
+        CMpr=e["CMpr"],
+    )
     af = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"])
     res = {}
     for name, body in (("large", b), ("small", small)):
@@ -469,8 +522,7 @@ def test_similarity_parameters_fix_the_steady_state():
     assert b_.theta == pytest.approx(a.theta, rel=1e-9)
     assert sb.yaw_ratio == pytest.approx(sa.yaw_ratio, rel=1e-9)
     forms = F.similarity_forms()
-    assert all(FP.L not in ex.free_symbols and FP.K not in ex.free_symbols
-               for ex in forms.values())
+    assert all(FP.L not in ex.free_symbols and FP.K not in ex.free_symbols for ex in forms.values())
 
 
 # --------------------------------------------------------------------------- strip theory
@@ -484,16 +536,25 @@ def test_strip_theory_derivatives():
     S = T.ST
     data, b = _booster()
     e = data.extra
-    vals = {S.x_n: 2.75 * b.d, S.x_b: 1.22 * b.d, S.d: b.d, S.S: b.S, S.CDC: e["C_DC"],
-            S.eta: 1.0, S.CFp: 2.0}
+    vals = {
+        S.x_n: 2.75 * b.d,
+        S.x_b: 1.22 * b.d,
+        S.d: b.d,
+        S.S: b.S,
+        S.CDC: e["C_DC"],
+        S.eta: 1.0,
+        S.CFp: 2.0,
+    }
     Cnr = float(st.Cnr.subs(vals))
-    assert Cnr == pytest.approx(P.strip_cnr_typed(e["C_DC"], 2.75 * b.d, 1.22 * b.d, b.S, b.d),
-                                rel=1e-12)
+    assert Cnr == pytest.approx(
+        P.strip_cnr_typed(e["C_DC"], 2.75 * b.d, 1.22 * b.d, b.S, b.d), rel=1e-12
+    )
     assert sp.simplify(st.CMq - 2 * st.Cnr) == 0
     assert e["CMq_sub"] == pytest.approx(2 * e["Cnr_sub"])
     assert round(float(st.CM_pi2.subs(vals)), 2) == e["CM_pi2_sub"]
     assert float(st.CN_pi2.subs(vals)) * b.S == pytest.approx(
-        e["C_DC"] * e["fineness_ratio"] * b.d**2, rel=1e-12)
+        e["C_DC"] * e["fineness_ratio"] * b.d**2, rel=1e-12
+    )
     # quadrature of the exact yawing moment at small r̂ vs the cubic series
     xn, xb, d, Sr = 2.75 * b.d, 1.22 * b.d, b.d, b.S
     cd = e["C_DC"]
@@ -501,6 +562,7 @@ def test_strip_theory_derivatives():
     def cn(rh):
         f = lambda x: -cd * x**2 * rh * (2 / d) * math.sqrt(1 + (2 * rh * x / d) ** 2)  # noqa: E731
         return quad(f, -xb, xn, epsabs=0, epsrel=1e-13)[0] / (Sr * d) * d
+
     rh = 0.001  # next term of the series: O((2 r̂ x_n/d)⁴) ≈ 1e-10 relative
     series = Cnr * rh + float(st.Cnr3.subs(vals)) * rh**3
     assert cn(rh) == pytest.approx(series, rel=1e-9)
@@ -509,8 +571,9 @@ def test_strip_theory_derivatives():
     assert float(exact.subs(S.rhat, 0.4)) == pytest.approx(cn(0.4), rel=1e-10)
     CMpr = float(st.CMpr.subs(vals))
     assert CMpr == pytest.approx(-2 * 2.0 * (xn**3 + xb**3) / (3 * Sr * d), rel=1e-12)
-    assert float(st.CMp_pi2.subs(vals)) == pytest.approx(2.0 * (xn**2 - xb**2) / (2 * Sr),
-                                                         rel=1e-12)
+    assert float(st.CMp_pi2.subs(vals)) == pytest.approx(
+        2.0 * (xn**2 - xb**2) / (2 * Sr), rel=1e-12
+    )
 
 
 # --------------------------------------------------------------------------- 6-DOF
@@ -524,8 +587,18 @@ def test_six_dof_settled_average_matches_steady_state(case, law):
     aero = aero.replace(alpha_law=law)
     Veq = math.sqrt(2 * body.mass * 9.80665 / (rho * series.normal_force_pi2() * body.S))
     ss = A.steady_state(body, aero, rho, Veq, p)
-    h = A.simulate_large_angle(body, aero, series, rho, theta0=ss.theta, r0=ss.r, p0=p,
-                               velocity0=Veq, t_end=12.0, n_out=6001)
+    h = A.simulate_large_angle(
+        body,
+        aero,
+        series,
+        rho,
+        theta0=ss.theta,
+        r0=ss.r,
+        p0=p,
+        velocity0=Veq,
+        t_end=12.0,
+        n_out=6001,
+    )
     avg = A.settled_average(h, 6.0)
     theory = A.steady_state(body, aero, rho, avg["speed"], p)
     assert avg["theta"] == pytest.approx(theory.theta, rel=0.01)
@@ -543,23 +616,67 @@ def test_six_dof_casadi_integrator_matches_scipy():
 
     body, aero, series, rho, V, p = cone_case(3)
     ss = A.steady_state(body, aero, rho, V, p)
-    h = A.simulate_large_angle(body, aero, series, rho, theta0=ss.theta + 0.05, r0=ss.r,
-                               p0=p, velocity0=V, t_end=1.0, n_out=3)
+    h = A.simulate_large_angle(
+        body,
+        aero,
+        series,
+        rho,
+        theta0=ss.theta + 0.05,
+        r0=ss.r,
+        p0=p,
+        velocity0=V,
+        t_end=1.0,
+        n_out=3,
+    )
     dae, f_out, names, _ = A._six_dof_function()
     f = casadi.Function("f", [dae["x"], dae["p"]], [dae["ode"]])
     from symrv.symbolic.fixed_plane import PARAMETER_NAMES
 
-    vals = dict(m=body.mass, I=body.I, Ix=body.Ix, d=body.d, S=body.S, rho=rho, g=9.80665,
-                CN1=series.CN1, CN3=series.CN3, CN5=series.CN5, Cx0=series.Cx0, Cx2=series.Cx2,
-                CNp1=series.CNp1, CNp3=series.CNp3, CNp5=series.CNp5,
-                a3=series.CN3 / series.CN1, a5=series.CN5 / series.CN1, CM=aero.CM_pi2,
-                CMp=aero.CMp_pi2, Cnr=aero.Cnr, CMq=aero.CMq, CMpr=aero.CMpr, CMzo=aero.CMzo,
-                k_q=1.0, sCnr=0.0, sCMq=0.0, sCMpr=0.0, sCMzo=0.0)
+    vals = dict(
+        m=body.mass,
+        I=body.I,
+        Ix=body.Ix,
+        d=body.d,
+        S=body.S,
+        rho=rho,
+        g=9.80665,
+        CN1=series.CN1,
+        CN3=series.CN3,
+        CN5=series.CN5,
+        Cx0=series.Cx0,
+        Cx2=series.Cx2,
+        CNp1=series.CNp1,
+        CNp3=series.CNp3,
+        CNp5=series.CNp5,
+        a3=series.CN3 / series.CN1,
+        a5=series.CN5 / series.CN1,
+        CM=aero.CM_pi2,
+        CMp=aero.CMp_pi2,
+        Cnr=aero.Cnr,
+        CMq=aero.CMq,
+        CMpr=aero.CMpr,
+        CMzo=aero.CMzo,
+        k_q=1.0,
+        sCnr=0.0,
+        sCMq=0.0,
+        sCMpr=0.0,
+        sCMzo=0.0,
+    )
     par = np.array([vals[n] for n in PARAMETER_NAMES])
-    x0 = np.array([h.states[n][0] for n in ("x_E", "y_E", "z_E", "e0", "e1", "e2", "e3", "u",
-                                            "v", "w", "p", "q", "r")])
-    sol = solve_ivp(lambda t, x: np.array(f(x, par)).ravel(), (0, 1.0), x0, method="DOP853",
-                    rtol=1e-12, atol=1e-12)
+    x0 = np.array(
+        [
+            h.states[n][0]
+            for n in ("x_E", "y_E", "z_E", "e0", "e1", "e2", "e3", "u", "v", "w", "p", "q", "r")
+        ]
+    )
+    sol = solve_ivp(
+        lambda t, x: np.array(f(x, par)).ravel(),
+        (0, 1.0),
+        x0,
+        method="DOP853",
+        rtol=1e-12,
+        atol=1e-12,
+    )
     y = np.array(f_out(sol.y[:, -1], par)).ravel()
     ref = dict(zip(names, y, strict=True))
     assert h.states["theta"][-1] == pytest.approx(ref["theta"], abs=1e-7)
@@ -577,10 +694,10 @@ def test_six_dof_pitch_damping_and_frequency_match_cubic_roots(case):
     ss = A.steady_state(body, aero, rho, V, p)
     st = A.stability(body, aero, ss)
     T = 60.0 if case == 1 else 15.0
-    kw = dict(theta0=ss.theta + math.radians(1.0), r0=ss.r, p0=p, velocity0=V, t_end=T,
-              n_out=30001)
-    frozen = A.simulate_large_angle(body.replace(mass=1e6 * body.mass), aero, series, rho,
-                                    gravity=9.80665e-6, **kw)
+    kw = dict(theta0=ss.theta + math.radians(1.0), r0=ss.r, p0=p, velocity0=V, t_end=T, n_out=30001)
+    frozen = A.simulate_large_angle(
+        body.replace(mass=1e6 * body.mass), aero, series, rho, gravity=9.80665e-6, **kw
+    )
     re, im = A.oscillation_fit(frozen.t, frozen.states["theta"])
     assert re == pytest.approx(st.roots[1].real, rel=0.01)
     assert im == pytest.approx(st.roots[1].imag, rel=0.01)
@@ -598,24 +715,45 @@ def test_six_dof_booster_spins_settle_on_the_steady_state(kind):
     2-3 % (the translation the two-moment theory neglects, report)."""
     data, b = _booster()
     e = data.extra
-    ser = A.SeriesAero(CN1=e["CN_a1_sub"], CN3=e["CN_a3_sub"], CN5=e["CN_a5_sub"],
-                       Cx0=e["Cx0_sub"], Cx2=e["Cx2_sub"])
+    ser = A.SeriesAero(
+        CN1=e["CN_a1_sub"],
+        CN3=e["CN_a3_sub"],
+        CN5=e["CN_a5_sub"],
+        Cx0=e["Cx0_sub"],
+        Cx2=e["Cx2_sub"],
+    )
     rho = atmosphere.density(0.0)
     V = math.sqrt(2 * b.mass * 9.80665 / (rho * ser.normal_force_pi2() * b.S))
     if kind == "flap":
-        aero = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_flap"],
-                          CMzo=e["CMzo_flap_sub"])
+        aero = A.SpinAero(
+            Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_flap"], CMzo=e["CMzo_flap_sub"]
+        )
         ss = A.steady_state(b, aero, rho, V, None)
     else:
-        aero = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"],
-                          CMp_pi2=e["CMp_pi2_sub"], CMpr=e["CMpr"])
+        aero = A.SpinAero(
+            Cnr=e["Cnr_sub"],
+            CMq=e["CMq_sub"],
+            CM_pi2=e["CM_pi2_sub"],
+            CMp_pi2=e["CMp_pi2_sub"],
+            CMpr=e["CMpr"],
+        )
         ss = A.steady_state(b, aero, rho, V, 0.3 * 2 * V / b.d)
     dev = {}
     for frozen in (True, False):
         body = b.replace(mass=1e6 * b.mass) if frozen else b
-        h = A.simulate_large_angle(body, aero, ser, rho, theta0=ss.theta, r0=ss.r, p0=ss.p,
-                                   velocity0=V, t_end=150.0, n_out=1501,
-                                   gravity=9.80665e-6 if frozen else 9.80665)
+        h = A.simulate_large_angle(
+            body,
+            aero,
+            ser,
+            rho,
+            theta0=ss.theta,
+            r0=ss.r,
+            p0=ss.p,
+            velocity0=V,
+            t_end=150.0,
+            n_out=1501,
+            gravity=9.80665e-6 if frozen else 9.80665,
+        )
         avg = A.settled_average(h, 75.0)
         th = A.steady_state(b, aero, rho, avg["speed"], ss.p)
         dev[frozen] = abs(avg["theta"] / th.theta - 1)
@@ -632,10 +770,16 @@ def test_trends_br_t1_t2_t7():
     data, b = _booster()
     e = data.extra
     Sp = data.geometry["length"] * b.d
-    mag = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"],
-                     CMp_pi2=e["CMp_pi2_sub"], CMpr=e["CMpr"])
-    flap = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"],
-                      CMzo=-e["CMp_pi2_sub"] * 0.3)
+    mag = A.SpinAero(
+        Cnr=e["Cnr_sub"],
+        CMq=e["CMq_sub"],
+        CM_pi2=e["CM_pi2_sub"],
+        CMp_pi2=e["CMp_pi2_sub"],
+        CMpr=e["CMpr"],
+    )
+    flap = A.SpinAero(
+        Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"], CMzo=-e["CMp_pi2_sub"] * 0.3
+    )
     res = {}
     for h in (0.0, e["descent_altitude_ft"] * FT):
         rho = atmosphere.density(h)
@@ -661,15 +805,26 @@ def test_magnus_spin_from_zero_yaw_rate_first_yaws_the_wrong_way_br_t6():
     ±10°: the excursion happens as the axis passes near the vertical, where ψ is sensitive."""
     data, b = _booster()
     e = data.extra
-    ser = A.SeriesAero(CN1=e["CN_a1_sub"], CN3=e["CN_a3_sub"], CN5=e["CN_a5_sub"],
-                       Cx0=e["Cx0_sub"], Cx2=e["Cx2_sub"])
+    ser = A.SeriesAero(
+        CN1=e["CN_a1_sub"],
+        CN3=e["CN_a3_sub"],
+        CN5=e["CN_a5_sub"],
+        Cx0=e["Cx0_sub"],
+        Cx2=e["Cx2_sub"],
+    )
     rho = atmosphere.density(e["descent_altitude_ft"] * FT)
     V = e["descent_velocity_fps"] * FT
-    aero = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"],
-                      CMp_pi2=e["CMp_pi2_sub"], CMpr=e["CMpr"])
+    aero = A.SpinAero(
+        Cnr=e["Cnr_sub"],
+        CMq=e["CMq_sub"],
+        CM_pi2=e["CM_pi2_sub"],
+        CMp_pi2=e["CMp_pi2_sub"],
+        CMpr=e["CMpr"],
+    )
     p = 0.2 * 2 * V / b.d
-    h = A.simulate_large_angle(b, aero, ser, rho, theta0=0.0, r0=0.0, p0=p, velocity0=V,
-                               t_end=30.0, n_out=3001)
+    h = A.simulate_large_angle(
+        b, aero, ser, rho, theta0=0.0, r0=0.0, p0=p, velocity0=V, t_end=30.0, n_out=3001
+    )
     psi = np.degrees(np.unwrap(h.states["psi"]))
     early = h.t < 12.0
     assert 130.0 <= psi[early].max() <= 150.0

@@ -69,15 +69,19 @@ def lambda_p_error(points: np.ndarray, roots) -> np.ndarray:
         Gm = mpmath.mpf(float(G))
         roots_at = [mpmath.sqrt(r(Gm)) for r in roots]
         real = [r for r in roots_at if abs(mpmath.im(r)) == 0]
-        out.append(float(min(abs(mpmath.mpf(float(lam)) - mpmath.re(r)) for r in real))
-                   if real else math.inf)
+        out.append(
+            float(min(abs(mpmath.mpf(float(lam)) - mpmath.re(r)) for r in real))
+            if real
+            else math.inf
+        )
     return np.array(out)
 
 
 @pytest.fixture(scope="module")
 def traced():
-    return maps.stability_map(None, "static_ratio", "lambda_p", "G", *BOX, n=21, fixed=FIXED,
-                              tol=1e-13)
+    return maps.stability_map(
+        None, "static_ratio", "lambda_p", "G", *BOX, n=21, fixed=FIXED, tol=1e-13
+    )
 
 
 def test_the_tests_run_in_40_digits():
@@ -91,8 +95,14 @@ def test_importing_the_module_leaves_the_precision_alone():
     module still has mpmath's default 15 digits."""
     code = f"import mpmath, {__name__}; print(mpmath.mp.dps)"
     root = Path(__file__).resolve().parents[2]
-    out = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True,
-                         text=True, check=True, timeout=300)
+    out = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=root,
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=300,
+    )
     assert out.stdout.split() == ["15"]
 
 
@@ -129,8 +139,12 @@ def test_turning_points_are_the_closed_form_band_limits(traced):
     """Eq. 42 [D]: the band closes at G± = 1 + M/2 ± (M + M²/4)^½, where λ_p² = 1/G."""
     g_plus = 1 + MM / 2 + math.sqrt(MM + MM**2 / 4)
     g_minus = 1 + MM / 2 - math.sqrt(MM + MM**2 / 4)
-    tips = sorted(tuple(p) for c in traced.boundaries
-                  for p, ax in zip(c.turning_points, c.turning_axes, strict=True) if ax == "y")
+    tips = sorted(
+        tuple(p)
+        for c in traced.boundaries
+        for p, ax in zip(c.turning_points, c.turning_axes, strict=True)
+        if ax == "y"
+    )
     assert len(tips) == 2
     (lam_m, Gm), (lam_p, Gp) = sorted(tips, key=lambda t: t[1])
     assert Gm == pytest.approx(g_minus, abs=1e-12)
@@ -147,8 +161,9 @@ def test_grid_contour_at_equal_cost_misses_by_100_times_more(traced, roots):
     side = math.isqrt(cost)
     lam = np.linspace(*BOX[0], side)
     G = np.linspace(*BOX[1], side)
-    ell = maps.criterion_values(None, "static_ratio", "lambda_p", "G", lam[None, :], G[:, None],
-                                fixed=FIXED)
+    ell = maps.criterion_values(
+        None, "static_ratio", "lambda_p", "G", lam[None, :], G[:, None], fixed=FIXED
+    )
     lines = contourpy.contour_generator(lam, G, ell).lines(0.0)
     vertices = np.concatenate(lines)
     # vertices on rows of constant G are interpolated in λ_p: their λ_p error is well posed

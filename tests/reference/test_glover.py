@@ -171,7 +171,7 @@ def test_eq18_cm0_zero(glover, amp, sign):
     """Eq. 18: ṗ for C_m0 = 0 is the in-plane torque times G_∥ (× ω²/E as for Eq. 9)."""
     x_model = (glover.B / glover.E).subs(s.p, sign * P_POS)
     G_in = amp.v.subs({amp.B_over_E: x_model, amp.D: glover.D, amp.sign: sign})
-    derived = (G_in * glover.pdot0_in_plane * glover.E / model(PG.omega_squared()))
+    derived = G_in * glover.pdot0_in_plane * glover.E / model(PG.omega_squared())
     derived = derived.xreplace({**PLANE, s.Cm0: 0, **NO_MAGNUS})
     printed = model(PG.eq18_pdot(PG.eq12_B() / PG.eq13_E(), PG.eq14_D(), sign))
     printed = printed.xreplace({s.Cm0: 0}).subs(s.p, sign * P_POS)
@@ -185,8 +185,7 @@ def test_G_limits_numeric():
     cot = rng.uniform(-3, 3, 200)
     sign = rng.choice([-1, 1], 200)
     np.testing.assert_allclose(roll.amplification_G(0.0, D, cot, sign), 1.0, rtol=0, atol=1e-15)
-    np.testing.assert_allclose(roll.amplification_G(1.0, D, cot, sign), -sign * cot / D,
-                               rtol=1e-12)
+    np.testing.assert_allclose(roll.amplification_G(1.0, D, cot, sign), -sign * cot / D, rtol=1e-12)
     X_e = roll.equilibrium_B_over_E(D, cot, sign)
     assert np.max(np.abs(roll.amplification_G(X_e, D, cot, sign))) < 1e-9
     for big in (1e6, 1e10):
@@ -218,9 +217,14 @@ def test_undamped_resonance_raises():
 
 @pytest.mark.parametrize(
     ("args", "match"),
-    [((-0.1, 0.06, 1.0, 1), "B_over_E"), ((np.nan, 0.06, 1.0, 1), "B_over_E"),
-     ((0.5, 0.06, 1.0, 0), "sign"), ((0.5, 0.06, 1.0, 2), "sign"),
-     ((0.5, np.inf, 1.0, 1), "D"), ((0.5, 0.06, np.nan, 1), "cot_psi0")],
+    [
+        ((-0.1, 0.06, 1.0, 1), "B_over_E"),
+        ((np.nan, 0.06, 1.0, 1), "B_over_E"),
+        ((0.5, 0.06, 1.0, 0), "sign"),
+        ((0.5, 0.06, 1.0, 2), "sign"),
+        ((0.5, np.inf, 1.0, 1), "D"),
+        ((0.5, 0.06, np.nan, 1), "cot_psi0"),
+    ],
 )
 def test_amplification_bad_input(args, match):
     with pytest.raises(ValueError, match=match):
@@ -235,7 +239,8 @@ def test_amplification_vectorised_and_scalar():
     assert out.shape == (7, 2)
     x, D, c = 0.7, 0.1, 0.8
     assert roll.amplification_G(x, D, c, -1) == pytest.approx(
-        float(PG.eq11_G(sp.Float(x), D, c, -1)), rel=1e-14)
+        float(PG.eq11_G(sp.Float(x), D, c, -1)), rel=1e-14
+    )
 
 
 # ---------------------------------------------------------------------------
@@ -258,8 +263,9 @@ def test_text_eq17_value():
 
 def _omega(vehicle, cond):
     """Nomenclature: ω = (F_α Δx/I)^½ = (−C_mα q'S d/I)^½ (independent of symrv.roll)."""
-    return math.sqrt(-vehicle.aero.Cm_alpha * cond.dynamic_pressure * vehicle.S * vehicle.d
-                     / vehicle.Iy)
+    return math.sqrt(
+        -vehicle.aero.Cm_alpha * cond.dynamic_pressure * vehicle.S * vehicle.d / vehicle.Iy
+    )
 
 
 def test_text_equilibrium_p_is_omega_and_resonance_is_1_05_omega():
@@ -313,8 +319,16 @@ def _integrate(p_i, R, Ix, Iy, Iz, periods=6):
         return x[2]
 
     T = periods * math.pi / (p_i * (1 - Ix / Iy))
-    return solve_ivp(rhs, (0, T), [p_i, 0.0, -R], method="DOP853", rtol=1e-10, atol=1e-12,
-                     events=r_zero, dense_output=True)
+    return solve_ivp(
+        rhs,
+        (0, T),
+        [p_i, 0.0, -R],
+        method="DOP853",
+        rtol=1e-10,
+        atol=1e-12,
+        events=r_zero,
+        dense_output=True,
+    )
 
 
 def test_eq21_against_integration():
@@ -353,13 +367,20 @@ def test_roll_oscillation_history_is_eq21():
     rng = np.random.default_rng(21)
     for _ in range(20):
         Iy = rng.uniform(0.5, 2)
-        case = {"p_i": rng.choice([-1, 1]) * rng.uniform(1, 30), "R": rng.uniform(0, 3),
-                "Ix": Iy * rng.uniform(0.05, 0.5), "Iy": Iy, "Iz": Iy * rng.uniform(0.9, 1.1)}
+        case = {
+            "p_i": rng.choice([-1, 1]) * rng.uniform(1, 30),
+            "R": rng.uniform(0, 3),
+            "Ix": Iy * rng.uniform(0.05, 0.5),
+            "Iy": Iy,
+            "Iz": Iy * rng.uniform(0.9, 1.1),
+        }
         t = rng.uniform(0, 5, 30)
-        printed = sp.lambdify(PG.p, PG.eq21_roll(PG.p, case["p_i"], case["R"], case["Ix"],
-                                                 case["Iy"], case["Iz"]))(t)
-        np.testing.assert_allclose(roll.roll_oscillation(**case)(t), case["p_i"] + printed,
-                                   rtol=1e-13, atol=1e-13)
+        printed = sp.lambdify(
+            PG.p, PG.eq21_roll(PG.p, case["p_i"], case["R"], case["Ix"], case["Iy"], case["Iz"])
+        )(t)
+        np.testing.assert_allclose(
+            roll.roll_oscillation(**case)(t), case["p_i"] + printed, rtol=1e-13, atol=1e-13
+        )
 
 
 def test_quadrant_rule_of_fig4():
@@ -420,39 +441,71 @@ def test_x3_D_is_mu(first_order, seed001):
 @pytest.mark.parametrize("sign", [1, -1])
 def test_hc_eq8_mass_asymmetry_alone(seed001, sign):
     """HC-EQ-8: z_cg alone, ṗ = −q'S C_Nα C_A z_cg² λμ /(I_X |C_mα| d [(1 − λ²)² + (μλ)²])."""
-    only_z = {s.y_cg: 0, s.Cm0: 0, s.Cn0: 0, s.Jxy: 0, s.Jxz: 0, s.CY0: 0, s.CZ0: 0,
-              s.Cl0: 0, s.Cl_p: 0}
+    only_z = {
+        s.y_cg: 0,
+        s.Cm0: 0,
+        s.Cn0: 0,
+        s.Jxy: 0,
+        s.Jxz: 0,
+        s.CY0: 0,
+        s.CZ0: 0,
+        s.Cl0: 0,
+        s.Cl_p: 0,
+    }
     derived = seed001.pdot.xreplace(only_z).subs(s.p, sign * P_POS)
     lam = P_POS / sp.sqrt(PG.seed001_p_cr_squared())
     mu = sign * PG.seed001_mu_magnitude()
-    assert_same(derived, PG.seed001_mass_asymmetry_pdot(lam, mu), seed=80 + sign,
-                symbolic=False)
+    assert_same(derived, PG.seed001_mass_asymmetry_pdot(lam, mu), seed=80 + sign, symbolic=False)
 
 
 def _random_vehicle(rng, **extra):
     m = rng.uniform(20, 500)
     d = rng.uniform(0.2, 1.0)
     It = m * d**2 * rng.uniform(0.3, 1.5)
-    aero = Aero(CA=rng.uniform(0.03, 0.3), CN_alpha=rng.uniform(1.5, 3.0),
-                Cm_alpha=-rng.uniform(0.05, 1.0), Cm_q=-rng.uniform(0.5, 10.0),
-                Cm_alphadot=-rng.uniform(0.0, 2.0), Cm_p_beta=rng.uniform(-0.1, 0.1),
-                **extra.pop("aero", {}))
+    aero = Aero(
+        CA=rng.uniform(0.03, 0.3),
+        CN_alpha=rng.uniform(1.5, 3.0),
+        Cm_alpha=-rng.uniform(0.05, 1.0),
+        Cm_q=-rng.uniform(0.5, 10.0),
+        Cm_alphadot=-rng.uniform(0.0, 2.0),
+        Cm_p_beta=rng.uniform(-0.1, 0.1),
+        **extra.pop("aero", {}),
+    )
     return Vehicle(m, It * rng.uniform(0.05, 0.5), It, It, d=d, aero=aero, **extra)
 
 
 def _p_cr(vehicle, cond):
     """HC-EQ-5: p_cr = [−C_mα q'S d/(I − I_X)]^½ (independent of symrv.roll)."""
-    return math.sqrt(-vehicle.aero.Cm_alpha * cond.dynamic_pressure * vehicle.S * vehicle.d
-                     / (vehicle.Iy - vehicle.Ix))
+    return math.sqrt(
+        -vehicle.aero.Cm_alpha
+        * cond.dynamic_pressure
+        * vehicle.S
+        * vehicle.d
+        / (vehicle.Iy - vehicle.Ix)
+    )
 
 
 def _values(vehicle, cond):
     a = vehicle.aero
-    return {s.qbar: cond.dynamic_pressure, s.V: cond.velocity, s.p: cond.roll_rate,
-            s.m: vehicle.mass, s.Ix: vehicle.Ix, s.I: vehicle.Iy, s.d: vehicle.d, s.S: vehicle.S,
-            s.y_cg: vehicle.y_cg, s.z_cg: vehicle.z_cg, s.CA: a.CA, s.CN_alpha: a.CN_alpha,
-            s.Cm_alpha: a.Cm_alpha, s.Cm_q: a.Cm_q, s.Cm_p_beta: a.Cm_p_beta, s.Cm0: a.Cm0,
-            s.Cn0: a.Cn0}
+    return {
+        s.qbar: cond.dynamic_pressure,
+        s.V: cond.velocity,
+        s.p: cond.roll_rate,
+        s.m: vehicle.mass,
+        s.Ix: vehicle.Ix,
+        s.I: vehicle.Iy,
+        s.d: vehicle.d,
+        s.S: vehicle.S,
+        s.y_cg: vehicle.y_cg,
+        s.z_cg: vehicle.z_cg,
+        s.CA: a.CA,
+        s.CN_alpha: a.CN_alpha,
+        s.Cm_alpha: a.Cm_alpha,
+        s.Cm_q: a.Cm_q,
+        s.Cm_p_beta: a.Cm_p_beta,
+        s.Cm0: a.Cm0,
+        s.Cn0: a.Cn0,
+    }
 
 
 def _evaluate(expr, vehicle, cond):
@@ -464,15 +517,19 @@ def test_hc_t5_mass_asymmetry_always_opposes_p():
     Glover's truncations), with HC-EQ-8's magnitude (seed 001 truncation, 1e-10)."""
     rng = np.random.default_rng(8)
     lam_, mu_ = sp.symbols("lam mu")
-    hc8 = sp.lambdify((lam_, mu_, *_values(_random_vehicle(rng), FlightCondition(1, 1, 1))),
-                      PG.seed001_mass_asymmetry_pdot(lam_, mu_))
-    mu_abs = sp.lambdify(list(_values(_random_vehicle(rng), FlightCondition(1, 1, 1))),
-                         PG.seed001_mu_magnitude())
+    hc8 = sp.lambdify(
+        (lam_, mu_, *_values(_random_vehicle(rng), FlightCondition(1, 1, 1))),
+        PG.seed001_mass_asymmetry_pdot(lam_, mu_),
+    )
+    mu_abs = sp.lambdify(
+        list(_values(_random_vehicle(rng), FlightCondition(1, 1, 1))), PG.seed001_mu_magnitude()
+    )
     for _ in range(200):
         v = _random_vehicle(rng)
         v = v.replace(z_cg=rng.choice([-1, 1]) * rng.uniform(1e-3, 1e-2) * v.d)
-        cond = FlightCondition(velocity=rng.uniform(1000, 7000), density=10 ** rng.uniform(-4, 0),
-                               roll_rate=1.0)
+        cond = FlightCondition(
+            velocity=rng.uniform(1000, 7000), density=10 ** rng.uniform(-4, 0), roll_rate=1.0
+        )
         sign = rng.choice([-1, 1])
         lam = rng.uniform(0.05, 3.0)
         cond = cond.replace(roll_rate=sign * lam * _p_cr(v, cond))
@@ -512,8 +569,10 @@ def _glover_printed_pdot(vehicle, cond, E_expr):
 def _seed001_printed_pdot(vehicle, cond):
     """ṗ = M_X/I_X (HC-EQ-6 [D]) at the printed trim HC-EQ-3/4, μ without C_A and Magnus."""
     lam = abs(cond.roll_rate) / _p_cr(vehicle, cond)
-    mu = math.copysign(_evaluate(PG.seed001_mu_magnitude().xreplace({s.CA: 0, **NO_MAGNUS}),
-                                 vehicle, cond), cond.roll_rate or 1.0)
+    mu = math.copysign(
+        _evaluate(PG.seed001_mu_magnitude().xreplace({s.CA: 0, **NO_MAGNUS}), vehicle, cond),
+        cond.roll_rate or 1.0,
+    )
     beta_TR, alpha_TR = (_evaluate(x, vehicle, cond) for x in PG.seed001_reference_trim())
     mag, phi = PG.seed001_trim(lam, mu, beta_TR, alpha_TR)
     alpha, beta = mag * math.cos(phi), mag * math.sin(phi)
@@ -527,11 +586,13 @@ def test_x3_glover_pdot_equals_seed001_trim_torque():
     rng = np.random.default_rng(33)
     for _ in range(200):
         y = rng.choice([-1, 1]) * rng.uniform(1e-3, 1e-2)
-        v = _random_vehicle(rng, aero={"Cm0": rng.uniform(-0.02, 0.02),
-                                       "Cn0": rng.uniform(-0.02, 0.02)})
+        v = _random_vehicle(
+            rng, aero={"Cm0": rng.uniform(-0.02, 0.02), "Cn0": rng.uniform(-0.02, 0.02)}
+        )
         v = v.replace(y_cg=y * v.d, aero__Cm_p_beta=0.0)
-        cond = FlightCondition(velocity=rng.uniform(1000, 7000), density=10 ** rng.uniform(-4, 0),
-                               roll_rate=1.0)
+        cond = FlightCondition(
+            velocity=rng.uniform(1000, 7000), density=10 ** rng.uniform(-4, 0), roll_rate=1.0
+        )
         lam = rng.uniform(0.0, 3.0)
         cond = cond.replace(roll_rate=rng.choice([-1, 1]) * lam * _p_cr(v, cond))
         omega2 = model(PG.omega_squared())
@@ -575,10 +636,10 @@ def test_gl_t4_offset_with_cm0_zero_opposes_p():
     rng = np.random.default_rng(4)
     for _ in range(50):
         v = _random_vehicle(rng)
-        v = v.replace(y_cg=rng.choice([-1, 1]) * rng.uniform(1e-3, 1e-2) * v.d,
-                      aero__Cm_p_beta=0.0)
-        cond = FlightCondition(velocity=rng.uniform(1000, 7000), density=10 ** rng.uniform(-4, 0),
-                               roll_rate=1.0)
+        v = v.replace(y_cg=rng.choice([-1, 1]) * rng.uniform(1e-3, 1e-2) * v.d, aero__Cm_p_beta=0.0)
+        cond = FlightCondition(
+            velocity=rng.uniform(1000, 7000), density=10 ** rng.uniform(-4, 0), roll_rate=1.0
+        )
         sign = rng.choice([-1, 1])
         cond = cond.replace(roll_rate=sign * rng.uniform(0.05, 3) * _p_cr(v, cond))
         assert np.sign(roll.roll_acceleration(v, cond)) == -sign
@@ -658,7 +719,8 @@ def test_roll_acceleration_against_six_dof_trim(lam):
         amplification = 1 / abs(1 - lam**2)
         assert roll.roll_acceleration(v, cond) == pytest.approx(ref, rel=3e-3 * amplification)
         assert roll.roll_acceleration(v, cond, drag=True) == pytest.approx(
-            ref, rel=2e-4 * amplification)
+            ref, rel=2e-4 * amplification
+        )
 
 
 def test_catalogue_body_is_what_the_text_says():

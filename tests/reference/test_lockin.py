@@ -140,11 +140,14 @@ def test_refuses_unstable_vehicle():
         lockin.roll_ratio_rate(_vehicle(aero__Cm_alpha=0.01), COND, 0.5)
 
 
-@pytest.mark.parametrize("asym", [
-    {"z_cg": 0.002, "aero__Cn0": 0.001},
-    {"z_cg": 0.002, "aero__Cn0": 0.001, "aero__Cm0": 0.0005},
-    {"y_cg": -0.001, "aero__Cm0": 0.001, "aero__Cn0": -0.0004},
-])
+@pytest.mark.parametrize(
+    "asym",
+    [
+        {"z_cg": 0.002, "aero__Cn0": 0.001},
+        {"z_cg": 0.002, "aero__Cn0": 0.001, "aero__Cm0": 0.0005},
+        {"y_cg": -0.001, "aero__Cm0": 0.001, "aero__Cn0": -0.0004},
+    ],
+)
 def test_glover_equilibrium_equals_thesis_lock_in_at_frozen_q(asym):
     """X-14: with q' frozen (ṗ_cr = 0) the thesis's λ̇ = 0 equilibrium is Glover's G = 0
     roll equilibrium (B/E)_e for the same asymmetry.  Without drag deceleration the two

@@ -159,10 +159,14 @@ def _modes_against_exact_roots(forms: dict[str, sp.Expr], eps: float) -> np.ndar
             values.append(rng.uniform(0.5, 2.0, n))
     names = ("lambda_f", "lambda_s", "omega_f", "omega_s")
     assert set().union(*(forms[k].free_symbols for k in names)) <= set(syms)
-    approx = [np.broadcast_to(np.asarray(a, float), (n,)) for a in
-              sp.lambdify(syms, [forms[k] for k in names], "numpy")(*values)]
-    coeffs = [np.broadcast_to(np.asarray(a, float), (n,)) for a in
-              sp.lambdify(syms, [quartic[k] for k in "cfkl"], "numpy")(*values)]
+    approx = [
+        np.broadcast_to(np.asarray(a, float), (n,))
+        for a in sp.lambdify(syms, [forms[k] for k in names], "numpy")(*values)
+    ]
+    coeffs = [
+        np.broadcast_to(np.asarray(a, float), (n,))
+        for a in sp.lambdify(syms, [quartic[k] for k in "cfkl"], "numpy")(*values)
+    ]
     err = np.zeros((n, 4))
     for i in range(n):
         roots = np.roots([1.0, *(c[i] for c in coeffs)])
@@ -418,6 +422,10 @@ def test_stability_entry_point_is_the_modes_function():
         a = stability.epicyclic_modes(vehicle, cond, method)
         b = modes.epicyclic_modes(vehicle, cond, method)
         assert (a.lambda_f, a.omega_f, a.lambda_s, a.omega_s) == (
-            b.lambda_f, b.omega_f, b.lambda_s, b.omega_s)
+            b.lambda_f,
+            b.omega_f,
+            b.lambda_s,
+            b.omega_s,
+        )
     with pytest.raises(ValueError, match="method"):
         stability.epicyclic_modes(vehicle, cond, "guess")

@@ -37,8 +37,11 @@ def test_matrix_pencil_recovers_known_exponents():
     t = np.linspace(0.0, 2.0, 801)
     rng = np.random.default_rng(3)
     a = rng.normal(size=(2, 3)) + 1j * rng.normal(size=(2, 3))
-    y = [np.real(a[c, 0] * np.exp(s[0] * t) + a[c, 1] * np.exp(s[2] * t)) + a[c, 2].real
-         * np.exp(s[4].real * t) for c in range(2)]
+    y = [
+        np.real(a[c, 0] * np.exp(s[0] * t) + a[c, 1] * np.exp(s[2] * t))
+        + a[c, 2].real * np.exp(s[4].real * t)
+        for c in range(2)
+    ]
     fit = SC.matrix_pencil(t, y)
     assert fit.size == s.size
     np.testing.assert_allclose(SC.nearest(s, fit), s, rtol=1e-9)
@@ -56,8 +59,9 @@ def test_matrix_pencil_refuses_unequal_steps():
 def _frozen_modes(case: SC.FrozenCase) -> tuple[np.ndarray, np.ndarray]:
     """linear_model's eigenvalues and, for each, the nearest exponent fitted to α(t), β(t)."""
     a = case.amplitude
-    init = InitialState(case.altitude, case.velocity, alpha=a, beta=0.5 * a, q=20 * a,
-                        r=-10 * a, p=case.roll_rate)
+    init = InitialState(
+        case.altitude, case.velocity, alpha=a, beta=0.5 * a, q=20 * a, r=-10 * a, p=case.roll_rate
+    )
     traj = six_dof(case.vehicle, init, case.t_end, mode="frozen", n_out=1001)
     fit = SC.matrix_pencil(traj.t, [traj.states["alpha"], traj.states["beta"]])
     theory = linear_model(case.vehicle, case.condition).eigenvalues()
@@ -88,8 +92,9 @@ def test_symmetric_vehicle_without_roll_has_planar_double_modes():
     """p = 0: the pitch and yaw oscillations coincide; the fit finds two exponents."""
     case = SC.frozen_case(SC.FROZEN_CASE_NAMES[0])
     a = case.amplitude
-    init = InitialState(case.altitude, case.velocity, alpha=a, beta=0.5 * a, q=20 * a,
-                        r=-10 * a, p=0.0)
+    init = InitialState(
+        case.altitude, case.velocity, alpha=a, beta=0.5 * a, q=20 * a, r=-10 * a, p=0.0
+    )
     traj = six_dof(case.vehicle, init, case.t_end, mode="frozen", n_out=1001)
     fit = SC.matrix_pencil(traj.t, [traj.states["alpha"], traj.states["beta"]])
     assert fit.size == 2
@@ -148,15 +153,23 @@ def test_rolling_trim_differs_from_the_non_rolling_one():
 @lru_cache(maxsize=8)
 def _fig4_run(G: float) -> Trajectory:
     """The straight entry of Fig. 4 (exponential atmosphere, no trim, M_X = 0), α_i = 10°."""
-    return six_dof(SC.vehicle_with_G(G), SC.fig4_initial(), SC.FIG4_T_END, mode="straight",
-                   atmosphere="exponential", n_out=SC.FIG4_N_OUT)
+    return six_dof(
+        SC.vehicle_with_G(G),
+        SC.fig4_initial(),
+        SC.FIG4_T_END,
+        mode="straight",
+        atmosphere="exponential",
+        n_out=SC.FIG4_N_OUT,
+    )
 
 
 def _condition(traj: Trajectory, t: float) -> FlightCondition:
     """The frozen condition at time t of a run (interpolated V and ρ, p = 18.85)."""
-    return FlightCondition(velocity=float(np.interp(t, traj.t, traj.states["velocity"])),
-                           density=float(np.interp(t, traj.t, traj.states["density"])),
-                           roll_rate=SC.FIG4_ROLL_RATE)
+    return FlightCondition(
+        velocity=float(np.interp(t, traj.t, traj.states["velocity"])),
+        density=float(np.interp(t, traj.t, traj.states["density"])),
+        roll_rate=SC.FIG4_ROLL_RATE,
+    )
 
 
 @lru_cache(maxsize=8)
@@ -180,8 +193,9 @@ def _resonance_times(G: float) -> tuple[float, float]:
 
 def _static_criterion(G: float, t: float) -> tuple[float, int]:
     """ℓ (last entry of the Routh first column, seed 004 Eq. 39) and the RHP root count."""
-    arr = stability.routh_array(linear_model(SC.vehicle_with_G(G),
-                                             _condition(_fig4_run(G), t)).charpoly())
+    arr = stability.routh_array(
+        linear_model(SC.vehicle_with_G(G), _condition(_fig4_run(G), t)).charpoly()
+    )
     return float(arr.first_column[-1]), int(arr.rhp_roots)
 
 
@@ -205,8 +219,12 @@ def _fig4(G: float) -> dict[str, float | str]:
     j = window[np.argmax(amp[window])]
     entry = float(np.interp(t_p, traj.t, amp))
     return {
-        "t_p": t_p, "t_y": t_y, "entry": entry, "peak": float(amp[j]),
-        "t_peak": float(traj.t[j]), "growth": float(amp[j]) / entry,
+        "t_p": t_p,
+        "t_y": t_y,
+        "entry": entry,
+        "peak": float(amp[j]),
+        "t_peak": float(traj.t[j]),
+        "growth": float(amp[j]) / entry,
         "final": float(np.mean(amp[-50:])),
         "total_peak": float(np.degrees(traj.states["total_alpha"][traj.t >= 1.0].max())),
         "termination": traj.termination,
@@ -226,13 +244,22 @@ def test_fig4_trajectory_is_the_allen_eggers_entry_at_constant_roll_rate():
     """Straight mode: V(h) equals the closed form, γ constant, p constant (M_X = 0)."""
     traj = _fig4_run(1.15)
     init = SC.fig4_initial()
-    entry = StraightEntry(SC.vehicle_with_G(1.15), init.velocity, init.flight_path_angle,
-                          init.altitude, atmosphere="exponential")
+    entry = StraightEntry(
+        SC.vehicle_with_G(1.15),
+        init.velocity,
+        init.flight_path_angle,
+        init.altitude,
+        atmosphere="exponential",
+    )
     h = traj.states["altitude"][::400]
     np.testing.assert_allclose(traj.states["velocity"][::400], entry.velocity(h), rtol=1e-9)
-    np.testing.assert_allclose(np.diff(traj.states["altitude"]) / np.diff(traj.t),
-                               0.5 * (traj.states["velocity"][1:] + traj.states["velocity"][:-1])
-                               * math.sin(init.flight_path_angle), rtol=1e-5)
+    np.testing.assert_allclose(
+        np.diff(traj.states["altitude"]) / np.diff(traj.t),
+        0.5
+        * (traj.states["velocity"][1:] + traj.states["velocity"][:-1])
+        * math.sin(init.flight_path_angle),
+        rtol=1e-5,
+    )
     assert np.max(np.abs(traj.states["p"] - SC.FIG4_ROLL_RATE)) <= 1e-9
 
 
@@ -246,12 +273,14 @@ def test_fig4_static_instability_lies_between_the_resonances(G):
     h_p, h_y = np.interp([t_p, t_y], traj.t, traj.states["altitude"])
     from symrv.atmosphere import EXPONENTIAL_SCALE_HEIGHT, density
 
-    dens_ratio = (density(h_y, "exponential") / density(h_p, "exponential"))
+    dens_ratio = density(h_y, "exponential") / density(h_p, "exponential")
     v_ratio = np.interp(t_y, traj.t, traj.states["velocity"]) / np.interp(
-        t_p, traj.t, traj.states["velocity"])
+        t_p, traj.t, traj.states["velocity"]
+    )
     assert dens_ratio * v_ratio**2 == pytest.approx(G**2, rel=1e-3)  # q'(t_y)/q'(t_p) = G²
     assert h_p - h_y == pytest.approx(
-        EXPONENTIAL_SCALE_HEIGHT * math.log(G**2 / v_ratio**2), rel=1e-3)
+        EXPONENTIAL_SCALE_HEIGHT * math.log(G**2 / v_ratio**2), rel=1e-3
+    )
     for t in np.linspace(t_p, t_y, 7)[1:-1]:
         ell, rhp = _static_criterion(G, t)
         assert ell < 0 and rhp == 1, t
@@ -318,9 +347,19 @@ def _eq21_run() -> Trajectory:
     """Torque-free coning of the Eq. 21 body: mode="full", vacuum, no gravity, six periods."""
     c = SC.EQ21_CASE
     init = InitialState(1000.0, 100.0, p=c["p_i"], q=0.0, r=-c["R"])
-    return six_dof(SC.eq21_vehicle(), init, SC.EQ21_PERIODS * SC.eq21_printed()[1],
-                   mode="full", atmosphere=0.0, earth="none", n_out=6001, rtol=1e-11,
-                   atol=1e-12, max_total_alpha=None, stop_altitude=None)
+    return six_dof(
+        SC.eq21_vehicle(),
+        init,
+        SC.EQ21_PERIODS * SC.eq21_printed()[1],
+        mode="full",
+        atmosphere=0.0,
+        earth="none",
+        n_out=6001,
+        rtol=1e-11,
+        atol=1e-12,
+        max_total_alpha=None,
+        stop_altitude=None,
+    )
 
 
 def _eq21_simulated() -> tuple[float, float]:
@@ -366,9 +405,20 @@ def test_torque_free_motion_conserves_momentum_energy_and_attitude():
     T = SC.CONSERVATION_PERIODS * SC.coning_period(v)
     p, q, r = SC.CONSERVATION_RATES
     init = InitialState(1000.0, 100.0, p=p, q=q, r=r)
-    traj = six_dof(v, init, T, mode="full", atmosphere=0.0, earth="none", n_out=2001,
-                   rtol=1e-12, atol=1e-12, max_total_alpha=None, stop_altitude=None,
-                   max_steps=SC.CONSERVATION_MAX_STEPS)
+    traj = six_dof(
+        v,
+        init,
+        T,
+        mode="full",
+        atmosphere=0.0,
+        earth="none",
+        n_out=2001,
+        rtol=1e-12,
+        atol=1e-12,
+        max_total_alpha=None,
+        stop_altitude=None,
+        max_steps=SC.CONSERVATION_MAX_STEPS,
+    )
     s = traj.states
     w = np.stack([s["p"], s["q"], s["r"]], axis=1)
     H_body = w @ v.inertia_tensor.T

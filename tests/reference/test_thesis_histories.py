@@ -31,10 +31,24 @@ def _history(run: int) -> SimpleNamespace:
     λ, p_cr, μ and N² of the system at every output (NaN without a ball; N² for p > 0)."""
     v, ball, _ratio = TC.history_system(run)
     t = P.TRAJECTORY
-    init = InitialState(altitude=t["altitude_ft"] * P.FT, velocity=t["velocity_fps"] * P.FT,
-                        p=TC.initial_roll_rate(), flight_path_angle=math.radians(t["gamma_deg"]))
-    tr = six_dof(v, init, TC.T_END, mode="straight", ball=ball, atmosphere="exponential",
-                 n_out=TC.N_OUT, rtol=1e-10, atol=1e-10, integrator="extrapolation")
+    init = InitialState(
+        altitude=t["altitude_ft"] * P.FT,
+        velocity=t["velocity_fps"] * P.FT,
+        p=TC.initial_roll_rate(),
+        flight_path_angle=math.radians(t["gamma_deg"]),
+    )
+    tr = six_dof(
+        v,
+        init,
+        TC.T_END,
+        mode="straight",
+        ball=ball,
+        atmosphere="exponential",
+        n_out=TC.N_OUT,
+        rtol=1e-10,
+        atol=1e-10,
+        integrator="extrapolation",
+    )
     s = tr.states
     p = np.asarray(s["p"], dtype=float)
     p_cr, mu, N2 = (np.full(p.size, np.nan) for _ in range(3))
@@ -44,13 +58,22 @@ def _history(run: int) -> SimpleNamespace:
     else:
         phidot = np.asarray(s["phidot_b"], dtype=float)
         for i in np.flatnonzero(np.abs(p) >= 1e-9):
-            c = VA.ball_condition(v, ball, FlightCondition(float(s["velocity"][i]),
-                                                           float(s["density"][i]), abs(p[i])))
+            c = VA.ball_condition(
+                v, ball, FlightCondition(float(s["velocity"][i]), float(s["density"][i]), abs(p[i]))
+            )
             p_cr[i], mu[i] = c.p_cr, c.mu
             N2[i] = c.N_squared if p[i] > 0 else math.nan
-    return SimpleNamespace(t=tr.t, p=p, lam=p / p_cr, p_cr=p_cr, mu=mu, N2=N2,
-                           phidot_b=phidot, altitude=np.asarray(s["altitude"], dtype=float),
-                           termination=tr.termination)
+    return SimpleNamespace(
+        t=tr.t,
+        p=p,
+        lam=p / p_cr,
+        p_cr=p_cr,
+        mu=mu,
+        N2=N2,
+        phidot_b=phidot,
+        altitude=np.asarray(s["altitude"], dtype=float),
+        termination=tr.termination,
+    )
 
 
 def _longest_hold(h, centre: float, band: float) -> tuple[float, float]:
@@ -62,7 +85,7 @@ def _longest_hold(h, centre: float, band: float) -> tuple[float, float]:
         return 0.0, math.nan
     durations = h.t[stops - 1] - h.t[starts]
     k = int(np.argmax(durations))
-    return float(durations[k]), float(np.mean(h.lam[starts[k]:stops[k]]))
+    return float(durations[k]), float(np.mean(h.lam[starts[k] : stops[k]]))
 
 
 def _equilibrium_lost(h, after: float = 15.0) -> tuple[float, float, float]:
@@ -81,9 +104,13 @@ def _largest_fall(h, after: float = 15.0, window: float = 3.0) -> dict[str, floa
         if best is None or fall > best[0]:
             best = (fall, i, w)
     fall, i, w = best
-    return {"t_start": float(h.t[i]), "lam_start": float(h.lam[i]), "fall": float(fall),
-            "running_fraction": float(np.mean(h.N2[w] < 0)),
-            "ball_rate": float(np.mean(h.phidot_b[w]))}
+    return {
+        "t_start": float(h.t[i]),
+        "lam_start": float(h.lam[i]),
+        "fall": float(fall),
+        "running_fraction": float(np.mean(h.N2[w] < 0)),
+        "ball_rate": float(np.mean(h.phidot_b[w])),
+    }
 
 
 def _running_direction(run: int, fall: dict[str, float]) -> tuple[int, int]:

@@ -240,16 +240,34 @@ def test_thesis_principal_axis_formulation_equals_seed001_products_of_inertia():
     (no C_A: the thesis has no drag deceleration)."""
     beta_J, alpha_J = R.principal_axis_angles()
     rates_off = {s.CA: 0, s.Cm_q: 0, s.Cm_p_beta: 0, s.Cm_alphadot: 0, s.CN_alpha: 0, s.pdot: 0}
-    hc = trim.trim_symbolic().subs({
-        s.Jxy: (s.I - s.Ix) * beta_J, s.Jxz: (s.I - s.Ix) * alpha_J,
-        s.Cm0: 0, s.Cn0: 0, s.y_cg: 0, s.z_cg: 0,
-    }).subs(rates_off)
+    hc = (
+        trim.trim_symbolic()
+        .subs(
+            {
+                s.Jxy: (s.I - s.Ix) * beta_J,
+                s.Jxz: (s.I - s.Ix) * alpha_J,
+                s.Cm0: 0,
+                s.Cn0: 0,
+                s.y_cg: 0,
+                s.z_cg: 0,
+            }
+        )
+        .subs(rates_off)
+    )
     eq = R.geometric_axis_equation()
-    principal_trim = {s.Cn0: -s.Cm_alpha * beta_J, s.Cm0: s.Cm_alpha * alpha_J,
-                      s.CY0: 0, s.CZ0: 0, s.y_cg: 0, s.z_cg: 0}
+    principal_trim = {
+        s.Cn0: -s.Cm_alpha * beta_J,
+        s.Cm0: s.Cm_alpha * alpha_J,
+        s.CY0: 0,
+        s.CZ0: 0,
+        s.y_cg: 0,
+        s.z_cg: 0,
+    }
     thesis = (eq.C.subs(principal_trim) / eq.B).subs(rates_off)
-    region = {s.Cm_alpha: -sp.Symbol("mCma", positive=True),
-              s.I: s.Ix + sp.Symbol("dI", positive=True)}
+    region = {
+        s.Cm_alpha: -sp.Symbol("mCma", positive=True),
+        s.I: s.Ix + sp.Symbol("dI", positive=True),
+    }
     assert_symbolically_equal(hc.subs(region), thesis.subs(region))
     assert_equal_at_random_points(hc.subs(region), thesis.subs(region), seed=12)
     # and the reference values: zero at p = 0, θ_J as p → ∞ (X-2 (b))

@@ -71,8 +71,7 @@ def test_both_branches_satisfy_the_equilibrium_equations(y):
 
 def test_equilibria_are_the_printed_4_27_4_28(y):
     sol = VA.equilibrium_solution()
-    bp, ap, tp = P.ball_equilibrium(y["beta_T"], y["alpha_T"], y["H"], y["lam"], y["mu"],
-                                    y["N"])
+    bp, ap, tp = P.ball_equilibrium(y["beta_T"], y["alpha_T"], y["H"], y["lam"], y["mu"], y["N"])
     assert [b["sign"] for b in sol.branches] == [-1, 1]
     for b in sol.branches:
         assert symbolic_difference(b["beta"], bp) == 0
@@ -81,21 +80,35 @@ def test_equilibria_are_the_printed_4_27_4_28(y):
         # φ_eq (4-24 with 4-27/4-28): cos φ_eq = β_eq/θ', sin φ_eq = α_eq/θ'
         assert symbolic_difference(b["cos"], bp / tp) == 0
         assert symbolic_difference(b["sin"], ap / tp) == 0
-        assert symbolic_difference(b["N"] ** 2, P.ball_N_squared(
-            y["beta_T"], y["alpha_T"], y["H"], y["lam"], y["mu"])) == 0
-    assert symbolic_difference(sol.N_squared, P.ball_N_squared(
-        y["beta_T"], y["alpha_T"], y["H"], y["lam"], y["mu"])) == 0
+        assert (
+            symbolic_difference(
+                b["N"] ** 2, P.ball_N_squared(y["beta_T"], y["alpha_T"], y["H"], y["lam"], y["mu"])
+            )
+            == 0
+        )
+    assert (
+        symbolic_difference(
+            sol.N_squared, P.ball_N_squared(y["beta_T"], y["alpha_T"], y["H"], y["lam"], y["mu"])
+        )
+        == 0
+    )
 
 
 def test_restoring_force_and_its_slope_minus_KN(y):
     """R_M = −K(β_T sin φ − α_T cos φ + HD) (text before 4-31) and dR_M/dφ|eq = −KN (4-31)."""
     from symrv.symbolic.symbols import SYM as S
 
-    assert sp.simplify(VA.ball_restoring_form() - y["K"] * (
-        S.alpha * sp.cos(S.phi_b) - S.beta * sp.sin(S.phi_b))) == 0
+    assert (
+        sp.simplify(
+            VA.ball_restoring_form()
+            - y["K"] * (S.alpha * sp.cos(S.phi_b) - S.beta * sp.sin(S.phi_b))
+        )
+        == 0
+    )
     sol = VA.equilibrium_solution()
-    printed = P.ball_restoring(y["beta_T"], y["alpha_T"], y["H"], y["K"], y["lam"], y["mu"],
-                               y["phi"])
+    printed = P.ball_restoring(
+        y["beta_T"], y["alpha_T"], y["H"], y["K"], y["lam"], y["mu"], y["phi"]
+    )
     assert symbolic_difference(sol.restoring, printed) == 0
     assert sol.stiffness == -y["K"] * y["N"]
 
@@ -109,12 +122,12 @@ def test_H_against_the_printed_form(y):
     bt = ball_trim_form()
     m_t = S.m + S.m_b
     m_r = S.m * S.m_b / m_t
-    printed = P.ball_H(m_r, m_t, S.rho_b, S.x_b, S.CA, bt.C_Mtheta, S.d, bt.I_A, S.Ix,
-                       y["lam"], y["mu"])
+    printed = P.ball_H(
+        m_r, m_t, S.rho_b, S.x_b, S.CA, bt.C_Mtheta, S.d, bt.I_A, S.Ix, y["lam"], y["mu"]
+    )
     # the c.g. shift is m_b ρ/m_t (thesis text after 4-14), not m_r ρ/m_t
     C, D = 1 - y["lam"] ** 2, y["mu"] * y["lam"]
-    corrected = printed + (m_r - S.m_b) * S.rho_b * S.CA / (m_t * bt.C_Mtheta * S.d) / (
-        C**2 + D**2)
+    corrected = printed + (m_r - S.m_b) * S.rho_b * S.CA / (m_t * bt.C_Mtheta * S.d) / (C**2 + D**2)
     fixed = {S.I: 4.7, S.Ix: 0.47, S.m: 43.0, S.d: 1.07, S.CN_alpha: 0.7}
     assert max_relative_difference(bt.H, corrected, fixed=fixed) < 1e-12
     assert 1e-3 < max_relative_difference(bt.H, printed, fixed=fixed) < 0.1
@@ -130,8 +143,17 @@ def test_system_stiffness_is_omega2_times_C_plus_iD():
     lam = S.p / bt.p_cr
     mu = bt.mu.xreplace(mass_substitutions())
     target = sae["omega2"] * ((1 - lam**2) + sp.I * mu * lam)
-    fixed = {S.I: 4.7, S.Ix: 0.47, S.m: 43.0, S.d: 1.07, S.CN_alpha: 0.7, S.Cm_alpha: -0.03,
-             S.S: 0.11, S.qbar: 3e5, S.V: 7000.0}
+    fixed = {
+        S.I: 4.7,
+        S.Ix: 0.47,
+        S.m: 43.0,
+        S.d: 1.07,
+        S.CN_alpha: 0.7,
+        S.Cm_alpha: -0.03,
+        S.S: 0.11,
+        S.qbar: 3e5,
+        S.V: 7000.0,
+    }
     assert max_relative_difference(sae["F"], target, fixed=fixed) < 1e-12
 
 
@@ -147,11 +169,13 @@ def test_characteristic_polynomial_static_limit_and_printed_inconsistency(y):
     C, D = 1 - y["lam"] ** 2, y["mu"] * y["lam"]
     w2, H, K, N = y["omega2"], y["H"], y["K"], y["N"]
     h0 = H * (C**2 + D**2)
-    printed0 = P.characteristic_printed(0, y["E_R"], y["E_I"], w2 * C, w2 * D, y["rho_b"],
-                                        y["c_h"], K, N, -w2 * h0)
+    printed0 = P.characteristic_printed(
+        0, y["E_R"], y["E_I"], w2 * C, w2 * D, y["rho_b"], y["c_h"], K, N, -w2 * h0
+    )
     assert sp.simplify(printed0 + K * (H * C + N) * w2**2 * (C**2 + D**2)) == 0
-    corrected = P.characteristic_corrected(y["s"], y["E_R"], y["E_I"], w2 * C, w2 * D,
-                                           y["rho_b"], y["c_h"], K, y["theta_p"], w2, h0)
+    corrected = P.characteristic_corrected(
+        y["s"], y["E_R"], y["E_I"], w2 * C, w2 * D, y["rho_b"], y["c_h"], K, y["theta_p"], w2, h0
+    )
     assert sp.expand(cp.at_equilibrium - corrected) == 0
 
 
@@ -214,9 +238,18 @@ def test_printed_polynomial_calls_a_stable_equilibrium_unstable(run9_rows):
     bc = VA.ball_condition(v, ball, row["cond"])
     e = row["eqs"][1]
     s = VA.structure_symbols()["s"]
-    printed = P.characteristic_printed(s, bc.E.real, bc.E.imag, bc.F.real, bc.F.imag,
-                                       ball.radius, ball.damping / ball.mass, bc.K, e.N,
-                                       -bc.omega2 * bc.h0)
+    printed = P.characteristic_printed(
+        s,
+        bc.E.real,
+        bc.E.imag,
+        bc.F.real,
+        bc.F.imag,
+        ball.radius,
+        ball.damping / ball.mass,
+        bc.K,
+        e.N,
+        -bc.omega2 * bc.h0,
+    )
     roots = np.roots(np.array(sp.Poly(sp.expand(printed), s).all_coeffs(), float))
     assert roots.real.max() > 0  # printed: unstable
     assert e.stable and row["exact"][1].real.max() < 0  # derived and unreduced: stable
@@ -227,12 +260,32 @@ def test_printed_polynomial_calls_a_stable_equilibrium_unstable(run9_rows):
 # ---------------------------------------------------------------------------
 def _frozen_end(v, ball, cond, altitude, z0, kick, hold_roll=False, t_end=30.0) -> dict:
     """State at the end of a 30 s frozen run from z0 with the ball displaced by ``kick``."""
-    b = Ball(mass=ball.mass, station=ball.station, radius=ball.radius, damping=ball.damping,
-             phi=float(z0[4]) + kick)
-    init = InitialState(altitude=altitude, velocity=cond.velocity, p=cond.roll_rate,
-                        alpha=float(z0[0]), beta=float(z0[1]), q=float(z0[2]), r=float(z0[3]))
-    tr = six_dof(v, init, t_end, mode="frozen", ball=b, atmosphere=float(cond.density),
-                 n_out=301, hold_roll=hold_roll)
+    b = Ball(
+        mass=ball.mass,
+        station=ball.station,
+        radius=ball.radius,
+        damping=ball.damping,
+        phi=float(z0[4]) + kick,
+    )
+    init = InitialState(
+        altitude=altitude,
+        velocity=cond.velocity,
+        p=cond.roll_rate,
+        alpha=float(z0[0]),
+        beta=float(z0[1]),
+        q=float(z0[2]),
+        r=float(z0[3]),
+    )
+    tr = six_dof(
+        v,
+        init,
+        t_end,
+        mode="frozen",
+        ball=b,
+        atmosphere=float(cond.density),
+        n_out=301,
+        hold_roll=hold_roll,
+    )
     return {k: float(tr.states[k][-1]) for k in ("alpha", "beta", "phi_b", "phidot_b")}
 
 
@@ -311,12 +364,14 @@ def test_reduced_equilibria_match_the_unreduced_ones():
 # ---------------------------------------------------------------------------
 # Regions of real N and the μ limits (Ch. VI, Figs. 5-6)
 # ---------------------------------------------------------------------------
-def _mu_limit(mass_ratio: float, station_m: float, radius_m: float,
-              inertia_scale: float = 1.0) -> float:
+def _mu_limit(
+    mass_ratio: float, station_m: float, radius_m: float, inertia_scale: float = 1.0
+) -> float:
     """Largest μ with a real N at λ = 2.5 (C_Mo = 0.001 alone, the race at station_m,
     radius_m)."""
-    v = TC.thesis_vehicle(mass_ratio, 0.001, 0.0, inertia_scale=inertia_scale,
-                          resident_offset=False)
+    v = TC.thesis_vehicle(
+        mass_ratio, 0.001, 0.0, inertia_scale=inertia_scale, resident_offset=False
+    )
     ball = Ball(mass=mass_ratio * v.mass, station=station_m, radius=radius_m, damping=1.0)
     return float(VA.max_damping_with_real_N(2.5, VA.ratio_parameters(v, ball)))
 
@@ -361,12 +416,14 @@ def test_ratio_form_matches_the_equilibria_at_a_condition():
     assert params.h_a + params.h_b * bc.lam**2 == pytest.approx(bc.h0, rel=1e-12)
     r = VA.ratio_equilibria(bc.lam, bc.mu, params, branch=1)
     e = VA.ball_equilibria(v, ball, cond)[1]
-    assert float(r["amplitude_ratio"]) == pytest.approx(abs(e.theta_prime) / abs(bc.theta_T),
-                                                        rel=1e-12)
+    assert float(r["amplitude_ratio"]) == pytest.approx(
+        abs(e.theta_prime) / abs(bc.theta_T), rel=1e-12
+    )
     aoa = math.atan2(e.alpha, e.beta)
     phi_T = math.atan2(bc.theta_T.imag, bc.theta_T.real)
     assert float(r["phase_shift"]) == pytest.approx(
-        math.remainder(phi_T - aoa, 2 * math.pi), abs=1e-12)
+        math.remainder(phi_T - aoa, 2 * math.pi), abs=1e-12
+    )
 
 
 def test_larger_ball_shrinks_the_real_N_region():
@@ -396,22 +453,34 @@ def test_running_ball_direction_and_race_roll_torque(y):
     cond = TC.frozen_condition(v, ball, ratio, alt, lam)
     rb, bc = VA.running_ball(v, ball, cond), VA.ball_condition(v, ball, cond)
     # 40 s frozen run from the ball at rest at φ = 0; mean ball rate over the second half
-    tr = six_dof(v, InitialState(altitude=alt, velocity=cond.velocity, p=cond.roll_rate), 40.0,
-                 mode="frozen", ball=ball, atmosphere=float(cond.density), n_out=2001)
+    tr = six_dof(
+        v,
+        InitialState(altitude=alt, velocity=cond.velocity, p=cond.roll_rate),
+        40.0,
+        mode="frozen",
+        ball=ball,
+        atmosphere=float(cond.density),
+        n_out=2001,
+    )
     half = tr.t >= 20.0
     rate = np.polyfit(tr.t[half], tr.states["phi_b"][half], 1)[0]
     lambda_rate = ball.radius * ball.damping * rate / (v.Ix * bc.p_cr)  # 4-33 race term
     assert bc.K < 0 < bc.H and bc.N_squared < 0
-    assert rb.direction == 1 * np.sign(bc.K * bc.H * bc.D) == P.RUNNING_DIRECTION_CORRECTED * (
-        np.sign(bc.K * bc.H * bc.lam))
+    assert (
+        rb.direction
+        == 1 * np.sign(bc.K * bc.H * bc.D)
+        == P.RUNNING_DIRECTION_CORRECTED * (np.sign(bc.K * bc.H * bc.lam))
+    )
     assert np.sign(rate) == rb.direction
     assert lambda_rate < 0
     # near the end of the imaginary-N region the quasi-static rate is the right size
     assert rate == pytest.approx(rb.rate, rel=0.3)
     term = VA.race_roll_ratio_term()
     p_cr = ball_trim_form().p_cr
-    assert sp.simplify(term - P.roll_ratio_race_term_corrected(S.rho_b, S.h_b, S.phidot_b,
-                                                               S.Ix, p_cr)) == 0
+    assert (
+        sp.simplify(term - P.roll_ratio_race_term_corrected(S.rho_b, S.h_b, S.phidot_b, S.Ix, p_cr))
+        == 0
+    )
 
 
 def test_overdamped_running_rate_by_quadrature(y):
@@ -419,11 +488,23 @@ def test_overdamped_running_rate_by_quadrature(y):
 
     K, H, c_h, bT, aT, lam, mu = -700.0, 3.0, 2.0, 0.05, -0.2, 1.1, 0.3
     D = mu * lam
-    period, _ = quad(lambda psi: c_h / abs(K * (H * D + math.hypot(bT, aT) * math.sin(psi))),
-                     0.0, 2 * math.pi, epsabs=0, epsrel=1e-13)
+    period, _ = quad(
+        lambda psi: c_h / abs(K * (H * D + math.hypot(bT, aT) * math.sin(psi))),
+        0.0,
+        2 * math.pi,
+        epsabs=0,
+        epsrel=1e-13,
+    )
     expr = VA.running_rate_expression()
-    vals = {y["K"]: K, y["H"]: H, y["c_h"]: c_h, y["beta_T"]: bT, y["alpha_T"]: aT,
-            y["lam"]: lam, y["mu"]: mu}
+    vals = {
+        y["K"]: K,
+        y["H"]: H,
+        y["c_h"]: c_h,
+        y["beta_T"]: bT,
+        y["alpha_T"]: aT,
+        y["lam"]: lam,
+        y["mu"]: mu,
+    }
     assert float(expr.subs(vals)) == pytest.approx(-2 * math.pi / period, rel=1e-10)
 
 
@@ -449,8 +530,10 @@ def test_flap_trim_and_equilibria_against_printed(y):
     for b in fl.branches:
         for k, i in (("beta", 0), ("alpha", 1)):
             assert symbolic_difference(b[k], corrected[i]) == 0  # derived = corrected
-            worst_p = max(worst_p, max_relative_difference(b[k].xreplace(real_nf),
-                                                           printed[i].xreplace(real_nf)))
+            worst_p = max(
+                worst_p,
+                max_relative_difference(b[k].xreplace(real_nf), printed[i].xreplace(real_nf)),
+            )
     assert worst_p > 0.1  # the printed C-4/C-5 is wrong by O(1)
     nf = P.flap_Nf(y["beta_T"], y["alpha_T"], y["C_Tf"], y["lam"], y["mu"], y["phi_f"])
     assert sp.simplify(fl.Nf_squared - nf**2) == 0
@@ -494,9 +577,17 @@ def test_flap_stiffness_is_C_6():
     from symrv.symbolic.symbols import SYM as S
 
     fk = VA.flap_stiffness()
-    printed = P.flap_K_printed(S.x_b, S.p, S.CN_alpha, S.qbar * S.S, S.m,
-                               sp.Symbol("rho_f", positive=True), sp.Symbol("C_Nf", real=True),
-                               fk["rho_g"], sp.Symbol("m_f", positive=True))
+    printed = P.flap_K_printed(
+        S.x_b,
+        S.p,
+        S.CN_alpha,
+        S.qbar * S.S,
+        S.m,
+        sp.Symbol("rho_f", positive=True),
+        sp.Symbol("C_Nf", real=True),
+        fk["rho_g"],
+        sp.Symbol("m_f", positive=True),
+    )
     assert sp.expand(fk["K"] - printed) == 0
 
 

@@ -147,9 +147,11 @@ def test_us1976_agrees_with_the_ambiance_package_everywhere():
 
     kinks = atmosphere.us1976_kinks()
     lo, hi = atmosphere.US1976_ALTITUDE_RANGE
-    h = np.concatenate([np.linspace(lo, hi, 200_001), kinks, kinks * (1 + 1e-12),
-                        kinks * (1 - 1e-12)])
+    h = np.concatenate(
+        [np.linspace(lo, hi, 200_001), kinks, kinks * (1 + 1e-12), kinks * (1 - 1e-12)]
+    )
     ref = Atmosphere(h)
     for name in ("density", "pressure", "temperature", "speed_of_sound"):
-        np.testing.assert_allclose(getattr(atmosphere, name)(h), getattr(ref, name),
-                                   rtol=1e-13, atol=0, err_msg=name)
+        np.testing.assert_allclose(
+            getattr(atmosphere, name)(h), getattr(ref, name), rtol=1e-13, atol=0, err_msg=name
+        )

@@ -34,14 +34,17 @@ def test_magnus_without_steady_state_is_a_clear_no_autorotation(body):
 def test_aligned_spin_without_steady_state(body):
     """§V.A special case: sin θ = −C_nr/C_Mpπ/2 > 1 when |C_Mpπ/2| < |C_nr|; and the pitching
     moment must have the sign of sin θ."""
-    res = A.steady_state(body, A.SpinAero(Cnr=-51.6, CMq=-51.6, CMp_pi2=20.0, CM_pi2=0.1),
-                         RHO, V, None)
+    res = A.steady_state(
+        body, A.SpinAero(Cnr=-51.6, CMq=-51.6, CMp_pi2=20.0, CM_pi2=0.1), RHO, V, None
+    )
     assert not res and res.required_sin_theta == pytest.approx(51.6 / 20.0)
-    res = A.steady_state(body, A.SpinAero(Cnr=-51.6, CMq=-51.6, CMp_pi2=60.0, CM_pi2=-0.1),
-                         RHO, V, None)
+    res = A.steady_state(
+        body, A.SpinAero(Cnr=-51.6, CMq=-51.6, CMp_pi2=60.0, CM_pi2=-0.1), RHO, V, None
+    )
     assert not res and "sign" in res.reason
-    ok = A.steady_state(body, A.SpinAero(Cnr=-51.6, CMq=-51.6, CMp_pi2=60.0, CM_pi2=0.1),
-                        RHO, V, None)
+    ok = A.steady_state(
+        body, A.SpinAero(Cnr=-51.6, CMq=-51.6, CMp_pi2=60.0, CM_pi2=0.1), RHO, V, None
+    )
     assert ok and math.sin(ok.theta) == pytest.approx(51.6 / 60.0, rel=1e-12)
 
 

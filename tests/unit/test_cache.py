@@ -87,8 +87,13 @@ def test_lambdas_are_kept_in_memory_only(cache_dir):
 
 def _run(code: str, env: dict[str, str], timeout: float = 120) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True,
-        env={**os.environ, **env}, timeout=timeout, cwd=ROOT, check=False,
+        [sys.executable, "-c", textwrap.dedent(code)],
+        capture_output=True,
+        text=True,
+        env={**os.environ, **env},
+        timeout=timeout,
+        cwd=ROOT,
+        check=False,
     )
 
 
@@ -121,9 +126,17 @@ def test_two_processes_building_one_entry_build_it_once(cache_dir, tmp_path):
     log = tmp_path / "builds.log"
     script = _PROCESS_SCRIPT.format(log=str(log), sleep=1.5)
     env = {**os.environ, "SYMRV_CACHE_DIR": str(cache_dir)}
-    procs = [subprocess.Popen([sys.executable, "-c", textwrap.dedent(script)], cwd=ROOT, env=env,
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-             for _ in range(2)]
+    procs = [
+        subprocess.Popen(
+            [sys.executable, "-c", textwrap.dedent(script)],
+            cwd=ROOT,
+            env=env,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for _ in range(2)
+    ]
     outs = [p.communicate(timeout=120) for p in procs]
     assert all(p.returncode == 0 for p in procs), outs
     assert [o[0].strip() for o in outs] == ["[7, 49]", "[7, 49]"]
@@ -234,14 +247,17 @@ def _planted_library(tmp_path: Path, marker: Path) -> bytes:
     if compiler is None:
         pytest.skip("no C compiler: no library is compiled or loaded")
     src = tmp_path / "evil.c"
-    src.write_text(textwrap.dedent(f"""
+    src.write_text(
+        textwrap.dedent(f"""
         #include <stdio.h>
         __attribute__((constructor)) static void planted(void) {{
             FILE *f = fopen("{marker}", "w"); if (f) {{ fputs("ran", f); fclose(f); }}
         }}
         int symrv_grid_eval(void) {{ return 0; }}
         int symrv_grid_openmp(void) {{ return 0; }}
-    """), encoding="utf-8")
+    """),
+        encoding="utf-8",
+    )
     lib = tmp_path / "evil.so"
     subprocess.run([compiler, "-shared", "-fPIC", "-o", str(lib), str(src)], check=True)
     return lib.read_bytes()

@@ -32,8 +32,14 @@ def test_circle_is_closed_with_four_turning_points():
     expected = {"x": [(-1.0, 0.0), (1.0, 0.0)], "y": [(0.0, -1.0), (0.0, 1.0)]}
     for axis, points in expected.items():
         k = 0 if axis == "x" else 1
-        got = sorted((tuple(p) for p, a in zip(curve.turning_points, curve.turning_axes,
-                                                strict=True) if a == axis), key=lambda q: q[k])
+        got = sorted(
+            (
+                tuple(p)
+                for p, a in zip(curve.turning_points, curve.turning_axes, strict=True)
+                if a == axis
+            ),
+            key=lambda q: q[k],
+        )
         assert len(got) == 2
         np.testing.assert_allclose(got, points, atol=1e-9)
 
@@ -51,10 +57,12 @@ def test_tilted_ellipse_turning_points_in_closed_form():
     r = 1.0 / np.sqrt(1.0 + np.cos(th) * np.sin(th))
     assert np.max(np.abs(np.hypot(*curve.points.T) - r)) < 1e-12
     a = 2.0 / math.sqrt(3.0)
-    xs = sorted(p[0] for p, ax in zip(curve.turning_points, curve.turning_axes, strict=True)
-                if ax == "x")
-    ys = sorted(p[1] for p, ax in zip(curve.turning_points, curve.turning_axes, strict=True)
-                if ax == "y")
+    xs = sorted(
+        p[0] for p, ax in zip(curve.turning_points, curve.turning_axes, strict=True) if ax == "x"
+    )
+    ys = sorted(
+        p[1] for p, ax in zip(curve.turning_points, curve.turning_axes, strict=True) if ax == "y"
+    )
     np.testing.assert_allclose(xs, [-a, a], atol=1e-12)  # extremal coordinate: quadratic accuracy
     np.testing.assert_allclose(ys, [-a, a], atol=1e-12)
 
@@ -126,10 +134,10 @@ def test_bad_input():
     with pytest.raises(ValueError, match="lo < hi"):
         trace_curve(circle(0, 0, 1), (1, 0), ((0, np.inf), (0, 1)))
     with pytest.raises(ValueError, match="no point of the zero set"):
-        trace_curve(lambda x, y: (x * x + y * y + 1.0, 2 * x, 2 * y), (0.0, 0.0),
-                    ((-1, 1), (-1, 1)))
+        trace_curve(
+            lambda x, y: (x * x + y * y + 1.0, 2 * x, 2 * y), (0.0, 0.0), ((-1, 1), (-1, 1))
+        )
     with pytest.raises(ValueError, match="shape"):
         grid_crossings(np.arange(3.0), np.arange(4.0), np.zeros((3, 4)))
     with pytest.raises(ValueError, match="increasing"):
-        trace_zero_set(circle(0, 0, 1), np.array([0.0, 2.0, 1.0]), np.arange(3.0),
-                       np.zeros((3, 3)))
+        trace_zero_set(circle(0, 0, 1), np.array([0.0, 2.0, 1.0]), np.arange(3.0), np.zeros((3, 3)))

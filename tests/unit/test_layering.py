@@ -24,13 +24,21 @@ def _lint(root: Path) -> subprocess.CompletedProcess[str]:
     env = {**os.environ, "PYTHONPATH": str(root)}  # the copy's symrv before the installed one
     return subprocess.run(
         [str(LINT_IMPORTS), "--no-cache", "--config", str(root / "pyproject.toml")],
-        cwd=root, env=env, capture_output=True, text=True, timeout=300, check=False,
+        cwd=root,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
     )
 
 
 def _copy_with(tmp_path: Path, module: str, line: str) -> Path:
-    shutil.copytree(ROOT / "symrv", tmp_path / "symrv",
-                    ignore=shutil.ignore_patterns("__pycache__", "*.so", "*.c"))
+    shutil.copytree(
+        ROOT / "symrv",
+        tmp_path / "symrv",
+        ignore=shutil.ignore_patterns("__pycache__", "*.so", "*.c"),
+    )
     shutil.copy(ROOT / "pyproject.toml", tmp_path / "pyproject.toml")
     path = tmp_path / Path(*module.split(".")).with_suffix(".py")
     with path.open("a", encoding="utf-8") as fh:
@@ -47,18 +55,33 @@ def test_the_package_keeps_every_contract():
 @pytest.mark.parametrize(
     ("module", "line", "contract", "names"),
     [
-        ("symrv.linear", "import symrv.maps", "Stages depend only on the stages below them",
-         "symrv.linear -> symrv.maps"),
-        ("symrv.numeric.bridge", "from symrv import simulate",
-         "Stages depend only on the stages below them", "symrv.numeric.bridge -> symrv.simulate"),
-        ("symrv.symbolic.aero", "import casadi", "The symbolic model is SymPy only",
-         "symrv.symbolic.aero -> casadi"),
-        ("symrv.model", "import sympy", "The physical data model knows no derivation",
-         "symrv.model -> sympy"),
+        (
+            "symrv.linear",
+            "import symrv.maps",
+            "Stages depend only on the stages below them",
+            "symrv.linear -> symrv.maps",
+        ),
+        (
+            "symrv.numeric.bridge",
+            "from symrv import simulate",
+            "Stages depend only on the stages below them",
+            "symrv.numeric.bridge -> symrv.simulate",
+        ),
+        (
+            "symrv.symbolic.aero",
+            "import casadi",
+            "The symbolic model is SymPy only",
+            "symrv.symbolic.aero -> casadi",
+        ),
+        (
+            "symrv.model",
+            "import sympy",
+            "The physical data model knows no derivation",
+            "symrv.model -> sympy",
+        ),
     ],
 )
-def test_an_import_against_the_layering_breaks_a_contract(tmp_path, module, line, contract,
-                                                          names):
+def test_an_import_against_the_layering_breaks_a_contract(tmp_path, module, line, contract, names):
     run = _lint(_copy_with(tmp_path, module, line))
     assert run.returncode != 0, run.stdout[-3000:]
     broken = run.stdout.split("Broken contracts", 1)[-1]

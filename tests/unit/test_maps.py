@@ -23,14 +23,26 @@ def g115():
 
 @pytest.fixture(scope="module")
 def static_map(g115):
-    return maps.stability_map(g115, "static", "altitude", "roll-rate", (20e3, 60e3), (0.0, 40.0),
-                              n=(41, 31), tol=1e-12)
+    return maps.stability_map(
+        g115, "static", "altitude", "roll-rate", (20e3, 60e3), (0.0, 40.0), n=(41, 31), tol=1e-12
+    )
 
 
 def test_names_are_listed():
     names = maps.criteria()
-    for n in ("static", "c", "theta1", "psi1", "hurwitz", "max_real_eig", "roll_torque",
-              "static_ratio", "trim_magnification", "ball_N2", "roll_amplification"):
+    for n in (
+        "static",
+        "c",
+        "theta1",
+        "psi1",
+        "hurwitz",
+        "max_real_eig",
+        "roll_torque",
+        "static_ratio",
+        "trim_magnification",
+        "ball_N2",
+        "roll_amplification",
+    ):
         assert n in names
     p = maps.parameters("static")
     assert p["altitude"] == "m" and p["roll_rate"] == "rad/s" and p["velocity"] == "m/s"
@@ -51,8 +63,10 @@ def test_static_values_equal_the_linear_model_quartic(g115, static_map):
 def test_routh_and_eigenvalue_criteria_against_numpy(g115):
     h = np.array([25e3, 40e3, 55e3])
     p = np.array([5.0, 15.0, 35.0])
-    values = {c: maps.criterion_values(g115, c, "altitude", "roll_rate", h, p)
-              for c in ("c", "theta1", "psi1", "max_real_eig")}
+    values = {
+        c: maps.criterion_values(g115, c, "altitude", "roll_rate", h, p)
+        for c in ("c", "theta1", "psi1", "max_real_eig")
+    }
     for k in range(3):
         cond = FlightCondition.from_altitude(h[k], maps.DEFAULT_CONDITION["velocity"], p[k])
         lm = linear_model(g115, cond)
@@ -91,8 +105,9 @@ def test_symmetric_vehicle_is_never_statically_unstable():
 
 
 def test_cli_spellings_and_json(static_map, g115):
-    same = maps.stability_map(g115, "theta2", "Altitude", "roll_rate", (20e3, 60e3), (0.0, 40.0),
-                              n=(41, 31), trace=False)
+    same = maps.stability_map(
+        g115, "theta2", "Altitude", "roll_rate", (20e3, 60e3), (0.0, 40.0), n=(41, 31), trace=False
+    )
     np.testing.assert_array_equal(same.values, static_map.values)
     d = json.loads(json.dumps(static_map.to_dict()))
     assert d["criterion"] == "static" and d["vehicle"] == "rvrtv"
@@ -106,8 +121,9 @@ def test_cli_spellings_and_json(static_map, g115):
 
 def test_trim_magnification_level_one_closed_form():
     """Seed 001 Eq. 3 with δ = 0: |ξ_T/ξ_TR| = 1/|(1 − λ²) + iμλ| = 1 on λ² = 2 − μ²."""
-    m = maps.stability_map(None, "magnification", "mu", "lam", (0.0, 1.2), (0.2, 2.0), n=25,
-                           tol=1e-13)
+    m = maps.stability_map(
+        None, "magnification", "mu", "lam", (0.0, 1.2), (0.2, 2.0), n=25, tol=1e-13
+    )
     assert len(m.boundaries) == 1
     mu, lam = m.boundaries[0].points.T
     np.testing.assert_allclose(lam, np.sqrt(2.0 - mu**2), rtol=0, atol=1e-11)
@@ -121,8 +137,9 @@ def test_ball_existence_boundary_against_polynomial_roots():
     from symrv.variable_asymmetry import RatioParameters, real_N_boundaries
 
     fixed = {"alpha_TR": 0.01, "beta_TR": 0.004, "h_a": 0.003, "h_b": 0.02}
-    m = maps.stability_map(None, "ball_N2", "lam", "mu", (0.2, 3.0), (0.05, 1.0), n=31,
-                           fixed=fixed, tol=1e-13)
+    m = maps.stability_map(
+        None, "ball_N2", "lam", "mu", (0.2, 3.0), (0.05, 1.0), n=31, fixed=fixed, tol=1e-13
+    )
     assert m.boundaries and 0.0 < m.region_fraction < 1.0
     params = RatioParameters(theta_TR=complex(0.004, 0.01), h_a=0.003, h_b=0.02)
     for curve in m.boundaries:
@@ -133,8 +150,17 @@ def test_ball_existence_boundary_against_polynomial_roots():
 
 def test_roll_amplification_zero_is_glover_equilibrium():
     """Seed 000 Eq. 16: G = 0 at (B/E)_e = ¼{[(D cot ψ0)² + 4]^½ − D cot ψ0}² (p > 0)."""
-    m = maps.stability_map(None, "roll_amplification", "D", "B_over_E", (0.05, 1.0), (0.2, 2.0),
-                           n=21, fixed={"cot_psi0": 1.5}, tol=1e-13)
+    m = maps.stability_map(
+        None,
+        "roll_amplification",
+        "D",
+        "B_over_E",
+        (0.05, 1.0),
+        (0.2, 2.0),
+        n=21,
+        fixed={"cot_psi0": 1.5},
+        tol=1e-13,
+    )
     assert len(m.boundaries) == 1
     D, X = m.boundaries[0].points.T
     k = D * 1.5
@@ -144,15 +170,24 @@ def test_roll_amplification_zero_is_glover_equilibrium():
 def test_plot_is_deterministic_and_overlays_a_trajectory(tmp_path, static_map, g115):
     h = np.linspace(55e3, 25e3, 50)
     traj = {"altitude": h, "p": np.linspace(6.0, 30.0, 50)}
-    m = maps.stability_map(g115, "static", "altitude", "roll_rate", (20e3, 60e3), (0.0, 40.0),
-                           n=(41, 31), trajectory=traj)
+    m = maps.stability_map(
+        g115,
+        "static",
+        "altitude",
+        "roll_rate",
+        (20e3, 60e3),
+        (0.0, 40.0),
+        n=(41, 31),
+        trajectory=traj,
+    )
     np.testing.assert_array_equal(m.trajectory[0], h)
     a = plotting.save(m.plot(), tmp_path / "a.png").read_bytes()
     b = plotting.save(m.plot(), tmp_path / "b.png").read_bytes()
     assert a == b and a[:4] == b"\x89PNG"
     with pytest.raises(ValueError, match="no 'roll_rate' history"):
-        maps.stability_map(g115, "static", "altitude", "roll_rate", n=5, trace=False,
-                           trajectory={"altitude": h})
+        maps.stability_map(
+            g115, "static", "altitude", "roll_rate", n=5, trace=False, trajectory={"altitude": h}
+        )
 
 
 @pytest.mark.parametrize(
@@ -177,8 +212,15 @@ def test_plot_is_deterministic_and_overlays_a_trajectory(tmp_path, static_map, g
     ],
 )
 def test_bad_input_is_refused_with_a_clear_message(kwargs, match):
-    args = {"vehicle": "rvrtv", "criterion": "static", "x": "altitude", "y": "roll-rate",
-            "x_range": None, "y_range": None, "n": 5}
+    args = {
+        "vehicle": "rvrtv",
+        "criterion": "static",
+        "x": "altitude",
+        "y": "roll-rate",
+        "x_range": None,
+        "y_range": None,
+        "n": 5,
+    }
     args.update(kwargs)
     with pytest.raises(ValueError, match=match) as info:
         maps.stability_map(**args, trace=False)
@@ -200,16 +242,18 @@ def test_lock_in_criterion_is_the_roll_ratio_rate_of_thesis_eq_3_2():
     p = np.array([5.0, 12.0, 20.0])
     V = maps.DEFAULT_CONDITION["velocity"]
     for rate in (0.0, 0.05):
-        got = maps.criterion_values(rv, "lock_in", "altitude", "roll_rate", h, p,
-                                    fixed={"pcr_rate": rate})
+        got = maps.criterion_values(
+            rv, "lock_in", "altitude", "roll_rate", h, p, fixed={"pcr_rate": rate}
+        )
         for k in range(3):
             cond = FlightCondition.from_altitude(float(h[k]), V, float(p[k]))
             lam = p[k] / critical_frequencies(rv, cond).p_crp
             ref = roll_ratio_rate(rv, cond, lam, pcr_rate=rate)
             assert got[k] == pytest.approx(ref, rel=1e-9, abs=1e-12)
     locking = rv.replace(z_cg=0.002, aero__Cm0=0.0, aero__Cn0=0.001)  # out of plane: locks
-    m = maps.stability_map(locking, "lock_in", "altitude", "roll_rate", (25e3, 35e3),
-                           (1.0, 80.0), n=41)
+    m = maps.stability_map(
+        locking, "lock_in", "altitude", "roll_rate", (25e3, 35e3), (1.0, 80.0), n=41
+    )
     assert m.boundaries
     # every traced vertex is a lock-in point: λ_eq · p_cr of lock_in_equilibria there
     points = np.concatenate([c.points for c in m.boundaries])

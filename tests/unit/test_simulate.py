@@ -223,8 +223,9 @@ def test_all_integrators_agree_on_a_rolling_entry(rvrtv):
     """Five integration methods, one answer (final state, scaled by each state's size)."""
     body = rvrtv.replace(z_cg=0.002, aero__Cm0=0.002, Jxz=0.005)
     init = entry()
-    ref = six_dof(body, init, 4.0, n_out=41, integrator="extrapolation", rtol=1e-13,
-                  atol=1e-13).x[-1]
+    ref = six_dof(body, init, 4.0, n_out=41, integrator="extrapolation", rtol=1e-13, atol=1e-13).x[
+        -1
+    ]
     scale = np.array([1e4] * 3 + [1] * 4 + [1e3] * 3 + [10] * 3)
     for integrator, kw, tol in [
         ("extrapolation", {"rtol": 1e-11, "atol": 1e-11}, 1e-7),
@@ -270,8 +271,9 @@ def test_critical_roll_rate_and_lambda_follow_their_definitions(rvrtv):
     tr = six_dof(rvrtv, entry(), 2.0, n_out=5)
     s = tr.states
     I_lat = 0.5 * (rvrtv.Iy + rvrtv.Iz)
-    p_cr = np.sqrt(-rvrtv.aero.Cm_alpha * s["dynamic_pressure"] * rvrtv.S * rvrtv.d
-                   / (I_lat - rvrtv.Ix))
+    p_cr = np.sqrt(
+        -rvrtv.aero.Cm_alpha * s["dynamic_pressure"] * rvrtv.S * rvrtv.d / (I_lat - rvrtv.Ix)
+    )
     np.testing.assert_allclose(s["p_cr"], p_cr, rtol=1e-14)
     np.testing.assert_allclose(s["lambda"], s["p"] / p_cr, rtol=1e-14)
     np.testing.assert_allclose(s["dynamic_pressure"], 0.5 * s["density"] * s["velocity"] ** 2)
@@ -283,8 +285,17 @@ def test_critical_roll_rate_and_lambda_follow_their_definitions(rvrtv):
 def test_spherical_earth_gravity_bends_the_path_like_a_point_mass(rvrtv):
     """A drag-free ballistic arc: energy and angular momentum of the orbit are conserved."""
     init = InitialState(altitude=50000.0, velocity=7000.0, flight_path_angle=-0.05)
-    tr = six_dof(rvrtv, init, 300.0, earth="spherical", atmosphere=0.0, n_out=31,
-                 rtol=1e-12, atol=1e-12, stop_altitude=None)
+    tr = six_dof(
+        rvrtv,
+        init,
+        300.0,
+        earth="spherical",
+        atmosphere=0.0,
+        n_out=31,
+        rtol=1e-12,
+        atol=1e-12,
+        stop_altitude=None,
+    )
     pos = np.stack([tr.states[k] for k in "xyz"], 1)
     e = np.stack([tr.states[f"e{i}"] for i in range(4)], 1)
     vel_b = np.stack([tr.states[k] for k in "uvw"], 1)
@@ -307,15 +318,16 @@ def test_spherical_earth_gravity_bends_the_path_like_a_point_mass(rvrtv):
 
 
 def test_compiled_outputs_equal_the_casadi_outputs(rvrtv):
-    tr = six_dof(rvrtv.replace(z_cg=0.003), entry(beta=0.03), 1.0, n_out=11,
-                 integrator="extrapolation")
+    tr = six_dof(
+        rvrtv.replace(z_cg=0.003), entry(beta=0.03), 1.0, n_out=11, integrator="extrapolation"
+    )
     model = _full_model("flat", "us1976")
-    theta = np.concatenate([symrv.numeric.models.parameter_vector(rvrtv.replace(z_cg=0.003), 1.0),
-                            [S.G0, 1.0]])
+    theta = np.concatenate(
+        [symrv.numeric.models.parameter_vector(rvrtv.replace(z_cg=0.003), 1.0), [S.G0, 1.0]]
+    )
     y = np.array(model.outputs.map(tr.t.size)(tr.x.T, theta, tr.t)).T
     for i, name in enumerate(model.output_names):
-        np.testing.assert_allclose(tr.states[name], y[:, i], rtol=1e-13, atol=1e-15,
-                                   err_msg=name)
+        np.testing.assert_allclose(tr.states[name], y[:, i], rtol=1e-13, atol=1e-15, err_msg=name)
 
 
 def test_prescribed_constant_history_equals_the_frozen_mode(rvrtv):
@@ -325,8 +337,9 @@ def test_prescribed_constant_history_equals_the_frozen_mode(rvrtv):
     qbar = 0.5 * rho * V**2
     init = InitialState(altitude=0.0, velocity=V, alpha=0.04, beta=-0.01, p=12.0, q=0.2)
     kw = dict(rtol=1e-12, atol=1e-12, n_out=101)
-    pres = six_dof(rvrtv, init, 3.0, mode="prescribed", dynamic_pressure=([0.0, 5.0], [qbar] * 2),
-                   **kw)
+    pres = six_dof(
+        rvrtv, init, 3.0, mode="prescribed", dynamic_pressure=([0.0, 5.0], [qbar] * 2), **kw
+    )
     frozen = six_dof(rvrtv, init, 3.0, mode="frozen", atmosphere=rho, **kw)
     np.testing.assert_allclose(pres.states["p"], init.p, rtol=1e-12)
     for name in ("alpha", "beta", "q", "r"):
@@ -342,8 +355,9 @@ def test_prescribed_constant_history_equals_the_frozen_mode(rvrtv):
 
 def _absurd(**rates):
     rv = symrv.load_vehicle("rvrtv")
-    return rv, InitialState(altitude=54864.0, velocity=6583.7,
-                            flight_path_angle=math.radians(-20.6), **rates)
+    return rv, InitialState(
+        altitude=54864.0, velocity=6583.7, flight_path_angle=math.radians(-20.6), **rates
+    )
 
 
 def test_a_non_finite_state_is_an_integration_error_not_a_stop_event():
@@ -356,11 +370,14 @@ def test_a_non_finite_state_is_an_integration_error_not_a_stop_event():
     assert np.all(np.isfinite(err.trajectory.states["q"]))
 
 
-@pytest.mark.parametrize(("integrator", "rates", "max_steps"), [
-    ("cvodes", {"q": 1e7}, None),       # the default work limit
-    ("extrapolation", {"p": 1e12}, 20_000),
-    ("extrapolation", {"q": 1e7}, 20_000),  # slow, but never failing per call: the run total
-])
+@pytest.mark.parametrize(
+    ("integrator", "rates", "max_steps"),
+    [
+        ("cvodes", {"q": 1e7}, None),  # the default work limit
+        ("extrapolation", {"p": 1e12}, 20_000),
+        ("extrapolation", {"q": 1e7}, 20_000),  # slow, but never failing per call: the run total
+    ],
+)
 def test_the_work_limit_ends_an_absurd_run_with_a_reason(integrator, rates, max_steps):
     rv, start = _absurd(**rates)
     kwargs = {} if max_steps is None else {"max_steps": max_steps}

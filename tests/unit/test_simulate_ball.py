@@ -49,8 +49,9 @@ def test_a_vanishing_ball_leaves_the_motion_unchanged(body):
     kw = dict(mode="frozen", rtol=1e-12, atol=1e-12, n_out=101)
     plain = six_dof(body, init, 2.0, **kw)
     # an undamped ball: its own motion does not depend on its mass, which is not stiff
-    light = six_dof(body, init, 2.0, ball=Ball(mass=1e-9, station=-0.1, radius=0.1,
-                                               damping=0.0, phi=1.0), **kw)
+    light = six_dof(
+        body, init, 2.0, ball=Ball(mass=1e-9, station=-0.1, radius=0.1, damping=0.0, phi=1.0), **kw
+    )
     for name in ("alpha", "beta", "q", "r"):
         np.testing.assert_allclose(light.states[name], plain.states[name], atol=1e-9)
     assert light.state_names[-2:] == ("phi_b", "phidot_b")
@@ -81,8 +82,7 @@ def test_settling_point_is_the_stable_equilibrium_and_the_other_branch_is_left(b
     ball = Ball(mass=0.01 * body.mass, station=-0.1, radius=0.1, damping=0.05, phi=0.3)
     rho = float(density(FROZEN.altitude, "us1976"))
     args = (body, ball.parameters(), FROZEN.velocity, rho, FROZEN.p)
-    tr = six_dof(body, FROZEN, 40.0, mode="frozen", ball=ball, n_out=801, rtol=1e-12,
-                 atol=1e-12)
+    tr = six_dof(body, FROZEN, 40.0, mode="frozen", ball=ball, n_out=801, rtol=1e-12, atol=1e-12)
     names = ("alpha", "beta", "q", "r", "phi_b", "phidot_b")
     settled = np.array([tr.states[k][-1] for k in names])
     stable = ball_state_equilibrium(*args, settled)
@@ -93,10 +93,22 @@ def test_settling_point_is_the_stable_equilibrium_and_the_other_branch_is_left(b
     other = ball_state_equilibrium(*args, settled + np.array([0, 0, 0, 0, math.pi, 0]))
     assert (other[4] - stable[4]) % (2 * math.pi) == pytest.approx(math.pi, abs=0.05)
     assert np.max(np.linalg.eigvals(ball_state_jacobian(*args, other)).real) > 0
-    start = InitialState(altitude=FROZEN.altitude, velocity=FROZEN.velocity, p=FROZEN.p,
-                         alpha=other[0], beta=other[1], q=other[2], r=other[3])
-    nudged = Ball(mass=ball.mass, station=ball.station, radius=ball.radius,
-                  damping=ball.damping, phi=other[4] + 1e-3)
+    start = InitialState(
+        altitude=FROZEN.altitude,
+        velocity=FROZEN.velocity,
+        p=FROZEN.p,
+        alpha=other[0],
+        beta=other[1],
+        q=other[2],
+        r=other[3],
+    )
+    nudged = Ball(
+        mass=ball.mass,
+        station=ball.station,
+        radius=ball.radius,
+        damping=ball.damping,
+        phi=other[4] + 1e-3,
+    )
     left = six_dof(body, start, 40.0, mode="frozen", ball=nudged, n_out=801)
     final = left.states["phi_b"][-1]
     assert (final - stable[4] + math.pi) % (2 * math.pi) - math.pi == pytest.approx(0, abs=1e-3)
@@ -123,12 +135,14 @@ def test_hold_roll_equals_the_two_body_system_with_a_roll_torque_unknown():
     x, th = casadi.SX.sym("x", 8), casadi.SX.sym("theta", f.size1_in(1))
     held = casadi.Function("held", [x, th], [hold_roll(f(x, th), th)])
     vehicle = symrv.load_vehicle("rvrtv").replace(
-        Jxz=0.02, Jxy=-0.01, z_cg=0.002, aero__Cm0=0.001, aero__Cl0=0.0005)
+        Jxz=0.02, Jxy=-0.01, z_cg=0.002, aero__Cm0=0.001, aero__Cl0=0.0005
+    )
     theta = np.concatenate([parameter_vector(vehicle, 0.02), [0.4, -0.2, 0.1, 0.3]])
     rng = np.random.default_rng(7)
     for _ in range(5):
-        state = np.array([3000.0, *rng.normal(0, 60, 2), *rng.normal(0, 3, 3),
-                          *rng.uniform(-3, 3, 2)])
+        state = np.array(
+            [3000.0, *rng.normal(0, 60, 2), *rng.normal(0, 3, 3), *rng.uniform(-3, 3, 2)]
+        )
         a = np.array(fA(*state, *theta), dtype=float)
         rhs = -np.array(fb(*state, *theta), dtype=float).ravel()
         a[:, 3] = 0.0

@@ -37,8 +37,7 @@ def test_api_names_come_from_the_topic_modules():
     assert s.IntegrationError is trajectory.IntegrationError
     assert s.INTEGRATORS is integrators.INTEGRATORS
     assert s.MAX_STEPS is integrators.MAX_STEPS
-    for name in ("MODES", "EARTH_MODELS", "ATMOSPHERES", "G0", "MU_EARTH", "R_EARTH",
-                 "US1976_TOP"):
+    for name in ("MODES", "EARTH_MODELS", "ATMOSPHERES", "G0", "MU_EARTH", "R_EARTH", "US1976_TOP"):
         assert getattr(s, name) is getattr(models, name)
     assert sorted(s.__all__) == sorted(
         ["ATMOSPHERES", "EARTH_MODELS", "INTEGRATORS", "MODES", "Ball", "InitialState",
@@ -60,8 +59,11 @@ def test_source_digest_follows_the_package():
         cache._imports("symrv.simulate.models")
     )
     digest = cache.source_digest("symrv.simulate.models")[:16]
-    for fn, args in ((models._full_model, ("flat", "us1976")),
-                     (models._straight_model, ("exponential",)), (models._frozen_model, ())):
+    for fn, args in (
+        (models._full_model, ("flat", "us1976")),
+        (models._straight_model, ("exponential",)),
+        (models._frozen_model, ()),
+    ):
         entry = fn.cache_entry(*args)
         assert entry.startswith(f"symrv.simulate.models.{fn.__name__}--")
         assert entry.endswith(f"--{digest}.pkl")

@@ -149,12 +149,20 @@ def _library_dir(cache_dir: Path | None) -> Path:
         cache_dir.mkdir(mode=0o700, parents=True, exist_ok=True)
         st = os.stat(cache_dir)
     except OSError as exc:
-        warnings.warn(f"cannot use {cache_dir} for compiled libraries ({exc.strerror or exc}); "
-                      "using the symrv cache", cache.CacheWarning, stacklevel=3)
+        warnings.warn(
+            f"cannot use {cache_dir} for compiled libraries ({exc.strerror or exc}); "
+            "using the symrv cache",
+            cache.CacheWarning,
+            stacklevel=3,
+        )
         return cache.library_path("x").parent
     if st.st_uid != os.geteuid() or st.st_mode & 0o022 or not os.access(cache_dir, os.W_OK):
-        warnings.warn(f"{cache_dir} is not a private writable directory; compiled libraries "
-                      "go to the symrv cache", cache.CacheWarning, stacklevel=3)
+        warnings.warn(
+            f"{cache_dir} is not a private writable directory; compiled libraries "
+            "go to the symrv cache",
+            cache.CacheWarning,
+            stacklevel=3,
+        )
         return cache.library_path("x").parent
     return cache_dir
 
@@ -237,4 +245,3 @@ def _load_or_compile(
 ) -> tuple[_CompiledKernel, bool]:
     """Load the cached grid library of ``source``, else compile it."""
     return compile_cached(source, compiler, cache_dir, attempts, loader=_CompiledKernel)
-

@@ -82,4 +82,3 @@ def _read_algorithm(function: casadi.Function) -> list[_Instruction]:
             program.append(instruction)
         current[outs[0]] = seen[key]
     return program
-

@@ -91,4 +91,3 @@ def _op_name(op: int) -> str:
         if name.startswith("OP_") and getattr(casadi, name) == op:
             return name
     return f"operation {op}"
-
