@@ -478,12 +478,13 @@ def build_report(
         atomic_write_text(
             tmp / "README.md", _index_markdown(ctx.items, time.perf_counter() - start)
         )
-        atomic_write_text(tmp / MARKER, _marker_text(_files_under(tmp)))
+        files = _files_under(tmp)
+        atomic_write_text(tmp / MARKER, _marker_text(files))
         _swap(tmp, out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
-    return sorted(p for p in out.rglob("*") if p.is_file())
+    return sorted(out / rel for rel in [*files, MARKER])  # the marker's list: no second walk
 
 
 def _one_line(text: str) -> str:
