@@ -234,16 +234,16 @@ def _cmd_montecarlo(args: argparse.Namespace) -> int:
             print(f"{done} (not kept: no --out)", file=sys.stderr)
         else:
             print(f"{done}; rerun with the same --out to resume", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED
     except MonteCarloFailedError as exc:
         if args.json:
             print(exc.result.to_json(), end="")
         print(f"symrv montecarlo: error: {exc}", file=sys.stderr)
-        return 1
+        return EXIT_FAILED
     except KeyboardInterrupt:  # outside the integration (reading, checking, summing up)
         again = "; rerun with the same --out to resume" if args.out else ""
         print(f"symrv montecarlo: interrupted{again}", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED
     if args.json:
         print(result.to_json(), end="")
         return 0
