@@ -107,14 +107,16 @@ def main(argv: list[str] | None = None) -> int:
     commands = {k: v for k, v in COMMANDS.items() if not (args.skip_derive and k == "derive")}
     baseline = [sys.executable, "-c", _baseline_code()]
     rows = []
-    with tempfile.TemporaryDirectory(prefix="symrv-bench-cache-") as cache_dir:
-        env = {**os.environ, "SYMRV_CACHE_DIR": cache_dir}
-        base = statistics.median(_run(baseline, env) for _ in range(args.repeats))
-        for name, cmd in commands.items():
+    base = statistics.median(_run(baseline, dict(os.environ)) for _ in range(args.repeats))
+    for name, cmd in commands.items():
+        # A fresh cache per command: with one shared cache every command after the first
+        # would start "cold" with the artefacts the previous commands derived.
+        with tempfile.TemporaryDirectory(prefix="symrv-bench-cache-") as cache_dir:
+            env = {**os.environ, "SYMRV_CACHE_DIR": cache_dir}
             cold = _run([*symrv_cmd, *cmd], env)
             warm = statistics.median(_run([*symrv_cmd, *cmd], env) for _ in range(args.repeats))
-            rows.append((name, cold, warm))
-            print(f"  {name}: cold {cold:.2f} s, warm {warm:.3f} s", flush=True)
+        rows.append((name, cold, warm))
+        print(f"  {name}: cold {cold:.2f} s, warm {warm:.3f} s", flush=True)
     print()
     print(
         f"python-control baseline (import control, poles of the 4×4 A): {base:.3f} s wall, "
