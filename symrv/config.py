@@ -68,7 +68,6 @@ import math
 import os
 import re
 import reprlib
-import stat
 import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -77,6 +76,7 @@ from types import MappingProxyType
 from typing import Any
 
 from symrv.cache import derived
+from symrv.io import FileTooLargeError, NotRegularFileError, read_capped
 from symrv.model import Aero, ParameterError, Vehicle
 
 __all__ = [
@@ -806,38 +806,22 @@ _NOT_KEY_TEXT = re.compile(r"[^A-Za-z0-9_\-\"'. \t]+")
 def _read_capped(label: str) -> bytes:
     """Bytes of the regular file ``label``, refusing devices, FIFOs and files over the cap."""
     try:
-        fd = os.open(label, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        return read_capped(label, MAX_FILE_BYTES)
     except FileNotFoundError:
         raise ConfigError(label, "(file)", label, "an existing TOML file") from None
+    except NotRegularFileError:
+        raise ConfigError(
+            label, "(file)", label, "a regular file (not a directory, device or pipe)"
+        ) from None
+    except FileTooLargeError as exc:
+        size = "more bytes" if exc.size is None else f"{exc.size} bytes"
+        raise ConfigError(
+            label, "(file)", size, f"a file of at most {MAX_FILE_BYTES} bytes"
+        ) from None
     except OSError as exc:
         raise ConfigError(
             label, "(file)", label, f"a readable TOML file ({exc.strerror or exc})"
         ) from None
-    try:
-        st = os.fstat(fd)
-        if not stat.S_ISREG(st.st_mode):
-            raise ConfigError(
-                label, "(file)", label, "a regular file (not a directory, device or pipe)"
-            )
-        if st.st_size > MAX_FILE_BYTES:
-            raise ConfigError(
-                label, "(file)", f"{st.st_size} bytes", f"a file of at most {MAX_FILE_BYTES} bytes"
-            )
-        with os.fdopen(fd, "rb") as fh:
-            fd = -1
-            data = fh.read(MAX_FILE_BYTES + 1)
-    except OSError as exc:
-        raise ConfigError(
-            label, "(file)", label, f"a readable TOML file ({exc.strerror or exc})"
-        ) from None
-    finally:
-        if fd >= 0:
-            os.close(fd)
-    if len(data) > MAX_FILE_BYTES:
-        raise ConfigError(
-            label, "(file)", "more bytes", f"a file of at most {MAX_FILE_BYTES} bytes"
-        )
-    return data
 
 
 def _depth(value: Any, level: int = 0) -> int:

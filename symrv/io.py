@@ -1,17 +1,27 @@
-"""Atomic file output: nothing is ever half-written.
+"""Atomic file output, and size-capped input of regular files.
 
 Every file symrv writes (reports, LaTeX, CSV, caches) goes to a temporary
 file in the target directory and is renamed into place with
 :func:`os.replace`, which is atomic on POSIX file systems.
+:func:`read_capped` reads a file symrv did not necessarily write (a vehicle
+or study file, a chunk of a dispersion study): only a regular file, and
+never more than a given number of bytes.
 """
 
 from __future__ import annotations
 
 import os
+import stat
 import tempfile
 from pathlib import Path
 
-__all__ = ["atomic_write_bytes", "atomic_write_text"]
+__all__ = [
+    "FileTooLargeError",
+    "NotRegularFileError",
+    "atomic_write_bytes",
+    "atomic_write_text",
+    "read_capped",
+]
 
 
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
@@ -66,3 +76,71 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:
         The destination path.
     """
     return atomic_write_bytes(path, text.encode("utf-8"))
+
+
+class NotRegularFileError(OSError):
+    """A path that names a directory, device, FIFO or socket, not a regular file."""
+
+
+class FileTooLargeError(OSError):
+    """A file larger than the cap of :func:`read_capped`.
+
+    Attributes
+    ----------
+    size : int or None
+        Its size in bytes as ``fstat`` gave it, or ``None`` when it grew
+        past the cap while being read.
+    limit : int
+        The cap.
+    """
+
+    def __init__(self, path: str, size: int | None, limit: int) -> None:
+        super().__init__(f"{path}: larger than {limit} bytes")
+        self.size = size
+        self.limit = limit
+
+
+def read_capped(path: str | os.PathLike[str], limit: int) -> bytes:
+    """The bytes of the regular file ``path``, at most ``limit`` of them.
+
+    The file is opened without blocking (a FIFO is never waited on) and
+    checked on the open descriptor, so nothing can be swapped in between
+    the check and the read.
+
+    Parameters
+    ----------
+    path : path-like
+        The file.
+    limit : int
+        Largest size read, bytes.
+
+    Returns
+    -------
+    bytes
+        Its content.
+
+    Raises
+    ------
+    NotRegularFileError
+        ``path`` is a directory, device, FIFO or socket.
+    FileTooLargeError
+        The file has more than ``limit`` bytes.
+    OSError
+        It cannot be opened or read (``FileNotFoundError`` for a missing file).
+    """
+    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            raise NotRegularFileError(f"{os.fspath(path)}: not a regular file")
+        if st.st_size > limit:
+            raise FileTooLargeError(os.fspath(path), st.st_size, limit)
+        with os.fdopen(fd, "rb") as fh:
+            fd = -1
+            data = fh.read(limit + 1)
+    finally:
+        if fd >= 0:
+            os.close(fd)
+    if len(data) > limit:
+        raise FileTooLargeError(os.fspath(path), None, limit)
+    return data

@@ -41,7 +41,7 @@ import numpy as np
 
 from symrv import __version__
 from symrv.config import ConfigError
-from symrv.io import atomic_write_text
+from symrv.io import FileTooLargeError, NotRegularFileError, atomic_write_text, read_capped
 from symrv.montecarlo.metrics import _DWELL_RTOL, _TERMINATIONS, METRICS
 from symrv.montecarlo.settings import LockInCriterion
 from symrv.montecarlo.study import MonteCarloConfig
@@ -327,14 +327,13 @@ _MAX_RECORD_BYTES = 16 << 10
 def _read_text(path: Path, limit: int) -> tuple[str, str | None]:
     """The UTF-8 text of a regular file of at most ``limit`` bytes, or the problem."""
     try:
-        if not path.is_file():  # a directory, FIFO or device: never opened
-            return "", "not a regular file"
-        with path.open("rb") as fh:
-            data = fh.read(limit + 1)
+        data = read_capped(path, limit)  # a directory, FIFO or device is never read
+    except NotRegularFileError:
+        return "", "not a regular file"
+    except FileTooLargeError:
+        return "", f"larger than {limit} bytes"
     except OSError as exc:
         return "", f"not readable ({_first_line(exc)})"
-    if len(data) > limit:
-        return "", f"larger than {limit} bytes"
     try:
         return data.decode("utf-8"), None
     except UnicodeDecodeError as exc:

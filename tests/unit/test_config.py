@@ -559,6 +559,26 @@ def test_special_files_are_refused_without_reading(tmp_path, special, alarm):
         load_vehicle(path)
 
 
+def test_read_capped_reads_regular_files_up_to_the_cap(tmp_path, alarm):
+    import os
+
+    from symrv.io import FileTooLargeError, NotRegularFileError, read_capped
+
+    path = tmp_path / "f.bin"
+    path.write_bytes(b"x" * 10)
+    assert read_capped(path, 10) == b"x" * 10
+    with pytest.raises(FileTooLargeError, match="larger than 9 bytes") as info:
+        read_capped(path, 9)
+    assert (info.value.size, info.value.limit) == (10, 9)
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)  # never waited on
+    for special in (fifo, tmp_path, Path("/dev/zero")):
+        with pytest.raises(NotRegularFileError):
+            read_capped(special, 10)
+    with pytest.raises(FileNotFoundError):
+        read_capped(tmp_path / "missing", 10)
+
+
 def test_error_values_are_echoed_short():
     from symrv.config import echo
 
