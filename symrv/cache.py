@@ -633,6 +633,31 @@ def _argument_key(args: tuple[Any, ...], kwargs: dict[str, Any]) -> str | None:
         return None
 
 
+_EXACT_TYPES = frozenset({bool, int, str, type(None)})
+
+
+def _call_key(args: tuple[Any, ...], kwargs: dict[str, Any]) -> Any:
+    """Hashable key of a call as written, or None if it is not safe to key by.
+
+    Safe: every argument is a bool, int, str, None or a float other than zero
+    and NaN, and the key carries each argument's type, so that two keys are
+    equal only for the same call (``1``, ``True`` and ``1.0`` are equal in
+    Python but three different entries; so are ``0.0`` and ``-0.0``).
+    Tuples, functions and anything else take the full path every call.
+    """
+    if not args and not kwargs:
+        return ()
+    values = (*args, *kwargs.values()) if kwargs else args
+    for value in values:
+        kind = type(value)
+        if kind is float:
+            if value == 0.0 or value != value:
+                return None
+        elif kind not in _EXACT_TYPES:
+            return None
+    return (args, tuple(map(type, values)), tuple(kwargs.items()) if kwargs else ())
+
+
 class _NoStableKeyError(Exception):
     """An argument (a lambda) that cannot key a disk entry."""
 
@@ -691,8 +716,25 @@ def derived(description: str, *, log: bool = True) -> Callable[[Callable[P, R]],
             bound.apply_defaults()  # f() and f(default) are one entry
             return bound.args, bound.kwargs
 
+        # Warm hits by the call as written (a plain dict lookup): filled after a call
+        # has been resolved once through binding and keying, for calls whose raw key
+        # cannot confuse two different calls (see _call_key).
+        hits: dict[Any, Any] = {}
+
         @functools.wraps(fn)
         def wrapper(*args: P.args, **kwargs: P.kwargs) -> R:
+            call = _call_key(args, kwargs)
+            if call is not None:
+                try:
+                    return hits[call]
+                except KeyError:
+                    pass
+            result = resolve(args, kwargs)
+            if call is not None:
+                hits[call] = result
+            return result
+
+        def resolve(args: tuple[Any, ...], kwargs: dict[str, Any]) -> Any:
             args, kwargs = normalised(args, kwargs)
             key = _argument_key(args, kwargs)
             memory_key = key if key is not None else (args, tuple(sorted(kwargs.items())))
@@ -721,7 +763,11 @@ def derived(description: str, *, log: bool = True) -> Callable[[Callable[P, R]],
             key = _argument_key(*normalised(args, kwargs))
             return None if key is None else entry_name(key)
 
-        wrapper.cache_clear = memory.clear  # type: ignore[attr-defined]
+        def cache_clear() -> None:
+            hits.clear()
+            memory.clear()
+
+        wrapper.cache_clear = cache_clear  # type: ignore[attr-defined]
         wrapper.cache_entry = cache_entry  # type: ignore[attr-defined]
         wrapper.description = description  # type: ignore[attr-defined]
         _REGISTRY.append(wrapper)

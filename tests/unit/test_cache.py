@@ -69,6 +69,24 @@ def test_default_and_explicit_arguments_are_one_entry(cache_dir):
     assert len(_entries(cache_dir)) == 2
 
 
+def test_warm_hits_keep_equal_but_different_arguments_apart(cache_dir):
+    seen: list[object] = []
+
+    @cache.derived("a type-sensitive derivation")
+    def build(x=None):
+        seen.append(x)
+        return repr(x)
+
+    values = [1, True, 1.0, 0.0, -0.0, (1,), (True,), None]
+    for _ in range(2):  # the second round is served by the warm hits
+        assert [build(v) for v in values] == [repr(v) for v in values]
+    assert build() == "None" and build(x=1.0) == "1.0"
+    assert seen == values
+    build.cache_clear()
+    build(1)
+    assert seen == values  # cleared from memory: loaded from disk, not derived again
+
+
 def test_lambdas_are_kept_in_memory_only(cache_dir):
     calls = []
 
