@@ -38,71 +38,13 @@ from symrv.plotting.autorotation import (
 from symrv.report import Erratum, ReportContext
 from symrv.symbolic import fixed_plane as F
 from symrv.symbolic import strip_theory as T
+from tests.oracles import brunk_cases as BC
 from tests.oracles import paper_forms_brunk as P
 
 GROUP = "seed 003 (Brunk 1963, large-angle autorotation)"
 FT, SLUG, PSF = P.FT, P.SLUG, P.PSF
 FP = F.FP
 HEAT_UNIT = math.sqrt(SLUG / FT**3) * FT**3  # ρ^½V³ in lb-sec²/ft⁴ and ft/s
-
-
-# ---------------------------------------------------------------------------
-# Cases (inputs: vehicle files)
-# ---------------------------------------------------------------------------
-def cone_case(case: int) -> tuple[Any, ...]:
-    """Cone-cylinder Table IV/V case: body, spin aero, series, ρ, V (Table IV), p."""
-    data = load_vehicle_data("brunk_cone_cylinder")
-    e = data.extra
-    body = A.SpinBody.from_vehicle(data.vehicle)
-    if case == 1:
-        aero = A.SpinAero(
-            Cnr=e["Cnr_1"],
-            CMq=e["CMq_1"],
-            CM_pi2=e["CM_pi2_1"],
-            CMp_pi2=e["CMp_pi2_1"],
-            CMpr=e["CMpr_1"],
-        )
-        col, alt, V, p = "1", e["altitude_ft_1"], e["velocity_fps_1"], e["roll_rate_1"]
-    else:
-        aero = A.SpinAero(
-            Cnr=e["Cnr_3"],
-            CMq=e["CMq_3"],
-            CM_pi2=e["CM_pi2_23_candidate"],
-            CMp_pi2=e["CMp_pi2_3"],
-            CMpr=e["CMpr_3"],
-        )
-        col, alt, V, p = "23", e["altitude_ft_23"], e["velocity_fps_23"], e["roll_rate_23"]
-    series = A.SeriesAero(
-        CN1=e[f"CN_a1_{col}"],
-        CN3=e[f"CN_a3_{col}"],
-        CN5=e[f"CN_a5_{col}"],
-        Cx0=e["Cx0"],
-        Cx2=e["Cx2"],
-        CNp1=e[f"CNp_1_{col}"],
-        CNp3=e[f"CNp_3_{col}"],
-        CNp5=e[f"CNp_5_{col}"],
-    )
-    return body, aero, series, atmosphere.density(alt * FT), V * FT, p
-
-
-def booster() -> tuple[Any, Any, Any]:
-    """Booster vehicle data, body and extra table."""
-    data = load_vehicle_data("brunk_booster")
-    return data, A.SpinBody.from_vehicle(data.vehicle), data.extra
-
-
-def _booster_aero(e: Any, kind: str) -> A.SpinAero:
-    if kind == "magnus":
-        return A.SpinAero(
-            Cnr=e["Cnr_sub"],
-            CMq=e["CMq_sub"],
-            CM_pi2=e["CM_pi2_sub"],
-            CMp_pi2=e["CMp_pi2_sub"],
-            CMpr=e["CMpr"],
-        )
-    return A.SpinAero(
-        Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_flap"], CMzo=e["CMzo_flap_sub"]
-    )
 
 
 # ---------------------------------------------------------------------------
@@ -156,7 +98,7 @@ def derived_forms() -> str:
 
 def surviving_numbers() -> tuple[list[tuple[str, str, str, str]], dict[str, float]]:
     """Rows (quantity, printed, derived, inputs) and a few values for the errata."""
-    data, b, e = booster()
+    data, b, e = BC.booster()
     g = data.geometry
     Sp = g["length"] * b.d
     rows: list[tuple[str, str, str, str]] = []
@@ -177,7 +119,7 @@ def surviving_numbers() -> tuple[list[tuple[str, str, str, str]], dict[str, floa
     V = e["descent_velocity_fps"] * FT
     rho = atmosphere.density(e["descent_altitude_ft"] * FT)
     p = e["surface_speed_ratio_max"] * 2 * V / b.d
-    ss = A.steady_state(b, _booster_aero(e, "magnus"), rho, V, p)
+    ss = A.steady_state(b, BC.booster_aero(e, "magnus"), rho, V, p)
     vals["psidot_315"], vals["r_315"] = ss.psidot, ss.r
     rows.append(
         (
@@ -188,16 +130,10 @@ def surviving_numbers() -> tuple[list[tuple[str, str, str, str]], dict[str, floa
             "C_Mpπ/2 = 7.796 (needs 7.792 … 7.817), C_nr = −14.1, V = 313 ft/s",
         )
     )
-    ser = A.SeriesAero(
-        CN1=e["CN_a1_sub"],
-        CN3=e["CN_a3_sub"],
-        CN5=e["CN_a5_sub"],
-        Cx0=e["Cx0_sub"],
-        Cx2=e["Cx2_sub"],
-    )
+    ser = BC.booster_series(e)
     h = A.simulate_large_angle(
         b,
-        _booster_aero(e, "magnus"),
+        BC.booster_aero(e, "magnus"),
         ser,
         rho,
         theta0=0.0,
@@ -230,7 +166,7 @@ def surviving_numbers() -> tuple[list[tuple[str, str, str, str]], dict[str, floa
         )
     )
     for case in (1, 3):
-        body, aero, _, rho_c, Vc, pc = cone_case(case)
+        body, aero, _, rho_c, Vc, pc = BC.cone_case(case)
         s = A.steady_state(body, aero, rho_c, Vc, pc)
         st = A.stability(body, aero, s)
         ce = load_vehicle_data("brunk_cone_cylinder").extra
@@ -310,7 +246,7 @@ def _c(z: complex) -> str:
 
 def table_iii() -> list[tuple[str, float, float, float]]:
     """Table III: (body/type, printed deg, derived deg, flap moment)."""
-    _, b, e = booster()
+    _, b, e = BC.booster()
     rho = atmosphere.density(0.0)
     sd = e["small_body_d_ft"] * FT
     sI = e["small_body_I"] * SLUG * FT**2
@@ -322,7 +258,7 @@ def table_iii() -> list[tuple[str, float, float, float]]:
         Ix=b.Ix / b.I * sI,
         mass=e["small_body_rho_B"] * SLUG / FT**3 * vol,
     )
-    am = _booster_aero(e, "magnus")
+    am = BC.booster_aero(e, "magnus")
     af = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"])
     out = []
     for name, body, pm, pf in (
@@ -343,8 +279,8 @@ def six_dof_comparisons() -> tuple[list[tuple[str, ...]], dict[str, Any]]:
     rows: list[tuple[str, ...]] = []
     hist: dict[str, Any] = {}
     for case in (1, 3):
-        body, aero, series, rho, _, p = cone_case(case)
-        Veq = math.sqrt(2 * body.mass * 9.80665 / (rho * series.normal_force_pi2() * body.S))
+        body, aero, series, rho, _, p = BC.cone_case(case)
+        Veq = BC.equilibrium_speed(body, series, rho)
         ss = A.steady_state(body, aero, rho, Veq, p)
         h = A.simulate_large_angle(
             body,
@@ -362,18 +298,12 @@ def six_dof_comparisons() -> tuple[list[tuple[str, ...]], dict[str, Any]]:
         th = A.steady_state(body, aero, rho, avg["speed"], p)
         rows.append((f"cone-cylinder case {case}", *_settled_cells(avg, th)))
         hist[f"case{case}"] = (h, th)
-    _, b, e = booster()
-    ser = A.SeriesAero(
-        CN1=e["CN_a1_sub"],
-        CN3=e["CN_a3_sub"],
-        CN5=e["CN_a5_sub"],
-        Cx0=e["Cx0_sub"],
-        Cx2=e["Cx2_sub"],
-    )
+    _, b, e = BC.booster()
+    ser = BC.booster_series(e)
     rho = atmosphere.density(0.0)
-    Veq = math.sqrt(2 * b.mass * 9.80665 / (rho * ser.normal_force_pi2() * b.S))
+    Veq = BC.equilibrium_speed(b, ser, rho)
     for kind in ("flap", "magnus"):
-        aero = _booster_aero(e, kind)
+        aero = BC.booster_aero(e, kind)
         pin = 0.3 * 2 * Veq / b.d if kind == "magnus" else None
         ss = A.steady_state(b, aero, rho, Veq, pin)
         for frozen in (False, True):
@@ -420,7 +350,7 @@ def damping_fits() -> list[tuple[str, ...]]:
     """θ damping and frequency from 6-DOF histories (Table V's last column)."""
     rows = []
     for case in (1, 3):
-        body, aero, series, rho, V, p = cone_case(case)
+        body, aero, series, rho, V, p = BC.cone_case(case)
         ss = A.steady_state(body, aero, rho, V, p)
         st = A.stability(body, aero, ss)
         T_end = 60.0 if case == 1 else 15.0
@@ -453,17 +383,19 @@ def damping_fits() -> list[tuple[str, ...]]:
 
 def fig19(ctx: ReportContext) -> dict[str, float]:
     """Fig. 19: θ_ss vs r_ss for Magnus (pd/2V) and flap (l_F) spins, booster at sea level."""
-    data, b, e = booster()
+    data, b, e = BC.booster()
     rho = atmosphere.density(0.0)
     V = A.descent_velocity(b.mass, rho, data.geometry["length"] * b.d, e["C_DC"])
     s_hat = np.linspace(0.05, 0.5, 46)
     mag_all = [
-        A.steady_state(b, _booster_aero(e, "magnus"), rho, V, s * 2 * V / b.d) for s in s_hat
+        A.steady_state(b, BC.booster_aero(e, "magnus"), rho, V, s * 2 * V / b.d) for s in s_hat
     ]
     s_hat = np.array([s for s, m_ in zip(s_hat, mag_all, strict=True) if m_])
     mag = [m_ for m_ in mag_all if m_]
     cmzo = np.linspace(0.4, 4.0, 46) * e["CMzo_flap_sub"] / abs(e["CMzo_flap_sub"])
-    flap = [A.steady_state(b, _booster_aero(e, "flap").replace(CMzo=c), rho, V, None) for c in cmzo]
+    flap = [
+        A.steady_state(b, BC.booster_aero(e, "flap").replace(CMzo=c), rho, V, None) for c in cmzo
+    ]
     cmzo = np.array([c for c, f_ in zip(cmzo, flap, strict=True) if f_])
     flap = [f_ for f_ in flap if f_]
     m = {
@@ -496,7 +428,7 @@ def fig19(ctx: ReportContext) -> dict[str, float]:
 
 def fig20(ctx: ReportContext) -> dict[str, float]:
     """Fig. 20: effect of the c.g. position, strip-theory coefficients recomputed per c.g."""
-    data, b, e = booster()
+    data, b, e = BC.booster()
     rho = atmosphere.density(0.0)
     length = data.geometry["length"]
     V = A.descent_velocity(b.mass, rho, length * b.d, e["C_DC"])
@@ -601,7 +533,7 @@ def fig15(ctx: ReportContext, hist: dict[str, Any]) -> None:
 
 def reentry(ctx: ReportContext) -> dict[str, dict[str, float]]:
     """Figs. 33-35: tail-first, tumbling and autorotative 30° re-entries."""
-    _, b, e = booster()
+    _, b, e = BC.booster()
     ser = A.SeriesAero(CN1=e["CN_a1_sup"], CN3=e["CN_a3_sup"], CN5=e["CN_a5_sup"])
     kw = dict(
         velocity0=e["reentry_velocity_fps"] * FT,

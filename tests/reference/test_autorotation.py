@@ -19,6 +19,7 @@ from symrv import autorotation as A
 from symrv.config import load_vehicle_data
 from symrv.symbolic import fixed_plane as F
 from symrv.symbolic import strip_theory as T
+from tests.oracles import brunk_cases as BC
 from tests.oracles import paper_forms_brunk as P
 
 FP = F.FP
@@ -26,48 +27,6 @@ FT = P.FT
 
 
 # --------------------------------------------------------------------------- fixtures
-def _cone():
-    return load_vehicle_data("brunk_cone_cylinder")
-
-
-def cone_case(case: int):
-    """Cone-cylinder Table IV/V case with the vehicle file's (documented) inputs."""
-    data = _cone()
-    e = data.extra
-    body = A.SpinBody.from_vehicle(data.vehicle)
-    if case == 1:
-        aero = A.SpinAero(
-            Cnr=e["Cnr_1"],
-            CMq=e["CMq_1"],
-            CM_pi2=e["CM_pi2_1"],
-            CMp_pi2=e["CMp_pi2_1"],
-            CMpr=e["CMpr_1"],
-        )
-        rho = atmosphere.density(e["altitude_ft_1"] * FT)
-        V, p, col = e["velocity_fps_1"] * FT, e["roll_rate_1"], "1"
-    else:
-        aero = A.SpinAero(
-            Cnr=e["Cnr_3"],
-            CMq=e["CMq_3"],
-            CM_pi2=e["CM_pi2_23_candidate"],
-            CMp_pi2=e["CMp_pi2_3"],
-            CMpr=e["CMpr_3"],
-        )
-        rho = atmosphere.density(e["altitude_ft_23"] * FT)
-        V, p, col = e["velocity_fps_23"] * FT, e["roll_rate_23"], "23"
-    series = A.SeriesAero(
-        CN1=e[f"CN_a1_{col}"],
-        CN3=e[f"CN_a3_{col}"],
-        CN5=e[f"CN_a5_{col}"],
-        Cx0=e["Cx0"],
-        Cx2=e["Cx2"],
-        CNp1=e[f"CNp_1_{col}"],
-        CNp3=e[f"CNp_3_{col}"],
-        CNp5=e[f"CNp_5_{col}"],
-    )
-    return body, aero, series, rho, V, p
-
-
 def _booster():
     data = load_vehicle_data("brunk_booster")
     return data, A.SpinBody.from_vehicle(data.vehicle)
@@ -176,7 +135,7 @@ def test_all_coefficients_sin_alpha_law_gives_the_printed_eq1_eq2_eq2a():
     assert sp.simplify(ss.sin_theta - rebuilt) != 0
     al = F.steady_state_aligned("all")
     assert sp.simplify(al.sin_theta / FP.c + FP.Cnr / FP.CMp) == 0
-    body, aero, _, rho, V, p = cone_case(1)
+    body, aero, _, rho, V, p = BC.cone_case(1)
     weak = aero.replace(CMp_pi2=1.0)  # violates Eq. 6: |C_Mpπ/2| < |C_nr| I_x/I
     assert not A.steady_state(body, weak, rho, V, p)
     assert A.steady_state(body, weak.replace(alpha_law="all"), rho, V, p)
@@ -248,7 +207,7 @@ def test_closed_forms_solve_the_two_moment_equations_numerically():
     recovers the closed-form Magnus and flap steady states (1e-10)."""
     from scipy.optimize import fsolve
 
-    body, aero, _, rho, V, p = cone_case(1)
+    body, aero, _, rho, V, p = BC.cone_case(1)
     f = _rhs_function(body, aero, rho, V, p)
     ss = A.steady_state(body, aero, rho, V, p)
     sol = fsolve(
@@ -292,7 +251,7 @@ def test_cubic_roots_equal_numerical_jacobian_eigenvalues(case, law):
     two-moment equations at the steady spin, to 1e-9 relative (both sin α laws)."""
     import casadi
 
-    body, aero, _, rho, V, p = cone_case(case)
+    body, aero, _, rho, V, p = BC.cone_case(case)
     aero = aero.replace(alpha_law=law)
     ss = A.steady_state(body, aero, rho, V, p)
     st = A.stability(body, aero, ss)
@@ -314,7 +273,7 @@ def test_approximate_roots_eqs_7_8_within_3_percent(case, law):
     l1, l2 = F.approximate_roots(law)
     assert sp.simplify(l1 - P.eq7_real_root()) == 0
     assert sp.simplify(l2 - P.eq8_pitch_roots()[0]) == 0
-    body, aero, _, rho, V, p = cone_case(case)
+    body, aero, _, rho, V, p = BC.cone_case(case)
     aero = aero.replace(alpha_law=law)
     ss = A.steady_state(body, aero, rho, V, p)
     st = A.stability(body, aero, ss)
@@ -329,8 +288,8 @@ def test_table_v_root_values_and_structure():
     Re λ₂,₃ ≈ λ₁/2 when C_Mq = C_nr, Im λ₂,₃ ≈ r_ss (1.1 %: r_ss = ψ̇ cos θ), approximations
     −0.0840/−0.0420 within 2 % (the 1963 atmosphere); case 3 exact −0.2935, −0.1468 ± 51.00i
     within 0.3 % (its inputs are inferred from the approximation column, see the vehicle file)."""
-    e = _cone().extra
-    body, aero, _, rho, V, p = cone_case(1)
+    e = load_vehicle_data("brunk_cone_cylinder").extra
+    body, aero, _, rho, V, p = BC.cone_case(1)
     ss = A.steady_state(body, aero, rho, V, p)
     st = A.stability(body, aero, ss)
     assert st.roots[1].imag == pytest.approx(e["table_V_lambda23_im_exact_1"], rel=5e-3)
@@ -339,7 +298,7 @@ def test_table_v_root_values_and_structure():
     assert st.approximate[0].real == pytest.approx(e["table_V_lambda1_1"], rel=0.02)
     assert st.approximate[1].real == pytest.approx(e["table_V_lambda23_re_1"], rel=0.02)
     assert abs(ss.r) == pytest.approx(e["table_V_lambda23_im_approx_1"], rel=3e-3)
-    body, aero, _, rho, V, p = cone_case(3)
+    body, aero, _, rho, V, p = BC.cone_case(3)
     ss = A.steady_state(body, aero, rho, V, p)
     st = A.stability(body, aero, ss)
     assert st.roots[0].real == pytest.approx(e["table_V_lambda1_exact_3"], rel=3e-3)
@@ -351,7 +310,7 @@ def test_table_v_root_values_and_structure():
 def test_routh_verdicts_agree_with_roots():
     """Routh/Hurwitz of the derived cubic (static c3 > 0, dynamic c1 > 0 and c1c2 − c3 > 0) agree
     with the signs of the exact roots over 200 seeded random Magnus spins."""
-    body, aero, _, rho, V, _ = cone_case(1)
+    body, aero, _, rho, V, _ = BC.cone_case(1)
     rng = np.random.default_rng(11)
     n_unstable = 0
     for _ in range(200):
@@ -429,13 +388,7 @@ def test_booster_magnus_rate_3_15_at_20000_ft():
     V = e["descent_velocity_fps"] * FT
     rho = atmosphere.density(e["descent_altitude_ft"] * FT)
     p = e["surface_speed_ratio_max"] * 2 * V / b.d
-    aero = A.SpinAero(
-        Cnr=e["Cnr_sub"],
-        CMq=e["CMq_sub"],
-        CM_pi2=e["CM_pi2_sub"],
-        CMp_pi2=e["CMp_pi2_sub"],
-        CMpr=e["CMpr"],
-    )
+    aero = BC.booster_aero(e, "magnus")
     ss = A.steady_state(b, aero, rho, V, p)
     assert round(abs(ss.psidot), 2) == e["descent_rss_printed"]
     assert ss.psidot < 0
@@ -484,13 +437,7 @@ def test_table_iii_attitude_ordering():
         mass=e["small_body_rho_B"] * P.SLUG / FT**3 * vol,
     )
     Sp = lambda body: e["fineness_ratio"] * body.d**2  # noqa: E731
-    am = A.SpinAero(
-        Cnr=e["Cnr_sub"],
-        CMq=e["CMq_sub"],
-        CM_pi2=e["CM_pi2_sub"],
-        CMp_pi2=e["CMp_pi2_sub"],
-        CMpr=e["CMpr"],
-    )
+    am = BC.booster_aero(e, "magnus")
     af = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"])
     res = {}
     for name, body in (("large", b), ("small", small)):
@@ -507,7 +454,7 @@ def test_table_iii_attitude_ordering():
 def test_similarity_parameters_fix_the_steady_state():
     """§V.A: bodies/conditions with equal KL², I_x/I, pd/2V and coefficients have the same θ_ss
     and ψ̇ d/2V (a 10× larger, denser-air scaled body)."""
-    body, aero, _, rho, V, p = cone_case(1)
+    body, aero, _, rho, V, p = BC.cone_case(1)
     a = A.steady_state(body, aero, rho, V, p)
     # ρ S d³/(8I) kept: d × 10, S × 100, ρ × 2, so I × 2e5; pd/2V kept with V × 3
     big = body.replace(d=10 * body.d, S=100 * body.S, I=2e5 * body.I, Ix=2e5 * body.Ix)
@@ -583,9 +530,9 @@ def test_six_dof_settled_average_matches_steady_state(case, law):
     """§V / Conclusion 1: steady θ_ss and r_ss of the two-moment theory agree with the settled
     averages of the full 6-DOF (power-series C_N, sin α-fit moments, translation free, frozen
     density) within 1 %, started at the steady state as the report did (Table IV)."""
-    body, aero, series, rho, _, p = cone_case(case)
+    body, aero, series, rho, _, p = BC.cone_case(case)
     aero = aero.replace(alpha_law=law)
-    Veq = math.sqrt(2 * body.mass * 9.80665 / (rho * series.normal_force_pi2() * body.S))
+    Veq = BC.equilibrium_speed(body, series, rho)
     ss = A.steady_state(body, aero, rho, Veq, p)
     h = A.simulate_large_angle(
         body,
@@ -614,7 +561,7 @@ def test_six_dof_casadi_integrator_matches_scipy():
     import casadi
     from scipy.integrate import solve_ivp
 
-    body, aero, series, rho, V, p = cone_case(3)
+    body, aero, series, rho, V, p = BC.cone_case(3)
     ss = A.steady_state(body, aero, rho, V, p)
     h = A.simulate_large_angle(
         body,
@@ -690,7 +637,7 @@ def test_six_dof_pitch_damping_and_frequency_match_cubic_roots(case):
     the rotational equations are unchanged) the θ oscillation of the 6-DOF after a 1° offset has
     the damping and frequency of the derived cubic's pitch roots (1 %); with translation free,
     plunging adds damping (report erratum E6), so the free run damps faster."""
-    body, aero, series, rho, V, p = cone_case(case)
+    body, aero, series, rho, V, p = BC.cone_case(case)
     ss = A.steady_state(body, aero, rho, V, p)
     st = A.stability(body, aero, ss)
     T = 60.0 if case == 1 else 15.0
@@ -715,28 +662,14 @@ def test_six_dof_booster_spins_settle_on_the_steady_state(kind):
     2-3 % (the translation the two-moment theory neglects, report)."""
     data, b = _booster()
     e = data.extra
-    ser = A.SeriesAero(
-        CN1=e["CN_a1_sub"],
-        CN3=e["CN_a3_sub"],
-        CN5=e["CN_a5_sub"],
-        Cx0=e["Cx0_sub"],
-        Cx2=e["Cx2_sub"],
-    )
+    ser = BC.booster_series(e)
     rho = atmosphere.density(0.0)
-    V = math.sqrt(2 * b.mass * 9.80665 / (rho * ser.normal_force_pi2() * b.S))
+    V = BC.equilibrium_speed(b, ser, rho)
     if kind == "flap":
-        aero = A.SpinAero(
-            Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_flap"], CMzo=e["CMzo_flap_sub"]
-        )
+        aero = BC.booster_aero(e, "flap")
         ss = A.steady_state(b, aero, rho, V, None)
     else:
-        aero = A.SpinAero(
-            Cnr=e["Cnr_sub"],
-            CMq=e["CMq_sub"],
-            CM_pi2=e["CM_pi2_sub"],
-            CMp_pi2=e["CMp_pi2_sub"],
-            CMpr=e["CMpr"],
-        )
+        aero = BC.booster_aero(e, "magnus")
         ss = A.steady_state(b, aero, rho, V, 0.3 * 2 * V / b.d)
     dev = {}
     for frozen in (True, False):
@@ -770,13 +703,7 @@ def test_trends_br_t1_t2_t7():
     data, b = _booster()
     e = data.extra
     Sp = data.geometry["length"] * b.d
-    mag = A.SpinAero(
-        Cnr=e["Cnr_sub"],
-        CMq=e["CMq_sub"],
-        CM_pi2=e["CM_pi2_sub"],
-        CMp_pi2=e["CMp_pi2_sub"],
-        CMpr=e["CMpr"],
-    )
+    mag = BC.booster_aero(e, "magnus")
     flap = A.SpinAero(
         Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"], CMzo=-e["CMp_pi2_sub"] * 0.3
     )
@@ -805,22 +732,10 @@ def test_magnus_spin_from_zero_yaw_rate_first_yaws_the_wrong_way_br_t6():
     ±10°: the excursion happens as the axis passes near the vertical, where ψ is sensitive."""
     data, b = _booster()
     e = data.extra
-    ser = A.SeriesAero(
-        CN1=e["CN_a1_sub"],
-        CN3=e["CN_a3_sub"],
-        CN5=e["CN_a5_sub"],
-        Cx0=e["Cx0_sub"],
-        Cx2=e["Cx2_sub"],
-    )
+    ser = BC.booster_series(e)
     rho = atmosphere.density(e["descent_altitude_ft"] * FT)
     V = e["descent_velocity_fps"] * FT
-    aero = A.SpinAero(
-        Cnr=e["Cnr_sub"],
-        CMq=e["CMq_sub"],
-        CM_pi2=e["CM_pi2_sub"],
-        CMp_pi2=e["CMp_pi2_sub"],
-        CMpr=e["CMpr"],
-    )
+    aero = BC.booster_aero(e, "magnus")
     p = 0.2 * 2 * V / b.d
     h = A.simulate_large_angle(
         b, aero, ser, rho, theta0=0.0, r0=0.0, p0=p, velocity0=V, t_end=30.0, n_out=3001
