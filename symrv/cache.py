@@ -242,8 +242,8 @@ def warn_if_unusable() -> bool:
     return store.usable
 
 
-def _read_trusted(path: Path) -> bytes | None:
-    """Content of ``path`` if it is a trusted regular file, else None (missing: None, silent).
+def _open_trusted(path: Path) -> tuple[int, os.stat_result] | None:
+    """Descriptor and status of ``path`` if it is a trusted regular file (missing: None).
 
     Raises
     ------
@@ -268,12 +268,32 @@ def _read_trusted(path: Path) -> bytes | None:
             raise _UntrustedError(why)
         if st.st_size > _MAX_ENTRY_BYTES:
             raise _UntrustedError(f"is larger than {_MAX_ENTRY_BYTES} bytes")
-        with os.fdopen(fd, "rb") as fh:
-            fd = -1
-            return fh.read(_MAX_ENTRY_BYTES + 1)
-    finally:
-        if fd >= 0:
-            os.close(fd)
+    except BaseException:
+        os.close(fd)
+        raise
+    return fd, st
+
+
+def _read_opened(fd: int, st: os.stat_result) -> bytes:
+    """Content of a file opened by :func:`_open_trusted` (capped as before); closes it."""
+    with os.fdopen(fd, "rb") as fh:
+        # Sized by the status: read(_MAX_ENTRY_BYTES + 1) would allocate that much each time.
+        data = fh.read(st.st_size + 1)
+        if len(data) > st.st_size:  # grown since: read on, to the same cap as before
+            data += fh.read(_MAX_ENTRY_BYTES + 1 - len(data))
+        return data
+
+
+def _read_trusted(path: Path) -> bytes | None:
+    """Content of ``path`` if it is a trusted regular file, else None (missing: None, silent).
+
+    Raises
+    ------
+    _UntrustedError
+        If the file exists but is not trusted.
+    """
+    opened = _open_trusted(path)
+    return None if opened is None else _read_opened(*opened)
 
 
 class _UntrustedError(Exception):
