@@ -155,7 +155,9 @@ def echo(value: object, limit: int = 80) -> str:
     "'xxxxxxxxxx…"
     """
     if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 200:
-        digits = math.floor(value.bit_length() * math.log10(2)) + 1
+        # 2**(n-1) <= |value| < 2**n: it has the digits of 2**(n-1) or one more
+        digits = math.floor((value.bit_length() - 1) * math.log10(2)) + 1
+        digits += abs(value) >= 10**digits
         return f"<an integer of {digits} digits>"
     if isinstance(value, (list, tuple, dict)) and len(value) > 20:
         kind = type(value).__name__

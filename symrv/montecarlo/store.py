@@ -40,7 +40,7 @@ from typing import Any
 import numpy as np
 
 from symrv import __version__
-from symrv.config import ConfigError
+from symrv.config import ConfigError, echo
 from symrv.io import FileTooLargeError, NotRegularFileError, atomic_write_text, read_capped
 from symrv.montecarlo.metrics import _DWELL_RTOL, _TERMINATIONS, METRICS
 from symrv.montecarlo.settings import LockInCriterion
@@ -133,7 +133,7 @@ def _record_problem(
     if frozenset(rec) not in _RECORD_KEYS:
         return f"the record of sample {index} has the keys {sorted(map(str, rec))}"
     if type(rec["index"]) is not int or rec["index"] != index:
-        return f"a record has index {_short(rec['index'])} where sample {index} belongs"
+        return f"a record has index {echo(rec['index'])} where sample {index} belongs"
     if rec["parameters"] != parameters:
         return f"the parameters of sample {index} are not the values drawn from the seed"
     if "failure" in rec:
@@ -151,14 +151,14 @@ def _record_problem(
     m = rec["metrics"]
     if not isinstance(m, dict) or frozenset(m) != _METRIC_KEYS:
         keys = sorted(map(str, m)) if isinstance(m, dict) else type(m).__name__
-        return f"the metrics of sample {index} are {_short(keys)}"
+        return f"the metrics of sample {index} are {echo(keys)}"
     if m["termination"] not in _TERMINATIONS[:-1]:
-        return f"sample {index} has termination {_short(m['termination'])}"
+        return f"sample {index} has termination {echo(m['termination'])}"
     if type(m["locked_in"]) is not bool:
-        return f"sample {index} has locked_in = {_short(m['locked_in'])}, not a boolean"
+        return f"sample {index} has locked_in = {echo(m['locked_in'])}, not a boolean"
     for name in METRICS:
         if not _optional_float(m[name]):
-            return f"sample {index} has {name} = {_short(m[name])}, not a finite float or null"
+            return f"sample {index} has {name} = {echo(m[name])}, not a finite float or null"
     duration = m["lock_in_duration"]
     if duration is None or duration < 0 or m["t_final"] is None:
         return f"sample {index} has lock_in_duration = {duration!r}"
@@ -168,11 +168,6 @@ def _record_problem(
             f"{duration!r} s and the dwell {criterion.dwell!r} s"
         )
     return None
-
-
-def _short(value: object, limit: int = 60) -> str:
-    text = repr(value)
-    return text if len(text) <= limit else f"{text[: limit - 3]}..."
 
 
 class _Store:
@@ -281,16 +276,16 @@ class _Store:
         if not isinstance(data, dict):
             return None, f"a JSON {type(data).__name__}, not a chunk"
         if data.get("format") != _CHUNK_FORMAT:
-            return None, f"format {_short(data.get('format'))}, not {_CHUNK_FORMAT!r}"
+            return None, f"format {echo(data.get('format'))}, not {_CHUNK_FORMAT!r}"
         if data.get("config_hash") != self.digest:
             return None, (
-                f"the chunk of another study (config_hash {_short(data.get('config_hash'))}, "
+                f"the chunk of another study (config_hash {echo(data.get('config_hash'))}, "
                 f"not {self.digest})"
             )
         if type(data.get("chunk")) is not int or data["chunk"] != chunk:
-            return None, f"chunk number {_short(data.get('chunk'))}, not {chunk}"
+            return None, f"chunk number {echo(data.get('chunk'))}, not {chunk}"
         if data.get("indices") != indices:
-            return None, f"the sample indices {_short(data.get('indices'))}, not {indices}"
+            return None, f"the sample indices {echo(data.get('indices'))}, not {indices}"
         records = data.get("records")
         if not isinstance(records, list):
             return None, "no list of records"

@@ -4,7 +4,7 @@
 :class:`Ball` (a mass in a circular race, thesis Ch. IV) check their
 fields on construction; :func:`body_velocity`, :func:`body_to_ned` and
 :func:`quaternion_from_matrix` turn an initial state into body-axis
-velocity and attitude. The helpers ``_finite``, ``_short`` and
+velocity and attitude. The helpers ``_finite``, ``_short`` (:func:`symrv.config.echo`) and
 ``_check_positive`` word the validation errors of the whole simulator.
 """
 
@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from symrv.config import echo
 from symrv.model import MAX_SPEED, Vehicle
 
 __all__ = [
@@ -44,13 +45,8 @@ def _finite(owner: str, name: str, value: Any, unit: str) -> float:
 
 
 def _short(value: Any, limit: int = 60) -> str:
-    """``repr(value)`` cut to ``limit`` characters (huge integers, long strings)."""
-    text = (
-        repr(value)
-        if not isinstance(value, int) or value.bit_length() < 200
-        else (f"<an integer of {len(str(abs(value)))} digits>")
-    )
-    return text if len(text) <= limit else text[: limit - 1] + "…"
+    """``repr(value)`` cut to ``limit`` characters (:func:`symrv.config.echo`)."""
+    return echo(value, limit)
 
 
 def _check_positive(name: str, value: Any) -> float:

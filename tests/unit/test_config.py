@@ -583,6 +583,9 @@ def test_error_values_are_echoed_short():
     from symrv.config import echo
 
     assert echo(10**5000) == "<an integer of 5001 digits>"
+    assert echo(10**5000 - 1) == "<an integer of 5000 digits>"
+    assert echo(2**1328) == "<an integer of 400 digits>"  # not 401: counted exactly
+    assert echo(-(10**400)) == "<an integer of 401 digits>"
     assert echo(list(range(10**6))) == "<a list of 1000000 items>"
     assert len(echo("x" * 10_000)) == 80
     assert echo(1.5) == "1.5"

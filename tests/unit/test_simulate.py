@@ -51,6 +51,13 @@ def entry(**changes):
         ("alpha", 1e200, "alpha² + beta² < 1"),  # the square overflows: OverflowError before
         ("velocity", 1e200, "expected a speed > 0 and ≤ 100000 m/s"),
         ("q", 10**400, "InitialState.q = <an integer of 401 digits>: expected a finite"),
+        # beyond the 4300 digits Python prints: still described, not a str() failure
+        pytest.param(
+            "r",
+            10**5000,
+            "InitialState.r = <an integer of 5001 digits>: expected a finite",
+            id="r-5001-digits",
+        ),
     ],
 )
 def test_initial_state_rejects_bad_values(field, value, words):
