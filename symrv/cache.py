@@ -473,6 +473,27 @@ def record_library(path: Path) -> None:
     _write_private(_digest_file(path), f"{digest}\n".encode())
 
 
+#: SHA-256 of each library this process has hashed, by path: (file identity, digest).
+_LIBRARY_DIGESTS: dict[Path, tuple[tuple[int, ...], str]] = {}
+
+
+def _library_digest(path: Path, fd: int, st: os.stat_result) -> str:
+    """SHA-256 of the opened library ``path``; hashed once per file version in a process.
+
+    The version is the file's device, inode, size and modification and change
+    times: a file replaced or rewritten since it was hashed is hashed again.
+    Closes ``fd``.
+    """
+    identity = (st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns)
+    known = _LIBRARY_DIGESTS.get(path)
+    if known is not None and known[0] == identity:
+        os.close(fd)
+        return known[1]
+    digest = hashlib.sha256(_read_opened(fd, st)).hexdigest()
+    _LIBRARY_DIGESTS[path] = (identity, digest)
+    return digest
+
+
 def trusted_library(path: Path) -> bool:
     """Whether the library at ``path`` may be loaded.
 
@@ -496,16 +517,17 @@ def trusted_library(path: Path) -> bool:
         dir_why = _insecure(os.stat(path.parent))
         if dir_why:
             raise _UntrustedError(f"is in a directory {dir_why}")
-        data = _read_trusted(path)
-        if data is None:
+        opened = _open_trusted(path)
+        if opened is None:
             return False
+        digest = _library_digest(path, *opened)
         recorded = _read_trusted(_digest_file(path))
         if recorded is None:
             # In the user's own private directory only the user (or an older symrv,
             # which kept no digests) can have put it there: rebuilt, quietly.
             logger.debug("%s has no recorded digest; rebuilding it", path)
             return False
-        if hashlib.sha256(data).hexdigest() != recorded.decode(errors="replace").strip():
+        if digest != recorded.decode(errors="replace").strip():
             raise _UntrustedError("does not match the digest recorded when it was compiled")
     except _UntrustedError as exc:
         warnings.warn(

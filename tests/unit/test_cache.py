@@ -391,3 +391,25 @@ def test_cache_dir_default_and_environment(monkeypatch, tmp_path):
     monkeypatch.delenv("SYMRV_CACHE_DIR")
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
     assert cache.cache_dir() == tmp_path / "xdg" / "symrv"
+
+
+def test_a_library_is_hashed_once_per_version(cache_dir, monkeypatch):
+    cache_dir.mkdir(mode=0o700)
+    library = cache.library_path("grid-" + "0" * 64 + ".so")
+    library.write_bytes(b"\x7fELF one version")
+    library.chmod(0o600)
+    cache.record_library(library)
+    hashed: list[int] = []
+    sha256 = cache.hashlib.sha256
+
+    def counted(data=b""):
+        hashed.append(len(data))
+        return sha256(data)
+
+    monkeypatch.setattr(cache.hashlib, "sha256", counted)
+    assert cache.trusted_library(library) and cache.trusted_library(library)
+    assert len(hashed) == 1  # the second check found this version already hashed
+    library.write_bytes(b"\x7fELF another one")  # rewritten in place, same owner
+    with pytest.warns(cache.CacheWarning, match="does not match the digest"):
+        assert not cache.trusted_library(library)
+    assert len(hashed) == 2
