@@ -42,6 +42,7 @@ from tests.oracles.thesis_cases import (
     frozen_condition,
     match_roots,
     run9_setup,
+    settle_start,
     thesis_ball,
     thesis_vehicle,
     trajectory,
@@ -62,22 +63,7 @@ FT, LBF, PSF = P.FT, P.LBF, P.PSF
 # ---------------------------------------------------------------------------
 def simulate_settle(vehicle, ball, cond, altitude, z0, t_end=30.0, kick=0.05, hold_roll=False):
     """Frozen-mode simulation from z0 with the ball displaced by ``kick`` rad."""
-    b = Ball(
-        mass=ball.mass,
-        station=ball.station,
-        radius=ball.radius,
-        damping=ball.damping,
-        phi=float(z0[4]) + kick,
-    )
-    init = InitialState(
-        altitude=altitude,
-        velocity=cond.velocity,
-        p=cond.roll_rate,
-        alpha=float(z0[0]),
-        beta=float(z0[1]),
-        q=float(z0[2]),
-        r=float(z0[3]),
-    )
+    b, init = settle_start(ball, cond, altitude, z0, kick)
     tr = six_dof(
         vehicle,
         init,

@@ -10,7 +10,7 @@ vehicle, ball, entry and frozen conditions:
   (:mod:`tests.oracles.paper_forms_variable` states the reading);
 * :func:`trajectory`, :func:`altitude_at_q`, :func:`altitude_at_mu` and
   :func:`frozen_condition` — the Table I entry (App. B) and the frozen
-  conditions on it;
+  conditions on it, and :func:`settle_start`, the start of a frozen settling run;
 * the case lists (:data:`SETTLE_CASES`, :data:`RUNNING_CASES`, :data:`RUN9`)
   and the runs of Figs. 7–9 (:data:`RUNS_FIG7`, :data:`RUNS_FIG9`,
   :func:`run_parameters`, :func:`history_system`, :func:`initial_roll_rate`);
@@ -33,7 +33,7 @@ import numpy as np
 import symrv
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition, Vehicle
-from symrv.simulate import Ball
+from symrv.simulate import Ball, InitialState
 from symrv.trajectory import StraightEntry
 from tests.oracles import paper_forms_variable as P
 
@@ -153,6 +153,30 @@ def frozen_condition(
     c = trajectory(mass_ratio).condition(altitude, 1.0)
     p_cr = VA.ball_condition(vehicle, ball, c).p_cr
     return FlightCondition(c.velocity, c.density, lam * p_cr)
+
+
+def settle_start(
+    ball: Ball, cond: FlightCondition, altitude: float, z0: np.ndarray, kick: float
+) -> tuple[Ball, InitialState]:
+    """Start of a frozen settling run from ``z0 = (α, β, q, r, φ_b, …)`` at ``cond``:
+    the ball displaced by ``kick`` rad from ``φ_b``, the vehicle at ``z0``'s α, β, q, r."""
+    b = Ball(
+        mass=ball.mass,
+        station=ball.station,
+        radius=ball.radius,
+        damping=ball.damping,
+        phi=float(z0[4]) + kick,
+    )
+    init = InitialState(
+        altitude=altitude,
+        velocity=cond.velocity,
+        p=cond.roll_rate,
+        alpha=float(z0[0]),
+        beta=float(z0[1]),
+        q=float(z0[2]),
+        r=float(z0[3]),
+    )
+    return b, init
 
 
 # ---------------------------------------------------------------------------

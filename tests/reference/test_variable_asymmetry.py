@@ -260,22 +260,7 @@ def test_printed_polynomial_calls_a_stable_equilibrium_unstable(run9_rows):
 # ---------------------------------------------------------------------------
 def _frozen_end(v, ball, cond, altitude, z0, kick, hold_roll=False, t_end=30.0) -> dict:
     """State at the end of a 30 s frozen run from z0 with the ball displaced by ``kick``."""
-    b = Ball(
-        mass=ball.mass,
-        station=ball.station,
-        radius=ball.radius,
-        damping=ball.damping,
-        phi=float(z0[4]) + kick,
-    )
-    init = InitialState(
-        altitude=altitude,
-        velocity=cond.velocity,
-        p=cond.roll_rate,
-        alpha=float(z0[0]),
-        beta=float(z0[1]),
-        q=float(z0[2]),
-        r=float(z0[3]),
-    )
+    b, init = TC.settle_start(ball, cond, altitude, z0, kick)
     tr = six_dof(
         v,
         init,
