@@ -169,16 +169,17 @@ def _apply(
             changes[f"aero__{name}"] = float(value)
         else:
             changes[name] = float(value)
+    # a tilt's product of inertia follows the sample's moments: one Vehicle (one
+    # validation) for the sample, not one with its moments and one with its products
+    for name, eps in tilts.items():
+        product, lateral = _TILTS[name]
+        if not abs(eps) < 0.25 * math.pi:
+            raise ValueError(f"{name} = {eps!r}: expected |ε| < 45 deg")
+        moment = changes.get(lateral, getattr(vehicle, lateral))
+        ix = changes.get("Ix", vehicle.Ix)
+        changes[product] = 0.5 * (moment - ix) * math.tan(2 * eps)
     if changes:
         vehicle = vehicle.replace(**changes)
-    if tilts:
-        products = {}
-        for name, eps in tilts.items():
-            product, lateral = _TILTS[name]
-            if not abs(eps) < 0.25 * math.pi:
-                raise ValueError(f"{name} = {eps!r}: expected |ε| < 45 deg")
-            products[product] = 0.5 * (getattr(vehicle, lateral) - vehicle.Ix) * math.tan(2 * eps)
-        vehicle = vehicle.replace(**products)
     if state:
         initial = dataclasses.replace(initial, **state)
     return vehicle, initial
