@@ -27,7 +27,7 @@ import csv
 import io
 import json
 import math
-from collections.abc import Iterator, Mapping
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -289,11 +289,6 @@ def _text_difference(new: str, old: str, where: str) -> list[str]:
     return []
 
 
-def _pairs(new_dir: Path, old_dir: Path) -> Iterator[tuple[str, Path, Path]]:
-    for rel in report_files(old_dir):
-        yield rel, new_dir / rel, old_dir / rel
-
-
 def compare_reports(new_dir: Path, old_dir: Path, tolerances: Mapping[str, float]) -> list[str]:
     """Differences between a rebuilt report directory and the committed one.
 
@@ -318,7 +313,8 @@ def compare_reports(new_dir: Path, old_dir: Path, tolerances: Mapping[str, float
             f"files differ: new {sorted(set(files_new) - set(files_old))}, missing "
             f"{sorted(set(files_old) - set(files_new))}"
         )
-    for rel, new, old in _pairs(new_dir, old_dir):
+    for rel in files_old:  # the list just made: the committed tree is walked once
+        new, old = new_dir / rel, old_dir / rel
         if not new.is_file():
             continue
         suffix = Path(rel).suffix.lower()
