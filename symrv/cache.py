@@ -70,8 +70,10 @@ __all__ = [
     "clear",
     "derived",
     "info",
+    "library_dir",
     "library_path",
     "load_bytes",
+    "private_directory",
     "record_library",
     "source_digest",
     "store_bytes",
@@ -143,6 +145,41 @@ def _insecure(st: os.stat_result) -> str | None:
     return None
 
 
+def _directory_problem(directory: Path, st: os.stat_result) -> str | None:
+    """Why ``directory`` (status ``st``) is not the user's private writable directory, or None."""
+    if not stat.S_ISDIR(st.st_mode):
+        return "it is not a directory"
+    why = _insecure(st)
+    if why:
+        return why
+    if not os.access(directory, os.W_OK | os.X_OK):
+        return "it is not writable"
+    return None
+
+
+def private_directory(directory: Path) -> str | None:
+    """Create ``directory`` (mode 0700) if needed; why it cannot hold cache files, or None.
+
+    Parameters
+    ----------
+    directory : pathlib.Path
+        A directory for symrv's files (compiled libraries, say).
+
+    Returns
+    -------
+    str or None
+        None if it is a directory of the invoking user, not writable by group
+        or others, and writable; else the reason, as the cache gives it.
+
+    Raises
+    ------
+    OSError
+        If it cannot be created or examined.
+    """
+    directory.mkdir(mode=0o700, parents=True, exist_ok=True)
+    return _directory_problem(directory, os.stat(directory))
+
+
 class _Store:
     """One cache directory, its trust state and the process's fall-back."""
 
@@ -169,15 +206,9 @@ class _Store:
         except OSError as exc:
             self.reason = f"cannot create it ({exc.strerror or exc})"
             return
-        if not stat.S_ISDIR(st.st_mode):
-            self.reason = "it is not a directory"
-            return
-        why = _insecure(st)
+        why = _directory_problem(d, st)
         if why:
             self.reason = why
-            return
-        if not os.access(d, os.W_OK | os.X_OK):
-            self.reason = "it is not writable"
             return
         self.usable = True
 
@@ -438,6 +469,18 @@ def store_bytes(name: str, payload: bytes, *, replaces: str | None = None) -> bo
 
 
 # --------------------------------------------------------------------------- libraries
+
+
+def library_dir() -> Path:
+    """Directory where compiled libraries are kept.
+
+    Returns
+    -------
+    pathlib.Path
+        The cache directory, or a private temporary directory when the
+        cache cannot be used (one warning).
+    """
+    return _store().library_dir()
 
 
 def library_path(file_name: str) -> Path:

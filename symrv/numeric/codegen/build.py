@@ -144,10 +144,9 @@ class _CompiledKernel:
 def _library_dir(cache_dir: Path | None) -> Path:
     """``cache_dir`` if it is the user's own and writable, else the cache's library directory."""
     if cache_dir is None:
-        return cache.library_path("x").parent
+        return cache.library_dir()
     try:
-        cache_dir.mkdir(mode=0o700, parents=True, exist_ok=True)
-        st = os.stat(cache_dir)
+        problem = cache.private_directory(cache_dir)
     except OSError as exc:
         warnings.warn(
             f"cannot use {cache_dir} for compiled libraries ({exc.strerror or exc}); "
@@ -155,15 +154,15 @@ def _library_dir(cache_dir: Path | None) -> Path:
             cache.CacheWarning,
             stacklevel=3,
         )
-        return cache.library_path("x").parent
-    if st.st_uid != os.geteuid() or st.st_mode & 0o022 or not os.access(cache_dir, os.W_OK):
+        return cache.library_dir()
+    if problem:
         warnings.warn(
             f"{cache_dir} is not a private writable directory; compiled libraries "
             "go to the symrv cache",
             cache.CacheWarning,
             stacklevel=3,
         )
-        return cache.library_path("x").parent
+        return cache.library_dir()
     return cache_dir
 
 
