@@ -13,6 +13,7 @@ from symrv.numeric.models import angle_state_jacobian, pair_state_matrix, parame
 from symrv.report import ReportContext, residual
 from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
+from tests.oracles.compare import matched_roots
 
 V = 5000.0
 RHO = 0.0184
@@ -27,11 +28,8 @@ def _sorted(ev):
 
 def _matched_difference(a: np.ndarray, b: np.ndarray) -> float:
     """Largest |a_i − b_j| over the one-to-one matching of nearest roots."""
-    from scipy.optimize import linear_sum_assignment
-
-    cost = np.abs(a[:, None] - b[None, :])
-    i, j = linear_sum_assignment(cost)
-    return float(cost[i, j].max())
+    x, y = matched_roots(a, b)
+    return float(np.abs(x - y).max())
 
 
 def table() -> str:

@@ -84,3 +84,11 @@ def assert_symbolically_equal(derived: sp.Expr, reference: sp.Expr) -> None:
     """Assert ``derived − reference`` simplifies to zero."""
     diff = symbolic_difference(derived, reference)
     assert diff == 0, f"difference does not vanish: {diff}"
+
+
+def matched_roots(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(a_i, b_j)`` paired by the one-to-one matching of least total distance ``|a_i − b_j|``."""
+    from scipy.optimize import linear_sum_assignment
+
+    i, j = linear_sum_assignment(np.abs(a[:, None] - b[None, :]))
+    return a[i], b[j]

@@ -36,6 +36,7 @@ from symrv.model import FlightCondition, Vehicle
 from symrv.simulate import Ball, InitialState
 from symrv.trajectory import StraightEntry
 from tests.oracles import paper_forms_variable as P
+from tests.oracles.compare import matched_roots
 
 FT, PSF = P.FT, P.PSF
 
@@ -214,11 +215,8 @@ def wrap_deg(a: float) -> float:
 
 def match_roots(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Relative errors ``|a_i − b_j|/|b_j|`` of the one-to-one matching of least total distance."""
-    from scipy.optimize import linear_sum_assignment
-
-    cost = np.abs(a[:, None] - b[None, :])
-    i, j = linear_sum_assignment(cost)
-    return np.abs(a[i] - b[j]) / np.maximum(np.abs(b[j]), 1e-12)
+    a, b = matched_roots(a, b)
+    return np.abs(a - b) / np.maximum(np.abs(b), 1e-12)
 
 
 # ---------------------------------------------------------------------------
