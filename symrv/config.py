@@ -67,7 +67,6 @@ import functools
 import math
 import os
 import re
-import reprlib
 import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -77,7 +76,7 @@ from typing import Any
 
 from symrv.cache import derived
 from symrv.io import FileTooLargeError, NotRegularFileError, read_capped
-from symrv.model import Aero, ParameterError, Vehicle
+from symrv.model import Aero, ParameterError, Vehicle, _clip, echo
 
 __all__ = [
     "ConfigError",
@@ -121,52 +120,6 @@ class ConfigError(ValueError):
 
     def __reduce__(self) -> tuple[Any, ...]:
         return (type(self), (self.path, self.key, self.value, self.expected))
-
-
-def _clip(text: str, limit: int) -> str:
-    return text if len(text) <= limit else f"{text[: limit - 1]}…"
-
-
-def echo(value: object, limit: int = 80) -> str:
-    """``repr(value)`` for an error message, at most ``limit`` characters.
-
-    Never fails and never takes long: a huge integer is described by its
-    number of digits (Python refuses to print more than 4300), a long
-    string or container is cut.
-
-    Parameters
-    ----------
-    value : object
-        A value read from a file or given on the command line.
-    limit : int, optional
-        Longest text returned.
-
-    Returns
-    -------
-    str
-        A short representation.
-
-    Examples
-    --------
-    >>> from symrv.config import echo
-    >>> echo(10**5000)
-    '<an integer of 5001 digits>'
-    >>> echo("x" * 200, limit=12)
-    "'xxxxxxxxxx…"
-    """
-    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 200:
-        # 2**(n-1) <= |value| < 2**n: it has the digits of 2**(n-1) or one more
-        digits = math.floor((value.bit_length() - 1) * math.log10(2)) + 1
-        digits += abs(value) >= 10**digits
-        return f"<an integer of {digits} digits>"
-    if isinstance(value, (list, tuple, dict)) and len(value) > 20:
-        kind = type(value).__name__
-        return f"<a {kind} of {len(value)} items>"
-    try:
-        text = reprlib.repr(value) if isinstance(value, (list, tuple, dict, set)) else repr(value)
-    except Exception:  # a value whose repr fails
-        text = f"<{type(value).__name__}>"
-    return _clip(text, limit)
 
 
 # ----------------------------------------------------------------- quantities

@@ -52,6 +52,7 @@ from __future__ import annotations
 import difflib
 import math
 import numbers
+import reprlib
 from collections.abc import Mapping
 from dataclasses import KW_ONLY, dataclass, field, fields
 from typing import TYPE_CHECKING, Any
@@ -61,7 +62,7 @@ import numpy as np
 if TYPE_CHECKING:
     from symrv.atmosphere import ExponentialAtmosphere
 
-__all__ = ["STANDARD_GRAVITY", "Aero", "FlightCondition", "ParameterError", "Vehicle"]
+__all__ = ["STANDARD_GRAVITY", "Aero", "FlightCondition", "ParameterError", "Vehicle", "echo"]
 
 #: Largest airspeed of a flight condition, m/s: 100 km/s is above any entry speed
 #: (interplanetary returns reach about 15 km/s); beyond it ½ρV² is no aerodynamics, and
@@ -73,6 +74,52 @@ MAX_DENSITY = 1e4
 MAX_ROLL_RATE = 1e6
 #: Standard gravity g0, m/s² (exact; used to convert weights to masses).
 STANDARD_GRAVITY = 9.80665
+
+
+def _clip(text: str, limit: int) -> str:
+    return text if len(text) <= limit else f"{text[: limit - 1]}…"
+
+
+def echo(value: object, limit: int = 80) -> str:
+    """``repr(value)`` for an error message, at most ``limit`` characters.
+
+    Never fails and never takes long: a huge integer is described by its
+    number of digits (Python refuses to print more than 4300), a long
+    string or container is cut.
+
+    Parameters
+    ----------
+    value : object
+        A value read from a file or given on the command line.
+    limit : int, optional
+        Longest text returned.
+
+    Returns
+    -------
+    str
+        A short representation.
+
+    Examples
+    --------
+    >>> from symrv.model import echo
+    >>> echo(10**5000)
+    '<an integer of 5001 digits>'
+    >>> echo("x" * 200, limit=12)
+    "'xxxxxxxxxx…"
+    """
+    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 200:
+        # 2**(n-1) <= |value| < 2**n: it has the digits of 2**(n-1) or one more
+        digits = math.floor((value.bit_length() - 1) * math.log10(2)) + 1
+        digits += abs(value) >= 10**digits
+        return f"<an integer of {digits} digits>"
+    if isinstance(value, (list, tuple, dict)) and len(value) > 20:
+        kind = type(value).__name__
+        return f"<a {kind} of {len(value)} items>"
+    try:
+        text = reprlib.repr(value) if isinstance(value, (list, tuple, dict, set)) else repr(value)
+    except Exception:  # a value whose repr fails
+        text = f"<{type(value).__name__}>"
+    return _clip(text, limit)
 
 
 class ParameterError(ValueError):
@@ -100,7 +147,7 @@ class ParameterError(ValueError):
         self.field = field
         self.value = value
         self.expected = expected
-        super().__init__(f"{owner}.{field} = {value!r}: expected {expected}")
+        super().__init__(f"{owner}.{field} = {echo(value)}: expected {expected}")
 
     def __reduce__(self) -> tuple[Any, ...]:
         return (type(self), (self.owner, self.field, self.value, self.expected))

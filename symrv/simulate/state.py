@@ -4,7 +4,7 @@
 :class:`Ball` (a mass in a circular race, thesis Ch. IV) check their
 fields on construction; :func:`body_velocity`, :func:`body_to_ned` and
 :func:`quaternion_from_matrix` turn an initial state into body-axis
-velocity and attitude. The helpers ``_finite``, ``_short`` (:func:`symrv.config.echo`) and
+velocity and attitude. The helpers ``_finite``, ``_short`` (:func:`symrv.model.echo`) and
 ``_check_positive`` word the validation errors of the whole simulator.
 """
 
@@ -16,8 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from symrv.config import echo
-from symrv.model import MAX_SPEED, Vehicle
+from symrv.model import MAX_SPEED, Vehicle, echo
 
 __all__ = [
     "Ball",
@@ -45,7 +44,7 @@ def _finite(owner: str, name: str, value: Any, unit: str) -> float:
 
 
 def _short(value: Any, limit: int = 60) -> str:
-    """``repr(value)`` cut to ``limit`` characters (:func:`symrv.config.echo`)."""
+    """``repr(value)`` cut to ``limit`` characters (:func:`symrv.model.echo`)."""
     return echo(value, limit)
 
 

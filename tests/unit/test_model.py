@@ -331,3 +331,18 @@ def test_flight_condition_replace():
     assert fc.replace(roll_rate=3.0) == FlightCondition(100.0, 1.0, 3.0)
     with pytest.raises(TypeError):
         fc.replace(speed=3.0)
+
+
+@pytest.mark.parametrize(
+    ("value", "shown"),
+    [
+        (10**5000, "<an integer of 5001 digits>"),  # repr() would raise ValueError
+        ("x" * 10_000, "'" + "x" * 78 + "…"),
+    ],
+    ids=["5001-digit-integer", "long-string"],
+)
+def test_parameter_errors_echo_huge_values_short(value, shown):
+    with pytest.raises(ParameterError) as info:
+        FlightCondition(velocity=value, density=1.0, roll_rate=0.0)
+    assert str(info.value).startswith(f"FlightCondition.velocity = {shown}: expected")
+    assert info.value.value is value
