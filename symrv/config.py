@@ -76,7 +76,7 @@ from typing import Any
 
 from symrv.cache import derived
 from symrv.io import FileTooLargeError, NotRegularFileError, read_capped
-from symrv.model import Aero, ParameterError, Vehicle, _clip, echo
+from symrv.model import Aero, ParameterError, Vehicle, _clip, echo, finite_real
 
 __all__ = [
     "ConfigError",
@@ -242,11 +242,8 @@ def parse_quantity(value: object, kind: str) -> float:
     if isinstance(value, bool):
         raise ValueError(f"{expected}; a boolean is not a number")
     if isinstance(value, (int, float)):
-        try:
-            out = float(value)
-        except OverflowError:
-            out = math.inf
-        if not math.isfinite(out):
+        out = finite_real(value)
+        if out is None:
             raise ValueError(f"{expected}; the number must be finite (and within ±1.8e308)")
         return out
     if not isinstance(value, str):
@@ -523,12 +520,8 @@ def vehicle_data_from_mapping(
         notes[key] = value
     extra: dict[str, float] = {}
     for key, value in tables["extra"].items():
-        ok = isinstance(value, (int, float)) and not isinstance(value, bool)
-        try:
-            number = float(value) if ok else math.nan
-        except OverflowError:  # an integer beyond the float range
-            number = math.nan
-        if not math.isfinite(number):
+        number = finite_real(value)
+        if number is None:
             raise ConfigError(source, f"extra.{key}", value, "a plain finite number")
         extra[key] = number
 

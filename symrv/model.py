@@ -62,7 +62,15 @@ import numpy as np
 if TYPE_CHECKING:
     from symrv.atmosphere import ExponentialAtmosphere
 
-__all__ = ["STANDARD_GRAVITY", "Aero", "FlightCondition", "ParameterError", "Vehicle", "echo"]
+__all__ = [
+    "STANDARD_GRAVITY",
+    "Aero",
+    "FlightCondition",
+    "ParameterError",
+    "Vehicle",
+    "echo",
+    "finite_real",
+]
 
 #: Largest airspeed of a flight condition, m/s: 100 km/s is above any entry speed
 #: (interplanetary returns reach about 15 km/s); beyond it ½ρV² is no aerodynamics, and
@@ -153,17 +161,47 @@ class ParameterError(ValueError):
         return (type(self), (self.owner, self.field, self.value, self.expected))
 
 
-def _real(owner: str, name: str, value: object, unit: str = "") -> float:
-    """Return ``value`` as a finite float or raise :class:`ParameterError`."""
-    suffix = f" ({unit})" if unit else ""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise ParameterError(owner, name, value, f"a real number{suffix}")
+def _is_real(value: object) -> bool:
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+
+
+def finite_real(value: object) -> float | None:
+    """``float(value)`` for a finite real number, ``None`` for anything else.
+
+    Booleans are no numbers; an integer beyond the float range is not finite
+    (``float`` would raise ``OverflowError``).
+
+    Parameters
+    ----------
+    value : object
+        A value read from a file or given by a caller.
+
+    Returns
+    -------
+    float or None
+
+    Examples
+    --------
+    >>> from symrv.model import finite_real
+    >>> finite_real(3), finite_real(True), finite_real(10**400), finite_real("1")
+    (3.0, None, None, None)
+    """
+    if not _is_real(value):
+        return None
     try:
         out = float(value)
     except OverflowError:  # an integer beyond the float range
-        out = math.inf
-    if not math.isfinite(out):
-        raise ParameterError(owner, name, value, f"a finite number{suffix}")
+        return None
+    return out if math.isfinite(out) else None
+
+
+def _real(owner: str, name: str, value: object, unit: str = "") -> float:
+    """Return ``value`` as a finite float or raise :class:`ParameterError`."""
+    out = finite_real(value)
+    if out is None:
+        suffix = f" ({unit})" if unit else ""
+        expected = "a finite number" if _is_real(value) else "a real number"
+        raise ParameterError(owner, name, value, f"{expected}{suffix}")
     return out
 
 

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from symrv.config import echo
+from symrv.model import finite_real
 from symrv.simulate import ATMOSPHERES
 
 __all__ = ["LIMITS", "LockInCriterion", "SimulationSettings"]
@@ -44,12 +45,7 @@ LIMITS: dict[str, float] = {
 
 def _real(x: object) -> bool:
     """A finite real number (not a boolean)."""
-    if isinstance(x, bool) or not isinstance(x, int | float | np.integer | np.floating):
-        return False
-    try:
-        return math.isfinite(x)
-    except OverflowError:  # an integer too large for a float
-        return False
+    return finite_real(x) is not None
 
 
 @dataclass(frozen=True)
