@@ -36,6 +36,8 @@ SUBCOMMANDS = (
     "bench",
 )
 CONDITION = ["--altitude", "30 km", "--velocity", "21600 ft/s", "--roll-rate", "18.85"]
+#: The trim condition of thesis Table 1 (30 km, 6583.7 m/s, 3 rad/s).
+TRIM_CONDITION = ["--altitude", "30 km", "--velocity", "6583.7", "--roll-rate", "3 rad/s"]
 DENSITY = 0.0184101  # kg/m³, a constant-density atmosphere
 FAKE_BENCH = '''"""A fake benchmark for the command-line tests."""
 
@@ -46,10 +48,21 @@ def main(argv):
 '''
 
 
+def _map(vehicle: str, x: str, y: str, criterion: str, *extra: str) -> list[str]:
+    """``symrv map VEHICLE --x X --y Y --criterion C [extra ...]``."""
+    return ["map", vehicle, "--x", x, "--y", y, "--criterion", criterion, *extra]
+
+
+def _static_map(*extra: str) -> list[str]:
+    """The acceptance map: rvrtv's static criterion over altitude and roll rate."""
+    return _map("rvrtv", "altitude", "roll-rate", "static", *extra)
+
+
 def _commands(tmp: Path) -> dict[str, tuple[list[str], dict[str, str]]]:
     missing = {"SYMRV_BENCHMARKS": str(tmp / "no-such-dir")}
     fake = {"SYMRV_BENCHMARKS": str(tmp / "symrv_fake_benchmarks")}
     table1 = str(REPO / "symrv" / "vehicles" / "thesis_table1.toml")
+    ratio = ("lambda_p", "G", "static_ratio", "--n", "21")
     cmds: dict[str, tuple[list[str], dict[str, str]]] = {
         "stability_json": (["stability", "rvrtv", *CONDITION, "--json"], {}),
         "stability_unstable": (
@@ -65,124 +78,15 @@ def _commands(tmp: Path) -> dict[str, tuple[list[str], dict[str, str]]]:
             ],
             {},
         ),
-        "trim_json": (
-            [
-                "trim",
-                table1,
-                "--altitude",
-                "30 km",
-                "--velocity",
-                "6583.7",
-                "--roll-rate",
-                "3 rad/s",
-                "--json",
-            ],
-            {},
-        ),
-        "map_json": (
-            [
-                "map",
-                "rvrtv",
-                "--x",
-                "altitude",
-                "--y",
-                "roll-rate",
-                "--criterion",
-                "static",
-                "--json",
-                "--n",
-                "5",
-            ],
-            {},
-        ),
-        "map_ratio": (
-            [
-                "map",
-                "-",
-                "--x",
-                "lambda_p",
-                "--y",
-                "G",
-                "--criterion",
-                "static_ratio",
-                "--n",
-                "21",
-                "--plot",
-                str(tmp / "map.png"),
-                "--json",
-            ],
-            {},
-        ),
-        "map_ratio_table": (
-            [
-                "map",
-                "none",
-                "--x",
-                "lambda_p",
-                "--y",
-                "G",
-                "--criterion",
-                "static_ratio",
-                "--n",
-                "21",
-            ],
-            {},
-        ),
-        "bad_criterion": (
-            ["map", "rvrtv", "--x", "altitude", "--y", "roll-rate", "--criterion", "bogus"],
-            {},
-        ),
-        "bad_parameter": (
-            ["map", "rvrtv", "--x", "altitude", "--y", "spin", "--criterion", "static"],
-            {},
-        ),
-        "inverted_range": (
-            [
-                "map",
-                "rvrtv",
-                "--x",
-                "altitude",
-                "--y",
-                "roll-rate",
-                "--criterion",
-                "static",
-                "--x-range",
-                "50 km",
-                "10 km",
-            ],
-            {},
-        ),
-        "empty_range": (
-            [
-                "map",
-                "rvrtv",
-                "--x",
-                "altitude",
-                "--y",
-                "roll-rate",
-                "--criterion",
-                "static",
-                "--y-range",
-                "5",
-                "5",
-            ],
-            {},
-        ),
-        "bad_fixed": (
-            [
-                "map",
-                "rvrtv",
-                "--x",
-                "altitude",
-                "--y",
-                "roll-rate",
-                "--criterion",
-                "static",
-                "--fixed",
-                "velocity=7 kg",
-            ],
-            {},
-        ),
+        "trim_json": (["trim", table1, *TRIM_CONDITION, "--json"], {}),
+        "map_json": (_static_map("--json", "--n", "5"), {}),
+        "map_ratio": (_map("-", *ratio, "--plot", str(tmp / "map.png"), "--json"), {}),
+        "map_ratio_table": (_map("none", *ratio), {}),
+        "bad_criterion": (_map("rvrtv", "altitude", "roll-rate", "bogus"), {}),
+        "bad_parameter": (_map("rvrtv", "altitude", "spin", "static"), {}),
+        "inverted_range": (_static_map("--x-range", "50 km", "10 km"), {}),
+        "empty_range": (_static_map("--y-range", "5", "5"), {}),
+        "bad_fixed": (_static_map("--fixed", "velocity=7 kg"), {}),
         "bad_velocity": (
             ["stability", "rvrtv", "--altitude", "30 km", "--velocity", "7 kg", "--roll-rate", "1"],
             {},
@@ -197,7 +101,7 @@ def _commands(tmp: Path) -> dict[str, tuple[list[str], dict[str, str]]]:
     }
     for cmd in ("stability", "trim", "map"):
         cmds[f"unknown_vehicle_{cmd}"] = (
-            [cmd, "no_such_vehicle", "--x", "altitude", "--y", "roll-rate", "--criterion", "static"]
+            _map("no_such_vehicle", "altitude", "roll-rate", "static")
             if cmd == "map"
             else [cmd, "no_such_vehicle", *CONDITION],
             {},
@@ -333,21 +237,7 @@ def test_trim_table(capsys):
     xi = trim_angle(
         symrv.load_vehicle("thesis_table1"), FlightCondition.from_altitude(30_000.0, 6583.7, 3.0)
     )
-    assert (
-        main(
-            [
-                "trim",
-                "thesis_table1",
-                "--altitude",
-                "30 km",
-                "--velocity",
-                "6583.7",
-                "--roll-rate",
-                "3 rad/s",
-            ]
-        )
-        == 0
-    )
+    assert main(["trim", "thesis_table1", *TRIM_CONDITION]) == 0
     text = capsys.readouterr().out
     assert f"α_T = {math.degrees(xi.imag):.6g} deg, β_T = {math.degrees(xi.real):.6g} deg" in text
     assert "orientation φ" in text and "λ = p/p_cr" in text
