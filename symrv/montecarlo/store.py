@@ -74,12 +74,12 @@ def _jsonable(obj: Any) -> Any:
 
 
 def _dumps(obj: Any) -> str:
-    return json.dumps(_jsonable(obj), indent=1, sort_keys=True, allow_nan=False) + "\n"
+    return _dumps_plain(_jsonable(obj))
 
 
-def _canonical(obj: Any) -> str:
-    """Canonical JSON of plain data: sorted keys, no spaces, no NaN."""
-    return json.dumps(_jsonable(obj), sort_keys=True, separators=(",", ":"), allow_nan=False)
+def _dumps_plain(doc: Any) -> str:
+    """The JSON text of a file symrv writes, of data already in plain JSON types."""
+    return json.dumps(doc, indent=1, sort_keys=True, allow_nan=False) + "\n"
 
 
 def chunk_digest(config_hash: str, chunk: int, indices: Sequence[int], records: Any) -> str:
@@ -102,7 +102,16 @@ def chunk_digest(config_hash: str, chunk: int, indices: Sequence[int], records: 
         64 hexadecimal digits.
     """
     doc = {"config_hash": config_hash, "chunk": chunk, "indices": list(indices), "records": records}
-    return hashlib.sha256(_canonical(doc).encode("utf-8")).hexdigest()
+    return _plain_digest(_jsonable(doc))
+
+
+def _plain_digest(doc: dict[str, Any]) -> str:
+    """:func:`chunk_digest` of a document already in plain JSON types (no second pass)."""
+    keys = ("config_hash", "chunk", "indices", "records")
+    text = json.dumps(
+        {k: doc[k] for k in keys}, sort_keys=True, separators=(",", ":"), allow_nan=False
+    )
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
 def _is_hash(value: object) -> bool:
@@ -296,21 +305,23 @@ class _Store:
             problem = _record_problem(rec, i, params, self.config.lock_in)
             if problem is not None:
                 return None, f"records[{j}]: {problem}"
-        if data.get("sha256") != chunk_digest(self.digest, chunk, indices, records):
+        # every field checked above is plain JSON (records: finite floats or null)
+        if data.get("sha256") != _plain_digest(data):
             return None, "the digest (sha256) does not match the records: edited or damaged"
         return records, None
 
     def save(self, result: dict[str, Any]) -> None:
-        records = _jsonable(result["records"])
-        doc = {
-            "format": _CHUNK_FORMAT,
-            "config_hash": self.digest,
-            "chunk": result["chunk"],
-            "indices": list(result["indices"]),
-            "records": records,
-            "sha256": chunk_digest(self.digest, result["chunk"], result["indices"], records),
-        }
-        atomic_write_text(self.path(result["chunk"]), _dumps(doc))
+        doc = _jsonable(
+            {
+                "format": _CHUNK_FORMAT,
+                "config_hash": self.digest,
+                "chunk": result["chunk"],
+                "indices": list(result["indices"]),
+                "records": result["records"],
+            }
+        )
+        doc["sha256"] = _plain_digest(doc)  # the records converted once, not three times
+        atomic_write_text(self.path(result["chunk"]), _dumps_plain(doc))
 
 
 #: Largest manifest read, and the largest size of a chunk file per record (the files
