@@ -287,15 +287,8 @@ def _prescribed_model(t_table: np.ndarray, qbar_table: np.ndarray, V_table: np.n
 
 
 # ---------------------------------------------------------------------------
-# initial states
-# ---------------------------------------------------------------------------
-
-
-# ---------------------------------------------------------------------------
 # the model, parameters and initial state of a run
 # ---------------------------------------------------------------------------
-
-
 #: Earth-centred axes of the local NED frame at the initial point (equator, lon 0).
 _NED_TO_ECI = np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])
 
@@ -310,11 +303,6 @@ def _full_initial(initial: InitialState, earth: str) -> np.ndarray:
     return np.concatenate(
         [pos, quaternion_from_matrix(C), body_velocity(initial), [initial.p, initial.q, initial.r]]
     )
-
-
-# ---------------------------------------------------------------------------
-# integration driver
-# ---------------------------------------------------------------------------
 
 
 def _prescribed_tables(dynamic_pressure, velocity_history, velocity: float, t_end: float):

@@ -57,7 +57,7 @@ The thesis's reduced equations, derived from this model
 * :func:`fixed_ball_body` — a stationary ball is one rigid body: c.g.
   shift ``(m_b/m_t) s``, inertia ``I + m_r (|s|² E − s sᵀ)``, aerodynamic
   coefficients referred to the system c.g. (X-9); numeric form
-  :func:`fixed_ball_vehicle`;
+  :func:`symrv.numeric.models.fixed_ball_vehicle`;
 * :func:`stationary_ball_trim` — Eqs. 4-16/4-17 with ``α_c``, ``β_c``
   (the reduction of :mod:`symrv.symbolic.reduce` applied to that body);
 * :func:`stationary_ball_roll` — Eq. 4-18; :func:`race_roll_torque` —
