@@ -100,7 +100,7 @@ def _baseline_code() -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=3, help="warm runs per command")
+    parser.add_argument("--repeats", type=int, default=5, help="warm runs per command")
     parser.add_argument("--skip-derive", action="store_true", help="leave out `symrv derive`")
     args = parser.parse_args(argv)
     symrv_cmd = [sys.executable, "-m", "symrv.cli", "--quiet"]
