@@ -1,0 +1,76 @@
+"""Modules imported on first use, declared at the top of the module that needs them.
+
+The warm paths of symrv (a command whose compiled functions are in the cache)
+never need SymPy, the derivations or the plotting stack: those are needed only
+to build a missing artefact or to draw. A module declares such a dependency
+once, at its top, in two lines that tools and readers see::
+
+    from typing import TYPE_CHECKING
+
+    from symrv._lazy import lazy_import
+
+    if TYPE_CHECKING:  # the layering contract and type checkers see the import
+        import sympy as sp
+        from symrv.symbolic import reduce
+    else:
+        sp = lazy_import("sympy")
+        reduce = lazy_import("symrv.symbolic.reduce")
+
+``reduce.pitch_yaw_equations`` then imports :mod:`symrv.symbolic.reduce` the
+first time it is read. The import itself is :func:`importlib.import_module`,
+which takes the import lock, so threads that touch a lazy module at the same
+time import it once.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import sys
+import types
+from typing import Any
+
+__all__ = ["lazy_import"]
+
+
+class _LazyModule(types.ModuleType):
+    """Stand-in for a module that is imported when one of its attributes is read."""
+
+    def __getattr__(self, attr: str) -> Any:
+        return getattr(importlib.import_module(self.__name__), attr)
+
+    def __dir__(self) -> list[str]:
+        return dir(importlib.import_module(self.__name__))
+
+    def __repr__(self) -> str:
+        return f"<lazy module {self.__name__!r}>"
+
+
+def lazy_import(name: str) -> types.ModuleType:
+    """Return ``name`` as a module that is imported on first attribute access.
+
+    Parameters
+    ----------
+    name : str
+        Absolute dotted module name.
+
+    Returns
+    -------
+    types.ModuleType
+        The module itself if it is already imported, else a stand-in that
+        forwards every attribute read to the module, importing it the first
+        time.
+
+    Examples
+    --------
+    >>> from symrv._lazy import lazy_import
+    >>> fractions = lazy_import("fractions")
+    >>> fractions.Fraction(1, 3) + fractions.Fraction(1, 6)
+    Fraction(1, 2)
+    """
+    module = sys.modules.get(name)
+    if isinstance(module, types.ModuleType):
+        return module
+    if importlib.util.find_spec(name) is None:  # fail here, not at first use
+        raise ModuleNotFoundError(f"No module named {name!r}", name=name)
+    return _LazyModule(name)
