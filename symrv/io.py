@@ -18,14 +18,58 @@ from pathlib import Path
 __all__ = [
     "FileTooLargeError",
     "NotRegularFileError",
+    "atomic_replace",
     "atomic_write_bytes",
     "atomic_write_text",
     "read_capped",
 ]
 
 
+def atomic_replace(path: Path, data: bytes, *, fsync: bool = True) -> None:
+    """Write ``data`` to a new file beside ``path`` and rename it onto ``path``.
+
+    The new file is created by :func:`tempfile.mkstemp`, so it is readable and
+    writable by its owner only (mode 0600), which the cache relies on. Its
+    directory must exist. On any error the temporary file is removed and
+    ``path`` is left as it was.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        Destination, in an existing directory.
+    data : bytes
+        Content.
+    fsync : bool, optional
+        Flush the content to the disk before the rename (a report that must
+        survive a crash); the cache, whose entries carry their own digest,
+        skips it.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from symrv.io import atomic_replace
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = Path(tmp) / "entry.bin"
+    ...     atomic_replace(path, b"payload", fsync=False)
+    ...     (path.read_bytes(), oct(path.stat().st_mode & 0o777))
+    (b'payload', '0o600')
+    """
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+            if fsync:
+                fh.flush()
+                os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
-    """Write ``data`` to ``path`` atomically.
+    """Write ``data`` to ``path`` atomically (:func:`atomic_replace`, flushed to the disk).
 
     Parameters
     ----------
@@ -38,25 +82,18 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     -------
     pathlib.Path
         The destination path.
+
+    Raises
+    ------
+    OSError
+        Naming the destination (not the temporary file) and the reason.
     """
     dest = Path(path)
     try:
         dest.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{dest.name}.", suffix=".tmp", dir=dest.parent)
+        atomic_replace(dest, data)
     except OSError as exc:  # name the destination, not a temporary file
         raise OSError(exc.errno, f"cannot write {dest} ({exc.strerror or exc})") from None
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, dest)
-    except OSError as exc:
-        Path(tmp).unlink(missing_ok=True)
-        raise OSError(exc.errno, f"cannot write {dest} ({exc.strerror or exc})") from None
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
     return dest
 
 

@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 
 from symrv import cache
+from symrv.cache import libraries, memo, sources, store
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -27,7 +28,7 @@ def cache_dir(tmp_path, monkeypatch) -> Path:
     directory = tmp_path / "cache"
     monkeypatch.setenv("SYMRV_CACHE_DIR", str(directory))
     monkeypatch.delenv("SYMRV_CACHE", raising=False)
-    monkeypatch.setattr(cache, "_STORES", {})
+    monkeypatch.setattr(store, "_STORES", {})
     return directory
 
 
@@ -203,13 +204,13 @@ def test_a_read_only_cache_directory_is_not_used(cache_dir):
     if os.geteuid() == 0:
         # root writes anywhere: a read-only directory is simulated by a full one
         cache_dir.mkdir(mode=0o700)
-        store = cache._store()
+        state = store._store()
 
-        def full(path, data):
+        def full(path, data, fsync=True):
             raise OSError(28, "No space left on device")
 
-        original = cache._write_private
-        cache._write_private = full
+        original = store.atomic_replace
+        store.atomic_replace = full
         try:
             with pytest.warns(cache.CacheWarning, match="No space left") as record:
                 calls: list[int] = []
@@ -217,9 +218,9 @@ def test_a_read_only_cache_directory_is_not_used(cache_dir):
                 f(2)
                 f(3)
             assert len(record) == 1 and calls == [2, 3]
-            assert not store.usable
+            assert not state.usable
         finally:
-            cache._write_private = original
+            store.atomic_replace = original
     else:
         cache_dir.mkdir(mode=0o500)
         with pytest.warns(cache.CacheWarning, match="not writable"):
@@ -336,21 +337,21 @@ def test_source_digest_follows_the_imports(tmp_path, monkeypatch):
     }
     for name, path in files.items():
         path.write_text(texts[name], encoding="utf-8")
-    monkeypatch.setattr(cache, "_module_files", lambda: files)
-    cache._imports.cache_clear()
+    monkeypatch.setattr(sources, "_module_files", lambda: files)
+    sources._imports.cache_clear()
     cache.source_digest.cache_clear()
     try:
-        assert cache._imports("symrv.a") >= {"symrv.sub", "symrv.sub.b"}
+        assert sources._imports("symrv.a") >= {"symrv.sub", "symrv.sub.b"}
         before = cache.source_digest("symrv.a")
         files["symrv.c"].write_text("Y = 3\n", encoding="utf-8")  # not imported by a
         cache.source_digest.cache_clear()
         assert cache.source_digest("symrv.a") == before
         files["symrv.sub.b"].write_text("X = 2\n", encoding="utf-8")  # imported inside f()
         cache.source_digest.cache_clear()
-        cache._imports.cache_clear()
+        sources._imports.cache_clear()
         assert cache.source_digest("symrv.a") != before
     finally:
-        cache._imports.cache_clear()
+        sources._imports.cache_clear()
         cache.source_digest.cache_clear()
 
 
@@ -358,7 +359,7 @@ def test_a_source_change_makes_the_old_entry_invisible(cache_dir, monkeypatch):
     calls: list[int] = []
     f = _counted(calls)
     f(4)
-    monkeypatch.setattr(cache, "source_digest", lambda module: "f" * 64)  # edited source
+    monkeypatch.setattr(memo, "source_digest", lambda module: "f" * 64)  # edited source
     g = _counted(calls)
     g(4)
     assert calls == [4, 4]
@@ -400,13 +401,13 @@ def test_a_library_is_hashed_once_per_version(cache_dir, monkeypatch):
     library.chmod(0o600)
     cache.record_library(library)
     hashed: list[int] = []
-    sha256 = cache.hashlib.sha256
+    sha256 = libraries.hashlib.sha256
 
     def counted(data=b""):
         hashed.append(len(data))
         return sha256(data)
 
-    monkeypatch.setattr(cache.hashlib, "sha256", counted)
+    monkeypatch.setattr(libraries.hashlib, "sha256", counted)
     assert cache.trusted_library(library) and cache.trusted_library(library)
     assert len(hashed) == 1  # the second check found this version already hashed
     library.write_bytes(b"\x7fELF another one")  # rewritten in place, same owner

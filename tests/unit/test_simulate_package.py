@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import symrv.simulate
-from symrv import cache
+from symrv.cache import sources
 
 # dir(symrv.simulate) of the single module symrv.simulate, before the split
 SINGLE_MODULE_NAMES = [
@@ -49,16 +49,16 @@ def test_source_digest_follows_the_package():
     """The compiled models are keyed by the whole package, as by the single module before."""
     from symrv.simulate import models
 
-    files = cache._module_files()
+    files = sources._module_files()
     package = {"symrv.simulate", *(f"symrv.simulate.{m}" for m in SUBMODULES)}
     assert package <= set(files)
     # the package's __init__ runs on import and imports every submodule
-    assert package - {"symrv.simulate"} <= cache._imports("symrv.simulate")
-    assert "symrv.simulate" in cache._imports("symrv.simulate.models")
+    assert package - {"symrv.simulate"} <= sources._imports("symrv.simulate")
+    assert "symrv.simulate" in sources._imports("symrv.simulate.models")
     assert {"symrv.symbolic.flight", "symrv.numeric.models", "symrv.quasi_steady"} <= (
-        cache._imports("symrv.simulate.models")
+        sources._imports("symrv.simulate.models")
     )
-    digest = cache.source_digest("symrv.simulate.models")[:16]
+    digest = sources.source_digest("symrv.simulate.models")[:16]
     for fn, args in (
         (models._full_model, ("flat", "us1976")),
         (models._straight_model, ("exponential",)),

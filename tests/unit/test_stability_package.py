@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import symrv.stability
-from symrv import cache
+from symrv.cache import sources
 
 # dir(symrv.stability) of the single module symrv.stability, before the split
 SINGLE_MODULE_NAMES = [
@@ -37,12 +37,12 @@ def test_api_names_come_from_the_topic_modules():
 
 def test_source_digest_follows_the_package():
     """The digest of a submodule covers the package files it reaches by its imports."""
-    files = cache._module_files()
+    files = sources._module_files()
     for name in ("symrv.stability", "symrv.stability.routh", "symrv.stability.quartic",
                  "symrv.stability._coefficients", "symrv.stability.modes"):  # fmt: skip
         assert name in files
-    assert "symrv.stability._coefficients" in cache._imports("symrv.stability.routh")
-    assert "symrv.stability._coefficients" in cache._imports("symrv.stability.quartic")
+    assert "symrv.stability._coefficients" in sources._imports("symrv.stability.routh")
+    assert "symrv.stability._coefficients" in sources._imports("symrv.stability.quartic")
     assert {"symrv.stability.routh", "symrv.stability.quartic", "symrv.stability.modes"} <= (
-        cache._imports("symrv.stability")
+        sources._imports("symrv.stability")
     )
