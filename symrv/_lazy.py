@@ -25,6 +25,7 @@ time import it once.
 from __future__ import annotations
 
 import importlib
+import importlib.machinery
 import importlib.util
 import sys
 import types
@@ -71,6 +72,25 @@ def lazy_import(name: str) -> types.ModuleType:
     module = sys.modules.get(name)
     if isinstance(module, types.ModuleType):
         return module
-    if importlib.util.find_spec(name) is None:  # fail here, not at first use
+    if _find_spec(name) is None:  # fail here, not at first use
         raise ModuleNotFoundError(f"No module named {name!r}", name=name)
     return _LazyModule(name)
+
+
+def _find_spec(name: str) -> importlib.machinery.ModuleSpec | None:
+    """The spec of ``name``, found without running the ``__init__`` of a package above it.
+
+    :func:`importlib.util.find_spec` imports the parent packages, which for
+    ``symrv.plotting.maps`` would import matplotlib at declaration.
+    """
+    parent = name.rpartition(".")[0]
+    if not parent:
+        return importlib.util.find_spec(name)
+    if parent in sys.modules:
+        locations = getattr(sys.modules[parent], "__path__", None)
+    else:
+        parent_spec = _find_spec(parent)
+        locations = None if parent_spec is None else parent_spec.submodule_search_locations
+    if locations is None:
+        return None
+    return importlib.machinery.PathFinder.find_spec(name, list(locations))

@@ -141,9 +141,9 @@ def _literal_prefix(template: str) -> str:
 @cache
 def _criterion_function() -> tuple[casadi.Function, tuple[str, ...]]:
     """The CasADi Function ``GridEvaluator`` builds for the map criterion ``static``."""
-    from symrv import maps
+    from symrv.maps import evaluator as map_evaluator
 
-    evaluator = maps._grid_evaluator.__wrapped__("static", "numpy")  # a fresh one, not the cached
+    evaluator = map_evaluator._grid_evaluator.__wrapped__("static", "numpy")  # not the cached one
     return evaluator.function, evaluator.input_names
 
 
