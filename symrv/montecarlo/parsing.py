@@ -20,16 +20,10 @@ from pathlib import Path
 from typing import Any
 
 from symrv import vehicles
-from symrv.config import (
-    _KINDS,
-    ConfigError,
-    _table,
-    _unknown,
-    echo,
-    load_vehicle,
-    parse_quantity,
-)
-from symrv.model import ParameterError, Vehicle
+from symrv.config import ConfigError, load_vehicle, parse_quantity
+from symrv.config.files import _document, _table, _unknown
+from symrv.config.quantities import _KINDS
+from symrv.model import ParameterError, Vehicle, echo
 from symrv.montecarlo.sampling import (
     _INITIAL_KINDS,
     _TILTS,
@@ -371,11 +365,7 @@ def study_fields(data: Mapping[str, Any], source: str, base_dir: Path | None) ->
     ConfigError
         For any invalid content.
     """
-    if not isinstance(data, Mapping):
-        raise ConfigError(source, "(document)", data, "a table of Monte Carlo settings")
-    for key, value in data.items():
-        if key not in _TOP_LEVEL:
-            raise _unknown(source, key, value, list(_TOP_LEVEL), "")
+    _document(source, data, _TOP_LEVEL, "a table of Monte Carlo settings")
     title = data.get("title", "")
     limit = int(LIMITS["title"])
     if not isinstance(title, str) or len(title) > limit or any(not c.isprintable() for c in title):

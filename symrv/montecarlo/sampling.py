@@ -34,7 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from symrv.config import _MASS_FIELDS
+from symrv.config.vehicle import _MASS_FIELDS
 from symrv.model import Aero, Vehicle
 from symrv.simulate import InitialState
 
