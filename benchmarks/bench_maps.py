@@ -40,7 +40,7 @@ import sympy as sp
 import symrv
 from benchmarks.timing import best_interleaved
 from symrv import maps
-from symrv.numeric.models import parameter_values
+from symrv.parameters import parameter_values
 from symrv.stability import modes
 from symrv.symbolic.symbols import SYM as s
 
@@ -75,7 +75,7 @@ def throughput(points: int, repeats: int) -> float:
         "grid": (np.geomspace(1e-4, 0.5, points)[:, None], np.linspace(0.5, 40.0, points)[None, :]),
     }
     V = maps.DEFAULT_CONDITION["velocity"]
-    base = {str(k): v for k, v in parameter_values(vehicle, 0.01).items()}
+    base = parameter_values(vehicle, 0.01)
     base.update(V=V)
     methods = {}
     results = {}

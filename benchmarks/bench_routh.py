@@ -30,8 +30,9 @@ import symrv
 from benchmarks.timing import best_interleaved
 from symrv.linear import characteristic_quartic
 from symrv.numeric.codegen import GridEvaluator
-from symrv.numeric.models import parameter_values
+from symrv.parameters import parameter_values
 from symrv.stability import routh_array
+from symrv.symbolic.parameters import symbol_values
 from symrv.symbolic.symbols import SYM as s
 
 TARGET = 5.0
@@ -44,7 +45,7 @@ def criteria() -> tuple[dict[str, sp.Expr], dict[sp.Symbol, float]]:
     does); the vehicle's parameters are passed as scalars, p and q' as grids.
     """
     vehicle = symrv.load_vehicle("rvrtv").replace(aero__Cm_alpha=-0.353, aero__Cn_beta=0.267)
-    vals = parameter_values(vehicle, 0.01)
+    vals = symbol_values(parameter_values(vehicle, 0.01))
     vals[s.V] = 5000.0
     quartic = characteristic_quartic(inertia_coupling=False)
     cfkl = sp.symbols("c f k l")

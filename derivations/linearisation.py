@@ -9,9 +9,11 @@ from __future__ import annotations
 import numpy as np
 
 import symrv
-from symrv.numeric.models import angle_state_jacobian, pair_state_matrix, parameter_values
+from symrv.numeric.models import angle_state_jacobian, pair_state_matrix
+from symrv.parameters import parameter_values
 from symrv.report import ReportContext, residual
 from symrv.symbolic import reduce as R
+from symrv.symbolic.parameters import symbol_values
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles.compare import matched_roots
 
@@ -52,7 +54,7 @@ def table() -> str:
         "|---|---|---|---|",
     ]
     for p in ROLL_RATES:
-        vals = parameter_values(rv, RHO)
+        vals = symbol_values(parameter_values(rv, RHO))
         vals.update({s.qbar: 0.5 * RHO * V**2, s.V: V, s.p: p})
         ev_j = _sorted(np.linalg.eigvals(angle_state_jacobian(rv, V, RHO, p)))
         ev_f = _sorted(np.linalg.eigvals(pair_state_matrix(full, vals)))

@@ -482,7 +482,8 @@ def locked_block_check(vehicle, ball, cond, phi, zero_products: bool):
     """θ-block of the reduced model vs the unreduced locked-ball body (J zeroed or not)."""
     import casadi
 
-    from symrv.numeric.models import fixed_ball_vehicle, parameter_vector, six_dof_function
+    from symrv.numeric.models import fixed_ball_vehicle, six_dof_function
+    from symrv.parameters import parameter_vector
 
     fv = fixed_ball_vehicle(
         vehicle, ball.mass, ball.station, ball.radius, phi, lateral_inertia=not zero_products

@@ -27,6 +27,7 @@ import numpy as np
 
 from symrv.cache import derived
 from symrv.model import Vehicle
+from symrv.parameters import SIX_DOF
 from symrv.symbolic.symbols import SYM
 
 __all__ = [
@@ -174,7 +175,8 @@ def roll_history_quasi_steady(
     h, V, p = x[0], x[1], x[2]
     rho = density_expression(h, atmosphere)
     qbar = 0.5 * rho * V**2
-    out = f(casadi.vertcat(th[:11], rho, th[12:]), casadi.vertcat(qbar, V, p))
+    layout = SIX_DOF.extend("I", "CN_alpha")  # of _theta
+    out = f(casadi.vertcat(*layout.substitute(th, rho=rho)), casadi.vertcat(qbar, V, p))
     Vdot = -vehicle.aero.CA * qbar * vehicle.S / vehicle.mass
     rhs = casadi.vertcat(V * np.sin(gamma), Vdot, out[0])
     t = np.asarray(t, dtype=float)
@@ -246,7 +248,7 @@ def roll_history_three_dof(
     rho = density_expression(h, atmosphere)
     u = V * casadi.sqrt(1 - alpha**2 - beta**2)
     v, w = V * beta, V * alpha
-    xdot = f6(casadi.vertcat(u, v, w, p, q, r), casadi.vertcat(th[:11], rho, th[12:]))
+    xdot = f6(casadi.vertcat(u, v, w, p, q, r), casadi.vertcat(*SIX_DOF.substitute(th, rho=rho)))
     Vdot_body = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
     alphadot = (xdot[2] * V - w * Vdot_body) / V**2
     betadot = (xdot[1] * V - v * Vdot_body) / V**2

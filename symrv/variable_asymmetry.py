@@ -64,6 +64,7 @@ import numpy as np
 
 from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
+from symrv.parameters import BALL
 
 if TYPE_CHECKING:  # SymPy and CasADi are imported lazily
     import sympy as sp
@@ -979,7 +980,8 @@ def _ball_values(vehicle: Vehicle, ball: Any) -> list[float]:
         raise ValueError(
             f"ball = {ball!r}: expected a symrv.simulate.Ball or (m_b, x_b, rho_b, h_b)"
         )
-    check_ball(vehicle, params[0], params[2], params[3])
+    b = BALL.unpack(params)
+    check_ball(vehicle, b["m_b"], b["rho_b"], b["h_b"])
     return [float(v) for v in params]
 
 

@@ -22,16 +22,16 @@ from symrv.maps.axes import DEFAULT_CONDITION, Parameter, _finite, _parameter
 from symrv.maps.catalogue import Criterion, _criterion
 from symrv.maps.expressions import _built, _parameter_table, criterion_expressions
 from symrv.model import Vehicle
+from symrv.parameters import parameter_values
 
 if TYPE_CHECKING:
     import casadi
 
-    from symrv.numeric import bridge, codegen, models
+    from symrv.numeric import bridge, codegen
 else:
     casadi = lazy_import("casadi")
     bridge = lazy_import("symrv.numeric.bridge")
     codegen = lazy_import("symrv.numeric.codegen")
-    models = lazy_import("symrv.numeric.models")
 
 __all__ = ["criterion_values"]
 
@@ -81,7 +81,7 @@ class _Evaluator:
                 **{k: v for k, v in self.fixed.items() if k in DEFAULT_CONDITION},
             }
             rho = self.fixed.get("density", float(density(cond["altitude"], self.atmosphere)))
-            base = {str(k): float(v) for k, v in models.parameter_values(vehicle, rho).items()}
+            base = {k: float(v) for k, v in parameter_values(vehicle, rho).items()}
             base.update(V=cond["velocity"], p=cond["roll_rate"])
             base.update(
                 {

@@ -71,19 +71,25 @@ import warnings
 from collections import Counter
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from tqdm import tqdm
 
 # six_dof is looked up on the module at each call (tests replace symrv.simulate.six_dof)
 from symrv import simulate
+from symrv._lazy import lazy_import
 from symrv.cache import CacheWarning, warn_if_unusable
 from symrv.io import atomic_write_text
 from symrv.montecarlo.metrics import trajectory_metrics
 from symrv.montecarlo.result import MonteCarloResult, _table, dispersion_statistics
 from symrv.montecarlo.store import ResultFileWarning, _first_line, _jsonable, _Store
 from symrv.montecarlo.study import MonteCarloConfig
+
+if TYPE_CHECKING:
+    import distributed
+else:
+    distributed = lazy_import("distributed")  # Dask only for the "dask" executor
 
 __all__ = [
     "EXECUTORS",
@@ -358,21 +364,19 @@ def _execute_dask(
     scheduler: str | None,
     on_result: Callable[[dict[str, Any]], None],
 ) -> None:
-    from distributed import Client, LocalCluster, as_completed
-
     cluster = None
     if scheduler is None:
-        cluster = LocalCluster(
+        cluster = distributed.LocalCluster(
             n_workers=workers or os.cpu_count() or 1,
             threads_per_worker=1,
             processes=True,
             dashboard_address=None,
         )
     try:
-        with Client(cluster if cluster is not None else scheduler) as client:
+        with distributed.Client(cluster if cluster is not None else scheduler) as client:
             futures = [client.submit(_run_chunk, *task, pure=False) for task in tasks]
             try:
-                for future in as_completed(futures):
+                for future in distributed.as_completed(futures):
                     on_result(future.result())
             finally:
                 client.cancel(futures)

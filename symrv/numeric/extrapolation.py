@@ -23,9 +23,18 @@ from __future__ import annotations
 import ctypes
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import casadi
 import numpy as np
+
+from symrv._lazy import lazy_import
+
+if TYPE_CHECKING:
+    from symrv.numeric.codegen import build
+else:
+    # the C build machinery (and with the codegen package, SymPy) only when a library is built
+    build = lazy_import("symrv.numeric.codegen.build")
 
 __all__ = ["ExtrapolationIntegrator", "ExtrapolationResult"]
 
@@ -289,13 +298,7 @@ class ExtrapolationIntegrator:
         compiler: str | None = None,
         cache_dir: str | Path | None = None,
     ) -> None:
-        from symrv.numeric.codegen.build import (
-            _BASE_FLAGS,
-            compile_cached,
-            find_c_compiler,
-        )
-
-        path = find_c_compiler(compiler)
+        path = build.find_c_compiler(compiler)
         if path is None:
             raise RuntimeError("no C compiler found for the extrapolation integrator")
         self.nx = ode.size1_in(0)
@@ -331,8 +334,8 @@ class ExtrapolationIntegrator:
                 ny=self.ny,
                 fname="symrv_out",
             )
-        flags = [f for f in _BASE_FLAGS if f != "-std=c99"] + ["-std=gnu99"]
-        self._lib, self.compiled = compile_cached(
+        flags = [f for f in build._BASE_FLAGS if f != "-std=c99"] + ["-std=gnu99"]
+        self._lib, self.compiled = build.compile_cached(
             source,
             path,
             Path(cache_dir) if cache_dir else None,

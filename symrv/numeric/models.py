@@ -13,8 +13,9 @@ Built once (cached), evaluated many times:
 * :func:`pair_state_matrix` — the first-order form of a derived coupled
   pitch/yaw pair (seed 004 Eqs. 1–2) in ``(α, β, α̇, β̇)``.
 
-Parameter values come from a :class:`symrv.model.Vehicle` and a density via
-:func:`parameter_values`.
+Parameter vectors come from a :class:`symrv.model.Vehicle` and a density via
+:func:`symrv.parameters.parameter_vector` (layout
+:data:`symrv.parameters.SIX_DOF`, built by name).
 """
 
 from __future__ import annotations
@@ -24,16 +25,16 @@ from typing import TYPE_CHECKING
 
 import casadi
 import numpy as np
-import sympy as sp
 
 from symrv.cache import derived
-from symrv.model import Vehicle
-from symrv.numeric.bridge import to_casadi, to_sx
-from symrv.symbolic.six_dof import parameter_symbols, six_dof
+from symrv.model import Vehicle, check_ball
+from symrv.numeric.bridge import to_casadi, to_numpy, to_sx
+from symrv.parameters import BALL, SIX_DOF, TWO_BODY, parameter_values, parameter_vector
+from symrv.symbolic.parameters import parameter_symbols
+from symrv.symbolic.six_dof import six_dof
 from symrv.symbolic.symbols import SYM
 from symrv.symbolic.two_body import (
     EQUIVALENT_NAMES,
-    check_ball,
     fixed_ball_body,
     mass_substitutions,
     two_body_equations,
@@ -52,76 +53,9 @@ __all__ = [
     "fixed_ball_vehicle",
     "hold_roll",
     "pair_state_matrix",
-    "parameter_values",
-    "parameter_vector",
     "six_dof_function",
     "two_body_function",
 ]
-
-
-def parameter_values(vehicle: Vehicle, density: float) -> dict[sp.Symbol, float]:
-    """Map the model's parameter symbols to the vehicle's numbers (SI).
-
-    The data model of docs/api.md; besides the 6-DOF parameters the map holds
-    ``CN_alpha`` and, for equal lateral inertias, ``I`` (the symbols of the
-    symmetric forms, seed 001).
-
-    Parameters
-    ----------
-    vehicle : Vehicle
-        The vehicle; its aerodynamic ``None`` defaults are already resolved.
-    density : float
-        Air density, kg/m³.
-
-    Returns
-    -------
-    dict
-        Symbol → value.
-    """
-    s = SYM
-    a = vehicle.aero
-    values = {
-        s.m: vehicle.mass,
-        s.Ix: vehicle.Ix,
-        s.Iy: vehicle.Iy,
-        s.Iz: vehicle.Iz,
-        s.Jxy: vehicle.Jxy,
-        s.Jxz: vehicle.Jxz,
-        s.Jyz: vehicle.Jyz,
-        s.y_cg: vehicle.y_cg,
-        s.z_cg: vehicle.z_cg,
-        s.d: vehicle.d,
-        s.S: vehicle.S,
-        s.rho: float(density),
-        s.CN_alpha: a.CN_alpha,
-    }
-    for name in (
-        "CA CY_beta CZ_alpha Cm_alpha Cn_beta Cm_q Cn_r Cm_alphadot Cn_betadot "
-        "Cm_p_beta Cn_p_alpha Cl_p Cl0 Cm0 Cn0 CY0 CZ0"
-    ).split():
-        values[s[name]] = float(getattr(a, name))
-    if vehicle.Iy == vehicle.Iz:
-        values[s.I] = vehicle.Iy
-    return values
-
-
-def parameter_vector(vehicle: Vehicle, density: float) -> np.ndarray:
-    """Return the parameter vector in the order of ``parameter_symbols`` (docs/api.md model).
-
-    Parameters
-    ----------
-    vehicle : Vehicle
-        The vehicle (docs/api.md data model).
-    density : float
-        Air density, kg/m³.
-
-    Returns
-    -------
-    numpy.ndarray
-        Parameter values.
-    """
-    values = parameter_values(vehicle, density)
-    return np.array([values[sym] for sym in parameter_symbols()], dtype=float)
 
 
 @derived("the compiled 6-DOF right-hand side")
@@ -132,7 +66,7 @@ def six_dof_function() -> casadi.Function:
     -------
     casadi.Function
         ``xdot = f(x, theta)`` with inputs ``x`` (u, v, w, p, q, r) and
-        ``theta`` (:func:`~symrv.symbolic.six_dof.parameter_symbols` order).
+        ``theta`` (layout :data:`symrv.parameters.SIX_DOF`).
     """
     model = six_dof()
     return to_casadi(
@@ -150,8 +84,8 @@ def two_body_function() -> casadi.Function:
     -------
     casadi.Function
         ``xdot = f(x, theta)`` with ``x = (u, v, w, p, q, r, φ_b, φ̇_b)`` and
-        ``theta`` the :func:`~symrv.symbolic.six_dof.parameter_symbols`
-        followed by ``(m_b, x_b, rho_b, h_b)``
+        ``theta`` of layout :data:`symrv.parameters.TWO_BODY`: the 6-DOF
+        parameters followed by ``(m_b, x_b, rho_b, h_b)``
         (:func:`symrv.symbolic.two_body.two_body_equations`).
     """
     model = two_body_equations()
@@ -190,7 +124,7 @@ def _incidence_state_function(f: casadi.Function, n_extra: int, name: str) -> ca
     z = casadi.SX.sym("z", 4 + n_extra)
     V = casadi.SX.sym("V")
     p = casadi.SX.sym("p")
-    theta = casadi.SX.sym("theta", f.size1_in(1))
+    theta = casadi.SX.sym("theta", f.size1_in("theta"))
     alpha, beta, q, r = z[0], z[1], z[2], z[3]
     u = V * casadi.sqrt(1 - alpha**2 - beta**2)
     v, w = V * beta, V * alpha
@@ -202,31 +136,41 @@ def _incidence_state_function(f: casadi.Function, n_extra: int, name: str) -> ca
     return casadi.Function(name, [z, V, p, theta], [zdot], ["z", "V", "p", "theta"], ["zdot"])
 
 
-def _state_jacobian(g: casadi.Function, values: np.ndarray, z0: Sequence[float]) -> np.ndarray:
-    """Exact ``∂ż/∂z`` of ``g(z, V, p, θ)`` at ``z0``, ``values = (V, p, θ…)``."""
-    z = casadi.SX.sym("z", g.size1_in(0))
-    par = casadi.SX.sym("par", 2 + g.size1_in(3))
+def _state_jacobian(
+    g: casadi.Function, V: float, p: float, theta: np.ndarray, z0: Sequence[float]
+) -> np.ndarray:
+    """Exact ``∂ż/∂z`` of ``g(z, V, p, θ)`` at ``z0``."""
+    z = casadi.SX.sym("z", g.size1_in("z"))
+    V_, p_ = casadi.SX.sym("V"), casadi.SX.sym("p")
+    theta_ = casadi.SX.sym("theta", g.size1_in("theta"))
     jac = casadi.Function(
-        f"{g.name()}_jacobian", [z, par], [casadi.jacobian(g(z, par[0], par[1], par[2:]), z)]
+        f"{g.name()}_jacobian",
+        [z, V_, p_, theta_],
+        [casadi.jacobian(g(z, V_, p_, theta_), z)],
+        ["z", "V", "p", "theta"],
+        ["jac_zdot_z"],
     )
-    return np.array(jac(np.asarray(z0, float), values))
+    return np.array(jac(np.asarray(z0, float), V, p, theta))
 
 
 def _state_equilibrium(
-    g: casadi.Function, values: np.ndarray, z0: Sequence[float], tol: float, what: str
+    g: casadi.Function,
+    V: float,
+    p: float,
+    theta: np.ndarray,
+    z0: Sequence[float],
+    tol: float,
+    what: str,
 ) -> np.ndarray:
     """Newton (CasADi ``rootfinder``, exact Jacobian) on ``g(z, V, p, θ) = 0`` from ``z0``."""
-    z = casadi.SX.sym("z", g.size1_in(0))
-    par = casadi.SX.sym("par", 2 + g.size1_in(3))
-    res = casadi.Function(f"{g.name()}_residual", [z, par], [g(z, par[0], par[1], par[2:])])
     solver = casadi.rootfinder(
         f"{g.name()}_newton",
         "newton",
-        res,
+        g,
         {"abstol": tol, "max_iter": 50, "error_on_fail": True},
     )
     try:
-        sol = solver(np.asarray(z0, float), values)
+        sol = solver(np.asarray(z0, float), V, p, theta)
     except RuntimeError as exc:
         raise RuntimeError(f"{what} did not converge from z0 = {tuple(z0)}: {exc}") from exc
     return np.array(sol).ravel()
@@ -253,8 +197,8 @@ def angle_state_jacobian(
     numpy.ndarray
         The 4×4 matrix ``∂ż/∂z``.
     """
-    values = np.concatenate([[velocity, roll_rate], parameter_vector(vehicle, density)])
-    return _state_jacobian(angle_state_function(), values, z0)
+    theta = parameter_vector(vehicle, density)
+    return _state_jacobian(angle_state_function(), velocity, roll_rate, theta, z0)
 
 
 def pair_state_matrix(
@@ -341,15 +285,13 @@ def angle_state_equilibrium(
     RuntimeError
         If Newton's method does not converge.
     """
-    values = np.concatenate([[velocity, roll_rate], parameter_vector(vehicle, density)])
-    return _state_equilibrium(angle_state_function(), values, z0, tol, "6-DOF trim")
+    theta = parameter_vector(vehicle, density)
+    return _state_equilibrium(
+        angle_state_function(), velocity, roll_rate, theta, z0, tol, "6-DOF trim"
+    )
 
 
-#: Position of ``Cl0`` in :func:`~symrv.symbolic.six_dof.parameter_symbols`.
-_CL0 = 24
-
-
-def hold_roll(xdot: casadi.SX, theta: casadi.SX) -> casadi.SX:
+def hold_roll(xdot: casadi.SX, Cl0: casadi.SX) -> casadi.SX:
     """The rates with the roll rate held by a roll torque (frozen ``p``, thesis Eq. 4-24).
 
     A roll torque ``M_c`` holding ``ṗ = 0`` enters every acceleration linearly,
@@ -363,16 +305,17 @@ def hold_roll(xdot: casadi.SX, theta: casadi.SX) -> casadi.SX:
     ----------
     xdot : casadi.SX
         Rates of the state ``(u, v, w, p, q, r, …)``, free roll.
-    theta : casadi.SX
-        The symbolic parameter vector they depend on (``Cl0`` at index 24);
-        the dynamic pressure must be positive.
+    Cl0 : casadi.SX
+        The symbolic roll-moment asymmetry they depend on (the ``"Cl0"``
+        element of their parameter vector); the dynamic pressure must be
+        positive.
 
     Returns
     -------
     casadi.SX
         The rates with ``ṗ = 0``.
     """
-    response = casadi.jacobian(xdot, theta[_CL0])
+    response = casadi.jacobian(xdot, Cl0)
     return xdot - response * (xdot[3] / response[3])
 
 
@@ -389,17 +332,19 @@ def ball_state_function() -> casadi.Function:
     Returns
     -------
     casadi.Function
-        ``zdot = g(z, V, p, theta)``, ``theta`` = the 6-DOF parameters then
-        ``(m_b, x_b, rho_b, h_b)``.
+        ``zdot = g(z, V, p, theta)``, ``theta`` of layout
+        :data:`symrv.parameters.TWO_BODY` (the 6-DOF parameters then
+        ``m_b, x_b, rho_b, h_b``).
     """
     return _incidence_state_function(two_body_function(), 2, "ball_state")
 
 
 def _ball_theta(vehicle: Vehicle, density: float, ball: Sequence[float]) -> np.ndarray:
+    """The :data:`~symrv.parameters.TWO_BODY` vector of a vehicle and ``(m_b, x_b, rho_b, h_b)``."""
     values = np.asarray(ball, dtype=float)
-    if values.shape != (4,):
+    if values.shape != (len(BALL),):
         raise ValueError(f"ball = {ball!r}: expected (m_b, x_b, rho_b, h_b)")
-    return np.concatenate([parameter_vector(vehicle, density), values])
+    return TWO_BODY.vector({**parameter_values(vehicle, density), **BALL.unpack(values)})
 
 
 def ball_state_jacobian(
@@ -428,8 +373,8 @@ def ball_state_jacobian(
     numpy.ndarray
         The 6×6 matrix ``∂ż/∂z``.
     """
-    values = np.concatenate([[velocity, roll_rate], _ball_theta(vehicle, density, ball)])
-    return _state_jacobian(ball_state_function(), values, z0)
+    theta = _ball_theta(vehicle, density, ball)
+    return _state_jacobian(ball_state_function(), velocity, roll_rate, theta, z0)
 
 
 def ball_state_equilibrium(
@@ -471,24 +416,29 @@ def ball_state_equilibrium(
     RuntimeError
         If Newton's method does not converge.
     """
-    values = np.concatenate([[velocity, roll_rate], _ball_theta(vehicle, density, ball)])
-    return _state_equilibrium(ball_state_function(), values, z0, tol, "ball equilibrium")
+    theta = _ball_theta(vehicle, density, ball)
+    return _state_equilibrium(
+        ball_state_function(), velocity, roll_rate, theta, z0, tol, "ball equilibrium"
+    )
 
 
 # ---------------------------------------------------------------------------
 # A ball fixed in its race: the equivalent rigid vehicle
 # ---------------------------------------------------------------------------
+#: The inputs of the fixed-ball map: the vehicle alone and the ball fixed at ``phi_b``.
+_FIXED_BALL = SIX_DOF.extend("m_b", "x_b", "rho_b", "phi_b")
+
+
 @derived("the compiled fixed-ball functions")
 def _fixed_ball_functions(lateral_inertia: bool):
     S = SYM
     params = fixed_ball_body().parameters
     tau = 1 if lateral_inertia else 0
     names = [*EQUIVALENT_NAMES, "CZ_alpha", "CY_beta"]
-    inputs = [*parameter_symbols(), S.m_b, S.x_b, S.rho_b, S.phi_b]
     exprs = [
         params.get(S[n], S[n]).xreplace({S.tau: tau}).xreplace(mass_substitutions()) for n in names
     ]
-    return names, sp.lambdify(inputs, exprs, "math")
+    return names, to_numpy(exprs, parameter_symbols(_FIXED_BALL), modules="math", cse=False)
 
 
 def fixed_ball_vehicle(
@@ -516,7 +466,7 @@ def fixed_ball_vehicle(
         Ball mass (kg), race station (m, from the vehicle c.g. along X), race
         radius (m) and ball angle (rad, from +Y toward +Z).
     body_radius : float or None, optional
-        Body radius at the race, m (checked by :func:`~symrv.symbolic.two_body.check_ball`).
+        Body radius at the race, m (checked by :func:`~symrv.model.check_ball`).
     lateral_inertia : bool, optional
         Keep the ``m_r ρ_b²`` terms (``ΔI_x``, ``I_Y ≠ I_Z``, ``J_YZ``);
         ``False`` gives the thesis's ``I_A = I + m_r x_b²`` body of Eqs.
@@ -530,12 +480,18 @@ def fixed_ball_vehicle(
     Raises
     ------
     ValueError
-        For bad ball parameters (:func:`~symrv.symbolic.two_body.check_ball`).
+        For bad ball parameters (:func:`~symrv.model.check_ball`).
     """
     check_ball(vehicle, m_b, rho_b, body_radius=body_radius)
     names, fn = _fixed_ball_functions(bool(lateral_inertia))
-    theta = parameter_vector(vehicle, 1.0)
-    values = dict(zip(names, fn(*theta, m_b, x_b, rho_b, phi_b), strict=True))
+    inputs = {
+        **parameter_values(vehicle, 1.0),
+        "m_b": m_b,
+        "x_b": x_b,
+        "rho_b": rho_b,
+        "phi_b": phi_b,
+    }
+    values = dict(zip(names, fn(*_FIXED_BALL.ordered(inputs)), strict=True))
     aero = {f"aero__{n}": values[n] for n in ("Cm_alpha", "Cn_beta", "Cm0", "Cn0")}
     return vehicle.replace(
         mass=values["m"],

@@ -102,12 +102,16 @@ class _Stepper:
             self._compiled = model.extrapolation()
             self._max_steps = int(opts.get("max_steps", 10**7))
             return
-        n = model.ode.size1_in(0)
-        self._x = casadi.SX.sym("x", n)
-        self._par = casadi.SX.sym("par", model.n_theta + 2)
+        # p of the time-scaled equation: the model's parameters, the chunk's start t0 and
+        # length T
+        self._model_parameters = model.parameters
+        self._parameters = model.parameters.extend("t0", "T")
+        self._x = casadi.SX.sym("x", model.ode.size1_in("x"))
+        self._par = casadi.SX.sym("par", len(self._parameters))
+        par = self._parameters.unpack(self._par)
         s = casadi.SX.sym("s")
-        th, t0, T = self._par[: model.n_theta], self._par[model.n_theta], self._par[-1]
-        self._ode = T * model.ode(self._x, th, t0 + s * T)
+        th = casadi.vertcat(*model.parameters.ordered(par))
+        self._ode = par["T"] * model.ode(self._x, th, par["t0"] + s * par["T"])
         self._s = s
         self._opts = opts
 
@@ -143,8 +147,9 @@ class _Stepper:
                 raise _StepError(res.message, res.x, res.t_reached, res.x_reached)
             return res.x
         f = self.function(k)
+        values = {**self._model_parameters.unpack(theta), "t0": t0, "T": k * dt}
         try:
-            out = f(x0=x0, p=np.concatenate([theta, [t0, k * dt]]))["xf"]
+            out = f(x0=x0, p=self._parameters.vector(values))["xf"]
         finally:
             self.last_steps = int(f.stats().get("nsteps", 0))
         return np.array(out).T

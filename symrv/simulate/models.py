@@ -17,6 +17,13 @@ The angular states of the last three obey the full rigid-body equations of
 :mod:`symrv.symbolic.six_dof` (or, with a ball, :mod:`symrv.symbolic.two_body`)
 through :mod:`symrv.numeric.models`. ``_select_model`` picks the model of a
 run and fills its parameter vector and initial state (``_Run``).
+
+Every model names its parameters: ``_Model.parameters`` is the
+:class:`~symrv.parameters.ParameterLayout` of its vector ``θ`` — the 6-DOF
+parameters (:data:`~symrv.parameters.SIX_DOF`) and the mode's own
+(``STRAIGHT``: flight-path angle ``gamma``; ``FROZEN``: ``V``, ``p``,
+``altitude``; the ball's ``m_b, x_b, rho_b, h_b``; the flight equations' Earth
+constants and ``k_q``); the vector is filled and read only by name.
 """
 
 from __future__ import annotations
@@ -34,7 +41,8 @@ from symrv.cache import derived
 from symrv.model import Vehicle
 from symrv.numeric.bridge import to_casadi
 from symrv.numeric.extrapolation import ExtrapolationIntegrator
-from symrv.numeric.models import hold_roll, parameter_vector, six_dof_function, two_body_function
+from symrv.numeric.models import hold_roll, six_dof_function, two_body_function
+from symrv.parameters import BALL, SIX_DOF, TWO_BODY, ParameterLayout, parameter_values
 from symrv.quasi_steady import density_expression
 from symrv.simulate.state import (
     Ball,
@@ -44,6 +52,7 @@ from symrv.simulate.state import (
     quaternion_from_matrix,
 )
 from symrv.symbolic.flight import flight_equations
+from symrv.symbolic.parameters import layout_of
 
 __all__ = ["ATMOSPHERES", "EARTH_MODELS", "G0", "MODES", "MU_EARTH", "R_EARTH"]
 
@@ -63,6 +72,11 @@ US1976_TOP = 81000.0
 #: Serialises the one-time compilation of the extrapolation library between threads.
 _BUILD_LOCK = threading.Lock()
 
+#: The parameters of the straight entry: the vehicle's and the flight-path angle.
+STRAIGHT = SIX_DOF.extend("gamma")
+#: The parameters of the frozen condition: the vehicle's and the frozen speed, roll rate, altitude.
+FROZEN = SIX_DOF.extend("V", "p", "altitude")
+
 _STATE_NAMES = {
     "full": ("x", "y", "z", "e0", "e1", "e2", "e3", "u", "v", "w", "p", "q", "r"),
     "straight": ("altitude", "velocity", "alpha", "beta", "p", "q", "r"),
@@ -73,12 +87,12 @@ _STATE_NAMES = {
 
 @dataclass(frozen=True)
 class _Model:
-    """A compiled mode: ``ode(x, theta, t)`` and ``outputs(x, theta, t)``."""
+    """A compiled mode: ``ode(x, theta, t)`` and ``outputs(x, theta, t)``, ``theta`` by name."""
 
     ode: casadi.Function
     outputs: casadi.Function
     output_names: tuple[str, ...]
-    n_theta: int
+    parameters: ParameterLayout
     compiled: dict[str, Any] = field(default_factory=dict, compare=False, repr=False)
 
     def extrapolation(self) -> Any:
@@ -95,9 +109,9 @@ def _density(h, atmosphere: str, rho_param):
     return density_expression(h, atmosphere)
 
 
-def _critical(theta, qbar, p, V):
-    """``p_cr`` and ``λ`` from the parameter vector (Iy, Iz, Ix, Cm_alpha, S, d)."""
-    Ix, Iy, Iz, d, S, Cm_alpha = theta[1], theta[2], theta[3], theta[9], theta[10], theta[15]
+def _critical(par: Mapping[str, Any], qbar, p, V):
+    """``p_cr`` and ``λ`` from the parameters (Iy, Iz, Ix, Cm_alpha, S, d)."""
+    Ix, Iy, Iz, d, S, Cm_alpha = (par[n] for n in ("Ix", "Iy", "Iz", "d", "S", "Cm_alpha"))
     p_cr2 = -Cm_alpha * qbar * S * d / ((Iy + Iz) / 2 - Ix)
     p_cr = casadi.if_else(p_cr2 > 0, casadi.sqrt(casadi.fmax(p_cr2, 0)), np.nan)
     return p_cr, p / p_cr
@@ -117,19 +131,21 @@ def _full_model(earth: str, atmosphere: str) -> _Model:
         {"x": list(eq.state), "theta": list(eq.parameters)},
         name=f"flight_{earth}",
     )
+    layout = layout_of(eq.parameters)
     x = casadi.SX.sym("x", len(eq.state))
-    theta = casadi.SX.sym("theta", len(eq.parameters))
+    theta = casadi.SX.sym("theta", len(layout))
+    par = layout.unpack(theta)
     t = casadi.SX.sym("t")
     h = f(x, theta)[1]
-    rho = _density(h, atmosphere, theta[11])
-    th = casadi.vertcat(theta[:11], rho, theta[12:])
+    rho = _density(h, atmosphere, par["rho"])
+    th = casadi.vertcat(*layout.ordered({**par, "rho": rho}))
     xdot = f(x, th)[0]
     ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
 
     pos, e, vel, w = x[0:3], x[3:7], x[7:10], x[10:13]
     V = casadi.norm_2(vel)
     qbar = 0.5 * rho * V**2
-    p_cr, lam = _critical(theta, qbar, w[0], V)
+    p_cr, lam = _critical(par, qbar, w[0], V)
     n2 = casadi.sumsqr(e)
     e0, e1, e2, e3 = (e[i] / casadi.sqrt(n2) for i in range(4))
     C = casadi.vertcat(
@@ -179,28 +195,33 @@ def _full_model(earth: str, atmosphere: str) -> _Model:
         out["theta"] = casadi.asin(casadi.fmin(casadi.fmax(-C[2, 0], -1), 1))
         out["phi"] = casadi.atan2(C[2, 1], C[2, 2])
     fn, names = _outputs(out, x, theta, t)
-    return _Model(ode, fn, names, len(eq.parameters))
+    return _Model(ode, fn, names, layout)
 
 
-def _angle_rhs(alpha, beta, p, q, r, V, rho, theta6, ball=None, held=False):
+def _angle_rhs(alpha, beta, p, q, r, V, rho, par, ball=None, held=False):
     """Full rigid-body rates in the angle state at speed ``V`` and density ``rho``.
 
-    ``ball = (phi_b, phidot_b, m_b, x_b, rho_b, h_b)`` adds the mass in the race
-    (thesis Ch. IV); the ball's ``(φ̇_b, φ̈_b)`` are then appended.  ``held``
-    holds the roll rate by a roll torque (:func:`symrv.numeric.models.hold_roll`).
+    ``par`` maps the 6-DOF parameter names (and, with a ball, ``m_b, x_b,
+    rho_b, h_b``) to their symbols; its ``rho`` is replaced by ``rho``.
+    ``ball = (phi_b, phidot_b)`` adds the mass in the race (thesis Ch. IV);
+    the ball's ``(φ̇_b, φ̈_b)`` are then appended.  ``held`` holds the roll
+    rate by a roll torque (:func:`symrv.numeric.models.hold_roll`).
     """
     u = V * casadi.sqrt(1 - alpha**2 - beta**2)
     v, w = V * beta, V * alpha
-    th = casadi.vertcat(theta6[:11], rho, theta6[12:29])
+    values = {**par, "rho": rho}
     if ball is None:
-        xdot = six_dof_function()(casadi.vertcat(u, v, w, p, q, r), th)
+        xdot = six_dof_function()(
+            casadi.vertcat(u, v, w, p, q, r), casadi.vertcat(*SIX_DOF.ordered(values))
+        )
     else:
-        phi, phidot, *ball_params = ball
+        phi, phidot = ball
         xdot = two_body_function()(
-            casadi.vertcat(u, v, w, p, q, r, phi, phidot), casadi.vertcat(th, *ball_params)
+            casadi.vertcat(u, v, w, p, q, r, phi, phidot),
+            casadi.vertcat(*TWO_BODY.ordered(values)),
         )
     if held:
-        xdot = hold_roll(xdot, theta6)
+        xdot = hold_roll(xdot, par["Cl0"])
     Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
     alphadot = (xdot[2] * V - w * Vdot) / V**2
     betadot = (xdot[1] * V - v * Vdot) / V**2
@@ -208,9 +229,9 @@ def _angle_rhs(alpha, beta, p, q, r, V, rho, theta6, ball=None, held=False):
     return rates if ball is None else (*rates, xdot[6], xdot[7])
 
 
-def _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta):
+def _angle_outputs(alpha, beta, p, q, r, h, V, rho, par):
     qbar = 0.5 * rho * V**2
-    p_cr, lam = _critical(theta, qbar, p, V)
+    p_cr, lam = _critical(par, qbar, p, V)
     return {
         "alpha": alpha,
         "beta": beta,
@@ -229,61 +250,61 @@ def _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta):
 
 @derived("the compiled straight-entry model")
 def _straight_model(atmosphere: str, ball: bool = False) -> _Model:
-    # theta = vehicle parameters (29) + flight-path angle gamma [+ m_b, x_b, rho_b, h_b]
-    nx, nth = (9, 34) if ball else (7, 30)
-    x = casadi.SX.sym("x", nx)
-    theta = casadi.SX.sym("theta", nth)
+    layout = STRAIGHT.extend(*BALL) if ball else STRAIGHT
+    x = casadi.SX.sym("x", 9 if ball else 7)
+    theta = casadi.SX.sym("theta", len(layout))
+    par = layout.unpack(theta)
     t = casadi.SX.sym("t")
     h, V, alpha, beta, p, q, r = (x[i] for i in range(7))
-    rho = _density(h, atmosphere, theta[11])
-    gamma, CA, m, S = theta[29], theta[12], theta[0], theta[10]
-    extra = (x[7], x[8], *(theta[30 + i] for i in range(4))) if ball else None
-    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta, extra)
-    Vdot = -CA * 0.5 * rho * V**2 * S / m
-    xdot = casadi.vertcat(V * casadi.sin(gamma), Vdot, *rates)
+    rho = _density(h, atmosphere, par["rho"])
+    extra = (x[7], x[8]) if ball else None
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, par, extra)
+    Vdot = -par["CA"] * 0.5 * rho * V**2 * par["S"] / par["m"]
+    xdot = casadi.vertcat(V * casadi.sin(par["gamma"]), Vdot, *rates)
     ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
-    out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta)
+    out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, par)
     if ball:
         out.update(phi_b=x[7], phidot_b=x[8])
     fn, names = _outputs(out, x, theta, t)
-    return _Model(ode, fn, names, nth)
+    return _Model(ode, fn, names, layout)
 
 
 @derived("the compiled frozen-condition model")
 def _frozen_model(ball: bool = False, held: bool = False) -> _Model:
-    # theta = vehicle parameters with rho (29) + V, p, altitude [+ m_b, x_b, rho_b, h_b]
-    nx, nth = (6, 36) if ball else (4, 32)
-    x = casadi.SX.sym("x", nx)
-    theta = casadi.SX.sym("theta", nth)
+    layout = FROZEN.extend(*BALL) if ball else FROZEN
+    x = casadi.SX.sym("x", 6 if ball else 4)
+    theta = casadi.SX.sym("theta", len(layout))
+    par = layout.unpack(theta)
     t = casadi.SX.sym("t")
     alpha, beta, q, r = (x[i] for i in range(4))
-    V, p, h, rho = theta[29], theta[30], theta[31], theta[11]
-    extra = (x[4], x[5], *(theta[32 + i] for i in range(4))) if ball else None
-    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta, extra, held=held)
+    V, p, h, rho = par["V"], par["p"], par["altitude"], par["rho"]
+    extra = (x[4], x[5]) if ball else None
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, par, extra, held=held)
     xdot = casadi.vertcat(rates[0], rates[1], rates[3], rates[4], *rates[5:])
     ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
-    out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, theta)
+    out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, par)
     if ball:
         out.update(phi_b=x[4], phidot_b=x[5])
     fn, names = _outputs(out, x, theta, t)
-    return _Model(ode, fn, names, nth)
+    return _Model(ode, fn, names, layout)
 
 
 def _prescribed_model(t_table: np.ndarray, qbar_table: np.ndarray, V_table: np.ndarray) -> _Model:
     x = casadi.SX.sym("x", 5)
-    theta = casadi.SX.sym("theta", 29)
+    theta = casadi.SX.sym("theta", len(SIX_DOF))
+    par = SIX_DOF.unpack(theta)
     t = casadi.SX.sym("t")
     alpha, beta, p, q, r = (x[i] for i in range(5))
     qbar_of_t = casadi.interpolant("qbar_t", "linear", [t_table], qbar_table)
     V_of_t = casadi.interpolant("V_t", "linear", [t_table], V_table)
     V = V_of_t(t)
     rho = 2 * qbar_of_t(t) / V**2
-    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, theta)
+    rates = _angle_rhs(alpha, beta, p, q, r, V, rho, par)
     xdot = casadi.vertcat(*rates)
     ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
-    out = _angle_outputs(alpha, beta, p, q, r, casadi.SX(np.nan), V, rho, theta)
+    out = _angle_outputs(alpha, beta, p, q, r, casadi.SX(np.nan), V, rho, par)
     fn, names = _outputs(out, x, theta, t)
-    return _Model(ode, fn, names, 29)
+    return _Model(ode, fn, names, SIX_DOF)
 
 
 # ---------------------------------------------------------------------------
@@ -348,6 +369,10 @@ class _Run:
     mode: str
     ball: bool
 
+    def parameter(self, name: str) -> float:
+        """The value of the parameter ``name`` in :attr:`theta`."""
+        return float(self.theta[self.model.parameters.index(name)])
+
     @property
     def state_names(self) -> tuple[str, ...]:
         """Names of the integrated states (with a ball, its angle and rate last)."""
@@ -373,32 +398,29 @@ def _select_model(
 
     ``atm_key`` is an atmosphere name or ``"constant"`` (density ``rho_value``).
     """
-    theta6 = parameter_vector(vehicle, rho_value)
+    values = parameter_values(vehicle, rho_value)
     with_ball = ball is not None
-    ball_theta = ball.parameters() if with_ball else np.zeros(0)
+    if with_ball:
+        values.update(ball.parameter_values())
     ball_x0 = np.array([ball.phi, ball.phidot]) if with_ball else np.zeros(0)
     if mode == "full":
         model = _full_model(earth, atm_key)
-        constants = {"spherical": [MU_EARTH, R_EARTH], "flat": [G0], "none": []}[earth]
-        theta = np.concatenate([theta6, constants, [quaternion_gain]])
+        values.update(mu_E=MU_EARTH, R_E=R_EARTH, g0=G0, k_q=quaternion_gain)
         x0 = _full_initial(initial, earth)
     elif mode == "straight":
         model = _straight_model(atm_key, with_ball)
-        theta = np.concatenate([theta6, [initial.flight_path_angle], ball_theta])
+        values["gamma"] = initial.flight_path_angle
         i = initial
         x0 = np.array([i.altitude, i.velocity, i.alpha, i.beta, i.p, i.q, i.r, *ball_x0])
     elif mode == "frozen":
         if atm_key != "constant":
-            theta6[11] = float(density(initial.altitude, atm_key))
+            values["rho"] = float(density(initial.altitude, atm_key))
         model = _frozen_model(with_ball, held)
-        theta = np.concatenate(
-            [theta6, [initial.velocity, initial.p, initial.altitude], ball_theta]
-        )
+        values.update(V=initial.velocity, p=initial.p, altitude=initial.altitude)
         x0 = np.array([initial.alpha, initial.beta, initial.q, initial.r, *ball_x0])
     else:
         model = _prescribed_model(
             *_prescribed_tables(dynamic_pressure, velocity_history, initial.velocity, t_end)
         )
-        theta = theta6
         x0 = np.array([initial.alpha, initial.beta, initial.p, initial.q, initial.r])
-    return _Run(model, theta, x0, mode, with_ball)
+    return _Run(model, model.parameters.vector(values), x0, mode, with_ball)

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from symrv.model import MAX_SPEED, Vehicle, echo
+from symrv.parameters import BALL
 
 __all__ = [
     "Ball",
@@ -180,9 +181,13 @@ class Ball:
                 f"{body:.6g} m); expected a radius ≤ {body:.6g} m"
             )
 
+    def parameter_values(self) -> dict[str, float]:
+        """The ball's parameters by name (:data:`symrv.parameters.BALL`)."""
+        return {"m_b": self.mass, "x_b": self.station, "rho_b": self.radius, "h_b": self.damping}
+
     def parameters(self) -> np.ndarray:
-        """``(m_b, x_b, rho_b, h_b)`` in the order of the two-body model."""
-        return np.array([self.mass, self.station, self.radius, self.damping])
+        """``(m_b, x_b, rho_b, h_b)``: the :data:`symrv.parameters.BALL` vector."""
+        return BALL.vector(self.parameter_values())
 
 
 # ---------------------------------------------------------------------------

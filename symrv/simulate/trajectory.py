@@ -14,10 +14,16 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv._lazy import lazy_import
 from symrv.io import atomic_write_text
 
 if TYPE_CHECKING:
+    from symrv import plotting
     from symrv.simulate.models import _Run
+else:
+    # matplotlib only for figures: importing symrv.simulate (the CLI, every Monte Carlo
+    # worker) does not load it
+    plotting = lazy_import("symrv.plotting")
 
 __all__ = ["IntegrationError", "Trajectory"]
 
@@ -126,13 +132,9 @@ class Trajectory:
         matplotlib.figure.Figure
             The figure.
         """
-        # matplotlib only for figures: importing symrv.simulate (the CLI, every Monte Carlo
-        # worker) does not load it, as StabilityMap.plot in symrv.maps
-        from symrv.plotting import plot_trajectory, save
-
-        fig = plot_trajectory(self.t, self.states, title=self.mode)
+        fig = plotting.plot_trajectory(self.t, self.states, title=self.mode)
         if path is not None:
-            save(fig, path)
+            plotting.save(fig, path)
         return fig
 
 
@@ -147,7 +149,7 @@ def _trajectory(
     Y = outputs(X, T)
     states = {name: Y[:, i] for i, name in enumerate(run.model.output_names)}
     if run.mode == "frozen":
-        states["p"] = np.full(T.size, run.theta[30])
+        states["p"] = np.full(T.size, run.parameter("p"))
     return Trajectory(
         t=T,
         states=states,

@@ -33,7 +33,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from symrv.cache import derived
-from symrv.symbolic.six_dof import body_dynamics, parameter_symbols
+from symrv.symbolic.parameters import parameter_symbols
+from symrv.symbolic.six_dof import body_dynamics
 from symrv.symbolic.symbols import SYM
 
 __all__ = ["EARTH_MODELS", "FlightEquations", "flight_equations", "rotation_matrix"]
@@ -54,7 +55,7 @@ class FlightEquations:
     rhs : sympy.Matrix
         Their time derivatives.
     parameters : tuple of sympy.Symbol
-        :func:`~symrv.symbolic.six_dof.parameter_symbols` followed by the
+        :func:`~symrv.symbolic.parameters.parameter_symbols` followed by the
         Earth's constants (``g0``; or ``mu_E, R_E``) and ``k_q``.
     altitude : sympy.Expr
         Altitude above the datum as a function of the position.

@@ -22,11 +22,13 @@ from dataclasses import dataclass
 import sympy as sp
 
 from symrv.cache import derived
+from symrv.parameters import SIX_DOF
 from symrv.symbolic.aero import aero_loads
+from symrv.symbolic.parameters import parameter_symbols
 from symrv.symbolic.rigid_body import inertia_tensor, rotational_acceleration
 from symrv.symbolic.symbols import SYM
 
-__all__ = ["SixDOF", "body_dynamics", "parameter_symbols", "six_dof"]
+__all__ = ["SixDOF", "body_dynamics", "six_dof"]
 
 
 @dataclass(frozen=True)
@@ -41,30 +43,12 @@ class SixDOF:
         Time derivatives of the state.
     parameters : tuple of sympy.Symbol
         Vehicle, aerodynamic and atmosphere symbols the right-hand side
-        depends on, in a fixed documented order.
+        depends on, in the order of :data:`symrv.parameters.SIX_DOF`.
     """
 
     state: tuple[sp.Symbol, ...]
     rhs: sp.Matrix
     parameters: tuple[sp.Symbol, ...]
-
-
-def parameter_symbols() -> tuple[sp.Symbol, ...]:
-    """Return the model's parameter symbols in their fixed order (docs/api.md data model).
-
-    Returns
-    -------
-    tuple of sympy.Symbol
-        ``m, Ix, Iy, Iz, Jxy, Jxz, Jyz, y_cg, z_cg, d, S, rho`` followed by
-        the :class:`symrv.model.Aero` coefficients.
-    """
-    s = SYM
-    names = (
-        "m Ix Iy Iz Jxy Jxz Jyz y_cg z_cg d S rho "
-        "CA CY_beta CZ_alpha Cm_alpha Cn_beta Cm_q Cn_r Cm_alphadot Cn_betadot "
-        "Cm_p_beta Cn_p_alpha Cl_p Cl0 Cm0 Cn0 CY0 CZ0"
-    ).split()
-    return tuple(s[n] for n in names)
 
 
 def body_dynamics(
@@ -130,4 +114,6 @@ def six_dof() -> SixDOF:
     omega = sp.Matrix([s.p, s.q, s.r])
     vel_dot, omega_dot = body_dynamics(vel, omega)
     rhs = sp.Matrix([*vel_dot, *omega_dot])
-    return SixDOF(state=(s.u, s.v, s.w, s.p, s.q, s.r), rhs=rhs, parameters=parameter_symbols())
+    return SixDOF(
+        state=(s.u, s.v, s.w, s.p, s.q, s.r), rhs=rhs, parameters=parameter_symbols(SIX_DOF)
+    )

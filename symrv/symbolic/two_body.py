@@ -87,8 +87,8 @@ import sympy as sp
 
 from symrv.cache import derived
 from symrv.symbolic.aero import aero_loads
+from symrv.symbolic.parameters import parameter_symbols
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, translation_residual
-from symrv.symbolic.six_dof import parameter_symbols
 from symrv.symbolic.symbols import SYM, ratio_symbols
 
 __all__ = [
@@ -338,7 +338,7 @@ class TwoBody:
     rhs : sympy.Matrix
         Time derivatives of the state, exact (no small-angle step).
     parameters : tuple of sympy.Symbol
-        :func:`symrv.symbolic.six_dof.parameter_symbols` (the vehicle alone:
+        :func:`symrv.symbolic.parameters.parameter_symbols` (the vehicle alone:
         ``m`` its mass, ``Ix`` … ``Jyz`` about its own c.g., ``y_cg``,
         ``z_cg`` of its c.g.) followed by ``(m_b, x_b, rho_b, h_b)``.
     ball_position : sympy.Matrix

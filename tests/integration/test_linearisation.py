@@ -20,8 +20,10 @@ import pytest
 import scipy.linalg
 
 import symrv
-from symrv.numeric.models import angle_state_jacobian, pair_state_matrix, parameter_values
+from symrv.numeric.models import angle_state_jacobian, pair_state_matrix
+from symrv.parameters import parameter_values
 from symrv.symbolic import reduce as R
+from symrv.symbolic.parameters import symbol_values
 from symrv.symbolic.symbols import SYM as s
 
 V = 5000.0  # m/s
@@ -52,7 +54,7 @@ ROLL_RATES = [0.0, 5.0, 18.85, 60.0]
 
 
 def _values(vehicle, p):
-    vals = parameter_values(vehicle, RHO)
+    vals = symbol_values(parameter_values(vehicle, RHO))
     vals.update({s.qbar: 0.5 * RHO * V**2, s.V: V, s.p: p})
     return vals
 

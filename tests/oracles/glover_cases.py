@@ -85,7 +85,8 @@ def six_dof_trim_roll(vehicle: Vehicle, condition: FlightCondition) -> tuple[flo
     """
     import casadi
 
-    from symrv.numeric.models import angle_state_function, parameter_vector, six_dof_function
+    from symrv.numeric.models import angle_state_function, six_dof_function
+    from symrv.parameters import parameter_vector
 
     g, f = angle_state_function(), six_dof_function()
     z = casadi.SX.sym("z", 4)

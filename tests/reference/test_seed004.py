@@ -64,9 +64,10 @@ def test_charpoly_equals_symbolic_quartic_and_eigenvalues(case):
     vehicle, h, V, p = CASES[case]
     cond = symrv.FlightCondition.from_altitude(h, V, p)
     lm = linear_model(vehicle, cond)
-    from symrv.numeric.models import parameter_values
+    from symrv.parameters import parameter_values
+    from symrv.symbolic.parameters import symbol_values
 
-    vals = parameter_values(vehicle, cond.density)
+    vals = symbol_values(parameter_values(vehicle, cond.density))
     vals.update({s.qbar: cond.dynamic_pressure, s.V: V, s.p: p})
     for inertia_coupling in (True, False):
         quartic = characteristic_quartic(inertia_coupling)

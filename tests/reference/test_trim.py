@@ -134,9 +134,10 @@ def test_trim_angle_equals_complex_equation_and_ratios(p):
     assert trim.trim_from_ratios(tr.lam, tr.mu, tr.ref_aero, tr.ref_inertia) == pytest.approx(
         xi, rel=1e-12
     )
-    from symrv.numeric.models import parameter_values
+    from symrv.parameters import parameter_values
+    from symrv.symbolic.parameters import symbol_values
 
-    vals = parameter_values(vehicle, RHO)
+    vals = symbol_values(parameter_values(vehicle, RHO))
     vals.update({s.qbar: cond.dynamic_pressure, s.V: V, s.p: p, s.I: vehicle.Iy})
     assert complex(trim.trim_symbolic().subs(vals)) == pytest.approx(xi, rel=1e-12)
 
@@ -148,10 +149,11 @@ def _static_system(coeffs):
 
 
 def _full_linear_trim(vehicle, cond):
-    from symrv.numeric.models import parameter_values
+    from symrv.parameters import parameter_values
+    from symrv.symbolic.parameters import symbol_values
 
     full = R.pitch_yaw_equations(homogeneous=lambda e: True, forcing=lambda e: True)
-    vals = parameter_values(vehicle, RHO)
+    vals = symbol_values(parameter_values(vehicle, RHO))
     vals.update({s.qbar: cond.dynamic_pressure, s.V: V, s.p: cond.roll_rate})
     return _static_system({k: float(v.subs(vals)) for k, v in full.coefficients.items()})
 

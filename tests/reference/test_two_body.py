@@ -20,8 +20,9 @@ from symrv import trim
 from symrv.numeric.models import fixed_ball_vehicle
 from symrv.symbolic import two_body as TB
 from symrv.symbolic.aero import aero_loads
+from symrv.symbolic.parameters import parameter_symbols
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, translation_residual
-from symrv.symbolic.six_dof import parameter_symbols, six_dof
+from symrv.symbolic.six_dof import six_dof
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import paper_forms_ball as PB
 from tests.oracles.compare import (
@@ -434,7 +435,8 @@ def test_fixed_ball_is_seed001_cg_offset_plus_product_of_inertia(p, phi):
     (symrv.trim, Eqs. 3–5) of the vehicle with the c.g. shifted by −m_b ρ/m_t e^{iφ}
     (δY + iδZ), the products of inertia m x ρ e^{iφ} (β_J + iα_J = m x ρ e^{iφ}/(I_A − I_x)),
     I_A = I + m x², mass m_t and the system C_mα; relative difference ≤ 1e-10."""
-    from symrv.numeric.models import parameter_values
+    from symrv.parameters import parameter_values
+    from symrv.symbolic.parameters import symbol_values
 
     veh = _ball_vehicle()
     m_b, x_b, rho_b = 0.02 * veh.mass, -0.3, 0.12
@@ -442,7 +444,7 @@ def test_fixed_ball_is_seed001_cg_offset_plus_product_of_inertia(p, phi):
     equiv = PB.x9_equivalent_vehicle(veh, m_b, x_b, rho_b, phi)
     tr = trim.trim_ratios(equiv, cond)
     ref = trim.trim_from_ratios(tr.lam, tr.mu, tr.ref_aero, tr.ref_inertia)
-    vals = parameter_values(veh, cond.density)
+    vals = symbol_values(parameter_values(veh, cond.density))
     vals.update(
         {
             s.qbar: cond.dynamic_pressure,
@@ -468,7 +470,7 @@ def test_fixed_ball_vehicle_is_the_locked_two_body_system():
     C_m0, C_n0 and c.g. offset) in six_dof() gives the locked two-body accelerations at
     states where the vehicle and system c.g. have the same velocity (ω = 0) and without
     the α̇-damping terms (the two c.g.s' α̇ differ by ω̇ × r_c/V)."""
-    from symrv.numeric.models import parameter_vector
+    from symrv.parameters import parameter_vector
 
     sd = six_dof()
     f6 = sp.lambdify([*sd.state, *sd.parameters], sd.rhs, "numpy", cse=True)

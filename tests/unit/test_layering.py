@@ -62,10 +62,10 @@ def test_the_package_keeps_every_contract():
             "symrv.linear -> symrv.maps",
         ),
         (
-            "symrv.numeric.bridge",
+            "symrv.numeric.bridge.functions",
             "from symrv import simulate",
             "Stages depend only on the stages below them",
-            "symrv.numeric.bridge -> symrv.simulate",
+            "symrv.numeric.bridge.functions -> symrv.simulate",
         ),
         (
             "symrv.symbolic.aero",

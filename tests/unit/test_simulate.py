@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 import symrv
-import symrv.numeric.models
 from symrv import simulate as S
+from symrv.parameters import parameter_values
 from symrv.simulate import InitialState, IntegrationError, six_dof
 from symrv.simulate.integrators import _Stepper
 from symrv.simulate.models import _full_model
@@ -329,9 +329,8 @@ def test_compiled_outputs_equal_the_casadi_outputs(rvrtv):
         rvrtv.replace(z_cg=0.003), entry(beta=0.03), 1.0, n_out=11, integrator="extrapolation"
     )
     model = _full_model("flat", "us1976")
-    theta = np.concatenate(
-        [symrv.numeric.models.parameter_vector(rvrtv.replace(z_cg=0.003), 1.0), [S.G0, 1.0]]
-    )
+    values = parameter_values(rvrtv.replace(z_cg=0.003), 1.0)
+    theta = model.parameters.vector({**values, "g0": S.G0, "k_q": 1.0})
     y = np.array(model.outputs.map(tr.t.size)(tr.x.T, theta, tr.t)).T
     for i, name in enumerate(model.output_names):
         np.testing.assert_allclose(tr.states[name], y[:, i], rtol=1e-13, atol=1e-15, err_msg=name)

@@ -121,7 +121,8 @@ def test_hold_roll_equals_the_two_body_system_with_a_roll_torque_unknown():
     import casadi
     import sympy as sp
 
-    from symrv.numeric.models import hold_roll, parameter_vector, two_body_function
+    from symrv.numeric.models import hold_roll, two_body_function
+    from symrv.parameters import TWO_BODY, parameter_values
     from symrv.symbolic.two_body import two_body_equations, two_body_system
 
     system, model = two_body_system(), two_body_equations()
@@ -132,12 +133,13 @@ def test_hold_roll_equals_the_two_body_system_with_a_roll_torque_unknown():
     fA, fb = sp.lambdify(args, A, "numpy"), sp.lambdify(args, b, "numpy")
 
     f = two_body_function()
-    x, th = casadi.SX.sym("x", 8), casadi.SX.sym("theta", f.size1_in(1))
-    held = casadi.Function("held", [x, th], [hold_roll(f(x, th), th)])
+    x, th = casadi.SX.sym("x", 8), casadi.SX.sym("theta", len(TWO_BODY))
+    held = casadi.Function("held", [x, th], [hold_roll(f(x, th), TWO_BODY.unpack(th)["Cl0"])])
     vehicle = symrv.load_vehicle("rvrtv").replace(
         Jxz=0.02, Jxy=-0.01, z_cg=0.002, aero__Cm0=0.001, aero__Cl0=0.0005
     )
-    theta = np.concatenate([parameter_vector(vehicle, 0.02), [0.4, -0.2, 0.1, 0.3]])
+    ball = {"m_b": 0.4, "x_b": -0.2, "rho_b": 0.1, "h_b": 0.3}
+    theta = TWO_BODY.vector({**parameter_values(vehicle, 0.02), **ball})
     rng = np.random.default_rng(7)
     for _ in range(5):
         state = np.array(
