@@ -25,6 +25,7 @@ from symrv import roll
 from symrv.model import FlightCondition
 from symrv.plotting.roll import plot_curves_with_roots
 from symrv.report import Erratum, ReportContext, residual
+from symrv.symbolic import roll as roll_derivation
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import paper_forms_glover as PG
 from tests.oracles.glover_cases import (
@@ -143,10 +144,10 @@ def _to_model(expr: sp.Expr) -> sp.Expr:
 
 def _printed_identities():
     """(label, derived, printed) pairs of the symbolic comparison, in model symbols."""
-    tr = roll.trim_roll_symbolic()
-    first = roll.trim_roll_symbolic(drag=False, second_order=False)
-    amp = roll.amplification_symbolic()
-    osc = roll.roll_oscillation_symbolic()
+    tr = roll_derivation.trim_roll_symbolic()
+    first = roll_derivation.trim_roll_symbolic(drag=False, second_order=False)
+    amp = roll_derivation.amplification_symbolic()
+    osc = roll_derivation.roll_oscillation_symbolic()
     X, D, c, sg = amp.B_over_E, amp.D, amp.cot_psi0, amp.sign
     plane = {**GLOVER_PLANE, **NO_MAGNUS}
     omega2 = _to_model(PG.omega_squared())
@@ -200,8 +201,8 @@ def _printed_identities():
 
 def _eq18_derived(p_pos: sp.Symbol) -> sp.Expr:
     """Derived ``ṗ = v ṗ0∥`` for ``C_m0 = 0`` and ``p = p_pos > 0``, the model's ``B/E``, ``D``."""
-    tr = roll.trim_roll_symbolic()
-    amp = roll.amplification_symbolic()
+    tr = roll_derivation.trim_roll_symbolic()
+    amp = roll_derivation.amplification_symbolic()
     v = amp.v.subs({amp.B_over_E: (tr.B / tr.E).subs(s.p, p_pos), amp.D: tr.D, amp.sign: 1})
     return (v * tr.pdot0_in_plane).xreplace({**GLOVER_PLANE, s.Cm0: 0})
 
@@ -383,7 +384,7 @@ def checks_markdown() -> str:
 # Errata
 # ---------------------------------------------------------------------------
 def errata(ctx: ReportContext) -> None:
-    tr = roll.trim_roll_symbolic()
+    tr = roll_derivation.trim_roll_symbolic()
     omega2 = _to_model(PG.omega_squared())
     product = sp.factor(sp.expand(tr.E - omega2))
     Mq = _to_model(PG.M_q)
@@ -396,7 +397,8 @@ def errata(ctx: ReportContext) -> None:
             printed="E = ω² − F_α M_σ/(M V I)",
             derived="E = ω² − F_α M_q/(M V I), M_q = q'S d² C_mq/(2V) (pitch damping per rate)",
             evidence=(
-                "roll.trim_roll_symbolic() derives E = B̄(p = 0) from the pitch/yaw pair kept to "
+                "symbolic.roll.trim_roll_symbolic() derives E = B̄(p = 0) from the pitch/yaw "
+                "pair kept to "
                 f"second order in the rate terms: E − ω² = `{product}`, which equals "
                 f"−F_α M_q/(MVI) = `{glover_form}` "
                 f"({'identical' if sp.expand(product - glover_form) == 0 else 'NOT identical'}); "
@@ -404,7 +406,7 @@ def errata(ctx: ReportContext) -> None:
             ),
         )
     )
-    first = roll.trim_roll_symbolic(drag=False, second_order=False)
+    first = roll_derivation.trim_roll_symbolic(drag=False, second_order=False)
     alpha0 = sp.factor(first.alpha_T0.xreplace(GLOVER_PLANE))
     Fz0_dx = sp.factor(-s.CN_alpha * alpha0 * s.qbar * s.S * _to_model(PG.Delta_x))
     ctx.add_erratum(
@@ -477,7 +479,7 @@ def errata(ctx: ReportContext) -> None:
             ),
         )
     )
-    osc = roll.roll_oscillation_symbolic()
+    osc = roll_derivation.roll_oscillation_symbolic()
     args = (osc.t, osc.p_i, osc.R, osc.Ix, osc.Iy, osc.Iz)
     qr = sp.lambdify(args, (osc.q, osc.r))
     pdot = sp.lambdify(args, sp.diff(osc.delta_p, osc.t))

@@ -17,6 +17,8 @@ import symrv
 from symrv import plotting, trim
 from symrv.quasi_steady import roll_history_quasi_steady, roll_history_three_dof
 from symrv.report import ReportContext
+from symrv.symbolic import lockin as lockin_derivation
+from symrv.symbolic.symbols import ratio_symbols
 
 FT = 0.3048
 GROUP = "seed 001 (products of inertia) and seed 002 (thesis Ch. III)"
@@ -186,12 +188,11 @@ def roll_histories(ctx: ReportContext) -> None:
 def errata(ctx: ReportContext) -> None:
     import sympy as sp
 
-    from symrv import lockin
     from symrv.report import Erratum
     from tests.oracles import paper_forms as P
 
-    r = trim.ratio_symbols()
-    da, db = lockin.trim_derivatives()
+    r = ratio_symbols()
+    da, db = lockin_derivation.trim_derivatives()
     pa, pb = P.thesis_trim_derivatives(
         r["lam"],
         r["mu"],
@@ -225,7 +226,8 @@ def errata(ctx: ReportContext) -> None:
                 "2λβ_J D)/S₂ + (BC − AD)(4λC − 2μD)/S₂²"
             ),
             evidence=(
-                "symrv.lockin.trim_derivatives() differentiates the derived trim; at λ = 0.9, "
+                "symrv.symbolic.lockin.trim_derivatives() differentiates the derived trim; at "
+                "λ = 0.9, "
                 f"μ = 0.2 (and small reference trims) it gives ∂α/∂λ = {vals['da']:.6g}, "
                 f"∂β/∂λ = {vals['db']:.6g}, while the printed labels give {vals['pa']:.6g} and "
                 f"{vals['pb']:.6g}; the printed '∂α/∂λ' equals the derived ∂β/∂λ."
@@ -239,8 +241,8 @@ def errata(ctx: ReportContext) -> None:
             printed="β_TR = β_0 − C_A y_cg/(C_mo d)",
             derived="β_TR = β_0 − C_A y_cg/(C_mα d)",
             evidence=(
-                "symrv.trim.ratio_form() eliminates every vehicle parameter from the derived "
-                "C̄/B̄ only with C_mα in the denominator (as in α_TR); with C_m0 the "
+                "symrv.symbolic.trim.ratio_form() eliminates every vehicle parameter from the "
+                "derived C̄/B̄ only with C_mα in the denominator (as in α_TR); with C_m0 the "
                 "elimination leaves C_m0 behind and the ratio form does not close."
             ),
         )

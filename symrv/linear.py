@@ -20,40 +20,40 @@ The quartic ``m⁴ + c m³ + f m² + k m + ℓ``:
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import sympy as sp
 
+from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
-from symrv.symbolic.reduce import kinematic_relations, pitch_yaw_equations
-from symrv.symbolic.six_dof import parameter_symbols
-from symrv.symbolic.symbols import SYM
+from symrv.parameters import parameter_vector
+
+if TYPE_CHECKING:
+    import control
+    import sympy as sp
+
+    from symrv.numeric import bridge
+    from symrv.symbolic import parameters, reduce, symbols
+else:
+    control = lazy_import("control")
+    sp = lazy_import("sympy")
+    bridge = lazy_import("symrv.numeric.bridge")
+    reduce = lazy_import("symrv.symbolic.reduce")
+    parameters = lazy_import("symrv.symbolic.parameters")
+    symbols = lazy_import("symrv.symbolic.symbols")
 
 __all__ = [
     "LinearModel",
     "SymbolicLinearModel",
     "characteristic_quartic",
     "linear_model",
-    "pair_symbols",
     "quartic_in_pair_coefficients",
 ]
 
 STATE_NAMES = ("alpha", "beta", "q", "r")
+#: Names of seed 004's pair coefficients, the keys of :func:`symrv.symbolic.symbols.pair_symbols`.
 _PAIR = tuple(f"{k}_{ax}" for ax in ("alpha", "beta") for k in "ABCDEF")
-m_sym = sp.Symbol("m_root")  # characteristic root (the seeds' m)
-
-
-def pair_symbols() -> dict[str, sp.Symbol]:
-    """Plain symbols ``A_alpha`` … ``F_beta`` for seed 004's pair coefficients.
-
-    Returns
-    -------
-    dict
-        Name → symbol.
-    """
-    return {name: sp.Symbol(name) for name in _PAIR}
 
 
 @derived("the quartic in the pair coefficients (seed 004 Eq. 7)")
@@ -74,9 +74,15 @@ def quartic_in_pair_coefficients(inertia_coupling: bool = True) -> dict[str, sp.
     -------
     dict
         ``c``, ``f``, ``k``, ``l`` as expressions of the pair symbols.
+
+    Examples
+    --------
+    >>> from symrv.linear import quartic_in_pair_coefficients
+    >>> quartic_in_pair_coefficients(inertia_coupling=False)["c"]
+    A_alpha + A_beta
     """
-    P = pair_symbols()
-    mm = m_sym
+    P = symbols.pair_symbols()
+    mm = symbols.characteristic_root()
     C_a, C_b = (P["C_alpha"], P["C_beta"]) if inertia_coupling else (0, 0)
     M = sp.Matrix(
         [
@@ -110,9 +116,17 @@ def characteristic_quartic(inertia_coupling: bool = True) -> dict[str, sp.Expr]:
     -------
     dict
         ``c``, ``f``, ``k``, ``l`` as expressions of the glossary symbols.
+
+    Examples
+    --------
+    >>> from symrv.linear import characteristic_quartic
+    >>> from symrv.symbolic.symbols import SYM
+    >>> q = characteristic_quartic()
+    >>> sorted(q), SYM.p in q["f"].free_symbols
+    (['c', 'f', 'k', 'l'], True)
     """
-    pair = pitch_yaw_equations().coefficients
-    subs = {pair_symbols()[n]: pair[n] for n in _PAIR}
+    pair = reduce.pitch_yaw_equations().coefficients
+    subs = {symbols.pair_symbols()[n]: pair[n] for n in _PAIR}
     return {n: e.xreplace(subs) for n, e in quartic_in_pair_coefficients(inertia_coupling).items()}
 
 
@@ -143,9 +157,9 @@ class SymbolicLinearModel:
 
 @derived("the linear pitch/yaw model (seed 004 Eqs. 1-7)")
 def _symbolic_model() -> SymbolicLinearModel:
-    s = SYM
-    pair = pitch_yaw_equations().coefficients
-    q_lin, r_lin = kinematic_relations()
+    s = symbols.SYM
+    pair = reduce.pitch_yaw_equations().coefficients
+    q_lin, r_lin = reduce.kinematic_relations()
     # T maps (α, β, α̇, β̇) to (α, β, q, r).
     x2 = (s.alpha, s.beta, s.alphadot, s.betadot)
     T = sp.Matrix(
@@ -180,13 +194,11 @@ def _symbolic_model() -> SymbolicLinearModel:
 
 @derived("the compiled linear model")
 def _compiled():
-    from symrv.numeric.bridge import to_casadi
-
     sm = _symbolic_model()
-    s = SYM
+    s = symbols.SYM
     q4 = sm.quartic
     paper = characteristic_quartic(False)
-    pair = pitch_yaw_equations().coefficients
+    pair = reduce.pitch_yaw_equations().coefficients
     outputs = {
         "A": sm.A,
         "B": sm.B,
@@ -194,8 +206,8 @@ def _compiled():
         "quartic_paper": sp.Matrix([paper[n] for n in "cfkl"]),
         "pair": sp.Matrix([pair[n] for n in _PAIR]),
     }
-    inputs = {"theta": list(parameter_symbols()), "flight": [s.qbar, s.V, s.p]}
-    return to_casadi(outputs, inputs, name="linear_model")
+    inputs = {"theta": list(parameters.parameter_symbols()), "flight": [s.qbar, s.V, s.p]}
+    return bridge.to_casadi(outputs, inputs, name="linear_model")
 
 
 @dataclass(frozen=True)
@@ -273,8 +285,6 @@ class LinearModel:
         control.StateSpace
             The system ``ẋ = A x + B u``, ``y = x``.
         """
-        import control
-
         return control.ss(
             self.A,
             self.B,
@@ -323,9 +333,18 @@ def linear_model(vehicle: Vehicle, condition: FlightCondition) -> LinearModel:
     -------
     LinearModel
         State matrix, input matrix, quartic and coefficients.
-    """
-    from symrv.numeric.models import parameter_vector
 
+    Examples
+    --------
+    >>> import symrv
+    >>> from symrv.linear import linear_model
+    >>> condition = symrv.FlightCondition(velocity=6583.7, density=0.0184, roll_rate=18.85)
+    >>> model = linear_model(symrv.load_vehicle("rvrtv"), condition)
+    >>> [round(float(a), 4) for a in model.charpoly()[:3]]  # [1, c, f]
+    [1.0, 1.4015, 4690.3067]
+    >>> model.eigenvalues()[:2].round(4)
+    array([-0.3504-62.888j , -0.3504-27.1048j])
+    """
     if not isinstance(vehicle, Vehicle):
         raise TypeError(f"vehicle must be a symrv.Vehicle, got {type(vehicle).__name__}")
     if not isinstance(condition, FlightCondition):

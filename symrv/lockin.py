@@ -1,16 +1,11 @@
-"""Roll-rate-ratio equation and roll lock-in (thesis Ch. III, Eqs. 3-2 to 3-4).
+"""Roll-rate-ratio equation and roll lock-in, in numbers (thesis Ch. III, Eqs. 3-2 to 3-4).
 
-Derived from the model:
-
-* ``λ = p/p_cr`` ⇒ ``λ̇ = ṗ/p_cr − λ ṗ_cr/p_cr`` with ``ṗ = M_X/I_X`` of
-  :func:`symrv.symbolic.reduce.roll_equation` (principal axes; the inertial
-  roll torques of products of inertia, usually ≪ M_X, are left out as in
-  the thesis) and the quasi-steady trim ``α(λ), β(λ)`` of
-  :func:`symrv.trim.ratio_form` (thesis Eq. 3-2);
-* the equilibria ``λ̇ = 0`` (roll lock-in) and their Liapunov stability from
-  the linearisation ``δλ̇ = (∂λ̇/∂λ) δλ`` (thesis Eqs. 3-3, 3-4), with the
-  trim derivatives ``∂α/∂λ``, ``∂β/∂λ`` obtained by differentiating the
-  derived trim.
+The roll-rate-ratio equation ``λ̇(λ)`` (thesis Eq. 3-2) and its slope
+``∂λ̇/∂λ`` are derived in :mod:`symrv.symbolic.lockin` from the model's roll
+moment and the quasi-steady trim; here they are compiled and evaluated
+(:func:`roll_ratio_rate`), and the equilibria ``λ̇ = 0`` (roll lock-in) are
+found with their Liapunov stability from the linearisation ``δλ̇ = (∂λ̇/∂λ)
+δλ`` (thesis Eqs. 3-3, 3-4, :func:`lock_in_equilibria`).
 
 The ``λ ṗ_cr/p_cr`` term scales as ``Q̇/(2Q)`` while the torque terms scale
 as ``Q^½``: exact lock-in (``λ̇ ≡ 0``) is impossible while the dynamic
@@ -20,114 +15,53 @@ pressure changes; "lock-in" is then a near-zero ``λ̇``.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import sympy as sp
 
+from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
-from symrv.symbolic.symbols import SYM
+from symrv.parameters import parameter_vector
+
+if TYPE_CHECKING:
+    import scipy.optimize as optimize
+    import sympy as sp
+
+    from symrv.numeric import bridge
+    from symrv.symbolic import lockin as lockin_derivation
+    from symrv.symbolic import parameters, symbols
+else:
+    optimize = lazy_import("scipy.optimize")
+    sp = lazy_import("sympy")
+    bridge = lazy_import("symrv.numeric.bridge")
+    lockin_derivation = lazy_import("symrv.symbolic.lockin")
+    parameters = lazy_import("symrv.symbolic.parameters")
+    symbols = lazy_import("symrv.symbolic.symbols")
 
 __all__ = [
     "LockIn",
     "lock_in_equilibria",
-    "roll_ratio_equation",
     "roll_ratio_rate",
-    "trim_derivatives",
 ]
-
-LAM = sp.Symbol("lam", positive=True)
-PCR_RATE = sp.Symbol("pcr_rate", real=True)  # ṗ_cr / p_cr, 1/s
-
-
-@derived("the trim derivatives (thesis Eq. 3-4)")
-def trim_derivatives() -> tuple[sp.Expr, sp.Expr]:
-    """Derive ``∂α/∂λ`` and ``∂β/∂λ`` of the quasi-steady trim (thesis Eq. 3-4).
-
-    Differentiates :func:`symrv.trim.ratio_form` at constant ``μ`` and
-    reference trims.
-
-    Returns
-    -------
-    tuple of sympy.Expr
-        ``(∂α/∂λ, ∂β/∂λ)`` in the symbols of :func:`symrv.trim.ratio_symbols`.
-    """
-    from symrv.trim import ratio_form, ratio_symbols
-
-    r = ratio_symbols()
-    xi = ratio_form()
-    re, im = xi.as_real_imag()
-    dbeta = sp.simplify(sp.diff(re, r["lam"]))
-    dalpha = sp.simplify(sp.diff(im, r["lam"]))
-    return dalpha, dbeta
-
-
-@derived("the roll-ratio equation (thesis Eq. 3-2)")
-def roll_ratio_equation(with_trim: bool = True) -> sp.Expr:
-    """Derive the roll-rate-ratio equation ``λ̇`` (thesis Eq. 3-2).
-
-    ``λ̇ = M_X(α, β, p = λ p_cr)/(I_X p_cr) − λ ṗ_cr/p_cr``, with ``M_X`` the
-    model's external roll moment (c.g. offset × lateral force, ``C_lp``,
-    ``C_l0``); with ``with_trim`` the angles are the quasi-steady trim
-    ``α_T(λ), β_T(λ)`` of the symmetric vehicle.
-
-    Parameters
-    ----------
-    with_trim : bool, optional
-        Substitute the trim (``λ̇(λ)``); ``False`` keeps ``alpha``, ``beta``.
-
-    Returns
-    -------
-    sympy.Expr
-        ``λ̇`` in the glossary symbols, ``lam`` (λ) and ``pcr_rate``
-        (``ṗ_cr/p_cr``); ``p_cr = [−C_mα q'Sd/(I − I_X)]^½`` (p > 0).
-    """
-    from symrv.symbolic.aero import symmetric_substitutions
-    from symrv.symbolic.reduce import roll_equation
-    from symrv.trim import _definitions, ratio_form, ratio_symbols
-
-    s = SYM
-    defs = _definitions()
-    r = ratio_symbols()
-    p_cr = defs["p_cr"]
-    xi = ratio_form().xreplace(
-        {
-            r["lam"]: LAM,
-            r["mu"]: defs["mu"],
-            r["alpha_TR"]: defs["alpha_TR"],
-            r["beta_TR"]: defs["beta_TR"],
-            r["delta_alpha"]: defs["delta_alpha"],
-            r["delta_beta"]: defs["delta_beta"],
-        }
-    )
-    beta_T, alpha_T = xi.as_real_imag()
-    M_X = roll_equation().M_X.xreplace(symmetric_substitutions())
-    M_X = M_X.xreplace({s.p: LAM * p_cr})
-    if with_trim:
-        M_X = M_X.xreplace({s.alpha: alpha_T, s.beta: beta_T})
-    return M_X / (s.Ix * p_cr) - LAM * PCR_RATE
 
 
 @derived("the compiled lock-in functions")
 def _compiled():
-    from symrv.numeric.bridge import to_casadi
-    from symrv.symbolic.six_dof import parameter_symbols
-
-    s = SYM
-    lam_dot = roll_ratio_equation(True)
-    slope = sp.diff(lam_dot, LAM)
+    s = symbols.SYM
+    rr = symbols.roll_ratio_symbols()
+    lam_dot = lockin_derivation.roll_ratio_equation(True)
+    slope = sp.diff(lam_dot, rr["lam"])
     inputs = {
-        "theta": [*parameter_symbols(), s.I, s.CN_alpha],
+        "theta": [*parameters.parameter_symbols(), s.I, s.CN_alpha],
         "flight": [s.qbar, s.V],
-        "lam": LAM,
-        "pcr_rate": PCR_RATE,
+        "lam": rr["lam"],
+        "pcr_rate": rr["pcr_rate"],
     }
-    return to_casadi({"lam_dot": lam_dot, "slope": slope}, inputs, name="roll_ratio")
+    return bridge.to_casadi({"lam_dot": lam_dot, "slope": slope}, inputs, name="roll_ratio")
 
 
 def _theta(vehicle: Vehicle, density: float) -> list[float]:
-    from symrv.numeric.models import parameter_vector
-
     if vehicle.Iy != vehicle.Iz:
         raise ValueError("the roll-rate-ratio equation (thesis Eq. 3-2) needs I_Y = I_Z")
     if not vehicle.aero.Cm_alpha < 0:
@@ -160,6 +94,15 @@ def roll_ratio_rate(
     -------
     float or numpy.ndarray
         ``λ̇``.
+
+    Examples
+    --------
+    >>> import symrv
+    >>> from symrv.lockin import roll_ratio_rate
+    >>> body = symrv.load_vehicle("rvrtv").replace(z_cg=0.001)
+    >>> condition = symrv.FlightCondition(velocity=6583.7, density=0.0184, roll_rate=18.85)
+    >>> round(roll_ratio_rate(body, condition, 1.0), 6)
+    -0.205484
     """
     f = _compiled()
     lam_arr = np.atleast_1d(np.asarray(lam, dtype=float))
@@ -219,9 +162,16 @@ def lock_in_equilibria(
     -------
     list of LockIn
         Equilibria in increasing ``λ``.
-    """
-    from scipy.optimize import brentq
 
+    Examples
+    --------
+    >>> import symrv
+    >>> from symrv.lockin import lock_in_equilibria
+    >>> body = symrv.load_vehicle("rvrtv").replace(z_cg=0.001, aero__Cn0=0.001)
+    >>> condition = symrv.FlightCondition(velocity=6583.7, density=0.0184, roll_rate=18.85)
+    >>> [(round(e.lam, 6), e.stable) for e in lock_in_equilibria(body, condition)]
+    [(0.99886, True)]
+    """
     lam = np.linspace(lam_max / samples, lam_max, samples)
     vals = roll_ratio_rate(vehicle, condition, lam, pcr_rate)
     out = []
@@ -229,7 +179,7 @@ def lock_in_equilibria(
     theta = _theta(vehicle, condition.density)
     flight = [condition.dynamic_pressure, condition.velocity]
     for i in np.flatnonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0):
-        root = brentq(
+        root = optimize.brentq(
             lambda x: roll_ratio_rate(vehicle, condition, x, pcr_rate),
             lam[i],
             lam[i + 1],

@@ -11,24 +11,39 @@ angle, no gravity: ``ḣ = V sin γ``, ``V̇ = −C_A q'S/m``), integrated
 together with the angular states by CasADi's CVODES.
 
 Quasi-steady roll equation (derived): with the trim ``ξ_T = β_T + iα_T``
-of :func:`symrv.trim.trim_symbolic`, the trim rates ``q_T, r_T`` from the
+of :func:`symrv.symbolic.trim.trim_symbolic`, the trim rates ``q_T, r_T`` from the
 derived kinematics (``α̇ = β̇ = 0``) and the steady transverse moments
 ``M_Y = −(I − I_X) p r_T``, ``M_Z = (I − I_X) p q_T`` (Euler with ``q̇ = ṙ
 = 0``), seed 001 Eq. 6 gives ``ṗ(p, q', V)``
-(:func:`symrv.roll.quasi_steady_pdot`).
+(:func:`symrv.symbolic.roll.quasi_steady_pdot`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import casadi
 import numpy as np
 
+from symrv._lazy import lazy_import
+from symrv.atmosphere import ExponentialAtmosphere, density, us1976_kinks
 from symrv.cache import derived
 from symrv.model import Vehicle
-from symrv.parameters import SIX_DOF
-from symrv.symbolic.symbols import SYM
+from symrv.numeric.models import six_dof_function
+from symrv.parameters import SIX_DOF, parameter_vector
+
+if TYPE_CHECKING:
+    from symrv.numeric import bridge
+    from symrv.symbolic import parameters, symbols
+    from symrv.symbolic import roll as roll_derivation
+    from symrv.symbolic import trim as trim_derivation
+else:
+    bridge = lazy_import("symrv.numeric.bridge")
+    parameters = lazy_import("symrv.symbolic.parameters")
+    symbols = lazy_import("symrv.symbolic.symbols")
+    roll_derivation = lazy_import("symrv.symbolic.roll")
+    trim_derivation = lazy_import("symrv.symbolic.trim")
 
 __all__ = [
     "RollHistory",
@@ -68,8 +83,6 @@ class RollHistory:
 
 @derived("the US 1976 density interpolant")
 def _us1976_log_density():
-    from symrv.atmosphere import density, us1976_kinks
-
     # 10 m spacing plus the layer breaks as nodes, so the kinks are reproduced exactly
     h = np.union1d(np.linspace(-1000.0, 81000.0, 8201), us1976_kinks())
     return casadi.interpolant("log_rho_us1976", "linear", [h], np.log(density(h, "us1976")))
@@ -94,10 +107,17 @@ def density_expression(h: casadi.SX | casadi.MX, atmosphere: str = "us1976"):
     -------
     casadi expression
         Density, kg/m³.
+
+    Examples
+    --------
+    >>> import casadi
+    >>> from symrv.quasi_steady import density_expression
+    >>> h = casadi.SX.sym("h")
+    >>> rho = casadi.Function("rho", [h], [density_expression(h, "exponential")])
+    >>> round(float(rho(7000.0)), 6)
+    0.495065
     """
     if atmosphere == "exponential":
-        from symrv.atmosphere import ExponentialAtmosphere
-
         ex = ExponentialAtmosphere()
         return ex.rho0 * casadi.exp(-h / ex.scale_height)
     if atmosphere == "us1976":
@@ -107,22 +127,15 @@ def density_expression(h: casadi.SX | casadi.MX, atmosphere: str = "us1976"):
 
 @derived("the compiled quasi-steady roll model")
 def _qs_function() -> casadi.Function:
-    from symrv.numeric.bridge import to_casadi
-    from symrv.roll import quasi_steady_pdot
-    from symrv.symbolic.six_dof import parameter_symbols
-    from symrv.trim import trim_symbolic
-
-    s = SYM
-    beta_T, alpha_T = trim_symbolic().as_real_imag()
-    inputs = {"theta": [*parameter_symbols(), s.I, s.CN_alpha], "flight": [s.qbar, s.V, s.p]}
-    return to_casadi(
-        {"pdot": quasi_steady_pdot(), "alpha": alpha_T, "beta": beta_T}, inputs, name="qs_roll"
-    )
+    s = symbols.SYM
+    beta_T, alpha_T = trim_derivation.trim_symbolic().as_real_imag()
+    theta = [*parameters.parameter_symbols(), s.I, s.CN_alpha]
+    inputs = {"theta": theta, "flight": [s.qbar, s.V, s.p]}
+    outputs = {"pdot": roll_derivation.quasi_steady_pdot(), "alpha": alpha_T, "beta": beta_T}
+    return bridge.to_casadi(outputs, inputs, name="qs_roll")
 
 
 def _theta(vehicle: Vehicle) -> np.ndarray:
-    from symrv.numeric.models import parameter_vector
-
     if vehicle.Iy != vehicle.Iz:
         raise ValueError("the quasi-steady roll theory (seed 001) needs I_Y = I_Z")
     return np.concatenate([parameter_vector(vehicle, 1.0), [vehicle.Iy, vehicle.aero.CN_alpha]])
@@ -167,6 +180,18 @@ def roll_history_quasi_steady(
     -------
     RollHistory
         The history, with the trim angles along it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import symrv
+    >>> from symrv.quasi_steady import roll_history_quasi_steady
+    >>> body = symrv.load_vehicle("rvrtv").replace(z_cg=0.001)
+    >>> hist = roll_history_quasi_steady(
+    ...     body, 5.0, np.linspace(0, 1, 3), velocity0=6000.0, gamma=np.radians(-20), altitude0=6e4
+    ... )
+    >>> hist.method, hist.p.round(5)
+    ('quasi-steady', array([5.     , 4.99997, 4.99995]))
     """
     f = _qs_function()
     theta = _theta(vehicle)
@@ -237,9 +262,19 @@ def roll_history_three_dof(
     -------
     RollHistory
         The history with the integrated incidence.
-    """
-    from symrv.numeric.models import parameter_vector, six_dof_function
 
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import symrv
+    >>> from symrv.quasi_steady import roll_history_three_dof
+    >>> body = symrv.load_vehicle("rvrtv").replace(z_cg=0.001)
+    >>> hist = roll_history_three_dof(
+    ...     body, 5.0, np.linspace(0, 1, 3), velocity0=6000.0, gamma=np.radians(-20), altitude0=6e4
+    ... )
+    >>> hist.method, hist.p.round(4)
+    ('3-DOF', array([5.    , 4.9993, 4.9969]))
+    """
     f6 = six_dof_function()
     theta = parameter_vector(vehicle, 1.0)
     x = casadi.SX.sym("x", 7)  # h, V, alpha, beta, p, q, r

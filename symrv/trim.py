@@ -1,15 +1,12 @@
-"""Quasi-steady trim of a rolling vehicle (seeds 001, 002 Ch. III, 004 Ref. 7).
+"""Quasi-steady trim of a rolling vehicle, in numbers (seeds 001, 002 Ch. III, 004 Ref. 7).
 
-Derived from the complex angle-of-attack equation of
-:func:`symrv.symbolic.reduce.complex_aoa_equation` with frozen
-coefficients: the particular solution ``ξ_T = C̄/B̄`` (seed 001 Eq. 2).
-
-The ratio form of seed 001 Eqs. 3–5 is *derived* by eliminating the
-vehicle parameters in favour of the roll-rate ratio ``λ = p/p_cr``, the
-damping ratio ``μ``, the reference trims of mass/aerodynamic asymmetry
+The forms are derived in :mod:`symrv.symbolic.trim`: the particular solution
+``ξ_T = C̄/B̄`` of the complex angle-of-attack equation (seed 001 Eq. 2) and
+its ratio form (seed 001 Eqs. 3–5), ``ξ_T = [(β_TR − λ²δ_β) + i(α_TR −
+λ²δ_α)] / [(1 − λ²) + iμλ]`` in the roll-rate ratio ``λ = p/p_cr``, the
+damping ratio ``μ`` and the reference trims of mass/aerodynamic asymmetry
 ``β_TR + iα_TR`` and of inertia asymmetry ``δ_β + iδ_α``
-(:func:`ratio_form`): ``ξ_T = [(β_TR − λ²δ_β) + i(α_TR − λ²δ_α)] /
-[(1 − λ²) + iμλ]``.
+(:func:`trim_from_ratios`, :func:`trim_ratios`).
 
 For a vehicle with unsymmetrical derivatives or ``I_Y ≠ I_Z`` the complex
 equation does not hold; :func:`trim_angle` then solves the static part of
@@ -22,145 +19,30 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import sympy as sp
 
+from symrv._lazy import lazy_import
 from symrv.cache import derived
+from symrv.linear import linear_model
 from symrv.model import FlightCondition, Vehicle
-from symrv.symbolic.symbols import SYM, ratio_symbols
+from symrv.parameters import parameter_values
+
+if TYPE_CHECKING:
+    from symrv.numeric import bridge
+    from symrv.symbolic import trim as trim_derivation
+else:
+    bridge = lazy_import("symrv.numeric.bridge")
+    trim_derivation = lazy_import("symrv.symbolic.trim")
 
 __all__ = [
     "TrimRatios",
-    "pair_trim_symbolic",
-    "ratio_form",
-    "ratio_symbols",
     "trim_angle",
     "trim_from_ratios",
     "trim_orientation",
     "trim_ratios",
-    "trim_symbolic",
 ]
-
-
-@derived("the quasi-steady trim (seed 001 Eq. 2)")
-def trim_symbolic() -> sp.Expr:
-    """Derive the quasi-steady complex trim ``ξ_T = C̄/B̄`` (seed 001 Eq. 2).
-
-    Returns
-    -------
-    sympy.Expr
-        ``β_T + iα_T`` in the glossary symbols (symmetric vehicle).
-    """
-    from symrv.symbolic.reduce import complex_aoa_equation
-
-    eq = complex_aoa_equation()
-    return eq.C / eq.B
-
-
-@derived("the reference trims (seed 001 Eq. 5)")
-def _definitions() -> dict[str, sp.Expr]:
-    """Seed 001 Eq. 5 and the text's reference trims, as definitions of new variables."""
-    s = SYM
-    chi_I = s.I - s.Ix
-    p_cr = sp.sqrt(-s.Cm_alpha * s.qbar * s.S * s.d / chi_I)  # p > 0
-    rho = 2 * s.qbar / s.V**2
-    mu = (
-        -sp.sqrt(rho)
-        * s.S
-        * ((s.CA - s.CN_alpha) / (2 * s.m) + s.d**2 / 4 * (s.Cm_q + s.Cm_p_beta) / chi_I)
-        / sp.sqrt(-s.Cm_alpha * s.S * s.d / (2 * chi_I))
-    )
-    return {
-        "p_cr": p_cr,
-        "lam": s.p / p_cr,
-        "mu": mu,
-        "alpha_TR": -s.Cm0 / s.Cm_alpha - s.CA * s.z_cg / (s.Cm_alpha * s.d),
-        "beta_TR": s.Cn0 / s.Cm_alpha - s.CA * s.y_cg / (s.Cm_alpha * s.d),
-        "delta_alpha": s.Jxz / chi_I,
-        "delta_beta": s.Jxy / chi_I,
-    }
-
-
-@derived("the trim in lambda and mu (seed 001 Eqs. 3-4)")
-def ratio_form() -> sp.Expr:
-    """Derive seed 001 Eqs. 3–4: ``ξ_T`` in ``λ, μ`` and the reference trims.
-
-    Each definition of Eq. 5 and the text (``λ = p/p_cr``, ``μ``, ``α_TR``,
-    ``β_TR``, ``δ_α = J_XZ/(I − I_X)``, ``δ_β = J_XY/(I − I_X)``) is solved
-    for one model parameter (``p``, ``C_mq``, ``C_m0``, ``C_n0``, ``J_XZ``,
-    ``J_XY``), substituted into :func:`trim_symbolic`, and the result
-    simplified; every other parameter cancels.
-
-    Returns
-    -------
-    sympy.Expr
-        ``ξ_T`` in the symbols of :func:`ratio_symbols` (``p > 0``,
-        statically stable vehicle).
-
-    Raises
-    ------
-    RuntimeError
-        If a model parameter survives the elimination.
-    """
-    s = SYM
-    r = ratio_symbols()
-    # Work in the statically stable, p > 0 region so that the square roots simplify.
-    p_pos = sp.Symbol("p_pos", positive=True)
-    pos = {
-        s.Cm_alpha: -sp.Symbol("mCma", positive=True),
-        s.I: s.Ix + sp.Symbol("dI", positive=True),
-        s.p: p_pos,
-    }
-    defs = {k: v.xreplace(pos) for k, v in _definitions().items()}
-    solve_for = {
-        "lam": p_pos,
-        "mu": s.Cm_q,
-        "alpha_TR": s.Cm0,
-        "beta_TR": s.Cn0,
-        "delta_alpha": s.Jxz,
-        "delta_beta": s.Jxy,
-    }
-    subs: dict[sp.Symbol, sp.Expr] = {}
-    for name, target in solve_for.items():
-        sol = sp.solve(sp.Eq(r[name], defs[name]), target, dict=True)
-        if len(sol) != 1:
-            raise RuntimeError(f"cannot solve the definition of {name} for {target}")
-        subs[target] = sol[0][target]
-    xi = trim_symbolic().xreplace(pos).subs(subs)
-    xi = sp.simplify(sp.factor(sp.together(xi)))
-    leftover = xi.free_symbols - set(r.values())
-    if leftover:
-        raise RuntimeError(f"ratio form did not eliminate {sorted(map(str, leftover))}")
-    return xi
-
-
-@derived("the trim of the unsymmetrical pair (seed 004)")
-def pair_trim_symbolic() -> tuple[sp.Expr, sp.Expr]:
-    """Derive the trim of the unsymmetrical pair (seed 004 Ref. 7, docs/equations.md H4-EQ-35..38).
-
-    The static part of seed 004 Eqs. 1–2, ``B_α α + E_α β = F_α`` and
-    ``E_β α + B_β β = F_β``, solved by Cramer's rule.
-
-    Returns
-    -------
-    tuple of sympy.Expr
-        ``(α_T, β_T)`` in the pair symbols of :func:`symrv.linear.pair_symbols`.
-    """
-    from symrv.linear import pair_symbols
-
-    P = pair_symbols()
-    a, b = sp.symbols("a_T b_T")
-    sol = sp.solve(
-        [
-            P["B_alpha"] * a + P["E_alpha"] * b - P["F_alpha"],
-            P["E_beta"] * a + P["B_beta"] * b - P["F_beta"],
-        ],
-        [a, b],
-        dict=True,
-    )[0]
-    return sp.factor(sol[a]), sp.factor(sol[b])
 
 
 def trim_angle(vehicle: Vehicle, condition: FlightCondition) -> complex:
@@ -187,9 +69,17 @@ def trim_angle(vehicle: Vehicle, condition: FlightCondition) -> complex:
     ZeroDivisionError
         If the static determinant ``ℓ`` vanishes (unbounded trim: undamped
         resonance, or the static-instability boundary of seed 004 Eq. 40).
-    """
-    from symrv.linear import linear_model
 
+    Examples
+    --------
+    >>> import symrv
+    >>> from symrv.trim import trim_angle
+    >>> body = symrv.load_vehicle("rvrtv").replace(z_cg=0.001)
+    >>> condition = symrv.FlightCondition(velocity=6583.7, density=0.0184, roll_rate=18.85)
+    >>> xi = trim_angle(body, condition)  # β_T + iα_T, rad
+    >>> round(xi.real, 9), round(xi.imag, 7)
+    (4.267e-06, 0.0005801)
+    """
     c = linear_model(vehicle, condition).coefficients
     ell = c["B_alpha"] * c["B_beta"] - c["E_alpha"] * c["E_beta"]
     if ell == 0:
@@ -206,7 +96,7 @@ def trim_from_ratios(lam, mu, ref_aero, ref_inertia):
     """Trim from the ratios of seed 001 Eqs. 3–4 (vectorised over numpy arrays).
 
     ``ξ_T = (ref_aero − λ² ref_inertia) / ((1 − λ²) + iμλ)``, the form
-    derived by :func:`ratio_form`.
+    derived by :func:`symrv.symbolic.trim.ratio_form`.
 
     Parameters
     ----------
@@ -225,6 +115,15 @@ def trim_from_ratios(lam, mu, ref_aero, ref_inertia):
         ``β_T + iα_T``.  At ``λ = 1`` with ``μ = 0`` the trim is unbounded:
         the result is ``inf`` (complex) and a :class:`RuntimeWarning` is
         issued.
+
+    Examples
+    --------
+    >>> from symrv.trim import trim_from_ratios
+    >>> trim_from_ratios(0.0, 0.1, 0.01j, 0)  # λ = 0: the reference trim
+    0.01j
+    >>> xi = trim_from_ratios(0.5, 0.1, 0.01j, 0)
+    >>> round(xi.real, 6), round(xi.imag, 6)
+    (0.000885, 0.013274)
     """
     lam = np.asarray(lam, dtype=float)
     mu = np.asarray(mu, dtype=float)
@@ -261,6 +160,12 @@ def trim_orientation(lam, mu, ref_aero, ref_inertia):
     -------
     float or numpy.ndarray
         ``φ`` in rad.
+
+    Examples
+    --------
+    >>> from symrv.trim import trim_orientation
+    >>> round(float(trim_orientation(0.5, 0.1, 0.01j, 0)), 6)
+    0.066568
     """
     lam = np.asarray(lam, dtype=float)
     mu = np.asarray(mu, dtype=float)
@@ -317,6 +222,16 @@ def trim_ratios(vehicle: Vehicle, condition: FlightCondition) -> TrimRatios:
     ValueError
         For ``I_Y ≠ I_Z``, non-axisymmetric aerodynamics, or a statically
         unstable vehicle (``C_mα ≥ 0``: ``p_cr`` imaginary).
+
+    Examples
+    --------
+    >>> import symrv
+    >>> from symrv.trim import trim_ratios
+    >>> body = symrv.load_vehicle("rvrtv").replace(z_cg=0.001)
+    >>> condition = symrv.FlightCondition(velocity=6583.7, density=0.0184, roll_rate=18.85)
+    >>> r = trim_ratios(body, condition)
+    >>> round(r.p_cr, 4), round(r.lam, 6), round(r.mu, 6)
+    (47.4656, 0.39713, 0.0156)
     """
     a = vehicle.aero
     symmetric_derivatives = (
@@ -338,22 +253,18 @@ def trim_ratios(vehicle: Vehicle, condition: FlightCondition) -> TrimRatios:
         )
     if condition.density <= 0:
         raise ValueError("p_cr vanishes in vacuum (density 0): λ is undefined")
-    from symrv.numeric.models import parameter_values
-
-    s = SYM
     vals = parameter_values(vehicle, condition.density)
     vals.update(
         {
-            s.qbar: condition.dynamic_pressure,
-            s.V: condition.velocity,
-            s.p: abs(condition.roll_rate),
-            s.I: vehicle.Iy,
+            "qbar": condition.dynamic_pressure,
+            "V": condition.velocity,
+            "p": abs(condition.roll_rate),
+            "I": vehicle.Iy,
         }
     )
     sign = -1.0 if condition.roll_rate < 0 else 1.0
-    names, inputs = _ratio_inputs()
-    out = _ratio_function()(x=[float(vals[x]) for x in inputs])
-    num = {k: float(out[k]) for k in names}
+    f, inputs = _ratio_function()
+    num = {k: float(v) for k, v in f(x=[float(vals[x]) for x in inputs]).items()}
     return TrimRatios(
         p_cr=sign * num["p_cr"],
         lam=num["lam"],
@@ -363,16 +274,11 @@ def trim_ratios(vehicle: Vehicle, condition: FlightCondition) -> TrimRatios:
     )
 
 
-def _ratio_inputs() -> tuple[tuple[str, ...], tuple[sp.Symbol, ...]]:
-    defs = _definitions()
-    symbols = set().union(*(e.free_symbols for e in defs.values()))
-    return tuple(defs), tuple(sorted(symbols, key=lambda x: x.name))
-
-
 @derived("the compiled seed 001 ratios (Eq. 5)")
-def _ratio_function() -> Any:
-    from symrv.numeric.bridge import to_casadi
-
-    names, inputs = _ratio_inputs()
-    defs = _definitions()
-    return to_casadi({n: defs[n] for n in names}, {"x": list(inputs)}, name="trim_ratios")
+def _ratio_function() -> tuple[Any, tuple[str, ...]]:
+    """The compiled definitions of seed 001 Eq. 5 and the names of their inputs, in order."""
+    defs = trim_derivation.ratio_definitions()
+    free = set().union(*(e.free_symbols for e in defs.values()))
+    inputs = sorted(free, key=lambda x: x.name)
+    f = bridge.to_casadi(dict(defs), {"x": inputs}, name="trim_ratios")
+    return f, tuple(x.name for x in inputs)

@@ -20,18 +20,18 @@ Criteria (:func:`criteria` lists them):
   companion matrices, batched by :func:`numpy.linalg.eigvals`; the tracer
   takes its gradient by central differences); ``roll_torque``, the
   quasi-steady roll acceleration of seed 001 Eq. 6
-  (:func:`symrv.roll.quasi_steady_pdot`, symmetric vehicle, ``I = I_Y``,
+  (:func:`symrv.symbolic.roll.quasi_steady_pdot`, symmetric vehicle, ``I = I_Y``,
   ``C_Nα = −C_Zα``); ``lock_in``, the roll-rate-ratio rate ``λ̇`` of the thesis's
-  Eq. 3-2 at ``λ = p/p_cr`` (:func:`symrv.lockin.roll_ratio_equation`, with
+  Eq. 3-2 at ``λ = p/p_cr`` (:func:`symrv.symbolic.lockin.roll_ratio_equation`, with
   ``ṗ_cr/p_cr`` the parameter ``pcr_rate``, default 0): lock-in lies on ``λ̇ = 0``;
 * ratio criteria, in the dimensionless parameters of a seed: ``static_ratio``
   (seed 004 Eq. 40, ``ℓ`` over its positive factor in ``λ_p, G, μ_p, μ_y``,
   :func:`symrv.stability.modes.static_boundary`), ``trim_magnification``
-  (``|ξ_T/ξ_TR|``, seed 001 Eqs. 3–4, :func:`symrv.trim.ratio_form`),
+  (``|ξ_T/ξ_TR|``, seed 001 Eqs. 3–4, :func:`symrv.symbolic.trim.ratio_form`),
   ``ball_N2`` (the sign of ``N²``, thesis Ch. VI:
   :func:`symrv.variable_asymmetry.real_N_polynomial`; ball equilibria exist
   where ``N² ≥ 0``), ``roll_amplification`` (Glover's ``G``, seed 000
-  Eq. 11, :func:`symrv.roll.amplification_symbolic`; the roll torque turns
+  Eq. 11, :func:`symrv.symbolic.roll.amplification_symbolic`; the roll torque turns
   against the roll where ``G < 0``).
 
 Physical parameters reach the criterion's inputs through a thin NumPy layer:

@@ -3,8 +3,8 @@
 Vehicle criteria come from the characteristic quartic
 (:func:`symrv.linear.characteristic_quartic`, its Routh array
 :func:`symrv.stability.routh_array`), the quasi-steady roll acceleration
-(:func:`symrv.roll.quasi_steady_pdot`) and the roll-rate-ratio equation
-(:func:`symrv.lockin.roll_ratio_equation`); ratio criteria from the closed forms
+(:func:`symrv.symbolic.roll.quasi_steady_pdot`) and the roll-rate-ratio equation
+(:func:`symrv.symbolic.lockin.roll_ratio_equation`); ratio criteria from the closed forms
 of :mod:`symrv.stability.modes`, :mod:`symrv.trim`, :mod:`symrv.variable_asymmetry`
 and :mod:`symrv.roll`. Each is derived once (:func:`symrv.cache.derived`).
 """
@@ -26,16 +26,17 @@ from symrv.maps.catalogue import _CRITERIA, Criterion, _criterion
 if TYPE_CHECKING:
     import sympy as sp
 
-    from symrv import linear, lockin, roll, stability, trim, variable_asymmetry
+    from symrv import linear, stability, variable_asymmetry
+    from symrv.symbolic import lockin, roll, trim
     from symrv.stability import modes
     from symrv.symbolic import symbols
 else:
     sp = lazy_import("sympy")
     linear = lazy_import("symrv.linear")
-    lockin = lazy_import("symrv.lockin")
-    roll = lazy_import("symrv.roll")
+    lockin = lazy_import("symrv.symbolic.lockin")
+    roll = lazy_import("symrv.symbolic.roll")
     stability = lazy_import("symrv.stability")
-    trim = lazy_import("symrv.trim")
+    trim = lazy_import("symrv.symbolic.trim")
     variable_asymmetry = lazy_import("symrv.variable_asymmetry")
     modes = lazy_import("symrv.stability.modes")
     symbols = lazy_import("symrv.symbolic.symbols")
@@ -112,10 +113,10 @@ def _build_vehicle(name: str) -> _Built:
         return _Built(outputs, params, _vehicle_resonances(), _max_real_part)
     if name == "lock_in":
         symmetric = {s.I: s.Iy, s.CN_alpha: -s.CZ_alpha}
-        p_cr = trim._definitions()["p_cr"]
+        p_cr = trim.ratio_definitions()["p_cr"]
         expr = (
             lockin.roll_ratio_equation(True)
-            .xreplace({lockin.LAM: s.p / p_cr})
+            .xreplace({symbols.roll_ratio_symbols()["lam"]: s.p / p_cr})
             .xreplace(symmetric)
             .xreplace(_vehicle_substitutions())
         )
@@ -141,7 +142,7 @@ def _build_ratio(name: str) -> _Built:
         res = {"λ_p = 1": b["lambda_p"], "Gλ_p = 1": b["G"] * b["lambda_p"]}
         return _Built({"value": b["ell_over_factor"]}, params, res)
     if name == "trim_magnification":
-        r = trim.ratio_symbols()
+        r = symbols.ratio_symbols()
         re, im = trim.ratio_form().as_real_imag()
         mag = sp.sqrt(re**2 + im**2) / sp.sqrt(r["alpha_TR"] ** 2 + r["beta_TR"] ** 2)
         params = {

@@ -28,17 +28,25 @@ resonance and the negative sense above it.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 import sympy as sp
 
+from symrv._lazy import lazy_import
 from symrv.cache import derived
-from symrv.linear import linear_model, pair_symbols, quartic_in_pair_coefficients
+from symrv.linear import linear_model, quartic_in_pair_coefficients
 from symrv.model import FlightCondition, Vehicle
-from symrv.symbolic.reduce import pitch_yaw_equations
-from symrv.symbolic.six_dof import parameter_symbols
-from symrv.symbolic.symbols import SYM
+from symrv.parameters import parameter_vector
+from symrv.symbolic.symbols import SYM, pair_symbols, quartic_symbols
+
+if TYPE_CHECKING:
+    from symrv.numeric import bridge
+    from symrv.symbolic import parameters, reduce
+else:
+    bridge = lazy_import("symrv.numeric.bridge")
+    parameters = lazy_import("symrv.symbolic.parameters")
+    reduce = lazy_import("symrv.symbolic.reduce")
 
 __all__ = [
     "CriticalFrequencies",
@@ -52,8 +60,9 @@ __all__ = [
     "static_boundary",
 ]
 
-_z, _c, _f, _k, _l = sp.symbols("z c f k l")
-_Lam, _Q, _Gam = sp.symbols("Lambda Q Gamma")
+_SYMBOLS = quartic_symbols()
+_z, _c, _f, _k, _l = (_SYMBOLS[n] for n in ("z", "c", "f", "k", "l"))
+_Lam, _Q, _Gam = (_SYMBOLS[n] for n in ("Lambda", "Q", "Gamma"))
 
 
 @derived("the depressed quartic (seed 004 Eq. 20)")
@@ -68,6 +77,12 @@ def depressed_quartic() -> dict[str, sp.Expr]:
     dict
         ``Lambda``, ``Q``, ``Gamma`` (and ``cubic``, the ``z³`` coefficient,
         which vanishes identically) in the symbols ``c, f, k, l``.
+
+    Examples
+    --------
+    >>> from symrv.stability.modes import depressed_quartic
+    >>> depressed_quartic()["Lambda"]
+    -3*c**2/8 + f
     """
     m = _z - _c / 4
     poly = sp.Poly(sp.expand(m**4 + _c * m**3 + _f * m**2 + _k * m + _l), _z)
@@ -87,6 +102,12 @@ def perturbation_roots() -> dict[str, sp.Expr]:
     dict
         ``lambda_f``, ``lambda_s`` (damping rates, in ``c, Λ, Q, Γ``) and
         ``omega_f2``, ``omega_s2`` (squared frequencies, in ``Λ, Γ``).
+
+    Examples
+    --------
+    >>> from symrv.stability.modes import perturbation_roots
+    >>> sorted(perturbation_roots())
+    ['lambda_f', 'lambda_s', 'omega_f2', 'omega_s2']
     """
     P = _z**4 + _Lam * _z**2 + _Q * _z + _Gam
     disc = sp.sqrt(_Lam**2 - 4 * _Gam)
@@ -119,9 +140,16 @@ def approximate_modes_symbolic() -> dict[str, sp.Expr]:
         (signed, Eqs. 44–45 convention: ``omega_s`` from ``ω_0 − Δω``) in
         the pair symbols; plus ``Q1`` and ``disc0`` (the truncated ``Q`` and
         ``Λ² − 4Γ``) for checking.
+
+    Examples
+    --------
+    >>> from symrv.stability.modes import approximate_modes_symbolic
+    >>> from symrv.symbolic.symbols import pair_symbols
+    >>> pair_symbols()["A_alpha"] in approximate_modes_symbolic()["lambda_0"].free_symbols
+    True
     """
     P = pair_symbols()
-    tau = sp.Symbol("tau")  # damping tag
+    tau = _SYMBOLS["tau"]  # damping tag
     small = {P[n]: tau * P[n] for n in ("A_alpha", "A_beta", "E_alpha", "E_beta")}
     quartic = {k: v.xreplace(small) for k, v in quartic_in_pair_coefficients(False).items()}
     dq = depressed_quartic()
@@ -178,9 +206,15 @@ def critical_parameters() -> dict[str, sp.Expr]:
     dict
         ``p_crp``, ``p_cry``, ``G``, ``lambda_p``, ``lambda_y``, ``mu_p``,
         ``mu_y`` in the glossary symbols (``J_YZ = 0``).
+
+    Examples
+    --------
+    >>> from symrv.stability.modes import critical_parameters
+    >>> sorted(critical_parameters())
+    ['G', 'lambda_p', 'lambda_y', 'mu_p', 'mu_y', 'p_crp', 'p_cry']
     """
     s = SYM
-    pair = pitch_yaw_equations().coefficients
+    pair = reduce.pitch_yaw_equations().coefficients
     p_crp = sp.sqrt(-s.Cm_alpha * s.qbar * s.S * s.d / (s.Iz - s.Ix))
     p_cry = sp.sqrt(s.Cn_beta * s.qbar * s.S * s.d / (s.Iy - s.Ix))
     no_jyz = {s.Jyz: 0}
@@ -213,8 +247,15 @@ def static_boundary() -> dict[str, sp.Expr]:
         ``roots`` (the two ``λ_p²`` of Eq. 41), ``band_condition``
         (``2G/(G² − Gμ_pμ_y + 1)``, Eq. 42: real roots iff ≤ 1), and the
         symbols ``lambda_p, G, mu_p, mu_y``.
+
+    Examples
+    --------
+    >>> from symrv.stability.modes import static_boundary
+    >>> len(static_boundary()["roots"])
+    2
     """
-    lam, G, mup, muy, pcr, kp, ky = sp.symbols("lambda_p G mu_p mu_y p_crp k_p k_y", positive=True)
+    names = ("lambda_p", "G", "mu_p", "mu_y", "p_crp", "k_p", "k_y")
+    lam, G, mup, muy, pcr, kp, ky = (_SYMBOLS[n] for n in names)
     # k_p = (I_Z − I_X)/I_Y and k_y = (I_Y − I_X)/I_Z; p = λ_p p_crp; p_cry = p_crp/G.
     p = lam * pcr
     pcy = pcr / G
@@ -226,7 +267,7 @@ def static_boundary() -> dict[str, sp.Expr]:
     factor = kp * ky * pcr**4 / G**2
     poly = sp.Poly(sp.expand(ell / factor * G**2 / G**2), lam)
     monic = sp.expand(poly.as_expr() / poly.LC())
-    x = sp.Symbol("x", positive=True)
+    x = _SYMBOLS["x"]
     roots = sp.solve(sp.expand(monic.subs(lam**2, x)).subs(lam, sp.sqrt(x)), x)
     return {
         "ell_over_factor": sp.expand(ell / factor),
@@ -274,13 +315,12 @@ _APPROX_INPUTS = tuple(f"{k}_{ax}" for k in "ABDE" for ax in ("alpha", "beta"))
 
 @derived("the compiled mode approximations (seed 004)")
 def _approx_function():
-    from symrv.numeric.bridge import to_casadi
-
     sym = approximate_modes_symbolic()
     P = pair_symbols()
     names = ("lambda_0", "dlambda", "lambda_A", "omega_0", "domega", "omega_A")
     inputs = [P[n] for n in _APPROX_INPUTS]
-    return to_casadi({n: sym[n] for n in names}, {"pair": inputs}, name="approx_modes"), names
+    f = bridge.to_casadi({n: sym[n] for n in names}, {"pair": inputs}, name="approx_modes")
+    return f, names
 
 
 def _rotation_sense(vec: np.ndarray) -> float:
@@ -314,6 +354,15 @@ def epicyclic_modes(
     -------
     Modes
         ``lambda_f, omega_f, lambda_s, omega_s``.
+
+    Examples
+    --------
+    >>> import symrv
+    >>> from symrv.stability import epicyclic_modes
+    >>> condition = symrv.FlightCondition(velocity=6583.7, density=0.0184, roll_rate=18.85)
+    >>> m = epicyclic_modes(symrv.load_vehicle("rvrtv"), condition)
+    >>> round(m.lambda_f, 4), round(m.omega_f, 4), round(m.lambda_s, 4), round(m.omega_s, 4)
+    (-0.3504, 62.888, -0.3504, 27.1048)
     """
     lm = linear_model(vehicle, condition)
     if method == "approx":
@@ -398,8 +447,6 @@ class CriticalFrequencies:
 
 @derived("the compiled critical roll rates (seed 004 Eqs. 8-18)")
 def _critical_function():
-    from symrv.numeric.bridge import to_casadi
-
     s = SYM
     cp = critical_parameters()
     # Magnitudes: the caller attaches sign(p) to p_cr and μ (Eqs. 15-18).
@@ -409,8 +456,8 @@ def _critical_function():
         "mu_p_abs": cp["mu_p"],
         "mu_y_abs": cp["mu_y"],
     }
-    inputs = {"theta": list(parameter_symbols()), "flight": [s.qbar, s.V, s.p]}
-    return to_casadi(outputs, inputs, name="critical_frequencies")
+    inputs = {"theta": list(parameters.parameter_symbols()), "flight": [s.qbar, s.V, s.p]}
+    return bridge.to_casadi(outputs, inputs, name="critical_frequencies")
 
 
 def critical_frequencies(vehicle: Vehicle, condition: FlightCondition) -> CriticalFrequencies:
@@ -434,9 +481,16 @@ def critical_frequencies(vehicle: Vehicle, condition: FlightCondition) -> Critic
         For a statically unstable vehicle (``C_mα ≥ 0`` or ``C_nβ ≤ 0``) or
         inertias with ``I_Z ≤ I_X`` or ``I_Y ≤ I_X``: the critical roll rates
         are then imaginary and the roll-rate ratios undefined.
-    """
-    from symrv.numeric.models import parameter_vector
 
+    Examples
+    --------
+    >>> import symrv
+    >>> from symrv.stability.modes import critical_frequencies
+    >>> condition = symrv.FlightCondition(velocity=6583.7, density=0.0184, roll_rate=18.85)
+    >>> cf = critical_frequencies(symrv.load_vehicle("rvrtv"), condition)
+    >>> round(cf.p_crp, 4), round(cf.lambda_p, 6), cf.G
+    (47.4656, 0.39713, 1.0)
+    """
     a = vehicle.aero
     problems = []
     if not a.Cm_alpha < 0:

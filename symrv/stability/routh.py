@@ -36,6 +36,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import sympy
+from sympy.polys.fields import field
 
 from symrv.stability._coefficients import _coefficients, _is_zero, _to_float
 
@@ -215,8 +216,6 @@ class _RationalArithmetic:
     def epsilon(self, index: int) -> Any:
         if len(self._gens) <= index:
             # a field with exactly the symbols in use (fewer generators: faster gcds)
-            from sympy.polys.fields import field
-
             self._field, *gens = field(self.symbols[: index + 1], sympy.QQ)
             self._gens = tuple(gens)
         return self._gens[index]
@@ -647,6 +646,12 @@ def is_stable(coeffs: Sequence[Any]) -> bool:
     vanishes and the first column has no sign change. It is exact for the
     polynomial with exactly these coefficients; near the imaginary axis it
     can differ from floating-point roots, which are rounded.
+
+    Examples
+    --------
+    >>> from symrv.stability import is_stable
+    >>> is_stable([1, 2, 3, 1]), is_stable([1, 1, -1])
+    (True, False)
     """
     a, numeric = _coefficients(coeffs, "is_stable")
     if not numeric:

@@ -47,7 +47,21 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-__all__ = ["GLOSSARY", "SYM", "SymbolInfo", "latex_names", "ratio_symbols", "tags"]
+__all__ = [
+    "GLOSSARY",
+    "SYM",
+    "SymbolInfo",
+    "amplification_symbols",
+    "characteristic_root",
+    "latex_names",
+    "pair_symbols",
+    "quartic_symbols",
+    "ratio_symbols",
+    "roll_oscillation_symbols",
+    "roll_ratio_symbols",
+    "tags",
+    "trim_working_symbols",
+]
 
 
 @dataclass(frozen=True)
@@ -261,3 +275,135 @@ def latex_names() -> dict[sp.Symbol, str]:
         SymPy symbol → LaTeX string.
     """
     return {SYM[name]: info.latex for name, info in GLOSSARY.items()}
+
+
+# ---------------------------------------------------------------------------
+# Symbols of the derived forms (not physical quantities of the glossary)
+# ---------------------------------------------------------------------------
+def pair_symbols() -> dict[str, sp.Symbol]:
+    """Plain symbols ``A_alpha`` … ``F_beta`` for seed 004's pair coefficients.
+
+    The coefficients of ``α̈ + A_α α̇ + B_α α + C_α β̈ + D_α β̇ + E_α β = F_α``
+    and of its ``β`` partner (seed 004 Eqs. 1–2), in the order ``A`` … ``F``
+    of the ``α`` row, then of the ``β`` row.
+
+    Returns
+    -------
+    dict
+        Name → symbol (no assumptions).
+
+    Examples
+    --------
+    >>> from symrv.symbolic.symbols import pair_symbols
+    >>> list(pair_symbols())[:3]
+    ['A_alpha', 'B_alpha', 'C_alpha']
+    """
+    return {f"{k}_{ax}": sp.Symbol(f"{k}_{ax}") for ax in ("alpha", "beta") for k in "ABCDEF"}
+
+
+def characteristic_root() -> sp.Symbol:
+    """The root ``m`` of the characteristic quartic (seed 004 Eq. 7), ``m_root``.
+
+    Returns
+    -------
+    sympy.Symbol
+        ``m_root`` (no assumptions: the roots are complex).
+    """
+    return sp.Symbol("m_root")
+
+
+def roll_ratio_symbols() -> dict[str, sp.Symbol]:
+    """Symbols of the roll-rate-ratio equation (thesis Eq. 3-2): ``lam``, ``pcr_rate``.
+
+    Returns
+    -------
+    dict
+        ``lam`` (``λ = p/p_cr``, positive; the ``lam`` of :func:`ratio_symbols`)
+        and ``pcr_rate`` (``ṗ_cr/p_cr``, 1/s, real).
+    """
+    return {"lam": sp.Symbol("lam", positive=True), "pcr_rate": sp.Symbol("pcr_rate", real=True)}
+
+
+def amplification_symbols() -> dict[str, sp.Symbol]:
+    """Symbols of Glover's dimensionless roll amplification (seed 000 Eqs. 10–18).
+
+    Returns
+    -------
+    dict
+        ``B_over_E`` (``B/E = λ²``, non-negative), ``D``, ``cot_psi0``,
+        ``sign`` (Glover's ``±``), ``k = ±D cot ψ_0`` (real), ``x = (B/E)^½``
+        (positive), and the real working symbols ``a0``, ``b0`` (a trim
+        ``β + iα``) and ``u_``, ``v_`` (a complex factor ``u + iv``).
+    """
+    return {
+        "B_over_E": sp.Symbol("B_over_E", nonnegative=True),
+        "D": sp.Symbol("D", real=True),
+        "cot_psi0": sp.Symbol("cot_psi0", real=True),
+        "sign": sp.Symbol("sign", real=True),
+        "k": sp.Symbol("k", real=True),
+        "x": sp.Symbol("x", positive=True),
+        **dict(zip(("a0", "b0", "u_", "v_"), sp.symbols("a0 b0 u_ v_", real=True), strict=True)),
+    }
+
+
+def roll_oscillation_symbols() -> dict[str, sp.Symbol]:
+    """Symbols of the torque-free roll oscillation of ``I_Y ≠ I_Z`` (seed 000 Eqs. 19–21).
+
+    Returns
+    -------
+    dict
+        ``t``, ``tau`` (time and integration variable, real), ``p_i``
+        (initial roll rate, real), ``R`` (lateral rate, positive), ``I_X``,
+        ``I_Y``, ``I_Z`` (positive), ``Delta_I`` (real) and its tag
+        ``epsilon``, the rates ``p, q, r`` (real), their derivatives ``pdot,
+        qdot, rdot`` and ``w`` (a positive coning rate).
+    """
+    out = dict(zip(("t", "tau"), sp.symbols("t tau", real=True), strict=True))
+    out["p_i"] = sp.Symbol("p_i", real=True)
+    out["R"] = sp.Symbol("R", positive=True)
+    out |= dict(zip(("I_X", "I_Y", "I_Z"), sp.symbols("I_X I_Y I_Z", positive=True), strict=True))
+    out["Delta_I"] = sp.Symbol("Delta_I", real=True)
+    out["epsilon"] = sp.Symbol("epsilon")
+    out |= dict(zip(("p", "q", "r"), sp.symbols("p q r", real=True), strict=True))
+    out |= dict(zip(("pdot", "qdot", "rdot"), sp.symbols("pdot qdot rdot"), strict=True))
+    out["w"] = sp.Symbol("w", positive=True)
+    return out
+
+
+def trim_working_symbols() -> dict[str, sp.Symbol]:
+    """Working symbols of the trim derivations (seed 001 Eqs. 3–5, seed 004 Ref. 7).
+
+    Returns
+    -------
+    dict
+        ``p_pos`` (``p > 0``), ``mCma`` (``−C_mα > 0``), ``dI`` (``I − I_X >
+        0``), all positive, for the ratio form; ``a_T``, ``b_T`` (no
+        assumptions), the unknowns ``α_T``, ``β_T`` of the pair's static part.
+    """
+    return {
+        "p_pos": sp.Symbol("p_pos", positive=True),
+        "mCma": sp.Symbol("mCma", positive=True),
+        "dI": sp.Symbol("dI", positive=True),
+        **dict(zip(("a_T", "b_T"), sp.symbols("a_T b_T"), strict=True)),
+    }
+
+
+def quartic_symbols() -> dict[str, sp.Symbol]:
+    """Symbols of the seed 004 mode derivations (Eqs. 8–42).
+
+    Returns
+    -------
+    dict
+        The quartic's coefficients ``z, c, f, k, l`` and the depressed
+        quartic's ``Lambda, Q, Gamma`` (no assumptions); ``tau``, the damping
+        tag (no assumptions); ``lambda_p, G, mu_p, mu_y, p_crp, k_p, k_y``
+        (the critical-roll-rate ratios, positive) and ``x`` (``λ_p²``,
+        positive).
+    """
+    names = "z c f k l Lambda Q Gamma"
+    out = dict(zip(names.split(), sp.symbols(names), strict=True))
+    out["tau"] = sp.Symbol("tau")
+    ratios = "lambda_p G mu_p mu_y p_crp k_p k_y"
+    out |= dict(zip(ratios.split(), sp.symbols(ratios, positive=True), strict=True))
+    out["x"] = sp.Symbol("x", positive=True)
+    return out

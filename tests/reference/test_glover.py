@@ -20,6 +20,7 @@ from scipy.integrate import solve_ivp
 import symrv
 from symrv import roll
 from symrv.model import Aero, FlightCondition, Vehicle
+from symrv.symbolic import roll as roll_derivation
 from symrv.symbolic.reduce import complex_aoa_equation
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import paper_forms_glover as PG
@@ -52,22 +53,22 @@ def assert_same(derived, printed, seed=0, rtol=1e-10, symbolic=True):
 
 @pytest.fixture(scope="module")
 def glover():
-    return roll.trim_roll_symbolic()
+    return roll_derivation.trim_roll_symbolic()
 
 
 @pytest.fixture(scope="module")
 def first_order():
-    return roll.trim_roll_symbolic(drag=False, second_order=False)
+    return roll_derivation.trim_roll_symbolic(drag=False, second_order=False)
 
 
 @pytest.fixture(scope="module")
 def seed001():
-    return roll.trim_roll_symbolic(drag=True, second_order=False)
+    return roll_derivation.trim_roll_symbolic(drag=True, second_order=False)
 
 
 @pytest.fixture(scope="module")
 def amp():
-    return roll.amplification_symbolic()
+    return roll_derivation.amplification_symbolic()
 
 
 # ---------------------------------------------------------------------------
@@ -299,7 +300,7 @@ def test_text_equilibrium_p_is_omega_and_resonance_is_1_05_omega():
 # ---------------------------------------------------------------------------
 def test_eq19_21_symbolic():
     """Eqs. 19–21 and the period π/[p_i(1 − I_X/I_Y)] from the torque-free Euler equations."""
-    d = roll.roll_oscillation_symbolic()
+    d = roll_derivation.roll_oscillation_symbolic()
     q, r = PG.eq19_20_rates(d.t, d.p_i, d.R, d.Ix, d.Iy)
     assert sp.simplify(d.q - q) == 0
     assert sp.simplify(d.r - r) == 0
@@ -387,7 +388,7 @@ def test_quadrant_rule_of_fig4():
     """GL-T6 / OI-9: the text's rule (roll torque positive with R in quadrants I and III for
     I_Z > I_Y, negative in II and IV) and 'R rotates counterclockwise' (Eqs. 19, 20) both
     hold for the derived motion in a drawing with +Y to the right and +Z downward."""
-    d = roll.roll_oscillation_symbolic()
+    d = roll_derivation.roll_oscillation_symbolic()
     args = (d.t, d.p_i, d.R, d.Ix, d.Iy, d.Iz)
     qr = sp.lambdify(args, (d.q, d.r))
     pdot = sp.lambdify(args, sp.diff(d.delta_p, d.t))

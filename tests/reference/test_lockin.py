@@ -7,11 +7,16 @@ import pytest
 import sympy as sp
 
 import symrv
-from symrv import lockin, trim
+from symrv import lockin, roll
+from symrv.symbolic import lockin as lockin_derivation
+from symrv.symbolic import trim as trim_derivation
 from symrv.symbolic.symbols import SYM as s
+from symrv.symbolic.symbols import ratio_symbols, roll_ratio_symbols
+from symrv.trim import trim_ratios
 from tests.oracles import paper_forms as P
 from tests.oracles.compare import assert_equal_at_random_points
 
+LAM, PCR_RATE = roll_ratio_symbols()["lam"], roll_ratio_symbols()["pcr_rate"]
 REGION = {
     s.Cm_alpha: -sp.Symbol("mCma", positive=True),
     s.I: s.Ix + sp.Symbol("dI", positive=True),
@@ -20,16 +25,16 @@ REGION = {
 
 def test_eq3_2_roll_ratio_equation():
     """λ̇ = ṗ/p_cr − λṗ_cr/p_cr with the model's roll torque equals thesis Eq. 3-2."""
-    derived = lockin.roll_ratio_equation(with_trim=False)
-    ref = P.thesis_roll_ratio(lockin.LAM, lockin.PCR_RATE)
+    derived = lockin_derivation.roll_ratio_equation(with_trim=False)
+    ref = P.thesis_roll_ratio(LAM, PCR_RATE)
     assert_equal_at_random_points(derived.subs(REGION), ref.subs(REGION), seed=32)
 
 
 def test_eq3_4_trim_derivatives_corrected():
     """∂α/∂λ, ∂β/∂λ from differentiating the derived trim equal the corrected Eq. 3-4;
     the printed pair (labels swapped, +2λβ_J D) does not."""
-    r = trim.ratio_symbols()
-    da, db = lockin.trim_derivatives()
+    r = ratio_symbols()
+    da, db = lockin_derivation.trim_derivatives()
     lam, mu = r["lam"], r["mu"]
     # Thesis A, B at λ = 0 are the reference trims; β_J, α_J are δ_β, δ_α.
     ref_a, ref_b = P.thesis_trim_derivatives(
@@ -48,15 +53,13 @@ def test_eq3_4_trim_derivatives_corrected():
 
 def test_eq3_4_liapunov_coefficient():
     """∂λ̇/∂λ = [C_Nθ/(I'_x p_cr)](−δY ∂α/∂λ + δZ ∂β/∂λ) + C_lp d/(2V I'_x) − ṗ_cr/p_cr."""
-    from symrv.trim import _definitions
-
-    defs = _definitions()
-    lam_dot = lockin.roll_ratio_equation()
-    slope = sp.diff(lam_dot, lockin.LAM)
-    r = trim.ratio_symbols()
-    da, db = lockin.trim_derivatives()
+    defs = trim_derivation.ratio_definitions()
+    lam_dot = lockin_derivation.roll_ratio_equation()
+    slope = sp.diff(lam_dot, LAM)
+    r = ratio_symbols()
+    da, db = lockin_derivation.trim_derivatives()
     back = {
-        r["lam"]: lockin.LAM,
+        r["lam"]: LAM,
         r["mu"]: defs["mu"],
         r["alpha_TR"]: defs["alpha_TR"],
         r["beta_TR"]: defs["beta_TR"],
@@ -68,7 +71,7 @@ def test_eq3_4_liapunov_coefficient():
     Ixp = s.Ix / (QS * s.d)
     dY, dZ = -s.y_cg / s.d, -s.z_cg / s.d
     ref = (s.CN_alpha / (Ixp * p_cr)) * (-dY * da.xreplace(back) + dZ * db.xreplace(back)) + (
-        s.Cl_p * s.d / (2 * s.V * Ixp) - lockin.PCR_RATE
+        s.Cl_p * s.d / (2 * s.V * Ixp) - PCR_RATE
     )
     fixed = {s.Jxy: 0, s.Jxz: 0}
     assert_equal_at_random_points(
@@ -152,13 +155,9 @@ def test_glover_equilibrium_equals_thesis_lock_in_at_frozen_q(asym):
     """X-14: with q' frozen (ṗ_cr = 0) the thesis's λ̇ = 0 equilibrium is Glover's G = 0
     roll equilibrium (B/E)_e for the same asymmetry.  Without drag deceleration the two
     differ only by Glover's damping × lift product in E (O(ε²); 3e-5 here)."""
-    from symrv import roll
-
     vehicle = _vehicle(**asym).replace(aero__CA=0.0)
     eqs = lockin.lock_in_equilibria(vehicle, COND)
     assert eqs, "no lock-in equilibrium"
-    from symrv.trim import trim_ratios
-
     p_cr = trim_ratios(vehicle, COND.replace(roll_rate=1.0)).p_cr
     p_glover = roll.equilibrium_roll_rate(vehicle, COND.replace(roll_rate=eqs[0].lam * p_cr))
     assert eqs[0].lam * p_cr == pytest.approx(p_glover, rel=2e-4)  # measured 3e-5

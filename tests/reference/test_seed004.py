@@ -11,15 +11,11 @@ import pytest
 import sympy as sp
 
 import symrv
-from symrv.linear import (
-    characteristic_quartic,
-    linear_model,
-    pair_symbols,
-    quartic_in_pair_coefficients,
-)
+from symrv.linear import characteristic_quartic, linear_model, quartic_in_pair_coefficients
 from symrv.stability import modes
 from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
+from symrv.symbolic.symbols import pair_symbols
 from symrv.trajectory import StraightEntry
 from tests.oracles import paper_forms as P
 from tests.oracles.compare import assert_equal_at_random_points, assert_symbolically_equal

@@ -8,10 +8,14 @@ import sympy as sp
 
 import symrv
 from symrv import trim
-from symrv.linear import linear_model, pair_symbols
+from symrv.linear import linear_model
 from symrv.numeric.models import angle_state_equilibrium
+from symrv.parameters import parameter_values
 from symrv.symbolic import reduce as R
+from symrv.symbolic import trim as trim_derivation
+from symrv.symbolic.parameters import symbol_values
 from symrv.symbolic.symbols import SYM as s
+from symrv.symbolic.symbols import pair_symbols, ratio_symbols
 from tests.oracles import paper_forms as P
 from tests.oracles.compare import assert_equal_at_random_points, assert_symbolically_equal
 
@@ -32,16 +36,16 @@ def _asym_rvrtv(k: float = 1.0):
 
 def test_ratio_form_is_seed001_eqs3_4():
     """ξ_T = C̄/B̄ with λ, μ, α_TR, β_TR, δ eliminated gives seed 001 Eqs. 3-4 exactly."""
-    r = trim.ratio_symbols()
+    r = ratio_symbols()
     ref = P.seed001_trim_ratio(
         r["lam"], r["mu"], r["alpha_TR"], r["beta_TR"], r["delta_alpha"], r["delta_beta"]
     )
-    assert_symbolically_equal(trim.ratio_form(), ref)
-    assert_equal_at_random_points(trim.ratio_form(), ref, seed=3)
+    assert_symbolically_equal(trim_derivation.ratio_form(), ref)
+    assert_equal_at_random_points(trim_derivation.ratio_form(), ref, seed=3)
 
 
 def test_magnitude_and_orientation_eqs3_4():
-    r = trim.ratio_symbols()
+    r = ratio_symbols()
     rng = np.random.default_rng(4)
     mag_ref = sp.lambdify(list(r.values()), P.seed001_trim_magnitude(*r.values()), "numpy")
     for _ in range(200):
@@ -114,7 +118,7 @@ def test_unbounded_trim_at_undamped_resonance_warns():
 
 
 def test_pair_trim_matches_seed004_ref7():
-    a_T, b_T = trim.pair_trim_symbolic()
+    a_T, b_T = trim_derivation.pair_trim_symbolic()
     P_ = pair_symbols()
     ell = P_["B_alpha"] * P_["B_beta"] - P_["E_alpha"] * P_["E_beta"]
     assert_symbolically_equal(
@@ -134,12 +138,9 @@ def test_trim_angle_equals_complex_equation_and_ratios(p):
     assert trim.trim_from_ratios(tr.lam, tr.mu, tr.ref_aero, tr.ref_inertia) == pytest.approx(
         xi, rel=1e-12
     )
-    from symrv.parameters import parameter_values
-    from symrv.symbolic.parameters import symbol_values
-
     vals = symbol_values(parameter_values(vehicle, RHO))
     vals.update({s.qbar: cond.dynamic_pressure, s.V: V, s.p: p, s.I: vehicle.Iy})
-    assert complex(trim.trim_symbolic().subs(vals)) == pytest.approx(xi, rel=1e-12)
+    assert complex(trim_derivation.trim_symbolic().subs(vals)) == pytest.approx(xi, rel=1e-12)
 
 
 def _static_system(coeffs):
@@ -149,9 +150,6 @@ def _static_system(coeffs):
 
 
 def _full_linear_trim(vehicle, cond):
-    from symrv.parameters import parameter_values
-    from symrv.symbolic.parameters import symbol_values
-
     full = R.pitch_yaw_equations(homogeneous=lambda e: True, forcing=lambda e: True)
     vals = symbol_values(parameter_values(vehicle, RHO))
     vals.update({s.qbar: cond.dynamic_pressure, s.V: V, s.p: cond.roll_rate})
@@ -243,7 +241,7 @@ def test_thesis_principal_axis_formulation_equals_seed001_products_of_inertia():
     beta_J, alpha_J = R.principal_axis_angles()
     rates_off = {s.CA: 0, s.Cm_q: 0, s.Cm_p_beta: 0, s.Cm_alphadot: 0, s.CN_alpha: 0, s.pdot: 0}
     hc = (
-        trim.trim_symbolic()
+        trim_derivation.trim_symbolic()
         .subs(
             {
                 s.Jxy: (s.I - s.Ix) * beta_J,
