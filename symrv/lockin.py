@@ -22,7 +22,7 @@ import numpy as np
 from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
-from symrv.parameters import parameter_vector
+from symrv.parameters import SYMMETRIC, parameter_values
 
 if TYPE_CHECKING:
     import scipy.optimize as optimize
@@ -53,7 +53,7 @@ def _compiled():
     lam_dot = lockin_derivation.roll_ratio_equation(True)
     slope = sp.diff(lam_dot, rr["lam"])
     inputs = {
-        "theta": [*parameters.parameter_symbols(), s.I, s.CN_alpha],
+        "theta": list(parameters.parameter_symbols(SYMMETRIC)),
         "flight": [s.qbar, s.V],
         "lam": rr["lam"],
         "pcr_rate": rr["pcr_rate"],
@@ -68,7 +68,7 @@ def _theta(vehicle: Vehicle, density: float) -> list[float]:
         raise ValueError(
             f"p_cr is imaginary for C_mα = {vehicle.aero.Cm_alpha} ≥ 0 (statically unstable)"
         )
-    return [*parameter_vector(vehicle, density), vehicle.Iy, vehicle.aero.CN_alpha]
+    return list(SYMMETRIC.vector(parameter_values(vehicle, density)))
 
 
 def roll_ratio_rate(

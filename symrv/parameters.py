@@ -26,6 +26,9 @@ Layouts
     ``rho_b`` (m), ``h_b`` (N·s).
 ``TWO_BODY``
     ``SIX_DOF`` then ``BALL``, the parameters of the vehicle + ball equations.
+``SYMMETRIC``
+    ``SIX_DOF`` then ``I`` (``= I_Y = I_Z``) and ``CN_alpha``: the symbols of
+    the symmetric forms (seed 001 trim, the roll-ratio equation).
 """
 
 from __future__ import annotations
@@ -42,6 +45,7 @@ if TYPE_CHECKING:
 __all__ = [
     "BALL",
     "SIX_DOF",
+    "SYMMETRIC",
     "TWO_BODY",
     "ParameterLayout",
     "parameter_values",
@@ -185,6 +189,8 @@ SIX_DOF = ParameterLayout((*"m Ix Iy Iz Jxy Jxz Jyz y_cg z_cg d S rho".split(), 
 BALL = ParameterLayout(("m_b", "x_b", "rho_b", "h_b"))
 #: Vehicle + ball (:mod:`symrv.symbolic.two_body`).
 TWO_BODY = SIX_DOF.extend(*BALL)
+#: The 6-DOF parameters and those of the symmetric forms: ``I = I_Y = I_Z``, ``CN_alpha``.
+SYMMETRIC = SIX_DOF.extend("I", "CN_alpha")
 
 
 def parameter_values(vehicle: Vehicle, density: float) -> dict[str, float]:

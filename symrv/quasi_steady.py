@@ -31,7 +31,7 @@ from symrv.atmosphere import ExponentialAtmosphere, density, us1976_kinks
 from symrv.cache import derived
 from symrv.model import Vehicle
 from symrv.numeric.models import six_dof_function
-from symrv.parameters import SIX_DOF, parameter_vector
+from symrv.parameters import SIX_DOF, SYMMETRIC, parameter_values, parameter_vector
 
 if TYPE_CHECKING:
     from symrv.numeric import bridge
@@ -129,7 +129,7 @@ def density_expression(h: casadi.SX | casadi.MX, atmosphere: str = "us1976"):
 def _qs_function() -> casadi.Function:
     s = symbols.SYM
     beta_T, alpha_T = trim_derivation.trim_symbolic().as_real_imag()
-    theta = [*parameters.parameter_symbols(), s.I, s.CN_alpha]
+    theta = list(parameters.parameter_symbols(SYMMETRIC))
     inputs = {"theta": theta, "flight": [s.qbar, s.V, s.p]}
     outputs = {"pdot": roll_derivation.quasi_steady_pdot(), "alpha": alpha_T, "beta": beta_T}
     return bridge.to_casadi(outputs, inputs, name="qs_roll")
@@ -138,7 +138,7 @@ def _qs_function() -> casadi.Function:
 def _theta(vehicle: Vehicle) -> np.ndarray:
     if vehicle.Iy != vehicle.Iz:
         raise ValueError("the quasi-steady roll theory (seed 001) needs I_Y = I_Z")
-    return np.concatenate([parameter_vector(vehicle, 1.0), [vehicle.Iy, vehicle.aero.CN_alpha]])
+    return SYMMETRIC.vector(parameter_values(vehicle, 1.0))
 
 
 def _integrate(rhs, x, p, x0, pv, t, tol):
@@ -200,8 +200,7 @@ def roll_history_quasi_steady(
     h, V, p = x[0], x[1], x[2]
     rho = density_expression(h, atmosphere)
     qbar = 0.5 * rho * V**2
-    layout = SIX_DOF.extend("I", "CN_alpha")  # of _theta
-    out = f(casadi.vertcat(*layout.substitute(th, rho=rho)), casadi.vertcat(qbar, V, p))
+    out = f(casadi.vertcat(*SYMMETRIC.substitute(th, rho=rho)), casadi.vertcat(qbar, V, p))
     Vdot = -vehicle.aero.CA * qbar * vehicle.S / vehicle.mass
     rhs = casadi.vertcat(V * np.sin(gamma), Vdot, out[0])
     t = np.asarray(t, dtype=float)
