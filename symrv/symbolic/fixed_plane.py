@@ -54,6 +54,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from symrv.cache import derived
+from symrv.symbolic.flight import rotation_matrix
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, rotational_acceleration
 
 __all__ = [
@@ -713,8 +714,6 @@ def large_angle_equations() -> LargeAngleEquations:
     om = sp.Matrix(sp.symbols("p q r", real=True))
     u, v, w = vel
     p = om[0]
-    from symrv.symbolic.flight import rotation_matrix
-
     C = rotation_matrix(e)
     V = sp.sqrt(u**2 + v**2 + w**2)
     Vc = sp.sqrt(v**2 + w**2)
