@@ -153,7 +153,7 @@ def surviving_numbers() -> tuple[list[tuple[str, str, str, str]], dict[str, floa
         )
     )
     Vr = e["reentry_velocity_fps"] * FT
-    fl = A.SpinAero(
+    fl = A.LargeAngleMoments(
         Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
     )
     ssr = A.steady_state(b, fl, atmosphere.density(e["reentry_altitude_ft"] * FT), Vr, None)
@@ -254,12 +254,13 @@ def table_iii() -> list[tuple[str, float, float, float]]:
     small = b.replace(
         d=sd,
         S=math.pi / 4 * sd**2,
-        I=sI,
-        Ix=b.Ix / b.I * sI,
+        Iy=sI,
+        Iz=sI,
+        Ix=b.Ix / b.Iy * sI,
         mass=e["small_body_rho_B"] * SLUG / FT**3 * vol,
     )
     am = BC.booster_aero(e, "magnus")
-    af = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"])
+    af = A.LargeAngleMoments(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"])
     out = []
     for name, body, pm, pf in (
         ("small", small, e["table_III_magnus_small_deg"], e["table_III_flap_small_deg"]),
@@ -447,7 +448,7 @@ def fig20(ctx: ReportContext) -> dict[str, float]:
         s1 = A.strip_coefficients(length, b.d, b.S, xcg, e["C_DC"], 1.0, cfp)
         s2 = A.strip_coefficients(length, b.d, b.S, xcg, e["C_DC"], eta, cfp)
         cm = s1["CM_pi2"] if s1["CM_pi2"] != 0 else 1e-12
-        mag = A.SpinAero(
+        mag = A.LargeAngleMoments(
             Cnr=s2["Cnr"],
             CMq=s2["CMq"],
             CM_pi2=cm,
@@ -455,7 +456,7 @@ def fig20(ctx: ReportContext) -> dict[str, float]:
             CMpr=e["CMpr"] * s2["Cnr"] / (eta * sb["Cnr"]),
         )
         lever = length - xcg - 0.5 * e["flap_length_calibers"] * b.d
-        fl = A.SpinAero(
+        fl = A.LargeAngleMoments(
             Cnr=s2["Cnr"], CMq=s2["CMq"], CM_pi2=cm, CMzo=e["CMzo_flap_sub"] * lever / lever_basic
         )
         names = list(curves)
@@ -542,7 +543,7 @@ def reentry(ctx: ReportContext) -> dict[str, dict[str, float]]:
         CN_pi2=ser.normal_force_pi2(),
         CA_pi=e["Cx0_sup"],
     )
-    spin = A.SpinAero(
+    spin = A.LargeAngleMoments(
         Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
     )
     runs = {
@@ -552,9 +553,9 @@ def reentry(ctx: ReportContext) -> dict[str, dict[str, float]]:
         ),
         "autorotative": A.reentry_trajectory(b, "autorotative", spin=spin, **kw),
     }
-    # The integrator (LSODA, rtol 1e-8) returns its own steps, which move with the machine's
-    # floating point; the figure and the maxima use a cubic spline through them on a fixed
-    # grid, so they carry the trajectory and not the step placement.
+    # The integrator (CVODES, rtol 1e-10) returns a point every 0.02 s and the Mach 1.2
+    # crossing; the figure and the maxima use a cubic spline through them on a fixed grid, so
+    # they carry the trajectory and not the placement of the output points.
     fine = {k: _resampled(r, REENTRY_FINE_STEP) for k, r in runs.items()}
     shown = {k: _resampled(r, None) for k, r in runs.items()}
     plot = {
@@ -594,7 +595,7 @@ def reentry(ctx: ReportContext) -> dict[str, dict[str, float]]:
     return out
 
 
-#: Points of the re-entry curves drawn (the integrator takes 230-380 steps).
+#: Points of the re-entry curves drawn (the integrator returns one every 0.02 s).
 REENTRY_POINTS = 400
 #: Time step (s) of the grid on which the re-entry maxima are found.
 REENTRY_FINE_STEP = 0.01

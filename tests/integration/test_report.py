@@ -79,8 +79,8 @@ INTEGRATED = 1e-7
 # through resonance): measured 1.2e-7; 1e-6.
 ROLL_HISTORIES = 1e-6
 # Seed 004 Fig. 4 (CVODES rtol 1e-10, the slow vector amplified 6× in the statically
-# unstable band) and the re-entries (LSODA rtol 1e-8, resampled by cubic splines):
-# measured 1.2e-6 and 5.5e-7; 1e-5.
+# unstable band) and the re-entries (CVODES rtol 1e-10, resampled by cubic splines):
+# measured 1.2e-6 and 4.1e-8; 1e-5.
 AMPLIFIED = 1e-5
 # Brunk Fig. 15 (the large-angle 6-DOF spinning at 27 rad/s for 12 s, CVODES rtol 1e-10:
 # the phase error grows with the number of turns): measured 3.7e-6; 1e-4.

@@ -22,18 +22,19 @@ from typing import Any
 from symrv import atmosphere
 from symrv import autorotation as A
 from symrv.config import load_vehicle_data
+from symrv.model import Vehicle
 from tests.oracles import paper_forms_brunk as P
 
 FT = P.FT
 
 
 def cone_case(case: int) -> tuple[Any, ...]:
-    """Cone-cylinder Table IV/V case: body, spin aero, series, ρ, V (Table IV), p."""
+    """Cone-cylinder Table IV/V case: vehicle, large-angle moments, series, ρ, V (Table IV), p."""
     data = load_vehicle_data("brunk_cone_cylinder")
     e = data.extra
-    body = A.SpinBody.from_vehicle(data.vehicle)
+    body = data.vehicle
     if case == 1:
-        aero = A.SpinAero(
+        aero = A.LargeAngleMoments(
             Cnr=e["Cnr_1"],
             CMq=e["CMq_1"],
             CM_pi2=e["CM_pi2_1"],
@@ -42,7 +43,7 @@ def cone_case(case: int) -> tuple[Any, ...]:
         )
         col, alt, V, p = "1", e["altitude_ft_1"], e["velocity_fps_1"], e["roll_rate_1"]
     else:
-        aero = A.SpinAero(
+        aero = A.LargeAngleMoments(
             Cnr=e["Cnr_3"],
             CMq=e["CMq_3"],
             CM_pi2=e["CM_pi2_23_candidate"],
@@ -63,24 +64,24 @@ def cone_case(case: int) -> tuple[Any, ...]:
     return body, aero, series, atmosphere.density(alt * FT), V * FT, p
 
 
-def booster() -> tuple[Any, A.SpinBody, Any]:
-    """Booster vehicle data, body and extra table."""
+def booster() -> tuple[Any, Vehicle, Any]:
+    """Booster vehicle data, vehicle and extra table."""
     data = load_vehicle_data("brunk_booster")
-    return data, A.SpinBody.from_vehicle(data.vehicle), data.extra
+    return data, data.vehicle, data.extra
 
 
-def booster_aero(e: Any, kind: str) -> A.SpinAero:
+def booster_aero(e: Any, kind: str) -> A.LargeAngleMoments:
     """The booster's subsonic spin coefficients: ``"magnus"`` (C_Mpπ/2, C_Mpr) or
     ``"flap"`` (C_Mzo = C_Mzo_flap_sub, C_Mπ/2 of the flap)."""
     if kind == "magnus":
-        return A.SpinAero(
+        return A.LargeAngleMoments(
             Cnr=e["Cnr_sub"],
             CMq=e["CMq_sub"],
             CM_pi2=e["CM_pi2_sub"],
             CMp_pi2=e["CMp_pi2_sub"],
             CMpr=e["CMpr"],
         )
-    return A.SpinAero(
+    return A.LargeAngleMoments(
         Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_flap"], CMzo=e["CMzo_flap_sub"]
     )
 
@@ -96,6 +97,6 @@ def booster_series(e: Any) -> A.SeriesAero:
     )
 
 
-def equilibrium_speed(body: A.SpinBody, series: A.SeriesAero, rho: float) -> float:
+def equilibrium_speed(body: Vehicle, series: A.SeriesAero, rho: float) -> float:
     """Speed (m/s) at which the normal force at α = π/2 carries the weight (g = 9.80665)."""
     return math.sqrt(2 * body.mass * 9.80665 / (rho * series.normal_force_pi2() * body.S))

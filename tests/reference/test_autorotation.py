@@ -16,6 +16,8 @@ import sympy as sp
 
 from symrv import atmosphere
 from symrv import autorotation as A
+from symrv.autorotation import motion as AM
+from symrv.autorotation import steady as AS
 from symrv.config import load_vehicle_data
 from symrv.symbolic import fixed_plane as F
 from symrv.symbolic import strip_theory as T
@@ -29,7 +31,7 @@ FT = P.FT
 # --------------------------------------------------------------------------- fixtures
 def _booster():
     data = load_vehicle_data("brunk_booster")
-    return data, A.SpinBody.from_vehicle(data.vehicle)
+    return data, data.vehicle
 
 
 def _random_points(n: int, seed: int):
@@ -184,9 +186,9 @@ def test_flap_spin_eqs_3_4_5():
     V = e["descent_velocity_sl_fps"] * FT
     f5 = sp.lambdify([FP.K, FP.CM, FP.r, FP.Ix, FP.I], P.eq5_flat_spin())
     for CM in (0.02, 0.2, 1.0, 4.45):
-        aero = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=CM, CMzo=-3.02)
+        aero = A.LargeAngleMoments(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=CM, CMzo=-3.02)
         ss = A.steady_state(b, aero, rho, V, None)
-        flat = f5(ss.K, CM, ss.r, b.Ix, b.I)
+        flat = f5(ss.K, CM, ss.r, b.Ix, b.Iy)
         assert math.tan(ss.theta) == pytest.approx(flat, rel=2 * ss.theta**2 + 1e-12)
         assert abs(math.tan(ss.theta) / flat - 1) > 0.1 * ss.theta**2
 
@@ -219,7 +221,7 @@ def test_closed_forms_solve_the_two_moment_equations_numerically():
     assert sol[1] == pytest.approx(ss.r, rel=1e-10)
     data, b = _booster()
     e = data.extra
-    fl = A.SpinAero(
+    fl = A.LargeAngleMoments(
         Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_flap"], CMzo=e["CMzo_flap_sub"]
     )
     rho0 = atmosphere.density(0.0)
@@ -235,7 +237,9 @@ def _rhs_function(body, aero, rho, V, p, law="magnus"):
     from symrv.numeric.bridge import to_casadi
 
     eq = F.two_moment_equations(law)
-    vals = dict(zip([getattr(FP, n) for n in A._PARAMS], A._args(body, aero, rho, V), strict=True))
+    vals = dict(
+        zip([getattr(FP, n) for n in AS._PARAMS], AS._args(body, aero, rho, V), strict=True)
+    )
     vals[FP.p] = p
     rhs = eq.rhs.subs(vals)
     f = to_casadi({"f": rhs}, {"x": list(eq.state)}, "two_moment")
@@ -259,7 +263,7 @@ def test_cubic_roots_equal_numerical_jacobian_eigenvalues(case, law):
     x = casadi.SX.sym("x", 3)
     J = casadi.Function("J", [x], [casadi.jacobian(f(x), x)])
     eig = np.linalg.eigvals(np.array(J([ss.theta, 0.0, ss.r])))
-    eig = A._sorted_roots(eig)
+    eig = AS._sorted_roots(eig)
     assert np.max(np.abs(eig - st.roots)) < 1e-9 * np.max(np.abs(eig))
     assert np.allclose(np.array(J([ss.theta, 0.0, ss.r])), st.A, rtol=1e-12, atol=1e-14)
 
@@ -403,7 +407,7 @@ def test_booster_flap_rate_3_4_at_reentry():
     e = data.extra
     V = e["reentry_velocity_fps"] * FT
     rho = atmosphere.density(e["reentry_altitude_ft"] * FT)
-    aero = A.SpinAero(
+    aero = A.LargeAngleMoments(
         Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
     )
     ss = A.steady_state(b, aero, rho, V, None)
@@ -432,13 +436,14 @@ def test_table_iii_attitude_ordering():
     small = b.replace(
         d=small_d,
         S=math.pi / 4 * small_d**2,
-        I=small_I,
+        Iy=small_I,
+        Iz=small_I,
         Ix=0.1 * small_I,
         mass=e["small_body_rho_B"] * P.SLUG / FT**3 * vol,
     )
     Sp = lambda body: e["fineness_ratio"] * body.d**2  # noqa: E731
     am = BC.booster_aero(e, "magnus")
-    af = A.SpinAero(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"])
+    af = A.LargeAngleMoments(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"])
     res = {}
     for name, body in (("large", b), ("small", small)):
         V = A.descent_velocity(body.mass, rho, Sp(body), e["C_DC"])
@@ -457,7 +462,9 @@ def test_similarity_parameters_fix_the_steady_state():
     body, aero, _, rho, V, p = BC.cone_case(1)
     a = A.steady_state(body, aero, rho, V, p)
     # ρ S d³/(8I) kept: d × 10, S × 100, ρ × 2, so I × 2e5; pd/2V kept with V × 3
-    big = body.replace(d=10 * body.d, S=100 * body.S, I=2e5 * body.I, Ix=2e5 * body.Ix)
+    big = body.replace(
+        d=10 * body.d, S=100 * body.S, Iy=2e5 * body.Iy, Iz=2e5 * body.Iz, Ix=2e5 * body.Ix
+    )
     rho2 = 2 * rho
     V2 = 3 * V
     p2 = p * (body.d / V) / (big.d / V2)
@@ -575,13 +582,13 @@ def test_six_dof_casadi_integrator_matches_scipy():
         t_end=1.0,
         n_out=3,
     )
-    dae, f_out, names, _ = A._six_dof_function()
+    dae, f_out, names, _, _ = AM._six_dof_function()
     f = casadi.Function("f", [dae["x"], dae["p"]], [dae["ode"]])
     from symrv.symbolic.fixed_plane import PARAMETER_NAMES
 
     vals = dict(
         m=body.mass,
-        I=body.I,
+        I=body.Iy,
         Ix=body.Ix,
         d=body.d,
         S=body.S,
@@ -704,7 +711,7 @@ def test_trends_br_t1_t2_t7():
     e = data.extra
     Sp = data.geometry["length"] * b.d
     mag = BC.booster_aero(e, "magnus")
-    flap = A.SpinAero(
+    flap = A.LargeAngleMoments(
         Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"], CMzo=-e["CMp_pi2_sub"] * 0.3
     )
     res = {}
@@ -745,3 +752,95 @@ def test_magnus_spin_from_zero_yaw_rate_first_yaws_the_wrong_way_br_t6():
     assert 130.0 <= psi[early].max() <= 150.0
     ss = A.steady_state(b, aero, rho, V, p)
     assert ss.psidot < 0 and psi[-1] < -500.0
+
+
+# --------------------------------------------------------------------------- re-entry (§VI.D)
+def _reentry_oracle(body, kind, *, velocity0, altitude0, gamma0, CN_pi2, CA_pi, CM_pi2, CMq, spin):
+    """An independent planar point-mass re-entry (SciPy DOP853 at rtol 1e-9, exact U.S. 1976
+    density, the autorotative attitude from :func:`steady_state` at every step) to Mach 1.2."""
+    from scipy.integrate import solve_ivp
+
+    m, S, d, Iy, g0 = body.mass, body.S, body.d, body.Iy, 9.80665
+
+    def alpha_of(y, rho, V):
+        if kind == "tail_first":
+            return math.pi
+        if kind == "tumbling":
+            return float(y[3] - y[2])
+        return 0.5 * math.pi + A.steady_state(body, spin, rho, V, None).theta
+
+    def rhs(t, y):
+        h, V, gam = y[0], y[1], y[2]
+        rho = float(atmosphere.density(min(max(h, 0.0), 80000.0)))
+        a = alpha_of(y, rho, V)
+        qbar = 0.5 * rho * V * V
+        CD = CN_pi2 * math.sin(a) ** 2 + CA_pi * math.cos(a) ** 2
+        CL = (CN_pi2 - CA_pi) * math.sin(a) * math.cos(a)
+        out = [
+            V * math.sin(gam),
+            -qbar * S * CD / m - g0 * math.sin(gam),
+            qbar * S * CL / (m * V) - g0 * math.cos(gam) / V,
+        ]
+        if kind == "tumbling":
+            M = qbar * S * d * (CM_pi2 * math.sin(a) + CMq * y[4] * d / (2 * V))
+            out += [y[4], M / Iy]
+        return out
+
+    def slow(t, y):
+        return y[1] / float(atmosphere.speed_of_sound(min(max(y[0], 0.0), 80000.0))) - 1.2
+
+    slow.terminal = True
+    y0 = [altitude0, velocity0, gamma0] + (
+        [gamma0 + 0.5 * math.pi, 0.0] if kind == "tumbling" else []
+    )
+    return solve_ivp(
+        rhs,
+        (0.0, 3000.0),
+        y0,
+        method="DOP853",
+        rtol=1e-9,
+        atol=1e-9,
+        events=slow,
+        dense_output=True,
+    )
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind", ["tail_first", "tumbling", "autorotative"])
+def test_reentry_matches_an_independent_point_mass_integration(kind):
+    """§VI.D (Figs. 33-35): the CasADi re-entry of the symbolic planar model equals a SciPy
+    integration written out here, with the autorotative attitude taken from the steady flap
+    spin at each step: end time, altitude and speed along the way, and max q′ to 2e-5 relative
+    (the compiled model's US 1976 density is ln ρ interpolated on a 10 m grid, relative error
+    below 5e-6, which the 25-90 s of drag integrate); α to 1e-9 rad at the same state."""
+    data, b = _booster()
+    e = data.extra
+    ser = A.SeriesAero(CN1=e["CN_a1_sup"], CN3=e["CN_a3_sup"], CN5=e["CN_a5_sup"])
+    spin = A.LargeAngleMoments(
+        Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
+    )
+    kw = dict(
+        velocity0=e["reentry_velocity_fps"] * FT,
+        altitude0=e["reentry_altitude_ft"] * FT,
+        gamma0=math.radians(e["reentry_gamma_deg"]),
+        CN_pi2=ser.normal_force_pi2(),
+        CA_pi=e["Cx0_sup"],
+    )
+    tumble = dict(CM_pi2=e["CM_pi2_sup_mod"], CMq=e["CMq_sup"]) if kind == "tumbling" else {}
+    run = A.reentry_trajectory(
+        b, kind, spin=spin if kind == "autorotative" else None, **tumble, **kw
+    )
+    ref = _reentry_oracle(b, kind, CM_pi2=e["CM_pi2_sup_mod"], CMq=e["CMq_sup"], spin=spin, **kw)
+    assert run.t[-1] == pytest.approx(ref.t[-1], rel=2e-5)
+    y = ref.sol(np.clip(run.t, 0.0, ref.t[-1]))
+    for got, want in ((run.altitude, y[0]), (run.velocity, y[1])):
+        assert np.max(np.abs(got - want)) < 2e-5 * np.max(np.abs(want))
+    rho = atmosphere.density(np.clip(y[0], 0.0, 80000.0))
+    assert run.dynamic_pressure.max() == pytest.approx(np.max(0.5 * rho * y[1] ** 2), rel=2e-5)
+    if kind == "autorotative":
+        for i in (0, run.t.size // 2, -1):
+            rho_i = atmosphere.density(run.altitude[i])
+            theta = A.steady_state(b, spin, rho_i, run.velocity[i], None).theta
+            assert run.alpha[i] == pytest.approx(0.5 * math.pi + theta, abs=1e-9)
+    else:
+        assert run.alpha[0] == pytest.approx(math.pi if kind == "tail_first" else 0.5 * math.pi)

@@ -1,0 +1,81 @@
+r"""Steady autorotation of a spinning body at large angle of attack (seed 003, Brunk 1963).
+
+The body is a :class:`symrv.model.Vehicle` (axisymmetric: :func:`axisymmetric_inertia`
+refuses what the fixed-plane theory cannot represent); the large-angle aerodynamic data
+that :class:`symrv.model.Aero` does not carry accompany it as
+:class:`LargeAngleMoments` (moments at α = 90°) and :class:`SeriesAero` (the 6-DOF's
+power-series forces).  By topic:
+
+* :mod:`symrv.autorotation.coefficients` -- those data, the symmetry check and the
+  strip-theory derivatives :func:`strip_coefficients` (App. I);
+* :mod:`symrv.autorotation.steady` -- :func:`steady_state` (Magnus spins, Eqs. 1-2;
+  flap spins, Eqs. 3-5; the special Magnus case ``p = −ψ̇ sin θ``; a
+  :class:`NoAutorotation` when there is none, never NaN), :func:`descent_velocity`
+  (BR-EQ-9), :func:`similarity_parameters`, :func:`stability` (the characteristic
+  cubic, its Routh criteria and exact and approximate roots, Eqs. 6-8) and
+  :func:`routh_criteria`;
+* :mod:`symrv.autorotation.motion` -- :func:`simulate_large_angle` (the large-angle
+  6-DOF with the report's power-series aerodynamics, CasADi CVODES),
+  :func:`settled_average` and the curve fit :func:`oscillation_fit`;
+* :mod:`symrv.autorotation.reentry` -- :func:`reentry_trajectory`: tail-first,
+  tumbling and autorotative re-entries (§VI.D), CasADi CVODES.
+
+Units: SI (kg, m, s, rad).  ``K = ρV²Sd/(2I)``, ``L = d/2V``.
+
+Examples
+--------
+>>> import symrv
+>>> from symrv.autorotation import LargeAngleMoments, steady_state
+>>> cone = symrv.load_vehicle("brunk_cone_cylinder")
+>>> moments = LargeAngleMoments(Cnr=-51.6, CMq=-51.6, CM_pi2=0.071, CMp_pi2=14.14)
+>>> spin = steady_state(cone, moments, density=0.0948, velocity=75.0, roll_rate=98.3)
+>>> spin.kind, round(spin.r, 2)
+('magnus', -26.66)
+"""
+
+from symrv.autorotation.coefficients import (
+    LargeAngleMoments,
+    SeriesAero,
+    axisymmetric_inertia,
+    strip_coefficients,
+)
+from symrv.autorotation.motion import (
+    SpinHistory,
+    oscillation_fit,
+    settled_average,
+    simulate_large_angle,
+)
+from symrv.autorotation.reentry import ReentryResult, reentry_trajectory
+from symrv.autorotation.steady import (
+    NoAutorotation,
+    SimilarityParameters,
+    SpinStability,
+    SteadyAutorotation,
+    descent_velocity,
+    routh_criteria,
+    similarity_parameters,
+    stability,
+    steady_state,
+)
+
+__all__ = [
+    "LargeAngleMoments",
+    "NoAutorotation",
+    "ReentryResult",
+    "SeriesAero",
+    "SimilarityParameters",
+    "SpinHistory",
+    "SpinStability",
+    "SteadyAutorotation",
+    "axisymmetric_inertia",
+    "descent_velocity",
+    "oscillation_fit",
+    "reentry_trajectory",
+    "routh_criteria",
+    "settled_average",
+    "similarity_parameters",
+    "simulate_large_angle",
+    "stability",
+    "steady_state",
+    "strip_coefficients",
+]
