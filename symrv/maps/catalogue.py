@@ -168,6 +168,12 @@ def criteria() -> dict[str, str]:
     -------
     dict of str to str
         Canonical name → description.
+
+    Examples
+    --------
+    >>> from symrv import maps
+    >>> maps.criteria()["psi1"]
+    'ψ₁ = k − cℓ/θ₁, the dynamic criterion (seed 004 Eq. 39)'
     """
     return {name: c.description for name, c in _CRITERIA.items()}
 

@@ -19,8 +19,13 @@ from symrv.atmosphere import density
 from symrv.cache import derived
 from symrv.config import load_vehicle
 from symrv.maps.axes import DEFAULT_CONDITION, Parameter, _finite, _parameter
-from symrv.maps.catalogue import Criterion, _criterion
-from symrv.maps.expressions import _built, _parameter_table, criterion_expressions
+from symrv.maps.catalogue import Criterion
+from symrv.maps.expressions import (
+    _built,
+    _criterion_axes,
+    _parameter_table,
+    criterion_expressions,
+)
 from symrv.model import Vehicle
 from symrv.parameters import parameter_values
 
@@ -202,20 +207,10 @@ def criterion_values(
 
     Parameters
     ----------
-    vehicle : Vehicle, str or None
-        As :func:`stability_map`.
-    criterion : str
-        Criterion name.
-    x, y : str
-        Parameter names.
+    vehicle, criterion, x, y, fixed, atmosphere, backend
+        As :func:`~symrv.maps.stability_map`.
     x_values, y_values : array_like
         Values, SI; broadcast together.
-    fixed : mapping, optional
-        Other parameter values.
-    atmosphere : str, optional
-        Atmosphere model.
-    backend : str, optional
-        Grid evaluator back end.
     threads : int, optional
         Threads of the compiled evaluation (default: all cores).
 
@@ -223,10 +218,18 @@ def criterion_values(
     -------
     numpy.ndarray
         Criterion values of the broadcast shape.
+
+    Examples
+    --------
+    Seed 004's ``ℓ`` (Eq. 40) is negative, statically unstable, between the
+    resonances ``λ_p = 1/G`` and ``λ_p = 1``:
+
+    >>> from symrv import maps
+    >>> ell = maps.criterion_values(None, "static_ratio", "lambda_p", "G", [0.8, 1.2], 1.4)
+    >>> (ell < 0).tolist()
+    [True, False]
     """
-    crit = _criterion(criterion)
-    table = _parameter_table(crit)
-    px, py = _parameter(x, table, crit), _parameter(y, table, crit)
+    crit, px, py = _criterion_axes(criterion, x, y)
     ev = _Evaluator(
         crit,
         _resolve_vehicle(vehicle, crit),

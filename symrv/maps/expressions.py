@@ -20,16 +20,21 @@ import numpy as np
 
 from symrv._lazy import lazy_import
 from symrv.cache import derived
-from symrv.maps.axes import Parameter, _extra_vehicle_parameters, _ratio, _vehicle_parameters
+from symrv.maps.axes import (
+    Parameter,
+    _extra_vehicle_parameters,
+    _parameter,
+    _ratio,
+    _vehicle_parameters,
+)
 from symrv.maps.catalogue import _CRITERIA, Criterion, _criterion
 
 if TYPE_CHECKING:
     import sympy as sp
 
     from symrv import linear, stability, variable_asymmetry
-    from symrv.symbolic import lockin, roll, trim
     from symrv.stability import modes
-    from symrv.symbolic import symbols
+    from symrv.symbolic import lockin, roll, symbols, trim
 else:
     sp = lazy_import("sympy")
     linear = lazy_import("symrv.linear")
@@ -191,6 +196,13 @@ def _parameter_table(criterion: Criterion) -> dict[str, Parameter]:
     return _built(criterion.name).parameters
 
 
+def _criterion_axes(criterion: str, x: str, y: str) -> tuple[Criterion, Parameter, Parameter]:
+    """The criterion named ``criterion`` and its parameters named ``x`` and ``y``."""
+    crit = _criterion(criterion)
+    table = _parameter_table(crit)
+    return crit, _parameter(x, table, crit), _parameter(y, table, crit)
+
+
 def parameters(criterion: str = "static") -> dict[str, str]:
     """Valid parameter names of a criterion and their units (docs/api.md units).
 
@@ -203,6 +215,14 @@ def parameters(criterion: str = "static") -> dict[str, str]:
     -------
     dict of str to str
         Canonical parameter name → SI unit (``""`` for ratios).
+
+    Examples
+    --------
+    >>> from symrv import maps
+    >>> maps.parameters("static")["altitude"]
+    'm'
+    >>> list(maps.parameters("static_ratio"))
+    ['lambda_p', 'G', 'mu_p', 'mu_y']
     """
     return {n: p.unit for n, p in _parameter_table(_criterion(criterion)).items()}
 

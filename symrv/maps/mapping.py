@@ -17,10 +17,10 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from symrv._lazy import lazy_import
-from symrv.maps.axes import Parameter, _check_axis, _finite, _parameter
-from symrv.maps.catalogue import Criterion, _criterion
+from symrv.maps.axes import Parameter, _check_axis, _finite
+from symrv.maps.catalogue import Criterion
 from symrv.maps.evaluator import _Evaluator, _resolve_vehicle
-from symrv.maps.expressions import _parameter_table
+from symrv.maps.expressions import _criterion_axes
 from symrv.model import ParameterError, Vehicle
 from symrv.numeric.continuation import Curve, trace_zero_set
 
@@ -256,10 +256,18 @@ def stability_map(
         Empty, inverted or non-finite ranges, grid sizes below 2, non-finite
         fixed values (the message names the field, the value and what is
         expected).
+
+    Examples
+    --------
+    Seed 004's static-instability region (Eq. 40) in ``λ_p`` and ``G``, with
+    its two boundary branches traced:
+
+    >>> from symrv import maps
+    >>> m = maps.stability_map(None, "static_ratio", "lambda_p", "G", (0.6, 1.4), (1.2, 1.6), n=41)
+    >>> m.values.shape, len(m.boundaries)
+    ((41, 41), 2)
     """
-    crit = _criterion(criterion)
-    table = _parameter_table(crit)
-    px, py = _parameter(x, table, crit), _parameter(y, table, crit)
+    crit, px, py = _criterion_axes(criterion, x, y)
     if px.name == py.name:
         raise ValueError(f"x and y are the same parameter {px.name!r}")
     if {px.symbol, py.symbol} == {"rho"}:
@@ -348,29 +356,26 @@ def trace_boundary(
 
     Parameters
     ----------
-    vehicle : Vehicle, str or None
+    vehicle, criterion, x, y, fixed, level, atmosphere
         As :func:`stability_map`.
-    criterion : str
-        Criterion name.
-    x, y : str
-        Parameter names.
     x_range, y_range : sequence of 2 float, optional
         The box, SI.
     n : int or (int, int), optional
         Points per axis of the seeding grid.
-    fixed : mapping, optional
-        Other parameter values.
-    level : float, optional
-        Boundary level.
     tol : float, optional
         Tolerance, as a fraction of the box size.
-    atmosphere : str, optional
-        Atmosphere model.
 
     Returns
     -------
     list of Curve
         The boundary branches in the box.
+
+    Examples
+    --------
+    >>> from symrv import maps
+    >>> curves = maps.trace_boundary(None, "static_ratio", "lambda_p", "G", (0.6, 1.4), (1.2, 1.6))
+    >>> len(curves), all(c.max_distance < 1e-10 for c in curves)
+    (2, True)
     """
     m = stability_map(
         vehicle,
