@@ -112,6 +112,13 @@ def read_toml(path: str | os.PathLike[str]) -> dict[str, Any]:
     ------
     ConfigError
         For a missing or unreadable file or invalid TOML (docs/api.md data model).
+
+    Examples
+    --------
+    >>> from symrv import vehicles
+    >>> from symrv.config import read_toml
+    >>> read_toml(vehicles.path("rvrtv"))["name"]
+    'rvrtv'
     """
     label = str(path)
     data = _read_capped(label)

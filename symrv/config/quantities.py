@@ -131,8 +131,17 @@ def parse_quantity(value: object, kind: str) -> float:
     Raises
     ------
     ValueError
-        With the expectation as its message; :func:`vehicle_from_mapping`
-        turns it into a :class:`ConfigError` naming the file and key.
+        With the expectation as its message;
+        :func:`~symrv.config.vehicle_from_mapping` turns it into a
+        :class:`~symrv.config.ConfigError` naming the file and key.
+
+    Examples
+    --------
+    >>> from symrv.config import parse_quantity
+    >>> round(parse_quantity("1.25 ft", "length"), 6)
+    0.381
+    >>> round(parse_quantity("0.7 /deg", "per_radian"), 4)  # per degree to per radian
+    40.107
     """
     if kind not in _KINDS:
         raise ValueError(f"kind = {kind!r}: expected one of {', '.join(_KINDS)}")

@@ -138,6 +138,7 @@ def vehicle_data_from_mapping(
     Returns
     -------
     VehicleData
+        The validated vehicle and the file's other tables.
 
     Raises
     ------
@@ -351,12 +352,20 @@ def load_vehicle_data(name_or_path: str | os.PathLike[str]) -> VehicleData:
     Returns
     -------
     VehicleData
+        The vehicle and everything else the file holds.
 
     Raises
     ------
     ConfigError
         For an unknown name, a missing or unreadable file, invalid TOML or
         invalid content.
+
+    Examples
+    --------
+    >>> from symrv.config import load_vehicle_data
+    >>> data = load_vehicle_data("rvrtv")
+    >>> sorted(data.geometry)  # informative geometry, SI
+    ['base_diameter', 'half_angle', 'length', 'nose_radius', 'x_cg']
     """
     path = _resolve(name_or_path)
     return vehicle_data_from_mapping(read_toml(path), str(path), path)
@@ -380,5 +389,12 @@ def load_vehicle(name_or_path: str | os.PathLike[str]) -> Vehicle:
     ------
     ConfigError
         Naming the file, the key, the value and what was expected.
+
+    Examples
+    --------
+    >>> from symrv.config import load_vehicle
+    >>> rvrtv = load_vehicle("rvrtv")
+    >>> rvrtv.name, round(rvrtv.d / 0.3048, 6)  # the file gives d = "1.25 ft"
+    ('rvrtv', 1.25)
     """
     return load_vehicle_data(name_or_path).vehicle

@@ -1,20 +1,10 @@
 """What a study draws: the dispersible parameters, their distributions and streams.
 
-Parameters (:data:`PARAMETERS`): of the vehicle — ``mass``, ``Ix``, ``Iy``,
-``Iz``, ``Jxy``, ``Jxz``, ``Jyz``, ``y_cg``, ``z_cg``, every field of
-:class:`~symrv.model.Aero` (``Cm0``, ``Cn0``, ``Cl0``, ``CY0``, ``CZ0``,
-``Cm_alpha``, ``Cl_p``, ...) and the principal-axis tilts
-``principal_axis_tilt_xz`` (ε in the X–Z plane, sets
-``Jxz = ½ (Iz − Ix) tan 2ε``) and ``principal_axis_tilt_xy`` (sets
-``Jxy = ½ (Iy − Ix) tan 2ε``); of the initial state — ``altitude``,
-``velocity``, ``flight_path_angle``, ``heading``, ``bank``, ``alpha``,
-``beta`` (the simulator's ``w/V`` and ``v/V``, given as angles), ``p``,
-``q``, ``r``.
-
-Distributions (:data:`DISTRIBUTIONS`): ``normal`` (``mean``, ``sd`` ≥ 0),
-``uniform`` (``low``, ``high`` ≥ ``low``) and ``fixed`` (``value``); each
-parameter takes the dimension of the dispersed quantity. A drawn value
-replaces the nominal one.
+The parameters (:data:`PARAMETERS`: the vehicle's mass properties, every
+field of :class:`~symrv.model.Aero`, the principal-axis tilts and the initial
+state) and the distributions (:data:`DISTRIBUTIONS`) are listed, with what
+each takes, in the study-file layout of :mod:`symrv.montecarlo.study`. A
+drawn value replaces the nominal one.
 
 Random numbers: each dispersed parameter draws from its own stream,
 ``numpy.random.default_rng(SeedSequence(seed, spawn_key=(k,)))`` with ``k``

@@ -1,12 +1,9 @@
 """A study's integration settings, lock-in criterion and limits.
 
-Limits (:data:`LIMITS`): ``samples`` and ``chunk_size`` at most 10⁶ (the
-per-sample records are held in memory, about 1 kB each), ``seed`` below
-2⁶⁴, ``n_out`` at most 10⁵ (each trajectory holds ``n_out`` rows of every
-output), ``t_end`` at most 10⁵ s, ``rtol`` in [1e-14, 0.1], ``atol`` in
-(0, 1], a constant density at most 100 kg/m³, ``max_total_alpha`` at most
-180°, the vehicle name at most 1024 characters and the title at most 200
-(one line).
+The limits (:data:`LIMITS`: sample and chunk counts, the seed, output rows,
+integration time and tolerances, density, angle of attack, the lengths of
+the vehicle name and the title) are listed, with the reason for each, in the
+study-file layout of :mod:`symrv.montecarlo.study`.
 """
 
 from __future__ import annotations
@@ -18,8 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from symrv.config import echo
-from symrv.model import finite_real
+from symrv.model import echo, finite_real
 from symrv.simulate import ATMOSPHERES
 
 __all__ = ["LIMITS", "LockInCriterion", "SimulationSettings"]

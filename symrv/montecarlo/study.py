@@ -215,6 +215,7 @@ class MonteCarloConfig:
         Returns
         -------
         MonteCarloConfig
+            The study the file describes.
 
         Raises
         ------
@@ -246,6 +247,7 @@ class MonteCarloConfig:
         Returns
         -------
         MonteCarloConfig
+            The validated study.
 
         Raises
         ------
