@@ -57,7 +57,9 @@ def axisymmetric_inertia(vehicle: Vehicle, *, rtol: float = 1e-9) -> tuple[float
 
     The two-moment theory and the large-angle 6-DOF of seed 003 (App. II-III)
     describe an axisymmetric body: ``I_y = I_z = I``, no products of inertia,
-    the c.g. on the axis of symmetry.
+    the c.g. on the axis of symmetry.  Their aerodynamics are the large-angle data
+    (:class:`LargeAngleMoments`, :class:`SeriesAero`); the vehicle's small-angle
+    :class:`~symrv.model.Aero` is not used.
 
     Parameters
     ----------

@@ -38,7 +38,9 @@ else:
 
 __all__ = ["ReentryResult", "reentry_trajectory"]
 
-#: Motion types of the re-entry comparison.
+#: Motion types of the re-entry comparison (those of
+#: :data:`symrv.symbolic.planar_entry.ENTRY_KINDS`, named here so that the check of the
+#: argument needs no SymPy).
 KINDS = ("tail_first", "tumbling", "autorotative")
 #: Altitudes between which the density of the atmosphere is taken (m); outside, the
 #: density of the nearer bound.
