@@ -10,15 +10,19 @@ from __future__ import annotations
 
 import math
 
+import casadi
 import numpy as np
 import pytest
 import sympy as sp
+from scipy.integrate import quad, solve_ivp
+from scipy.optimize import fsolve
 
 from symrv import atmosphere
 from symrv import autorotation as A
 from symrv.autorotation import motion as AM
 from symrv.autorotation import steady as AS
 from symrv.config import load_vehicle_data
+from symrv.numeric.bridge import to_casadi
 from symrv.symbolic import fixed_plane as F
 from symrv.symbolic import strip_theory as T
 from tests.oracles import brunk_cases as BC
@@ -207,8 +211,6 @@ def test_special_case_p_equals_minus_psidot_sin_theta():
 def test_closed_forms_solve_the_two_moment_equations_numerically():
     """Independent path: scipy root finding on the CasADi-compiled two-moment right-hand side
     recovers the closed-form Magnus and flap steady states (1e-10)."""
-    from scipy.optimize import fsolve
-
     body, aero, _, rho, V, p = BC.cone_case(1)
     f = _rhs_function(body, aero, rho, V, p)
     ss = A.steady_state(body, aero, rho, V, p)
@@ -232,10 +234,6 @@ def test_closed_forms_solve_the_two_moment_equations_numerically():
 
 
 def _rhs_function(body, aero, rho, V, p, law="magnus"):
-    import casadi
-
-    from symrv.numeric.bridge import to_casadi
-
     eq = F.two_moment_equations(law)
     vals = dict(
         zip([getattr(FP, n) for n in AS._PARAMS], AS._args(body, aero, rho, V), strict=True)
@@ -253,8 +251,6 @@ def _rhs_function(body, aero, rho, V, p, law="magnus"):
 def test_cubic_roots_equal_numerical_jacobian_eigenvalues(case, law):
     """§V.B: roots of the derived cubic = eigenvalues of the CasADi (AD) Jacobian of the
     two-moment equations at the steady spin, to 1e-9 relative (both sin α laws)."""
-    import casadi
-
     body, aero, _, rho, V, p = BC.cone_case(case)
     aero = aero.replace(alpha_law=law)
     ss = A.steady_state(body, aero, rho, V, p)
@@ -484,8 +480,6 @@ def test_strip_theory_derivatives():
     """App. I: the derived C_nr equals the typed cross-flow integral; C_Mq = 2 C_nr (Table II's
     subsonic pair −14.1/−28.2); C_Mπ/2 of C_DC = 1.15 at the planform centroid is Table II's
     4.45; C_nr3 and the exact C_n(r̂) match quadrature of the section loads (scipy)."""
-    from scipy.integrate import quad
-
     st = T.strip_derivatives()
     S = T.ST
     data, b = _booster()
@@ -565,9 +559,6 @@ def test_six_dof_settled_average_matches_steady_state(case, law):
 def test_six_dof_casadi_integrator_matches_scipy():
     """The CasADi cvodes run equals scipy's DOP853 on the same right-hand side (1 s, case 3):
     a second integration path (θ to 1e-7 rad, r to 1e-7 relative; cvodes at rtol 1e-10)."""
-    import casadi
-    from scipy.integrate import solve_ivp
-
     body, aero, series, rho, V, p = BC.cone_case(3)
     ss = A.steady_state(body, aero, rho, V, p)
     h = A.simulate_large_angle(
@@ -584,8 +575,6 @@ def test_six_dof_casadi_integrator_matches_scipy():
     )
     dae, f_out, names, _, _ = AM._six_dof_function()
     f = casadi.Function("f", [dae["x"], dae["p"]], [dae["ode"]])
-    from symrv.symbolic.fixed_plane import PARAMETER_NAMES
-
     vals = dict(
         m=body.mass,
         I=body.Iy,
@@ -616,7 +605,7 @@ def test_six_dof_casadi_integrator_matches_scipy():
         sCMpr=0.0,
         sCMzo=0.0,
     )
-    par = np.array([vals[n] for n in PARAMETER_NAMES])
+    par = np.array([vals[n] for n in F.PARAMETER_NAMES])
     x0 = np.array(
         [
             h.states[n][0]
@@ -758,8 +747,6 @@ def test_magnus_spin_from_zero_yaw_rate_first_yaws_the_wrong_way_br_t6():
 def _reentry_oracle(body, kind, *, velocity0, altitude0, gamma0, CN_pi2, CA_pi, CM_pi2, CMq, spin):
     """An independent planar point-mass re-entry (SciPy DOP853 at rtol 1e-9, exact U.S. 1976
     density, the autorotative attitude from :func:`steady_state` at every step) to Mach 1.2."""
-    from scipy.integrate import solve_ivp
-
     m, S, d, Iy, g0 = body.mass, body.S, body.d, body.Iy, 9.80665
 
     def alpha_of(y, rho, V):
