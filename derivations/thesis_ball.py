@@ -748,8 +748,8 @@ def running_section() -> str:
 # ---------------------------------------------------------------------------
 def printed_H_difference(corrected: bool) -> float:
     """Max relative difference of the derived H and the printed (or corrected) 4-25/4-26 H."""
+    from symrv.symbolic.ball_reductions import ball_trim_form
     from symrv.symbolic.symbols import SYM as S
-    from symrv.symbolic.two_body import ball_trim_form
     from tests.oracles.compare import max_relative_difference
 
     bt = ball_trim_form()
@@ -979,8 +979,8 @@ def errata(ctx: ReportContext) -> None:
             evidence=running_evidence(),
         )
     )
+    from symrv.symbolic.ball_reductions import ball_trim_form
     from symrv.symbolic.symbols import SYM as S
-    from symrv.symbolic.two_body import ball_trim_form
 
     rr = VA.race_roll_ratio_term()
     expected = P.roll_ratio_race_term_corrected(
@@ -997,7 +997,7 @@ def errata(ctx: ReportContext) -> None:
             "p_cr of vehicle + ball)",
             evidence=(
                 "the race torque is derived from the two-body Euler equations "
-                "(symrv.symbolic.two_body.race_roll_torque = ρ_b h_b φ̇_b); the rate and the "
+                "(symrv.symbolic.ball_reductions.race_roll_torque = ρ_b h_b φ̇_b); the rate and the "
                 "1/(I_x p_cr) follow from λ = p/p_cr, the sign from 'a positive φ̇ will "
                 "increase the roll rate' (Ch. V). Frozen simulations: the ball runs against "
                 "p and λ̇_race < 0 (running-ball table)."
@@ -1036,7 +1036,7 @@ def errata(ctx: ReportContext) -> None:
             derived="the c.g. shift is (m_b/m_t)ρ (the thesis's own text after 4-14): H = "
             "−((m_b/m_t)ρC_xo/(C_Mθ d) + λ² m x ρ/(I_A − I_x))/(C² + D²)",
             evidence=(
-                f"symrv.symbolic.two_body.ball_trim_form (from the equivalent rigid body of "
+                f"symrv.symbolic.ball_reductions.ball_trim_form (from the equivalent rigid body of "
                 f"vehicle + stationary ball) against the printed H: relative difference "
                 f"{printed_H_difference(False):.2e} (O(m_b/m_v) in the c.g.-shift term), "
                 f"against the corrected "
@@ -1047,8 +1047,9 @@ def errata(ctx: ReportContext) -> None:
 
 
 def two_body_errata(ctx: ReportContext) -> None:
-    """Errata of the two-body reductions (Ch. IV), recomputed from symrv.symbolic.two_body."""
-    from symrv.symbolic import two_body as T
+    """Errata of the two-body reductions (Ch. IV), recomputed by symrv.symbolic.ball_reductions."""
+    from symrv.symbolic import ball_reductions as T
+    from symrv.symbolic import two_body
     from symrv.symbolic.symbols import SYM as S
     from tests.oracles import paper_forms_ball as PB
 
@@ -1066,7 +1067,7 @@ def two_body_errata(ctx: ReportContext) -> None:
             derived="… − x F_b^t cos φ, … − x F_b^t sin φ (s × t = ρ e_x − x n); 4-9 as printed "
             "(M^n = … − x F_b^t) is right",
             evidence=(
-                f"M_0 = Iω̇ + ω×Iω + s×F_b derived (two_body.moment_equations): derived − "
+                f"M_0 = Iω̇ + ω×Iω + s×F_b derived (ball_reductions.moment_equations): derived − "
                 f"printed = {d_y} (Y), {d_z} (Z); the derived form holds on the full "
                 "two-body solution, the printed one misses by > 1e-2 (tests/reference/"
                 "test_two_body.py)."
@@ -1081,10 +1082,10 @@ def two_body_errata(ctx: ReportContext) -> None:
             source="thesis Eq. 4-12 (ball force, normal component)",
             printed="x(ṙ cos φ + q̇ sin φ)",
             derived="x(ṙ cos φ − q̇ sin φ) (as docs/equations.md recomputes)",
-            evidence=f"two_body.ball_force: derived − printed = {d_f}.",
+            evidence=f"ball_reductions.ball_force: derived − printed = {d_f}.",
         )
     )
-    red = T.mass_substitutions()
+    red = two_body.mass_substitutions()
     d_t = diff(sp.sympify(T.tangential_equation()).xreplace(red), PB.thesis_tangential())
     ctx.add_erratum(
         Erratum(
@@ -1094,7 +1095,7 @@ def two_body_errata(ctx: ReportContext) -> None:
             derived="hφ̇/m_r with the reduced mass m_r = m_b m_v/m_t, and F^t/m_v: the vehicle is "
             "accelerated by F^t and pushed back by the race friction",
             evidence=(
-                f"two_body.tangential_equation: derived − printed = {d_t}, O(m_b/m_v); the "
+                f"ball_reductions.tangential_equation: derived − printed = {d_t}, O(m_b/m_v); the "
                 "derived form is exact on the full two-body solution (1e-11), the printed "
                 "one misses by > 1e-2 of its terms (tests/reference/test_two_body.py)."
             ),
@@ -1120,7 +1121,7 @@ def two_body_errata(ctx: ReportContext) -> None:
                 "(4-20) and feeds back through ρṗ"
             ),
             evidence=(
-                "two_body.near_steady_ball_equation from the exact tangential equation with "
+                "ball_reductions.near_steady_ball_equation from the exact tangential equation with "
                 "q ≅ βp, r ≅ αp, q̇ = ṙ = 0 (the dropped terms are listed by the reduction); "
                 f"R_M derived − printed (the derived m_v written m_t, as printed) = {d_R}."
             ),
@@ -1135,9 +1136,9 @@ def two_body_errata(ctx: ReportContext) -> None:
             "vehicle's, so C_yo, C_zo enter as C_mo + (m_b/m_t) x C_zo/d, C_no − (m_b/m_t) "
             "x C_yo/d",
             evidence=(
-                "two_body.stationary_ball_trim (Cramer's rule on the stationary-ball pitch/yaw "
-                "equations derived from the two-body model) against the forms at 200 seeded "
-                "random points: ≤ 1e-10 with the corrections, > 1e-3 with the printed α_c "
+                "ball_reductions.stationary_ball_trim (Cramer's rule on the stationary-ball "
+                "pitch/yaw equations derived from the two-body model) against the forms at 200 "
+                "seeded random points: ≤ 1e-10 with the corrections, > 1e-3 with the printed α_c "
                 "(tests/reference/test_two_body.py::test_stationary_trim_corrections_alpha_c_"
                 "beta_c, ::test_stationary_trim_axial_shift_transfers_the_force_asymmetry)."
             ),

@@ -331,7 +331,7 @@ def _amplification_equations() -> list[DerivedEquation]:
 
 def _ball_equations() -> list[DerivedEquation]:
     from symrv import variable_asymmetry as va
-    from symrv.symbolic import two_body as tb
+    from symrv.symbolic import ball_reductions as tb
 
     form = tb.ball_trim_form()
     near = tb.near_steady_ball_equation()

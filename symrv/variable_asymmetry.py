@@ -32,8 +32,8 @@ and the imported ball equation ``ρ φ̈ + c_h φ̇ + K(α cos φ − β sin φ)
 
 **Physical** (:func:`physical_coefficients`).  The structure symbols as
 expressions of the vehicle, ball and flight condition: ``θ_T``, ``H``, ``λ``,
-``μ`` from :func:`symrv.symbolic.two_body.ball_trim_form`, ``K`` and ``c_h``
-from :func:`~symrv.symbolic.two_body.near_steady_ball_equation`, and ``E``,
+``μ`` from :func:`symrv.symbolic.ball_reductions.ball_trim_form`, ``K`` and ``c_h``
+from :func:`~symrv.symbolic.ball_reductions.near_steady_ball_equation`, and ``E``,
 ``F`` of the vehicle + ball system from the thesis's geometric-axis equation
 (:func:`symrv.symbolic.reduce.geometric_axis_equation`) with the equivalent
 rigid body of :func:`~symrv.symbolic.two_body.fixed_ball_body` (``I_A = I +
@@ -178,7 +178,7 @@ def _trim_at(phi: sp.Expr) -> sp.Expr:
 def ball_restoring_form() -> sp.Expr:
     """Derive the simplified position force ``R_M = K(α cos φ − β sin φ)`` (thesis Eq. 4-29).
 
-    The imported near-steady ball equation (:func:`symrv.symbolic.two_body.
+    The imported near-steady ball equation (:func:`symrv.symbolic.ball_reductions.
     near_steady_ball_equation`, 4-22 with ``ρ_b ṗ`` on the left) with
     ``C_yo = C_zo = 0`` divided by its ``K``; the remainder must vanish.  The
     ``ṗ`` term of 4-23 (``ρ_b`` times the roll acceleration of the vehicle's
@@ -198,7 +198,7 @@ def ball_restoring_form() -> sp.Expr:
     import sympy as sp
 
     from symrv.symbolic.symbols import SYM as S
-    from symrv.symbolic.two_body import near_steady_ball_equation
+    from symrv.symbolic.ball_reductions import near_steady_ball_equation
 
     be = near_steady_ball_equation()
     R = sp.expand(be.R_22.xreplace({S.CY0: 0, S.CZ0: 0}))
@@ -539,9 +539,9 @@ def race_roll_ratio_term() -> sp.Expr:
     """Derive the race-friction term of the roll-rate-ratio equation (thesis Eqs. 4-20, 4-33).
 
     ``λ = p/p_cr`` so ``λ̇ ∋ ṗ/p_cr``; the imported race torque
-    (:func:`symrv.symbolic.two_body.race_roll_torque`, ``I_x ṗ = M_X + ρ_b h_b
+    (:func:`symrv.symbolic.ball_reductions.race_roll_torque`, ``I_x ṗ = M_X + ρ_b h_b
     φ̇_b``) adds ``ρ_b h_b φ̇_b/(I_x p_cr)`` with the system's ``p_cr``
-    (:func:`~symrv.symbolic.two_body.ball_trim_form`).  The printed 4-33 has
+    (:func:`~symrv.symbolic.ball_reductions.ball_trim_form`).  The printed 4-33 has
     "−ρhφ" (errata).
 
     Returns
@@ -550,7 +550,7 @@ def race_roll_ratio_term() -> sp.Expr:
         ``ρ_b h_b φ̇_b/(I_x p_cr)`` in the model symbols.
     """
     from symrv.symbolic.symbols import SYM as S
-    from symrv.symbolic.two_body import ball_trim_form, race_roll_torque
+    from symrv.symbolic.ball_reductions import ball_trim_form, race_roll_torque
 
     return race_roll_torque() / (S.Ix * ball_trim_form().p_cr)
 
@@ -571,7 +571,7 @@ def flap_trim_form() -> dict[str, sp.Expr]:
     The flap's moment ``C_Mf`` along the direction ``φ + φ_f`` is a trim
     moment ``C_mo + iC_no → C_mo + iC_no + C_Mf e^{i(φ + φ_f)}``, i.e. the
     forcing ``G_Pf = iC_Mf e^{i(φ+φ_f)}/I'`` (C-1); substituted into the
-    imported resident trim ``θ_T`` (:func:`symrv.symbolic.two_body.
+    imported resident trim ``θ_T`` (:func:`symrv.symbolic.ball_reductions.
     ball_trim_form`, linear in ``C_m0``, ``C_n0``) it adds ``−iC_Tf(C −
     iD)e^{i(φ+φ_f)}`` with ``C_Tf = C_Mf/(C_Mθ(C² + D²))`` (C-2/C-3).
 
@@ -590,7 +590,7 @@ def flap_trim_form() -> dict[str, sp.Expr]:
     import sympy as sp
 
     from symrv.symbolic.symbols import SYM as S
-    from symrv.symbolic.two_body import ball_trim_form
+    from symrv.symbolic.ball_reductions import ball_trim_form
 
     CMf, phi_f = _flap_symbols()
     bt = ball_trim_form()
@@ -730,7 +730,7 @@ def flap_stiffness() -> dict[str, sp.Expr]:
     import sympy as sp
 
     from symrv.symbolic.symbols import SYM as S
-    from symrv.symbolic.two_body import near_steady_ball_equation
+    from symrv.symbolic.ball_reductions import near_steady_ball_equation
 
     rho_f = sp.Symbol("rho_f", positive=True)
     CNf = sp.Symbol("C_Nf", real=True)
@@ -765,7 +765,7 @@ def system_angle_equation() -> dict[str, sp.Expr]:
     every lateral inertia (the first ``G_Pb`` term of 4-15), system ``C_Mθ``;
     the ``m_r ρ_b²`` lateral-inertia terms (``α_c``, ``β_c``) dropped; ``ṗ =
     0``.  The ball's products of inertia and c.g. shift are forcing
-    (:func:`~symrv.symbolic.two_body.ball_trim_form`).
+    (:func:`~symrv.symbolic.ball_reductions.ball_trim_form`).
 
     Returns
     -------
@@ -804,8 +804,8 @@ def physical_coefficients() -> dict[str, sp.Expr]:
     """The structure symbols as functions of vehicle, ball and flight (thesis Ch. IV).
 
     ``lam = p/p_cr``, ``mu``, ``p_cr``, ``beta_T``, ``alpha_T``, ``H``, ``h0``
-    (:func:`symrv.symbolic.two_body.ball_trim_form`), ``K`` and ``c_h``
-    (:func:`~symrv.symbolic.two_body.near_steady_ball_equation`: ``x_b p² −
+    (:func:`symrv.symbolic.ball_reductions.ball_trim_form`), ``K`` and ``c_h``
+    (:func:`~symrv.symbolic.ball_reductions.near_steady_ball_equation`: ``x_b p² −
     C_Nα q'S/m`` and ``h_b/m_r + ρ_b² h_b/I_x``), ``E_R, E_I, F_R, F_I,
     omega2`` (:func:`system_angle_equation`), ``beta_TR``, ``alpha_TR``,
     ``h_a``, ``h_b`` (ratio parameters) and ``I_A``, ``C_Mtheta``.
@@ -825,11 +825,8 @@ def physical_coefficients() -> dict[str, sp.Expr]:
 
     from symrv.numeric.bridge import split_complex
     from symrv.symbolic.symbols import SYM as S
-    from symrv.symbolic.two_body import (
-        ball_trim_form,
-        mass_substitutions,
-        near_steady_ball_equation,
-    )
+    from symrv.symbolic.ball_reductions import ball_trim_form, near_steady_ball_equation
+    from symrv.symbolic.two_body import mass_substitutions
 
     y = structure_symbols()
     bt = ball_trim_form()
@@ -973,7 +970,7 @@ def _vehicle_values(vehicle: Vehicle) -> list[float]:
 
 
 def _ball_values(vehicle: Vehicle, ball: Any) -> list[float]:
-    from symrv.symbolic.two_body import check_ball
+    from symrv.model import check_ball
 
     params = np.asarray(ball.parameters() if hasattr(ball, "parameters") else ball, dtype=float)
     if params.shape != (4,):

@@ -95,6 +95,13 @@ def aero_loads(
     -------
     AeroLoads
         Forces and moments about the c.g. and about the reference point.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.aero import aero_loads
+    >>> from symrv.symbolic.symbols import SYM as S
+    >>> aero_loads(S.alpha, S.beta, S.p, S.q, S.r, 0, 0, S.V, tagged=False).force[0]
+    -CA*S*V**2*rho/2
     """
     s = SYM
     rho = s.rho if rho is None else rho
@@ -145,6 +152,13 @@ def symmetric_substitutions() -> dict[sp.Symbol, sp.Expr]:
     -------
     dict
         Symbol → replacement.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.aero import symmetric_substitutions
+    >>> from symrv.symbolic.symbols import SYM
+    >>> symmetric_substitutions()[SYM.Cn_beta]
+    -Cm_alpha
     """
     s = SYM
     return {

@@ -54,6 +54,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from symrv.cache import derived
+from symrv.symbolic.linearise import linearise
 from symrv.symbolic.flight import rotation_matrix
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, rotational_acceleration
 
@@ -454,6 +455,9 @@ def steady_state_aligned(law: str = "magnus") -> SteadyState:
 def linearised_matrix(law: str = "magnus") -> sp.Matrix:
     """Jacobian of the two-moment equations at a steady spin ``(θ_s, 0, r_s)`` (seed 003 §V.B).
 
+    The linear model of :func:`symrv.symbolic.linearise.linearise` at ``q = 0``,
+    simplified.
+
     Parameters
     ----------
     law : str, optional
@@ -466,8 +470,7 @@ def linearised_matrix(law: str = "magnus") -> sp.Matrix:
         evaluated at ``q = 0``.
     """
     eq = two_moment_equations(law)
-    A = eq.rhs.jacobian(sp.Matrix(eq.state)).subs(FP.q, 0)
-    return sp.simplify(A)
+    return sp.simplify(linearise(eq.rhs, eq.state, point={FP.q: 0}).A)
 
 
 @derived("the characteristic cubic (seed 003 App.)")

@@ -80,6 +80,16 @@ def rotation_matrix(e: sp.Matrix) -> sp.Matrix:
     -------
     sympy.Matrix
         3×3 orthogonal matrix ``C`` with ``v_E = C v_b``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symrv.symbolic.flight import rotation_matrix
+    >>> rotation_matrix(sp.Matrix([1, 0, 0, 1]))
+    Matrix([
+    [0, -1, 0],
+    [1,  0, 0],
+    [0,  0, 1]])
     """
     e0, e1, e2, e3 = e
     n2 = e0**2 + e1**2 + e2**2 + e3**2
@@ -123,6 +133,12 @@ def flight_equations(earth: str = "flat") -> FlightEquations:
     -------
     FlightEquations
         State, right-hand side, parameter order and altitude.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.flight import flight_equations
+    >>> flight_equations().state
+    (x_E, y_E, z_E, e0, e1, e2, e3, u, v, w, p, q, r)
     """
     if earth not in EARTH_MODELS:
         raise ValueError(f"earth model {earth!r} is not one of {', '.join(EARTH_MODELS)}")

@@ -20,8 +20,9 @@ and each is a function:
    (:func:`symrv.symbolic.rigid_body.euler_residual`) after substituting the
    rates: the pitch and yaw rows become second-order equations in ``α`` and
    ``β``.
-4. **Linearisation** in the amplitude tag ``amp``: the zeroth order is the
-   forcing, the first order the homogeneous part.
+4. **Linearisation** in the amplitude tag ``amp``
+   (:func:`symrv.symbolic.linearise.taylor_coefficients`): the zeroth order
+   is the forcing, the first order the homogeneous part.
 5. **Truncation** (:func:`truncate`) in the tags ``eps`` (aerodynamic rate
    terms), ``eta`` (asymmetries) and ``sigma`` (``J_YZ``), with a rule
    stated per paper, and every tag set to one.
@@ -40,6 +41,7 @@ import sympy as sp
 
 from symrv.cache import derived
 from symrv.symbolic.aero import aero_loads, symmetric_substitutions
+from symrv.symbolic.linearise import taylor_coefficients
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor
 from symrv.symbolic.symbols import SYM
 
@@ -97,6 +99,14 @@ def truncate(
     -------
     sympy.Expr
         The kept part, with every tag replaced by one unless ``keep_tags``.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.reduce import truncate
+    >>> from symrv.symbolic.symbols import SYM
+    >>> eps, eta = SYM.eps, SYM.eta
+    >>> truncate(eps * SYM.alpha + eps**2 * SYM.beta + eta, lambda e: e[eps] <= 1 and e[eta] == 0)
+    alpha
     """
     expanded = sp.expand(expr)
     if expanded == 0:
@@ -194,11 +204,18 @@ def kinematic_relations(drag: bool = True) -> tuple[sp.Expr, sp.Expr]:
     -------
     tuple of sympy.Expr
         ``(q, r)`` in the glossary symbols, ``ρ`` written through ``q'``.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.reduce import kinematic_relations
+    >>> q, r = kinematic_relations(drag=False)
+    >>> q
+    -CZ_alpha*S*alpha*qbar/(V*m) + alphadot + beta*p
     """
     kin = kinematic_rates(drag)
     out = []
     for rate in (kin.q, kin.r):
-        _, lin = _linearise(_to_symbols(rate, kin))
+        _, lin = taylor_coefficients(_to_symbols(rate, kin), SYM.amp)
         out.append(_present(truncate(lin, _keep_first_order)))
     return out[0], out[1]
 
@@ -236,14 +253,6 @@ def _to_symbols(expr: sp.Expr, kin: KinematicRates) -> sp.Expr:
     for old, new in reps:
         expr = expr.subs(old, new)
     return expr
-
-
-def _linearise(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
-    """Return the zeroth- and first-order parts in the amplitude tag (step 4)."""
-    a = SYM.amp
-    f0 = expr.subs(a, 0)
-    f1 = sp.diff(expr, a).subs(a, 0)
-    return sp.expand(f0), sp.expand(f1)
 
 
 @dataclass(frozen=True)
@@ -287,8 +296,8 @@ def linearised_pitch_yaw(drag: bool = True) -> _Linearised:
     res = euler_residual(inertia, omega, omega_dot, loads.moment)
     pitch = _to_symbols(res[1], kin)
     yaw = _to_symbols(res[2], kin)
-    p0, p1 = _linearise(pitch)
-    y0, y1 = _linearise(yaw)
+    p0, p1 = taylor_coefficients(pitch, s.amp)  # step 4
+    y0, y1 = taylor_coefficients(yaw, s.amp)
     zero_tags = dict.fromkeys(TAGS, 0)
     cp = p1.coeff(s.alphaddot).subs(zero_tags)
     cy = y1.coeff(s.betaddot).subs(zero_tags)
@@ -452,6 +461,13 @@ def pitch_yaw_equations(
     PitchYawEquations
         ``A_alpha`` … ``F_beta`` in terms of the glossary symbols, with
         ``ρ`` written through ``q'``.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.reduce import pitch_yaw_equations
+    >>> pair = pitch_yaw_equations()
+    >>> pair["B_alpha"]
+    -Cm_alpha*S*d*qbar/Iy + Ix*p**2/Iy - Iz*p**2/Iy
     """
     homogeneous = homogeneous or _keep_first_order
     forcing = forcing or _keep_forcing_leading
@@ -592,6 +608,13 @@ def complex_aoa_equation(drag: bool = True) -> ComplexAngleEquation:
     -------
     ComplexAngleEquation
         ``Ā``, ``B̄``, ``C̄``; the conjugate coupling vanishes identically.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.reduce import complex_aoa_equation
+    >>> from symrv.symbolic.symbols import SYM
+    >>> complex_aoa_equation().A.coeff(SYM.CA)
+    -S*qbar/(V*m)
     """
     eq = _symmetric_tagged(_keep_first_order, _keep_forcing_leading, drag, True)
     return _untag_complex(eq)
@@ -667,6 +690,13 @@ def geometric_axis_equation() -> ComplexAngleEquation:
     ComplexAngleEquation
         ``A = E``, ``B = F``, ``C = G``, with ``θ_J`` through the symbols of
         :func:`principal_axis_angles`.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.reduce import geometric_axis_equation
+    >>> from symrv.symbolic.symbols import SYM
+    >>> geometric_axis_equation().A.coeff(SYM.CN_alpha)
+    S*qbar/(V*m)
     """
     s = SYM
     P = _principal_tagged()
@@ -717,6 +747,12 @@ def roll_equation() -> RollEquation:
     -------
     RollEquation
         Generic and aerodynamic forms.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.reduce import roll_equation
+    >>> roll_equation().pdot_generic
+    M_X/Ix - Jxy*p*r/I + Jxz*p*q/I + Jxy*M_Y/(I*Ix) + Jxz*M_Z/(I*Ix)
     """
     s = SYM
     a = s.amp
@@ -727,7 +763,8 @@ def roll_equation() -> RollEquation:
     pdot = wdot[0]
     series = sp.series(pdot, s.eta, 0, 2).removeO()
     series = sp.expand(series)
-    lin = series.subs(a, 0) + sp.diff(series, a).subs(a, 0)
+    f0, f1 = taylor_coefficients(series, a, expand=False)
+    lin = f0 + f1
     generic = sp.expand(lin.subs(s.eta, 1))
 
     loads = aero_loads(s.alpha, s.beta, s.p, s.q, s.r, 0, 0, s.V, tagged=False)

@@ -52,6 +52,16 @@ def inertia_tensor(
     -------
     sympy.Matrix
         The symmetric 3×3 tensor.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.rigid_body import inertia_tensor
+    >>> from symrv.symbolic.symbols import SYM
+    >>> inertia_tensor(SYM.Ix, SYM.Iy, SYM.Iz, Jxz=SYM.Jxz)
+    Matrix([
+    [  Ix,  0, -Jxz],
+    [   0, Iy,    0],
+    [-Jxz,  0,   Iz]])
     """
     return sp.Matrix([[Ix, -Jxy, -Jxz], [-Jxy, Iy, -Jyz], [-Jxz, -Jyz, Iz]])
 
@@ -76,6 +86,15 @@ def translation_residual(
     -------
     sympy.Matrix
         ``m (vel_dot + omega × vel) − force``; zero on a solution.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symrv.symbolic.rigid_body import translation_residual
+    >>> from symrv.symbolic.symbols import SYM as S
+    >>> vel, omega = sp.Matrix([S.u, 0, 0]), sp.Matrix([S.p, S.q, S.r])
+    >>> translation_residual(S.m, vel, sp.zeros(3, 1), omega, sp.zeros(3, 1)).T
+    Matrix([[0, m*r*u, -m*q*u]])
     """
     return m * (vel_dot + omega.cross(vel)) - force
 
@@ -101,6 +120,15 @@ def euler_residual(
     -------
     sympy.Matrix
         ``I ω̇ + ω × (I ω) − M``; zero on a solution.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symrv.symbolic.rigid_body import euler_residual, inertia_tensor
+    >>> from symrv.symbolic.symbols import SYM as S
+    >>> omega, omega_dot = sp.Matrix([S.p, S.q, S.r]), sp.Matrix([S.pdot, S.qdot, S.rdot])
+    >>> euler_residual(inertia_tensor(S.Ix, S.Iy, S.Iz), omega, omega_dot, sp.zeros(3, 1)).T
+    Matrix([[Ix*pdot - Iy*q*r + Iz*q*r, Ix*p*r + Iy*qdot - Iz*p*r, -Ix*p*q + Iy*p*q + Iz*rdot]])
     """
     return inertia * omega_dot + omega.cross(inertia * omega) - moment
 
@@ -122,6 +150,15 @@ def rotational_acceleration(inertia: sp.Matrix, omega: sp.Matrix, moment: sp.Mat
     sympy.Matrix
         The angular acceleration, via the adjugate so that no pivoting
         assumption enters.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symrv.symbolic.rigid_body import inertia_tensor, rotational_acceleration
+    >>> from symrv.symbolic.symbols import SYM as S
+    >>> omega = sp.Matrix([S.p, S.q, 0])
+    >>> rotational_acceleration(inertia_tensor(S.Ix, S.I, S.I), omega, sp.zeros(3, 1)).T
+    Matrix([[0, 0, (-I*p*q + Ix*p*q)/I]])
     """
     adj = inertia.adjugate()
     det = inertia.det()

@@ -11,6 +11,13 @@ written in (α, β, q, r) at frozen V and p (roll DOF frozen).
   aerodynamic rates (damping × lift, drag × lift) and J_YZ × rate.  Bauer-Fike
   bounds the eigenvalue shift by κ(V)·‖ΔA‖₂; the test checks that bound and
   that ‖ΔA‖ is of the size of the neglected products.
+
+The one linearisation, symrv.symbolic.linearise, is checked in its three forms
+against each other (Taylor coefficients in the amplitude tag = Jacobian at the
+operating point; Laplace matrix = state-space Jacobian) and, where it is used,
+against independent numbers: the fixed-plane Jacobian of seed 003 against
+central differences of the equations, and the two-body linear system against
+its residual (exact: the residual is affine in the accelerations).
 """
 
 from __future__ import annotations
@@ -18,13 +25,23 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.linalg
+import sympy as sp
 
 import symrv
 from symrv.numeric.models import angle_state_jacobian, pair_state_matrix
 from symrv.parameters import parameter_values
+from symrv.symbolic import fixed_plane as FPM
 from symrv.symbolic import reduce as R
+from symrv.symbolic.linearise import (
+    laplace_matrix,
+    linearise,
+    taylor_coefficients,
+    taylor_polynomial,
+)
 from symrv.symbolic.parameters import symbol_values
 from symrv.symbolic.symbols import SYM as s
+from symrv.symbolic.two_body import two_body_system
+from tests.oracles.compare import random_points
 
 V = 5000.0  # m/s
 RHO = 0.0184  # kg/m³, about 30 km
@@ -132,8 +149,6 @@ def test_paper_truncation_within_the_neglected_terms(full_pair, name, p):
 
 def test_truncation_drops_only_the_damping_lift_product_at_symmetric_trim(full_pair):
     """At J_YZ = 0 the paper drops exactly Glover's E term −(q'Sd²C_mq/2VI_Y)·a_α in B_α."""
-    import sympy as sp
-
     paper = R.pitch_yaw_equations().coefficients
     no_asym = {s.Jyz: 0, s.Jxy: 0, s.Jxz: 0, s.CY0: 0, s.CZ0: 0}
     dB = sp.expand((full_pair["B_alpha"] - paper["B_alpha"]).subs(no_asym))
@@ -151,3 +166,95 @@ def test_truncation_drops_only_the_damping_lift_product_at_symmetric_trim(full_p
     assert sp.simplify(dB - sp.expand(expected)) == 0
     for name in ("A_alpha", "D_alpha", "E_alpha", "A_beta", "D_beta", "E_beta"):
         assert sp.expand((full_pair[name] - paper[name]).subs(no_asym)) == 0
+
+
+# ---------------------------------------------------------------------------
+# symrv.symbolic.linearise: its forms agree, and its uses match independent numbers
+# ---------------------------------------------------------------------------
+def _fixed_plane_values(eq, n: int, seed: int):
+    """Seeded points: parameters from random_points, the state at a steady-spin-like θ."""
+    syms, vals = random_points(eq.rhs.free_symbols, n=n, seed=seed)
+    k = syms.index(FPM.FP.theta)
+    vals[k] = np.random.default_rng(seed + 1).uniform(-1.0, 1.0, n)  # |θ| < π/2
+    return syms, vals
+
+
+@pytest.mark.parametrize("law", list(FPM.ALPHA_LAWS))
+def test_amplitude_coefficients_are_the_jacobian_at_the_operating_point(law):
+    """f(x0 + a δx): the a⁰ coefficient is f(x0), the a¹ one A(x0) δx (seed 003 equations)."""
+    eq = FPM.two_moment_equations(law)
+    a = s.amp
+    x0 = sp.symbols("theta0 q0 r0", real=True)
+    dx = sp.symbols("dtheta dq dr", real=True)
+    shifted = eq.rhs.xreplace({x: x_0 + a * d for x, x_0, d in zip(eq.state, x0, dx, strict=True)})
+    lin = linearise(eq.rhs, eq.state, point=dict(zip(eq.state, x0, strict=True)))
+    for row in range(3):
+        c0, c1 = taylor_coefficients(shifted[row], a)
+        assert sp.expand(c0 - lin.f0[row]) == 0
+        jac = sum(lin.A[row, j] * dx[j] for j in range(3))
+        syms, vals = random_points(sp.Matrix([c1, jac]).free_symbols, n=50, seed=row)
+        f = sp.lambdify(syms, [c1, jac], "numpy")
+        got, ref = (np.asarray(v, dtype=float) for v in f(*vals))
+        assert np.max(np.abs(got - ref)) <= 1e-12 * (1 + np.max(np.abs(ref)))
+
+
+@pytest.mark.parametrize("law", list(FPM.ALPHA_LAWS))
+def test_fixed_plane_matrix_is_the_numerical_jacobian(law):
+    """fixed_plane.linearised_matrix = central differences of the two-moment equations
+    at q = 0 (seed 003 §V.B), at seeded random parameters and states."""
+    eq = FPM.two_moment_equations(law)
+    A = FPM.linearised_matrix(law)
+    syms, vals = _fixed_plane_values(eq, n=40, seed=3)
+    vals[syms.index(FPM.FP.q)] = 0.0
+    f = sp.lambdify(syms, eq.rhs, "numpy")
+    fA = sp.lambdify(syms, A, "numpy")
+    state_index = [syms.index(x) for x in eq.state]
+    h = 1e-6
+    for j in range(vals.shape[1]):
+        point = vals[:, j].copy()
+        ref = np.array(fA(*point), dtype=float)
+        num = np.empty((3, 3))
+        for col, k in enumerate(state_index):
+            up, down = point.copy(), point.copy()
+            up[k] += h
+            down[k] -= h
+            num[:, col] = (np.ravel(f(*up)) - np.ravel(f(*down))) / (2 * h)
+        assert np.max(np.abs(num - ref)) <= 1e-6 * (1 + np.max(np.abs(ref)))
+
+
+@pytest.mark.parametrize("locked", [False, True])
+def test_two_body_linear_system_is_exact(locked):
+    """The two-body Newton–Euler residual (thesis Eqs. 4-1..4-4, A-1) is affine in its
+    unknowns: residual = matrix · unknowns + offset at seeded random points."""
+    system = two_body_system(locked)
+    x = sp.Matrix(system.unknowns)
+    gap = system.residual - (system.matrix * x + system.offset)
+    syms, vals = random_points(system.residual.free_symbols, n=50, seed=int(locked))
+    f = sp.lambdify(syms, [gap, system.residual], "numpy", cse=True)
+    g, r = (np.asarray(v, dtype=float).reshape(9, -1) for v in f(*vals))
+    assert np.max(np.abs(g)) <= 1e-12 * (1 + np.max(np.abs(r)))
+
+
+def test_laplace_matrix_determinant_is_the_characteristic_polynomial():
+    """det M(s) of a second-order residual = det(s·1 − A) of its first-order form
+    (a pendulum-like pair with a nonlinear coupling, linearised about a point)."""
+    q1, q2, d1, d2, dd1, dd2, c, k, g, s_ = sp.symbols("q1 q2 d1 d2 dd1 dd2 c k g s")
+    r = [
+        dd1 + c * d1 + g * sp.sin(q1) + k * (q1 - q2) ** 3 + k * (q1 - q2),
+        dd2 + c * q1 * d2 + g * sp.sin(q2) - k * (q1 - q2),
+    ]
+    point = {q1: sp.Rational(1, 3), q2: sp.Rational(-1, 5), d1: 0, d2: 0}
+    M = laplace_matrix(r, [[q1, q2], [d1, d2], [dd1, dd2]], s_, point=point)
+    # the same equations as ẋ = f(x), x = (q1, q2, d1, d2)
+    solved = sp.solve(r, [dd1, dd2], dict=True)[0]
+    f = [d1, d2, solved[dd1], solved[dd2]]
+    A = linearise(f, (q1, q2, d1, d2), point=point).A
+    assert sp.expand(M.det() - (s_ * sp.eye(4) - A).det()) == 0
+
+
+def test_taylor_polynomial_is_the_first_order_series():
+    """taylor_polynomial(f, τ) = sympy's series to O(τ²) (the τ tag of thesis Eqs. 4-16/4-17)."""
+    tau, I_, m, x = sp.symbols("tau I m x", positive=True)
+    expr = sp.sqrt(I_ + tau * m * x**2) / (I_ - tau * m)
+    series = sp.series(expr, tau, 0, 2).removeO()
+    assert sp.simplify(taylor_polynomial(expr, tau) - series) == 0

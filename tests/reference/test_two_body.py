@@ -3,8 +3,9 @@
 Part 1 checks the exact model of :mod:`symrv.symbolic.two_body` against its
 definition (the nine Newton/Euler equations solved numerically), its limits
 (``m_b = 0`` is the 6-DOF rigid body), conservation laws and the locked-ball
-equivalence with one rigid body.  Part 2 compares each reduced equation the
-module derives with the thesis's printed form (tests/oracles/paper_forms_ball.py).
+equivalence with one rigid body.  Part 2 compares each reduced equation of
+:mod:`symrv.symbolic.ball_reductions` with the thesis's printed form
+(tests/oracles/paper_forms_ball.py).
 """
 
 from __future__ import annotations
@@ -17,13 +18,17 @@ import sympy as sp
 
 import symrv
 from symrv import trim
+from symrv.model import check_ball
 from symrv.numeric.models import fixed_ball_vehicle
+from symrv.parameters import parameter_values, parameter_vector
+from symrv.symbolic import ball_reductions as BR
 from symrv.symbolic import two_body as TB
 from symrv.symbolic.aero import aero_loads
-from symrv.symbolic.parameters import parameter_symbols
+from symrv.symbolic.parameters import parameter_symbols, symbol_values
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, translation_residual
 from symrv.symbolic.six_dof import six_dof
 from symrv.symbolic.symbols import SYM as s
+from symrv.symbolic.symbols import ratio_symbols
 from tests.oracles import paper_forms_ball as PB
 from tests.oracles.compare import (
     assert_equal_at_random_points,
@@ -88,7 +93,7 @@ def _eval(key: str, vals: dict, j: int) -> np.ndarray:
 
 
 def _linear_solve(system: TB.LinearSystem, vals: dict, n: int) -> np.ndarray:
-    A, b = sp.linear_eq_to_matrix(list(system.residual), list(system.unknowns))
+    A, b = system.matrix, -system.offset  # residual = A x − b
     fA = sp.lambdify(_symbols(), A, "numpy", cse=True)
     fb = sp.lambdify(_symbols(), b, "numpy", cse=True)
     out = []
@@ -270,7 +275,7 @@ def test_moments_body_axes_eqs_4_5_to_4_7_tangential_sign():
     The printed 4-6/4-7 carry +xF_b^t (s × t = ρ e_x − x n: its y, z parts are
     −x cos φ, −x sin φ).  Errata: 4-6/4-7 tangential terms.
     """
-    derived = TB.moment_equations().body
+    derived = BR.moment_equations().body
     for k in range(3):
         assert_symbolically_equal(derived[k], PB.thesis_moments_body(tangential_sign=-1)[k])
     printed = PB.thesis_moments_body(tangential_sign=+1)
@@ -282,7 +287,7 @@ def test_moments_body_axes_eqs_4_5_to_4_7_tangential_sign():
 def test_moments_ball_frame_eqs_4_8_to_4_10_ocr_sign_is_right():
     """4-8..4-10: the OCR's M^n = … − xF_b^t is the derived one; the reading aid's
     "+xF_b^t" (obtained by rotating the printed 4-6/4-7) is not."""
-    derived = TB.moment_equations().ball_frame
+    derived = BR.moment_equations().ball_frame
     ocr = PB.thesis_moments_ball_frame(tangential_sign=-1)
     for k in range(3):
         assert_symbolically_equal(derived[k], ocr[k])
@@ -302,7 +307,7 @@ def test_moment_equations_hold_on_the_full_model():
     f = TB.ball_frame()
     Fb = tb.ball_force
     comps = [(Fb.T * e)[0] for e in (sp.Matrix([1, 0, 0]), f.n, f.t)]
-    M0 = TB.moment_equations().body.xreplace({s.I: s.Iy})
+    M0 = BR.moment_equations().body.xreplace({s.I: s.Iy})
     rhs = tb.rhs
     M0 = M0.xreplace({s.Fb_x: comps[0], s.Fb_n: comps[1], s.Fb_t: comps[2]})
     M0 = M0.xreplace({s.pdot: rhs[3], s.qdot: rhs[4], s.rdot: rhs[5]})
@@ -329,7 +334,7 @@ def test_moment_equations_hold_on_the_full_model():
 
 def test_ball_force_components_eqs_4_11_to_4_13():
     """4-11..4-13 per reduced mass, with docs/equations.md's x(ṙ cos φ − q̇ sin φ) in 4-12."""
-    derived = TB.ball_force().per_reduced_mass
+    derived = BR.ball_force().per_reduced_mass
     reference = PB.thesis_ball_force(printed_qdot_sign=False)
     for k in range(3):
         assert_symbolically_equal(derived[k], reference[k])
@@ -337,23 +342,23 @@ def test_ball_force_components_eqs_4_11_to_4_13():
     printed = PB.thesis_ball_force(printed_qdot_sign=True)
     assert sp.simplify(derived[1] - printed[1] + 2 * s.x_b * s.qdot * sp.sin(s.phi_b)) == 0
     # and the total force is (m_b/m_t) F + m_r (...): "F_b/m = F/m_v + …"
-    F = TB.ball_force().force
+    F = BR.ball_force().force
     assert_symbolically_equal(_mr(F[0]).diff(s.F_X), s.m_b / (s.m + s.m_b))
 
 
 def test_G_Pb_eq_4_15():
     """4-15: the stationary ball's forcing of the principal-axis AoA equation."""
-    derived = TB.ball_forcing().G_Pb
+    derived = BR.ball_forcing().G_Pb
     assert_symbolically_equal(derived, PB.thesis_G_Pb())
     assert_equal_at_random_points(derived, PB.thesis_G_Pb(), seed=45)
     # the dropped q̇, ṙ terms are the ball's lateral inertia: −m_r(x² + ρ²…)ξ̈ …
-    full = TB.ball_forcing().full
+    full = BR.ball_forcing().full
     assert s.qdot in full.free_symbols and s.pdot in full.free_symbols
 
 
 @lru_cache(maxsize=2)
 def _trim(drag: bool):
-    return TB.stationary_ball_trim(drag)
+    return BR.stationary_ball_trim(drag)
 
 
 def _theta_model(expr):
@@ -435,9 +440,6 @@ def test_fixed_ball_is_seed001_cg_offset_plus_product_of_inertia(p, phi):
     (symrv.trim, Eqs. 3–5) of the vehicle with the c.g. shifted by −m_b ρ/m_t e^{iφ}
     (δY + iδZ), the products of inertia m x ρ e^{iφ} (β_J + iα_J = m x ρ e^{iφ}/(I_A − I_x)),
     I_A = I + m x², mass m_t and the system C_mα; relative difference ≤ 1e-10."""
-    from symrv.parameters import parameter_values
-    from symrv.symbolic.parameters import symbol_values
-
     veh = _ball_vehicle()
     m_b, x_b, rho_b = 0.02 * veh.mass, -0.3, 0.12
     cond = symrv.FlightCondition(velocity=5000.0, density=0.0184, roll_rate=p)
@@ -470,8 +472,6 @@ def test_fixed_ball_vehicle_is_the_locked_two_body_system():
     C_m0, C_n0 and c.g. offset) in six_dof() gives the locked two-body accelerations at
     states where the vehicle and system c.g. have the same velocity (ω = 0) and without
     the α̇-damping terms (the two c.g.s' α̇ differ by ω̇ × r_c/V)."""
-    from symrv.parameters import parameter_vector
-
     sd = six_dof()
     f6 = sp.lambdify([*sd.state, *sd.parameters], sd.rhs, "numpy", cse=True)
     rng = np.random.default_rng(60)
@@ -488,7 +488,7 @@ def test_fixed_ball_vehicle_is_the_locked_two_body_system():
         aero__Cl0=0.0001,
     )
     system = TB.two_body_system(locked=True)
-    A, b = sp.linear_eq_to_matrix(list(system.residual), list(system.unknowns))
+    A, b = system.matrix, -system.offset
     fA = sp.lambdify(_symbols(), A, "numpy", cse=True)
     fb = sp.lambdify(_symbols(), b, "numpy", cse=True)
     for _ in range(20):
@@ -509,14 +509,14 @@ def test_fixed_ball_vehicle_is_the_locked_two_body_system():
 
 def test_roll_with_stationary_mass_eq_4_18():
     """4-18: M^x = M_0^x − F^t ρ m_b/m_t = (I_x + ρ² m) ṗ − m x ρ p² (β sin φ − α cos φ)."""
-    derived = TB.stationary_ball_roll().M_x
+    derived = BR.stationary_ball_roll().M_x
     assert_symbolically_equal(derived, PB.thesis_stationary_roll())
 
 
 def test_race_friction_roll_torque_eqs_4_19_4_20():
     """4-19/4-20: the race friction is the only direct roll torque: I_x ṗ − M_0^x = ρ h φ̇;
     it holds exactly on the full model for the thesis's vehicle (no products of inertia)."""
-    assert_symbolically_equal(TB.race_roll_torque(), PB.thesis_race_roll())
+    assert_symbolically_equal(BR.race_roll_torque(), PB.thesis_race_roll())
     tb = TB.two_body_equations()
     V = sp.sqrt(s.u**2 + s.v**2 + s.w**2)
     M_X = aero_loads(s.w / V, s.v / V, s.p, s.q, s.r, 0, 0, V, tagged=False).moment[0]
@@ -533,7 +533,7 @@ def test_tangential_equation_eq_4_21_masses():
     printed form has h/m_b and F/m_t (App. A-10 takes the vehicle's acceleration as
     F/m_t; along t the vehicle is accelerated by F^t and pushed back by the race
     friction, its tangential acceleration is (F^t + hφ̇)/m_v).  Relative error O(m_b/m_v)."""
-    derived = _mr(TB.tangential_equation())
+    derived = _mr(BR.tangential_equation())
     printed = PB.thesis_tangential()
     # the printed form with h/m_b → h/m_r and F/m_t → F/m is the derived one
     m_r = s.m * s.m_b / (s.m + s.m_b)
@@ -561,7 +561,7 @@ def test_tangential_equation_holds_on_the_full_model_and_the_printed_one_does_no
     }
     lhs = s.rho_b * tb.rhs[7]
     d = sp.lambdify(
-        _symbols(), lhs - _mr(TB.tangential_equation()).xreplace(on_model), "numpy", cse=True
+        _symbols(), lhs - _mr(BR.tangential_equation()).xreplace(on_model), "numpy", cse=True
     )
     pr = sp.lambdify(_symbols(), lhs - PB.thesis_tangential().xreplace(on_model), "numpy", cse=True)
     sc = sp.lambdify(_symbols(), lhs, "numpy", cse=True)
@@ -577,7 +577,7 @@ def test_near_steady_ball_equation_eqs_4_22_4_23():
     ρ[δZ(C_Nθ β − C_yo) − δY(C_Nθ α − C_zo)]/I'_x (printed +C_yo, +C_zo), and the
     damping h(1/m + ρ²/I_x) (printed h/m_b: the reduced mass and the race-friction
     roll of 4-20 feeding back through ρṗ)."""
-    b = TB.near_steady_ball_equation()
+    b = BR.near_steady_ball_equation()
     mt = {s.m: s.m + s.m_b}  # the printed forms use m_t where the derivation has m (m_v)
     assert_symbolically_equal(b.K.xreplace(mt), PB.thesis_K())
     assert_symbolically_equal(b.R_22.xreplace(mt), PB.thesis_R_22())
@@ -593,8 +593,8 @@ def test_H_and_theta_T_eqs_4_25_4_26():
     """θ = θ_T + H(C − iD)e^{iφ}: H = −(m_b ρ C_xo/(m_t C_Mθ d) + λ² m x ρ/(I_A − I_x))/(C²+D²)
     with C_Mθ the system's (the printed H has the reduced mass m in the first term), and
     θ_T = (A_1 + iB_1)/(C + iD) with the resident asymmetries (C_yo = C_zo = 0)."""
-    form = TB.ball_trim_form()
-    lam, mu = TB._ratio_lam_mu()
+    form = BR.ball_trim_form()
+    lam, mu = ratio_symbols()["lam"], ratio_symbols()["mu"]
     assert_symbolically_equal(form.H, PB.thesis_H(lam, mu, cm_shift="m_b"))
     assert sp.simplify(form.H - PB.thesis_H(lam, mu, cm_shift="reduced")) != 0
     theta_T = form.theta_T.xreplace({s.CY0: 0, s.CZ0: 0})
@@ -608,8 +608,8 @@ def test_H_and_theta_T_eqs_4_25_4_26():
 
 def test_ratio_form_reproduces_the_stationary_trim():
     """θ_T + H (C − iD) e^{iφ} with λ = p/p_cr, μ of ball_trim_form equals the derived θ₀."""
-    form = TB.ball_trim_form()
-    lam, mu = TB._ratio_lam_mu()
+    form = BR.ball_trim_form()
+    lam, mu = ratio_symbols()["lam"], ratio_symbols()["mu"]
     C, D = 1 - lam**2, mu * lam
     ratio = form.theta_T + form.H * (C - sp.I * D) * sp.exp(sp.I * s.phi_b)
     pos = {s.p: sp.Symbol("p_pos", positive=True)}
@@ -634,7 +634,7 @@ def test_ratio_form_reproduces_the_stationary_trim():
 def test_bad_ball_parameters_raise(kwargs, match):
     veh = symrv.load_vehicle("rvrtv")
     with pytest.raises(ValueError, match=match):
-        TB.check_ball(veh, **kwargs)
+        check_ball(veh, **kwargs)
     if "h_b" not in kwargs:
         with pytest.raises(ValueError, match=match):
             fixed_ball_vehicle(

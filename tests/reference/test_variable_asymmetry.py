@@ -116,8 +116,8 @@ def test_restoring_force_and_its_slope_minus_KN(y):
 def test_H_against_the_printed_form(y):
     """4-25/4-26 H: derived = printed with the c.g. shift (m_b/m_t)ρ; the printed m ρ/m_t
     (reduced mass) misses by O(m_b/m_v)."""
+    from symrv.symbolic.ball_reductions import ball_trim_form
     from symrv.symbolic.symbols import SYM as S
-    from symrv.symbolic.two_body import ball_trim_form
 
     bt = ball_trim_form()
     m_t = S.m + S.m_b
@@ -135,8 +135,9 @@ def test_H_against_the_printed_form(y):
 
 def test_system_stiffness_is_omega2_times_C_plus_iD():
     """F/ω² = C + iD with the imported λ, μ (thesis 3-1/4-16 for vehicle + ball)."""
+    from symrv.symbolic.ball_reductions import ball_trim_form
     from symrv.symbolic.symbols import SYM as S
-    from symrv.symbolic.two_body import ball_trim_form, mass_substitutions
+    from symrv.symbolic.two_body import mass_substitutions
 
     bt = ball_trim_form()
     sae = VA.system_angle_equation()
@@ -428,8 +429,8 @@ def test_larger_ball_shrinks_the_real_N_region():
 def test_running_ball_direction_and_race_roll_torque(y):
     """N imaginary: the ball runs along sign(KHD) (= +KHλ, the corrected 4-32), against p
     for K < 0 < H, so the race friction spins the vehicle down (4-20, 4-33 with +ρhφ̇)."""
+    from symrv.symbolic.ball_reductions import ball_trim_form
     from symrv.symbolic.symbols import SYM as S
-    from symrv.symbolic.two_body import ball_trim_form
 
     ratio, Cm0, Cn0, h, q, lam = TC.RUNNING_CASES[2]
     v = TC.thesis_vehicle(ratio, Cm0, Cn0)
