@@ -10,8 +10,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from symrv import latex
-from symrv.report import Erratum, ReportContext, residual
+from symrv.report import Erratum, ReportContext, latex, residual
 from symrv.symbolic import reduce as R
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import paper_forms as P

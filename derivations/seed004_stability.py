@@ -17,9 +17,10 @@ import sympy as sp
 
 import symrv
 from symrv import plotting
+from symrv.linear import quartic_in_pair_coefficients
 from symrv.numeric.codegen import GridEvaluator
 from symrv.report import Erratum, ReportContext, significant
-from symrv.stability import modes
+from symrv.stability import hurwitz_conditions, modes, routh_array
 from symrv.trajectory import StraightEntry
 from tests.oracles import paper_forms as P
 
@@ -245,9 +246,6 @@ def errata(ctx: ReportContext) -> None:
 
 def routh_latex() -> str:
     """The Routh array of the quartic (Eq. 39) and its criteria, derived, in LaTeX."""
-    from symrv.linear import quartic_in_pair_coefficients
-    from symrv.stability import hurwitz_conditions, routh_array
-
     c, f, k, ell = sp.symbols("c f k l")
     names = {ell: r"\ell"}
     arr = routh_array([1, c, f, k, ell])

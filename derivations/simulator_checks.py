@@ -41,6 +41,7 @@ import numpy as np
 from symrv import plotting, roll, stability
 from symrv.linear import linear_model
 from symrv.model import FlightCondition, Vehicle
+from symrv.numeric.models import angle_state_equilibrium
 from symrv.plotting.simulation import plot_histories
 from symrv.report import Erratum, ReportContext, residual, significant
 from symrv.simulate import InitialState, Trajectory, six_dof
@@ -150,8 +151,6 @@ def settled_trim(vehicle: Vehicle, roll_rate: float) -> TrimResult:
     at 30 km) and the last ``TRIM_AVERAGE`` s are averaged; ``spread`` is
     the peak-to-peak of ``|ξ|`` there.
     """
-    from symrv.numeric.models import angle_state_equilibrium
-
     cond = FlightCondition.from_altitude(TRIM_ALTITUDE, TRIM_VELOCITY, roll_rate)
     init = InitialState(TRIM_ALTITUDE, TRIM_VELOCITY, p=roll_rate)
     traj = six_dof(vehicle, init, TRIM_T_END, mode="frozen", n_out=4001)

@@ -2,7 +2,7 @@
 
 The glossary is the single place where a physical quantity gets its SymPy
 symbol.  Modules ask for symbols by name (``SYM.Cm_alpha``) so that every
-derived expression speaks the same language, and :mod:`symrv.latex` prints
+derived expression speaks the same language, and :mod:`symrv.report.latex` prints
 them with the LaTeX given here.
 
 Conventions (seeds 001, 002, 004; docs/api.md)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from symrv import latex
+from symrv.report import latex
 
 GOLDEN = Path(__file__).with_name("derivations.tex")
 ROOT = Path(__file__).resolve().parents[2]
@@ -29,7 +29,7 @@ def test_derived_latex_matches_golden(request):
 def test_latex_is_deterministic_across_hash_seeds(tmp_path):
     """Two interpreters with different string hashing (PYTHONHASHSEED 0 and 12345) derive
     every equation afresh (no disk cache) and write byte-identical LaTeX."""
-    code = "import sys; from symrv import latex; sys.stdout.write(latex.document())"
+    code = "import sys; from symrv.report import latex; sys.stdout.write(latex.document())"
     runs = []
     for seed in ("0", "12345"):
         env = {

@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from symrv import latex
 from symrv.numeric.bridge import split_complex, to_casadi
+from symrv.report import latex
 from symrv.symbolic.six_dof import six_dof
 from tests.oracles.compare import random_points
 

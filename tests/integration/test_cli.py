@@ -6,6 +6,8 @@ import json
 import subprocess
 import sys
 
+from symrv.report import latex
+
 
 def _symrv(*args, check=True):
     return subprocess.run(
@@ -20,8 +22,6 @@ def test_help_lists_subcommands():
 
 
 def test_derive_latex_writes_every_equation(tmp_path):
-    from symrv import latex
-
     target = tmp_path / "eqs.tex"
     out = _symrv("derive", "--latex", str(target))
     n = sum(len(eqs) for _, eqs in latex.derived_equations())

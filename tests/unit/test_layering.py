@@ -79,6 +79,12 @@ def test_the_package_keeps_every_contract():
             "The physical data model knows no derivation",
             "symrv.model -> sympy",
         ),
+        (
+            "symrv.report.build",
+            "import tests.oracles.compare",
+            "The installed package never imports the repository's report scripts or tests",
+            "symrv.report.build -> tests",
+        ),
     ],
 )
 def test_an_import_against_the_layering_breaks_a_contract(tmp_path, module, line, contract, names):

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from symrv import plotting
-from symrv.report import ReportContext, _index_markdown, data_path, residual, significant
+from symrv.report.build import ReportContext, _index_markdown, data_path, residual, significant
 
 
 @pytest.mark.parametrize(

@@ -7,7 +7,6 @@ put on ``sys.path``) that records every call in ``calls.log`` beside itself, so
 
 from __future__ import annotations
 
-import functools
 import itertools
 import json
 import os
@@ -20,9 +19,16 @@ from pathlib import Path
 
 import pytest
 
-from symrv import report
-from symrv.cli import main
-from symrv.report import INDEX_HEADING, MARKER, MARKER_FORMAT, ReportOutError, build_report
+from symrv.cli import main, project
+from symrv.report import (
+    INDEX_HEADING,
+    MARKER,
+    MARKER_FORMAT,
+    ReportOutError,
+    build_report,
+    report_files,
+)
+from symrv.report.build import STALE_AGE
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -167,9 +173,6 @@ def test_a_users_directory_is_refused_before_any_derivation(work, fakes):
 
 def test_out_dot_on_the_command_line_exits_2_with_one_line(work, fakes, monkeypatch, capsys):
     fake = fakes()
-    monkeypatch.setattr(
-        report, "build_report", functools.partial(report.build_report, modules=[fake.name])
-    )
     (work / "notes.txt").write_text("mine\n", encoding="utf-8")
     monkeypatch.chdir(work)
     status = main(["report", "--out", "."])
@@ -180,6 +183,25 @@ def test_out_dot_on_the_command_line_exits_2_with_one_line(work, fakes, monkeypa
     assert "is the working directory" in err
     assert fake.calls == 0
     assert _tree(work) == {"notes.txt": "mine\n"}
+
+
+def test_report_outside_a_source_checkout_exits_2_with_one_line(work, monkeypatch, capsys):
+    """An installed symrv has no derivation scripts: `symrv report` says so, writes nothing."""
+    monkeypatch.setattr(project, "_CHECKOUT_MARKS", ("derivations/no-such-mark",))
+    status = main(["report", "--out", str(work / "reports")])
+    err = capsys.readouterr().err
+    assert status == 2
+    assert err.count("\n") == 1, err
+    assert err.startswith("symrv report: error: the report is built by the derivation scripts")
+    assert "no derivations/no-such-mark next to the symrv package" in err
+    assert list(work.iterdir()) == []
+
+
+def test_the_files_of_a_report_are_read_from_its_marker(work, fakes):
+    fake = fakes()
+    out = work / "reports"
+    written = fake.build(out)
+    assert report_files(out) == written
 
 
 def test_the_working_directory_is_refused_even_when_it_is_a_report(work, fakes, monkeypatch):
@@ -430,7 +452,7 @@ def test_stale_siblings_of_killed_runs_are_removed_and_nothing_else(work, fakes,
         _stale_sibling(work / f".reports.old.{dead}.89abcdef", marked=["a.md", "data/a.json"]),
         _stale_sibling(work / f".reports.build.{live_pid}.00ff00ff"),  # alive but too old
     ]
-    day_ago = time.time() - report.STALE_AGE - 3600
+    day_ago = time.time() - STALE_AGE - 3600
     os.utime(removed[-1], (day_ago, day_ago))
     kept = [
         _stale_sibling(work / ".reports.backup"),

@@ -1,8 +1,13 @@
 """Regenerate ``reports/`` from scratch (the main job of ``make report``).
 
-The report is built by the derivation scripts in ``derivations/`` (one per
-topic).  Each script exposes ``run(ctx: ReportContext)`` and adds its files,
-comparisons and errata to the context.  The whole directory is built in a
+The report is built by derivation scripts, modules that each expose
+``run(ctx: ReportContext)`` and add their files, comparisons and errata to the
+context. The repository's scripts are in ``derivations/`` (one per topic, listed
+in ``derivations/__init__.py``) and are run as ``python -m derivations`` from the
+repository root, which is what ``symrv report`` does in a source checkout: they
+belong to the repository, not to the installed package, which never imports
+them (nor the oracles in ``tests/oracles/`` they show). :func:`build_report`
+runs the modules it is given. The whole directory is built in a
 temporary sibling and swapped into place at the end, so an interrupted run
 leaves the previous ``reports/`` intact.
 
@@ -40,12 +45,18 @@ import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
+from symrv import __version__
+from symrv._lazy import lazy_import
 from symrv.io import atomic_write_text
 
+if TYPE_CHECKING:
+    from symrv import plotting
+else:
+    plotting = lazy_import("symrv.plotting")
+
 __all__ = [
-    "DERIVATIONS",
     "INDEX_HEADING",
     "MARKER",
     "MARKER_FORMAT",
@@ -54,24 +65,11 @@ __all__ = [
     "ReportItem",
     "ReportOutError",
     "build_report",
+    "check_out",
+    "report_files",
     "residual",
     "significant",
 ]
-
-#: Derivation modules run by the report, in order.
-DERIVATIONS: tuple[str, ...] = (
-    "derivations.reductions",
-    "derivations.linearisation",
-    "derivations.seed004_stability",
-    "derivations.seed001_trim",
-    "derivations.seed000_roll",
-    "derivations.simulator_checks",
-    "derivations.thesis_ball",
-    "derivations.thesis_histories",
-    "derivations.brunk_autorotation",
-    "derivations.maps_report",
-    "derivations.benchmarks_report",
-)
 
 #: Name of the marker file every report carries at its top: a JSON object
 #: ``{"generator": "symrv report", "format": 1, "files": [...]}`` whose ``files``
@@ -224,8 +222,6 @@ class ReportContext:
         pathlib.Path
             The written PNG; the data are in ``data/<stem>.json`` (:func:`data_path`).
         """
-        from symrv import plotting
-
         data = data_path(relpath)
         path = plotting.save(fig, self.out / relpath, data=self.out / data)
         self.items.append(ReportItem(relpath, title, group, description, data))
@@ -367,8 +363,6 @@ def _errata_markdown(errata: Sequence[Erratum]) -> str:
 
 
 def _index_markdown(items: Sequence[ReportItem], elapsed: float) -> str:
-    from symrv import __version__
-
     groups: dict[str, list[ReportItem]] = {}
     for item in items:
         groups.setdefault(item.group, []).append(item)
@@ -392,14 +386,7 @@ def _index_markdown(items: Sequence[ReportItem], elapsed: float) -> str:
     return "\n".join(lines)
 
 
-def _derivations_path() -> Path | None:
-    candidate = Path(__file__).resolve().parents[1] / "derivations"
-    return candidate if candidate.is_dir() else None
-
-
-def build_report(
-    out: Path, modules: Sequence[str] = DERIVATIONS, *, progress: bool = True
-) -> list[Path]:
+def build_report(out: Path, modules: Sequence[str], *, progress: bool = True) -> list[Path]:
     """Regenerate the report directory from scratch.
 
     The report is built in a temporary sibling, ``.<name>.build.<pid>.<8 hex digits>``,
@@ -440,8 +427,10 @@ def build_report(
     ----------
     out : pathlib.Path
         Report directory: absent, empty or a previous report (see above).
-    modules : sequence of str, optional
-        Derivation modules to run (default :data:`DERIVATIONS`).
+    modules : sequence of str
+        Derivation modules to run, in order, each importable as it stands (the
+        repository's are ``derivations.DERIVATIONS``, importable from the repository
+        root).
     progress : bool, optional
         Print one line per derivation script to standard error.
 
@@ -455,11 +444,22 @@ def build_report(
     ReportOutError
         ``out`` is not a directory the report may write (one line: the path, what was
         found, what is expected).
+
+    Examples
+    --------
+    A one-module report (``stub_report`` is any importable module with a ``run``):
+
+    >>> import sys, tempfile, types
+    >>> stub = types.ModuleType("stub_report")
+    >>> stub.run = lambda ctx: ctx.write_text("a.md", "# a", title="A", group="demo")
+    >>> sys.modules["stub_report"] = stub
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     files = build_report(Path(tmp) / "reports", ["stub_report"], progress=False)
+    ...     [p.name for p in files]
+    ['.symrv-report', 'README.md', 'a.md', 'errata.md']
+    >>> del sys.modules["stub_report"]
     """
     out, _owned = _check_out(Path(out))
-    root = _derivations_path()
-    if root is not None and str(root.parent) not in sys.path:
-        sys.path.insert(0, str(root.parent))
     out.parent.mkdir(parents=True, exist_ok=True)
     _remove_stale(out)
     tmp = _new_sibling(out, "build")
@@ -485,6 +485,68 @@ def build_report(
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     return sorted(out / rel for rel in [*files, MARKER])  # the marker's list: no second walk
+
+
+def check_out(out: Path) -> Path:
+    """Check, before any work, that a report may be written to ``out``.
+
+    :func:`build_report` makes the same check itself; a caller that starts the
+    build elsewhere (``symrv report`` runs the derivation scripts in a process of
+    their own) makes it first, in its own working directory.
+
+    Parameters
+    ----------
+    out : pathlib.Path
+        Report directory: absent, empty or a previous report (see :func:`build_report`).
+
+    Returns
+    -------
+    pathlib.Path
+        ``out`` resolved.
+
+    Raises
+    ------
+    ReportOutError
+        ``out`` is not a directory the report may write.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     check_out(Path(tmp) / "reports") == (Path(tmp) / "reports").resolve()
+    True
+    """
+    return _check_out(Path(out))[0]
+
+
+def report_files(out: Path) -> list[Path]:
+    """The files of the report in ``out`` as its marker lists them, the marker included.
+
+    Parameters
+    ----------
+    out : pathlib.Path
+        A report directory written by :func:`build_report`.
+
+    Returns
+    -------
+    list of pathlib.Path
+        Sorted, as :func:`build_report` returns them.
+
+    Raises
+    ------
+    ValueError
+        ``out`` holds no valid :data:`MARKER` (the reason).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     _ = atomic_write_text(Path(tmp) / MARKER, _marker_text(["README.md"]))
+    ...     [p.name for p in report_files(Path(tmp))]
+    ['.symrv-report', 'README.md']
+    """
+    out = Path(out).resolve()
+    return sorted(out / rel for rel in [*_marker_files(out / MARKER), MARKER])
 
 
 def _one_line(text: str) -> str:

@@ -12,11 +12,34 @@ import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import sympy as sp
 
+from symrv._lazy import lazy_import
 from symrv.io import atomic_write_text
 from symrv.symbolic.symbols import SYM, latex_names
+
+# The stages are imported when their section is first derived, in the order of
+# _SECTIONS: _named labels the symbols of symrv.symbolic.fixed_plane only once that
+# module is imported, so importing it earlier would change the LaTeX of the sections
+# before it.
+if TYPE_CHECKING:
+    from symrv import linear
+    from symrv.stability import modes
+    from symrv.symbolic import ball_race, flap, reduce, roll, trim
+    from symrv.symbolic import ball_reductions as br
+    from symrv.symbolic import fixed_plane as fp
+else:
+    ball_race = lazy_import("symrv.symbolic.ball_race")
+    br = lazy_import("symrv.symbolic.ball_reductions")
+    flap = lazy_import("symrv.symbolic.flap")
+    fp = lazy_import("symrv.symbolic.fixed_plane")
+    linear = lazy_import("symrv.linear")
+    modes = lazy_import("symrv.stability.modes")
+    reduce = lazy_import("symrv.symbolic.reduce")
+    roll = lazy_import("symrv.symbolic.roll")
+    trim = lazy_import("symrv.symbolic.trim")
 
 __all__ = [
     "DerivedEquation",
@@ -186,9 +209,7 @@ def _term_rows(expr: sp.Expr, names: dict[sp.Symbol, str], per_line: int) -> lis
 
 
 def _pair_equations() -> list[DerivedEquation]:
-    from symrv.symbolic.reduce import pitch_yaw_equations
-
-    pair = pitch_yaw_equations()
+    pair = reduce.pitch_yaw_equations()
     out = []
     for name, expr in pair.coefficients.items():
         letter, axis = name.split("_")
@@ -206,17 +227,16 @@ def _pair_equations() -> list[DerivedEquation]:
 
 
 def _complex_equations() -> list[DerivedEquation]:
-    from symrv.symbolic.reduce import (
-        complex_aoa_equation,
-        geometric_axis_equation,
-        principal_axis_equation,
-    )
-
     out = []
     groups = (
-        ("hc", complex_aoa_equation(), (r"\bar A", r"\bar B", r"\bar C"), "seed 001 Eq. 1"),
-        ("thesis-principal", principal_axis_equation(), ("E_P", "F_P", "G_P"), "thesis Eq. 2-20"),
-        ("thesis-geometric", geometric_axis_equation(), ("E", "F", "G"), "thesis Eq. 2-23"),
+        ("hc", reduce.complex_aoa_equation(), (r"\bar A", r"\bar B", r"\bar C"), "seed 001 Eq. 1"),
+        (
+            "thesis-principal",
+            reduce.principal_axis_equation(),
+            ("E_P", "F_P", "G_P"),
+            "thesis Eq. 2-20",
+        ),
+        ("thesis-geometric", reduce.geometric_axis_equation(), ("E", "F", "G"), "thesis Eq. 2-23"),
     )
     for prefix, eq, names, source in groups:
         for label, expr in zip(names, (eq.A, eq.B, eq.C), strict=True):
@@ -233,30 +253,26 @@ def _complex_equations() -> list[DerivedEquation]:
 
 
 def _roll_equations() -> list[DerivedEquation]:
-    from symrv.symbolic.reduce import roll_equation
-
-    roll = roll_equation()
+    equation = reduce.roll_equation()
     return [
         DerivedEquation(
             key="roll-pdot",
             title="Roll acceleration with products of inertia",
             source="seed 001 Eq. 6",
             lhs=SYM.pdot,
-            rhs=roll.pdot_generic,
+            rhs=equation.pdot_generic,
         ),
         DerivedEquation(
             key="roll-MX",
             title="External roll moment about the c.g.",
             source="thesis Eq. 2-10; seed 001 Eq. 6",
             lhs=SYM.M_X,
-            rhs=roll.M_X,
+            rhs=equation.M_X,
         ),
     ]
 
 
 def _trim_equations() -> list[DerivedEquation]:
-    from symrv import trim
-
     return [
         DerivedEquation(
             key="trim-xi",
@@ -276,10 +292,7 @@ def _trim_equations() -> list[DerivedEquation]:
 
 
 def _quartic_equations() -> list[DerivedEquation]:
-    from symrv.linear import characteristic_quartic
-    from symrv.stability import modes
-
-    q = characteristic_quartic()
+    q = linear.characteristic_quartic()
     names = {"c": "c", "f": "f", "k": "k", "l": r"\ell"}
     out = [
         DerivedEquation(
@@ -315,9 +328,7 @@ def _quartic_equations() -> list[DerivedEquation]:
 
 
 def _amplification_equations() -> list[DerivedEquation]:
-    from symrv.roll import amplification_symbolic
-
-    a = amplification_symbolic()
+    a = roll.amplification_symbolic()
     return [
         DerivedEquation(
             key="glover-G",
@@ -330,13 +341,10 @@ def _amplification_equations() -> list[DerivedEquation]:
 
 
 def _ball_equations() -> list[DerivedEquation]:
-    from symrv import variable_asymmetry as va
-    from symrv.symbolic import ball_reductions as tb
-
-    form = tb.ball_trim_form()
-    near = tb.near_steady_ball_equation()
-    sol = va.equilibrium_solution()
-    flap = va.flap_stiffness()
+    form = br.ball_trim_form()
+    near = br.near_steady_ball_equation()
+    sol = ball_race.equilibrium_solution()
+    flap_race = flap.flap_stiffness()
     return [
         DerivedEquation(
             key="ball-H",
@@ -378,14 +386,12 @@ def _ball_equations() -> list[DerivedEquation]:
             title="Ball-race stiffness with the flap term",
             source="thesis Eq. C-6",
             lhs=sp.Symbol("K_f"),
-            rhs=flap["K"],
+            rhs=flap_race["K"],
         ),
     ]
 
 
 def _autorotation_equations() -> list[DerivedEquation]:
-    from symrv.symbolic import fixed_plane as fp
-
     x = fp.FP
     magnus, flap, aligned = (
         fp.steady_state_magnus(),

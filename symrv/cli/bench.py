@@ -1,0 +1,136 @@
+"""``symrv bench``: the benchmarks of the source repository (``benchmarks/bench_*.py``).
+
+``symrv bench`` looks for ``benchmarks/`` next to the ``symrv`` package (a
+source checkout); the environment variable ``SYMRV_BENCHMARKS`` names another
+directory. The benchmarks ship with the repository, not with the package.
+
+Examples
+--------
+::
+
+    symrv bench --list             # the repository's benchmarks
+    symrv bench maps               # run one
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import importlib
+import json
+import os
+import sys
+from pathlib import Path
+
+import symrv
+from symrv.cli.common import Formatter
+
+__all__ = ["add_commands", "cmd_bench"]
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    """Add the ``bench`` command.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of the ``symrv`` parser.
+    """
+    p = sub.add_parser(
+        "bench",
+        formatter_class=Formatter,
+        help="run the benchmarks of the source repository",
+        description=(
+            "Run the benchmark modules (benchmarks/bench_*.py of the source repository, next "
+            "to the symrv package; $SYMRV_BENCHMARKS overrides the directory): all, or the "
+            "named ones (bench_maps or maps). Each prints its times and ratios; they take "
+            "minutes. Not available in an installation without the repository."
+        ),
+        epilog="example: symrv bench --list; symrv bench maps routh",
+    )
+    p.add_argument("names", nargs="*", metavar="NAME", help="benchmarks to run (default all)")
+    p.add_argument("--list", action="store_true", help="list the benchmarks, do not run them")
+    p.add_argument("--json", action="store_true", help="with --list: print one JSON document")
+    p.set_defaults(func=cmd_bench)
+
+
+def _benchmarks_dir() -> Path:
+    """The repository's ``benchmarks/`` (or ``$SYMRV_BENCHMARKS``), which the package lacks."""
+    env = os.environ.get("SYMRV_BENCHMARKS")
+    path = Path(env) if env else Path(symrv.__file__).resolve().parents[1] / "benchmarks"
+    if not path.is_dir():
+        origin = "SYMRV_BENCHMARKS" if env else "next to the symrv package"
+        raise ValueError(
+            f"no benchmarks directory at {path} ({origin}): the benchmarks ship with the "
+            "source repository, not with the installed package; set SYMRV_BENCHMARKS to "
+            "the repository's benchmarks/ directory"
+        )
+    if not path.name.isidentifier():
+        raise ValueError(
+            f"benchmarks directory {path}: its name must be a Python identifier "
+            "(it is imported as a package)"
+        )
+    return path
+
+
+def _benchmarks(root: Path) -> dict[str, tuple[Path, str]]:
+    """``bench_*.py`` modules of ``root``: name → (file, first docstring line), not imported."""
+    out = {}
+    for path in sorted(root.glob("bench_*.py")):
+        try:
+            doc = ast.get_docstring(ast.parse(path.read_text(encoding="utf-8"))) or ""
+        except SyntaxError as exc:
+            raise ValueError(f"benchmark {path}: {exc}") from None
+        out[path.stem] = (path, doc.strip().splitlines()[0] if doc.strip() else "")
+    if not out:
+        raise ValueError(f"no bench_*.py module in the benchmarks directory {root}")
+    return out
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    """``symrv bench``: list or run the benchmarks of the source repository.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (:func:`add_commands`).
+
+    Returns
+    -------
+    int
+        Exit status (bad input raises :class:`ValueError`).
+    """
+    root = _benchmarks_dir()
+    found = _benchmarks(root)
+    chosen = []
+    for name in args.names:
+        key = name.strip().removesuffix(".py")
+        key = key if key in found else f"bench_{key}"
+        if key not in found:
+            raise ValueError(f"unknown benchmark {name!r}; valid benchmarks: {', '.join(found)}")
+        chosen.append(key)
+    chosen = chosen or list(found)
+    if args.list:
+        rows = [{"name": n, "path": str(found[n][0]), "summary": found[n][1]} for n in chosen]
+        if args.json:
+            print(json.dumps(rows, indent=2))
+        else:
+            width = max(len(n) for n in chosen)
+            for r in rows:
+                print(f"{r['name']:<{width}}  {r['summary']}")
+        return 0
+    if args.json:
+        raise ValueError("--json needs --list (the benchmarks print their own reports)")
+    if str(root.parent) not in sys.path:
+        sys.path.insert(0, str(root.parent))
+    if (root / "__main__.py").is_file():
+        runner = importlib.import_module(f"{root.name}.__main__")
+        if hasattr(runner, "run"):  # records each output in benchmarks/results/
+            return int(runner.run(chosen))
+    status = 0
+    for name in chosen:
+        print(f"== {name}", flush=True)
+        module = importlib.import_module(f"{root.name}.{name}")
+        result = module.main([]) if hasattr(module, "main") else 0
+        status = status or int(result or 0)
+    return status

@@ -1,0 +1,159 @@
+r"""``symrv simulate``: one run of the full nonlinear 6-DOF equations (:mod:`symrv.simulate`).
+
+Examples
+--------
+::
+
+    symrv simulate rvrtv --altitude "180000 ft" --velocity "21600 ft/s" \
+        --gamma "-20.6 deg" --alpha "10 deg" --roll-rate 18.85 --plot run.png
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from typing import TYPE_CHECKING
+
+import symrv
+from symrv._lazy import lazy_import
+from symrv.cli.common import ATMOSPHERES, Formatter, output_path, quantity
+
+if TYPE_CHECKING:
+    from symrv import simulate
+else:
+    simulate = lazy_import("symrv.simulate")
+
+__all__ = ["add_commands", "cmd_simulate"]
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    """Add the ``simulate`` command.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of the ``symrv`` parser.
+    """
+    p = sub.add_parser(
+        "simulate",
+        formatter_class=Formatter,
+        help="integrate the full nonlinear 6-DOF equations",
+        description=(
+            "Integrate a vehicle's full nonlinear equations (symrv.simulate.six_dof). "
+            "Quantities are SI numbers or 'number unit' strings."
+        ),
+        epilog=(
+            'example: symrv simulate rvrtv --altitude "180000 ft" --velocity "21600 ft/s" '
+            '--gamma "-20.6 deg" --alpha "10 deg" --roll-rate 18.85 --csv run.csv'
+        ),
+    )
+    p.add_argument("vehicle", help="catalogue name (symrv vehicles) or TOML file")
+    p.add_argument("--altitude", required=True, help="initial altitude (m or e.g. '180000 ft')")
+    p.add_argument("--velocity", required=True, help="initial speed (m/s or e.g. '21600 ft/s')")
+    p.add_argument("--roll-rate", default="0", help="initial roll rate p (rad/s)")
+    p.add_argument("--pitch-rate", default="0", help="initial pitch rate q (rad/s)")
+    p.add_argument("--yaw-rate", default="0", help="initial yaw rate r (rad/s)")
+    p.add_argument("--gamma", default="0", help="flight-path angle, negative descending (rad)")
+    p.add_argument("--alpha", default="0", help="initial angle of attack w/V (rad)")
+    p.add_argument("--beta", default="0", help="initial sideslip v/V (rad)")
+    p.add_argument("--t-end", default="40", help="final time (s, default 40)")
+    p.add_argument(
+        "--mode",
+        default="full",
+        choices=["full", "straight", "frozen"],
+        help="trajectory mode (default full)",
+    )
+    p.add_argument(
+        "--atmosphere",
+        default="us1976",
+        help="us1976 (default), exponential, or a constant density",
+    )
+    p.add_argument(
+        "--earth",
+        default="flat",
+        choices=["flat", "spherical", "none"],
+        help="gravity model of the full mode (default flat)",
+    )
+    p.add_argument(
+        "--integrator",
+        default="cvodes",
+        choices=["cvodes", "idas", "rk", "collocation", "extrapolation"],
+        help="integration method (default cvodes)",
+    )
+    p.add_argument("--rtol", type=float, default=1e-10, help="relative tolerance")
+    p.add_argument("--atol", type=float, default=1e-10, help="absolute tolerance")
+    p.add_argument("--n-out", type=int, default=1001, help="number of output times")
+    p.add_argument("--csv", metavar="FILE", help="write the trajectory as CSV")
+    p.add_argument("--plot", metavar="FILE", help="write a PNG plot of the trajectory")
+    p.add_argument("--json", action="store_true", help="print one JSON document")
+    p.set_defaults(func=cmd_simulate)
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    """``symrv simulate``: integrate the full nonlinear 6-DOF equations and summarise the run.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (:func:`add_commands`).
+
+    Returns
+    -------
+    int
+        Exit status (bad input raises :class:`ValueError`).
+    """
+    output_path(args.csv, "--csv")
+    output_path(args.plot, "--plot")
+    vehicle = symrv.load_vehicle(args.vehicle)
+    initial = simulate.InitialState(
+        altitude=quantity(args.altitude, "length", "--altitude"),
+        velocity=quantity(args.velocity, "speed", "--velocity"),
+        flight_path_angle=quantity(args.gamma, "angle", "--gamma"),
+        alpha=quantity(args.alpha, "angle", "--alpha"),
+        beta=quantity(args.beta, "angle", "--beta"),
+        p=quantity(args.roll_rate, "angular_rate", "--roll-rate"),
+        q=quantity(args.pitch_rate, "angular_rate", "--pitch-rate"),
+        r=quantity(args.yaw_rate, "angular_rate", "--yaw-rate"),
+    )
+    atmosphere: str | float = args.atmosphere
+    if args.atmosphere not in ATMOSPHERES:
+        atmosphere = quantity(args.atmosphere, "density", "--atmosphere")
+    traj = simulate.six_dof(
+        vehicle,
+        initial,
+        quantity(args.t_end, "time", "--t-end"),
+        mode=args.mode,
+        atmosphere=atmosphere,
+        earth=args.earth,
+        integrator=args.integrator,
+        rtol=args.rtol,
+        atol=args.atol,
+        n_out=args.n_out,
+    )
+    if args.csv:
+        traj.to_csv(args.csv)
+    if args.plot:
+        traj.plot(args.plot)
+    summary = {"vehicle": vehicle.name or str(args.vehicle), **traj.to_dict()}
+    if args.json:
+        print(json.dumps(summary, indent=2, sort_keys=True))
+    else:
+        f = summary["final"]
+        print(
+            f"{summary['vehicle']}: {summary['mode']} run ended by {summary['termination']} "
+            f"at t = {summary['t_final']:.3f} s"
+        )
+        print(
+            f"  altitude {f['altitude']:.1f} m, speed {f['velocity']:.2f} m/s, "
+            f"roll rate {f['p']:.4f} rad/s, total angle of attack "
+            f"{math.degrees(f['total_alpha']):.4f} deg"
+        )
+        print(
+            f"  peak total angle of attack {math.degrees(summary['max_total_alpha']):.4f} deg; "
+            f"roll rate range [{summary['p_min']:.4f}, {summary['p_max']:.4f}] rad/s"
+        )
+        for what, path in (("csv", args.csv), ("plot", args.plot)):
+            if path:
+                print(f"  wrote {what} to {path}")
+    return 0

@@ -1,0 +1,56 @@
+"""The report: ``reports/`` regenerated from the derivation scripts, and LaTeX export.
+
+- :mod:`symrv.report.build` — :func:`build_report` runs the derivation scripts
+  into a fresh report directory and swaps it in; :class:`ReportContext` is what
+  a script writes to; :func:`significant` and :func:`residual` print numbers at
+  the precision they carry.
+- :mod:`symrv.report.latex` — deterministic LaTeX of every derived equation
+  (``symrv derive``); ``symrv.report.latex`` is imported when first used, as it
+  needs SymPy.
+
+Examples
+--------
+>>> from symrv.report import residual, significant
+>>> significant(6583.7, 3), residual(2e-15)
+('6580', '< 1e-12')
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from symrv._lazy import lazy_import
+from symrv.report.build import (
+    INDEX_HEADING,
+    MARKER,
+    MARKER_FORMAT,
+    Erratum,
+    ReportContext,
+    ReportItem,
+    ReportOutError,
+    build_report,
+    check_out,
+    report_files,
+    residual,
+    significant,
+)
+
+if TYPE_CHECKING:
+    from symrv.report import latex
+else:  # SymPy and every derivation stage: imported when first used (symrv derive)
+    latex = lazy_import("symrv.report.latex")
+
+__all__ = [
+    "INDEX_HEADING",
+    "MARKER",
+    "MARKER_FORMAT",
+    "Erratum",
+    "ReportContext",
+    "ReportItem",
+    "ReportOutError",
+    "build_report",
+    "check_out",
+    "report_files",
+    "residual",
+    "significant",
+]
