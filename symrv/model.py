@@ -68,7 +68,6 @@ __all__ = [
     "FlightCondition",
     "ParameterError",
     "Vehicle",
-    "check_ball",
     "echo",
     "finite_real",
 ]
@@ -749,66 +748,3 @@ class FlightCondition:
                     f"FlightCondition has no field {key!r}{_suggest(key, list(values))}"
                 )
         return FlightCondition(**{**values, **changes})
-
-
-def check_ball(
-    vehicle: Vehicle,
-    m_b: float,
-    rho_b: float,
-    h_b: float = 0.0,
-    *,
-    body_radius: float | None = None,
-) -> None:
-    """Check ball parameters against the vehicle (thesis Ch. IV: ``m_v ≫ m_b``, race inside).
-
-    Parameters
-    ----------
-    vehicle : Vehicle
-        The vehicle carrying the race.
-    m_b : float
-        Ball mass, kg (> 0 and less than the vehicle mass).
-    rho_b : float
-        Race radius, m (> 0; at most ``body_radius`` when given).
-    h_b : float, optional
-        Race damping, N·s (≥ 0).
-    body_radius : float or None, optional
-        Body radius at the race station, m; the race must lie inside it.
-
-    Raises
-    ------
-    ValueError
-        For a ball at least as heavy as the vehicle, a race outside the body
-        or of non-positive radius, negative damping, or non-finite input.
-
-    Examples
-    --------
-    >>> import symrv
-    >>> from symrv.model import check_ball
-    >>> check_ball(symrv.load_vehicle("thesis_table1"), m_b=0.5, rho_b=0.1)
-    >>> check_ball(symrv.load_vehicle("thesis_table1"), m_b=0.5, rho_b=-0.1)
-    Traceback (most recent call last):
-    ...
-    ValueError: rho_b = -0.1 m: the race radius must be > 0
-    """
-    for name, value in (("m_b", m_b), ("rho_b", rho_b), ("h_b", h_b)):
-        if not math.isfinite(float(value)):
-            raise ValueError(f"{name} = {value!r}: expected a finite number")
-    if not m_b > 0:
-        raise ValueError(f"m_b = {m_b!r} kg: the ball mass must be > 0")
-    if m_b >= vehicle.mass:
-        raise ValueError(
-            f"m_b = {m_b!r} kg: the ball must be lighter than the vehicle "
-            f"(mass {vehicle.mass!r} kg; the thesis takes m_b/m_v ≤ 0.03)"
-        )
-    if not rho_b > 0:
-        raise ValueError(f"rho_b = {rho_b!r} m: the race radius must be > 0")
-    if body_radius is not None:
-        if not body_radius > 0:
-            raise ValueError(f"body_radius = {body_radius!r} m: expected a radius > 0")
-        if rho_b > body_radius:
-            raise ValueError(
-                f"rho_b = {rho_b!r} m: the race lies outside the body (radius "
-                f"{body_radius!r} m at the race station)"
-            )
-    if h_b < 0:
-        raise ValueError(f"h_b = {h_b!r} N*s: the race damping must be ≥ 0")

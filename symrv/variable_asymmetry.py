@@ -970,7 +970,7 @@ def _vehicle_values(vehicle: Vehicle) -> list[float]:
 
 
 def _ball_values(vehicle: Vehicle, ball: Any) -> list[float]:
-    from symrv.model import check_ball
+    from symrv.parameters import check_ball
 
     params = np.asarray(ball.parameters() if hasattr(ball, "parameters") else ball, dtype=float)
     if params.shape != (4,):

@@ -27,9 +27,16 @@ import casadi
 import numpy as np
 
 from symrv.cache import derived
-from symrv.model import Vehicle, check_ball
+from symrv.model import Vehicle
 from symrv.numeric.bridge import to_casadi, to_numpy, to_sx
-from symrv.parameters import BALL, SIX_DOF, TWO_BODY, parameter_values, parameter_vector
+from symrv.parameters import (
+    BALL,
+    SIX_DOF,
+    TWO_BODY,
+    check_ball,
+    parameter_values,
+    parameter_vector,
+)
 from symrv.symbolic.parameters import parameter_symbols
 from symrv.symbolic.six_dof import six_dof
 from symrv.symbolic.symbols import SYM
@@ -466,7 +473,7 @@ def fixed_ball_vehicle(
         Ball mass (kg), race station (m, from the vehicle c.g. along X), race
         radius (m) and ball angle (rad, from +Y toward +Z).
     body_radius : float or None, optional
-        Body radius at the race, m (checked by :func:`~symrv.model.check_ball`).
+        Body radius at the race, m (checked by :func:`~symrv.parameters.check_ball`).
     lateral_inertia : bool, optional
         Keep the ``m_r ρ_b²`` terms (``ΔI_x``, ``I_Y ≠ I_Z``, ``J_YZ``);
         ``False`` gives the thesis's ``I_A = I + m_r x_b²`` body of Eqs.
@@ -480,7 +487,7 @@ def fixed_ball_vehicle(
     Raises
     ------
     ValueError
-        For bad ball parameters (:func:`~symrv.model.check_ball`).
+        For bad ball parameters (:func:`~symrv.parameters.check_ball`).
     """
     check_ball(vehicle, m_b, rho_b, body_radius=body_radius)
     names, fn = _fixed_ball_functions(bool(lateral_inertia))

@@ -18,9 +18,8 @@ import sympy as sp
 
 import symrv
 from symrv import trim
-from symrv.model import check_ball
 from symrv.numeric.models import fixed_ball_vehicle
-from symrv.parameters import parameter_values, parameter_vector
+from symrv.parameters import check_ball, parameter_values, parameter_vector
 from symrv.symbolic import ball_reductions as BR
 from symrv.symbolic import two_body as TB
 from symrv.symbolic.aero import aero_loads
