@@ -222,13 +222,9 @@ class _Store:
             )
 
     def _read_manifest(self) -> tuple[Any, str | None]:
-        text, problem = _read_text(self.manifest_path, _MAX_MANIFEST_BYTES)
+        manifest, problem = _read_json(self.manifest_path, _MAX_MANIFEST_BYTES)
         if problem is not None:
             return None, problem
-        try:
-            manifest = json.loads(text)
-        except (ValueError, RecursionError) as exc:
-            return None, f"not a readable JSON file ({_first_line(exc)})"
         found = manifest.get("config_hash") if isinstance(manifest, dict) else None
         if not _is_hash(found):
             return None, "no study hash (config_hash)"
@@ -275,13 +271,9 @@ class _Store:
         path = self.path(chunk)
         if not path.exists():
             return None, None
-        text, problem = _read_text(path, _MAX_RECORD_BYTES * len(indices) + _MAX_MANIFEST_BYTES)
+        data, problem = _read_json(path, _MAX_RECORD_BYTES * len(indices) + _MAX_MANIFEST_BYTES)
         if problem is not None:
             return None, problem
-        try:
-            data = json.loads(text)
-        except (ValueError, RecursionError) as exc:
-            return None, f"not a readable JSON file ({_first_line(exc)})"
         if not isinstance(data, dict):
             return None, f"a JSON {type(data).__name__}, not a chunk"
         if data.get("format") != _CHUNK_FORMAT:
@@ -330,20 +322,24 @@ _MAX_MANIFEST_BYTES = 1 << 20
 _MAX_RECORD_BYTES = 16 << 10
 
 
-def _read_text(path: Path, limit: int) -> tuple[str, str | None]:
-    """The UTF-8 text of a regular file of at most ``limit`` bytes, or the problem."""
+def _read_json(path: Path, limit: int) -> tuple[Any, str | None]:
+    """The JSON document in a regular file of at most ``limit`` bytes, or ``(None, problem)``."""
     try:
         data = read_capped(path, limit)  # a directory, FIFO or device is never read
     except NotRegularFileError:
-        return "", "not a regular file"
+        return None, "not a regular file"
     except FileTooLargeError:
-        return "", f"larger than {limit} bytes"
+        return None, f"larger than {limit} bytes"
     except OSError as exc:
-        return "", f"not readable ({_first_line(exc)})"
+        return None, f"not readable ({_first_line(exc)})"
     try:
-        return data.decode("utf-8"), None
+        text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        return "", f"not a readable JSON file (not UTF-8: {exc.reason} at byte {exc.start})"
+        return None, f"not a readable JSON file (not UTF-8: {exc.reason} at byte {exc.start})"
+    try:
+        return json.loads(text), None
+    except (ValueError, RecursionError) as exc:
+        return None, f"not a readable JSON file ({_first_line(exc)})"
 
 
 def _first_line(exc: BaseException | str, limit: int = 120) -> str:

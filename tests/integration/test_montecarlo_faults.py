@@ -63,18 +63,13 @@ def _study(tmp_path: Path, samples: int) -> Path:
     return path
 
 
+def _montecarlo(study: Path, *options: str) -> list[str]:
+    """The command line of ``symrv montecarlo STUDY --no-progress OPTIONS``."""
+    return [sys.executable, "-m", "symrv.cli", "montecarlo", str(study), "--no-progress", *options]
+
+
 def _start(study: Path, out: Path, *options: str) -> subprocess.Popen:
-    cmd = [
-        sys.executable,
-        "-m",
-        "symrv.cli",
-        "montecarlo",
-        str(study),
-        "--no-progress",
-        "--out",
-        str(out),
-        *options,
-    ]
+    cmd = _montecarlo(study, "--out", str(out), *options)
     # a session of its own: a signal to its process group is what a terminal's Ctrl-C sends
     return subprocess.Popen(
         cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
@@ -242,19 +237,7 @@ def test_an_unusable_cache_gives_every_sample_and_one_warning_line(tmp_path):
     )
     env = {**os.environ, "SYMRV_CACHE_DIR": str(blocked)}
     proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "symrv.cli",
-            "montecarlo",
-            str(study),
-            "--no-progress",
-            "--executor",
-            "processes",
-            "--workers",
-            "2",
-            "--json",
-        ],
+        _montecarlo(study, "--executor", "processes", "--workers", "2", "--json"),
         capture_output=True,
         text=True,
         env=env,

@@ -29,21 +29,11 @@ def static_map(g115):
 
 
 def test_names_are_listed():
-    names = maps.criteria()
-    for n in (
-        "static",
-        "c",
-        "theta1",
-        "psi1",
-        "hurwitz",
-        "max_real_eig",
-        "roll_torque",
-        "static_ratio",
-        "trim_magnification",
-        "ball_N2",
-        "roll_amplification",
-    ):
-        assert n in names
+    expected = (
+        "static c theta1 psi1 hurwitz max_real_eig roll_torque lock_in "
+        "static_ratio trim_magnification ball_N2 roll_amplification"
+    )
+    assert list(maps.criteria()) == expected.split()
     p = maps.parameters("static")
     assert p["altitude"] == "m" and p["roll_rate"] == "rad/s" and p["velocity"] == "m/s"
     assert "Cm_alpha" in p and "mass" in p and "Iz" in p
