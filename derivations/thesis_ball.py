@@ -1,6 +1,7 @@
 """Thesis Ch. IV–VI and App. C: the ball in a race and the rotating flap.
 
-Reproduces, with symrv's derived expressions (symrv.variable_asymmetry):
+Reproduces, with symrv's derived expressions (symrv.symbolic.ball_race,
+symrv.symbolic.flap; evaluated by symrv.variable_asymmetry):
 
 * Figs. 5 and 6 — amplitude ratio θ_eq/θ_T and phase shift φ_T − φ_eq of the
   ball equilibrium against λ for m_b/m_v = 0.01 and 0.03 and several μ, with
@@ -31,6 +32,9 @@ from symrv.plotting.variable import plot_equilibrium_ratios, plot_stability_regi
 from symrv.report import Erratum, ReportContext, significant
 from symrv.report import residual as round_off
 from symrv.simulate import Ball, InitialState, six_dof
+from symrv.symbolic import ball_race as BR
+from symrv.symbolic import flap as FL
+from symrv.symbolic.symbols import structure_symbols
 from tests.oracles import paper_forms_variable as P
 from tests.oracles.thesis_cases import (
     RUN9,
@@ -324,7 +328,7 @@ def mu_limits_section() -> str:
         "## Largest μ with a real N at λ = 2.5 (Ch. VI: 0.6 for m_b/m_v = 0.01, 0.2 for 0.03)",
         "",
         "μ_max² = |θ_TR|² C²/(λ²(h_0² − |θ_TR|²)) is derived from the N² polynomial "
-        "(symrv.variable_asymmetry.max_damping_expression). C_Mo = 0.001, system C_Mθ = −0.021.",
+        "(symrv.symbolic.ball_race.max_damping_expression). C_Mo = 0.001, system C_Mθ = −0.021.",
         "",
         "| race x, ρ read as | inertia | μ_max, 0.01 | μ_max, 0.03 | ratio |",
         "|---|---|---|---|---|",
@@ -753,7 +757,7 @@ def printed_H_difference(corrected: bool) -> float:
     from tests.oracles.compare import max_relative_difference
 
     bt = ball_trim_form()
-    y = VA.structure_symbols()
+    y = structure_symbols()
     m_t = S.m + S.m_b
     m_r = S.m * S.m_b / m_t
     printed = P.ball_H(
@@ -772,8 +776,8 @@ def structure_checks() -> list[tuple[str, str, str]]:
     """(item, result, evidence) rows of the derived-vs-printed table."""
     from tests.oracles.compare import symbolic_difference
 
-    y = VA.structure_symbols()
-    sol = VA.equilibrium_solution()
+    y = structure_symbols()
+    sol = BR.equilibrium_solution()
     rows = []
     worst = 0.0
     for b in sol.branches:
@@ -853,7 +857,7 @@ def structure_checks() -> list[tuple[str, str, str]]:
             "200 random points with N_f real (θ_T = |C_Tf|(N_f² + X²)^½ e^{iψ})",
         )
     )
-    fk = VA.flap_stiffness()
+    fk = FL.flap_stiffness()
     from symrv.symbolic.symbols import SYM as S
 
     pr = P.flap_K_printed(
@@ -884,7 +888,7 @@ def structure_checks() -> list[tuple[str, str, str]]:
             "β, α of both branches, with N_f C_Tf = N",
         )
     )
-    cp = VA.characteristic_polynomial()
+    cp = BR.characteristic_polynomial()
     rows.append(
         ("4-30 static limit (derived): −KN|F|²", "holds", f"derived: {sp.sstr(cp.static_limit)}")
     )
@@ -892,9 +896,9 @@ def structure_checks() -> list[tuple[str, str, str]]:
 
 
 def x8_difference() -> int:
-    y = VA.structure_symbols()
-    fl = VA.flap_equilibrium_solution()
-    sol = VA.equilibrium_solution()
+    y = structure_symbols()
+    fl = FL.flap_equilibrium_solution()
+    sol = BR.equilibrium_solution()
     worst = 0
     for fb, bb in zip(fl.branches, sol.branches, strict=True):
         for k in ("beta", "alpha"):
@@ -927,7 +931,7 @@ def errata(ctx: ReportContext) -> None:
     cond, eqs = r["cond"], r["eqs"]
     bc = VA.ball_condition(v, ball, cond)
     e = eqs[1]
-    y = VA.structure_symbols()
+    y = structure_symbols()
     s = y["s"]
     F = bc.F
     h_over_mb = ball.damping / ball.mass
@@ -982,7 +986,7 @@ def errata(ctx: ReportContext) -> None:
     from symrv.symbolic.ball_reductions import ball_trim_form
     from symrv.symbolic.symbols import SYM as S
 
-    rr = VA.race_roll_ratio_term()
+    rr = BR.race_roll_ratio_term()
     expected = P.roll_ratio_race_term_corrected(
         S.rho_b, S.h_b, S.phidot_b, S.Ix, ball_trim_form().p_cr
     )
@@ -1150,8 +1154,8 @@ def flap_errors() -> tuple[float, float]:
     """(corrected, printed): 0 if derived − corrected simplifies to 0; printed relative miss."""
     from tests.oracles.compare import max_relative_difference, symbolic_difference
 
-    y = VA.structure_symbols()
-    fl = VA.flap_equilibrium_solution()
+    y = structure_symbols()
+    fl = FL.flap_equilibrium_solution()
     psi = sp.Symbol("psi_", real=True)
     radius = sp.sqrt(y["C_Tf"] ** 2 * (y["N_f"] ** 2 + fl.X**2))
     real_nf = {y["beta_T"]: radius * sp.cos(psi), y["alpha_T"]: radius * sp.sin(psi)}

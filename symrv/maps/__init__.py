@@ -29,7 +29,7 @@ Criteria (:func:`criteria` lists them):
   :func:`symrv.stability.modes.static_boundary`), ``trim_magnification``
   (``|ξ_T/ξ_TR|``, seed 001 Eqs. 3–4, :func:`symrv.symbolic.trim.ratio_form`),
   ``ball_N2`` (the sign of ``N²``, thesis Ch. VI:
-  :func:`symrv.variable_asymmetry.real_N_polynomial`; ball equilibria exist
+  :func:`symrv.symbolic.ball_race.real_N_polynomial`; ball equilibria exist
   where ``N² ≥ 0``), ``roll_amplification`` (Glover's ``G``, seed 000
   Eq. 11, :func:`symrv.symbolic.roll.amplification_symbolic`; the roll torque turns
   against the roll where ``G < 0``).

@@ -5,7 +5,7 @@ Vehicle criteria come from the characteristic quartic
 :func:`symrv.stability.routh_array`), the quasi-steady roll acceleration
 (:func:`symrv.symbolic.roll.quasi_steady_pdot`) and the roll-rate-ratio equation
 (:func:`symrv.symbolic.lockin.roll_ratio_equation`); ratio criteria from the closed forms
-of :mod:`symrv.stability.modes`, :mod:`symrv.trim`, :mod:`symrv.variable_asymmetry`
+of :mod:`symrv.stability.modes`, :mod:`symrv.trim`, :mod:`symrv.symbolic.ball_race`
 and :mod:`symrv.roll`. Each is derived once (:func:`symrv.cache.derived`).
 """
 
@@ -32,9 +32,9 @@ from symrv.maps.catalogue import _CRITERIA, Criterion, _criterion
 if TYPE_CHECKING:
     import sympy as sp
 
-    from symrv import linear, stability, variable_asymmetry
+    from symrv import linear, stability
     from symrv.stability import modes
-    from symrv.symbolic import lockin, roll, symbols, trim
+    from symrv.symbolic import ball_race, lockin, roll, symbols, trim
 else:
     sp = lazy_import("sympy")
     linear = lazy_import("symrv.linear")
@@ -42,7 +42,7 @@ else:
     roll = lazy_import("symrv.symbolic.roll")
     stability = lazy_import("symrv.stability")
     trim = lazy_import("symrv.symbolic.trim")
-    variable_asymmetry = lazy_import("symrv.variable_asymmetry")
+    ball_race = lazy_import("symrv.symbolic.ball_race")
     modes = lazy_import("symrv.stability.modes")
     symbols = lazy_import("symrv.symbolic.symbols")
 
@@ -160,7 +160,7 @@ def _build_ratio(name: str) -> _Built:
         }
         return _Built({"value": mag}, params, {"λ = 1": r["lam"]})
     if name == "ball_N2":
-        y = variable_asymmetry.structure_symbols()
+        y = symbols.structure_symbols()
         params = {
             "lam": _ratio("lam", "λ = p/p_cr", (0.0, 3.0), 1.0),
             "mu": _ratio("mu", "μ", (0.0, 1.0), 0.1),
@@ -169,9 +169,7 @@ def _build_ratio(name: str) -> _Built:
             "h_a": _ratio("h_a", "h_a", (-0.05, 0.05), 0.0),
             "h_b": _ratio("h_b", "h_b", (-0.05, 0.05), 0.02),
         }
-        return _Built(
-            {"value": variable_asymmetry.real_N_polynomial()}, params, {"λ = 1": y["lam"]}
-        )
+        return _Built({"value": ball_race.real_N_polynomial()}, params, {"λ = 1": y["lam"]})
     if name == "roll_amplification":
         a = roll.amplification_symbolic()
         params = {

@@ -53,12 +53,14 @@ __all__ = [
     "SymbolInfo",
     "amplification_symbols",
     "characteristic_root",
+    "flap_symbols",
     "latex_names",
     "pair_symbols",
     "quartic_symbols",
     "ratio_symbols",
     "roll_oscillation_symbols",
     "roll_ratio_symbols",
+    "structure_symbols",
     "tags",
     "trim_working_symbols",
 ]
@@ -407,3 +409,69 @@ def quartic_symbols() -> dict[str, sp.Symbol]:
     out |= dict(zip(ratios.split(), sp.symbols(ratios, positive=True), strict=True))
     out["x"] = sp.Symbol("x", positive=True)
     return out
+
+
+def structure_symbols() -> dict[str, sp.Symbol]:
+    """Symbols of the ratio-level ball and flap equations (thesis 4-24..4-33, App. C).
+
+    Used by :mod:`symrv.symbolic.ball_race` and :mod:`symrv.symbolic.flap`.
+
+    Returns
+    -------
+    dict
+        ``lam``, ``mu`` (:func:`ratio_symbols`); ``beta_T``, ``alpha_T``
+        (resident trim at ``λ``, 4-25/4-26); ``H``; ``K`` (4-23); ``N``,
+        ``theta_p`` (``θ'``, 4-28/5-1); ``omega2`` (``ω² = F|_{p=0}``);
+        ``E_R``, ``E_I`` (``E``); ``c_h`` (race damping per unit reduced
+        mass); ``rho_b`` (race radius); ``s`` (Laplace variable); ``phi``
+        (ball angle); ``C_Tf``, ``phi_f``, ``N_f`` (flap, App. C);
+        ``beta_TR``, ``alpha_TR`` (``θ_T (C + iD)``), ``h_a``, ``h_b``
+        (``h_0 = h_a + h_b λ²``).
+
+    Examples
+    --------
+    >>> from symrv.symbolic.symbols import structure_symbols
+    >>> y = structure_symbols()
+    >>> y["lam"], y["lam"].is_positive, y["phi"].name
+    (lam, True, 'phi_b')
+    """
+    r = ratio_symbols()
+    out = {
+        "lam": r["lam"],
+        "mu": r["mu"],
+        "beta_TR": r["beta_TR"],
+        "alpha_TR": r["alpha_TR"],
+        "rho_b": SYM.rho_b,
+        "phi": SYM.phi_b,
+        "s": sp.Symbol("s"),
+        "omega2": sp.Symbol("omega2", positive=True),
+        "c_h": sp.Symbol("c_h", positive=True),
+    }
+    for name in (
+        "beta_T",
+        "alpha_T",
+        "H",
+        "K",
+        "N",
+        "theta_p",
+        "E_R",
+        "E_I",
+        "C_Tf",
+        "phi_f",
+        "N_f",
+        "h_a",
+        "h_b",
+    ):
+        out[name] = sp.Symbol(name, real=True)
+    return out
+
+
+def flap_symbols() -> tuple[sp.Symbol, sp.Symbol]:
+    """Return the flap moment ``C_Mf`` and its phase ``phi_f`` (thesis App. C, Eq. C-1).
+
+    Returns
+    -------
+    tuple of sympy.Symbol
+        ``(C_Mf, phi_f)``, both real.
+    """
+    return sp.Symbol("C_Mf", real=True), sp.Symbol("phi_f", real=True)

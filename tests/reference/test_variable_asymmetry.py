@@ -1,6 +1,7 @@
 """Ball in a race and rotating flap (thesis Ch. IV–VI, App. C): derived vs printed, numerics.
 
-The derived forms (symrv.variable_asymmetry) are compared with the printed
+The derived forms (symrv.symbolic.ball_race, symrv.symbolic.flap; evaluated by
+symrv.variable_asymmetry) are compared with the printed
 ones (tests/oracles/paper_forms_variable.py, docs/equations.md corrections)
 symbolically or at 200 random points; the numbers with the unreduced
 two-body equations at frozen conditions (ball_state_equilibrium,
@@ -20,11 +21,19 @@ from functools import lru_cache
 import numpy as np
 import pytest
 import sympy as sp
+from scipy.integrate import quad
+from scipy.optimize import brentq
 
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition
 from symrv.numeric.models import ball_state_equilibrium, ball_state_jacobian
 from symrv.simulate import Ball, InitialState, six_dof
+from symrv.symbolic import ball_race as BR
+from symrv.symbolic import flap as FL
+from symrv.symbolic.ball_reductions import ball_trim_form
+from symrv.symbolic.symbols import SYM as S
+from symrv.symbolic.symbols import structure_symbols
+from symrv.symbolic.two_body import mass_substitutions
 from tests.oracles import paper_forms_variable as P
 from tests.oracles import thesis_cases as TC
 from tests.oracles.compare import max_relative_difference, symbolic_difference
@@ -34,7 +43,7 @@ N_POINTS = 200
 
 @pytest.fixture(scope="module")
 def y():
-    return VA.structure_symbols()
+    return structure_symbols()
 
 
 def _random_structure(n=N_POINTS, seed=0):
@@ -55,7 +64,7 @@ def _random_structure(n=N_POINTS, seed=0):
 # ---------------------------------------------------------------------------
 def test_both_branches_satisfy_the_equilibrium_equations(y):
     """4-25/4-26: β = β_T + H(Cβ + Dα)/θ, α = α_T + H(Cα − Dβ)/θ, θ = θ', to 1e-12."""
-    sol = VA.equilibrium_solution()
+    sol = BR.equilibrium_solution()
     args = [y[k] for k in ("beta_T", "alpha_T", "H", "lam", "mu", "N")]
     for b in sol.branches:
         f = sp.lambdify(args, [b["beta"], b["alpha"], b["theta_p"]], "numpy")
@@ -70,7 +79,7 @@ def test_both_branches_satisfy_the_equilibrium_equations(y):
 
 
 def test_equilibria_are_the_printed_4_27_4_28(y):
-    sol = VA.equilibrium_solution()
+    sol = BR.equilibrium_solution()
     bp, ap, tp = P.ball_equilibrium(y["beta_T"], y["alpha_T"], y["H"], y["lam"], y["mu"], y["N"])
     assert [b["sign"] for b in sol.branches] == [-1, 1]
     for b in sol.branches:
@@ -96,16 +105,14 @@ def test_equilibria_are_the_printed_4_27_4_28(y):
 
 def test_restoring_force_and_its_slope_minus_KN(y):
     """R_M = −K(β_T sin φ − α_T cos φ + HD) (text before 4-31) and dR_M/dφ|eq = −KN (4-31)."""
-    from symrv.symbolic.symbols import SYM as S
-
     assert (
         sp.simplify(
-            VA.ball_restoring_form()
+            BR.ball_restoring_form()
             - y["K"] * (S.alpha * sp.cos(S.phi_b) - S.beta * sp.sin(S.phi_b))
         )
         == 0
     )
-    sol = VA.equilibrium_solution()
+    sol = BR.equilibrium_solution()
     printed = P.ball_restoring(
         y["beta_T"], y["alpha_T"], y["H"], y["K"], y["lam"], y["mu"], y["phi"]
     )
@@ -116,9 +123,6 @@ def test_restoring_force_and_its_slope_minus_KN(y):
 def test_H_against_the_printed_form(y):
     """4-25/4-26 H: derived = printed with the c.g. shift (m_b/m_t)ρ; the printed m ρ/m_t
     (reduced mass) misses by O(m_b/m_v)."""
-    from symrv.symbolic.ball_reductions import ball_trim_form
-    from symrv.symbolic.symbols import SYM as S
-
     bt = ball_trim_form()
     m_t = S.m + S.m_b
     m_r = S.m * S.m_b / m_t
@@ -135,12 +139,8 @@ def test_H_against_the_printed_form(y):
 
 def test_system_stiffness_is_omega2_times_C_plus_iD():
     """F/ω² = C + iD with the imported λ, μ (thesis 3-1/4-16 for vehicle + ball)."""
-    from symrv.symbolic.ball_reductions import ball_trim_form
-    from symrv.symbolic.symbols import SYM as S
-    from symrv.symbolic.two_body import mass_substitutions
-
     bt = ball_trim_form()
-    sae = VA.system_angle_equation()
+    sae = BR.system_angle_equation()
     lam = S.p / bt.p_cr
     mu = bt.mu.xreplace(mass_substitutions())
     target = sae["omega2"] * ((1 - lam**2) + sp.I * mu * lam)
@@ -162,7 +162,7 @@ def test_system_stiffness_is_omega2_times_C_plus_iD():
 # Characteristic polynomial (4-29/4-30)
 # ---------------------------------------------------------------------------
 def test_characteristic_polynomial_static_limit_and_printed_inconsistency(y):
-    cp = VA.characteristic_polynomial()
+    cp = BR.characteristic_polynomial()
     assert len(cp.coefficients) == 7  # degree 6
     F = cp.equation_F
     assert sp.simplify(cp.static_limit + y["K"] * y["N"] * sp.expand(F * sp.conjugate(F))) == 0
@@ -238,7 +238,7 @@ def test_printed_polynomial_calls_a_stable_equilibrium_unstable(run9_rows):
     v, ball = TC.run9_setup()
     bc = VA.ball_condition(v, ball, row["cond"])
     e = row["eqs"][1]
-    s = VA.structure_symbols()["s"]
+    s = structure_symbols()["s"]
     printed = P.characteristic_printed(
         s,
         bc.E.real,
@@ -366,8 +366,6 @@ def test_largest_mu_with_real_N_at_lambda_2p5():
     """Ch. VI: 0.6 (m_b/m_v = 0.01) against 0.2 (0.03), 'about 3'.  With the race in feet and
     the catalogue inertia (I = 4.666 kg·m², k_y = 1.08 ft): 0.71 and 0.25, a factor 2.8; with
     I × 0.836 (k_y = 0.99 ft) the 0.01 limit is the thesis's 0.6."""
-    from scipy.optimize import brentq
-
     a = _mu_limit(0.01, -2.5 * P.FT, P.FT)
     b = _mu_limit(0.03, -2.5 * P.FT, P.FT)
     assert 2.5 < a / b < 3.5
@@ -429,9 +427,6 @@ def test_larger_ball_shrinks_the_real_N_region():
 def test_running_ball_direction_and_race_roll_torque(y):
     """N imaginary: the ball runs along sign(KHD) (= +KHλ, the corrected 4-32), against p
     for K < 0 < H, so the race friction spins the vehicle down (4-20, 4-33 with +ρhφ̇)."""
-    from symrv.symbolic.ball_reductions import ball_trim_form
-    from symrv.symbolic.symbols import SYM as S
-
     ratio, Cm0, Cn0, h, q, lam = TC.RUNNING_CASES[2]
     v = TC.thesis_vehicle(ratio, Cm0, Cn0)
     ball = TC.thesis_ball(ratio, h, v.mass)
@@ -461,7 +456,7 @@ def test_running_ball_direction_and_race_roll_torque(y):
     assert lambda_rate < 0
     # near the end of the imaginary-N region the quasi-static rate is the right size
     assert rate == pytest.approx(rb.rate, rel=0.3)
-    term = VA.race_roll_ratio_term()
+    term = BR.race_roll_ratio_term()
     p_cr = ball_trim_form().p_cr
     assert (
         sp.simplify(term - P.roll_ratio_race_term_corrected(S.rho_b, S.h_b, S.phidot_b, S.Ix, p_cr))
@@ -470,8 +465,6 @@ def test_running_ball_direction_and_race_roll_torque(y):
 
 
 def test_overdamped_running_rate_by_quadrature(y):
-    from scipy.integrate import quad
-
     K, H, c_h, bT, aT, lam, mu = -700.0, 3.0, 2.0, 0.05, -0.2, 1.1, 0.3
     D = mu * lam
     period, _ = quad(
@@ -481,7 +474,7 @@ def test_overdamped_running_rate_by_quadrature(y):
         epsabs=0,
         epsrel=1e-13,
     )
-    expr = VA.running_rate_expression()
+    expr = BR.running_rate_expression()
     vals = {
         y["K"]: K,
         y["H"]: H,
@@ -498,13 +491,12 @@ def test_overdamped_running_rate_by_quadrature(y):
 # Flap (App. C, X-8)
 # ---------------------------------------------------------------------------
 def test_flap_trim_and_equilibria_against_printed(y):
-    from symrv.symbolic.symbols import SYM as S
 
-    ft = VA.flap_trim_form()
+    ft = FL.flap_trim_form()
     phi_f = sp.Symbol("phi_f", real=True)
     bP, aP = P.flap_trim(0, 0, ft["C_Tf"], y["lam"], y["mu"], S.phi_b, phi_f)
     assert sp.simplify(sp.expand_complex(ft["increment"] - (bP + sp.I * aP))) == 0
-    fl = VA.flap_equilibrium_solution()
+    fl = FL.flap_equilibrium_solution()
     args = (y["beta_T"], y["alpha_T"], y["C_Tf"], y["lam"], y["mu"], y["phi_f"], y["N_f"])
     corrected = P.flap_equilibrium_corrected(*args)
     printed = P.flap_equilibrium_printed(*args)
@@ -550,8 +542,8 @@ def test_flap_equilibria_satisfy_the_flap_trim(y):
 
 def test_flap_at_90_degrees_is_the_ball(y):
     """X-8: φ_f = 90° and C_Tf = H give the ball's 4-27/4-28 (N_f C_Tf = N)."""
-    fl = VA.flap_equilibrium_solution()
-    sol = VA.equilibrium_solution()
+    fl = FL.flap_equilibrium_solution()
+    sol = BR.equilibrium_solution()
     for fb, bb in zip(fl.branches, sol.branches, strict=True):
         for k in ("beta", "alpha"):
             flap = fb[k].subs({y["phi_f"]: sp.pi / 2}).subs({y["C_Tf"]: y["H"]})
@@ -560,9 +552,8 @@ def test_flap_at_90_degrees_is_the_ball(y):
 
 
 def test_flap_stiffness_is_C_6():
-    from symrv.symbolic.symbols import SYM as S
 
-    fk = VA.flap_stiffness()
+    fk = FL.flap_stiffness()
     printed = P.flap_K_printed(
         S.x_b,
         S.p,
