@@ -18,55 +18,25 @@ from __future__ import annotations
 
 import argparse
 import os
+import shlex
 import statistics
 import subprocess
 import sys
 import tempfile
 import time
 
-CONDITION = ["--altitude", "100000 ft", "--velocity", "21600 ft/s", "--roll-rate", "18.85"]
-COMMANDS: dict[str, list[str]] = {
-    "vehicles": ["vehicles"],
-    "stability": ["stability", "rvrtv", *CONDITION],
-    "trim": [
-        "trim",
-        "thesis_table1",
-        "--altitude",
-        "30 km",
-        "--velocity",
-        "6583.7",
-        "--roll-rate",
-        "3 rad/s",
-    ],
-    "simulate": [
-        "simulate",
-        "rvrtv",
-        "--altitude",
-        "180000 ft",
-        "--velocity",
-        "21600 ft/s",
-        "--gamma",
-        "-20.6 deg",
-        "--alpha",
-        "10 deg",
-        "--roll-rate",
-        "18.85",
-    ],
-    "map": [
-        "map",
-        "rvrtv",
-        "--x",
-        "altitude",
-        "--y",
-        "roll-rate",
-        "--criterion",
-        "static",
-        "--n",
-        "41",
-    ],
-    "cache info": ["cache", "info"],
-    "derive": ["derive"],
+#: Each command as a user types it after ``symrv``.
+COMMAND_LINES = {
+    "vehicles": "vehicles",
+    "stability": 'stability rvrtv --altitude "100000 ft" --velocity "21600 ft/s" --roll-rate 18.85',
+    "trim": 'trim thesis_table1 --altitude "30 km" --velocity 6583.7 --roll-rate "3 rad/s"',
+    "simulate": 'simulate rvrtv --altitude "180000 ft" --velocity "21600 ft/s" '
+    '--gamma "-20.6 deg" --alpha "10 deg" --roll-rate 18.85',
+    "map": "map rvrtv --x altitude --y roll-rate --criterion static --n 41",
+    "cache info": "cache info",
+    "derive": "derive",
 }
+COMMANDS: dict[str, list[str]] = {name: shlex.split(line) for name, line in COMMAND_LINES.items()}
 
 
 def _run(argv: list[str], env: dict[str, str]) -> float:
