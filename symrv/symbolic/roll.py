@@ -100,6 +100,9 @@ def _glover_asymmetries() -> dict[sp.Symbol, int]:
 def real_imag(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
     """Split an expression linear in ``I`` (real symbols otherwise) into its parts.
 
+    The real and imaginary parts of the complex coefficients ``B̄``, ``C̄`` and
+    of the trim ``ξ_T = C̄/B̄ = β_T + iα_T`` (seed 001 Eqs. 1, 2).
+
     Parameters
     ----------
     expr : sympy.Expr
