@@ -1,12 +1,14 @@
 """The report: ``reports/`` regenerated from the derivation scripts, and LaTeX export.
 
 - :mod:`symrv.report.build` — :func:`build_report` runs the derivation scripts
-  into a fresh report directory and swaps it in; :class:`ReportContext` is what
-  a script writes to; :func:`significant` and :func:`residual` print numbers at
-  the precision they carry.
+  into a fresh report directory and swaps it in.
+- :mod:`symrv.report.context` — :class:`ReportContext`, what a script writes to;
+  :func:`significant` and :func:`residual` print numbers at the precision they carry.
+- :mod:`symrv.report.directory` — which directories a report may write
+  (:func:`check_out`, :class:`ReportOutError`), its marker file :data:`MARKER`,
+  the swap at the end.
 - :mod:`symrv.report.latex` — deterministic LaTeX of every derived equation
-  (``symrv derive``); ``symrv.report.latex`` is imported when first used, as it
-  needs SymPy.
+  (``symrv derive``); imported when first used, as it needs SymPy.
 
 Examples
 --------
@@ -20,19 +22,15 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from symrv._lazy import lazy_import
-from symrv.report.build import (
+from symrv.report.build import build_report
+from symrv.report.context import Erratum, ReportContext, ReportItem, residual, significant
+from symrv.report.directory import (
     INDEX_HEADING,
     MARKER,
     MARKER_FORMAT,
-    Erratum,
-    ReportContext,
-    ReportItem,
     ReportOutError,
-    build_report,
     check_out,
     report_files,
-    residual,
-    significant,
 )
 
 if TYPE_CHECKING:

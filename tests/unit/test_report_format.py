@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from symrv import plotting
-from symrv.report.build import ReportContext, _index_markdown, data_path, residual, significant
+from symrv.report.build import _index_markdown
+from symrv.report.context import ReportContext, data_path, residual, significant
 
 
 @pytest.mark.parametrize(

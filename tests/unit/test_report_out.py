@@ -28,7 +28,7 @@ from symrv.report import (
     build_report,
     report_files,
 )
-from symrv.report.build import STALE_AGE
+from symrv.report.directory import STALE_AGE
 
 ROOT = Path(__file__).resolve().parents[2]
 
