@@ -1,7 +1,7 @@
 """The one linearisation of symrv: equations of motion to a linear model about a point.
 
-Every linear model of the project comes from here, in one of three forms
-(in the spirit of :class:`sympy.physics.mechanics.Linearizer`, which also
+The equations of motion of the symbolic layer are linearised here, in one of
+three forms (in the spirit of :class:`sympy.physics.mechanics.Linearizer`, which also
 takes equations of motion, a state, inputs and an operating point and returns
 Jacobians):
 
@@ -24,7 +24,9 @@ Jacobians):
   the expressions.
 * **Laplace form of a second-order residual** (:func:`laplace_matrix`).
   ``r(q, q̇, q̈)`` about a point: ``M(s) = ∂r/∂q + s ∂r/∂q̇ + s² ∂r/∂q̈``,
-  whose determinant is the characteristic polynomial.
+  whose determinant is the characteristic polynomial (the ball equilibrium of
+  thesis 4-29/4-30,
+  :func:`symrv.symbolic.ball_race.characteristic_polynomial`).
 
 The numerical counterpart is :func:`symrv.numeric.models.angle_state_jacobian`,
 the CasADi Jacobian of the compiled, unreduced equations: the independent
@@ -39,7 +41,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 __all__ = [
-    "LinearModel",
+    "Linearisation",
     "laplace_matrix",
     "linearise",
     "taylor_coefficients",
@@ -48,7 +50,7 @@ __all__ = [
 
 
 @dataclass(frozen=True)
-class LinearModel:
+class Linearisation:
     """Equations ``f(x, u)`` linearised about a point: ``f ≈ f_0 + A δx + B δu``.
 
     Attributes
@@ -85,7 +87,7 @@ def linearise(
     state: Sequence[sp.Symbol],
     inputs: Sequence[sp.Symbol] = (),
     point: Mapping[sp.Symbol, sp.Expr] | None = None,
-) -> LinearModel:
+) -> Linearisation:
     """Linearise equations of motion about an operating point (Jacobians).
 
     The steady-spin matrix of seed 003 §V.B and the two-body Newton–Euler
@@ -106,7 +108,7 @@ def linearise(
 
     Returns
     -------
-    LinearModel
+    Linearisation
         ``f_0``, ``A = ∂f/∂x`` and ``B = ∂f/∂u`` at the point.
 
     Examples
@@ -128,7 +130,7 @@ def linearise(
     point = dict(point or {})
     A = _at(f.jacobian(sp.Matrix(state)), point)
     B = _at(f.jacobian(sp.Matrix(inputs)), point) if inputs else sp.zeros(f.rows, 0)
-    return LinearModel(state=state, inputs=inputs, point=point, f0=_at(f, point), A=A, B=B)
+    return Linearisation(state=state, inputs=inputs, point=point, f0=_at(f, point), A=A, B=B)
 
 
 def taylor_coefficients(
