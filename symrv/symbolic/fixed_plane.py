@@ -54,8 +54,8 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from symrv.cache import derived
-from symrv.symbolic.linearise import linearise
 from symrv.symbolic.flight import rotation_matrix
+from symrv.symbolic.linearise import linearise
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, rotational_acceleration
 
 __all__ = [
