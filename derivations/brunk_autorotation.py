@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 import sympy as sp
+from scipy.interpolate import CubicSpline
 
 from symrv import atmosphere
 from symrv import autorotation as A
@@ -608,8 +609,6 @@ def _resampled(r: Any, step: float | None) -> dict[str, np.ndarray]:
     pressure and ρ^½V³ are recomputed from the resampled altitude and speed (US 1976,
     as in the integration); ``decel`` is −dV/dt of the speed's spline.
     """
-    from scipy.interpolate import CubicSpline
-
     t = np.asarray(r.t, dtype=float)
     keep = np.concatenate([[True], np.diff(t) > 0])  # an event may repeat the last time
     t = t[keep]

@@ -20,6 +20,7 @@ import math
 
 import numpy as np
 import sympy as sp
+from scipy.integrate import solve_ivp
 
 from symrv import roll
 from symrv.model import FlightCondition
@@ -52,7 +53,6 @@ def integrate_torque_free(p_i, R, Ix, Iy, Iz, periods: float = 6.0):
     of p, exact peak-to-peak change from the energy and momentum integrals)``.
     The minima of ``p`` are where ``r = 0`` (``ṗ ∝ qr``), found as events.
     """
-    from scipy.integrate import solve_ivp
 
     def rhs(_t, x):
         p, q, r = x

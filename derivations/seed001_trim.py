@@ -12,13 +12,15 @@
 from __future__ import annotations
 
 import numpy as np
+import sympy as sp
 
 import symrv
 from symrv import plotting, trim
 from symrv.quasi_steady import roll_history_quasi_steady, roll_history_three_dof
-from symrv.report import ReportContext
+from symrv.report import Erratum, ReportContext
 from symrv.symbolic import lockin as lockin_derivation
 from symrv.symbolic.symbols import ratio_symbols
+from tests.oracles import paper_forms as P
 
 FT = 0.3048
 GROUP = "seed 001 (products of inertia) and seed 002 (thesis Ch. III)"
@@ -186,11 +188,6 @@ def roll_histories(ctx: ReportContext) -> None:
 
 
 def errata(ctx: ReportContext) -> None:
-    import sympy as sp
-
-    from symrv.report import Erratum
-    from tests.oracles import paper_forms as P
-
     r = ratio_symbols()
     da, db = lockin_derivation.trim_derivatives()
     pa, pb = P.thesis_trim_derivatives(

@@ -23,19 +23,28 @@ from __future__ import annotations
 
 import math
 
+import casadi
 import numpy as np
 import sympy as sp
+from scipy.optimize import brentq
 
 import symrv
 from symrv import variable_asymmetry as VA
+from symrv.numeric.models import fixed_ball_vehicle, six_dof_function
+from symrv.parameters import parameter_vector
 from symrv.plotting.variable import plot_equilibrium_ratios, plot_stability_regions
 from symrv.report import Erratum, ReportContext, significant
 from symrv.report import residual as round_off
 from symrv.simulate import Ball, InitialState, six_dof
 from symrv.symbolic import ball_race as BR
+from symrv.symbolic import ball_reductions as T
 from symrv.symbolic import flap as FL
+from symrv.symbolic import two_body
+from symrv.symbolic.symbols import SYM as S
 from symrv.symbolic.symbols import structure_symbols
+from tests.oracles import paper_forms_ball as PB
 from tests.oracles import paper_forms_variable as P
+from tests.oracles.compare import max_relative_difference, symbolic_difference
 from tests.oracles.thesis_cases import (
     RUN9,
     RUNNING_CASES,
@@ -312,8 +321,6 @@ def mu_limit(
 
 
 def inertia_scale_for(mass_ratio: float, target: float) -> float:
-    from scipy.optimize import brentq
-
     return brentq(lambda k: mu_limit(mass_ratio, -2.5 * FT, FT, k) - target, 0.3, 3.0, xtol=1e-10)
 
 
@@ -484,11 +491,6 @@ def run9_section(ctx: ReportContext) -> str:
 # ---------------------------------------------------------------------------
 def locked_block_check(vehicle, ball, cond, phi, zero_products: bool):
     """θ-block of the reduced model vs the unreduced locked-ball body (J zeroed or not)."""
-    import casadi
-
-    from symrv.numeric.models import fixed_ball_vehicle, six_dof_function
-    from symrv.parameters import parameter_vector
-
     fv = fixed_ball_vehicle(
         vehicle, ball.mass, ball.station, ball.radius, phi, lateral_inertia=not zero_products
     )
@@ -752,11 +754,7 @@ def running_section() -> str:
 # ---------------------------------------------------------------------------
 def printed_H_difference(corrected: bool) -> float:
     """Max relative difference of the derived H and the printed (or corrected) 4-25/4-26 H."""
-    from symrv.symbolic.ball_reductions import ball_trim_form
-    from symrv.symbolic.symbols import SYM as S
-    from tests.oracles.compare import max_relative_difference
-
-    bt = ball_trim_form()
+    bt = T.ball_trim_form()
     y = structure_symbols()
     m_t = S.m + S.m_b
     m_r = S.m * S.m_b / m_t
@@ -774,8 +772,6 @@ def printed_H_difference(corrected: bool) -> float:
 
 def structure_checks() -> list[tuple[str, str, str]]:
     """(item, result, evidence) rows of the derived-vs-printed table."""
-    from tests.oracles.compare import symbolic_difference
-
     y = structure_symbols()
     sol = BR.equilibrium_solution()
     rows = []
@@ -858,8 +854,6 @@ def structure_checks() -> list[tuple[str, str, str]]:
         )
     )
     fk = FL.flap_stiffness()
-    from symrv.symbolic.symbols import SYM as S
-
     pr = P.flap_K_printed(
         S.x_b,
         S.p,
@@ -983,12 +977,9 @@ def errata(ctx: ReportContext) -> None:
             evidence=running_evidence(),
         )
     )
-    from symrv.symbolic.ball_reductions import ball_trim_form
-    from symrv.symbolic.symbols import SYM as S
-
     rr = BR.race_roll_ratio_term()
     expected = P.roll_ratio_race_term_corrected(
-        S.rho_b, S.h_b, S.phidot_b, S.Ix, ball_trim_form().p_cr
+        S.rho_b, S.h_b, S.phidot_b, S.Ix, T.ball_trim_form().p_cr
     )
     if sp.simplify(rr - expected) != 0:
         raise RuntimeError(f"the derived race term is {rr}")
@@ -1052,10 +1043,6 @@ def errata(ctx: ReportContext) -> None:
 
 def two_body_errata(ctx: ReportContext) -> None:
     """Errata of the two-body reductions (Ch. IV), recomputed by symrv.symbolic.ball_reductions."""
-    from symrv.symbolic import ball_reductions as T
-    from symrv.symbolic import two_body
-    from symrv.symbolic.symbols import SYM as S
-    from tests.oracles import paper_forms_ball as PB
 
     def diff(a, b):
         return sp.factor(sp.simplify(sp.expand(a - b)))
@@ -1152,8 +1139,6 @@ def two_body_errata(ctx: ReportContext) -> None:
 
 def flap_errors() -> tuple[float, float]:
     """(corrected, printed): 0 if derived − corrected simplifies to 0; printed relative miss."""
-    from tests.oracles.compare import max_relative_difference, symbolic_difference
-
     y = structure_symbols()
     fl = FL.flap_equilibrium_solution()
     psi = sp.Symbol("psi_", real=True)

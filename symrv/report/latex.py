@@ -83,7 +83,7 @@ def _names() -> dict[sp.Symbol, str]:
 
 
 def expression_latex(expr: sp.Expr) -> str:
-    """Return the LaTeX of ``expr`` with the glossary's symbol names.
+    r"""Return the LaTeX of ``expr`` with the glossary's symbol names.
 
     Complex expressions are printed as real part plus ``i`` times the
     imaginary part, each with common factors pulled out.
@@ -97,6 +97,11 @@ def expression_latex(expr: sp.Expr) -> str:
     -------
     str
         LaTeX (no surrounding math delimiters).
+
+    Examples
+    --------
+    >>> print(expression_latex(SYM.Cm_alpha * SYM.d / 2))
+    \frac{C_{m_\alpha} d}{2}
     """
     expr = sp.sympify(expr)
     names = _names()
@@ -494,12 +499,18 @@ def derived_equations() -> list[tuple[str, list[DerivedEquation]]]:
     -------
     list of (str, list of DerivedEquation)
         Section title and its equations, in a fixed order.
+
+    Examples
+    --------
+    >>> sections = derived_equations()  # doctest: +SKIP
+    >>> [title for title, _ in sections][:2]  # doctest: +SKIP
+    ['Coupled pitch and yaw equations', 'Complex angle-of-attack equations']
     """
     return [(title, build()) for title, build in _SECTIONS]
 
 
 def document(sections: Sequence[tuple[str, Sequence[DerivedEquation]]] | None = None) -> str:
-    """Return a complete, compilable LaTeX document of the derived equations.
+    r"""Return a complete, compilable LaTeX document of the derived equations.
 
     Parameters
     ----------
@@ -510,6 +521,11 @@ def document(sections: Sequence[tuple[str, Sequence[DerivedEquation]]] | None = 
     -------
     str
         The document source; deterministic for the same expressions.
+
+    Examples
+    --------
+    >>> document([]).splitlines()[1]
+    '\\documentclass[10pt]{article}'
     """
     sections = derived_equations() if sections is None else sections
     lines = [
@@ -549,5 +565,10 @@ def write_document(path: str | os.PathLike[str]) -> Path:
     -------
     pathlib.Path
         The written file.
+
+    Examples
+    --------
+    >>> write_document("derivations.tex")  # doctest: +SKIP
+    PosixPath('derivations.tex')
     """
     return atomic_write_text(path, document())
