@@ -2,7 +2,10 @@
 
 ``symrv bench`` looks for ``benchmarks/`` next to the ``symrv`` package (a
 source checkout); the environment variable ``SYMRV_BENCHMARKS`` names another
-directory. The benchmarks ship with the repository, not with the package.
+directory. The benchmarks ship with the repository, not with the package, and
+run in a process of their own from the directory that holds them: ``python -m
+benchmarks NAME ...`` (the repository's runner, which records each output),
+or each module's ``main([])`` when the directory has no ``__main__.py``.
 
 Examples
 --------
@@ -16,16 +19,28 @@ from __future__ import annotations
 
 import argparse
 import ast
-import importlib
 import json
 import os
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import symrv
+from symrv._lazy import lazy_import
 from symrv.cli.common import Formatter
 
+if TYPE_CHECKING:
+    import subprocess
+else:
+    subprocess = lazy_import("subprocess")
+
 __all__ = ["add_commands", "cmd_bench"]
+
+#: What runs one benchmark module without a runner: its ``main([])``, if it has one.
+_RUN_MAIN = (
+    "import importlib, sys; m = importlib.import_module(sys.argv[1]); "
+    "sys.exit(int(m.main([]) or 0) if hasattr(m, 'main') else 0)"
+)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
@@ -121,16 +136,18 @@ def cmd_bench(args: argparse.Namespace) -> int:
         return 0
     if args.json:
         raise ValueError("--json needs --list (the benchmarks print their own reports)")
-    if str(root.parent) not in sys.path:
-        sys.path.insert(0, str(root.parent))
-    if (root / "__main__.py").is_file():
-        runner = importlib.import_module(f"{root.name}.__main__")
-        if hasattr(runner, "run"):  # records each output in benchmarks/results/
-            return int(runner.run(chosen))
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONSAFEPATH"}  # cwd on sys.path
+    if (root / "__main__.py").is_file():  # the runner records each output in results/
+        command = [sys.executable, "-m", root.name, *chosen]
+        return _status(subprocess.run(command, cwd=root.parent, env=env, check=False))
     status = 0
     for name in chosen:
         print(f"== {name}", flush=True)
-        module = importlib.import_module(f"{root.name}.{name}")
-        result = module.main([]) if hasattr(module, "main") else 0
-        status = status or int(result or 0)
+        command = [sys.executable, "-c", _RUN_MAIN, f"{root.name}.{name}"]
+        status = status or _status(subprocess.run(command, cwd=root.parent, env=env, check=False))
     return status
+
+
+def _status(run: subprocess.CompletedProcess) -> int:
+    """The exit status of a benchmark process (128 + N when killed by signal N)."""
+    return run.returncode if run.returncode >= 0 else 128 - run.returncode
