@@ -15,12 +15,10 @@ The reduced equations
 * :func:`ball_force` — Eqs. 4-11..4-13 (race force per reduced mass);
 * :func:`ball_forcing` — ``G_Pb`` of Eq. 4-15, through the derived ``G_P``
   of :func:`symrv.symbolic.reduce.principal_axis_equation`;
-* :func:`fixed_ball_body` — a stationary ball is one rigid body: c.g.
-  shift ``(m_b/m_t) s``, inertia ``I + m_r (|s|² E − s sᵀ)``, aerodynamic
-  coefficients referred to the system c.g. (X-9); numeric form
-  :func:`symrv.numeric.models.fixed_ball_vehicle`;
 * :func:`stationary_ball_trim` — Eqs. 4-16/4-17 with ``α_c``, ``β_c``
-  (the reduction of :mod:`symrv.symbolic.reduce` applied to that body);
+  (the reduction of :mod:`symrv.symbolic.reduce` applied to the rigid body
+  equivalent to a stationary ball, :func:`symrv.symbolic.two_body.fixed_ball_body`,
+  X-9);
 * :func:`stationary_ball_roll` — Eq. 4-18; :func:`race_roll_torque` —
   Eqs. 4-19/4-20;
 * :func:`tangential_equation` — Eq. 4-21 (App. A-8);
@@ -147,10 +145,11 @@ class MomentEquations:
 def moment_equations() -> MomentEquations:
     """Derive the moment equations about the vehicle c.g. (thesis Eqs. 4-4..4-10).
 
-    Euler's equation of :func:`two_body_system` with the race force in its
-    components ``F_b^x``, ``F_b^n``, ``F_b^t`` and the thesis's vehicle
-    (principal axes, ``I_Y = I_Z = I``), solved for the external moment
-    ``M_0 = (M_X, M_Y, M_Z)``, then projected on the race frame.
+    Euler's equation of :func:`~symrv.symbolic.two_body.two_body_system` with
+    the race force in its components ``F_b^x``, ``F_b^n``, ``F_b^t`` and the
+    thesis's vehicle (principal axes, ``I_Y = I_Z = I``), solved for the
+    external moment ``M_0 = (M_X, M_Y, M_Z)``, then projected on the race
+    frame.
 
     Returns
     -------
@@ -191,7 +190,7 @@ class BallForce:
     force : sympy.Matrix
         ``F_b`` in body axes, in the external force ``(F_X, F_Y, F_Z)``, the
         rates, ``ṗ, q̇, ṙ`` and ``φ̈_b``; masses ``m`` and ``m_r``
-        (:func:`mass_substitutions`).
+        (:func:`~symrv.symbolic.two_body.mass_substitutions`).
     per_reduced_mass : sympy.Matrix
         ``(F_b^x, F_b^n, F_b^t)/m_r`` with ``m_r = m m_b/m_t``.
     """
@@ -344,8 +343,9 @@ def _thesis_vehicle() -> dict[sp.Symbol, sp.Expr]:
 def stationary_ball_trim(drag: bool = False) -> StationaryBallTrim:
     """Derive the quasi-steady trim with a stationary ball (thesis Eqs. 4-16/4-17).
 
-    The rigid body of :func:`fixed_ball_body` (thesis vehicle: principal
-    axes, ``I_Y = I_Z = I``; axisymmetric aerodynamics) is reduced with the
+    The rigid body of :func:`~symrv.symbolic.two_body.fixed_ball_body`
+    (thesis vehicle: principal axes, ``I_Y = I_Z = I``; axisymmetric
+    aerodynamics) is reduced with the
     machinery of :mod:`symrv.symbolic.reduce`: the pitch and yaw rows of
     :func:`~symrv.symbolic.reduce.linearised_pitch_yaw` (steps 1–4) with the
     equivalent parameters substituted, the ``m_r ρ_b²`` terms (tag ``tau``)
