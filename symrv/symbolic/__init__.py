@@ -12,6 +12,14 @@ six_dof
     The full nonlinear 6-DOF right-hand side.
 reduce
     Small-angle, frozen-coefficient reductions to the papers' equations.
+linearise
+    The one linearisation: Jacobians about an operating point, first-order
+    Taylor coefficients in a bookkeeping tag, the Laplace matrix of a
+    second-order residual.
+two_body, ball_reductions
+    The vehicle with a point mass in a race (thesis Ch. IV, App. A): the
+    exact model, its invariants and the rigid body equivalent to a stationary
+    ball; the thesis's reduced equations derived from it.
 trim, roll, lockin
     The quasi-steady trim, the roll torque and amplification, and the
     roll-rate-ratio equation derived from the reductions (their numbers:
