@@ -112,7 +112,7 @@ def _angle_power(unit: Any) -> int:
 
 
 def parse_quantity(value: object, kind: str) -> float:
-    """Convert a vehicle-file value to its SI number.
+    """Convert a vehicle-file or study-file value to its SI number.
 
     Parameters
     ----------
@@ -121,7 +121,9 @@ def parse_quantity(value: object, kind: str) -> float:
     kind : str
         Expected dimension: ``"mass"``, ``"length"``, ``"area"``,
         ``"inertia"``, ``"angle"``, ``"coefficient"``, ``"per_radian"``,
-        ``"speed"``, ``"angular_rate"``, ``"time"`` or ``"density"``.
+        ``"speed"``, ``"angular_rate"``, ``"time"`` or ``"density"``. An
+        angular rate is an angle per time (``"deg/s"``, ``"turn/s"``,
+        ``"rpm"``): ``Hz`` and ``1/s`` are ambiguous and refused.
 
     Returns
     -------

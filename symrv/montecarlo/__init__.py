@@ -56,7 +56,6 @@ from symrv.montecarlo.study import (
     LockInCriterion,
     MonteCarloConfig,
     SimulationSettings,
-    parse_value,
 )
 
 __all__ = [
@@ -79,7 +78,6 @@ __all__ = [
     "chunk_digest",
     "detect_lock_in",
     "dispersion_statistics",
-    "parse_value",
     "run_montecarlo",
     "trajectory_metrics",
 ]

@@ -35,7 +35,7 @@ from symrv.montecarlo.sampling import (
 from symrv.montecarlo.settings import _MODES, LIMITS, LockInCriterion, SimulationSettings
 from symrv.simulate import ATMOSPHERES, EARTH_MODELS, INTEGRATORS, US1976_TOP, InitialState
 
-__all__ = ["parse_value", "study_fields"]
+__all__ = ["study_fields"]
 
 _TOP_LEVEL = (
     "title",
@@ -64,32 +64,6 @@ _SIMULATION_KEYS = (
 )
 
 
-def parse_value(value: object, kind: str) -> float:
-    """Convert a configuration value to its SI number.
-
-    Parameters
-    ----------
-    value : object
-        A number (taken as SI) or a string ``"number unit"``.
-    kind : str
-        A kind of :func:`symrv.config.parse_quantity` (``"length"``,
-        ``"angle"``, ``"time"``, ``"speed"``, ``"angular_rate"`` — an angle
-        per time such as ``"deg/s"``, ``"turn/s"`` or ``"rpm"``; ``Hz`` and
-        ``1/s`` are ambiguous and refused — ...).
-
-    Returns
-    -------
-    float
-        The value in SI units.
-
-    Raises
-    ------
-    ValueError
-        With the expectation as its message.
-    """
-    return parse_quantity(value, kind)
-
-
 def _describe(kind: str) -> str:
     return _KINDS[kind].describe()
 
@@ -102,7 +76,7 @@ def _expected(exc: Exception) -> str:
 
 def _value(source: str, key: str, value: object, kind: str) -> float:
     try:
-        return parse_value(value, kind)
+        return parse_quantity(value, kind)
     except (ValueError, ArithmeticError, TypeError) as exc:
         raise ConfigError(source, key, value, str(exc) or _describe(kind)) from None
 

@@ -109,7 +109,7 @@ import numpy as np
 
 from symrv.config import ConfigError, echo, read_toml
 from symrv.model import Vehicle
-from symrv.montecarlo.parsing import parse_value, study_fields
+from symrv.montecarlo.parsing import study_fields
 from symrv.montecarlo.sampling import _TILTS, DISTRIBUTIONS, PARAMETERS, Dispersion, _apply
 from symrv.montecarlo.settings import LIMITS, LockInCriterion, SimulationSettings
 from symrv.simulate import US1976_TOP, InitialState
@@ -122,7 +122,6 @@ __all__ = [
     "LockInCriterion",
     "MonteCarloConfig",
     "SimulationSettings",
-    "parse_value",
 ]
 
 _FORMAT = "symrv-montecarlo/1"
