@@ -29,10 +29,12 @@ import math
 from functools import lru_cache
 
 import numpy as np
+from scipy.optimize import brentq
 
 import symrv
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition, Vehicle
+from symrv.numeric.models import ball_state_equilibrium, ball_state_jacobian
 from symrv.simulate import Ball, InitialState
 from symrv.trajectory import StraightEntry
 from tests.oracles import paper_forms_variable as P
@@ -120,7 +122,6 @@ def trajectory(mass_ratio: float) -> StraightEntry:
 
 def altitude_at_q(mass_ratio: float, q_psf: float) -> float:
     """Altitude (m) on the Table I entry where the dynamic pressure is ``q_psf`` lb/ft²."""
-    from scipy.optimize import brentq
 
     tr = trajectory(mass_ratio)
     return brentq(
@@ -133,7 +134,6 @@ def altitude_at_q(mass_ratio: float, q_psf: float) -> float:
 
 def altitude_at_mu(vehicle: Vehicle, ball: Ball, mass_ratio: float, mu: float) -> float | None:
     """Altitude on the entry where the system's μ equals ``mu`` (None: not reached)."""
-    from scipy.optimize import brentq
 
     tr = trajectory(mass_ratio)
 
@@ -197,7 +197,6 @@ def exact_equilibrium(
     tuple of numpy.ndarray
         The state ``z`` and the eigenvalues of the unreduced Jacobian there.
     """
-    from symrv.numeric.models import ball_state_equilibrium, ball_state_jacobian
 
     args = (vehicle, ball.parameters(), cond.velocity, cond.density, cond.roll_rate)
     z = ball_state_equilibrium(*args, eq.state_guess(cond.roll_rate))
