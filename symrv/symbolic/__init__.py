@@ -20,6 +20,10 @@ two_body, ball_reductions
     The vehicle with a point mass in a race (thesis Ch. IV, App. A): the
     exact model, its invariants and the rigid body equivalent to a stationary
     ball; the thesis's reduced equations derived from it.
+ball_race, flap
+    The ball's equilibria, characteristic polynomial, real-``N`` regions and
+    running rate, and the rotating flap (thesis Ch. IV–V, App. C; their
+    numbers: :mod:`symrv.variable_asymmetry`).
 trim, roll, lockin
     The quasi-steady trim, the roll torque and amplification, and the
     roll-rate-ratio equation derived from the reductions (their numbers:
