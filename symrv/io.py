@@ -111,6 +111,15 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:
     -------
     pathlib.Path
         The destination path.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from symrv.io import atomic_write_text
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     atomic_write_text(Path(tmp) / "table.csv", "h,rho").read_text()
+    'h,rho'
     """
     return atomic_write_bytes(path, text.encode("utf-8"))
 
@@ -164,6 +173,21 @@ def read_capped(path: str | os.PathLike[str], limit: int) -> bytes:
         The file has more than ``limit`` bytes.
     OSError
         It cannot be opened or read (``FileNotFoundError`` for a missing file).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from symrv.io import FileTooLargeError, read_capped
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = Path(tmp) / "vehicle.toml"
+    ...     _ = path.write_bytes(b'name = "demo"')
+    ...     print(read_capped(path, 100), end=" ")
+    ...     try:
+    ...         read_capped(path, 4)
+    ...     except FileTooLargeError as exc:
+    ...         print(exc.size, exc.limit)
+    b'name = "demo"' 13 4
     """
     fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     try:

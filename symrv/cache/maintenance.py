@@ -65,6 +65,13 @@ def info() -> CacheInfo:
     -------
     CacheInfo
         Location, state and contents.
+
+    Examples
+    --------
+    >>> from symrv.cache import cache_dir, info
+    >>> state = info()  # what ``symrv cache info`` prints
+    >>> state.directory == cache_dir() and state.derivations >= 0
+    True
     """
     store = _store()
     files = _own_files(store.directory) if store.directory.is_dir() else []
