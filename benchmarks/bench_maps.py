@@ -41,7 +41,7 @@ import symrv
 from benchmarks.timing import best_interleaved
 from symrv import maps
 from symrv.parameters import parameter_values
-from symrv.stability import modes
+from symrv.symbolic import modes
 from symrv.symbolic.symbols import SYM as s
 
 TARGET_THROUGHPUT = 5.0

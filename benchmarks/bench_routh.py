@@ -28,11 +28,11 @@ import sympy as sp
 
 import symrv
 from benchmarks.timing import best_interleaved
-from symrv.linear import characteristic_quartic
 from symrv.numeric.codegen import GridEvaluator
 from symrv.parameters import parameter_values
 from symrv.stability import routh_array
 from symrv.symbolic.parameters import symbol_values
+from symrv.symbolic.pitch_yaw import characteristic_quartic
 from symrv.symbolic.symbols import SYM as s
 
 TARGET = 5.0

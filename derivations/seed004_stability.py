@@ -17,10 +17,11 @@ import sympy as sp
 
 import symrv
 from symrv import plotting
-from symrv.linear import quartic_in_pair_coefficients
 from symrv.numeric.codegen import GridEvaluator
 from symrv.report import Erratum, ReportContext, significant
 from symrv.stability import hurwitz_conditions, modes, routh_array
+from symrv.symbolic import modes as modes_derivation
+from symrv.symbolic.pitch_yaw import quartic_in_pair_coefficients
 from symrv.trajectory import StraightEntry
 from tests.oracles import paper_forms as P
 
@@ -43,7 +44,7 @@ def table1() -> str:
         "RVRTV (catalogue) with −C_mα = 0.353, C_nβ = 0.267 (the values quoted after Eq. 34;",
         "G = 1.150), p = 18.85 rad/s, on the straight reference entry (21,600 ft/s, γ = −20.6°,",
         "180,000 ft, no gravity, US 1976 atmosphere, Allen–Eggers speed). 'approx' is the seed's",
-        "closed form (Eqs. 31-34) derived by symrv.stability.modes; 'exact' the roots of the "
+        "closed form (Eqs. 31-34) derived by symrv.symbolic.modes; 'exact' the roots of the "
         "derived",
         "quartic.",
         "Frequencies are signed as in Eqs. 44-45 (ω_s < 0 above resonance).",
@@ -90,7 +91,7 @@ def table1() -> str:
 
 
 def band_figure(ctx: ReportContext) -> None:
-    b = modes.static_boundary()
+    b = modes_derivation.static_boundary()
     G = np.linspace(0.4, 3.0, 521)
     curves = {}
     for mm in (0.0, 0.01, 0.05, 0.1):
@@ -130,7 +131,7 @@ def band_figure(ctx: ReportContext) -> None:
 
 
 def instability_map(ctx: ReportContext, mm: float = 0.02) -> None:
-    b = modes.static_boundary()
+    b = modes_derivation.static_boundary()
     lam, G = b["lambda_p"], b["G"]
     ell = b["ell_over_factor"].subs({b["mu_p"]: np.sqrt(mm), b["mu_y"]: np.sqrt(mm)})
     grid = GridEvaluator({"ell": ell}, {"lambda_p": lam, "G": G})

@@ -1,20 +1,15 @@
-"""Linear pitch/yaw motion of a rolling vehicle and its characteristic quartic.
+"""Linear pitch/yaw motion of a rolling vehicle and its characteristic quartic, in numbers.
 
-The model is the derived coupled pitch/yaw pair of seed 004 (Eqs. 1–2,
-:func:`symrv.symbolic.reduce.pitch_yaw_equations`) at frozen speed, density
-and roll rate, written in the state ``(α, β, q, r)`` through the derived
-linear kinematics ``q = α̇ + pβ − a_α α``, ``r = −β̇ + pα + a_β β``
-(:func:`symrv.symbolic.reduce.kinematic_relations`).  Its characteristic
-polynomial is the determinant of the 2×2 second-order system (seed 004
-Eq. 7), derived symbolically here, not typed.
-
-The quartic ``m⁴ + c m³ + f m² + k m + ℓ``:
-
-* ``characteristic_quartic()`` — the exact determinant, normalised by its
-  leading coefficient ``1 − C_α C_β``: the characteristic polynomial of
-  :attr:`LinearModel.A` for any ``J_YZ``;
-* ``characteristic_quartic(inertia_coupling=False)`` — seed 004 Eq. 7, with
-  the products containing ``C_α = J_YZ/I_Y``, ``C_β = J_YZ/I_Z`` neglected.
+The model is the derived coupled pitch/yaw pair of seed 004 (Eqs. 1–2) at
+frozen speed, density and roll rate in the state ``(α, β, q, r)``, and its
+characteristic quartic ``m⁴ + c m³ + f m² + k m + ℓ`` (seed 004 Eq. 7), both
+derived in :mod:`symrv.symbolic.pitch_yaw`
+(:func:`~symrv.symbolic.pitch_yaw.symbolic_linear_model`,
+:func:`~symrv.symbolic.pitch_yaw.characteristic_quartic`), compiled once and
+evaluated for a vehicle (:func:`linear_model`): the exact determinant is the
+characteristic polynomial of :attr:`LinearModel.A` for any ``J_YZ``; seed
+004's form neglects the products containing ``C_α = J_YZ/I_Y``,
+``C_β = J_YZ/I_Z``.
 """
 
 from __future__ import annotations
@@ -34,170 +29,29 @@ if TYPE_CHECKING:
     import sympy as sp
 
     from symrv.numeric import bridge
-    from symrv.symbolic import parameters, reduce, symbols
+    from symrv.symbolic import parameters, pitch_yaw, reduce, symbols
 else:
     control = lazy_import("control")
     sp = lazy_import("sympy")
     bridge = lazy_import("symrv.numeric.bridge")
+    pitch_yaw = lazy_import("symrv.symbolic.pitch_yaw")
     reduce = lazy_import("symrv.symbolic.reduce")
     parameters = lazy_import("symrv.symbolic.parameters")
     symbols = lazy_import("symrv.symbolic.symbols")
 
-__all__ = [
-    "LinearModel",
-    "SymbolicLinearModel",
-    "characteristic_quartic",
-    "linear_model",
-    "quartic_in_pair_coefficients",
-]
+__all__ = ["LinearModel", "linear_model"]
 
 STATE_NAMES = ("alpha", "beta", "q", "r")
 #: Names of seed 004's pair coefficients, the keys of :func:`symrv.symbolic.symbols.pair_symbols`.
 _PAIR = tuple(f"{k}_{ax}" for ax in ("alpha", "beta") for k in "ABCDEF")
 
 
-@derived("the quartic in the pair coefficients (seed 004 Eq. 7)")
-def quartic_in_pair_coefficients(inertia_coupling: bool = True) -> dict[str, sp.Expr]:
-    """Derive seed 004 Eq. 7 in terms of the pair coefficients ``A_α`` … ``E_β``.
-
-    ``det [[m² + A_α m + B_α, C_α m² + D_α m + E_α], [C_β m² + D_β m + E_β,
-    m² + A_β m + B_β]]`` expanded in ``m`` and normalised by its ``m⁴``
-    coefficient.
-
-    Parameters
-    ----------
-    inertia_coupling : bool, optional
-        Keep the products containing ``C_α``, ``C_β`` (exact); ``False``
-        drops them as seed 004 does.
-
-    Returns
-    -------
-    dict
-        ``c``, ``f``, ``k``, ``l`` as expressions of the pair symbols.
-
-    Examples
-    --------
-    >>> from symrv.linear import quartic_in_pair_coefficients
-    >>> quartic_in_pair_coefficients(inertia_coupling=False)["c"]
-    A_alpha + A_beta
-    """
-    P = symbols.pair_symbols()
-    mm = symbols.characteristic_root()
-    C_a, C_b = (P["C_alpha"], P["C_beta"]) if inertia_coupling else (0, 0)
-    M = sp.Matrix(
-        [
-            [
-                mm**2 + P["A_alpha"] * mm + P["B_alpha"],
-                C_a * mm**2 + P["D_alpha"] * mm + P["E_alpha"],
-            ],
-            [C_b * mm**2 + P["D_beta"] * mm + P["E_beta"], mm**2 + P["A_beta"] * mm + P["B_beta"]],
-        ]
-    )
-    poly = sp.Poly(sp.expand(M.det()), mm)
-    coeffs = poly.all_coeffs()
-    lead = coeffs[0]
-    names = ("c", "f", "k", "l")
-    return {
-        n: sp.simplify(c / lead) if inertia_coupling else sp.expand(c / lead)
-        for n, c in zip(names, coeffs[1:], strict=True)
-    }
-
-
-@derived("the characteristic quartic (seed 004 Eq. 7)")
-def characteristic_quartic(inertia_coupling: bool = True) -> dict[str, sp.Expr]:
-    """The characteristic quartic of the derived pitch/yaw pair (seed 004 Eq. 7).
-
-    Parameters
-    ----------
-    inertia_coupling : bool, optional
-        See :func:`quartic_in_pair_coefficients`.
-
-    Returns
-    -------
-    dict
-        ``c``, ``f``, ``k``, ``l`` as expressions of the glossary symbols.
-
-    Examples
-    --------
-    >>> from symrv.linear import characteristic_quartic
-    >>> from symrv.symbolic.symbols import SYM
-    >>> q = characteristic_quartic()
-    >>> sorted(q), SYM.p in q["f"].free_symbols
-    (['c', 'f', 'k', 'l'], True)
-    """
-    pair = reduce.pitch_yaw_equations().coefficients
-    subs = {symbols.pair_symbols()[n]: pair[n] for n in _PAIR}
-    return {n: e.xreplace(subs) for n, e in quartic_in_pair_coefficients(inertia_coupling).items()}
-
-
-@dataclass(frozen=True)
-class SymbolicLinearModel:
-    """The linear model as SymPy expressions of named symbols.
-
-    Attributes
-    ----------
-    state : tuple of sympy.Symbol
-        ``(alpha, beta, q, r)``.
-    A : sympy.Matrix
-        State matrix.
-    B : sympy.Matrix
-        Input matrix of the forcing ``(F_α, F_β)`` of seed 004 Eqs. 1–2.
-    forcing : tuple of sympy.Expr
-        ``F_α``, ``F_β`` in the glossary symbols.
-    quartic : dict
-        ``c, f, k, l`` (exact determinant).
-    """
-
-    state: tuple[sp.Symbol, ...]
-    A: sp.Matrix
-    B: sp.Matrix
-    forcing: tuple[sp.Expr, sp.Expr]
-    quartic: dict[str, sp.Expr]
-
-
-@derived("the linear pitch/yaw model (seed 004 Eqs. 1-7)")
-def _symbolic_model() -> SymbolicLinearModel:
-    s = symbols.SYM
-    pair = reduce.pitch_yaw_equations().coefficients
-    q_lin, r_lin = reduce.kinematic_relations()
-    # T maps (α, β, α̇, β̇) to (α, β, q, r).
-    x2 = (s.alpha, s.beta, s.alphadot, s.betadot)
-    T = sp.Matrix(
-        [
-            [1, 0, 0, 0],
-            [0, 1, 0, 0],
-            [sp.diff(q_lin, v) for v in x2],
-            [sp.diff(r_lin, v) for v in x2],
-        ]
-    )
-    Mmat = sp.Matrix([[1, pair["C_alpha"]], [pair["C_beta"], 1]])
-    Cmat = sp.Matrix([[pair["A_alpha"], pair["D_alpha"]], [pair["D_beta"], pair["A_beta"]]])
-    Kmat = sp.Matrix([[pair["B_alpha"], pair["E_alpha"]], [pair["E_beta"], pair["B_beta"]]])
-    Minv = Mmat.inv()
-    Ac = sp.zeros(4, 4)
-    Ac[0, 2] = Ac[1, 3] = 1
-    Ac[2:, :2] = -Minv * Kmat
-    Ac[2:, 2:] = -Minv * Cmat
-    Bc = sp.zeros(4, 2)
-    Bc[2:, :] = Minv
-    Tinv = T.inv()
-    A = (T * Ac * Tinv).applyfunc(sp.simplify)
-    B = (T * Bc).applyfunc(sp.simplify)
-    return SymbolicLinearModel(
-        state=(s.alpha, s.beta, s.q, s.r),
-        A=A,
-        B=B,
-        forcing=(pair["F_alpha"], pair["F_beta"]),
-        quartic=characteristic_quartic(True),
-    )
-
-
 @derived("the compiled linear model")
 def _compiled():
-    sm = _symbolic_model()
+    sm = pitch_yaw.symbolic_linear_model()
     s = symbols.SYM
     q4 = sm.quartic
-    paper = characteristic_quartic(False)
+    paper = pitch_yaw.characteristic_quartic(False)
     pair = reduce.pitch_yaw_equations().coefficients
     outputs = {
         "A": sm.A,
@@ -295,15 +149,15 @@ class LinearModel:
             states=list(self.state_names),
         )
 
-    def symbolic(self) -> SymbolicLinearModel:
+    def symbolic(self) -> pitch_yaw.SymbolicLinearModel:
         """Return the same model as SymPy expressions of named symbols (seed 004 Eqs. 1–7).
 
         Returns
         -------
-        SymbolicLinearModel
+        symrv.symbolic.pitch_yaw.SymbolicLinearModel
             State, ``A``, ``B``, forcing and quartic.
         """
-        return _symbolic_model()
+        return pitch_yaw.symbolic_linear_model()
 
     def trim(self) -> np.ndarray:
         """Steady state ``x_T = −A⁻¹ B F`` under the vehicle's own forcing.

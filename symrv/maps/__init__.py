@@ -12,7 +12,7 @@ Criteria (:func:`criteria` lists them):
 * vehicle criteria, functions of the vehicle's fields and the flight
   condition (altitude or density, velocity, roll rate): the Routh first
   column of the characteristic quartic ``m⁴ + cm³ + fm² + km + ℓ`` (seed 004
-  Eqs. 7, 39, from :func:`symrv.linear.characteristic_quartic` and
+  Eqs. 7, 39, from :func:`symrv.symbolic.pitch_yaw.characteristic_quartic` and
   :func:`symrv.stability.routh_array`): ``c``, ``theta1``, ``psi1``
   (dynamic), ``static`` (``θ₂ = ℓ``), the Hurwitz determinant
   ``cfk − k² − c²ℓ``; ``max_real_eig``, the largest real part of the
@@ -26,7 +26,7 @@ Criteria (:func:`criteria` lists them):
   ``ṗ_cr/p_cr`` the parameter ``pcr_rate``, default 0): lock-in lies on ``λ̇ = 0``;
 * ratio criteria, in the dimensionless parameters of a seed: ``static_ratio``
   (seed 004 Eq. 40, ``ℓ`` over its positive factor in ``λ_p, G, μ_p, μ_y``,
-  :func:`symrv.stability.modes.static_boundary`), ``trim_magnification``
+  :func:`symrv.symbolic.modes.static_boundary`), ``trim_magnification``
   (``|ξ_T/ξ_TR|``, seed 001 Eqs. 3–4, :func:`symrv.symbolic.trim.ratio_form`),
   ``ball_N2`` (the sign of ``N²``, thesis Ch. VI:
   :func:`symrv.symbolic.ball_race.real_N_polynomial`; ball equilibria exist

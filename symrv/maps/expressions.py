@@ -1,12 +1,12 @@
 """The SymPy expressions a map compiles: the criteria, derived elsewhere in symrv.
 
 Vehicle criteria come from the characteristic quartic
-(:func:`symrv.linear.characteristic_quartic`, its Routh array
+(:func:`symrv.symbolic.pitch_yaw.characteristic_quartic`, its Routh array
 :func:`symrv.stability.routh_array`), the quasi-steady roll acceleration
 (:func:`symrv.symbolic.roll.quasi_steady_pdot`) and the roll-rate-ratio equation
 (:func:`symrv.symbolic.lockin.roll_ratio_equation`); ratio criteria from the closed forms
-of :mod:`symrv.stability.modes`, :mod:`symrv.trim`, :mod:`symrv.symbolic.ball_race`
-and :mod:`symrv.roll`. Each is derived once (:func:`symrv.cache.derived`).
+of :mod:`symrv.symbolic.modes`, :mod:`symrv.symbolic.trim`, :mod:`symrv.symbolic.ball_race`
+and :mod:`symrv.symbolic.roll`. Each is derived once (:func:`symrv.cache.derived`).
 """
 
 from __future__ import annotations
@@ -32,18 +32,17 @@ from symrv.maps.catalogue import _CRITERIA, Criterion, _criterion
 if TYPE_CHECKING:
     import sympy as sp
 
-    from symrv import linear, stability
-    from symrv.stability import modes
-    from symrv.symbolic import ball_race, lockin, roll, symbols, trim
+    from symrv import stability
+    from symrv.symbolic import ball_race, lockin, modes, pitch_yaw, roll, symbols, trim
 else:
     sp = lazy_import("sympy")
-    linear = lazy_import("symrv.linear")
+    pitch_yaw = lazy_import("symrv.symbolic.pitch_yaw")
     lockin = lazy_import("symrv.symbolic.lockin")
     roll = lazy_import("symrv.symbolic.roll")
     stability = lazy_import("symrv.stability")
     trim = lazy_import("symrv.symbolic.trim")
     ball_race = lazy_import("symrv.symbolic.ball_race")
-    modes = lazy_import("symrv.stability.modes")
+    modes = lazy_import("symrv.symbolic.modes")
     symbols = lazy_import("symrv.symbolic.symbols")
 
 __all__ = ["criterion_expressions", "parameters"]
@@ -78,7 +77,7 @@ def _routh_elements() -> dict[str, Any]:
     s = symbols.SYM
     sub = _vehicle_substitutions()
     quartic = {}
-    for name, expr in linear.characteristic_quartic(True).items():
+    for name, expr in pitch_yaw.characteristic_quartic(True).items():
         # a polynomial in ρ and p with factored coefficients of the other inputs: on a map
         # over (ρ or h, p) the coefficients are computed once per call (scalar inputs)
         poly = sp.Poly(sp.expand(expr.xreplace(sub)), s.rho, s.p)

@@ -25,9 +25,7 @@ from symrv.symbolic.symbols import SYM, latex_names
 # module is imported, so importing it earlier would change the LaTeX of the sections
 # before it.
 if TYPE_CHECKING:
-    from symrv import linear
-    from symrv.stability import modes
-    from symrv.symbolic import ball_race, flap, reduce, roll, trim
+    from symrv.symbolic import ball_race, flap, modes, pitch_yaw, reduce, roll, trim
     from symrv.symbolic import ball_reductions as br
     from symrv.symbolic import fixed_plane as fp
 else:
@@ -35,8 +33,8 @@ else:
     br = lazy_import("symrv.symbolic.ball_reductions")
     flap = lazy_import("symrv.symbolic.flap")
     fp = lazy_import("symrv.symbolic.fixed_plane")
-    linear = lazy_import("symrv.linear")
-    modes = lazy_import("symrv.stability.modes")
+    modes = lazy_import("symrv.symbolic.modes")
+    pitch_yaw = lazy_import("symrv.symbolic.pitch_yaw")
     reduce = lazy_import("symrv.symbolic.reduce")
     roll = lazy_import("symrv.symbolic.roll")
     trim = lazy_import("symrv.symbolic.trim")
@@ -297,7 +295,7 @@ def _trim_equations() -> list[DerivedEquation]:
 
 
 def _quartic_equations() -> list[DerivedEquation]:
-    q = linear.characteristic_quartic()
+    q = pitch_yaw.characteristic_quartic()
     names = {"c": "c", "f": "f", "k": "k", "l": r"\ell"}
     out = [
         DerivedEquation(

@@ -24,9 +24,10 @@ Modules
 - :mod:`symrv.stability.routh` — Routh array, special cases, Hurwitz
   conditions, root-location counts, :func:`is_stable`.
 - :mod:`symrv.stability.quartic` — the closed-form quartic solver.
-- :mod:`symrv.stability.modes` — the seed 004 mode derivations (depressed
-  quartic, perturbation roots, critical roll rates, static boundary) and
-  :func:`epicyclic_modes`.
+- :mod:`symrv.stability.modes` — :func:`epicyclic_modes` and the critical
+  roll rates of a vehicle, from the seed 004 mode derivations of
+  :mod:`symrv.symbolic.modes` (depressed quartic, perturbation roots,
+  critical roll rates, static boundary).
 - ``symrv.stability._coefficients`` — coefficient validation and exact
   conversion shared by the above.
 

@@ -1,25 +1,12 @@
-"""Damping rates and frequencies of the rotating vectors (seed 004, Eqs. 8–45).
+"""Damping rates and frequencies of the rotating vectors of a vehicle (seed 004, Eqs. 12–45).
 
-Derived here from the characteristic quartic of :mod:`symrv.linear`:
-
-* the depressed quartic ``z⁴ + Λz² + Qz + Γ`` by the substitution
-  ``m = z − c/4`` (Eqs. 19–20), done by the code;
-* the first-order perturbation of its roots in ``Q`` (aerodynamic damping
-  secondary, Eq. 26): ``λ_{f,s} = −c/4 ± Q/(2(Λ² − 4Γ)^½)``,
-  ``ω_{f,s}² = Λ/2 ± ½(Λ² − 4Γ)^½`` (Eqs. 27–30), by implicit
-  differentiation of the quartic;
-* the factored forms ``λ_0, Δλ, λ_A, ω_0, Δω, ω_A`` (Eqs. 31–34) as the
-  same quantities with ``Λ, Q, Γ`` written in the pair coefficients and
-  truncated to first order in the damping terms (``A`` and ``E``
-  coefficients);
-* the critical roll rates, frequency ratio and damping ratios (Eqs. 12–18)
-  and the identities ``B_α = (I_Z − I_X)/I_Y p_crp² (1 − λ_p²)`` etc.
-  (Eqs. 8–11) that tie them to the derived coefficients;
-* the static-instability boundary ``ℓ = 0`` as a quartic in ``λ_p``
-  (Eqs. 40–42).
-
-Numerically, :func:`epicyclic_modes` returns the fast and slow modes either
-from the exact quartic roots or from the closed-form approximations.
+The forms are derived in :mod:`symrv.symbolic.modes` from the characteristic
+quartic (the depressed quartic, its first-order roots, the factored forms of
+Eqs. 31–34, the critical roll rates and damping ratios of Eqs. 12–18, the
+static boundary of Eqs. 40–42).  Here they are evaluated for a vehicle:
+:func:`epicyclic_modes` returns the fast and slow modes either from the exact
+quartic roots or from the closed-form approximations, and
+:func:`critical_frequencies` the critical roll rates and ratios.
 Frequencies are signed as in seed 004 Eqs. 44–45: the fast vector turns in
 the positive (roll) sense, the slow one in the positive sense below
 resonance and the negative sense above it.
@@ -31,254 +18,24 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Literal
 
 import numpy as np
-import sympy as sp
 
 from symrv._lazy import lazy_import
 from symrv.cache import derived
-from symrv.linear import linear_model, quartic_in_pair_coefficients
+from symrv.linear import linear_model
 from symrv.model import FlightCondition, Vehicle
 from symrv.parameters import parameter_vector
-from symrv.symbolic.symbols import SYM, pair_symbols, quartic_symbols
 
 if TYPE_CHECKING:
     from symrv.numeric import bridge
-    from symrv.symbolic import parameters, reduce
+    from symrv.symbolic import modes as modes_derivation
+    from symrv.symbolic import parameters, symbols
 else:
     bridge = lazy_import("symrv.numeric.bridge")
+    modes_derivation = lazy_import("symrv.symbolic.modes")
     parameters = lazy_import("symrv.symbolic.parameters")
-    reduce = lazy_import("symrv.symbolic.reduce")
+    symbols = lazy_import("symrv.symbolic.symbols")
 
-__all__ = [
-    "CriticalFrequencies",
-    "Modes",
-    "approximate_modes_symbolic",
-    "critical_frequencies",
-    "critical_parameters",
-    "depressed_quartic",
-    "epicyclic_modes",
-    "perturbation_roots",
-    "static_boundary",
-]
-
-_SYMBOLS = quartic_symbols()
-_z, _c, _f, _k, _l = (_SYMBOLS[n] for n in ("z", "c", "f", "k", "l"))
-_Lam, _Q, _Gam = (_SYMBOLS[n] for n in ("Lambda", "Q", "Gamma"))
-
-
-@derived("the depressed quartic (seed 004 Eq. 20)")
-def depressed_quartic() -> dict[str, sp.Expr]:
-    """Derive seed 004 Eq. 20: ``Λ``, ``Q``, ``Γ`` from ``c, f, k, ℓ``.
-
-    The substitution ``m = z − c/4`` (Eq. 19) in ``m⁴ + c m³ + f m² + k m +
-    ℓ`` is carried out and the result collected in ``z``.
-
-    Returns
-    -------
-    dict
-        ``Lambda``, ``Q``, ``Gamma`` (and ``cubic``, the ``z³`` coefficient,
-        which vanishes identically) in the symbols ``c, f, k, l``.
-
-    Examples
-    --------
-    >>> from symrv.stability.modes import depressed_quartic
-    >>> depressed_quartic()["Lambda"]
-    -3*c**2/8 + f
-    """
-    m = _z - _c / 4
-    poly = sp.Poly(sp.expand(m**4 + _c * m**3 + _f * m**2 + _k * m + _l), _z)
-    coeffs = dict(zip(range(4, -1, -1), poly.all_coeffs(), strict=True))
-    return {"cubic": coeffs[3], "Lambda": coeffs[2], "Q": coeffs[1], "Gamma": coeffs[0]}
-
-
-@derived("the first-order quartic roots (seed 004 Eqs. 26-30)")
-def perturbation_roots() -> dict[str, sp.Expr]:
-    """Derive seed 004 Eqs. 26–30: first-order roots of the depressed quartic in ``Q``.
-
-    At ``Q = 0`` the roots are ``z = ±iω`` with ``ω² = Λ/2 ± ½(Λ² − 4Γ)^½``;
-    the first-order shift is ``dz/dQ = −(∂P/∂Q)/(∂P/∂z)`` at those roots.
-
-    Returns
-    -------
-    dict
-        ``lambda_f``, ``lambda_s`` (damping rates, in ``c, Λ, Q, Γ``) and
-        ``omega_f2``, ``omega_s2`` (squared frequencies, in ``Λ, Γ``).
-
-    Examples
-    --------
-    >>> from symrv.stability.modes import perturbation_roots
-    >>> sorted(perturbation_roots())
-    ['lambda_f', 'lambda_s', 'omega_f2', 'omega_s2']
-    """
-    P = _z**4 + _Lam * _z**2 + _Q * _z + _Gam
-    disc = sp.sqrt(_Lam**2 - 4 * _Gam)
-    out: dict[str, sp.Expr] = {}
-    for label, sign in (("f", 1), ("s", -1)):
-        w2 = _Lam / 2 + sign * disc / 2
-        dz = sp.cancel(-sp.diff(P, _Q) / sp.diff(P, _z)).subs(_Q, 0)  # rational in z²
-        shift = sp.simplify(sp.cancel(dz).subs(_z**2, -w2).subs(_z, sp.I * sp.sqrt(w2)))
-        out[f"lambda_{label}"] = -_c / 4 + shift * _Q
-        out[f"omega_{label}2"] = w2
-    return out
-
-
-@derived("the factored mode approximations (seed 004 Eqs. 31-34)")
-def approximate_modes_symbolic() -> dict[str, sp.Expr]:
-    """Derive the factored approximations of seed 004 Eqs. 31–34.
-
-    ``Λ, Q, Γ`` of :func:`depressed_quartic` are written in the pair
-    coefficients (seed 004 Eq. 7, ``C_α = C_β = 0``) and truncated to first
-    order in the damping terms (tag on ``A_α, A_β, E_α, E_β``).  With
-    ``Δω = ½(−D_α D_β)^½`` and ``ω_A = −(B_α − B_β)²/(16Δω²)``, the
-    truncated ``Λ² − 4Γ`` equals ``(4ω_0Δω)²`` where ``ω_0² = (B_α + B_β)/2
-    − D_αD_β/4 − ω_A``; the damping and frequency expressions follow.
-
-    Returns
-    -------
-    dict
-        ``lambda_0``, ``dlambda``, ``lambda_A``, ``omega_0``, ``domega``,
-        ``omega_A`` and ``lambda_f``, ``lambda_s``, ``omega_f``, ``omega_s``
-        (signed, Eqs. 44–45 convention: ``omega_s`` from ``ω_0 − Δω``) in
-        the pair symbols; plus ``Q1`` and ``disc0`` (the truncated ``Q`` and
-        ``Λ² − 4Γ``) for checking.
-
-    Examples
-    --------
-    >>> from symrv.stability.modes import approximate_modes_symbolic
-    >>> from symrv.symbolic.symbols import pair_symbols
-    >>> pair_symbols()["A_alpha"] in approximate_modes_symbolic()["lambda_0"].free_symbols
-    True
-    """
-    P = pair_symbols()
-    tau = _SYMBOLS["tau"]  # damping tag
-    small = {P[n]: tau * P[n] for n in ("A_alpha", "A_beta", "E_alpha", "E_beta")}
-    quartic = {k: v.xreplace(small) for k, v in quartic_in_pair_coefficients(False).items()}
-    dq = depressed_quartic()
-    sub = {_c: quartic["c"], _f: quartic["f"], _k: quartic["k"], _l: quartic["l"]}
-    Lam = sp.expand(dq["Lambda"].xreplace(sub))
-    Q = sp.expand(dq["Q"].xreplace(sub))
-    Gam = sp.expand(dq["Gamma"].xreplace(sub))
-
-    def order(expr: sp.Expr, n: int) -> sp.Expr:
-        return sp.expand(sp.series(expr, tau, 0, n + 1).removeO().subs(tau, 1))
-
-    Lam0, Gam0 = order(Lam, 0), order(Gam, 0)
-    Q1 = order(Q, 1)
-    disc0 = sp.expand(Lam0**2 - 4 * Gam0)
-    Ba, Bb, Da, Db = (P[n] for n in ("B_alpha", "B_beta", "D_alpha", "D_beta"))
-    domega = sp.sqrt(-Da * Db) / 2
-    omega_A = -((Ba - Bb) ** 2) / (16 * domega**2)
-    omega_0 = sp.sqrt((Ba + Bb) / 2 - Da * Db / 4 - omega_A)
-    lambda_0 = sp.expand(order(-quartic["c"] / 4, 1))
-    # λ_s = λ_0 − Q/(2√disc) with √disc = 4 ω_0 Δω; split Q into the roll-rate part
-    # (Δλ) and the unsymmetrical part (λ_A).
-    Q_A = sp.expand(Q1 - Q1.xreplace({Ba: (Ba + Bb) / 2, Bb: (Ba + Bb) / 2}))
-    dlambda = -(Q1 - Q_A) / (8 * omega_0 * domega)
-    lambda_A = -Q_A / (8 * omega_0 * domega)
-    return {
-        "lambda_0": lambda_0,
-        "dlambda": dlambda,
-        "lambda_A": lambda_A,
-        "omega_0": omega_0,
-        "domega": domega,
-        "omega_A": omega_A,
-        "lambda_f": lambda_0 - dlambda - lambda_A,
-        "lambda_s": lambda_0 + dlambda + lambda_A,
-        "omega_f": sp.sqrt((omega_0 + domega) ** 2 + omega_A),
-        "omega_s": sp.sqrt((omega_0 - domega) ** 2 + omega_A),
-        "Q1": Q1,
-        "disc0": disc0,
-    }
-
-
-def critical_parameters() -> dict[str, sp.Expr]:
-    """Critical roll rates, frequency ratio and damping ratios of seed 004 Eqs. 12–18.
-
-    ``p_crp = [−C_mα q'Sd/(I_Z − I_X)]^½``, ``p_cry = [C_nβ q'Sd/(I_Y −
-    I_X)]^½`` (sign of ``p`` taken by the caller), ``G = p_crp/p_cry``,
-    ``λ_p = p/p_crp``, ``λ_y = p/p_cry``; the damping ratios ``μ_p``,
-    ``μ_y`` are defined by ``E_α = p (I_Z − I_X)/I_Y p_crp μ_p`` and ``E_β =
-    −p (I_Y − I_X)/I_Z p_cry μ_y`` (Eqs. 10–11), i.e. they are read off the
-    derived ``E`` coefficients, Magnus terms included; without Magnus terms
-    they reduce to Eqs. 17–18.
-
-    Returns
-    -------
-    dict
-        ``p_crp``, ``p_cry``, ``G``, ``lambda_p``, ``lambda_y``, ``mu_p``,
-        ``mu_y`` in the glossary symbols (``J_YZ = 0``).
-
-    Examples
-    --------
-    >>> from symrv.stability.modes import critical_parameters
-    >>> sorted(critical_parameters())
-    ['G', 'lambda_p', 'lambda_y', 'mu_p', 'mu_y', 'p_crp', 'p_cry']
-    """
-    s = SYM
-    pair = reduce.pitch_yaw_equations().coefficients
-    p_crp = sp.sqrt(-s.Cm_alpha * s.qbar * s.S * s.d / (s.Iz - s.Ix))
-    p_cry = sp.sqrt(s.Cn_beta * s.qbar * s.S * s.d / (s.Iy - s.Ix))
-    no_jyz = {s.Jyz: 0}
-    mu_p = sp.simplify(pair["E_alpha"].subs(no_jyz) / (s.p * (s.Iz - s.Ix) / s.Iy * p_crp))
-    mu_y = sp.simplify(-pair["E_beta"].subs(no_jyz) / (s.p * (s.Iy - s.Ix) / s.Iz * p_cry))
-    return {
-        "p_crp": p_crp,
-        "p_cry": p_cry,
-        "G": sp.sqrt(-s.Cm_alpha * (s.Iy - s.Ix) / (s.Cn_beta * (s.Iz - s.Ix))),
-        "lambda_p": s.p / p_crp,
-        "lambda_y": s.p / p_cry,
-        "mu_p": mu_p,
-        "mu_y": mu_y,
-    }
-
-
-@derived("the static-instability boundary (seed 004 Eqs. 40-42)")
-def static_boundary() -> dict[str, sp.Expr]:
-    """Derive the static-instability boundary of seed 004 Eqs. 40–42.
-
-    Write the derived ``B_α, B_β, E_α, E_β`` through ``λ_p``, ``G``,
-    ``μ_p``, ``μ_y`` (Eqs. 8–11, with ``p_cry = p_crp/G``, ``p = λ_p
-    p_crp``); then ``ℓ = B_αB_β − E_αE_β`` is a positive factor times a
-    quartic in ``λ_p`` whose roots in ``λ_p²`` are the boundary.
-
-    Returns
-    -------
-    dict
-        ``quartic`` (the polynomial in ``lambda_p`` of Eq. 40, monic),
-        ``roots`` (the two ``λ_p²`` of Eq. 41), ``band_condition``
-        (``2G/(G² − Gμ_pμ_y + 1)``, Eq. 42: real roots iff ≤ 1), and the
-        symbols ``lambda_p, G, mu_p, mu_y``.
-
-    Examples
-    --------
-    >>> from symrv.stability.modes import static_boundary
-    >>> len(static_boundary()["roots"])
-    2
-    """
-    names = ("lambda_p", "G", "mu_p", "mu_y", "p_crp", "k_p", "k_y")
-    lam, G, mup, muy, pcr, kp, ky = (_SYMBOLS[n] for n in names)
-    # k_p = (I_Z − I_X)/I_Y and k_y = (I_Y − I_X)/I_Z; p = λ_p p_crp; p_cry = p_crp/G.
-    p = lam * pcr
-    pcy = pcr / G
-    B_a = kp * pcr**2 * (1 - lam**2)
-    B_b = ky * pcy**2 * (1 - (G * lam) ** 2)
-    E_a = p * kp * pcr * mup
-    E_b = -p * ky * pcy * muy
-    ell = sp.expand(B_a * B_b - E_a * E_b)
-    factor = kp * ky * pcr**4 / G**2
-    poly = sp.Poly(sp.expand(ell / factor * G**2 / G**2), lam)
-    monic = sp.expand(poly.as_expr() / poly.LC())
-    x = _SYMBOLS["x"]
-    roots = sp.solve(sp.expand(monic.subs(lam**2, x)).subs(lam, sp.sqrt(x)), x)
-    return {
-        "ell_over_factor": sp.expand(ell / factor),
-        "quartic": monic,
-        "roots": roots,
-        "band_condition": 2 * G / (G**2 - G * mup * muy + 1),
-        "lambda_p": lam,
-        "G": G,
-        "mu_p": mup,
-        "mu_y": muy,
-    }
+__all__ = ["CriticalFrequencies", "Modes", "critical_frequencies", "epicyclic_modes"]
 
 
 @dataclass(frozen=True)
@@ -315,8 +72,8 @@ _APPROX_INPUTS = tuple(f"{k}_{ax}" for k in "ABDE" for ax in ("alpha", "beta"))
 
 @derived("the compiled mode approximations (seed 004)")
 def _approx_function():
-    sym = approximate_modes_symbolic()
-    P = pair_symbols()
+    sym = modes_derivation.approximate_modes_symbolic()
+    P = symbols.pair_symbols()
     names = ("lambda_0", "dlambda", "lambda_A", "omega_0", "domega", "omega_A")
     inputs = [P[n] for n in _APPROX_INPUTS]
     f = bridge.to_casadi({n: sym[n] for n in names}, {"pair": inputs}, name="approx_modes")
@@ -447,8 +204,8 @@ class CriticalFrequencies:
 
 @derived("the compiled critical roll rates (seed 004 Eqs. 8-18)")
 def _critical_function():
-    s = SYM
-    cp = critical_parameters()
+    s = symbols.SYM
+    cp = modes_derivation.critical_parameters()
     # Magnitudes: the caller attaches sign(p) to p_cr and μ (Eqs. 15-18).
     outputs = {
         "p_crp": cp["p_crp"],

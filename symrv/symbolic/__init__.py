@@ -24,6 +24,10 @@ ball_race, flap
     The ball's equilibria, characteristic polynomial, real-``N`` regions and
     running rate, and the rotating flap (thesis Ch. IV–V, App. C; their
     numbers: :mod:`symrv.variable_asymmetry`).
+pitch_yaw, modes
+    The linear pitch/yaw model in state form, its characteristic quartic and
+    the quartic's modes (seed 004; their numbers: :mod:`symrv.linear`,
+    :mod:`symrv.stability`).
 trim, roll, lockin
     The quasi-steady trim, the roll torque and amplification, and the
     roll-rate-ratio equation derived from the reductions (their numbers:

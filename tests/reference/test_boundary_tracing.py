@@ -3,7 +3,7 @@
 The boundary ℓ = 0 in (λ_p, G) with μ_pμ_y = 0.02 (the map of
 ``derivations/seed004_stability.py``) is traced by :func:`symrv.maps.trace_boundary`
 and compared, in λ_p at each traced point's G, with Eq. 41 evaluated in
-40-digit arithmetic (the derived roots of :func:`symrv.stability.modes.static_boundary`,
+40-digit arithmetic (the derived roots of :func:`symrv.symbolic.modes.static_boundary`,
 themselves checked against Eq. 41 as printed in seed 004). A grid contour
 (contourpy, as matplotlib draws it) that spends as many evaluations of ℓ as
 the trace is at least 100 times further off.  The 40 digits are set for each
@@ -23,7 +23,7 @@ import pytest
 import sympy as sp
 
 from symrv import maps
-from symrv.stability import modes
+from symrv.symbolic import modes
 
 MM = 0.02  # μ_pμ_y of the seed-004 map
 MU = math.sqrt(MM)

@@ -1,6 +1,6 @@
 """Seed 004 (Hodapp, unsymmetrical stability derivatives): quartic and its solution.
 
-Derived forms (symrv.linear, symrv.stability.modes) against the printed ones
+Derived forms (symrv.symbolic.pitch_yaw, symrv.symbolic.modes) against the printed ones
 (tests/oracles/paper_forms.py), and the closed forms against the exact roots.
 """
 
@@ -11,9 +11,11 @@ import pytest
 import sympy as sp
 
 import symrv
-from symrv.linear import characteristic_quartic, linear_model, quartic_in_pair_coefficients
+from symrv.linear import linear_model
 from symrv.stability import modes
+from symrv.symbolic import modes as modes_derivation
 from symrv.symbolic import reduce as R
+from symrv.symbolic.pitch_yaw import characteristic_quartic, quartic_in_pair_coefficients
 from symrv.symbolic.symbols import SYM as s
 from symrv.symbolic.symbols import pair_symbols
 from symrv.trajectory import StraightEntry
@@ -101,7 +103,7 @@ def test_statespace_interop():
 
 def test_eq20_depressed_quartic():
     c, f, k, ell = sp.symbols("c f k l")
-    derived = modes.depressed_quartic()
+    derived = modes_derivation.depressed_quartic()
     assert derived["cubic"] == 0
     for name, ref in P.seed004_depressed(c, f, k, ell).items():
         assert_symbolically_equal(derived[name], ref)
@@ -109,7 +111,7 @@ def test_eq20_depressed_quartic():
 
 def test_eqs27_30_perturbation_roots():
     c, Lam, Q, Gam = sp.symbols("c Lambda Q Gamma")
-    derived = modes.perturbation_roots()
+    derived = modes_derivation.perturbation_roots()
     for name, ref in P.seed004_roots(c, Lam, Q, Gam).items():
         assert_symbolically_equal(derived[name], ref)
 
@@ -119,10 +121,10 @@ def test_eqs31_34_damping_split(name):
     """Seed 004 Eqs. 31-34: the derived split of the modal damping (the truncated Q of the
     depressed quartic) equals the printed λ_0, Δλ and λ_A.
 
-    ω_0, Δω and ω_A are not compared here: symrv.stability.modes writes them in the printed form, so
+    ω_0, Δω and ω_A are not compared here: symrv.symbolic.modes writes them in the printed form, so
     such a comparison could not fail; they are checked against the exact roots below.
     """
-    derived = modes.approximate_modes_symbolic()[name]
+    derived = modes_derivation.approximate_modes_symbolic()[name]
     reference = P.seed004_factored()[name]
     # Physical region: D_α > 0 > D_β (p > 0) and positive stiffness terms B.
     pair = pair_symbols()
@@ -178,7 +180,7 @@ def _modes_against_exact_roots(forms: dict[str, sp.Expr], eps: float) -> np.ndar
 @pytest.mark.parametrize("source", ["derived", "printed"])
 def test_eqs31_34_are_the_quartic_roots_to_their_order(source):
     """Seed 004 Eqs. 31-34 against the exact roots of Eq. 7, for the derived forms
-    (symrv.stability.modes) and the printed ones alike.
+    (symrv.symbolic.modes) and the printed ones alike.
 
     Without damping (ε = 0) the factored frequencies are exact: ω_f,s² = (ω_0 ± Δω)² + ω_A
     are the roots of m⁴ + (B_α + B_β − D_αD_β)m² + B_αB_β.  With the damping terms of
@@ -187,7 +189,11 @@ def test_eqs31_34_are_the_quartic_roots_to_their_order(source):
     An error in a first-order term would leave errors falling as ε (ratio 10), an error
     in a frequency term errors that do not fall at all.
     """
-    forms = modes.approximate_modes_symbolic() if source == "derived" else P.seed004_factored()
+    forms = (
+        modes_derivation.approximate_modes_symbolic()
+        if source == "derived"
+        else P.seed004_factored()
+    )
     undamped = _modes_against_exact_roots(forms, 0.0)
     assert np.all(undamped <= 1e-12), undamped
     coarse, fine = _modes_against_exact_roots(forms, 1e-2), _modes_against_exact_roots(forms, 1e-3)
@@ -197,14 +203,14 @@ def test_eqs31_34_are_the_quartic_roots_to_their_order(source):
 
 
 def test_discriminant_is_four_omega0_domega_squared():
-    a = modes.approximate_modes_symbolic()
+    a = modes_derivation.approximate_modes_symbolic()
     assert_symbolically_equal(a["disc0"], (4 * a["omega_0"] * a["domega"]) ** 2)
 
 
 def test_eqs8_11_identities_with_the_critical_parameters():
     """B_α = (I_Z−I_X)/I_Y p_crp²(1−λ_p²) etc., and μ from E equals Eqs. 17-18 (no Magnus)."""
     pair = R.pitch_yaw_equations().coefficients
-    cp = modes.critical_parameters()
+    cp = modes_derivation.critical_parameters()
     no = {s.Jyz: 0, s.Cm_p_beta: 0, s.Cn_p_alpha: 0}
     kp, ky = (s.Iz - s.Ix) / s.Iy, (s.Iy - s.Ix) / s.Iz
     identities = {
@@ -233,7 +239,7 @@ def test_eqs8_11_identities_with_the_critical_parameters():
 
 
 def test_eqs40_41_static_boundary():
-    b = modes.static_boundary()
+    b = modes_derivation.static_boundary()
     quartic, roots = P.seed004_static_boundary(b["lambda_p"], b["G"], b["mu_p"], b["mu_y"])
     assert_symbolically_equal(b["quartic"], quartic)
     derived_roots = sorted(b["roots"], key=lambda r: str(r))
@@ -274,7 +280,7 @@ def test_static_instability_band_between_the_resonances():
 def test_stable_range_of_G():
     """Eq. 42: the derived roots λ_p² are real iff 2G/(G² − Gμ_pμ_y + 1) ≤ 1; the stable
     range of G is (G₋, G₊) with G± = 1 + M/2 ± (M + M²/4)^½, M = μ_pμ_y, G₊G₋ = 1 [D]."""
-    b = modes.static_boundary()
+    b = modes_derivation.static_boundary()
     G, mup, muy = b["G"], b["mu_p"], b["mu_y"]
     M = sp.Symbol("M", positive=True)
     band = b["band_condition"].subs(mup * muy, M)
@@ -387,7 +393,7 @@ def test_critical_frequencies_refuse_a_statically_unstable_vehicle():
 
 def test_symmetric_limit_of_the_approximations_is_nelson():
     """X-4: symmetric pair ⇒ λ_A = ω_A = 0, ω_{f,s} = ω_0 ± Δω (Nelson, body axes)."""
-    a = modes.approximate_modes_symbolic()
+    a = modes_derivation.approximate_modes_symbolic()
     pair = pair_symbols()
     Dp = sp.Symbol("Dp", positive=True)
     Bp = sp.Symbol("Bp", positive=True)
