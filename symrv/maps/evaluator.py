@@ -20,12 +20,7 @@ from symrv.cache import derived
 from symrv.config import load_vehicle
 from symrv.maps.axes import DEFAULT_CONDITION, Parameter, _finite, _parameter
 from symrv.maps.catalogue import Criterion
-from symrv.maps.expressions import (
-    _built,
-    _criterion_axes,
-    _parameter_table,
-    criterion_expressions,
-)
+from symrv.maps.expressions import _built, _criterion_axes, _parameter_table, criterion_expressions
 from symrv.model import Vehicle
 from symrv.parameters import parameter_values
 
