@@ -24,7 +24,6 @@ import argparse
 import contextlib
 import json
 import os
-import signal
 import sys
 import time
 from pathlib import Path
@@ -35,11 +34,13 @@ from symrv._lazy import lazy_import
 from symrv.cli.common import EXIT_INTERRUPTED, Formatter, output_path
 
 if TYPE_CHECKING:
+    import signal
     import subprocess
 
     from symrv import cache, io, linear, model, report, roll, simulate, stability, trim, vehicles
 else:
-    subprocess = lazy_import("subprocess")  # only for `symrv report`
+    signal = lazy_import("signal")  # signal and subprocess: only for `symrv report`
+    subprocess = lazy_import("subprocess")
     cache = lazy_import("symrv.cache")
     io = lazy_import("symrv.io")
     linear = lazy_import("symrv.linear")
