@@ -197,6 +197,56 @@ def test_report_outside_a_source_checkout_exits_2_with_one_line(work, monkeypatc
     assert list(work.iterdir()) == []
 
 
+FAKE_CHECKOUT_MAIN = """
+import sys
+from pathlib import Path
+
+from symrv.report import build_report
+
+out = Path(sys.argv[sys.argv.index("--out") + 1])
+if out.name == "refused":
+    print("symrv report: error: refused by the build", file=sys.stderr)
+    sys.exit(2)
+build_report(out, ["derivations.fake_topic"], progress=False)
+"""
+
+
+@pytest.fixture
+def checkout(tmp_path, monkeypatch):
+    """A source checkout whose derivation scripts are one fake topic."""
+    root = tmp_path / "checkout"
+    (root / "derivations").mkdir(parents=True)
+    (root / "pyproject.toml").write_text("", encoding="utf-8")
+    (root / "derivations" / "__init__.py").write_text("", encoding="utf-8")
+    (root / "derivations" / "__main__.py").write_text(FAKE_CHECKOUT_MAIN, encoding="utf-8")
+    (root / "derivations" / "fake_topic.py").write_text(
+        FAKE.replace("{name}", "topic"), encoding="utf-8"
+    )
+    monkeypatch.setattr(project, "_checkout", lambda: root)
+    return root
+
+
+def test_symrv_report_runs_the_checkouts_derivations_in_a_process_of_their_own(
+    work, checkout, monkeypatch, capsys
+):
+    monkeypatch.chdir(work)
+    status = main(["report", "--out", "reports"])
+    assert status == 0
+    assert capsys.readouterr().out == "wrote 5 files to reports\n"
+    assert _marker(work / "reports")["files"] == _files_of("topic")
+    assert "derivations.fake_topic" not in sys.modules  # run in the build's process only
+    status = main(["report", "--out", "reports", "--json"])
+    doc = json.loads(capsys.readouterr().out)
+    assert status == 0 and doc["out"] == "reports"
+    assert doc["files"] == [str(p) for p in report_files(work / "reports")]
+
+
+def test_symrv_report_passes_on_the_status_of_a_failed_build(work, checkout, capfd):
+    status = main(["report", "--out", str(work / "refused")])
+    assert status == 2
+    assert capfd.readouterr().err == "symrv report: error: refused by the build\n"  # the build's
+
+
 def test_the_files_of_a_report_are_read_from_its_marker(work, fakes):
     fake = fakes()
     out = work / "reports"
