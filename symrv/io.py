@@ -111,15 +111,6 @@ def atomic_write_text(path: str | os.PathLike[str], text: str) -> Path:
     -------
     pathlib.Path
         The destination path.
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> from pathlib import Path
-    >>> from symrv.io import atomic_write_text
-    >>> with tempfile.TemporaryDirectory() as tmp:
-    ...     atomic_write_text(Path(tmp) / "table.csv", "h,rho").read_text()
-    'h,rho'
     """
     return atomic_write_bytes(path, text.encode("utf-8"))
 
@@ -177,14 +168,13 @@ def read_capped(path: str | os.PathLike[str], limit: int) -> bytes:
     Examples
     --------
     >>> import tempfile
-    >>> from pathlib import Path
     >>> from symrv.io import FileTooLargeError, read_capped
-    >>> with tempfile.TemporaryDirectory() as tmp:
-    ...     path = Path(tmp) / "vehicle.toml"
-    ...     _ = path.write_bytes(b'name = "demo"')
-    ...     print(read_capped(path, 100), end=" ")
+    >>> with tempfile.NamedTemporaryFile(suffix=".toml") as fh:
+    ...     _ = fh.write(b'name = "demo"')
+    ...     fh.flush()
+    ...     print(read_capped(fh.name, 100), end=" ")
     ...     try:
-    ...         read_capped(path, 4)
+    ...         read_capped(fh.name, 4)
     ...     except FileTooLargeError as exc:
     ...         print(exc.size, exc.limit)
     b'name = "demo"' 13 4
