@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import ast
 import re
+import subprocess
 import sys
 import tomllib
 from pathlib import Path
@@ -73,3 +74,18 @@ def test_lazy_import_defers_until_first_use():
         lazy_import(name)  # a missing module is reported where it is declared
     module = lazy_import("json.tool")
     assert module.main is sys.modules["json.tool"].main
+
+
+def test_lazy_import_of_a_submodule_runs_no_package_above_it():
+    """Declaring ``symrv.plotting.maps`` imports neither ``symrv.plotting`` nor matplotlib."""
+    code = (
+        "import sys\n"
+        "from symrv._lazy import lazy_import\n"
+        "maps = lazy_import('symrv.plotting.maps')\n"
+        "assert 'symrv.plotting' not in sys.modules and 'matplotlib' not in sys.modules\n"
+        "assert callable(maps.plot_stability_map) and 'matplotlib' in sys.modules\n"
+    )
+    run = subprocess.run(
+        [sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=False
+    )
+    assert run.returncode == 0, run.stderr
