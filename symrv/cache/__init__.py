@@ -33,6 +33,12 @@ is written to a temporary file and renamed into place.
 The directory is ``$SYMRV_CACHE_DIR`` if set, else the user cache directory
 of :mod:`platformdirs` (``~/.cache/symrv`` on Linux). ``SYMRV_CACHE=off``
 disables the disk cache (memory only).
+
+The modules: :mod:`~symrv.cache.store` (the directory, its trust checks,
+locks and blobs), :mod:`~symrv.cache.sources` (source digests, the keys),
+:mod:`~symrv.cache.memo` (:func:`derived`), :mod:`~symrv.cache.libraries`
+(compiled libraries and their digests), :mod:`~symrv.cache.maintenance`
+(:func:`info`, :func:`clear`).
 """
 
 from symrv.cache.libraries import library_dir, library_path, record_library, trusted_library

@@ -58,6 +58,13 @@ valid key suggested), a wrong unit, a negative mass or inertia, a violated
 triangle inequality of the moments of inertia, text that is not a number, a
 boolean where a number belongs — raises :class:`ConfigError`, which names
 the file, the key, the value found and what was expected.
+
+The modules: :mod:`~symrv.config.files` (reading a TOML file within limits,
+:class:`ConfigError`, the checks of tables and keys),
+:mod:`~symrv.config.quantities` (:func:`parse_quantity`: ``"number unit"`` to
+SI), :mod:`~symrv.config.vehicle` (the layout above, validated into a
+:class:`~symrv.model.Vehicle`). Monte Carlo study files
+(:mod:`symrv.montecarlo.study`) use the first two.
 """
 
 from symrv.config.files import ConfigError, read_toml

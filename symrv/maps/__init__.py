@@ -39,6 +39,13 @@ the altitude gives the density (:func:`symrv.atmosphere.density`), the
 dynamic pressure is ``½ρV²`` inside the compiled expression. SI units
 throughout (altitude m, roll rate rad/s, velocity m/s, density kg/m³).
 Parameter names accept CLI spellings (``"roll-rate"`` for ``"roll_rate"``).
+
+The modules, in the order a map is made: :mod:`~symrv.maps.catalogue` (the
+criteria, by name), :mod:`~symrv.maps.axes` (their parameters and the checks of
+ranges and values), :mod:`~symrv.maps.expressions` (the SymPy expressions,
+derived once), :mod:`~symrv.maps.evaluator` (compiled grid and point
+evaluation), :mod:`~symrv.maps.mapping` (:class:`StabilityMap`, the traced
+boundary).
 """
 
 from symrv.maps.axes import DEFAULT_CONDITION, Parameter
