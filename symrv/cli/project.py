@@ -38,11 +38,13 @@ if TYPE_CHECKING:
     import subprocess
 
     from symrv import cache, io, linear, model, report, roll, simulate, stability, trim, vehicles
+    from symrv.report import latex
 else:
     signal = lazy_import("signal")  # signal and subprocess: only for `symrv report`
     subprocess = lazy_import("subprocess")
     cache = lazy_import("symrv.cache")
     io = lazy_import("symrv.io")
+    latex = lazy_import("symrv.report.latex")
     linear = lazy_import("symrv.linear")
     model = lazy_import("symrv.model")
     report = lazy_import("symrv.report")
@@ -171,7 +173,6 @@ def cmd_derive(args: argparse.Namespace) -> int:
         Exit status (bad input raises :class:`ValueError`).
     """
     output_path(args.latex, "--latex")
-    latex = report.latex
     sections = latex.derived_equations()
     if args.latex:
         io.atomic_write_text(args.latex, latex.document(sections))
@@ -282,7 +283,7 @@ def _warm_up() -> list[tuple[str, Any]]:
             simulate.six_dof(vehicle, start, 0.01, mode=mode)
 
     def derivations() -> None:
-        report.latex.derived_equations()
+        latex.derived_equations()
 
     return [
         ("the linear models, modes and critical roll rates", linear_models),

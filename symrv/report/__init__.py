@@ -8,7 +8,7 @@
   (:func:`check_out`, :class:`ReportOutError`), its marker file :data:`MARKER`,
   the swap at the end.
 - :mod:`symrv.report.latex` — deterministic LaTeX of every derived equation
-  (``symrv derive``); imported when first used, as it needs SymPy.
+  (``symrv derive``); not imported with the package, as it needs SymPy.
 
 Examples
 --------
@@ -19,9 +19,6 @@ Examples
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
-from symrv._lazy import lazy_import
 from symrv.report.build import build_report
 from symrv.report.context import Erratum, ReportContext, ReportItem, residual, significant
 from symrv.report.directory import (
@@ -32,11 +29,6 @@ from symrv.report.directory import (
     check_out,
     report_files,
 )
-
-if TYPE_CHECKING:
-    from symrv.report import latex
-else:  # SymPy and every derivation stage: imported when first used (symrv derive)
-    latex = lazy_import("symrv.report.latex")
 
 __all__ = [
     "INDEX_HEADING",
