@@ -105,6 +105,18 @@ class ReportContext:
         Files for the index.
     errata : list of Erratum
         Disagreements with the papers.
+
+    Examples
+    --------
+    What a derivation script's ``run(ctx)`` does with it:
+
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     ctx = ReportContext(out=Path(tmp))
+    ...     _ = ctx.write_text("check.md", "# check", title="A check", group="demo")
+    ...     ctx.add_erratum(Erratum("eq-1", "seed 004 Eq. 1", "a + b", "a - b", "the sign"))
+    ...     [item.path for item in ctx.items], [e.key for e in ctx.errata]
+    (['check.md'], ['eq-1'])
     """
 
     out: Path
