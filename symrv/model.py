@@ -55,12 +55,12 @@ import numbers
 import reprlib
 from collections.abc import Mapping
 from dataclasses import KW_ONLY, dataclass, field, fields
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
-if TYPE_CHECKING:
-    from symrv.atmosphere import ExponentialAtmosphere
+from symrv.atmosphere import ExponentialAtmosphere
+from symrv.atmosphere import density as air_density
 
 __all__ = [
     "STANDARD_GRAVITY",
@@ -718,11 +718,9 @@ class FlightCondition:
         -------
         FlightCondition
         """
-        from symrv import atmosphere as _atm
-
         h = _real("FlightCondition", "altitude", h, "m")
         return cls(
-            velocity=velocity, density=float(_atm.density(h, atmosphere)), roll_rate=roll_rate
+            velocity=velocity, density=float(air_density(h, atmosphere)), roll_rate=roll_rate
         )
 
     def replace(self, **changes: float) -> FlightCondition:

@@ -206,7 +206,9 @@ def roll_history_quasi_steady(
     t = np.asarray(t, dtype=float)
     xs = _integrate(rhs, x, th, [altitude0, velocity0, p0], theta, t[1:], tol)
     xs = np.hstack([np.array([[altitude0], [velocity0], [p0]]), xs])
-    trim = casadi.Function("qs_trim", [x, th], [out[1], out[2], qbar])
+    trim = casadi.Function(
+        "qs_trim", [x, th], [out[1], out[2], qbar], ["x", "theta"], ["alpha", "beta", "qbar"]
+    )
     a, b, qb = (np.array(v).ravel() for v in trim.map(t.size)(xs, theta))
     p_cr = np.sqrt(-vehicle.aero.Cm_alpha * qb * vehicle.S * vehicle.d / (vehicle.Iy - vehicle.Ix))
     return RollHistory(
@@ -293,7 +295,7 @@ def roll_history_three_dof(
     x0 = [altitude0, velocity0, a0, b0, p0, q0, r0]
     t = np.asarray(t, dtype=float)
     xs = np.hstack([np.array(x0)[:, None], _integrate(rhs, x, th, x0, theta, t[1:], tol)])
-    rho_f = casadi.Function("rho_h", [x], [rho])
+    rho_f = casadi.Function("rho_h", [x], [rho], ["x"], ["rho"])
     rho_t = np.array(rho_f.map(t.size)(xs)).ravel()
     qb = 0.5 * rho_t * xs[1] ** 2
     Ilat = 0.5 * (vehicle.Iy + vehicle.Iz)

@@ -14,10 +14,18 @@ on a trajectory that enters at 180,000 ft.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
+from symrv._lazy import lazy_import
+from symrv.atmosphere import density, us1976_kinks
 from symrv.model import FlightCondition, Vehicle
+
+if TYPE_CHECKING:
+    import scipy.integrate as scipy_integrate
+else:
+    scipy_integrate = lazy_import("scipy.integrate")
 
 __all__ = ["StraightEntry"]
 
@@ -67,10 +75,6 @@ class StraightEntry:
         numpy.ndarray
             Speed, m/s.
         """
-        from scipy.integrate import quad
-
-        from symrv.atmosphere import density, us1976_kinks
-
         h = np.atleast_1d(np.asarray(altitude, dtype=float))
         v = self.vehicle
         k = v.aero.CA * v.S / (2 * v.mass * abs(np.sin(self.gamma)))
@@ -78,7 +82,7 @@ class StraightEntry:
         for i, hi in enumerate(h):
             lo, hi_ = sorted((hi, self.altitude0))
             kinks = [b for b in us1976_kinks() if lo < b < hi_]
-            integral, _ = quad(
+            integral, _ = scipy_integrate.quad(
                 lambda x: float(density(x, self.atmosphere)),
                 lo,
                 hi_,
@@ -106,8 +110,6 @@ class StraightEntry:
         FlightCondition
             Speed from :meth:`velocity`, density from the atmosphere.
         """
-        from symrv.atmosphere import density
-
         return FlightCondition(
             velocity=float(self.velocity(altitude)),
             density=float(density(altitude, self.atmosphere)),

@@ -303,7 +303,9 @@ class ExtrapolationIntegrator:
             raise RuntimeError("no C compiler found for the extrapolation integrator")
         self.nx = ode.size1_in(0)
         self.ntheta = ode.size1_in(1)
-        fn = casadi.Function("symrv_ode", ode.sx_in(), ode.call(ode.sx_in()))
+        fn = casadi.Function(
+            "symrv_ode", ode.sx_in(), ode.call(ode.sx_in()), ode.name_in(), ode.name_out()
+        )
         gen = casadi.CodeGenerator(
             "symrv_ode.c",
             {"with_header": False, "casadi_real": "double", "casadi_int": "long long int"},
@@ -311,7 +313,13 @@ class ExtrapolationIntegrator:
         gen.add(fn)
         self.ny = 0
         if outputs is not None:
-            out = casadi.Function("symrv_out", outputs.sx_in(), outputs.call(outputs.sx_in()))
+            out = casadi.Function(
+                "symrv_out",
+                outputs.sx_in(),
+                outputs.call(outputs.sx_in()),
+                outputs.name_in(),
+                outputs.name_out(),
+            )
             gen.add(out)
             self.ny = out.size1_out(0)
         source = gen.dump() + _DRIVER.format(

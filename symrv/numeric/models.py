@@ -247,6 +247,8 @@ def pair_state_matrix(
                 ]
             )
         ],
+        ["x"],
+        ["coefficients"],
     )
     c = dict(zip(names, np.array(fn([values[x] for x in syms])).ravel(), strict=True))
     M = np.array([[1.0, c["C_alpha"]], [c["C_beta"], 1.0]])

@@ -119,7 +119,8 @@ def _critical(par: Mapping[str, Any], qbar, p, V):
 
 def _outputs(names_values: Mapping[str, Any], x, theta, t) -> tuple[casadi.Function, tuple]:
     names = tuple(names_values)
-    fn = casadi.Function("outputs", [x, theta, t], [casadi.vertcat(*names_values.values())])
+    y = casadi.vertcat(*names_values.values())
+    fn = casadi.Function("outputs", [x, theta, t], [y], ["x", "theta", "t"], ["y"])
     return fn, names
 
 

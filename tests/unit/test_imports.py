@@ -63,7 +63,9 @@ def test_no_function_level_import_in_the_package():
 
 def test_the_check_finds_a_function_level_import():
     required = _required_distributions()
-    source = "import math\n\ndef f():\n    import sympy\n    from symrv import trim\n    import numba\n"
+    source = (
+        "import math\n\ndef f():\n    import sympy\n    from symrv import trim\n    import numba\n"
+    )
     assert function_level_imports(source, required) == [(4, "sympy"), (5, "symrv")]
 
 

@@ -8,6 +8,9 @@ named input (or with the SymPy expression).
 
 from __future__ import annotations
 
+import ast
+from pathlib import Path
+
 import casadi
 import numpy as np
 import pytest
@@ -161,3 +164,39 @@ def test_full_model_layout_is_its_flight_equations():
     for earth, atmosphere in (("flat", "us1976"), ("spherical", "exponential")):
         model = _full_model(earth, atmosphere)
         assert model.parameters == layout_of(flight_equations(earth).parameters)
+
+
+def _unnamed_functions(source: str) -> list[int]:
+    """Lines of ``casadi.Function(name, inputs, outputs)`` calls that give no input and
+    output names (neither two more positional arguments nor a ``name_in`` keyword)."""
+    lines = []
+    for node in ast.walk(ast.parse(source)):
+        if not (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)):
+            continue
+        if node.func.attr != "Function" or getattr(node.func.value, "id", None) != "casadi":
+            continue
+        named = len(node.args) >= 5 or {"name_in", "name_out"} <= {k.arg for k in node.keywords}
+        if not named:
+            lines.append(node.lineno)
+    return lines
+
+
+def test_every_compiled_function_names_its_inputs_and_outputs():
+    """CasADi names (``f(x=..., theta=...)``) on every function the package builds."""
+    package = Path(symrv.__file__).parent
+    found = {
+        str(path.relative_to(package)): lines
+        for path in sorted(package.rglob("*.py"))
+        if (lines := _unnamed_functions(path.read_text(encoding="utf-8")))
+    }
+    assert found == {}
+
+
+def test_the_check_finds_an_unnamed_function():
+    source = (
+        "import casadi\n"
+        "f = casadi.Function('f', [x], [y])\n"
+        "g = casadi.Function('g', [x], [y], ['x'], ['y'])\n"
+        "h = casadi.Function('h', [x], [y], name_in=['x'], name_out=['y'])\n"
+    )
+    assert _unnamed_functions(source) == [2]

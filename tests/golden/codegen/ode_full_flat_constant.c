@@ -89,7 +89,7 @@ static const casadi_int casadi_s1[3] = {31, 1, 1};
 static const casadi_int casadi_s2[3] = {1, 1, 1};
 static const casadi_int casadi_s3[3] = {27, 1, 1};
 
-/* symrv_ode:(i0[13],i1[31],i2)->(o0[13]) */
+/* symrv_ode:(x[13],theta[31],t)->(xdot[13]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -508,16 +508,16 @@ CASADI_SYMBOL_EXPORT casadi_real symrv_ode_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* symrv_ode_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "i0";
-    case 1: return "i1";
-    case 2: return "i2";
+    case 0: return "x";
+    case 1: return "theta";
+    case 2: return "t";
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const char* symrv_ode_name_out(casadi_int i) {
   switch (i) {
-    case 0: return "o0";
+    case 0: return "xdot";
     default: return 0;
   }
 }
@@ -554,7 +554,7 @@ CASADI_SYMBOL_EXPORT int symrv_ode_work_bytes(casadi_int *sz_arg, casadi_int* sz
   return 0;
 }
 
-/* symrv_out:(i0[13],i1[31],i2)->(o0[27]) */
+/* symrv_out:(x[13],theta[31],t)->(y[27]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
@@ -729,16 +729,16 @@ CASADI_SYMBOL_EXPORT casadi_real symrv_out_default_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const char* symrv_out_name_in(casadi_int i) {
   switch (i) {
-    case 0: return "i0";
-    case 1: return "i1";
-    case 2: return "i2";
+    case 0: return "x";
+    case 1: return "theta";
+    case 2: return "t";
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const char* symrv_out_name_out(casadi_int i) {
   switch (i) {
-    case 0: return "o0";
+    case 0: return "y";
     default: return 0;
   }
 }
