@@ -17,7 +17,12 @@ once, at its top, in two lines that tools and readers see::
         reduce = lazy_import("symrv.symbolic.reduce")
 
 ``reduce.pitch_yaw_equations`` then imports :mod:`symrv.symbolic.reduce` the
-first time it is read. The import itself is :func:`importlib.import_module`,
+first time it is read.
+
+A package that is one stage as a whole (:mod:`symrv.symbolic`) loads its
+modules on first use instead (PEP 562, :func:`submodule_loader`): its
+importers write ``from symrv import symbolic`` and ``symbolic.reduce.…``,
+one import line that names the stage. The import itself is :func:`importlib.import_module`,
 which takes the import lock, so threads that touch a lazy module at the same
 time import it once.
 """
@@ -27,11 +32,13 @@ from __future__ import annotations
 import importlib
 import importlib.machinery
 import importlib.util
+import pkgutil
 import sys
 import types
+from collections.abc import Callable, Iterable
 from typing import Any
 
-__all__ = ["lazy_import"]
+__all__ = ["lazy_import", "submodule_loader"]
 
 
 class _LazyModule(types.ModuleType):
@@ -75,6 +82,46 @@ def lazy_import(name: str) -> types.ModuleType:
     if _find_spec(name) is None:  # fail here, not at first use
         raise ModuleNotFoundError(f"No module named {name!r}", name=name)
     return _LazyModule(name)
+
+
+def submodule_loader(
+    package: str, path: Iterable[str]
+) -> tuple[Callable[[str], types.ModuleType], Callable[[], list[str]]]:
+    """Module ``__getattr__`` and ``__dir__`` that import a package's modules on first use.
+
+    Parameters
+    ----------
+    package : str
+        The package's ``__name__``.
+    path : iterable of str
+        The package's ``__path__``: its modules are the files found there.
+
+    Returns
+    -------
+    tuple of callable
+        ``(__getattr__, __dir__)`` for the package's ``__init__`` (PEP 562).
+
+    Examples
+    --------
+    >>> from symrv import symbolic
+    >>> symbolic.symbols.SYM.V
+    V
+    >>> symbolic.no_such_module
+    Traceback (most recent call last):
+    ...
+    AttributeError: module 'symrv.symbolic' has no attribute 'no_such_module'
+    """
+    names = frozenset(info.name for info in pkgutil.iter_modules(list(path)))
+
+    def getattr_(name: str) -> types.ModuleType:
+        if name not in names:
+            raise AttributeError(f"module {package!r} has no attribute {name!r}")
+        return importlib.import_module(f"{package}.{name}")
+
+    def dir_() -> list[str]:
+        return sorted(names | set(vars(sys.modules[package])))
+
+    return getattr_, dir_
 
 
 def _find_spec(name: str) -> importlib.machinery.ModuleSpec | None:

@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
@@ -29,15 +30,10 @@ if TYPE_CHECKING:
     import sympy as sp
 
     from symrv.numeric import bridge
-    from symrv.symbolic import parameters, pitch_yaw, reduce, symbols
 else:
     control = lazy_import("control")
     sp = lazy_import("sympy")
     bridge = lazy_import("symrv.numeric.bridge")
-    pitch_yaw = lazy_import("symrv.symbolic.pitch_yaw")
-    reduce = lazy_import("symrv.symbolic.reduce")
-    parameters = lazy_import("symrv.symbolic.parameters")
-    symbols = lazy_import("symrv.symbolic.symbols")
 
 __all__ = ["LinearModel", "linear_model"]
 
@@ -48,11 +44,11 @@ _PAIR = tuple(f"{k}_{ax}" for ax in ("alpha", "beta") for k in "ABCDEF")
 
 @derived("the compiled linear model")
 def _compiled():
-    sm = pitch_yaw.symbolic_linear_model()
-    s = symbols.SYM
+    sm = symbolic.pitch_yaw.symbolic_linear_model()
+    s = symbolic.symbols.SYM
     q4 = sm.quartic
-    paper = pitch_yaw.characteristic_quartic(False)
-    pair = reduce.pitch_yaw_equations().coefficients
+    paper = symbolic.pitch_yaw.characteristic_quartic(False)
+    pair = symbolic.reduce.pitch_yaw_equations().coefficients
     outputs = {
         "A": sm.A,
         "B": sm.B,
@@ -60,7 +56,7 @@ def _compiled():
         "quartic_paper": sp.Matrix([paper[n] for n in "cfkl"]),
         "pair": sp.Matrix([pair[n] for n in _PAIR]),
     }
-    inputs = {"theta": list(parameters.parameter_symbols()), "flight": [s.qbar, s.V, s.p]}
+    inputs = {"theta": list(symbolic.parameters.parameter_symbols()), "flight": [s.qbar, s.V, s.p]}
     return bridge.to_casadi(outputs, inputs, name="linear_model")
 
 
@@ -149,7 +145,7 @@ class LinearModel:
             states=list(self.state_names),
         )
 
-    def symbolic(self) -> pitch_yaw.SymbolicLinearModel:
+    def symbolic(self) -> symbolic.pitch_yaw.SymbolicLinearModel:
         """Return the same model as SymPy expressions of named symbols (seed 004 Eqs. 1–7).
 
         Returns
@@ -157,7 +153,7 @@ class LinearModel:
         symrv.symbolic.pitch_yaw.SymbolicLinearModel
             State, ``A``, ``B``, forcing and quartic.
         """
-        return pitch_yaw.symbolic_linear_model()
+        return symbolic.pitch_yaw.symbolic_linear_model()
 
     def trim(self) -> np.ndarray:
         """Steady state ``x_T = −A⁻¹ B F`` under the vehicle's own forcing.

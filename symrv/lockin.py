@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
@@ -29,15 +30,10 @@ if TYPE_CHECKING:
     import sympy as sp
 
     from symrv.numeric import bridge
-    from symrv.symbolic import lockin as lockin_derivation
-    from symrv.symbolic import parameters, symbols
 else:
     optimize = lazy_import("scipy.optimize")
     sp = lazy_import("sympy")
     bridge = lazy_import("symrv.numeric.bridge")
-    lockin_derivation = lazy_import("symrv.symbolic.lockin")
-    parameters = lazy_import("symrv.symbolic.parameters")
-    symbols = lazy_import("symrv.symbolic.symbols")
 
 __all__ = [
     "LockIn",
@@ -48,12 +44,12 @@ __all__ = [
 
 @derived("the compiled lock-in functions")
 def _compiled():
-    s = symbols.SYM
-    rr = symbols.roll_ratio_symbols()
-    lam_dot = lockin_derivation.roll_ratio_equation(True)
+    s = symbolic.symbols.SYM
+    rr = symbolic.symbols.roll_ratio_symbols()
+    lam_dot = symbolic.lockin.roll_ratio_equation(True)
     slope = sp.diff(lam_dot, rr["lam"])
     inputs = {
-        "theta": list(parameters.parameter_symbols(SYMMETRIC)),
+        "theta": list(symbolic.parameters.parameter_symbols(SYMMETRIC)),
         "flight": [s.qbar, s.V],
         "lam": rr["lam"],
         "pcr_rate": rr["pcr_rate"],

@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING
 import casadi
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.atmosphere import ExponentialAtmosphere, density, us1976_kinks
 from symrv.cache import derived
@@ -35,15 +36,8 @@ from symrv.parameters import SIX_DOF, SYMMETRIC, parameter_values, parameter_vec
 
 if TYPE_CHECKING:
     from symrv.numeric import bridge
-    from symrv.symbolic import parameters, symbols
-    from symrv.symbolic import roll as roll_derivation
-    from symrv.symbolic import trim as trim_derivation
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-    parameters = lazy_import("symrv.symbolic.parameters")
-    symbols = lazy_import("symrv.symbolic.symbols")
-    roll_derivation = lazy_import("symrv.symbolic.roll")
-    trim_derivation = lazy_import("symrv.symbolic.trim")
 
 __all__ = [
     "RollHistory",
@@ -127,11 +121,11 @@ def density_expression(h: casadi.SX | casadi.MX, atmosphere: str = "us1976"):
 
 @derived("the compiled quasi-steady roll model")
 def _qs_function() -> casadi.Function:
-    s = symbols.SYM
-    beta_T, alpha_T = trim_derivation.trim_symbolic().as_real_imag()
-    theta = list(parameters.parameter_symbols(SYMMETRIC))
+    s = symbolic.symbols.SYM
+    beta_T, alpha_T = symbolic.trim.trim_symbolic().as_real_imag()
+    theta = list(symbolic.parameters.parameter_symbols(SYMMETRIC))
     inputs = {"theta": theta, "flight": [s.qbar, s.V, s.p]}
-    outputs = {"pdot": roll_derivation.quasi_steady_pdot(), "alpha": alpha_T, "beta": beta_T}
+    outputs = {"pdot": symbolic.roll.quasi_steady_pdot(), "alpha": alpha_T, "beta": beta_T}
     return bridge.to_casadi(outputs, inputs, name="qs_roll")
 
 

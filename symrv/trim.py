@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.linear import linear_model
@@ -31,10 +32,8 @@ from symrv.parameters import parameter_values
 
 if TYPE_CHECKING:
     from symrv.numeric import bridge
-    from symrv.symbolic import trim as trim_derivation
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-    trim_derivation = lazy_import("symrv.symbolic.trim")
 
 __all__ = [
     "TrimRatios",
@@ -277,7 +276,7 @@ def trim_ratios(vehicle: Vehicle, condition: FlightCondition) -> TrimRatios:
 @derived("the compiled seed 001 ratios (Eq. 5)")
 def _ratio_function() -> tuple[Any, tuple[str, ...]]:
     """The compiled definitions of seed 001 Eq. 5 and the names of their inputs, in order."""
-    defs = trim_derivation.ratio_definitions()
+    defs = symbolic.trim.ratio_definitions()
     free = set().union(*(e.free_symbols for e in defs.values()))
     inputs = sorted(free, key=lambda x: x.name)
     f = bridge.to_casadi(dict(defs), {"x": inputs}, name="trim_ratios")

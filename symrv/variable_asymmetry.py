@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
@@ -41,15 +42,11 @@ if TYPE_CHECKING:  # imported on first use: SymPy and the derivations on a cache
 
     from symrv import stability
     from symrv.numeric import bridge
-    from symrv.symbolic import ball_race, flap, symbols
 else:
     sp = lazy_import("sympy")
     integrate = lazy_import("scipy.integrate")
     stability = lazy_import("symrv.stability")
     bridge = lazy_import("symrv.numeric.bridge")
-    ball_race = lazy_import("symrv.symbolic.ball_race")
-    flap = lazy_import("symrv.symbolic.flap")
-    symbols = lazy_import("symrv.symbolic.symbols")
 
 __all__ = [
     "BallCondition",
@@ -90,11 +87,11 @@ _COMPLEX = {
 
 @derived("the compiled ball coefficients (thesis Ch. IV)")
 def _compiled_coefficients():
-    coeffs = ball_race.physical_coefficients()
+    coeffs = symbolic.ball_race.physical_coefficients()
     real = {k: v for k, v in coeffs.items() if k not in _COMPLEX}
     for name, (re_name, im_name) in _COMPLEX.items():
         real[re_name], real[im_name] = bridge.split_complex(coeffs[name])
-    S = symbols.SYM
+    S = symbolic.symbols.SYM
     inputs = {
         "vehicle": [S[n] for n in _VEHICLE_FIELDS],
         "ball": [S[n] for n in _BALL_FIELDS],
@@ -326,8 +323,8 @@ class BallEquilibrium:
 @derived("the compiled ball characteristic polynomial (thesis App. C)")
 def _compiled_polynomial():
 
-    y = symbols.structure_symbols()
-    cp = ball_race.characteristic_polynomial()
+    y = symbolic.symbols.structure_symbols()
+    cp = symbolic.ball_race.characteristic_polynomial()
     names = ("lam", "mu", "H", "K", "theta_p", "omega2", "E_R", "E_I", "c_h", "rho_b")
     return bridge.to_casadi(
         {"c": sp.Matrix(cp.coefficients)}, {n: y[n] for n in names}, name="ball_characteristic"
@@ -564,10 +561,10 @@ def ratio_parameters(vehicle: Vehicle, ball: Any) -> RatioParameters:
 @derived("the compiled ball ratio functions (thesis)")
 def _compiled_ratio():
 
-    y = symbols.structure_symbols()
-    sol = ball_race.equilibrium_solution()
-    sub = ball_race.ratio_substitution()
-    C, D = ball_race.trim_denominator()
+    y = symbolic.symbols.structure_symbols()
+    sol = symbolic.ball_race.equilibrium_solution()
+    sub = symbolic.ball_race.ratio_substitution()
+    C, D = symbolic.ball_race.trim_denominator()
     outputs = {"N2": sp.expand(sol.N_squared.xreplace(sub))}
     for b in sol.branches:
         tag = "p" if b["sign"] > 0 else "m"
@@ -659,8 +656,8 @@ def ratio_equilibria(
 @derived("the compiled real-N coefficients (thesis)")
 def _real_N_coefficients():
 
-    y = symbols.structure_symbols()
-    poly = sp.Poly(ball_race.real_N_polynomial(), y["lam"])
+    y = symbolic.symbols.structure_symbols()
+    poly = sp.Poly(symbolic.ball_race.real_N_polynomial(), y["lam"])
     coeffs = sp.Matrix(poly.all_coeffs())
     names = ("mu", "beta_TR", "alpha_TR", "h_a", "h_b")
     return bridge.to_casadi({"c": coeffs}, {n: y[n] for n in names}, name="real_N_polynomial")
@@ -725,8 +722,8 @@ def max_damping_with_real_N(lam: Any, params: RatioParameters) -> np.ndarray:
 @derived("the compiled flap functions (thesis)")
 def _compiled_flap():
 
-    y = symbols.structure_symbols()
-    sol = flap.flap_equilibrium_solution()
+    y = symbolic.symbols.structure_symbols()
+    sol = symbolic.flap.flap_equilibrium_solution()
     outputs = {"Nf2": sol.Nf_squared}
     for b in sol.branches:
         tag = "p" if b["sign"] > 0 else "m"

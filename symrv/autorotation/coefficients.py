@@ -21,17 +21,15 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.model import Vehicle
 
 if TYPE_CHECKING:
     import sympy as sp
-
-    from symrv.symbolic import strip_theory
 else:
     sp = lazy_import("sympy")
-    strip_theory = lazy_import("symrv.symbolic.strip_theory")
 
 __all__ = [
     "LargeAngleMoments",
@@ -244,8 +242,8 @@ class SeriesAero:
 
 @derived("the compiled strip theory (seed 003)")
 def _strip_compiled() -> Any:
-    ST = strip_theory.ST
-    st = strip_theory.strip_derivatives()
+    ST = symbolic.strip_theory.ST
+    st = symbolic.strip_theory.strip_derivatives()
     names = ("Cnr", "Cnr3", "CMq", "CMp_pi2", "CMpr", "CN_pi2", "CM_pi2")
     args = [ST.x_n, ST.x_b, ST.d, ST.S, ST.CDC, ST.eta, ST.CFp]
     return names, sp.lambdify(args, [getattr(st, n) for n in names], "math")

@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Any
 import casadi
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.autorotation.coefficients import LargeAngleMoments, SeriesAero, axisymmetric_inertia
 from symrv.cache import derived
@@ -30,11 +31,9 @@ if TYPE_CHECKING:
     from scipy import signal
 
     from symrv.numeric import bridge
-    from symrv.symbolic import fixed_plane as F
 else:
     signal = lazy_import("scipy.signal")
     bridge = lazy_import("symrv.numeric.bridge")
-    F = lazy_import("symrv.symbolic.fixed_plane")
 
 __all__ = ["SpinHistory", "oscillation_fit", "settled_average", "simulate_large_angle"]
 
@@ -59,7 +58,7 @@ class SpinHistory:
 @derived("the compiled large-angle 6-DOF (seed 003)")
 def _six_dof_function() -> tuple[Any, Any, tuple[str, ...], tuple[str, ...], tuple[str, ...]]:
     """CVODES problem, output function, output, state and parameter names."""
-    eq = F.large_angle_equations()
+    eq = symbolic.fixed_plane.large_angle_equations()
     x = casadi.SX.sym("x", len(eq.state))
     par = casadi.SX.sym("par", len(eq.parameters))
     mapping = {
@@ -72,7 +71,7 @@ def _six_dof_function() -> tuple[Any, Any, tuple[str, ...], tuple[str, ...], tup
     f_out = casadi.Function("outputs", [x, par], [out], ["x", "par"], ["y"])
     dae = {"x": x, "p": par, "ode": rhs}
     state_names = tuple(str(s) for s in eq.state)
-    return dae, f_out, names, state_names, F.PARAMETER_NAMES
+    return dae, f_out, names, state_names, symbolic.fixed_plane.PARAMETER_NAMES
 
 
 def simulate_large_angle(

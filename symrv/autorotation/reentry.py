@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any
 import casadi
 import numpy as np
 
-from symrv import atmosphere
+from symrv import atmosphere, symbolic
 from symrv._lazy import lazy_import
 from symrv.autorotation.coefficients import LargeAngleMoments, _finite, axisymmetric_inertia
 from symrv.cache import derived
@@ -30,11 +30,9 @@ if TYPE_CHECKING:
     from scipy import optimize
 
     from symrv.numeric import bridge
-    from symrv.symbolic import planar_entry
 else:
     optimize = lazy_import("scipy.optimize")
     bridge = lazy_import("symrv.numeric.bridge")
-    planar_entry = lazy_import("symrv.symbolic.planar_entry")
 
 __all__ = ["ReentryResult", "reentry_trajectory"]
 
@@ -91,7 +89,7 @@ class ReentryResult:
 @derived("the compiled planar re-entry (seed 003)")
 def _entry_model(kind: str) -> tuple[dict[str, Any], casadi.Function, tuple[str, ...]]:
     """Time-scaled ODE ``dx/ds = T f(x)`` (parameters ``[θ, T]``), ``α(x, θ, ρ)``, θ's names."""
-    eq = planar_entry.planar_entry_equations(kind)
+    eq = symbolic.planar_entry.planar_entry_equations(kind)
     x = casadi.SX.sym("x", len(eq.state))
     par = casadi.SX.sym("par", len(eq.parameters))
     T = casadi.SX.sym("T")
@@ -106,7 +104,7 @@ def _entry_model(kind: str) -> tuple[dict[str, Any], casadi.Function, tuple[str,
     alpha = bridge.to_sx(eq.alpha, {**symbols, eq.density: rho_out})
     dae = {"x": x, "p": casadi.vertcat(par, T), "ode": T * rhs}
     f_alpha = casadi.Function("alpha", [x, par, rho_out], [alpha], ["x", "par", "rho"], ["alpha"])
-    return dae, f_alpha, planar_entry.ENTRY_PARAMETERS
+    return dae, f_alpha, symbolic.planar_entry.ENTRY_PARAMETERS
 
 
 def reentry_trajectory(

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.autorotation.coefficients import LargeAngleMoments, _finite, axisymmetric_inertia
 from symrv.cache import derived
@@ -27,12 +28,9 @@ from symrv.stability import hurwitz_conditions, is_stable, routh_array
 if TYPE_CHECKING:
     import sympy as sp
     from scipy import optimize
-
-    from symrv.symbolic import fixed_plane as F
 else:
     sp = lazy_import("sympy")
     optimize = lazy_import("scipy.optimize")
-    F = lazy_import("symrv.symbolic.fixed_plane")
 
 __all__ = [
     "NoAutorotation",
@@ -70,7 +68,10 @@ def routh_criteria(law: str = "magnus") -> list[sp.Expr]:
     >>> len(routh_criteria())  # c1, c2, c3 and c1 c2 - c3
     4
     """
-    return [sp.expand(e) for e in hurwitz_conditions(list(F.characteristic_cubic(law)))]
+    return [
+        sp.expand(e)
+        for e in hurwitz_conditions(list(symbolic.fixed_plane.characteristic_cubic(law)))
+    ]
 
 
 # ---------------------------------------------------------------------------
@@ -81,16 +82,16 @@ _PARAMS = ("I", "Ix", "K", "L", "CM", "CMp", "Cnr", "CMq", "CMpr", "CMzo")
 
 @derived("the compiled autorotation functions (seed 003)")
 def _compiled(law: str = "magnus") -> dict[str, Any]:
-    s = F.FP
+    s = symbolic.fixed_plane.FP
     args = [getattr(s, n) for n in _PARAMS]
-    mag = F.steady_state_magnus(law)
-    flap = F.steady_state_flap(law)
-    ali = F.steady_state_aligned(law)
-    pitch_c, yaw_c = F.steady_state_residuals(law=law)
-    pitch_a, yaw_a = F.steady_state_residuals(p=-s.psidot * s.s, law=law)
-    coeffs = F.characteristic_cubic(law)
-    A = F.linearised_matrix(law)
-    lam1, lam2 = F.approximate_roots(law)
+    mag = symbolic.fixed_plane.steady_state_magnus(law)
+    flap = symbolic.fixed_plane.steady_state_flap(law)
+    ali = symbolic.fixed_plane.steady_state_aligned(law)
+    pitch_c, yaw_c = symbolic.fixed_plane.steady_state_residuals(law=law)
+    pitch_a, yaw_a = symbolic.fixed_plane.steady_state_residuals(p=-s.psidot * s.s, law=law)
+    coeffs = symbolic.fixed_plane.characteristic_cubic(law)
+    A = symbolic.fixed_plane.linearised_matrix(law)
+    lam1, lam2 = symbolic.fixed_plane.approximate_roots(law)
     closed = law == "magnus"  # otherwise sin θ_ss is implicit (depends on cos θ_ss)
 
     def fn(expr: Any, extra: list[Any]) -> Any:
@@ -444,7 +445,7 @@ def descent_velocity(mass: float, density: float, planform_area: float, C_DC: fl
 
 @derived("the compiled descent model (seed 003)")
 def _descent_compiled() -> Any:
-    expr, syms = F.descent_velocity_expr()
+    expr, syms = symbolic.fixed_plane.descent_velocity_expr()
     return sp.lambdify(syms, expr, "math")
 
 

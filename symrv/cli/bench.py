@@ -18,22 +18,15 @@ Examples
 from __future__ import annotations
 
 import argparse
+import ast
 import json
 import os
+import subprocess
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import symrv
-from symrv._lazy import lazy_import
 from symrv.cli.common import Formatter
-
-if TYPE_CHECKING:  # not needed to start: ast to list, subprocess to run the benchmarks
-    import ast
-    import subprocess
-else:
-    ast = lazy_import("ast")
-    subprocess = lazy_import("subprocess")
 
 __all__ = ["add_commands", "cmd_bench"]
 

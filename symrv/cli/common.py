@@ -15,22 +15,18 @@ Examples
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
+import tempfile
+import textwrap
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from symrv._lazy import lazy_import
 
 if TYPE_CHECKING:  # logging, tempfile, textwrap too: not needed to start a command
-    import logging
-    import tempfile
-    import textwrap
-
     from symrv import config, model
 else:
-    logging = lazy_import("logging")
-    tempfile = lazy_import("tempfile")
-    textwrap = lazy_import("textwrap")
     config = lazy_import("symrv.config")
     model = lazy_import("symrv.model")
 

@@ -24,6 +24,8 @@ import argparse
 import contextlib
 import json
 import os
+import signal
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -34,14 +36,9 @@ from symrv._lazy import lazy_import
 from symrv.cli.common import EXIT_INTERRUPTED, Formatter, output_path
 
 if TYPE_CHECKING:
-    import signal
-    import subprocess
-
     from symrv import cache, io, linear, model, report, roll, simulate, stability, trim, vehicles
     from symrv.report import latex
 else:
-    signal = lazy_import("signal")  # signal and subprocess: only for `symrv report`
-    subprocess = lazy_import("subprocess")
     cache = lazy_import("symrv.cache")
     io = lazy_import("symrv.io")
     latex = lazy_import("symrv.report.latex")

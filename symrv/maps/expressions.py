@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.maps.axes import (
@@ -33,17 +34,9 @@ if TYPE_CHECKING:
     import sympy as sp
 
     from symrv import stability
-    from symrv.symbolic import ball_race, lockin, modes, pitch_yaw, roll, symbols, trim
 else:
     sp = lazy_import("sympy")
-    pitch_yaw = lazy_import("symrv.symbolic.pitch_yaw")
-    lockin = lazy_import("symrv.symbolic.lockin")
-    roll = lazy_import("symrv.symbolic.roll")
     stability = lazy_import("symrv.stability")
-    trim = lazy_import("symrv.symbolic.trim")
-    ball_race = lazy_import("symrv.symbolic.ball_race")
-    modes = lazy_import("symrv.symbolic.modes")
-    symbols = lazy_import("symrv.symbolic.symbols")
 
 __all__ = ["criterion_expressions", "parameters"]
 
@@ -59,12 +52,12 @@ class _Built:
 
 
 def _vehicle_substitutions() -> dict[Any, Any]:
-    s = symbols.SYM
+    s = symbolic.symbols.SYM
     return {s.qbar: s.rho * s.V**2 / 2}
 
 
 def _vehicle_resonances() -> dict[str, Any]:
-    cp = modes.critical_parameters()
+    cp = symbolic.modes.critical_parameters()
     sub = _vehicle_substitutions()
     return {
         "λ_p = 1": sp.Abs(cp["lambda_p"].xreplace(sub)),
@@ -74,10 +67,10 @@ def _vehicle_resonances() -> dict[str, Any]:
 
 @derived("the Routh elements of the quartic")
 def _routh_elements() -> dict[str, Any]:
-    s = symbols.SYM
+    s = symbolic.symbols.SYM
     sub = _vehicle_substitutions()
     quartic = {}
-    for name, expr in pitch_yaw.characteristic_quartic(True).items():
+    for name, expr in symbolic.pitch_yaw.characteristic_quartic(True).items():
         # a polynomial in ρ and p with factored coefficients of the other inputs: on a map
         # over (ρ or h, p) the coefficients are computed once per call (scalar inputs)
         poly = sp.Poly(sp.expand(expr.xreplace(sub)), s.rho, s.p)
@@ -109,7 +102,7 @@ def _max_real_part(values: Mapping[str, np.ndarray]) -> np.ndarray:
 
 
 def _build_vehicle(name: str) -> _Built:
-    s = symbols.SYM
+    s = symbolic.symbols.SYM
     params = _vehicle_parameters()
     if name == "max_real_eig":
         r = _routh_elements()
@@ -117,10 +110,10 @@ def _build_vehicle(name: str) -> _Built:
         return _Built(outputs, params, _vehicle_resonances(), _max_real_part)
     if name == "lock_in":
         symmetric = {s.I: s.Iy, s.CN_alpha: -s.CZ_alpha}
-        p_cr = trim.ratio_definitions()["p_cr"]
+        p_cr = symbolic.trim.ratio_definitions()["p_cr"]
         expr = (
-            lockin.roll_ratio_equation(True)
-            .xreplace({symbols.roll_ratio_symbols()["lam"]: s.p / p_cr})
+            symbolic.lockin.roll_ratio_equation(True)
+            .xreplace({symbolic.symbols.roll_ratio_symbols()["lam"]: s.p / p_cr})
             .xreplace(symmetric)
             .xreplace(_vehicle_substitutions())
         )
@@ -129,14 +122,16 @@ def _build_vehicle(name: str) -> _Built:
         )
     if name == "roll_torque":
         symmetric = {s.I: s.Iy, s.CN_alpha: -s.CZ_alpha}
-        expr = roll.quasi_steady_pdot().xreplace(symmetric).xreplace(_vehicle_substitutions())
+        expr = (
+            symbolic.roll.quasi_steady_pdot().xreplace(symmetric).xreplace(_vehicle_substitutions())
+        )
         return _Built({"value": expr}, params, _vehicle_resonances())
     return _Built({"value": _routh_elements()[name]}, params, _vehicle_resonances())
 
 
 def _build_ratio(name: str) -> _Built:
     if name == "static_ratio":
-        b = modes.static_boundary()
+        b = symbolic.modes.static_boundary()
         params = {
             "lambda_p": _ratio("lambda_p", "λ_p = p/p_crp", (0.6, 1.4), 1.0),
             "G": _ratio("G", "G = p_crp/p_cry", (0.6, 1.6), 1.15),
@@ -146,8 +141,8 @@ def _build_ratio(name: str) -> _Built:
         res = {"λ_p = 1": b["lambda_p"], "Gλ_p = 1": b["G"] * b["lambda_p"]}
         return _Built({"value": b["ell_over_factor"]}, params, res)
     if name == "trim_magnification":
-        r = symbols.ratio_symbols()
-        re, im = trim.ratio_form().as_real_imag()
+        r = symbolic.symbols.ratio_symbols()
+        re, im = symbolic.trim.ratio_form().as_real_imag()
         mag = sp.sqrt(re**2 + im**2) / sp.sqrt(r["alpha_TR"] ** 2 + r["beta_TR"] ** 2)
         params = {
             "lam": _ratio("lam", "λ = p/p_cr", (0.0, 2.0), 1.0),
@@ -159,7 +154,7 @@ def _build_ratio(name: str) -> _Built:
         }
         return _Built({"value": mag}, params, {"λ = 1": r["lam"]})
     if name == "ball_N2":
-        y = symbols.structure_symbols()
+        y = symbolic.symbols.structure_symbols()
         params = {
             "lam": _ratio("lam", "λ = p/p_cr", (0.0, 3.0), 1.0),
             "mu": _ratio("mu", "μ", (0.0, 1.0), 0.1),
@@ -168,9 +163,11 @@ def _build_ratio(name: str) -> _Built:
             "h_a": _ratio("h_a", "h_a", (-0.05, 0.05), 0.0),
             "h_b": _ratio("h_b", "h_b", (-0.05, 0.05), 0.02),
         }
-        return _Built({"value": ball_race.real_N_polynomial()}, params, {"λ = 1": y["lam"]})
+        return _Built(
+            {"value": symbolic.ball_race.real_N_polynomial()}, params, {"λ = 1": y["lam"]}
+        )
     if name == "roll_amplification":
-        a = roll.amplification_symbolic()
+        a = symbolic.roll.amplification_symbolic()
         params = {
             "B_over_E": _ratio("B_over_E", "B/E = λ²", (0.0, 3.0), 1.0),
             "D": _ratio("D", "D (damping ratio)", (0.01, 1.0), 0.1),

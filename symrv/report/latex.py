@@ -12,11 +12,10 @@ import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import sympy as sp
 
-from symrv._lazy import lazy_import
+from symrv import symbolic
 from symrv.io import atomic_write_text
 from symrv.symbolic.symbols import SYM, latex_names
 
@@ -24,20 +23,6 @@ from symrv.symbolic.symbols import SYM, latex_names
 # _SECTIONS: _named labels the symbols of symrv.symbolic.fixed_plane only once that
 # module is imported, so importing it earlier would change the LaTeX of the sections
 # before it.
-if TYPE_CHECKING:
-    from symrv.symbolic import ball_race, flap, modes, pitch_yaw, reduce, roll, trim
-    from symrv.symbolic import ball_reductions as br
-    from symrv.symbolic import fixed_plane as fp
-else:
-    ball_race = lazy_import("symrv.symbolic.ball_race")
-    br = lazy_import("symrv.symbolic.ball_reductions")
-    flap = lazy_import("symrv.symbolic.flap")
-    fp = lazy_import("symrv.symbolic.fixed_plane")
-    modes = lazy_import("symrv.symbolic.modes")
-    pitch_yaw = lazy_import("symrv.symbolic.pitch_yaw")
-    reduce = lazy_import("symrv.symbolic.reduce")
-    roll = lazy_import("symrv.symbolic.roll")
-    trim = lazy_import("symrv.symbolic.trim")
 
 __all__ = [
     "DerivedEquation",
@@ -212,7 +197,7 @@ def _term_rows(expr: sp.Expr, names: dict[sp.Symbol, str], per_line: int) -> lis
 
 
 def _pair_equations() -> list[DerivedEquation]:
-    pair = reduce.pitch_yaw_equations()
+    pair = symbolic.reduce.pitch_yaw_equations()
     out = []
     for name, expr in pair.coefficients.items():
         letter, axis = name.split("_")
@@ -232,14 +217,24 @@ def _pair_equations() -> list[DerivedEquation]:
 def _complex_equations() -> list[DerivedEquation]:
     out = []
     groups = (
-        ("hc", reduce.complex_aoa_equation(), (r"\bar A", r"\bar B", r"\bar C"), "seed 001 Eq. 1"),
+        (
+            "hc",
+            symbolic.reduce.complex_aoa_equation(),
+            (r"\bar A", r"\bar B", r"\bar C"),
+            "seed 001 Eq. 1",
+        ),
         (
             "thesis-principal",
-            reduce.principal_axis_equation(),
+            symbolic.reduce.principal_axis_equation(),
             ("E_P", "F_P", "G_P"),
             "thesis Eq. 2-20",
         ),
-        ("thesis-geometric", reduce.geometric_axis_equation(), ("E", "F", "G"), "thesis Eq. 2-23"),
+        (
+            "thesis-geometric",
+            symbolic.reduce.geometric_axis_equation(),
+            ("E", "F", "G"),
+            "thesis Eq. 2-23",
+        ),
     )
     for prefix, eq, names, source in groups:
         for label, expr in zip(names, (eq.A, eq.B, eq.C), strict=True):
@@ -256,7 +251,7 @@ def _complex_equations() -> list[DerivedEquation]:
 
 
 def _roll_equations() -> list[DerivedEquation]:
-    equation = reduce.roll_equation()
+    equation = symbolic.reduce.roll_equation()
     return [
         DerivedEquation(
             key="roll-pdot",
@@ -282,20 +277,20 @@ def _trim_equations() -> list[DerivedEquation]:
             title="Quasi-steady trim of the complex angle of attack",
             source="seed 001 Eqs. 2-3",
             lhs=sp.Symbol(r"\xi_T"),
-            rhs=trim.trim_symbolic(),
+            rhs=symbolic.trim.trim_symbolic(),
         ),
         DerivedEquation(
             key="trim-ratio",
             title="Trim in ratio form (λ, μ, reference trims)",
             source="seed 001 Eqs. 3-4; thesis Eq. 3-1",
             lhs=sp.Symbol(r"\xi_T"),
-            rhs=trim.ratio_form(),
+            rhs=symbolic.trim.ratio_form(),
         ),
     ]
 
 
 def _quartic_equations() -> list[DerivedEquation]:
-    q = pitch_yaw.characteristic_quartic()
+    q = symbolic.pitch_yaw.characteristic_quartic()
     names = {"c": "c", "f": "f", "k": "k", "l": r"\ell"}
     out = [
         DerivedEquation(
@@ -307,7 +302,7 @@ def _quartic_equations() -> list[DerivedEquation]:
         )
         for k, v in q.items()
     ]
-    b = modes.static_boundary()
+    b = symbolic.modes.static_boundary()
     out.append(
         DerivedEquation(
             key="static-ell-ratio",
@@ -331,7 +326,7 @@ def _quartic_equations() -> list[DerivedEquation]:
 
 
 def _amplification_equations() -> list[DerivedEquation]:
-    a = roll.amplification_symbolic()
+    a = symbolic.roll.amplification_symbolic()
     return [
         DerivedEquation(
             key="glover-G",
@@ -344,10 +339,10 @@ def _amplification_equations() -> list[DerivedEquation]:
 
 
 def _ball_equations() -> list[DerivedEquation]:
-    form = br.ball_trim_form()
-    near = br.near_steady_ball_equation()
-    sol = ball_race.equilibrium_solution()
-    flap_race = flap.flap_stiffness()
+    form = symbolic.ball_reductions.ball_trim_form()
+    near = symbolic.ball_reductions.near_steady_ball_equation()
+    sol = symbolic.ball_race.equilibrium_solution()
+    flap_race = symbolic.flap.flap_stiffness()
     return [
         DerivedEquation(
             key="ball-H",
@@ -395,15 +390,15 @@ def _ball_equations() -> list[DerivedEquation]:
 
 
 def _autorotation_equations() -> list[DerivedEquation]:
-    x = fp.FP
+    x = symbolic.fixed_plane.FP
     magnus, flap, aligned = (
-        fp.steady_state_magnus(),
-        fp.steady_state_flap(),
-        fp.steady_state_aligned(),
+        symbolic.fixed_plane.steady_state_magnus(),
+        symbolic.fixed_plane.steady_state_flap(),
+        symbolic.fixed_plane.steady_state_aligned(),
     )
-    V, _inputs = fp.descent_velocity_expr()
-    cubic = fp.characteristic_cubic()
-    lam1, lam2 = fp.approximate_roots()
+    V, _inputs = symbolic.fixed_plane.descent_velocity_expr()
+    cubic = symbolic.fixed_plane.characteristic_cubic()
+    lam1, lam2 = symbolic.fixed_plane.approximate_roots()
     psi, sin = sp.Symbol(r"\dot\psi_{ss}"), sp.Symbol(r"\sin\theta_{ss}")
     out = [
         DerivedEquation(

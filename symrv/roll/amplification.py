@@ -14,14 +14,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 
 if TYPE_CHECKING:
     from symrv.numeric import bridge
-    from symrv.symbolic import roll as roll_derivation
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-    roll_derivation = lazy_import("symrv.symbolic.roll")
 
 __all__ = ["amplification_G", "amplification_in_plane", "equilibrium_B_over_E"]
 
@@ -31,7 +30,7 @@ ArrayLike = Any
 @lru_cache(maxsize=1)
 def _amplification_numeric() -> dict[str, Callable[..., Any]]:
     to_numpy = bridge.to_numpy
-    a = roll_derivation.amplification_symbolic()
+    a = symbolic.roll.amplification_symbolic()
     X, D, c, sg, k = a.B_over_E, a.D, a.cot_psi0, a.sign, a.k
     g, v = to_numpy([a.G], [X, D, c, sg]), to_numpy([a.v], [X, D, sg])
     eq = to_numpy([a.equilibrium, a.equilibrium_stable, a.equilibrium_small], [k])

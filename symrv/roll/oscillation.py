@@ -14,15 +14,14 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.roll.amplification import _as_float_or_array
 
 if TYPE_CHECKING:
     from symrv.numeric import bridge
-    from symrv.symbolic import roll as roll_derivation
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-    roll_derivation = lazy_import("symrv.symbolic.roll")
 
 __all__ = ["RollOscillation", "roll_oscillation"]
 
@@ -32,7 +31,7 @@ ArrayLike = Any
 @lru_cache(maxsize=1)
 def _oscillation_numeric() -> dict[str, Callable[..., list[Any]]]:
     to_numpy = bridge.to_numpy
-    d = roll_derivation.roll_oscillation_symbolic()
+    d = symbolic.roll.roll_oscillation_symbolic()
     args = [d.p_i, d.R, d.Ix, d.Iy, d.Iz]
     return {
         "constants": to_numpy([d.amplitude, d.period], args),

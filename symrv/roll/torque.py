@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.model import FlightCondition, Vehicle
@@ -24,13 +25,9 @@ if TYPE_CHECKING:
     import sympy as sp
 
     from symrv.numeric import bridge
-    from symrv.symbolic import roll as roll_derivation
-    from symrv.symbolic import symbols
 else:
     sp = lazy_import("sympy")
     bridge = lazy_import("symrv.numeric.bridge")
-    roll_derivation = lazy_import("symrv.symbolic.roll")
-    symbols = lazy_import("symrv.symbolic.symbols")
 
 __all__ = [
     "AmplificationParameters",
@@ -55,7 +52,7 @@ _INPUTS = (
 
 
 def _input_symbols() -> tuple[sp.Symbol, ...]:
-    return tuple(symbols.SYM[n] for n in _INPUTS)
+    return tuple(symbolic.symbols.SYM[n] for n in _INPUTS)
 
 
 def _values(vehicle: Vehicle, condition: FlightCondition) -> list[float]:
@@ -101,8 +98,8 @@ def _values(vehicle: Vehicle, condition: FlightCondition) -> list[float]:
 
 @derived("the compiled trim roll torque (seed 001)")
 def _vehicle_numeric(drag: bool, second_order: bool) -> Any:
-    s = symbols.SYM
-    tr = roll_derivation.trim_roll_symbolic(drag, second_order)
+    s = symbolic.symbols.SYM
+    tr = symbolic.roll.trim_roll_symbolic(drag, second_order)
     roll_moments = {s.Cl0: 0, s.Cl_p: 0}
     outputs = [
         tr.E,
@@ -114,7 +111,7 @@ def _vehicle_numeric(drag: bool, second_order: bool) -> Any:
         tr.alpha_T,
         tr.beta_T,
         sp.expand(tr.B / s.p**2),
-        sp.expand(roll_derivation.real_imag(tr.B_bar)[1] / s.p),  # Im B̄ / p = D [E(1 − I_X/I)]^½
+        sp.expand(symbolic.roll.real_imag(tr.B_bar)[1] / s.p),  # Im B̄ / p = D [E(1 − I_X/I)]^½
     ]
     inputs = {"x": list(_input_symbols())}
     return bridge.to_casadi({"out": sp.Matrix(outputs)}, inputs, name="trim_roll")

@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
+from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.linear import linear_model
@@ -27,13 +28,8 @@ from symrv.parameters import parameter_vector
 
 if TYPE_CHECKING:
     from symrv.numeric import bridge
-    from symrv.symbolic import modes as modes_derivation
-    from symrv.symbolic import parameters, symbols
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-    modes_derivation = lazy_import("symrv.symbolic.modes")
-    parameters = lazy_import("symrv.symbolic.parameters")
-    symbols = lazy_import("symrv.symbolic.symbols")
 
 __all__ = ["CriticalFrequencies", "Modes", "critical_frequencies", "epicyclic_modes"]
 
@@ -72,8 +68,8 @@ _APPROX_INPUTS = tuple(f"{k}_{ax}" for k in "ABDE" for ax in ("alpha", "beta"))
 
 @derived("the compiled mode approximations (seed 004)")
 def _approx_function():
-    sym = modes_derivation.approximate_modes_symbolic()
-    P = symbols.pair_symbols()
+    sym = symbolic.modes.approximate_modes_symbolic()
+    P = symbolic.symbols.pair_symbols()
     names = ("lambda_0", "dlambda", "lambda_A", "omega_0", "domega", "omega_A")
     inputs = [P[n] for n in _APPROX_INPUTS]
     f = bridge.to_casadi({n: sym[n] for n in names}, {"pair": inputs}, name="approx_modes")
@@ -204,8 +200,8 @@ class CriticalFrequencies:
 
 @derived("the compiled critical roll rates (seed 004 Eqs. 8-18)")
 def _critical_function():
-    s = symbols.SYM
-    cp = modes_derivation.critical_parameters()
+    s = symbolic.symbols.SYM
+    cp = symbolic.modes.critical_parameters()
     # Magnitudes: the caller attaches sign(p) to p_cr and μ (Eqs. 15-18).
     outputs = {
         "p_crp": cp["p_crp"],
@@ -213,7 +209,7 @@ def _critical_function():
         "mu_p_abs": cp["mu_p"],
         "mu_y_abs": cp["mu_y"],
     }
-    inputs = {"theta": list(parameters.parameter_symbols()), "flight": [s.qbar, s.V, s.p]}
+    inputs = {"theta": list(symbolic.parameters.parameter_symbols()), "flight": [s.qbar, s.V, s.p]}
     return bridge.to_casadi(outputs, inputs, name="critical_frequencies")
 
 

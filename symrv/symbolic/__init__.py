@@ -32,6 +32,14 @@ trim, roll, lockin
     The quasi-steady trim, the roll torque and amplification, and the
     roll-rate-ratio equation derived from the reductions (their numbers:
     :mod:`symrv.trim`, :mod:`symrv.roll`, :mod:`symrv.lockin`).
+
+Importing the package imports none of them: ``from symrv import symbolic``
+costs nothing, and ``symbolic.reduce`` imports :mod:`symrv.symbolic.reduce`
+(and SymPy) the first time it is read.
 """
 
+from symrv._lazy import submodule_loader
+
 __all__: list[str] = []
+
+__getattr__, __dir__ = submodule_loader(__name__, __path__)
