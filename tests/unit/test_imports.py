@@ -91,3 +91,24 @@ def test_lazy_import_of_a_submodule_runs_no_package_above_it():
         [sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=False
     )
     assert run.returncode == 0, run.stderr
+
+
+def test_the_symbolic_stage_loads_its_modules_on_first_use():
+    """``from symrv import symbolic`` imports no SymPy; ``symbolic.roll`` is the module."""
+    code = (
+        "import sys\n"
+        "from symrv import symbolic\n"
+        "assert 'sympy' not in sys.modules and 'symrv.symbolic.roll' not in sys.modules\n"
+        "import symrv.symbolic.roll as roll\n"
+        "assert symbolic.roll is roll and 'roll' in dir(symbolic)\n"
+        "try:\n"
+        "    symbolic.casadi\n"
+        "except AttributeError as e:\n"
+        "    assert 'symrv.symbolic' in str(e) and 'casadi' in str(e)\n"
+        "else:\n"
+        "    raise SystemExit('no AttributeError')\n"
+    )
+    run = subprocess.run(
+        [sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=False
+    )
+    assert run.returncode == 0, run.stderr
