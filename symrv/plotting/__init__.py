@@ -19,25 +19,11 @@ study are in its topic module, imported by name:
 
 from __future__ import annotations
 
+from symrv.plotting import common
+from symrv.plotting.common import *  # noqa: F403 (the names of common.__all__)
+
 # The data constants stay importable from the package (not star-exported, as before).
 from symrv.plotting.common import DATA_DIGITS as DATA_DIGITS
 from symrv.plotting.common import DATA_MAX_POINTS as DATA_MAX_POINTS
-from symrv.plotting.common import (
-    figure,
-    figure_data,
-    figure_data_json,
-    plot_curves,
-    plot_region_map,
-    plot_trajectory,
-    save,
-)
 
-__all__ = [
-    "figure",
-    "figure_data",
-    "figure_data_json",
-    "plot_curves",
-    "plot_region_map",
-    "plot_trajectory",
-    "save",
-]
+__all__ = list(common.__all__)

@@ -13,6 +13,8 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
+from symrv.plotting.common import finish_axes
+
 __all__ = [
     "plot_attitude_vs_yaw_rate",
     "plot_cg_effect",
@@ -20,6 +22,10 @@ __all__ = [
     "plot_spin_history",
     "plot_yaw_damping",
 ]
+
+# Grid and legend of the autorotation figures (keyword arguments of finish_axes).
+_GRID = {"alpha": 0.3}
+_LEGEND = {"fontsize": 8}
 
 
 def _figure(rows: int, cols: int, width: float, height: float) -> tuple[Any, Any]:
@@ -54,17 +60,18 @@ def plot_attitude_vs_yaw_rate(
     a, b = ax[0, 0], ax[1, 0]
     a.plot(magnus["r"], magnus["theta"], "-", label="Magnus (roll rate parameter)")
     a.plot(flap["r"], flap["theta"], "--", label="flap (flap length parameter)")
-    a.set_ylabel("autorotation attitude θ_ss, deg")
-    a.grid(True, alpha=0.3)
-    a.legend(fontsize=8)
     b.plot(magnus["r"], magnus["spin_ratio"], "-", label="pd/2V (Magnus)")
     b.plot(flap["r"], flap["flap_length"], "--", label="l_F/d (flap)")
-    b.set_xlabel("steady-state yaw rate |r_ss|, rad/s")
-    b.set_ylabel("parameter")
-    b.grid(True, alpha=0.3)
-    b.legend(fontsize=8)
-    if title:
-        a.set_title(title, fontsize=10)
+    finish_axes(
+        a, ylabel="autorotation attitude θ_ss, deg", title=title, grid=_GRID, legend=_LEGEND
+    )
+    finish_axes(
+        b,
+        xlabel="steady-state yaw rate |r_ss|, rad/s",
+        ylabel="parameter",
+        grid=_GRID,
+        legend=_LEGEND,
+    )
     fig.tight_layout()
     return fig
 
@@ -97,14 +104,9 @@ def plot_cg_effect(
     for (name, c), style in zip(curves.items(), ("-", "--", ":", "-."), strict=False):
         a.plot(x_cg, c["theta"], style, label=name)
         b.plot(x_cg, c["r"], style, label=name)
-    a.set_ylabel("θ_ss, deg")
-    b.set_ylabel("|r_ss|, rad/s")
-    b.set_xlabel("c.g. distance from the end of the cylinder, body lengths")
-    for axis in (a, b):
-        axis.grid(True, alpha=0.3)
-        axis.legend(fontsize=8)
-    if title:
-        a.set_title(title, fontsize=10)
+    xlabel = "c.g. distance from the end of the cylinder, body lengths"
+    finish_axes(a, ylabel="θ_ss, deg", title=title, grid=_GRID, legend=_LEGEND)
+    finish_axes(b, xlabel=xlabel, ylabel="|r_ss|, rad/s", grid=_GRID, legend=_LEGEND)
     fig.tight_layout()
     return fig
 
@@ -134,13 +136,12 @@ def plot_reentry(
         ax[0, 0].plot(r["velocity_fps"], r["altitude_kft"], style, label=name)
         ax[0, 1].plot(r["q_psf"], r["altitude_kft"], style, label=name)
         ax[0, 2].plot(r["heating"] / 1e8, r["altitude_kft"], style, label=name)
-    ax[0, 0].set_xlabel("velocity, ft/s")
-    ax[0, 1].set_xlabel("dynamic pressure, lb/ft²")
-    ax[0, 2].set_xlabel("ρ^½ V³ × 10⁻⁸")
-    ax[0, 0].set_ylabel("altitude, 1000 ft")
-    for a in ax[0]:
-        a.grid(True, alpha=0.3)
-        a.legend(fontsize=7)
+    legend = {"fontsize": 7}
+    finish_axes(
+        ax[0, 0], xlabel="velocity, ft/s", ylabel="altitude, 1000 ft", grid=_GRID, legend=legend
+    )
+    finish_axes(ax[0, 1], xlabel="dynamic pressure, lb/ft²", grid=_GRID, legend=legend)
+    finish_axes(ax[0, 2], xlabel="ρ^½ V³ × 10⁻⁸", grid=_GRID, legend=legend)
     if title:
         fig.suptitle(title, fontsize=10)
     fig.tight_layout()
@@ -179,14 +180,8 @@ def plot_spin_history(
     ax[0, 0].axhline(theta_ss_deg, color="k", ls="--", lw=0.8, label="steady state (Eq. 2)")
     ax[1, 0].plot(t, r, lw=0.8, label="6-DOF")
     ax[1, 0].axhline(r_ss, color="k", ls="--", lw=0.8, label="steady state (Eq. 1)")
-    ax[0, 0].set_ylabel("θ, deg")
-    ax[1, 0].set_ylabel("r, rad/s")
-    ax[1, 0].set_xlabel("time, s")
-    for a in ax[:, 0]:
-        a.grid(True, alpha=0.3)
-        a.legend(fontsize=8)
-    if title:
-        ax[0, 0].set_title(title, fontsize=10)
+    finish_axes(ax[0, 0], ylabel="θ, deg", title=title, grid=_GRID, legend=_LEGEND)
+    finish_axes(ax[1, 0], xlabel="time, s", ylabel="r, rad/s", grid=_GRID, legend=_LEGEND)
     fig.tight_layout()
     return fig
 
@@ -213,11 +208,8 @@ def plot_yaw_damping(
     fig, ax = _figure(1, 1, 6.0, 4.0)
     for (name, y), style in zip(curves.items(), ("-", "--", ":"), strict=False):
         ax[0, 0].plot(rhat, y, style, label=name)
-    ax[0, 0].set_xlabel("rd/2V")
-    ax[0, 0].set_ylabel("C_n / (rd/2V)")
-    ax[0, 0].grid(True, alpha=0.3)
-    ax[0, 0].legend(fontsize=8)
-    if title:
-        ax[0, 0].set_title(title, fontsize=10)
+    finish_axes(
+        ax[0, 0], xlabel="rd/2V", ylabel="C_n / (rd/2V)", title=title, grid=_GRID, legend=_LEGEND
+    )
     fig.tight_layout()
     return fig

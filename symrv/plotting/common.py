@@ -7,7 +7,8 @@ date in the PNG, PDF or SVG metadata) and, on request, the data it draws
 (:func:`figure_data`): the PNG's pixels depend on the machine's floating
 point, the plotted series are what can be compared between machines. The
 topic modules (:mod:`symrv.plotting.maps` and the others) build on
-:func:`figure` and :func:`plot_curves`.
+:func:`figure` and :func:`plot_curves`, and finish every axes with
+:func:`finish_axes`.
 """
 
 from __future__ import annotations
@@ -46,6 +47,10 @@ DATA_DIGITS = 10
 #: Points kept per plotted series; longer series are thinned to every k-th point
 #: (the last one always kept), deterministically for a given length.
 DATA_MAX_POINTS = 2000
+#: Grid of the curve plots (keyword arguments of :meth:`matplotlib.axes.Axes.grid`).
+GRID = {"lw": 0.3}
+#: Legend of the curve plots (keyword arguments of :meth:`matplotlib.axes.Axes.legend`).
+LEGEND = {"fontsize": 8, "loc": "best"}
 #: Metadata per output format: no software name, no date.
 _METADATA = {
     "png": {"Software": None},
@@ -70,6 +75,56 @@ def figure(width: float = 6.0, height: float = 4.0) -> Any:
     fig = Figure(figsize=(width, height), dpi=120)
     fig.add_subplot(1, 1, 1)
     return fig
+
+
+def finish_axes(
+    ax: Any,
+    *,
+    xlabel: str | None = None,
+    ylabel: str | None = None,
+    title: str = "",
+    xlim: tuple[float, float] | None = None,
+    ylim: tuple[float, float] | None = None,
+    grid: Mapping[str, Any] | None = None,
+    legend: Mapping[str, Any] | None = None,
+) -> None:
+    """Finish one axes of a figure: axis labels, title, limits, grid and legend.
+
+    Each is drawn only where it is given; the title at 10 pt. The figure's
+    layout is left to the caller (``fig.tight_layout()`` once every axes of the
+    figure is finished).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes, with its data already drawn.
+    xlabel, ylabel : str, optional
+        Axis labels.
+    title : str, optional
+        Title of the axes (none where empty).
+    xlim, ylim : tuple of float, optional
+        Axis limits.
+    grid : mapping, optional
+        Keyword arguments of :meth:`matplotlib.axes.Axes.grid` (e.g. :data:`GRID`);
+        no grid where None.
+    legend : mapping, optional
+        Keyword arguments of :meth:`matplotlib.axes.Axes.legend` (e.g.
+        :data:`LEGEND`); no legend where None.
+    """
+    if xlabel is not None:
+        ax.set_xlabel(xlabel)
+    if ylabel is not None:
+        ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title, fontsize=10)
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+    if ylim is not None:
+        ax.set_ylim(*ylim)
+    if grid is not None:
+        ax.grid(True, **grid)
+    if legend is not None:
+        ax.legend(**legend)
 
 
 def plot_curves(
@@ -103,7 +158,7 @@ def plot_curves(
     Returns
     -------
     matplotlib.figure.Figure
-        The figure.
+        One axes: the curves, the reference lines and texts, and the legend.
     """
     fig = figure()
     ax = fig.axes[0]
@@ -113,14 +168,7 @@ def plot_curves(
         ax.axhline(value, color="k", lw=0.8, ls="--", label=label)
     for xa, ya, text in annotations:
         ax.text(xa, ya, text, fontsize=8)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    if title:
-        ax.set_title(title, fontsize=10)
-    if ylim is not None:
-        ax.set_ylim(*ylim)
-    ax.grid(True, lw=0.3)
-    ax.legend(fontsize=8, loc="best")
+    finish_axes(ax, xlabel=xlabel, ylabel=ylabel, title=title, ylim=ylim, grid=GRID, legend=LEGEND)
     fig.tight_layout()
     return fig
 
@@ -157,7 +205,7 @@ def plot_region_map(
     Returns
     -------
     matplotlib.figure.Figure
-        The figure.
+        One axes: the shaded region, the boundaries and lines, and the legend.
     """
     fig = figure()
     ax = fig.axes[0]
@@ -169,13 +217,15 @@ def plot_region_map(
         ax.plot(cx, cy, "b:", lw=1.0, label=label)
     for value, label in vlines:
         ax.axvline(value, color="b", lw=0.8, ls="--", label=label)
-    ax.set_xlim(x[0], x[-1])
-    ax.set_ylim(y[0], y[-1])
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    if title:
-        ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=8, loc="upper right")
+    finish_axes(
+        ax,
+        xlabel=xlabel,
+        ylabel=ylabel,
+        title=title,
+        xlim=(x[0], x[-1]),
+        ylim=(y[0], y[-1]),
+        legend={"fontsize": 8, "loc": "upper right"},
+    )
     fig.tight_layout()
     return fig
 
@@ -203,20 +253,16 @@ def plot_trajectory(t: np.ndarray, states: Mapping[str, np.ndarray], *, title: s
     fig = Figure(figsize=(6.0, 6.5), dpi=120)
     axes = fig.subplots(3, 1, sharex=True)
     axes[0].plot(t, np.degrees(states["total_alpha"]), "k-", lw=0.8)
-    axes[0].set_ylabel("total angle of attack, deg")
     axes[1].plot(t, states["p"], "k-", lw=1.0, label="p")
     if np.any(np.isfinite(states["p_cr"])):
         axes[1].plot(t, states["p_cr"], "b--", lw=0.8, label="±p_cr")
         axes[1].plot(t, -states["p_cr"], "b--", lw=0.8)
-    axes[1].set_ylabel("roll rate, rad/s")
-    axes[1].legend(fontsize=8, loc="best")
     h = states["altitude"]
     if np.any(np.isfinite(h)):
         axes[2].plot(t, h / 1000.0, "k-", lw=1.0)
-    axes[2].set_ylabel("altitude, km")
-    axes[2].set_xlabel("time, s")
-    if title:
-        axes[0].set_title(title, fontsize=10)
+    finish_axes(axes[0], ylabel="total angle of attack, deg", title=title)
+    finish_axes(axes[1], ylabel="roll rate, rad/s", legend=LEGEND)
+    finish_axes(axes[2], xlabel="time, s", ylabel="altitude, km")
     fig.tight_layout()
     return fig
 

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from symrv.plotting.common import figure
+from symrv.plotting.common import figure, finish_axes
 
 __all__ = ["plot_stability_map"]
 
@@ -64,12 +64,14 @@ def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
     if m.trajectory is not None:
         tx, ty = m.trajectory
         ax.plot(tx, ty, "-", color="#1b7837", lw=1.2, label="trajectory")
-    ax.set_xlim(m.x[0], m.x[-1])
-    ax.set_ylim(m.y[0], m.y[-1])
-    ax.set_xlabel(m.x_label)
-    ax.set_ylabel(m.y_label)
-    title = f"{m.criterion.name}" + (f" — {m.vehicle}" if m.vehicle else "")
-    ax.set_title(title, fontsize=10)
-    ax.legend(fontsize=7, loc="best")
+    finish_axes(
+        ax,
+        xlabel=m.x_label,
+        ylabel=m.y_label,
+        title=f"{m.criterion.name}" + (f" — {m.vehicle}" if m.vehicle else ""),
+        xlim=(m.x[0], m.x[-1]),
+        ylim=(m.y[0], m.y[-1]),
+        legend={"fontsize": 7, "loc": "best"},
+    )
     fig.tight_layout()
     return fig

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from symrv.plotting.common import plot_curves
+from symrv.plotting.common import LEGEND, finish_axes, plot_curves
 
 __all__ = ["plot_curves_with_roots"]
 
@@ -35,21 +35,14 @@ def plot_curves_with_roots(
 
     Parameters
     ----------
-    x : numpy.ndarray
-        Abscissa.
-    curves : mapping
-        Label → ordinate array.
+    x, curves, xlabel, ylabel, title, hlines, ylim
+        Passed to :func:`symrv.plotting.plot_curves` (abscissa, label → ordinate
+        array, labels, horizontal reference lines, ordinate limits).
     roots : mapping
         Label (of ``curves``) → abscissae of its zeros, drawn as markers on
         ``y = 0`` in the curve's colour.
-    xlabel, ylabel, title : str
-        Labels.
-    hlines : sequence of (float, str)
-        Horizontal reference lines.
     vlines : sequence of (float, str)
         Vertical reference lines (e.g. resonance ``B/E = 1``).
-    ylim : tuple, optional
-        Ordinate limits.
 
     Returns
     -------
@@ -67,8 +60,6 @@ def plot_curves_with_roots(
     for value, label in vlines:
         ax.axvline(value, color="0.4", lw=0.8, ls=":", label=label)
     ax.axhline(0.0, color="k", lw=0.5)
-    ax.set_xlim(float(x[0]), float(x[-1]))
-    if vlines:
-        ax.legend(fontsize=8, loc="best")
+    finish_axes(ax, xlim=(float(x[0]), float(x[-1])), legend=LEGEND if vlines else None)
     fig.tight_layout()
     return fig

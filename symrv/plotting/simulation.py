@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from symrv.plotting.common import figure
+from symrv.plotting.common import GRID, figure, finish_axes
 
 __all__ = ["plot_histories"]
 
@@ -51,7 +51,7 @@ def plot_histories(
     Returns
     -------
     matplotlib.figure.Figure
-        The figure.
+        One axes: the curves, the marked times and bands, and the legend.
     """
     fig = figure(6.5, 4.2)
     ax = fig.axes[0]
@@ -65,13 +65,7 @@ def plot_histories(
     styles = (":", "--", "-.")
     for k, (value, label) in enumerate(vlines):
         ax.axvline(value, color="k", lw=0.7, ls=styles[k % len(styles)], label=label or None)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    if title:
-        ax.set_title(title, fontsize=10)
-    if ylim is not None:
-        ax.set_ylim(*ylim)
-    ax.grid(True, lw=0.3)
-    ax.legend(fontsize=7, loc="upper left")
+    legend = {"fontsize": 7, "loc": "upper left"}
+    finish_axes(ax, xlabel=xlabel, ylabel=ylabel, title=title, ylim=ylim, grid=GRID, legend=legend)
     fig.tight_layout()
     return fig

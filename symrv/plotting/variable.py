@@ -14,6 +14,8 @@ from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
+from symrv.plotting.common import GRID, figure, finish_axes
+
 __all__ = ["plot_equilibrium_ratios", "plot_roll_histories", "plot_stability_regions"]
 
 _COLOURS = ("C0", "C1", "C2", "C3", "C4", "C5", "C6")
@@ -69,19 +71,20 @@ def plot_equilibrium_ratios(
         seen.add(label)
         ax1.plot([lam_p], [ratio_p], marker, mfc=face, mec="k", ms=6, ls="none", **kw)
         ax2.plot([lam_p], [phase_p], marker, mfc=face, mec="k", ms=6, ls="none")
-    ax1.set_ylabel("θ_eq / θ_T")
-    if ratio_limit is not None:
-        ax1.set_ylim(0.0, ratio_limit)
-    ax2.set_ylabel("φ_T − φ_eq, deg")
-    ax2.set_xlabel("λ = p / p_cr")
-    ax2.set_ylim(-180.0, 180.0)
-    ax2.set_yticks(np.arange(-180, 181, 60))
     for ax in (ax1, ax2):
         ax.axvline(1.0, color="0.5", lw=0.6, ls="--")
-        ax.grid(True, lw=0.3)
-    ax1.legend(fontsize=7, loc="upper right", ncol=2)
-    if title:
-        ax1.set_title(title, fontsize=10)
+    finish_axes(
+        ax1,
+        ylabel="θ_eq / θ_T",
+        title=title,
+        ylim=None if ratio_limit is None else (0.0, ratio_limit),
+        grid=GRID,
+        legend={"fontsize": 7, "loc": "upper right", "ncol": 2},
+    )
+    finish_axes(
+        ax2, xlabel="λ = p / p_cr", ylabel="φ_T − φ_eq, deg", ylim=(-180.0, 180.0), grid=GRID
+    )
+    ax2.set_yticks(np.arange(-180, 181, 60))
     fig.tight_layout()
     return fig
 
@@ -119,10 +122,10 @@ def plot_stability_regions(
     Returns
     -------
     matplotlib.figure.Figure
-        The figure.
+        One panel: the coloured map and the single-point checks.
     """
-    fig = Figure(figsize=(6.4, 4.4), dpi=120)
-    ax = fig.add_subplot(1, 1, 1)
+    fig = figure(6.4, 4.4)
+    ax = fig.axes[0]
     code = np.zeros(necessary.shape)
     code[necessary & stable] = 2.0
     code[necessary & ~stable] = 1.0
@@ -136,11 +139,8 @@ def plot_stability_regions(
         Patch(color="#f4a582", label="4-31 holds, full polynomial unstable"),
         Patch(color="#dddddd", label="no equilibrium (N imaginary)"),
     ]
-    ax.legend(handles=handles, fontsize=7, loc="upper right")
-    ax.set_xlabel("λ = p / p_cr")
-    ax.set_ylabel(ylabel)
-    if title:
-        ax.set_title(title, fontsize=10)
+    legend = {"handles": handles, "fontsize": 7, "loc": "upper right"}
+    finish_axes(ax, xlabel="λ = p / p_cr", ylabel=ylabel, title=title, legend=legend)
     fig.tight_layout()
     return fig
 
@@ -171,10 +171,10 @@ def plot_roll_histories(
     Returns
     -------
     matplotlib.figure.Figure
-        The figure.
+        One panel: the runs and the reference curves.
     """
-    fig = Figure(figsize=(6.4, 4.4), dpi=120)
-    ax = fig.add_subplot(1, 1, 1)
+    fig = figure(6.4, 4.4)
+    ax = fig.axes[0]
     for k, (label, (t, y)) in enumerate(histories.items()):
         ax.plot(t, y, color=_COLOURS[k % len(_COLOURS)], lw=1.0, label=label)
     styles = ("--", ":", "-.")
@@ -182,11 +182,7 @@ def plot_roll_histories(
         ax.plot(t, y, color="k", lw=0.9, ls=styles[k % len(styles)], label=label)
     for y0 in hlines:
         ax.axhline(y0, color="0.5", lw=0.5)
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel(ylabel)
-    ax.grid(True, lw=0.3)
-    ax.legend(fontsize=7, loc="best")
-    if title:
-        ax.set_title(title, fontsize=10)
+    legend = {"fontsize": 7, "loc": "best"}
+    finish_axes(ax, xlabel="t [s]", ylabel=ylabel, title=title, grid=GRID, legend=legend)
     fig.tight_layout()
     return fig
