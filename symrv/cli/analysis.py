@@ -18,11 +18,12 @@ from __future__ import annotations
 import argparse
 import json
 import math
+from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any
 
 import symrv
 from symrv._lazy import lazy_import
-from symrv.cli.common import Formatter, condition, condition_line, condition_options
+from symrv.cli.common import add_command, condition, condition_line, condition_options
 
 if TYPE_CHECKING:
     import numpy as np
@@ -44,12 +45,14 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     Parameters
     ----------
     sub : argparse._SubParsersAction
-        The subcommands of the ``symrv`` parser.
+        The subcommands of the ``symrv`` parser; both commands take a vehicle at one frozen
+        flight condition (:func:`~symrv.cli.common.condition_options`).
     """
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "stability",
-        formatter_class=Formatter,
-        help="characteristic quartic, roots, Routh verdict, modes at one condition",
+        cmd_stability,
+        "characteristic quartic, roots, Routh verdict, modes at one condition",
         description=(
             "Linear pitch/yaw stability of a vehicle at one frozen flight condition: the "
             "characteristic quartic [1, c, f, k, ℓ] (seed 004 Eq. 7, symrv.linear), its roots, "
@@ -70,12 +73,12 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         choices=["exact", "approx"],
         help="epicyclic modes from the quartic's roots (default) or the seed's closed forms",
     )
-    p.set_defaults(func=cmd_stability)
 
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "trim",
-        formatter_class=Formatter,
-        help="quasi-steady trim, trim ratios and roll acceleration at one condition",
+        cmd_trim,
+        "quasi-steady trim, trim ratios and roll acceleration at one condition",
         description=(
             "Quasi-steady trim ξ_T = β_T + iα_T of a vehicle at one frozen flight condition "
             "(seed 001 Eq. 2, symrv.trim.trim_angle): α_T, β_T, |ξ_T| in degrees and the "
@@ -90,7 +93,6 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         ),
     )
     condition_options(p)
-    p.set_defaults(func=cmd_trim)
 
 
 def _number(x: Any) -> float | str:
@@ -106,18 +108,38 @@ def _fmt_complex(z: complex) -> str:
     return f"{z.real:.6g} {sign} {abs(z.imag):.6g}i"
 
 
+def _fields(compute: Callable[[], Any], names: Sequence[str]) -> dict[str, Any]:
+    """The attributes ``names`` of ``compute()``, or ``{"error": why}`` if it raises ValueError."""
+    try:
+        result = compute()
+        return {name: getattr(result, name) for name in names}
+    except ValueError as exc:
+        return {"error": str(exc)}
+
+
+def _json_or_heading(args: argparse.Namespace, doc: dict[str, Any]) -> bool:
+    """Print ``doc`` as JSON with ``--json`` (True), else the line of its vehicle and condition."""
+    if args.json:
+        print(json.dumps(doc, indent=2))
+        return True
+    print(condition_line(doc["vehicle"], doc["condition"]))
+    return False
+
+
 def cmd_stability(args: argparse.Namespace) -> int:
     """``symrv stability``: quartic, roots, Routh verdict, modes and critical roll rates.
 
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`).
+        The parsed options (:func:`add_commands`): those of
+        :func:`~symrv.cli.common.condition_options` and ``method``.
 
     Returns
     -------
     int
-        Exit status 0 (bad input raises :class:`ValueError`).
+        Exit status 0, for a stable vehicle or not: the verdict is printed (bad input raises
+        :class:`ValueError`).
     """
     vehicle = symrv.load_vehicle(args.vehicle)
     flight, info = condition(args)
@@ -126,32 +148,14 @@ def cmd_stability(args: argparse.Namespace) -> int:
     roots = roots[np.lexsort((roots.imag, roots.real))]
     routh = stability.routh_array(quartic)
     stable = bool(stability.is_stable(quartic))
-    modes: dict[str, Any]
-    try:
-        m = stability.epicyclic_modes(vehicle, flight, method=args.method)
-        modes = {
-            "method": m.method,
-            "lambda_f": m.lambda_f,
-            "omega_f": m.omega_f,
-            "lambda_s": m.lambda_s,
-            "omega_s": m.omega_s,
-        }
-    except ValueError as exc:
-        modes = {"error": str(exc)}
-    critical: dict[str, Any]
-    try:
-        cf = stability.modes.critical_frequencies(vehicle, flight)
-        critical = {
-            "p_crp": cf.p_crp,
-            "p_cry": cf.p_cry,
-            "G": cf.G,
-            "lambda_p": cf.lambda_p,
-            "lambda_y": cf.lambda_y,
-            "mu_p": cf.mu_p,
-            "mu_y": cf.mu_y,
-        }
-    except ValueError as exc:
-        critical = {"error": str(exc)}
+    modes = _fields(
+        lambda: stability.epicyclic_modes(vehicle, flight, method=args.method),
+        ("method", "lambda_f", "omega_f", "lambda_s", "omega_s"),
+    )
+    critical = _fields(
+        lambda: stability.modes.critical_frequencies(vehicle, flight),
+        ("p_crp", "p_cry", "G", "lambda_p", "lambda_y", "mu_p", "mu_y"),
+    )
     first = [_number(e) for e in routh.first_column]
     doc = {
         "vehicle": vehicle.name or str(args.vehicle),
@@ -170,10 +174,8 @@ def cmd_stability(args: argparse.Namespace) -> int:
         "modes": modes,
         "critical": critical,
     }
-    if args.json:
-        print(json.dumps(doc, indent=2))
+    if _json_or_heading(args, doc):
         return 0
-    print(condition_line(doc["vehicle"], info))
     print("characteristic quartic m⁴ + c m³ + f m² + k m + ℓ (seed 004 Eq. 7):")
     print("  " + "  ".join(f"{n} = {a:.10g}" for n, a in zip("cfkℓ", quartic[1:], strict=True)))
     print("roots:")
@@ -222,12 +224,14 @@ def cmd_trim(args: argparse.Namespace) -> int:
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`).
+        The parsed options (:func:`add_commands`): those of
+        :func:`~symrv.cli.common.condition_options`.
 
     Returns
     -------
     int
-        Exit status 0 (bad input raises :class:`ValueError`).
+        Exit status 0, also where the trim ratios or the roll acceleration are not available
+        (bad input raises :class:`ValueError`).
     """
     vehicle = symrv.load_vehicle(args.vehicle)
     flight, info = condition(args)
@@ -273,10 +277,8 @@ def cmd_trim(args: argparse.Namespace) -> int:
         "ratios": ratios,
         "roll_acceleration": roll_torque,
     }
-    if args.json:
-        print(json.dumps(doc, indent=2))
+    if _json_or_heading(args, doc):
         return 0
-    print(condition_line(doc["vehicle"], info))
     orient = "undefined (no trim)" if phi is None else f"{trim_doc['orientation_deg']:.6g} deg"
     print(
         f"quasi-steady trim ξ_T = β_T + iα_T (seed 001 Eq. 2): α_T = {trim_doc['alpha_T_deg']:.6g} "

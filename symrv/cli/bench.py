@@ -26,7 +26,7 @@ import sys
 from pathlib import Path
 
 import symrv
-from symrv.cli.common import Formatter
+from symrv.cli.common import add_command, json_option
 
 __all__ = ["add_commands", "cmd_bench"]
 
@@ -43,12 +43,13 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     Parameters
     ----------
     sub : argparse._SubParsersAction
-        The subcommands of the ``symrv`` parser.
+        The subcommands of the ``symrv`` parser; ``bench`` takes the names of benchmarks.
     """
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "bench",
-        formatter_class=Formatter,
-        help="run the benchmarks of the source repository",
+        cmd_bench,
+        "run the benchmarks of the source repository",
         description=(
             "Run the benchmark modules (benchmarks/bench_*.py of the source repository, next "
             "to the symrv package; $SYMRV_BENCHMARKS overrides the directory): all, or the "
@@ -59,8 +60,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("names", nargs="*", metavar="NAME", help="benchmarks to run (default all)")
     p.add_argument("--list", action="store_true", help="list the benchmarks, do not run them")
-    p.add_argument("--json", action="store_true", help="with --list: print one JSON document")
-    p.set_defaults(func=cmd_bench)
+    json_option(p, "with --list: print one JSON document")
 
 
 def _benchmarks_dir() -> Path:
@@ -102,12 +102,13 @@ def cmd_bench(args: argparse.Namespace) -> int:
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`).
+        The parsed options (:func:`add_commands`): ``names``, ``list`` and ``json``.
 
     Returns
     -------
     int
-        Exit status (bad input raises :class:`ValueError`).
+        Exit status 0 after ``--list``; else 0, or that of the first benchmark process that
+        fails (128 + N when killed by signal N). Bad input raises :class:`ValueError`.
     """
     root = _benchmarks_dir()
     found = _benchmarks(root)

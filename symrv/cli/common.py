@@ -1,9 +1,12 @@
-"""What the commands of ``symrv`` share: exit statuses, help layout, quantities, paths.
+"""What the commands of ``symrv`` share: exit statuses, help layout, options, quantities, paths.
 
-Quantities on the command line are SI numbers or ``"number unit"`` strings
-(:func:`quantity`); output paths are checked before any work starts
-(:func:`output_path`); the frozen flight condition of ``stability`` and ``trim``
-is read by :func:`condition`.
+Each command module's ``add_commands`` adds its commands to the subcommands of
+the ``symrv`` parser with :func:`add_command` (the help layout of every command,
+the :data:`Command` it runs), and the options several commands share with
+:func:`json_option`, :func:`one_of` and :func:`condition_options`. Quantities on
+the command line are SI numbers or ``"number unit"`` strings (:func:`quantity`);
+output paths are checked before any work starts (:func:`output_path`); the
+frozen flight condition of ``stability`` and ``trim`` is read by :func:`condition`.
 
 Examples
 --------
@@ -19,12 +22,13 @@ import logging
 import sys
 import tempfile
 import textwrap
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 from symrv._lazy import lazy_import
 
-if TYPE_CHECKING:  # logging, tempfile, textwrap too: not needed to start a command
+if TYPE_CHECKING:
     from symrv import config, model
 else:
     config = lazy_import("symrv.config")
@@ -36,10 +40,14 @@ __all__ = [
     "EXIT_FAILED",
     "EXIT_INTERRUPTED",
     "EXIT_OK",
+    "Command",
     "Formatter",
+    "add_command",
     "condition",
     "condition_line",
     "condition_options",
+    "json_option",
+    "one_of",
     "output_path",
     "quantity",
     "show_progress",
@@ -69,6 +77,99 @@ class Formatter(argparse.HelpFormatter):
 
     def _fill_text(self, text: str, width: int, indent: str) -> str:
         return "\n".join(indent + line for line in self._split_lines(text, width - len(indent)))
+
+
+#: What runs a command: called with the parsed options (``args.func(args)``), it returns
+#: the exit status; bad input raises :class:`ValueError` (exit status 2, :func:`symrv.cli.main`).
+Command: TypeAlias = Callable[[argparse.Namespace], int]
+
+
+def add_command(
+    sub: argparse._SubParsersAction,
+    name: str,
+    func: Command,
+    help: str,
+    *,
+    description: str,
+    epilog: str,
+) -> argparse.ArgumentParser:
+    """Add the command ``name``, with the help layout of every command, to run ``func``.
+
+    Parameters
+    ----------
+    sub : argparse._SubParsersAction
+        The subcommands of the ``symrv`` parser (:func:`symrv.cli.build_parser`).
+    name : str
+        The command (``symrv NAME``).
+    func : Command
+        What runs it: the ``func`` of its parsed options.
+    help : str
+        Its line in ``symrv --help``.
+    description : str
+        What ``symrv NAME --help`` says first (wrapped at spaces, :class:`Formatter`).
+    epilog : str
+        What ``symrv NAME --help`` says last: an example.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The command's parser, for its options.
+
+    Examples
+    --------
+    >>> import argparse
+    >>> sub = argparse.ArgumentParser(prog="symrv").add_subparsers(dest="command")
+    >>> p = add_command(sub, "hello", lambda args: 0, "say hello", description="Say hello.",
+    ...                 epilog="example: symrv hello")
+    >>> args = p.parse_args([])
+    >>> p.prog, args.func(args)
+    ('symrv hello', 0)
+    """
+    p = sub.add_parser(
+        name, formatter_class=Formatter, help=help, description=description, epilog=epilog
+    )
+    p.set_defaults(func=func)
+    return p
+
+
+def json_option(p: argparse.ArgumentParser, help: str = "print one JSON document") -> None:
+    """Add ``--json``: the command prints one JSON document instead of its text.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    help : str, optional
+        Its help, when ``--json`` goes with another option.
+    """
+    p.add_argument("--json", action="store_true", help=help)
+
+
+def one_of(choices: Sequence[str], what: str) -> dict[str, Any]:
+    """The keywords of an option taking one of ``choices``, the first by default (in its help).
+
+    Parameters
+    ----------
+    choices : sequence of str
+        The option's values, the default first.
+    what : str
+        What it chooses; the help is ``"WHAT (default CHOICE)"``.
+
+    Returns
+    -------
+    dict
+        ``default``, ``choices`` and ``help``, for :meth:`argparse.ArgumentParser.add_argument`.
+
+    Examples
+    --------
+    >>> one_of(("full", "frozen"), "trajectory mode")
+    {'default': 'full', 'choices': ['full', 'frozen'], 'help': 'trajectory mode (default full)'}
+    """
+    return {
+        "default": choices[0],
+        "choices": list(choices),
+        "help": f"{what} (default {choices[0]})",
+    }
 
 
 def output_path(path: str | None, option: str) -> None:
@@ -182,7 +283,7 @@ def condition_options(p: argparse.ArgumentParser) -> None:
         help="us1976 (default), exponential, or a constant density "
         "(kg/m³ or e.g. '0.0027 slug/ft**3')",
     )
-    p.add_argument("--json", action="store_true", help="print one JSON document")
+    json_option(p)
 
 
 def condition(args: argparse.Namespace) -> tuple[Any, dict[str, Any]]:

@@ -15,7 +15,7 @@ import sys
 from typing import TYPE_CHECKING
 
 from symrv._lazy import lazy_import
-from symrv.cli.common import EXIT_FAILED, EXIT_INTERRUPTED, Formatter
+from symrv.cli.common import EXIT_FAILED, EXIT_INTERRUPTED, add_command, json_option
 
 if TYPE_CHECKING:
     from symrv import montecarlo
@@ -31,12 +31,14 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     Parameters
     ----------
     sub : argparse._SubParsersAction
-        The subcommands of the ``symrv`` parser.
+        The subcommands of the ``symrv`` parser; ``montecarlo`` takes a study file and where its
+        samples run.
     """
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "montecarlo",
-        formatter_class=Formatter,
-        help="run a dispersion study of roll lock-in",
+        cmd_montecarlo,
+        "run a dispersion study of roll lock-in",
         description=(
             "Draw asymmetries and initial conditions from the distributions of a TOML "
             "configuration (symrv.montecarlo.study), integrate every sample and print the "
@@ -69,9 +71,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--out", metavar="DIR", help="write each finished chunk there; a rerun resumes from it"
     )
-    p.add_argument("--json", action="store_true", help="print one JSON document")
+    json_option(p)
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
-    p.set_defaults(func=cmd_montecarlo)
 
 
 def cmd_montecarlo(args: argparse.Namespace) -> int:
@@ -80,7 +81,8 @@ def cmd_montecarlo(args: argparse.Namespace) -> int:
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`).
+        The parsed options (:func:`add_commands`): ``config``, where the samples run
+        (``executor``, ``workers``, ``scheduler``), ``out``, ``json`` and ``no_progress``.
 
     Returns
     -------

@@ -20,7 +20,7 @@ import math
 from typing import TYPE_CHECKING, Any
 
 from symrv._lazy import lazy_import
-from symrv.cli.common import ATMOSPHERES, Formatter, output_path, quantity
+from symrv.cli.common import ATMOSPHERES, add_command, json_option, one_of, output_path, quantity
 
 if TYPE_CHECKING:
     from symrv import maps, plotting
@@ -54,12 +54,14 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     Parameters
     ----------
     sub : argparse._SubParsersAction
-        The subcommands of the ``symrv`` parser.
+        The subcommands of the ``symrv`` parser; ``map`` takes a vehicle (or none), two parameters,
+        a criterion and its grid.
     """
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "map",
-        formatter_class=Formatter,
-        help="stability map of a criterion over two parameters, with traced boundaries",
+        cmd_map,
+        "stability map of a criterion over two parameters, with traced boundaries",
         description=(
             "Evaluate a stability criterion over a grid of two named parameters and trace "
             "its boundary (symrv.maps.stability_map). Criteria: "
@@ -101,15 +103,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help="value of a parameter not mapped (repeatable)",
     )
     p.add_argument("--level", type=float, help="boundary level (default the criterion's)")
-    p.add_argument(
-        "--atmosphere",
-        default="us1976",
-        choices=list(ATMOSPHERES),
-        help="atmosphere model for the altitude (default us1976)",
-    )
+    p.add_argument("--atmosphere", **one_of(ATMOSPHERES, "atmosphere model for the altitude"))
     p.add_argument("--plot", metavar="FILE", help="write a PNG of the map")
-    p.add_argument("--json", action="store_true", help="print one JSON document")
-    p.set_defaults(func=cmd_map)
+    json_option(p)
 
 
 #: Unit of a map parameter (symrv.maps.parameters) → kind of symrv.config.parse_quantity.
@@ -152,12 +148,15 @@ def cmd_map(args: argparse.Namespace) -> int:
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`).
+        The parsed options (:func:`add_commands`): ``vehicle``, the axes ``x`` and ``y`` with
+        their ranges, ``criterion``, ``n``, ``fixed``, ``level``, ``atmosphere``, ``plot``
+        and ``json``.
 
     Returns
     -------
     int
-        Exit status (bad input raises :class:`ValueError`).
+        Exit status 0 (an unknown criterion or parameter, or a bad range or value, raises
+        :class:`ValueError`).
     """
     output_path(args.plot, "--plot")
     units = maps.parameters(args.criterion)  # an unknown criterion: ValueError listing them

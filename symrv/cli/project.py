@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING, Any
 
 import symrv
 from symrv._lazy import lazy_import
-from symrv.cli.common import EXIT_INTERRUPTED, Formatter, output_path
+from symrv.cli.common import EXIT_INTERRUPTED, add_command, json_option, output_path
 
 if TYPE_CHECKING:
     from symrv import cache, io, linear, model, report, roll, simulate, stability, trim, vehicles
@@ -41,7 +41,7 @@ if TYPE_CHECKING:
 else:
     cache = lazy_import("symrv.cache")
     io = lazy_import("symrv.io")
-    latex = lazy_import("symrv.report.latex")
+    latex = lazy_import("symrv.report.latex")  # a module of its own, not symrv.report's attribute
     linear = lazy_import("symrv.linear")
     model = lazy_import("symrv.model")
     report = lazy_import("symrv.report")
@@ -63,12 +63,13 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     Parameters
     ----------
     sub : argparse._SubParsersAction
-        The subcommands of the ``symrv`` parser.
+        The subcommands of the ``symrv`` parser; these four take no vehicle.
     """
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "cache",
-        formatter_class=Formatter,
-        help="show, fill or clear the cache of derived and compiled artefacts",
+        cmd_cache,
+        "show, fill or clear the cache of derived and compiled artefacts",
         description=(
             "The persistent cache of derived equations and compiled functions "
             "(directory: $SYMRV_CACHE_DIR, else the user cache directory). 'info' shows it, "
@@ -78,34 +79,34 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         epilog="example: symrv cache build",
     )
     p.add_argument("action", choices=("info", "build", "clear"))
-    p.add_argument("--json", action="store_true", help="print one JSON document")
-    p.set_defaults(func=cmd_cache)
+    json_option(p)
 
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "vehicles",
-        formatter_class=Formatter,
-        help="list the vehicle catalogue",
+        cmd_vehicles,
+        "list the vehicle catalogue",
         description="List the catalogue vehicles.",
         epilog="example: symrv vehicles --json",
     )
-    p.add_argument("--json", action="store_true", help="print one JSON document")
-    p.set_defaults(func=cmd_vehicles)
+    json_option(p)
 
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "derive",
-        formatter_class=Formatter,
-        help="derive the reduced equations",
+        cmd_derive,
+        "derive the reduced equations",
         description="Derive every reduced equation from the symbolic model.",
         epilog="example: symrv derive --latex derivations.tex",
     )
     p.add_argument("--latex", metavar="FILE", help="write a LaTeX document of the equations")
-    p.add_argument("--json", action="store_true", help="print one JSON document")
-    p.set_defaults(func=cmd_derive)
+    json_option(p)
 
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "report",
-        formatter_class=Formatter,
-        help="regenerate the reports directory",
+        cmd_report,
+        "regenerate the reports directory",
         description=(
             "Regenerate reports/ from scratch. The directory is built beside --out and "
             "swapped in at the end (an interrupted run leaves the previous report). --out "
@@ -124,8 +125,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         metavar="DIR",
         help="output directory: absent, empty or a previous report (default reports)",
     )
-    p.add_argument("--json", action="store_true", help="print one JSON document")
-    p.set_defaults(func=cmd_report)
+    json_option(p)
 
 
 def cmd_vehicles(args: argparse.Namespace) -> int:
@@ -134,12 +134,12 @@ def cmd_vehicles(args: argparse.Namespace) -> int:
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`).
+        The parsed options (:func:`add_commands`): ``json``.
 
     Returns
     -------
     int
-        Exit status (bad input raises :class:`ValueError`).
+        Exit status 0.
     """
     rows = []
     for name in vehicles.names():
@@ -162,12 +162,12 @@ def cmd_derive(args: argparse.Namespace) -> int:
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`).
+        The parsed options (:func:`add_commands`): ``latex`` (a file or ``None``) and ``json``.
 
     Returns
     -------
     int
-        Exit status (bad input raises :class:`ValueError`).
+        Exit status 0 (an unwritable ``--latex`` raises :class:`ValueError`).
     """
     output_path(args.latex, "--latex")
     sections = latex.derived_equations()
@@ -217,7 +217,8 @@ def cmd_report(args: argparse.Namespace) -> int:
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`).
+        The parsed options (:func:`add_commands`): ``out`` and ``json``, and the global
+        ``progress`` and ``quiet``, passed on to the build.
 
     Returns
     -------
@@ -296,12 +297,13 @@ def cmd_cache(args: argparse.Namespace) -> int:
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`).
+        The parsed options (:func:`add_commands`): ``action`` (``info``, ``build`` or
+        ``clear``) and ``json``.
 
     Returns
     -------
     int
-        Exit status (bad input raises :class:`ValueError`).
+        Exit status 0, also for a cache that cannot be used (shown with the reason).
     """
     if args.action == "clear":
         removed = cache.clear()

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 
 import symrv
 from symrv._lazy import lazy_import
-from symrv.cli.common import ATMOSPHERES, Formatter, output_path, quantity
+from symrv.cli.common import ATMOSPHERES, add_command, json_option, one_of, output_path, quantity
 
 if TYPE_CHECKING:
     from symrv import simulate
@@ -26,6 +26,12 @@ else:
 
 __all__ = ["add_commands", "cmd_simulate"]
 
+#: Values of ``--mode``, ``--earth`` and ``--integrator``, the default first (those of
+#: symrv.simulate.six_dof that the command offers; not imported, to keep the start-up light).
+_MODES = ("full", "straight", "frozen")
+_EARTHS = ("flat", "spherical", "none")
+_INTEGRATORS = ("cvodes", "idas", "rk", "collocation", "extrapolation")
+
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
     """Add the ``simulate`` command.
@@ -33,12 +39,14 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     Parameters
     ----------
     sub : argparse._SubParsersAction
-        The subcommands of the ``symrv`` parser.
+        The subcommands of the ``symrv`` parser; ``simulate`` takes the vehicle, its initial
+        state, how the run is integrated and where it is written.
     """
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "simulate",
-        formatter_class=Formatter,
-        help="integrate the full nonlinear 6-DOF equations",
+        cmd_simulate,
+        "integrate the full nonlinear 6-DOF equations",
         description=(
             "Integrate a vehicle's full nonlinear equations (symrv.simulate.six_dof). "
             "Quantities are SI numbers or 'number unit' strings."
@@ -58,36 +66,20 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--alpha", default="0", help="initial angle of attack w/V (rad)")
     p.add_argument("--beta", default="0", help="initial sideslip v/V (rad)")
     p.add_argument("--t-end", default="40", help="final time (s, default 40)")
-    p.add_argument(
-        "--mode",
-        default="full",
-        choices=["full", "straight", "frozen"],
-        help="trajectory mode (default full)",
-    )
+    p.add_argument("--mode", **one_of(_MODES, "trajectory mode"))
     p.add_argument(
         "--atmosphere",
         default="us1976",
         help="us1976 (default), exponential, or a constant density",
     )
-    p.add_argument(
-        "--earth",
-        default="flat",
-        choices=["flat", "spherical", "none"],
-        help="gravity model of the full mode (default flat)",
-    )
-    p.add_argument(
-        "--integrator",
-        default="cvodes",
-        choices=["cvodes", "idas", "rk", "collocation", "extrapolation"],
-        help="integration method (default cvodes)",
-    )
+    p.add_argument("--earth", **one_of(_EARTHS, "gravity model of the full mode"))
+    p.add_argument("--integrator", **one_of(_INTEGRATORS, "integration method"))
     p.add_argument("--rtol", type=float, default=1e-10, help="relative tolerance")
     p.add_argument("--atol", type=float, default=1e-10, help="absolute tolerance")
     p.add_argument("--n-out", type=int, default=1001, help="number of output times")
     p.add_argument("--csv", metavar="FILE", help="write the trajectory as CSV")
     p.add_argument("--plot", metavar="FILE", help="write a PNG plot of the trajectory")
-    p.add_argument("--json", action="store_true", help="print one JSON document")
-    p.set_defaults(func=cmd_simulate)
+    json_option(p)
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
@@ -96,12 +88,14 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`).
+        The parsed options (:func:`add_commands`): the vehicle, its initial state, the
+        integration settings, ``csv``, ``plot`` and ``json``.
 
     Returns
     -------
     int
-        Exit status (bad input raises :class:`ValueError`).
+        Exit status 0 (bad input raises :class:`ValueError`, an integrator failure
+        :class:`symrv.simulate.IntegrationError`).
     """
     output_path(args.csv, "--csv")
     output_path(args.plot, "--plot")
