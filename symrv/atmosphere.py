@@ -223,8 +223,24 @@ def _us1976(h: float | np.ndarray) -> tuple[_State, tuple[int, ...], bool]:
     return _State(T, np.where(graded, p_graded, p_iso)), arr.shape, scalar
 
 
-def _shaped(values: np.ndarray, shape: tuple[int, ...], scalar: bool) -> float | np.ndarray:
-    values = np.asarray(values, dtype=float).reshape(shape)
+def _us1976_field(h: float | np.ndarray, name: str) -> float | np.ndarray:
+    """A property of the U.S. Standard Atmosphere 1976 at ``h``, with the shape of ``h``.
+
+    Parameters
+    ----------
+    h : float or numpy.ndarray
+        Altitudes, range-checked by :func:`_us1976`.
+    name : str
+        A :class:`_State` field: ``"temperature"``, ``"pressure"``, ``"density"``
+        or ``"speed_of_sound"``.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        SI values; a float for a scalar ``h``.
+    """
+    atm, shape, scalar = _us1976(h)
+    values = np.asarray(getattr(atm, name), dtype=float).reshape(shape)
     return _out(values, scalar)
 
 
@@ -257,16 +273,33 @@ def density(
         return m.density(h)
     if m == "exponential":
         return ExponentialAtmosphere().density(h)
-    atm, shape, scalar = _us1976(h)
-    return _shaped(atm.density, shape, scalar)
+    return _us1976_field(h, "density")
 
 
-def _us1976_only(model: str | ExponentialAtmosphere, quantity: str) -> None:
-    m = _model(model)
-    if m != "us1976":
+def _us1976_only(
+    h: float | np.ndarray, model: str | ExponentialAtmosphere, name: str
+) -> float | np.ndarray:
+    """:func:`_us1976_field` ``name``, refused for any model but ``"us1976"``.
+
+    Parameters
+    ----------
+    h, model
+        As in :func:`temperature`; the model is checked first.
+    name : str
+        ``"temperature"``, ``"pressure"`` or ``"speed_of_sound"``, the quantity the
+        error message names (with spaces).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The property, shaped like ``h``.
+    """
+    if _model(model) != "us1976":
         raise ValueError(
-            f"atmosphere model = {model!r} defines density only: {quantity} needs model 'us1976'"
+            f"atmosphere model = {model!r} defines density only: {name.replace('_', ' ')} "
+            "needs model 'us1976'"
         )
+    return _us1976_field(h, name)
 
 
 def temperature(h: float | np.ndarray, model: str = "us1976") -> float | np.ndarray:
@@ -284,9 +317,7 @@ def temperature(h: float | np.ndarray, model: str = "us1976") -> float | np.ndar
     float or numpy.ndarray
         Temperature, K.
     """
-    _us1976_only(model, "temperature")
-    atm, shape, scalar = _us1976(h)
-    return _shaped(atm.temperature, shape, scalar)
+    return _us1976_only(h, model, "temperature")
 
 
 def pressure(h: float | np.ndarray, model: str = "us1976") -> float | np.ndarray:
@@ -304,9 +335,7 @@ def pressure(h: float | np.ndarray, model: str = "us1976") -> float | np.ndarray
     float or numpy.ndarray
         Pressure, Pa.
     """
-    _us1976_only(model, "pressure")
-    atm, shape, scalar = _us1976(h)
-    return _shaped(atm.pressure, shape, scalar)
+    return _us1976_only(h, model, "pressure")
 
 
 def speed_of_sound(h: float | np.ndarray, model: str = "us1976") -> float | np.ndarray:
@@ -324,9 +353,7 @@ def speed_of_sound(h: float | np.ndarray, model: str = "us1976") -> float | np.n
     float or numpy.ndarray
         Speed of sound (γ = 1.4), m/s.
     """
-    _us1976_only(model, "speed of sound")
-    atm, shape, scalar = _us1976(h)
-    return _shaped(atm.speed_of_sound, shape, scalar)
+    return _us1976_only(h, model, "speed_of_sound")
 
 
 def geopotential_altitude(h: float | np.ndarray) -> float | np.ndarray:

@@ -31,7 +31,7 @@ from symrv._lazy import lazy_import
 from symrv.atmosphere import ExponentialAtmosphere, density, us1976_kinks
 from symrv.cache import derived
 from symrv.model import Vehicle
-from symrv.numeric.models import six_dof_function
+from symrv.numeric.models import incidence_rates, incidence_velocity, six_dof_function
 from symrv.parameters import SIX_DOF, SYMMETRIC, parameter_values, parameter_vector
 
 if TYPE_CHECKING:
@@ -135,6 +135,48 @@ def _theta(vehicle: Vehicle) -> np.ndarray:
     return SYMMETRIC.vector(parameter_values(vehicle, 1.0))
 
 
+def _straight_entry(
+    vehicle: Vehicle, V: casadi.SX, rho: casadi.SX, gamma: float
+) -> tuple[casadi.SX, casadi.SX, casadi.SX]:
+    """Rates of the straight entry (module docstring) and its dynamic pressure.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle (``C_A``, ``S``, ``m``).
+    V, rho : casadi.SX
+        Speed (m/s) and density (kg/m³).
+    gamma : float
+        Constant flight-path angle, rad.
+
+    Returns
+    -------
+    tuple of casadi.SX
+        ``(ḣ, V̇, q') = (V sin γ, −C_A q'S/m, ρV²/2)``.
+    """
+    qbar = 0.5 * rho * V**2
+    return V * np.sin(gamma), -vehicle.aero.CA * qbar * vehicle.S / vehicle.mass, qbar
+
+
+def _critical_roll_rate(vehicle: Vehicle, qbar: np.ndarray) -> np.ndarray:
+    """Critical roll rate ``[−C_mα q'Sd/(I − I_X)]^½`` along a history, ``I = (I_Y + I_Z)/2``.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle.
+    qbar : numpy.ndarray
+        Dynamic pressure, Pa.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``p_cr``, rad/s (seed 001 Eq. 5).
+    """
+    Ilat = 0.5 * (vehicle.Iy + vehicle.Iz)
+    return np.sqrt(-vehicle.aero.Cm_alpha * qbar * vehicle.S * vehicle.d / (Ilat - vehicle.Ix))
+
+
 def _integrate(rhs, x, p, x0, pv, t, tol):
     dae = {"x": x, "p": p, "ode": rhs}
     opts = {"abstol": tol * 1e-3, "reltol": tol, "max_num_steps": 200000}
@@ -193,10 +235,9 @@ def roll_history_quasi_steady(
     th = casadi.SX.sym("theta", theta.size)
     h, V, p = x[0], x[1], x[2]
     rho = density_expression(h, atmosphere)
-    qbar = 0.5 * rho * V**2
+    hdot, Vdot, qbar = _straight_entry(vehicle, V, rho, gamma)
     out = f(casadi.vertcat(*SYMMETRIC.substitute(th, rho=rho)), casadi.vertcat(qbar, V, p))
-    Vdot = -vehicle.aero.CA * qbar * vehicle.S / vehicle.mass
-    rhs = casadi.vertcat(V * np.sin(gamma), Vdot, out[0])
+    rhs = casadi.vertcat(hdot, Vdot, out[0])
     t = np.asarray(t, dtype=float)
     xs = _integrate(rhs, x, th, [altitude0, velocity0, p0], theta, t[1:], tol)
     xs = np.hstack([np.array([[altitude0], [velocity0], [p0]]), xs])
@@ -204,7 +245,7 @@ def roll_history_quasi_steady(
         "qs_trim", [x, th], [out[1], out[2], qbar], ["x", "theta"], ["alpha", "beta", "qbar"]
     )
     a, b, qb = (np.array(v).ravel() for v in trim.map(t.size)(xs, theta))
-    p_cr = np.sqrt(-vehicle.aero.Cm_alpha * qb * vehicle.S * vehicle.d / (vehicle.Iy - vehicle.Ix))
+    p_cr = _critical_roll_rate(vehicle, qb)
     return RollHistory(
         t=t,
         altitude=xs[0],
@@ -276,15 +317,11 @@ def roll_history_three_dof(
     th = casadi.SX.sym("theta", theta.size)
     h, V, alpha, beta, p, q, r = (x[i] for i in range(7))
     rho = density_expression(h, atmosphere)
-    u = V * casadi.sqrt(1 - alpha**2 - beta**2)
-    v, w = V * beta, V * alpha
-    xdot = f6(casadi.vertcat(u, v, w, p, q, r), casadi.vertcat(*SIX_DOF.substitute(th, rho=rho)))
-    Vdot_body = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
-    alphadot = (xdot[2] * V - w * Vdot_body) / V**2
-    betadot = (xdot[1] * V - v * Vdot_body) / V**2
-    qbar = 0.5 * rho * V**2
-    Vdot = -vehicle.aero.CA * qbar * vehicle.S / vehicle.mass
-    rhs = casadi.vertcat(V * np.sin(gamma), Vdot, alphadot, betadot, xdot[3], xdot[4], xdot[5])
+    uvw = incidence_velocity(V, alpha, beta)
+    xdot = f6(casadi.vertcat(*uvw, p, q, r), casadi.vertcat(*SIX_DOF.substitute(th, rho=rho)))
+    alphadot, betadot = incidence_rates(uvw, V, xdot)
+    hdot, Vdot, _ = _straight_entry(vehicle, V, rho, gamma)
+    rhs = casadi.vertcat(hdot, Vdot, alphadot, betadot, xdot[3], xdot[4], xdot[5])
     a0, b0, q0, r0 = initial_angles
     x0 = [altitude0, velocity0, a0, b0, p0, q0, r0]
     t = np.asarray(t, dtype=float)
@@ -292,8 +329,7 @@ def roll_history_three_dof(
     rho_f = casadi.Function("rho_h", [x], [rho], ["x"], ["rho"])
     rho_t = np.array(rho_f.map(t.size)(xs)).ravel()
     qb = 0.5 * rho_t * xs[1] ** 2
-    Ilat = 0.5 * (vehicle.Iy + vehicle.Iz)
-    p_cr = np.sqrt(-vehicle.aero.Cm_alpha * qb * vehicle.S * vehicle.d / (Ilat - vehicle.Ix))
+    p_cr = _critical_roll_rate(vehicle, qb)
     return RollHistory(
         t=t,
         altitude=xs[0],

@@ -24,13 +24,8 @@ Units: SI (kg, m, s, rad).  ``K = ρV²Sd/(2I)``, ``L = d/2V``.
 
 Examples
 --------
->>> import symrv
->>> from symrv.autorotation import LargeAngleMoments, steady_state
->>> cone = symrv.load_vehicle("brunk_cone_cylinder")
->>> moments = LargeAngleMoments(Cnr=-51.6, CMq=-51.6, CM_pi2=0.071, CMp_pi2=14.14)
->>> spin = steady_state(cone, moments, density=0.0948, velocity=75.0, roll_rate=98.3)
->>> spin.kind, round(spin.r, 2)
-('magnus', -26.66)
+Each function above has its own; :func:`steady_state` finds the Magnus spin of the
+cone-cylinder (``brunk_cone_cylinder``) and :func:`stability` the roots of its cubic.
 """
 
 from symrv.autorotation.coefficients import (

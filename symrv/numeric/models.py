@@ -10,6 +10,9 @@ Built once (cached), evaluated many times:
   ``p`` (the roll degree of freedom frozen): ``ż = g(z; V, p, θ)``.  Its
   CasADi Jacobian is the numerical linearisation every reduced equation is
   checked against;
+* :func:`incidence_velocity`, :func:`incidence_rates` — the change of
+  variables ``(u, v, w) ↔ (V, α, β)`` behind it, shared with the simulator and
+  :mod:`symrv.quasi_steady`;
 * :func:`pair_state_matrix` — the first-order form of a derived coupled
   pitch/yaw pair (seed 004 Eqs. 1–2) in ``(α, β, α̇, β̇)``.
 
@@ -21,7 +24,7 @@ Parameter vectors come from a :class:`symrv.model.Vehicle` and a density via
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import casadi
 import numpy as np
@@ -59,6 +62,8 @@ __all__ = [
     "ball_state_jacobian",
     "fixed_ball_vehicle",
     "hold_roll",
+    "incidence_rates",
+    "incidence_velocity",
     "pair_state_matrix",
     "six_dof_function",
     "two_body_function",
@@ -75,12 +80,7 @@ def six_dof_function() -> casadi.Function:
         ``xdot = f(x, theta)`` with inputs ``x`` (u, v, w, p, q, r) and
         ``theta`` (layout :data:`symrv.parameters.SIX_DOF`).
     """
-    model = six_dof()
-    return to_casadi(
-        {"xdot": model.rhs},
-        {"x": list(model.state), "theta": list(model.parameters)},
-        name="six_dof",
-    )
+    return _rhs_function(six_dof(), "six_dof")
 
 
 @derived("the compiled vehicle + ball equations")
@@ -95,12 +95,62 @@ def two_body_function() -> casadi.Function:
         parameters followed by ``(m_b, x_b, rho_b, h_b)``
         (:func:`symrv.symbolic.two_body.two_body_equations`).
     """
-    model = two_body_equations()
+    return _rhs_function(two_body_equations(), "two_body")
+
+
+def _rhs_function(model: Any, name: str) -> casadi.Function:
+    """``xdot = f(x, theta)`` of a derived model's ``rhs`` in its ``state`` and ``parameters``."""
     return to_casadi(
         {"xdot": model.rhs},
         {"x": list(model.state), "theta": list(model.parameters)},
-        name="two_body",
+        name=name,
     )
+
+
+def incidence_velocity(
+    V: casadi.SX, alpha: casadi.SX, beta: casadi.SX
+) -> tuple[casadi.SX, casadi.SX, casadi.SX]:
+    """Body-axis velocity of speed ``V`` at incidence ``α = w/V``, ``β = v/V`` (seeds 001/004).
+
+    Parameters
+    ----------
+    V : casadi.SX
+        Speed.
+    alpha, beta : casadi.SX
+        Incidence.
+
+    Returns
+    -------
+    tuple of casadi.SX
+        ``(u, v, w) = (V(1 − α² − β²)^½, Vβ, Vα)``.
+    """
+    return V * casadi.sqrt(1 - alpha**2 - beta**2), V * beta, V * alpha
+
+
+def incidence_rates(
+    velocity: Sequence[casadi.SX], V: casadi.SX, xdot: casadi.SX
+) -> tuple[casadi.SX, casadi.SX]:
+    """Incidence rates of a body-axis velocity and its rates (``α = w/V``, ``β = v/V``).
+
+    ``α̇ = (ẇV − wV̇)/V²`` and ``β̇ = (v̇V − vV̇)/V²`` with ``V̇ = v·v̇/V``.
+
+    Parameters
+    ----------
+    velocity : sequence of casadi.SX
+        ``(u, v, w)`` (:func:`incidence_velocity`).
+    V : casadi.SX
+        Speed ``|(u, v, w)|``.
+    xdot : casadi.SX
+        Rates of the 6-DOF state, ``(u̇, v̇, ẇ, …)`` first.
+
+    Returns
+    -------
+    tuple of casadi.SX
+        ``(α̇, β̇)``.
+    """
+    u, v, w = velocity
+    Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
+    return (xdot[2] * V - w * Vdot) / V**2, (xdot[1] * V - v * Vdot) / V**2
 
 
 @derived("the compiled incidence-state model")
@@ -133,12 +183,9 @@ def _incidence_state_function(f: casadi.Function, n_extra: int, name: str) -> ca
     p = casadi.SX.sym("p")
     theta = casadi.SX.sym("theta", f.size1_in("theta"))
     alpha, beta, q, r = z[0], z[1], z[2], z[3]
-    u = V * casadi.sqrt(1 - alpha**2 - beta**2)
-    v, w = V * beta, V * alpha
-    xdot = f(casadi.vertcat(u, v, w, p, q, r, z[4:]), theta)
-    Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
-    alphadot = (xdot[2] * V - w * Vdot) / V**2
-    betadot = (xdot[1] * V - v * Vdot) / V**2
+    uvw = incidence_velocity(V, alpha, beta)
+    xdot = f(casadi.vertcat(*uvw, p, q, r, z[4:]), theta)
+    alphadot, betadot = incidence_rates(uvw, V, xdot)
     zdot = casadi.vertcat(alphadot, betadot, xdot[4], xdot[5], xdot[6:])
     return casadi.Function(name, [z, V, p, theta], [zdot], ["z", "V", "p", "theta"], ["zdot"])
 

@@ -17,12 +17,9 @@ from symrv's symbolic model (nothing here is typed from the papers):
   :func:`roll_oscillation`), from
   :func:`symrv.symbolic.roll.roll_oscillation_symbolic`.
 
-Conventions: SI units.  ``D > 0`` for a damped body; Glover's ``±`` is the
-argument ``sign`` = sign(p); ``±D`` is seed 001's damping ratio ``μ``
-(which carries the sign of ``p``) when ``C_A`` and the Magnus moment are
-neglected, and ``B/E`` is ``λ²`` with ``p_cr² = E/(1 − I_X/I)`` (cross-paper
-identity X-3).  Glover's lateral offset ``δΔx`` (``δ = ε + Δy/Δx``) is the
-model's ``y_cg``.
+Conventions: SI units, and those of the derived forms (:mod:`symrv.symbolic.roll`):
+``D > 0`` for a damped body, Glover's ``±`` is the argument ``sign`` = sign(p),
+``B/E = λ²`` (X-3) and his lateral offset ``δΔx`` is the model's ``y_cg``.
 
 Modules
 -------

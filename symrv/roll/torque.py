@@ -139,6 +139,53 @@ def _glover_inputs(vehicle: Vehicle) -> None:
         )
 
 
+def _glover_evaluate(vehicle: Vehicle, condition: FlightCondition) -> dict[str, float]:
+    """:func:`_evaluate` for a vehicle of Glover's Eqs. 9–15 (no ``C_Y0``, ``C_Z0``; seed 000).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Symmetric vehicle without constant force asymmetries (checked first).
+    condition : FlightCondition
+        Speed, density and roll rate.
+
+    Returns
+    -------
+    dict
+        The compiled outputs by name (:data:`_OUT`).
+    """
+    _glover_inputs(vehicle)
+    return _evaluate(vehicle, condition)
+
+
+def _unit_roll_rate(vehicle: Vehicle, condition: FlightCondition, refusal: str) -> dict[str, float]:
+    """:func:`_evaluate` at ``p = 1`` rad/s, refused unless ``E > 0`` and ``I_X < I`` (seed 000).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Symmetric vehicle.
+    condition : FlightCondition
+        Speed and density (its roll rate is replaced by 1).
+    refusal : str
+        End of the error message, after ``E`` and ``1 − I_X/I``.
+
+    Returns
+    -------
+    dict
+        The compiled outputs by name; ``spin`` is ``1 − I_X/I``.
+
+    Raises
+    ------
+    ValueError
+        If ``E ≤ 0`` or ``1 − I_X/I ≤ 0`` (or either is NaN).
+    """
+    out = _evaluate(vehicle, condition.replace(roll_rate=1.0))
+    if not out["E"] > 0 or not out["spin"] > 0:
+        raise ValueError(f"E = {out['E']}, 1 − I_X/I = {out['spin']}: {refusal}")
+    return out
+
+
 def spin_stiffness_B(vehicle: Vehicle, condition: FlightCondition) -> float:
     """Glover's ``B = p²(1 − I_X/I)`` (seed 000 Eq. 12), derived as ``E − Re B̄``.
 
@@ -240,9 +287,7 @@ def damping_D(vehicle: Vehicle, condition: FlightCondition) -> float:
     >>> round(damping_D(body, condition), 6)
     0.021603
     """
-    out = _evaluate(vehicle, condition.replace(roll_rate=1.0))
-    if not out["E"] > 0 or not out["spin"] > 0:
-        raise ValueError(f"E = {out['E']}, 1 − I_X/I = {out['spin']}: D needs E > 0 and I_X < I")
+    out = _unit_roll_rate(vehicle, condition, "D needs E > 0 and I_X < I")
     return out["damping"] / math.sqrt(out["E"] * out["spin"])
 
 
@@ -281,8 +326,7 @@ def pdot0(vehicle: Vehicle, condition: FlightCondition) -> float:
     >>> round(pdot0(body, condition), 6)
     1.333498
     """
-    _glover_inputs(vehicle)
-    return _evaluate(vehicle, condition)["pdot0"]
+    return _glover_evaluate(vehicle, condition)["pdot0"]
 
 
 def pdot0_in_plane(vehicle: Vehicle, condition: FlightCondition) -> float:
@@ -317,8 +361,7 @@ def pdot0_in_plane(vehicle: Vehicle, condition: FlightCondition) -> float:
     >>> round(pdot0_in_plane(body, condition), 6)
     0.187
     """
-    _glover_inputs(vehicle)
-    return _evaluate(vehicle, condition)["pdot0_in_plane"]
+    return _glover_evaluate(vehicle, condition)["pdot0_in_plane"]
 
 
 def cot_psi0(vehicle: Vehicle, condition: FlightCondition) -> float:
@@ -487,8 +530,7 @@ def amplification_parameters(
     >>> round(par.G, 6), round(par.pdot, 6)
     (1.136977, 1.516157)
     """
-    _glover_inputs(vehicle)
-    out = _evaluate(vehicle, condition)
+    out = _glover_evaluate(vehicle, condition)
     D = damping_D(vehicle, condition)
     X = out["B"] / out["E"]
     sign = 1 if condition.roll_rate >= 0 else -1
@@ -543,9 +585,7 @@ def resonance_roll_rate(vehicle: Vehicle, condition: FlightCondition) -> float:
     >>> round(resonance_roll_rate(body, condition), 4)
     54.0567
     """
-    out = _evaluate(vehicle, condition.replace(roll_rate=1.0))
-    if not out["E"] > 0 or not out["spin"] > 0:
-        raise ValueError(f"E = {out['E']}, 1 − I_X/I = {out['spin']}: no resonance")
+    out = _unit_roll_rate(vehicle, condition, "no resonance")
     return math.copysign(math.sqrt(out["E"] / out["spin"]), condition.roll_rate or 1.0)
 
 

@@ -41,7 +41,13 @@ from symrv.cache import derived
 from symrv.model import Vehicle
 from symrv.numeric.bridge import to_casadi
 from symrv.numeric.extrapolation import ExtrapolationIntegrator
-from symrv.numeric.models import hold_roll, six_dof_function, two_body_function
+from symrv.numeric.models import (
+    hold_roll,
+    incidence_rates,
+    incidence_velocity,
+    six_dof_function,
+    two_body_function,
+)
 from symrv.parameters import BALL, SIX_DOF, TWO_BODY, ParameterLayout, parameter_values
 from symrv.quasi_steady import density_expression
 from symrv.simulate.state import (
@@ -117,11 +123,106 @@ def _critical(par: Mapping[str, Any], qbar, p, V):
     return p_cr, p / p_cr
 
 
-def _outputs(names_values: Mapping[str, Any], x, theta, t) -> tuple[casadi.Function, tuple]:
-    names = tuple(names_values)
-    y = casadi.vertcat(*names_values.values())
+def _mode_symbols(
+    n_states: int, layout: ParameterLayout
+) -> tuple[casadi.SX, casadi.SX, dict[str, Any], casadi.SX]:
+    """The symbols of a mode: state ``x``, parameter vector ``θ``, ``θ`` by name, time ``t``.
+
+    Parameters
+    ----------
+    n_states : int
+        Size of the state.
+    layout : ParameterLayout
+        The layout of ``θ``.
+
+    Returns
+    -------
+    tuple
+        ``(x, theta, par, t)``: CasADi ``SX`` symbols and ``layout.unpack(theta)``.
+    """
+    x = casadi.SX.sym("x", n_states)
+    theta = casadi.SX.sym("theta", len(layout))
+    return x, theta, layout.unpack(theta), casadi.SX.sym("t")
+
+
+def _mode_model(
+    xdot: casadi.SX,
+    outputs: Mapping[str, Any],
+    x: casadi.SX,
+    theta: casadi.SX,
+    t: casadi.SX,
+    layout: ParameterLayout,
+) -> _Model:
+    """Compile a mode: ``ode(x, θ, t) = xdot`` and ``outputs(x, θ, t)`` in the order given.
+
+    Parameters
+    ----------
+    xdot : casadi.SX
+        The state's rates.
+    outputs : mapping
+        Output name → expression.
+    x, theta, t : casadi.SX
+        The mode's symbols (:func:`_mode_symbols`).
+    layout : ParameterLayout
+        The layout of ``theta``.
+
+    Returns
+    -------
+    _Model
+        The compiled mode.
+    """
+    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
+    y = casadi.vertcat(*outputs.values())
     fn = casadi.Function("outputs", [x, theta, t], [y], ["x", "theta", "t"], ["y"])
-    return fn, names
+    return _Model(ode, fn, tuple(outputs), layout)
+
+
+def _flight_outputs(
+    alpha: Any,
+    beta: Any,
+    total_alpha: Any,
+    p: Any,
+    q: Any,
+    r: Any,
+    h: Any,
+    V: Any,
+    rho: Any,
+    par: Mapping[str, Any],
+) -> dict[str, Any]:
+    """The outputs every mode has, in order: incidence, rates, flight condition, ``p_cr``, ``λ``.
+
+    Parameters
+    ----------
+    alpha, beta, total_alpha : casadi.SX
+        Incidence ``w/V``, ``v/V`` and the total angle of attack.
+    p, q, r : casadi.SX
+        Body rates.
+    h, V, rho : casadi.SX
+        Altitude, speed and density.
+    par : mapping
+        The 6-DOF parameters by name (for ``p_cr``, :func:`_critical`).
+
+    Returns
+    -------
+    dict
+        Output name → expression (``dynamic_pressure = ρV²/2``).
+    """
+    qbar = 0.5 * rho * V**2
+    p_cr, lam = _critical(par, qbar, p, V)
+    return {
+        "alpha": alpha,
+        "beta": beta,
+        "total_alpha": total_alpha,
+        "p": p,
+        "q": q,
+        "r": r,
+        "altitude": h,
+        "velocity": V,
+        "dynamic_pressure": qbar,
+        "density": rho,
+        "p_cr": p_cr,
+        "lambda": lam,
+    }
 
 
 @derived("the compiled full flight model")
@@ -133,20 +234,14 @@ def _full_model(earth: str, atmosphere: str) -> _Model:
         name=f"flight_{earth}",
     )
     layout = layout_of(eq.parameters)
-    x = casadi.SX.sym("x", len(eq.state))
-    theta = casadi.SX.sym("theta", len(layout))
-    par = layout.unpack(theta)
-    t = casadi.SX.sym("t")
+    x, theta, par, t = _mode_symbols(len(eq.state), layout)
     h = f(x, theta)[1]
     rho = _density(h, atmosphere, par["rho"])
     th = casadi.vertcat(*layout.ordered({**par, "rho": rho}))
     xdot = f(x, th)[0]
-    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
 
     pos, e, vel, w = x[0:3], x[3:7], x[7:10], x[10:13]
     V = casadi.norm_2(vel)
-    qbar = 0.5 * rho * V**2
-    p_cr, lam = _critical(par, qbar, w[0], V)
     n2 = casadi.sumsqr(e)
     e0, e1, e2, e3 = (e[i] / casadi.sqrt(n2) for i in range(4))
     C = casadi.vertcat(
@@ -165,19 +260,9 @@ def _full_model(earth: str, atmosphere: str) -> _Model:
         gamma = casadi.asin(casadi.dot(pos, vE) / (casadi.norm_2(pos) * V))
     else:
         gamma = casadi.asin(-vE[2] / V)
-    out: dict[str, Any] = {
-        "alpha": vel[2] / V,
-        "beta": vel[1] / V,
-        "total_alpha": casadi.acos(casadi.fmin(vel[0] / V, 1)),
-        "p": w[0],
-        "q": w[1],
-        "r": w[2],
-        "altitude": h,
-        "velocity": V,
-        "dynamic_pressure": qbar,
-        "density": rho,
-        "p_cr": p_cr,
-        "lambda": lam,
+    total_alpha = casadi.acos(casadi.fmin(vel[0] / V, 1))
+    out = {
+        **_flight_outputs(vel[2] / V, vel[1] / V, total_alpha, w[0], w[1], w[2], h, V, rho, par),
         "flight_path_angle": gamma,
         "x": pos[0],
         "y": pos[1],
@@ -195,8 +280,7 @@ def _full_model(earth: str, atmosphere: str) -> _Model:
         out["psi"] = casadi.atan2(C[1, 0], C[0, 0])
         out["theta"] = casadi.asin(casadi.fmin(casadi.fmax(-C[2, 0], -1), 1))
         out["phi"] = casadi.atan2(C[2, 1], C[2, 2])
-    fn, names = _outputs(out, x, theta, t)
-    return _Model(ode, fn, names, layout)
+    return _mode_model(xdot, out, x, theta, t, layout)
 
 
 def _angle_rhs(alpha, beta, p, q, r, V, rho, par, ball=None, held=False):
@@ -208,104 +292,71 @@ def _angle_rhs(alpha, beta, p, q, r, V, rho, par, ball=None, held=False):
     the ball's ``(φ̇_b, φ̈_b)`` are then appended.  ``held`` holds the roll
     rate by a roll torque (:func:`symrv.numeric.models.hold_roll`).
     """
-    u = V * casadi.sqrt(1 - alpha**2 - beta**2)
-    v, w = V * beta, V * alpha
+    uvw = incidence_velocity(V, alpha, beta)
     values = {**par, "rho": rho}
     if ball is None:
         xdot = six_dof_function()(
-            casadi.vertcat(u, v, w, p, q, r), casadi.vertcat(*SIX_DOF.ordered(values))
+            casadi.vertcat(*uvw, p, q, r), casadi.vertcat(*SIX_DOF.ordered(values))
         )
     else:
         phi, phidot = ball
         xdot = two_body_function()(
-            casadi.vertcat(u, v, w, p, q, r, phi, phidot),
+            casadi.vertcat(*uvw, p, q, r, phi, phidot),
             casadi.vertcat(*TWO_BODY.ordered(values)),
         )
     if held:
         xdot = hold_roll(xdot, par["Cl0"])
-    Vdot = (u * xdot[0] + v * xdot[1] + w * xdot[2]) / V
-    alphadot = (xdot[2] * V - w * Vdot) / V**2
-    betadot = (xdot[1] * V - v * Vdot) / V**2
+    alphadot, betadot = incidence_rates(uvw, V, xdot)
     rates = (alphadot, betadot, xdot[3], xdot[4], xdot[5])
     return rates if ball is None else (*rates, xdot[6], xdot[7])
 
 
 def _angle_outputs(alpha, beta, p, q, r, h, V, rho, par):
-    qbar = 0.5 * rho * V**2
-    p_cr, lam = _critical(par, qbar, p, V)
-    return {
-        "alpha": alpha,
-        "beta": beta,
-        "total_alpha": casadi.asin(casadi.fmin(casadi.sqrt(alpha**2 + beta**2), 1)),
-        "p": p,
-        "q": q,
-        "r": r,
-        "altitude": h,
-        "velocity": V,
-        "dynamic_pressure": qbar,
-        "density": rho,
-        "p_cr": p_cr,
-        "lambda": lam,
-    }
+    total_alpha = casadi.asin(casadi.fmin(casadi.sqrt(alpha**2 + beta**2), 1))
+    return _flight_outputs(alpha, beta, total_alpha, p, q, r, h, V, rho, par)
 
 
 @derived("the compiled straight-entry model")
 def _straight_model(atmosphere: str, ball: bool = False) -> _Model:
     layout = STRAIGHT.extend(*BALL) if ball else STRAIGHT
-    x = casadi.SX.sym("x", 9 if ball else 7)
-    theta = casadi.SX.sym("theta", len(layout))
-    par = layout.unpack(theta)
-    t = casadi.SX.sym("t")
+    x, theta, par, t = _mode_symbols(9 if ball else 7, layout)
     h, V, alpha, beta, p, q, r = (x[i] for i in range(7))
     rho = _density(h, atmosphere, par["rho"])
     extra = (x[7], x[8]) if ball else None
     rates = _angle_rhs(alpha, beta, p, q, r, V, rho, par, extra)
     Vdot = -par["CA"] * 0.5 * rho * V**2 * par["S"] / par["m"]
     xdot = casadi.vertcat(V * casadi.sin(par["gamma"]), Vdot, *rates)
-    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
     out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, par)
     if ball:
         out.update(phi_b=x[7], phidot_b=x[8])
-    fn, names = _outputs(out, x, theta, t)
-    return _Model(ode, fn, names, layout)
+    return _mode_model(xdot, out, x, theta, t, layout)
 
 
 @derived("the compiled frozen-condition model")
 def _frozen_model(ball: bool = False, held: bool = False) -> _Model:
     layout = FROZEN.extend(*BALL) if ball else FROZEN
-    x = casadi.SX.sym("x", 6 if ball else 4)
-    theta = casadi.SX.sym("theta", len(layout))
-    par = layout.unpack(theta)
-    t = casadi.SX.sym("t")
+    x, theta, par, t = _mode_symbols(6 if ball else 4, layout)
     alpha, beta, q, r = (x[i] for i in range(4))
     V, p, h, rho = par["V"], par["p"], par["altitude"], par["rho"]
     extra = (x[4], x[5]) if ball else None
     rates = _angle_rhs(alpha, beta, p, q, r, V, rho, par, extra, held=held)
     xdot = casadi.vertcat(rates[0], rates[1], rates[3], rates[4], *rates[5:])
-    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
     out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, par)
     if ball:
         out.update(phi_b=x[4], phidot_b=x[5])
-    fn, names = _outputs(out, x, theta, t)
-    return _Model(ode, fn, names, layout)
+    return _mode_model(xdot, out, x, theta, t, layout)
 
 
 def _prescribed_model(t_table: np.ndarray, qbar_table: np.ndarray, V_table: np.ndarray) -> _Model:
-    x = casadi.SX.sym("x", 5)
-    theta = casadi.SX.sym("theta", len(SIX_DOF))
-    par = SIX_DOF.unpack(theta)
-    t = casadi.SX.sym("t")
+    x, theta, par, t = _mode_symbols(5, SIX_DOF)
     alpha, beta, p, q, r = (x[i] for i in range(5))
     qbar_of_t = casadi.interpolant("qbar_t", "linear", [t_table], qbar_table)
     V_of_t = casadi.interpolant("V_t", "linear", [t_table], V_table)
     V = V_of_t(t)
     rho = 2 * qbar_of_t(t) / V**2
     rates = _angle_rhs(alpha, beta, p, q, r, V, rho, par)
-    xdot = casadi.vertcat(*rates)
-    ode = casadi.Function("ode", [x, theta, t], [xdot], ["x", "theta", "t"], ["xdot"])
     out = _angle_outputs(alpha, beta, p, q, r, casadi.SX(np.nan), V, rho, par)
-    fn, names = _outputs(out, x, theta, t)
-    return _Model(ode, fn, names, SIX_DOF)
+    return _mode_model(casadi.vertcat(*rates), out, x, theta, t, SIX_DOF)
 
 
 # ---------------------------------------------------------------------------

@@ -36,14 +36,9 @@ imported from them.
 
 Exact arithmetic
 ----------------
-Numeric coefficients are converted to exact rationals before any Routh or
-Hurwitz computation: a Python or NumPy float ``x`` becomes
-``sympy.Rational(x)``, the exact value of its binary representation (so
-``0.1`` is :math:`3602879701896397/2^{55}`, not 1/10). Every "is this entry
-zero?" decision and every sign is therefore exact for the polynomial whose
-coefficients are exactly the given floating-point numbers: there is no
-tolerance anywhere in the Routh array, the Hurwitz determinants or
-:func:`is_stable`.
+The Routh array, the Hurwitz conditions and :func:`is_stable` work on the exact
+rational values of numeric coefficients, with no tolerance anywhere
+(:mod:`symrv.stability.routh`, "Exact arithmetic").
 
 Validation
 ----------

@@ -54,7 +54,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from symrv.cache import derived
-from symrv.symbolic.flight import rotation_matrix
+from symrv.symbolic.flight import quaternion_rate, rotation_matrix
 from symrv.symbolic.linearise import linearise
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, rotational_acceleration
 
@@ -762,20 +762,7 @@ def large_angle_equations() -> LargeAngleEquations:
     inertia = inertia_tensor(sy["Ix"], sy["I"], sy["I"])
     om_dot = rotational_acceleration(inertia, om, moment)
     vel_dot = force / sy["m"] - om.cross(vel)
-    e0, e1, e2, e3 = e
-    pq, qq, rq = om
-    e_dot = (
-        sp.Matrix(
-            [
-                -e1 * pq - e2 * qq - e3 * rq,
-                e0 * pq + e2 * rq - e3 * qq,
-                e0 * qq + e3 * pq - e1 * rq,
-                e0 * rq + e1 * qq - e2 * pq,
-            ]
-        )
-        / 2
-        + sy["k_q"] * (1 - e.dot(e)) * e
-    )
+    e_dot = quaternion_rate(e, om, sy["k_q"])
     rhs = sp.Matrix([*(C * vel), *e_dot, *vel_dot, *om_dot])
     # Fixed-plane outputs: body axis, horizontal y, z in the vertical plane.
     xb = C[:, 0]

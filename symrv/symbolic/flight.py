@@ -37,7 +37,13 @@ from symrv.symbolic.parameters import parameter_symbols
 from symrv.symbolic.six_dof import body_dynamics
 from symrv.symbolic.symbols import SYM
 
-__all__ = ["EARTH_MODELS", "FlightEquations", "flight_equations", "rotation_matrix"]
+__all__ = [
+    "EARTH_MODELS",
+    "FlightEquations",
+    "flight_equations",
+    "quaternion_rate",
+    "rotation_matrix",
+]
 
 EARTH_MODELS = ("none", "flat", "spherical")
 
@@ -103,8 +109,33 @@ def rotation_matrix(e: sp.Matrix) -> sp.Matrix:
     return C / n2
 
 
-def _quaternion_rate(e: sp.Matrix, omega: sp.Matrix) -> sp.Matrix:
-    """``½ e ⊗ (0, ω)``: the rate of a body-to-Earth quaternion."""
+def quaternion_rate(e: sp.Matrix, omega: sp.Matrix, k_q: sp.Expr) -> sp.Matrix:
+    """Rate of a body-to-Earth quaternion with norm control: ``½ e ⊗ (0, ω) + k_q (1 − |e|²) e``.
+
+    The attitude equation of the seeds' 6-DOF runs (module docstring), shared
+    by :func:`flight_equations` and the large-angle equations of seed 003.
+
+    Parameters
+    ----------
+    e : sympy.Matrix
+        Quaternion ``(e0, e1, e2, e3)``, scalar first.
+    omega : sympy.Matrix
+        Body-axis angular velocity ``(p, q, r)``.
+    k_q : sympy.Expr
+        Norm-control gain (the norm returns to one at rate ``2 k_q``).
+
+    Returns
+    -------
+    sympy.Matrix
+        ``de/dt``.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symrv.symbolic.flight import quaternion_rate
+    >>> quaternion_rate(sp.Matrix([1, 0, 0, 0]), sp.Matrix([0, 0, 2]), 1).T
+    Matrix([[0, 0, 0, 1]])
+    """
     e0, e1, e2, e3 = e
     p, q, r = omega
     return (
@@ -117,6 +148,7 @@ def _quaternion_rate(e: sp.Matrix, omega: sp.Matrix) -> sp.Matrix:
             ]
         )
         / 2
+        + k_q * (1 - e.dot(e)) * e
     )
 
 
@@ -165,8 +197,7 @@ def flight_equations(earth: str = "flat") -> FlightEquations:
 
     g_b = None if g_E is None else C.T * g_E
     vel_dot, omega_dot = body_dynamics(vel, omega, g_b)
-    norm2 = e.dot(e)
-    e_dot = _quaternion_rate(e, omega) + s.k_q * (1 - norm2) * e
+    e_dot = quaternion_rate(e, omega, s.k_q)
     rhs = sp.Matrix([*(C * vel), *e_dot, *vel_dot, *omega_dot])
     state = (*pos, *e, *vel, *omega)
     return FlightEquations(

@@ -343,49 +343,54 @@ class PitchYawEquations:
 
     def equations(self) -> tuple[sp.Eq, sp.Eq]:
         """Return the two equations as :class:`sympy.Eq` in the state symbols."""
-        s = SYM
         c = self.coefficients
-        lhs_a = (
-            s.alphaddot
-            + c["A_alpha"] * s.alphadot
-            + c["B_alpha"] * s.alpha
-            + c["C_alpha"] * s.betaddot
-            + c["D_alpha"] * s.betadot
-            + c["E_alpha"] * s.beta
-        )
-        lhs_b = (
-            s.betaddot
-            + c["A_beta"] * s.betadot
-            + c["B_beta"] * s.beta
-            + c["C_beta"] * s.alphaddot
-            + c["D_beta"] * s.alphadot
-            + c["E_beta"] * s.alpha
-        )
-        return sp.Eq(lhs_a, c["F_alpha"]), sp.Eq(lhs_b, c["F_beta"])
+
+        def lhs(own: str, other: str) -> sp.Expr:
+            return _pair_row(sp.Integer(1), {k: c[f"{k}_{own}"] for k in "ABCDE"}, own, other)
+
+        return sp.Eq(lhs("alpha", "beta"), c["F_alpha"]), sp.Eq(lhs("beta", "alpha"), c["F_beta"])
+
+
+def _pair_row(lead: sp.Expr, coeffs: Mapping[str, sp.Expr], own: str, other: str) -> sp.Expr:
+    """Left side of one row of the pair: ``lead·ẍ + A ẋ + B x + C ÿ + D ẏ + E y``.
+
+    Parameters
+    ----------
+    lead : sympy.Expr
+        Coefficient of the row's own second derivative (1 in the pair's form).
+    coeffs : mapping
+        ``A`` … ``E`` of the row (seed 004 Eqs. 1–2).
+    own, other : str
+        ``"alpha"`` or ``"beta"``: the row's angle ``x`` and the other ``y``.
+
+    Returns
+    -------
+    sympy.Expr
+        The sum, in the glossary's angle-state symbols.
+    """
+    s = SYM
+    return (
+        lead * s[own + "ddot"]
+        + coeffs["A"] * s[own + "dot"]
+        + coeffs["B"] * s[own]
+        + coeffs["C"] * s[other + "ddot"]
+        + coeffs["D"] * s[other + "dot"]
+        + coeffs["E"] * s[other]
+    )
 
 
 def _split_pair(row1: sp.Expr, row0: sp.Expr, own: str, other: str) -> dict[str, sp.Expr]:
     s = SYM
-    own_s, other_s = s[own], s[other]
-    own_d, other_d = s[own + "dot"], s[other + "dot"]
-    own_dd, other_dd = s[own + "ddot"], s[other + "ddot"]
     coeffs = {
-        "A": row1.coeff(own_d),
-        "B": row1.coeff(own_s),
-        "C": row1.coeff(other_dd),
-        "D": row1.coeff(other_d),
-        "E": row1.coeff(other_s),
+        "A": row1.coeff(s[own + "dot"]),
+        "B": row1.coeff(s[own]),
+        "C": row1.coeff(s[other + "ddot"]),
+        "D": row1.coeff(s[other + "dot"]),
+        "E": row1.coeff(s[other]),
         "F": -row0,
     }
-    lead = row1.coeff(own_dd)
-    rebuilt = (
-        lead * own_dd
-        + coeffs["A"] * own_d
-        + coeffs["B"] * own_s
-        + coeffs["C"] * other_dd
-        + coeffs["D"] * other_d
-        + coeffs["E"] * other_s
-    )
+    lead = row1.coeff(s[own + "ddot"])
+    rebuilt = _pair_row(lead, coeffs, own, other)
     if sp.expand(row1 - rebuilt) != 0:
         raise RuntimeError(f"the {own} row is not linear in the angle states")
     if sp.expand(lead - 1) != 0:

@@ -237,6 +237,24 @@ class _Symbols:
 SYM = _Symbols()
 
 
+def _named(names: str, **assumptions: bool) -> dict[str, sp.Symbol]:
+    """Name → symbol of each space-separated name, all with the same assumptions.
+
+    Parameters
+    ----------
+    names : str
+        Symbol names separated by white space (no :func:`sympy.symbols` ranges).
+    **assumptions : bool
+        SymPy assumptions of every symbol (``real=True``, ``positive=True``, ...).
+
+    Returns
+    -------
+    dict
+        Name → :class:`sympy.Symbol`, in the order of ``names``.
+    """
+    return {name: sp.Symbol(name, **assumptions) for name in names.split()}
+
+
 def ratio_symbols() -> dict[str, sp.Symbol]:
     """Symbols of the ratio form: ``lam, mu, alpha_TR, beta_TR, delta_alpha, delta_beta``.
 
@@ -249,11 +267,7 @@ def ratio_symbols() -> dict[str, sp.Symbol]:
     """
     return {
         "lam": sp.Symbol("lam", positive=True),
-        "mu": sp.Symbol("mu", real=True),
-        "alpha_TR": sp.Symbol("alpha_TR", real=True),
-        "beta_TR": sp.Symbol("beta_TR", real=True),
-        "delta_alpha": sp.Symbol("delta_alpha", real=True),
-        "delta_beta": sp.Symbol("delta_beta", real=True),
+        **_named("mu alpha_TR beta_TR delta_alpha delta_beta", real=True),
     }
 
 
@@ -339,12 +353,9 @@ def amplification_symbols() -> dict[str, sp.Symbol]:
     """
     return {
         "B_over_E": sp.Symbol("B_over_E", nonnegative=True),
-        "D": sp.Symbol("D", real=True),
-        "cot_psi0": sp.Symbol("cot_psi0", real=True),
-        "sign": sp.Symbol("sign", real=True),
-        "k": sp.Symbol("k", real=True),
+        **_named("D cot_psi0 sign k", real=True),
         "x": sp.Symbol("x", positive=True),
-        **dict(zip(("a0", "b0", "u_", "v_"), sp.symbols("a0 b0 u_ v_", real=True), strict=True)),
+        **_named("a0 b0 u_ v_", real=True),
     }
 
 
@@ -360,16 +371,15 @@ def roll_oscillation_symbols() -> dict[str, sp.Symbol]:
         ``epsilon``, the rates ``p, q, r`` (real), their derivatives ``pdot,
         qdot, rdot`` and ``w`` (a positive coning rate).
     """
-    out = dict(zip(("t", "tau"), sp.symbols("t tau", real=True), strict=True))
-    out["p_i"] = sp.Symbol("p_i", real=True)
-    out["R"] = sp.Symbol("R", positive=True)
-    out |= dict(zip(("I_X", "I_Y", "I_Z"), sp.symbols("I_X I_Y I_Z", positive=True), strict=True))
-    out["Delta_I"] = sp.Symbol("Delta_I", real=True)
-    out["epsilon"] = sp.Symbol("epsilon")
-    out |= dict(zip(("p", "q", "r"), sp.symbols("p q r", real=True), strict=True))
-    out |= dict(zip(("pdot", "qdot", "rdot"), sp.symbols("pdot qdot rdot"), strict=True))
-    out["w"] = sp.Symbol("w", positive=True)
-    return out
+    return {
+        **_named("t tau p_i", real=True),
+        **_named("R I_X I_Y I_Z", positive=True),
+        "Delta_I": sp.Symbol("Delta_I", real=True),
+        "epsilon": sp.Symbol("epsilon"),
+        **_named("p q r", real=True),
+        **_named("pdot qdot rdot"),
+        "w": sp.Symbol("w", positive=True),
+    }
 
 
 def trim_working_symbols() -> dict[str, sp.Symbol]:
@@ -382,12 +392,7 @@ def trim_working_symbols() -> dict[str, sp.Symbol]:
         0``), all positive, for the ratio form; ``a_T``, ``b_T`` (no
         assumptions), the unknowns ``α_T``, ``β_T`` of the pair's static part.
     """
-    return {
-        "p_pos": sp.Symbol("p_pos", positive=True),
-        "mCma": sp.Symbol("mCma", positive=True),
-        "dI": sp.Symbol("dI", positive=True),
-        **dict(zip(("a_T", "b_T"), sp.symbols("a_T b_T"), strict=True)),
-    }
+    return {**_named("p_pos mCma dI", positive=True), **_named("a_T b_T")}
 
 
 def quartic_symbols() -> dict[str, sp.Symbol]:
@@ -402,13 +407,10 @@ def quartic_symbols() -> dict[str, sp.Symbol]:
         (the critical-roll-rate ratios, positive) and ``x`` (``λ_p²``,
         positive).
     """
-    names = "z c f k l Lambda Q Gamma"
-    out = dict(zip(names.split(), sp.symbols(names), strict=True))
-    out["tau"] = sp.Symbol("tau")
-    ratios = "lambda_p G mu_p mu_y p_crp k_p k_y"
-    out |= dict(zip(ratios.split(), sp.symbols(ratios, positive=True), strict=True))
-    out["x"] = sp.Symbol("x", positive=True)
-    return out
+    return {
+        **_named("z c f k l Lambda Q Gamma tau"),
+        **_named("lambda_p G mu_p mu_y p_crp k_p k_y x", positive=True),
+    }
 
 
 def structure_symbols() -> dict[str, sp.Symbol]:
@@ -436,7 +438,7 @@ def structure_symbols() -> dict[str, sp.Symbol]:
     (lam, True, 'phi_b')
     """
     r = ratio_symbols()
-    out = {
+    return {
         "lam": r["lam"],
         "mu": r["mu"],
         "beta_TR": r["beta_TR"],
@@ -444,26 +446,9 @@ def structure_symbols() -> dict[str, sp.Symbol]:
         "rho_b": SYM.rho_b,
         "phi": SYM.phi_b,
         "s": sp.Symbol("s"),
-        "omega2": sp.Symbol("omega2", positive=True),
-        "c_h": sp.Symbol("c_h", positive=True),
+        **_named("omega2 c_h", positive=True),
+        **_named("beta_T alpha_T H K N theta_p E_R E_I C_Tf phi_f N_f h_a h_b", real=True),
     }
-    for name in (
-        "beta_T",
-        "alpha_T",
-        "H",
-        "K",
-        "N",
-        "theta_p",
-        "E_R",
-        "E_I",
-        "C_Tf",
-        "phi_f",
-        "N_f",
-        "h_a",
-        "h_b",
-    ):
-        out[name] = sp.Symbol(name, real=True)
-    return out
 
 
 def flap_symbols() -> tuple[sp.Symbol, sp.Symbol]:
