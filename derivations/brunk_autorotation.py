@@ -154,9 +154,7 @@ def surviving_numbers() -> tuple[list[tuple[str, str, str, str]], dict[str, floa
         )
     )
     Vr = e["reentry_velocity_fps"] * FT
-    fl = A.LargeAngleMoments(
-        Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
-    )
+    fl = BC.reentry_spin(e)
     ssr = A.steady_state(b, fl, atmosphere.density(e["reentry_altitude_ft"] * FT), Vr, None)
     rows.append(
         (
@@ -249,17 +247,7 @@ def table_iii() -> list[tuple[str, float, float, float]]:
     """Table III: (body/type, printed deg, derived deg, flap moment)."""
     _, b, e = BC.booster()
     rho = atmosphere.density(0.0)
-    sd = e["small_body_d_ft"] * FT
-    sI = e["small_body_I"] * SLUG * FT**2
-    vol = math.pi / 4 * sd**2 * e["fineness_ratio"] * sd
-    small = b.replace(
-        d=sd,
-        S=math.pi / 4 * sd**2,
-        Iy=sI,
-        Iz=sI,
-        Ix=b.Ix / b.Iy * sI,
-        mass=e["small_body_rho_B"] * SLUG / FT**3 * vol,
-    )
+    small = BC.small_body(b, e)
     am = BC.booster_aero(e, "magnus")
     af = A.LargeAngleMoments(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"])
     out = []
@@ -284,44 +272,20 @@ def six_dof_comparisons() -> tuple[list[tuple[str, ...]], dict[str, Any]]:
         body, aero, series, rho, _, p = BC.cone_case(case)
         Veq = BC.equilibrium_speed(body, series, rho)
         ss = A.steady_state(body, aero, rho, Veq, p)
-        h = A.simulate_large_angle(
-            body,
-            aero,
-            series,
-            rho,
-            theta0=ss.theta,
-            r0=ss.r,
-            p0=p,
-            velocity0=Veq,
-            t_end=12.0,
-            n_out=6001,
-        )
+        start = BC.run_start(ss, Veq)
+        h = A.simulate_large_angle(body, aero, series, rho, **start, t_end=12.0, n_out=6001)
         avg = A.settled_average(h, 6.0)
         th = A.steady_state(body, aero, rho, avg["speed"], p)
         rows.append((f"cone-cylinder case {case}", *_settled_cells(avg, th)))
         hist[f"case{case}"] = (h, th)
-    _, b, e = BC.booster()
-    ser = BC.booster_series(e)
-    rho = atmosphere.density(0.0)
-    Veq = BC.equilibrium_speed(b, ser, rho)
     for kind in ("flap", "magnus"):
-        aero = BC.booster_aero(e, kind)
-        pin = 0.3 * 2 * Veq / b.d if kind == "magnus" else None
+        b, aero, ser, rho, Veq, pin = BC.booster_case(kind)
         ss = A.steady_state(b, aero, rho, Veq, pin)
+        start = BC.run_start(ss, Veq)
         for frozen in (False, True):
-            body = b.replace(mass=1e6 * b.mass) if frozen else b
+            body, g = BC.translation(b, frozen)
             h = A.simulate_large_angle(
-                body,
-                aero,
-                ser,
-                rho,
-                theta0=ss.theta,
-                r0=ss.r,
-                p0=ss.p,
-                velocity0=Veq,
-                t_end=150.0,
-                n_out=3001,
-                gravity=9.80665e-6 if frozen else 9.80665,
+                body, aero, ser, rho, **start, t_end=150.0, n_out=3001, gravity=g
             )
             avg = A.settled_average(h, 75.0)
             th = A.steady_state(b, aero, rho, avg["speed"], ss.p)  # constant p, as in the 6-DOF
@@ -356,18 +320,10 @@ def damping_fits() -> list[tuple[str, ...]]:
         ss = A.steady_state(body, aero, rho, V, p)
         st = A.stability(body, aero, ss)
         T_end = 60.0 if case == 1 else 15.0
-        kw = dict(
-            theta0=ss.theta + math.radians(1.0),
-            r0=ss.r,
-            p0=p,
-            velocity0=V,
-            t_end=T_end,
-            n_out=30001,
-        )
+        kw = dict(BC.run_start(ss, V, math.radians(1.0)), t_end=T_end, n_out=30001)
         free = A.simulate_large_angle(body, aero, series, rho, **kw)
-        frozen = A.simulate_large_angle(
-            body.replace(mass=1e6 * body.mass), aero, series, rho, gravity=9.80665e-6, **kw
-        )
+        heavy, g = BC.translation(body, frozen=True)
+        frozen = A.simulate_large_angle(heavy, aero, series, rho, gravity=g, **kw)
         ff = A.oscillation_fit(free.t, free.states["theta"])
         fz = A.oscillation_fit(frozen.t, frozen.states["theta"])
         pr = P.TABLE_V[case]["lambda23"][2]
@@ -535,23 +491,10 @@ def fig15(ctx: ReportContext, hist: dict[str, Any]) -> None:
 
 def reentry(ctx: ReportContext) -> dict[str, dict[str, float]]:
     """Figs. 33-35: tail-first, tumbling and autorotative 30° re-entries."""
-    _, b, e = BC.booster()
-    ser = A.SeriesAero(CN1=e["CN_a1_sup"], CN3=e["CN_a3_sup"], CN5=e["CN_a5_sup"])
-    kw = dict(
-        velocity0=e["reentry_velocity_fps"] * FT,
-        altitude0=e["reentry_altitude_ft"] * FT,
-        gamma0=math.radians(e["reentry_gamma_deg"]),
-        CN_pi2=ser.normal_force_pi2(),
-        CA_pi=e["Cx0_sup"],
-    )
-    spin = A.LargeAngleMoments(
-        Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
-    )
+    b, spin, kw, tumbling = BC.reentry_case()
     runs = {
         "tail-first": A.reentry_trajectory(b, "tail_first", **kw),
-        "tumbling": A.reentry_trajectory(
-            b, "tumbling", CM_pi2=e["CM_pi2_sup_mod"], CMq=e["CMq_sup"], **kw
-        ),
+        "tumbling": A.reentry_trajectory(b, "tumbling", **tumbling, **kw),
         "autorotative": A.reentry_trajectory(b, "autorotative", spin=spin, **kw),
     }
     # The integrator (CVODES, rtol 1e-10) returns a point every 0.02 s and the Mach 1.2

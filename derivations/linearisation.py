@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 import symrv
+from derivations.seed004_stability import GROUP
 from symrv.numeric.models import angle_state_jacobian, pair_state_matrix
 from symrv.parameters import parameter_values
 from symrv.report import ReportContext, residual
@@ -72,11 +73,12 @@ def table() -> str:
 
 
 def run(ctx: ReportContext) -> None:
-    """Write the eigenvalue comparison table."""
+    """Write the eigenvalue comparison table (in the report's seed-004 group)."""
+    text = table()
     ctx.write_text(
         "linearisation.md",
-        table(),
+        text,
         title="6-DOF linearisation vs derived pitch/yaw pair",
-        group="seed 004 (unsymmetrical stability derivatives)",
+        group=GROUP,
         description="eigenvalues of the CasADi Jacobian vs the derived quartic's system",
     )

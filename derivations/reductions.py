@@ -92,7 +92,10 @@ def _errata(ctx: ReportContext) -> None:
     derived_GP = R.principal_axis_equation().C
     printed_GP = P.thesis_principal(printed_sign=True)[2]
     diff = sp.factor(sp.expand(printed_GP - derived_GP))
-    ctx.add_erratum(
+    roll = R.roll_equation()
+    beta_J, _ = R.principal_axis_angles()
+    G = R.geometric_axis_equation().C
+    for erratum in (
         Erratum(
             key="thesis-2-20-GP-sign",
             source="thesis Eq. 2-20, first term of G_P",
@@ -103,10 +106,7 @@ def _errata(ctx: ReportContext) -> None:
                 f"printed − derived = `{diff}` (non-zero). The term is O(1/(I'M'V)) and the thesis "
                 "deletes it, so no later result is affected."
             ),
-        )
-    )
-    roll = R.roll_equation()
-    ctx.add_erratum(
+        ),
         Erratum(
             key="thesis-2-21-Cyo-sign",
             source="thesis Eq. 2-21 (roll, principal axes)",
@@ -117,11 +117,7 @@ def _errata(ctx: ReportContext) -> None:
                 "δY = −y_cg, δZ = −z_cg; the side force is (C_yβ β + C_yo) q'S with C_yβ = −C_Nθ, "
                 "so C_yo enters with the opposite sign to C_Nθ β."
             ),
-        )
-    )
-    beta_J, _ = R.principal_axis_angles()
-    G = R.geometric_axis_equation().C
-    ctx.add_erratum(
+        ),
         Erratum(
             key="thesis-2-23-G",
             source="thesis Eq. 2-23 (geometric axes), G",
@@ -134,9 +130,7 @@ def _errata(ctx: ReportContext) -> None:
                 "its G equals the reconstructed form symbolically (reductions.md); the derived "
                 f"coefficient of β_J in G is `{sp.factor_terms(G.coeff(beta_J))}`."
             ),
-        )
-    )
-    ctx.add_erratum(
+        ),
         Erratum(
             key="seed001-eq6-MX",
             source="seed 001 Eq. 6 (OCR lost the M_X term and its definition)",
@@ -146,8 +140,9 @@ def _errata(ctx: ReportContext) -> None:
                 "roll_equation() solves Euler's equations with products of inertia to first order "
                 f"in J and in q, r: `{roll.pdot_generic}`; M_X of the model is `{roll.M_X}`."
             ),
-        )
-    )
+        ),
+    ):
+        ctx.add_erratum(erratum)
 
 
 def run(ctx: ReportContext) -> None:

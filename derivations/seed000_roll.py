@@ -20,7 +20,6 @@ import math
 
 import numpy as np
 import sympy as sp
-from scipy.integrate import solve_ivp
 
 from symrv import roll
 from symrv.model import FlightCondition
@@ -28,19 +27,12 @@ from symrv.plotting.roll import plot_curves_with_roots
 from symrv.report import Erratum, ReportContext, residual
 from symrv.symbolic import roll as roll_derivation
 from symrv.symbolic.symbols import SYM as s
+from tests.oracles import glover_cases as GC
 from tests.oracles import paper_forms_glover as PG
-from tests.oracles.glover_cases import (
-    density_for_D,
-    glover_case_vehicle,
-    physical_difference,
-    six_dof_trim_roll,
-    symbolically_equal,
-)
 
 GROUP = "seed 000 (Glover: roll amplification)"
 FIG3_D = 0.06
 FIG3_K = (-0.2, -0.1, 0.0, 0.1, 0.2)
-EQ21_CASE = {"p_i": 10.0, "R": math.radians(150.0), "Ix": 0.1, "Iy": 1.0, "Iz": 1.02}
 NO_MAGNUS = {s.Cm_p_beta: 0}
 GLOVER_PLANE = {s.z_cg: 0, s.Jxy: 0, s.Jxz: 0, s.CY0: 0, s.CZ0: 0, s.Cl0: 0, s.Cl_p: 0}
 
@@ -53,25 +45,8 @@ def integrate_torque_free(p_i, R, Ix, Iy, Iz, periods: float = 6.0):
     of p, exact peak-to-peak change from the energy and momentum integrals)``.
     The minima of ``p`` are where ``r = 0`` (``ṗ ∝ qr``), found as events.
     """
-
-    def rhs(_t, x):
-        p, q, r = x
-        return [(Iy - Iz) * q * r / Ix, (Iz - Ix) * p * r / Iy, (Ix - Iy) * p * q / Iz]
-
-    def r_zero(_t, x):
-        return x[2]
-
-    T = periods * math.pi / (abs(p_i) * (1 - Ix / Iy))
-    sol = solve_ivp(
-        rhs,
-        (0.0, T),
-        [p_i, 0.0, -R],
-        method="DOP853",
-        rtol=1e-10,
-        atol=1e-12,
-        events=r_zero,
-        dense_output=True,
-    )
+    sol = GC.euler_torque_free(p_i, R, Ix, Iy, Iz, periods)
+    T = sol.t[-1]
     t_min = sol.t_events[0]
     p_min = np.array([sol.sol(tk)[0] for tk in t_min])
     tt = np.linspace(0.0, T, 20001)
@@ -223,9 +198,9 @@ def _identity_table() -> list[str]:
         "|---|---|---|",
     ]
     for k, (label, derived, printed) in enumerate(_printed_identities()):
-        equal = symbolically_equal(derived, printed)
+        equal = GC.symbolically_equal(derived, printed)
         verdict = "equal" if equal else "points only"
-        err = physical_difference(derived, printed, seed=500 + k)
+        err = GC.physical_difference(derived, printed, seed=500 + k)
         # 1e-12: ≈ 5e3 × eps; round-off of forms with < 1e3 operations, relative to
         # max(|derived|, |printed|), with room for moderate cancellation (measured ≤ 2e-14)
         lines.append(f"| {label} | {verdict} | {residual(err, 1e-12)} |")
@@ -253,8 +228,8 @@ def _numbers() -> dict[str, float]:
     n["G_e"] = roll.amplification_G(n["eq16"], D, cot, 1)
     n["G_large"] = roll.amplification_G(1e4, D, cot, 1)
     # The catalogue body at the density where its D is the text's 0.06.
-    body = glover_case_vehicle(Cn0=0.0)
-    rho = density_for_D(body, D)
+    body = GC.glover_case_vehicle(Cn0=0.0)
+    rho = GC.density_for_D(body, D)
     cond = FlightCondition(velocity=5000.0, density=rho, roll_rate=1.0)
     E = roll.stiffness_E(body, cond)
     omega2 = -body.aero.Cm_alpha * cond.dynamic_pressure * body.S * body.d / body.Iy
@@ -264,8 +239,8 @@ def _numbers() -> dict[str, float]:
     p_e = roll.resonance_roll_rate(body, cond) * math.sqrt(n["eq17"])
     n["body_pe_over_omega"] = p_e / math.sqrt(omega2)
     # Eq. 21 against integration.
-    osc = roll.roll_oscillation(**EQ21_CASE)
-    swing, period, exact = integrate_torque_free(**EQ21_CASE)
+    osc = roll.roll_oscillation(**GC.EQ21_CASE)
+    swing, period, exact = integrate_torque_free(**GC.EQ21_CASE)
     n["eq21_amp"] = abs(osc.amplitude)
     n["eq21_period"] = osc.period
     n["num_amp"] = swing
@@ -275,8 +250,8 @@ def _numbers() -> dict[str, float]:
 
 
 def _six_dof_rows() -> list[str]:
-    body = glover_case_vehicle(Cm0=0.001, dy_over_d=0.00834, eps_deg=1.0)
-    rho = density_for_D(body, 0.05)
+    body = GC.glover_case_vehicle(Cm0=0.001, dy_over_d=0.00834, eps_deg=1.0)
+    rho = GC.density_for_D(body, 0.05)
     base = FlightCondition(velocity=5000.0, density=rho, roll_rate=0.0)
     p_res = roll.resonance_roll_rate(body, base)
     lines = [
@@ -295,7 +270,7 @@ def _six_dof_rows() -> list[str]:
     errors: dict[float, tuple[float, float]] = {}
     for lam in (0.3, 0.8, 0.95, 1.05, 1.5, 3.0):
         cond = base.replace(roll_rate=lam * p_res)
-        ref, angle = six_dof_trim_roll(body, cond)
+        ref, angle = GC.six_dof_trim_roll(body, cond)
         glover = roll.roll_acceleration(body, cond)
         drag = roll.roll_acceleration(body, cond, drag=True)
         errors[lam] = (abs(glover / ref - 1), abs(drag / ref - 1))
@@ -423,8 +398,8 @@ def errata(ctx: ReportContext) -> None:
             ),
         )
     )
-    body = glover_case_vehicle()
-    rho = density_for_D(body, PG.TEXT_D)
+    body = GC.glover_case_vehicle()
+    rho = GC.density_for_D(body, PG.TEXT_D)
     cond = FlightCondition(velocity=5000.0, density=rho, roll_rate=0.0)
     E = roll.stiffness_E(body, cond)
     w2 = -body.aero.Cm_alpha * cond.dynamic_pressure * body.S * body.d / body.Iy

@@ -48,11 +48,7 @@ from symrv.simulate import InitialState, Trajectory, six_dof
 from symrv.stability import modes
 from symrv.trim import trim_angle
 from tests.oracles.simulator_cases import (
-    CONSERVATION_MAX_STEPS,
-    CONSERVATION_PERIODS,
-    CONSERVATION_RATES,
     EQ21_CASE,
-    EQ21_PERIODS,
     FIG4_G,
     FIG4_N_OUT,
     FIG4_ROLL_RATE,
@@ -64,9 +60,9 @@ from tests.oracles.simulator_cases import (
     TRIM_VELOCITY,
     FrozenCase,
     coning_period,
-    conservation_vehicle,
+    conservation_case,
+    eq21_case,
     eq21_printed,
-    eq21_vehicle,
     exact_roll_extreme,
     fig4_initial,
     frozen_cases,
@@ -332,22 +328,8 @@ def paper_mu_product() -> float:
 @lru_cache(maxsize=1)
 def eq21_run() -> Trajectory:
     """Torque-free coning of the Eq. 21 body: ``mode="full"``, vacuum, no gravity."""
-    c = EQ21_CASE
-    T = EQ21_PERIODS * eq21_printed()[1]
-    init = InitialState(1000.0, 100.0, p=c["p_i"], q=0.0, r=-c["R"])
-    return six_dof(
-        eq21_vehicle(),
-        init,
-        T,
-        mode="full",
-        atmosphere=0.0,
-        earth="none",
-        n_out=6001,
-        rtol=1e-11,
-        atol=1e-12,
-        max_total_alpha=None,
-        stop_altitude=None,
-    )
+    c = eq21_case()
+    return six_dof(c.vehicle, c.initial, c.t_end, **c.settings)
 
 
 def _refined_min(t: np.ndarray, y: np.ndarray) -> float:
@@ -388,24 +370,9 @@ class ConservationResult:
 @lru_cache(maxsize=1)
 def conservation_run() -> ConservationResult:
     """Torque-free motion over ``CONSERVATION_PERIODS`` coning periods (rtol 1e-12)."""
-    vehicle = conservation_vehicle()
-    T = CONSERVATION_PERIODS * coning_period(vehicle)
-    p, q, r = CONSERVATION_RATES
-    init = InitialState(1000.0, 100.0, p=p, q=q, r=r)
-    traj = six_dof(
-        vehicle,
-        init,
-        T,
-        mode="full",
-        atmosphere=0.0,
-        earth="none",
-        n_out=2001,
-        rtol=1e-12,
-        atol=1e-12,
-        max_total_alpha=None,
-        stop_altitude=None,
-        max_steps=CONSERVATION_MAX_STEPS,
-    )
+    c = conservation_case()
+    vehicle, init = c.vehicle, c.initial
+    traj = six_dof(vehicle, init, c.t_end, **c.settings)
     s = traj.states
     inertia = vehicle.inertia_tensor
     w = np.stack([s["p"], s["q"], s["r"]], axis=1)

@@ -52,6 +52,7 @@ from tests.oracles.thesis_cases import (
     altitude_at_mu,
     altitude_at_q,
     exact_equilibrium,
+    frozen_case,
     frozen_condition,
     match_roots,
     run9_setup,
@@ -76,17 +77,8 @@ FT, LBF, PSF = P.FT, P.LBF, P.PSF
 # ---------------------------------------------------------------------------
 def simulate_settle(vehicle, ball, cond, altitude, z0, t_end=30.0, kick=0.05, hold_roll=False):
     """Frozen-mode simulation from z0 with the ball displaced by ``kick`` rad."""
-    b, init = settle_start(ball, cond, altitude, z0, kick)
-    tr = six_dof(
-        vehicle,
-        init,
-        t_end,
-        mode="frozen",
-        ball=b,
-        atmosphere=float(cond.density),
-        n_out=301,
-        hold_roll=hold_roll,
-    )
+    init, settings = settle_start(ball, cond, altitude, z0, kick)
+    tr = six_dof(vehicle, init, t_end, hold_roll=hold_roll, **settings)
     s = tr.states
     return {k: float(s[k][-1]) for k in ("alpha", "beta", "q", "r", "phi_b", "phidot_b")}
 
@@ -157,6 +149,12 @@ def table2_points(mass_ratio: float, kick: float = 0.05):
     return rows
 
 
+def _unreduced_cell(exact, cell) -> str:
+    """A table cell of the unreduced equilibrium ``exact``: ``cell(exact)``, or "no
+    convergence" where Newton's method did not converge (``None``)."""
+    return "no convergence" if exact is None else cell(exact)
+
+
 def sea_level_mu(mass_ratio: float) -> float:
     v = thesis_vehicle(mass_ratio)
     ball = thesis_ball(mass_ratio, 0.3, v.mass)
@@ -172,27 +170,15 @@ def fig56(ctx: ReportContext) -> str:
         for r in rows:
             if "sim" in r and r.get("settled"):
                 th = complex(r["sim"]["beta"], r["sim"]["alpha"])
-                pts.append(
-                    (
-                        r["lam"],
-                        abs(th) / r["theta_T"],
-                        wrap_deg(math.degrees(r["phi_T"] - math.atan2(th.imag, th.real))),
-                        "frozen simulation (settled)",
-                        True,
-                    )
-                )
+                label, settled = "frozen simulation (settled)", True
             elif r.get("exact") is not None:
                 z = r["exact"]
                 th = complex(z[1], z[0])
-                pts.append(
-                    (
-                        r["lam"],
-                        abs(th) / r["theta_T"],
-                        wrap_deg(math.degrees(r["phi_T"] - math.atan2(th.imag, th.real))),
-                        "unreduced equilibrium, unstable",
-                        False,
-                    )
-                )
+                label, settled = "unreduced equilibrium, unstable", False
+            else:
+                continue
+            phase = wrap_deg(math.degrees(r["phi_T"] - math.atan2(th.imag, th.real)))
+            pts.append((r["lam"], abs(th) / r["theta_T"], phase, label, settled))
         fig = plot_equilibrium_ratios(
             LAM,
             curves,
@@ -243,8 +229,7 @@ def fig56(ctx: ReportContext) -> str:
                 )
                 continue
             eq = r["reduced"]
-            z = r.get("exact")
-            ex = f"{math.degrees(z[4]):.2f}" if z is not None else "no convergence"
+            ex = _unreduced_cell(r.get("exact"), lambda z: f"{math.degrees(z[4]):.2f}")
             sim = r.get("sim")
             sm = f"{math.degrees(sim['phi_b']):.2f}" if sim else ""
             lines.append(
@@ -457,8 +442,7 @@ def run9_section(ctx: ReportContext) -> str:
             lines.append(f"| {r['lam']} | {bc.mu:.4f} | imaginary | | | | | | |")
             continue
         e = eqs[1]
-        ex = r.get("exact")
-        exs = f"{ex[1].real.max():.3f}" if ex else "no convergence"
+        exs = _unreduced_cell(r.get("exact"), lambda ex: f"{ex[1].real.max():.3f}")
         lines.append(
             f"| {r['lam']} | {bc.mu:.4f} | {e.N:.4f} | {e.stiffness:.2f} | "
             f"{'holds' if e.necessary else 'fails'} | {'stable' if e.stable else 'unstable'} | "
@@ -606,10 +590,7 @@ def polynomial_section() -> str:
 # Settling in the frozen simulation; the unstable branch is left
 # ---------------------------------------------------------------------------
 def settle_case(ratio, Cm0, Cn0, h, q, lam, t_end=30.0):
-    v = thesis_vehicle(ratio, Cm0, Cn0)
-    ball = thesis_ball(ratio, h, v.mass)
-    alt = altitude_at_q(ratio, q)
-    cond = frozen_condition(v, ball, ratio, alt, lam)
+    v, ball, alt, cond = frozen_case(ratio, Cm0, Cn0, h, q, lam)
     eqs = VA.ball_equilibria(v, ball, cond)
     stable = [e for e in eqs if e.stable]
     unstable = [e for e in eqs if not e.stable]
@@ -687,10 +668,7 @@ def settle_section() -> str:
 # Running ball
 # ---------------------------------------------------------------------------
 def running_case(ratio, Cm0, Cn0, h, q, lam, t_end=40.0):
-    v = thesis_vehicle(ratio, Cm0, Cn0)
-    ball = thesis_ball(ratio, h, v.mass)
-    alt = altitude_at_q(ratio, q)
-    cond = frozen_condition(v, ball, ratio, alt, lam)
+    v, ball, alt, cond = frozen_case(ratio, Cm0, Cn0, h, q, lam)
     rb = VA.running_ball(v, ball, cond)
     init = InitialState(altitude=alt, velocity=cond.velocity, p=cond.roll_rate)
     tr = six_dof(
@@ -854,17 +832,7 @@ def structure_checks() -> list[tuple[str, str, str]]:
         )
     )
     fk = FL.flap_stiffness()
-    pr = P.flap_K_printed(
-        S.x_b,
-        S.p,
-        S.CN_alpha,
-        S.qbar * S.S,
-        S.m,
-        sp.Symbol("rho_f", positive=True),
-        sp.Symbol("C_Nf", real=True),
-        fk["rho_g"],
-        sp.Symbol("m_f", positive=True),
-    )
+    pr = P.flap_K_printed_in_model_symbols(S, fk["rho_g"])
     dk = symbolic_difference(fk["K"], pr)
     rows.append(
         (

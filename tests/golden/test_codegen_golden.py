@@ -67,6 +67,7 @@ import pytest
 from symrv.io import atomic_write_bytes
 from symrv.numeric import extrapolation
 from symrv.numeric.codegen import build, emit, grid, ir
+from tests.golden.hash_seeds import outputs_under_hash_seeds
 
 GOLDEN_DIR = Path(__file__).with_name("codegen")
 ROOT = Path(__file__).resolve().parents[2]
@@ -418,28 +419,6 @@ def test_generation_is_deterministic_across_hash_seeds(tmp_path):
     """Two interpreters with different string hashing (PYTHONHASHSEED 0 and 12345), each
     deriving the criterion and the model afresh (no disk cache), generate the same C, the
     golden C."""
-    runs = []
-    for seed in ("0", "12345"):
-        env = {
-            **os.environ,
-            "PYTHONHASHSEED": seed,
-            "PYTHONIOENCODING": "utf-8",
-            "SYMRV_CACHE": "off",
-            "SYMRV_CACHE_DIR": str(tmp_path / f"cache-{seed}"),
-        }
-        runs.append(
-            subprocess.Popen(
-                [sys.executable, "-c", _DUMP],
-                cwd=ROOT,
-                env=env,
-                stdout=subprocess.PIPE,
-                stderr=subprocess.PIPE,
-            )
-        )
-    outputs = []
-    for proc in runs:
-        out, err = proc.communicate(timeout=1800)
-        assert proc.returncode == 0, err.decode("utf-8", "replace")
-        outputs.append(out.decode("utf-8"))
+    outputs = [out.decode("utf-8") for out in outputs_under_hash_seeds(_DUMP, tmp_path)]
     assert outputs[0] == outputs[1]
     assert outputs[0] == "".join(f"=== {g.name}\n" + g.source for g in generate_all())

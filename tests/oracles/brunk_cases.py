@@ -2,13 +2,20 @@
 
 Shared by the report's seed 003 section (``derivations/brunk_autorotation.py``)
 and ``tests/reference/test_autorotation.py``, so that both speak about the same
-bodies, coefficients and flight conditions:
+bodies, coefficients, flight conditions and starts of the 6-DOF runs:
 
 * :func:`cone_case` — the cone-cylinder Table IV/V cases 1 and 3;
 * :func:`booster`, :func:`booster_aero` and :func:`booster_series` — the
-  booster's Table II subsonic data (Magnus or flap spin, power-series C_N);
+  booster's Table II subsonic data (Magnus or flap spin, power-series C_N),
+  :func:`booster_case`, its sea-level spin at the equilibrium speed, and
+  :func:`small_body`, the small body of Table III;
+* :func:`reentry_spin` and :func:`reentry_case` — the booster's supersonic flap
+  spin and its 30° re-entry of Figs. 33-35 (§VI.D);
 * :func:`equilibrium_speed` — the speed at which the normal force at α = π/2
-  carries the weight, the start of the 6-DOF runs.
+  carries the weight, the start of the 6-DOF runs;
+* :func:`run_start` and :func:`translation` — the start of a 6-DOF run on a
+  steady state, and the body and gravity of a run with translation free or
+  frozen.
 
 What the report and the tests compute from these cases (the steady states,
 the runs, the settled averages) each computes for itself.
@@ -22,10 +29,15 @@ from typing import Any
 from symrv import atmosphere
 from symrv import autorotation as A
 from symrv.config import load_vehicle_data
-from symrv.model import Vehicle
+from symrv.model import STANDARD_GRAVITY, Vehicle
 from tests.oracles import paper_forms_brunk as P
 
 FT = P.FT
+
+#: Mass factor of the runs with translation frozen; gravity is divided by it, so the
+#: rotational equations are unchanged while the c.g. hardly moves.
+FROZEN_MASS_FACTOR = 1e6
+FROZEN_GRAVITY = 9.80665e-6
 
 
 def cone_case(case: int) -> tuple[Any, ...]:
@@ -33,34 +45,22 @@ def cone_case(case: int) -> tuple[Any, ...]:
     data = load_vehicle_data("brunk_cone_cylinder")
     e = data.extra
     body = data.vehicle
-    if case == 1:
-        aero = A.LargeAngleMoments(
-            Cnr=e["Cnr_1"],
-            CMq=e["CMq_1"],
-            CM_pi2=e["CM_pi2_1"],
-            CMp_pi2=e["CMp_pi2_1"],
-            CMpr=e["CMpr_1"],
-        )
-        col, alt, V, p = "1", e["altitude_ft_1"], e["velocity_fps_1"], e["roll_rate_1"]
-    else:
-        aero = A.LargeAngleMoments(
-            Cnr=e["Cnr_3"],
-            CMq=e["CMq_3"],
-            CM_pi2=e["CM_pi2_23_candidate"],
-            CMp_pi2=e["CMp_pi2_3"],
-            CMpr=e["CMpr_3"],
-        )
-        col, alt, V, p = "23", e["altitude_ft_23"], e["velocity_fps_23"], e["roll_rate_23"]
+    # case 3 reads the flight condition, the series and C_Mπ/2 of the cases 2/3 columns
+    k, col, cm = ("1", "1", "CM_pi2_1") if case == 1 else ("3", "23", "CM_pi2_23_candidate")
+    aero = A.LargeAngleMoments(
+        Cnr=e[f"Cnr_{k}"],
+        CMq=e[f"CMq_{k}"],
+        CM_pi2=e[cm],
+        CMp_pi2=e[f"CMp_pi2_{k}"],
+        CMpr=e[f"CMpr_{k}"],
+    )
     series = A.SeriesAero(
-        CN1=e[f"CN_a1_{col}"],
-        CN3=e[f"CN_a3_{col}"],
-        CN5=e[f"CN_a5_{col}"],
+        **{f"CN{n}": e[f"CN_a{n}_{col}"] for n in (1, 3, 5)},
+        **{f"CNp{n}": e[f"CNp_{n}_{col}"] for n in (1, 3, 5)},
         Cx0=e["Cx0"],
         Cx2=e["Cx2"],
-        CNp1=e[f"CNp_1_{col}"],
-        CNp3=e[f"CNp_3_{col}"],
-        CNp5=e[f"CNp_5_{col}"],
     )
+    alt, V, p = e[f"altitude_ft_{col}"], e[f"velocity_fps_{col}"], e[f"roll_rate_{col}"]
     return body, aero, series, atmosphere.density(alt * FT), V * FT, p
 
 
@@ -73,30 +73,94 @@ def booster() -> tuple[Any, Vehicle, Any]:
 def booster_aero(e: Any, kind: str) -> A.LargeAngleMoments:
     """The booster's subsonic spin coefficients: ``"magnus"`` (C_Mpπ/2, C_Mpr) or
     ``"flap"`` (C_Mzo = C_Mzo_flap_sub, C_Mπ/2 of the flap)."""
+    damping = {"Cnr": e["Cnr_sub"], "CMq": e["CMq_sub"]}
     if kind == "magnus":
         return A.LargeAngleMoments(
-            Cnr=e["Cnr_sub"],
-            CMq=e["CMq_sub"],
-            CM_pi2=e["CM_pi2_sub"],
-            CMp_pi2=e["CMp_pi2_sub"],
-            CMpr=e["CMpr"],
+            **damping, CM_pi2=e["CM_pi2_sub"], CMp_pi2=e["CMp_pi2_sub"], CMpr=e["CMpr"]
         )
-    return A.LargeAngleMoments(
-        Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_flap"], CMzo=e["CMzo_flap_sub"]
-    )
+    return A.LargeAngleMoments(**damping, CM_pi2=e["CM_pi2_flap"], CMzo=e["CMzo_flap_sub"])
 
 
 def booster_series(e: Any) -> A.SeriesAero:
     """The booster's subsonic power-series normal and axial force (Table II)."""
     return A.SeriesAero(
-        CN1=e["CN_a1_sub"],
-        CN3=e["CN_a3_sub"],
-        CN5=e["CN_a5_sub"],
-        Cx0=e["Cx0_sub"],
-        Cx2=e["Cx2_sub"],
+        **{f"CN{n}": e[f"CN_a{n}_sub"] for n in (1, 3, 5)}, Cx0=e["Cx0_sub"], Cx2=e["Cx2_sub"]
     )
+
+
+def small_body(b: Vehicle, e: Any) -> Vehicle:
+    """Table III's small body: a cylinder of the booster's fineness ratio and I_X/I_Y with
+    the table's diameter, transverse inertia and density ρ_B (mass = ρ_B × volume)."""
+    d = e["small_body_d_ft"] * FT
+    inertia = e["small_body_I"] * P.SLUG * FT**2
+    volume = math.pi / 4 * d**2 * e["fineness_ratio"] * d
+    return b.replace(
+        d=d,
+        S=math.pi / 4 * d**2,
+        Iy=inertia,
+        Iz=inertia,
+        Ix=b.Ix / b.Iy * inertia,
+        mass=e["small_body_rho_B"] * P.SLUG / FT**3 * volume,
+    )
+
+
+def booster_case(kind: str) -> tuple[Any, ...]:
+    """The booster's spin at sea level, at the equilibrium speed: vehicle, moments
+    (:func:`booster_aero`), series, ρ, V and the roll rate (Magnus: pd/2V = 0.3; flap:
+    ``None``, the spin sets it) -- the columns of :func:`cone_case`."""
+    _, body, e = booster()
+    series = booster_series(e)
+    rho = atmosphere.density(0.0)
+    V = equilibrium_speed(body, series, rho)
+    p = 0.3 * 2 * V / body.d if kind == "magnus" else None
+    return body, booster_aero(e, kind), series, rho, V, p
+
+
+def reentry_spin(e: Any) -> A.LargeAngleMoments:
+    """The booster's supersonic flap spin at re-entry (the modified C_Mπ/2 and C_Mzo)."""
+    return A.LargeAngleMoments(
+        Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
+    )
+
+
+def reentry_case() -> tuple[Vehicle, A.LargeAngleMoments, dict[str, float], dict[str, float]]:
+    """The booster's 30° re-entry (Figs. 33-35): vehicle, the flap spin of the autorotative
+    attitude (:func:`reentry_spin`), the start and force keywords of
+    :func:`symrv.autorotation.reentry_trajectory` (speed, altitude, flight-path angle,
+    supersonic C_N at π/2 and C_A at π) and the tumbling body's moments."""
+    _, body, e = booster()
+    series = A.SeriesAero(CN1=e["CN_a1_sup"], CN3=e["CN_a3_sup"], CN5=e["CN_a5_sup"])
+    start = {
+        "velocity0": e["reentry_velocity_fps"] * FT,
+        "altitude0": e["reentry_altitude_ft"] * FT,
+        "gamma0": math.radians(e["reentry_gamma_deg"]),
+        "CN_pi2": series.normal_force_pi2(),
+        "CA_pi": e["Cx0_sup"],
+    }
+    tumbling = {"CM_pi2": e["CM_pi2_sup_mod"], "CMq": e["CMq_sup"]}
+    return body, reentry_spin(e), start, tumbling
 
 
 def equilibrium_speed(body: Vehicle, series: A.SeriesAero, rho: float) -> float:
     """Speed (m/s) at which the normal force at α = π/2 carries the weight (g = 9.80665)."""
     return math.sqrt(2 * body.mass * 9.80665 / (rho * series.normal_force_pi2() * body.S))
+
+
+def run_start(state: Any, velocity: float, theta_offset: float = 0.0) -> dict[str, float]:
+    """The start of a 6-DOF run on the steady ``state`` at speed ``velocity``: the keywords
+    ``theta0`` (θ_ss + ``theta_offset``), ``r0``, ``p0`` and ``velocity0`` of
+    :func:`symrv.autorotation.simulate_large_angle`."""
+    return {
+        "theta0": state.theta + theta_offset,
+        "r0": state.r,
+        "p0": state.p,
+        "velocity0": velocity,
+    }
+
+
+def translation(body: Vehicle, frozen: bool) -> tuple[Vehicle, float]:
+    """Body and gravity of a 6-DOF run with translation free, or frozen (mass × 10⁶,
+    g / 10⁶: the rotational equations are unchanged)."""
+    if frozen:
+        return body.replace(mass=FROZEN_MASS_FACTOR * body.mass), FROZEN_GRAVITY
+    return body, STANDARD_GRAVITY

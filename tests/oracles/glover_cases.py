@@ -9,6 +9,9 @@ Shared by the seed-000 report script and ``tests/reference/test_glover.py``:
   acceleration: the roll row of the *unreduced* 6-DOF equations at their trim
   (Newton's method), which shares nothing with :mod:`symrv.roll`'s
   quasi-steady reduction but the model's force and moment definitions;
+* :data:`EQ21_CASE` and :func:`euler_torque_free` are the Eq. 21 case and its
+  reference path: Euler's torque-free equations integrated by SciPy, which share
+  nothing with symrv;
 * :func:`physical`, :func:`physical_difference` and :func:`symbolically_equal`
   compare a derived expression with a printed one at points with the paper's
   physical signs.
@@ -20,6 +23,7 @@ import math
 
 import numpy as np
 import sympy as sp
+from scipy.integrate import solve_ivp
 
 import symrv
 from symrv.model import FlightCondition, Vehicle
@@ -99,6 +103,38 @@ def six_dof_trim_roll(vehicle: Vehicle, condition: FlightCondition) -> tuple[flo
     a, b, q, r = np.array(solver(np.zeros(4))).ravel()
     x = [V * math.sqrt(1 - a * a - b * b), V * b, V * a, p, q, r]
     return float(f(x, theta)[3]), math.hypot(a, b)
+
+
+#: Eq. 21's example body and start: I_X = 0.1, I_Y = 1, I_Z = 1.02, p_i = 10 rad/s, R = 150°/s.
+EQ21_CASE = {"p_i": 10.0, "R": math.radians(150.0), "Ix": 0.1, "Iy": 1.0, "Iz": 1.02}
+
+
+def euler_torque_free(p_i, R, Ix, Iy, Iz, periods: float = 6.0):
+    """Euler's torque-free equations (seed 000 Eqs. 1–3, l = m = n = 0) integrated by SciPy.
+
+    DOP853 (rtol 1e-10, atol 1e-12) from ``p = p_i, q = 0, r = −R`` (the ``t = 0`` of
+    Eqs. 19, 20) for ``periods`` printed periods ``π/(|p_i|(1 − I_X/I_Y))``, with dense
+    output; the events are the zeros of ``r``, where ``p`` has its extremes (``ṗ ∝ qr``).
+    """
+
+    def rhs(_t, x):
+        p, q, r = x
+        return [(Iy - Iz) * q * r / Ix, (Iz - Ix) * p * r / Iy, (Ix - Iy) * p * q / Iz]
+
+    def r_zero(_t, x):
+        return x[2]
+
+    T = periods * math.pi / (abs(p_i) * (1 - Ix / Iy))
+    return solve_ivp(
+        rhs,
+        (0.0, T),
+        [p_i, 0.0, -R],
+        method="DOP853",
+        rtol=1e-10,
+        atol=1e-12,
+        events=r_zero,
+        dense_output=True,
+    )
 
 
 def physical(expr: sp.Expr) -> sp.Expr:

@@ -217,7 +217,9 @@ def seed004_roots(c, Lam, Q, Gam) -> dict[str, sp.Expr]:
 
 
 def seed004_factored() -> dict[str, sp.Expr]:
-    """Seed 004 Eqs. 31-34 (H4-EQ-31..34 [R])."""
+    """Seed 004 Eqs. 31-34 (H4-EQ-31..34 [R]): the parts ``λ_0, Δλ, λ_A, ω_0, Δω, ω_A``
+    and the modes as the printed ± pair, ``λ_f,s = λ_0 ∓ (Δλ + λ_A)``,
+    ``ω_f,s = [(ω_0 ± Δω)² + ω_A]^½`` (upper sign: the fast mode)."""
     P = _pair_syms()
     Aa, Ab, Ba, Bb = P["A_alpha"], P["A_beta"], P["B_alpha"], P["B_beta"]
     Da, Db, Ea, Eb = P["D_alpha"], P["D_beta"], P["E_alpha"], P["E_beta"]
@@ -227,18 +229,12 @@ def seed004_factored() -> dict[str, sp.Expr]:
     lambda_0 = -(Aa + Ab) / 4
     dlambda = (-Da * Db * (Aa + Ab) + 2 * (Da * Eb + Db * Ea)) / (16 * omega_0 * domega)
     lambda_A = -(Ba - Bb) * (Ab - Aa) / (16 * omega_0 * domega)
-    return {
-        "lambda_0": lambda_0,
-        "dlambda": dlambda,
-        "lambda_A": lambda_A,
-        "omega_0": omega_0,
-        "domega": domega,
-        "omega_A": omega_A,
-        "lambda_f": lambda_0 - dlambda - lambda_A,
-        "lambda_s": lambda_0 + dlambda + lambda_A,
-        "omega_f": sp.sqrt((omega_0 + domega) ** 2 + omega_A),
-        "omega_s": sp.sqrt((omega_0 - domega) ** 2 + omega_A),
-    }
+    names = ("lambda_0", "dlambda", "lambda_A", "omega_0", "domega", "omega_A")
+    out = dict(zip(names, (lambda_0, dlambda, lambda_A, omega_0, domega, omega_A), strict=True))
+    for mode, sign in (("f", 1), ("s", -1)):
+        out[f"lambda_{mode}"] = lambda_0 - sign * (dlambda + lambda_A)
+        out[f"omega_{mode}"] = sp.sqrt((omega_0 + sign * domega) ** 2 + omega_A)
+    return out
 
 
 def seed004_static_boundary(lam, G, mup, muy) -> tuple[sp.Expr, list[sp.Expr]]:

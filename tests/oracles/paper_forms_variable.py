@@ -194,6 +194,23 @@ def flap_K_printed(x, p, CN, QS, m_t, rho_f, CNf, rho, m_f):
     return x * p**2 - CN * QS / m_t - rho_f * CNf * QS / (rho * m_f)
 
 
+def flap_K_printed_in_model_symbols(S, rho):
+    """C-6 (:func:`flap_K_printed`) in the model's symbols ``S`` (``SYM``), as compared:
+    ``x = x_b``, ``QS = q̄S``, ``m_t = m`` (the vehicle mass where the thesis prints m_t),
+    the flap's ``ρ_f``, ``C_Nf``, ``m_f`` as new symbols and ``rho`` its radius of gyration."""
+    return flap_K_printed(
+        S.x_b,
+        S.p,
+        S.CN_alpha,
+        S.qbar * S.S,
+        S.m,
+        sp.Symbol("rho_f", positive=True),
+        sp.Symbol("C_Nf", real=True),
+        rho,
+        sp.Symbol("m_f", positive=True),
+    )
+
+
 # ---------------------------------------------------------------------------
 # Quoted numbers (Ch. VI)
 # ---------------------------------------------------------------------------

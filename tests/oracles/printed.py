@@ -18,18 +18,8 @@ NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
 
 
 def last_digit_unit(token: str) -> float:
-    """One unit of the last printed digit of a number token (``"0.0308"`` → 1e-4).
-
-    Parameters
-    ----------
-    token : str
-        A match of :data:`NUMBER`.
-
-    Returns
-    -------
-    float
-        The value of one unit in the last place printed.
-    """
+    """The value of one unit in the last printed place of ``token``, a match of
+    :data:`NUMBER` (``"0.0308"`` → 1e-4, ``"1.5e-3"`` → 1e-4, ``"12"`` → 1)."""
     mantissa, _, exponent = token.lower().partition("e")
     decimals = len(mantissa.partition(".")[2])
     return 10.0 ** (int(exponent or 0) - decimals)

@@ -12,12 +12,12 @@ vehicles, flight conditions and initial states:
 3. seed 004 Fig. 4: the RVRTV with the static-moment asymmetry ``G``
    (:func:`vehicle_with_G`) on the paper's reference entry
    (:func:`fig4_initial`);
-4. seed 000 Eq. 21: the printed amplitude and period (:func:`eq21_printed`) and
+4. seed 000 Eq. 21: the printed amplitude and period (:func:`eq21_printed`),
    the exact extreme of the roll rate from the energy and momentum integrals
-   (:func:`exact_roll_extreme`);
+   (:func:`exact_roll_extreme`) and the torque-free run (:func:`eq21_case`);
 5. torque-free motion of a triaxial body with products of inertia
-   (:func:`conservation_vehicle`), and the body → Earth rotation of a
-   quaternion (:func:`rotation_matrices`).
+   (:func:`conservation_vehicle`, the run :func:`conservation_case`), and the
+   body → Earth rotation of a quaternion (:func:`rotation_matrices`).
 
 What the report and the tests compute from these cases (the runs, the fits,
 the trims, the measures of a history) each computes for itself.
@@ -246,6 +246,30 @@ def fig4_initial(orientation: float = 0.0) -> InitialState:
 
 
 # ---------------------------------------------------------------------------
+# Checks 4 and 5: torque-free runs
+# ---------------------------------------------------------------------------
+#: six_dof settings of the torque-free runs: the unreduced equations in vacuum without
+#: gravity, integrated to the end (no stop on the angle of attack or the altitude).
+TORQUE_FREE = {
+    "mode": "full",
+    "atmosphere": 0.0,
+    "earth": "none",
+    "max_total_alpha": None,
+    "stop_altitude": None,
+}
+
+
+@dataclass(frozen=True)
+class TorqueFreeCase:
+    """A torque-free run: ``six_dof(vehicle, initial, t_end, **settings)``."""
+
+    vehicle: Vehicle
+    initial: InitialState
+    t_end: float
+    settings: dict
+
+
+# ---------------------------------------------------------------------------
 # Check 4: seed 000 Eq. 21
 # ---------------------------------------------------------------------------
 EQ21_CASE = {"p_i": 10.0, "R": math.radians(150.0), "Ix": 0.1, "Iy": 1.0, "Iz": 1.02}
@@ -265,6 +289,18 @@ def eq21_printed() -> tuple[float, float]:
         c["R"] ** 2 / (2 * c["p_i"]) * (c["Iy"] - c["Iz"]) / (c["Iy"] - c["Ix"]) * c["Iy"] / c["Ix"]
     )
     return amp, math.pi / (c["p_i"] * (1 - c["Ix"] / c["Iy"]))
+
+
+def eq21_case() -> TorqueFreeCase:
+    """Torque-free coning of the Eq. 21 body from ``q = 0, r = −R`` for ``EQ21_PERIODS``
+    printed periods (6001 outputs, rtol 1e-11)."""
+    c = EQ21_CASE
+    return TorqueFreeCase(
+        eq21_vehicle(),
+        InitialState(1000.0, 100.0, p=c["p_i"], q=0.0, r=-c["R"]),
+        EQ21_PERIODS * eq21_printed()[1],
+        {**TORQUE_FREE, "n_out": 6001, "rtol": 1e-11, "atol": 1e-12},
+    )
 
 
 def exact_roll_extreme() -> float:
@@ -301,6 +337,25 @@ def coning_period(vehicle: Vehicle) -> float:
     """``2π I/|H|``: the period of the body axis about ``H`` (``I`` the mean transverse inertia)."""
     H = vehicle.inertia_tensor @ np.array(CONSERVATION_RATES)
     return 2 * math.pi * vehicle.transverse_inertia / float(np.linalg.norm(H))
+
+
+def conservation_case() -> TorqueFreeCase:
+    """Torque-free motion of :func:`conservation_vehicle` from :data:`CONSERVATION_RATES` over
+    ``CONSERVATION_PERIODS`` coning periods (2001 outputs, rtol 1e-12)."""
+    vehicle = conservation_vehicle()
+    p, q, r = CONSERVATION_RATES
+    return TorqueFreeCase(
+        vehicle,
+        InitialState(1000.0, 100.0, p=p, q=q, r=r),
+        CONSERVATION_PERIODS * coning_period(vehicle),
+        {
+            **TORQUE_FREE,
+            "n_out": 2001,
+            "rtol": 1e-12,
+            "atol": 1e-12,
+            "max_steps": CONSERVATION_MAX_STEPS,
+        },
+    )
 
 
 def rotation_matrices(traj: Trajectory) -> np.ndarray:

@@ -10,7 +10,8 @@ vehicle, ball, entry and frozen conditions:
   (:mod:`tests.oracles.paper_forms_variable` states the reading);
 * :func:`trajectory`, :func:`altitude_at_q`, :func:`altitude_at_mu` and
   :func:`frozen_condition` — the Table I entry (App. B) and the frozen
-  conditions on it, and :func:`settle_start`, the start of a frozen settling run;
+  conditions on it, :func:`frozen_case`, a case of the lists below set up, and
+  :func:`settle_start`, the start of a frozen settling run;
 * the case lists (:data:`SETTLE_CASES`, :data:`RUNNING_CASES`, :data:`RUN9`)
   and the runs of Figs. 7–9 (:data:`RUNS_FIG7`, :data:`RUNS_FIG9`,
   :func:`run_parameters`, :func:`history_system`, :func:`initial_roll_rate`);
@@ -156,11 +157,25 @@ def frozen_condition(
     return FlightCondition(c.velocity, c.density, lam * p_cr)
 
 
+def frozen_case(
+    ratio: float, Cm0: float, Cn0: float, h: float, q: float, lam: float
+) -> tuple[Vehicle, Ball, float, FlightCondition]:
+    """A row of :data:`SETTLE_CASES` or :data:`RUNNING_CASES` set up: the vehicle with the
+    trim moments ``Cm0, Cn0``, its ball of race damping ``h`` (lb·s), the altitude where the
+    entry's dynamic pressure is ``q`` lb/ft² and the frozen condition there at ``λ = lam``."""
+    vehicle = thesis_vehicle(ratio, Cm0, Cn0)
+    ball = thesis_ball(ratio, h, vehicle.mass)
+    altitude = altitude_at_q(ratio, q)
+    return vehicle, ball, altitude, frozen_condition(vehicle, ball, ratio, altitude, lam)
+
+
 def settle_start(
     ball: Ball, cond: FlightCondition, altitude: float, z0: np.ndarray, kick: float
-) -> tuple[Ball, InitialState]:
+) -> tuple[InitialState, dict]:
     """Start of a frozen settling run from ``z0 = (α, β, q, r, φ_b, …)`` at ``cond``:
-    the ball displaced by ``kick`` rad from ``φ_b``, the vehicle at ``z0``'s α, β, q, r."""
+    the initial state (the vehicle at ``z0``'s α, β, q, r) and the other keywords of
+    :func:`symrv.simulate.six_dof` (mode ``"frozen"`` at the condition's density, 301
+    outputs, the ball displaced by ``kick`` rad from ``φ_b``)."""
     b = Ball(
         mass=ball.mass,
         station=ball.station,
@@ -177,7 +192,7 @@ def settle_start(
         q=float(z0[2]),
         r=float(z0[3]),
     )
-    return b, init
+    return init, {"mode": "frozen", "ball": b, "atmosphere": float(cond.density), "n_out": 301}
 
 
 # ---------------------------------------------------------------------------

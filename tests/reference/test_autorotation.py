@@ -403,9 +403,8 @@ def test_booster_flap_rate_3_4_at_reentry():
     e = data.extra
     V = e["reentry_velocity_fps"] * FT
     rho = atmosphere.density(e["reentry_altitude_ft"] * FT)
-    aero = A.LargeAngleMoments(
-        Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
-    )
+    aero = BC.reentry_spin(e)
+    assert (aero.CMzo, aero.Cnr) == (0.2, -25.0)
     ss = A.steady_state(b, aero, rho, V, None)
     assert round(ss.r, 1) == e["reentry_rss_printed"]
     assert ss.r == pytest.approx(2 * V / b.d * 0.2 / 25.0, rel=1e-12)
@@ -426,17 +425,8 @@ def test_table_iii_attitude_ordering():
     data, b = _booster()
     e = data.extra
     rho = atmosphere.density(0.0)
-    small_d = e["small_body_d_ft"] * FT
-    small_I = e["small_body_I"] * P.SLUG * FT**2
-    vol = math.pi / 4 * small_d**2 * e["fineness_ratio"] * small_d
-    small = b.replace(
-        d=small_d,
-        S=math.pi / 4 * small_d**2,
-        Iy=small_I,
-        Iz=small_I,
-        Ix=0.1 * small_I,
-        mass=e["small_body_rho_B"] * P.SLUG / FT**3 * vol,
-    )
+    small = BC.small_body(b, e)
+    assert small.Ix == pytest.approx(0.1 * small.Iy, rel=1e-12)
     Sp = lambda body: e["fineness_ratio"] * body.d**2  # noqa: E731
     am = BC.booster_aero(e, "magnus")
     af = A.LargeAngleMoments(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=e["CM_pi2_sub"])
@@ -536,16 +526,7 @@ def test_six_dof_settled_average_matches_steady_state(case, law):
     Veq = BC.equilibrium_speed(body, series, rho)
     ss = A.steady_state(body, aero, rho, Veq, p)
     h = A.simulate_large_angle(
-        body,
-        aero,
-        series,
-        rho,
-        theta0=ss.theta,
-        r0=ss.r,
-        p0=p,
-        velocity0=Veq,
-        t_end=12.0,
-        n_out=6001,
+        body, aero, series, rho, **BC.run_start(ss, Veq), t_end=12.0, n_out=6001
     )
     avg = A.settled_average(h, 6.0)
     theory = A.steady_state(body, aero, rho, avg["speed"], p)
@@ -562,16 +543,7 @@ def test_six_dof_casadi_integrator_matches_scipy():
     body, aero, series, rho, V, p = BC.cone_case(3)
     ss = A.steady_state(body, aero, rho, V, p)
     h = A.simulate_large_angle(
-        body,
-        aero,
-        series,
-        rho,
-        theta0=ss.theta + 0.05,
-        r0=ss.r,
-        p0=p,
-        velocity0=V,
-        t_end=1.0,
-        n_out=3,
+        body, aero, series, rho, **BC.run_start(ss, V, 0.05), t_end=1.0, n_out=3
     )
     dae, f_out, names, _, _ = AM._six_dof_function()
     f = casadi.Function("f", [dae["x"], dae["p"]], [dae["ode"]])
@@ -583,14 +555,8 @@ def test_six_dof_casadi_integrator_matches_scipy():
         S=body.S,
         rho=rho,
         g=9.80665,
-        CN1=series.CN1,
-        CN3=series.CN3,
-        CN5=series.CN5,
-        Cx0=series.Cx0,
-        Cx2=series.Cx2,
-        CNp1=series.CNp1,
-        CNp3=series.CNp3,
-        CNp5=series.CNp5,
+        **{n: getattr(series, n) for n in ("CN1", "CN3", "CN5", "Cx0", "Cx2")},
+        **{n: getattr(series, n) for n in ("CNp1", "CNp3", "CNp5")},
         a3=series.CN3 / series.CN1,
         a5=series.CN5 / series.CN1,
         CM=aero.CM_pi2,
@@ -637,10 +603,9 @@ def test_six_dof_pitch_damping_and_frequency_match_cubic_roots(case):
     ss = A.steady_state(body, aero, rho, V, p)
     st = A.stability(body, aero, ss)
     T = 60.0 if case == 1 else 15.0
-    kw = dict(theta0=ss.theta + math.radians(1.0), r0=ss.r, p0=p, velocity0=V, t_end=T, n_out=30001)
-    frozen = A.simulate_large_angle(
-        body.replace(mass=1e6 * body.mass), aero, series, rho, gravity=9.80665e-6, **kw
-    )
+    kw = dict(BC.run_start(ss, V, math.radians(1.0)), t_end=T, n_out=30001)
+    heavy, g = BC.translation(body, frozen=True)
+    frozen = A.simulate_large_angle(heavy, aero, series, rho, gravity=g, **kw)
     re, im = A.oscillation_fit(frozen.t, frozen.states["theta"])
     assert re == pytest.approx(st.roots[1].real, rel=0.01)
     assert im == pytest.approx(st.roots[1].imag, rel=0.01)
@@ -656,32 +621,17 @@ def test_six_dof_booster_spins_settle_on_the_steady_state(kind):
     with translation frozen the 6-DOF settles on the derived steady state (Eqs. 1-4) within
     1 %; with translation free the slow spin drives a helical c.g. motion that shifts θ by
     2-3 % (the translation the two-moment theory neglects, report)."""
-    data, b = _booster()
-    e = data.extra
-    ser = BC.booster_series(e)
-    rho = atmosphere.density(0.0)
-    V = BC.equilibrium_speed(b, ser, rho)
-    if kind == "flap":
-        aero = BC.booster_aero(e, "flap")
-        ss = A.steady_state(b, aero, rho, V, None)
+    b, aero, ser, rho, V, p = BC.booster_case(kind)
+    if kind == "magnus":
+        assert p * b.d / (2 * V) == pytest.approx(0.3)
     else:
-        aero = BC.booster_aero(e, "magnus")
-        ss = A.steady_state(b, aero, rho, V, 0.3 * 2 * V / b.d)
+        assert p is None  # the flap spin sets its roll rate
+    ss = A.steady_state(b, aero, rho, V, p)
     dev = {}
     for frozen in (True, False):
-        body = b.replace(mass=1e6 * b.mass) if frozen else b
+        body, g = BC.translation(b, frozen)
         h = A.simulate_large_angle(
-            body,
-            aero,
-            ser,
-            rho,
-            theta0=ss.theta,
-            r0=ss.r,
-            p0=ss.p,
-            velocity0=V,
-            t_end=150.0,
-            n_out=1501,
-            gravity=9.80665e-6 if frozen else 9.80665,
+            body, aero, ser, rho, **BC.run_start(ss, V), t_end=150.0, n_out=1501, gravity=g
         )
         avg = A.settled_average(h, 75.0)
         th = A.steady_state(b, aero, rho, avg["speed"], ss.p)
@@ -800,24 +750,12 @@ def test_reentry_matches_an_independent_point_mass_integration(kind):
     spin at each step: end time, altitude and speed along the way, and max q′ to 2e-5 relative
     (the compiled model's US 1976 density is ln ρ interpolated on a 10 m grid, relative error
     below 5e-6, which the 25-90 s of drag integrate); α to 1e-9 rad at the same state."""
-    data, b = _booster()
-    e = data.extra
-    ser = A.SeriesAero(CN1=e["CN_a1_sup"], CN3=e["CN_a3_sup"], CN5=e["CN_a5_sup"])
-    spin = A.LargeAngleMoments(
-        Cnr=e["Cnr_sup"], CMq=e["CMq_sup"], CM_pi2=e["CM_pi2_sup_mod"], CMzo=e["CMzo_sup_mod"]
-    )
-    kw = dict(
-        velocity0=e["reentry_velocity_fps"] * FT,
-        altitude0=e["reentry_altitude_ft"] * FT,
-        gamma0=math.radians(e["reentry_gamma_deg"]),
-        CN_pi2=ser.normal_force_pi2(),
-        CA_pi=e["Cx0_sup"],
-    )
-    tumble = dict(CM_pi2=e["CM_pi2_sup_mod"], CMq=e["CMq_sup"]) if kind == "tumbling" else {}
+    b, spin, kw, tumbling = BC.reentry_case()
+    tumble = tumbling if kind == "tumbling" else {}
     run = A.reentry_trajectory(
         b, kind, spin=spin if kind == "autorotative" else None, **tumble, **kw
     )
-    ref = _reentry_oracle(b, kind, CM_pi2=e["CM_pi2_sup_mod"], CMq=e["CMq_sup"], spin=spin, **kw)
+    ref = _reentry_oracle(b, kind, spin=spin, **tumbling, **kw)
     assert run.t[-1] == pytest.approx(ref.t[-1], rel=2e-5)
     y = ref.sol(np.clip(run.t, 0.0, ref.t[-1]))
     for got, want in ((run.altitude, y[0]), (run.velocity, y[1])):

@@ -25,7 +25,9 @@ from symrv.symbolic.reduce import complex_aoa_equation
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import paper_forms_glover as PG
 from tests.oracles.glover_cases import (
+    EQ21_CASE,
     density_for_D,
+    euler_torque_free,
     glover_case_vehicle,
     physical_difference,
     six_dof_trim_roll,
@@ -311,27 +313,6 @@ def test_eq19_21_symbolic():
     assert sp.simplify((d.period - PG.eq21_period(d.p_i, d.Ix, d.Iy)).subs(sub)) == 0
 
 
-def _integrate(p_i, R, Ix, Iy, Iz, periods=6):
-    def rhs(_t, x):
-        p, q, r = x
-        return [(Iy - Iz) * q * r / Ix, (Iz - Ix) * p * r / Iy, (Ix - Iy) * p * q / Iz]
-
-    def r_zero(_t, x):
-        return x[2]
-
-    T = periods * math.pi / (p_i * (1 - Ix / Iy))
-    return solve_ivp(
-        rhs,
-        (0, T),
-        [p_i, 0.0, -R],
-        method="DOP853",
-        rtol=1e-10,
-        atol=1e-12,
-        events=r_zero,
-        dense_output=True,
-    )
-
-
 def test_eq21_against_integration():
     """GL-EQ-21: Eq. 21 vs the torque-free Euler equations (DOP853, rtol 1e-10).
 
@@ -340,8 +321,8 @@ def test_eq21_against_integration():
     on the amplitude and 0.5 % on the period: Eq. 21 is first order in (I_Y − I_Z) and holds
     p = p_i in the coning rate, a 2 % effect here.
     """
-    case = {"p_i": 10.0, "R": math.radians(150.0), "Ix": 0.1, "Iy": 1.0, "Iz": 1.02}
-    sol = _integrate(**case)
+    case = EQ21_CASE
+    sol = euler_torque_free(**case)
     t_min = sol.t_events[0]
     p_min = np.array([sol.sol(tk)[0] for tk in t_min])
     amp_num = case["p_i"] - p_min.mean()

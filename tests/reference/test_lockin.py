@@ -58,14 +58,9 @@ def test_eq3_4_liapunov_coefficient():
     slope = sp.diff(lam_dot, LAM)
     r = ratio_symbols()
     da, db = lockin_derivation.trim_derivatives()
-    back = {
-        r["lam"]: LAM,
-        r["mu"]: defs["mu"],
-        r["alpha_TR"]: defs["alpha_TR"],
-        r["beta_TR"]: defs["beta_TR"],
-        r["delta_alpha"]: defs["delta_alpha"],
-        r["delta_beta"]: defs["delta_beta"],
-    }
+    # the ratio symbols back in the model's (λ stays the symbol LAM of the printed form)
+    back = {r[k]: defs[k] for k in ("mu", "alpha_TR", "beta_TR", "delta_alpha", "delta_beta")}
+    back[r["lam"]] = LAM
     QS = s.qbar * s.S
     p_cr = defs["p_cr"]
     Ixp = s.Ix / (QS * s.d)

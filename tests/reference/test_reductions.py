@@ -56,24 +56,23 @@ def test_seed004_pair_structure_is_exact(pair):
         assert poly.total_degree() == 1
 
 
+def _assert_coefficient(eq, printed, k: int, seed: int) -> None:
+    """Coefficient ``k`` (A, B, C) of a complex-angle equation against the printed one."""
+    derived = (eq.A, eq.B, eq.C)[k]
+    assert_symbolically_equal(derived, printed[k])
+    assert_equal_at_random_points(derived, printed[k], seed=seed)
+
+
 @pytest.mark.parametrize("k", [0, 1, 2], ids=["A", "B", "C"])
 def test_seed001_eq1_complex_coefficients(k):
     """Seed 001 Eq. 1: Ā, B̄, C̄ (HC-EQ-1) from the symmetric limit of the pair."""
-    eq = R.complex_aoa_equation()
-    derived = (eq.A, eq.B, eq.C)[k]
-    reference = P.seed001_complex()[k]
-    assert_symbolically_equal(derived, reference)
-    assert_equal_at_random_points(derived, reference, seed=100 + k)
+    _assert_coefficient(R.complex_aoa_equation(), P.seed001_complex(), k, seed=100 + k)
 
 
 @pytest.mark.parametrize("k", [0, 1, 2], ids=["E_P", "F_P", "G_P"])
 def test_thesis_eq2_20_principal_axes(k):
     """Thesis Eq. 2-20 (principal axes): E_P, F_P, G_P with the corrected G_P sign."""
-    eq = R.principal_axis_equation()
-    derived = (eq.A, eq.B, eq.C)[k]
-    reference = P.thesis_principal()[k]
-    assert_symbolically_equal(derived, reference)
-    assert_equal_at_random_points(derived, reference, seed=200 + k)
+    _assert_coefficient(R.principal_axis_equation(), P.thesis_principal(), k, seed=200 + k)
 
 
 def test_thesis_eq2_20_printed_G_P_sign_is_wrong():
@@ -89,11 +88,8 @@ def test_thesis_eq2_20_printed_G_P_sign_is_wrong():
 def test_thesis_eq2_23_geometric_axes(k):
     """Thesis Eq. 2-23 (geometric axes): E, F, G = G_P + F_P θ_J, small terms deleted."""
     beta_J, alpha_J = R.principal_axis_angles()
-    eq = R.geometric_axis_equation()
-    derived = (eq.A, eq.B, eq.C)[k]
-    reference = P.thesis_geometric(beta_J, alpha_J)[k]
-    assert_symbolically_equal(derived, reference)
-    assert_equal_at_random_points(derived, reference, seed=300 + k)
+    printed = P.thesis_geometric(beta_J, alpha_J)
+    _assert_coefficient(R.geometric_axis_equation(), printed, k, seed=300 + k)
 
 
 def test_seed001_eq6_roll_equation():

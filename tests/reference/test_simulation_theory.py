@@ -345,21 +345,8 @@ def test_fig4_growth_exceeds_the_frozen_coefficient_gain(G):
 @lru_cache(maxsize=1)
 def _eq21_run() -> Trajectory:
     """Torque-free coning of the Eq. 21 body: mode="full", vacuum, no gravity, six periods."""
-    c = SC.EQ21_CASE
-    init = InitialState(1000.0, 100.0, p=c["p_i"], q=0.0, r=-c["R"])
-    return six_dof(
-        SC.eq21_vehicle(),
-        init,
-        SC.EQ21_PERIODS * SC.eq21_printed()[1],
-        mode="full",
-        atmosphere=0.0,
-        earth="none",
-        n_out=6001,
-        rtol=1e-11,
-        atol=1e-12,
-        max_total_alpha=None,
-        stop_altitude=None,
-    )
+    c = SC.eq21_case()
+    return six_dof(c.vehicle, c.initial, c.t_end, **c.settings)
 
 
 def _eq21_simulated() -> tuple[float, float]:
@@ -400,25 +387,10 @@ def test_eq21_extreme_equals_the_conservation_integrals():
 @pytest.mark.slow
 def test_torque_free_motion_conserves_momentum_energy_and_attitude():
     """10⁴ coning periods, products of inertia: |H|, T and H_E to 1e-8, |e| to 1e-10."""
-    v = SC.conservation_vehicle()
+    c = SC.conservation_case()
+    v, init = c.vehicle, c.initial
     assert v.Jxy and v.Jxz and v.Jyz and v.Iy != v.Iz
-    T = SC.CONSERVATION_PERIODS * SC.coning_period(v)
-    p, q, r = SC.CONSERVATION_RATES
-    init = InitialState(1000.0, 100.0, p=p, q=q, r=r)
-    traj = six_dof(
-        v,
-        init,
-        T,
-        mode="full",
-        atmosphere=0.0,
-        earth="none",
-        n_out=2001,
-        rtol=1e-12,
-        atol=1e-12,
-        max_total_alpha=None,
-        stop_altitude=None,
-        max_steps=SC.CONSERVATION_MAX_STEPS,
-    )
+    traj = six_dof(v, init, c.t_end, **c.settings)
     s = traj.states
     w = np.stack([s["p"], s["q"], s["r"]], axis=1)
     H_body = w @ v.inertia_tensor.T

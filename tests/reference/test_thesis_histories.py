@@ -96,20 +96,20 @@ def _equilibrium_lost(h, after: float = 15.0) -> tuple[float, float, float]:
 
 def _largest_fall(h, after: float = 15.0, window: float = 3.0) -> dict[str, float]:
     """The largest fall of λ within ``window`` s starting after ``after`` s: its start, the
-    fall, the fraction of the window with N² < 0 and the mean ball rate over it."""
-    best: tuple[float, int, np.ndarray] | None = None
-    for i in np.flatnonzero(h.t >= after):
-        w = np.flatnonzero((h.t >= h.t[i]) & (h.t <= h.t[i] + window))
-        fall = h.lam[i] - np.min(h.lam[w])
-        if best is None or fall > best[0]:
-            best = (fall, i, w)
-    fall, i, w = best
+    fall and the fraction of the window with N² < 0.
+
+    The output times increase, so the window from output ``i`` is the slice up to
+    ``searchsorted(t, t_i + window, "right")``; the first of equal falls is taken."""
+    assert np.all(np.diff(h.t) > 0)
+    starts = np.flatnonzero(h.t >= after)
+    ends = np.searchsorted(h.t, h.t[starts] + window, side="right")
+    falls = np.array([h.lam[i] - h.lam[i:e].min() for i, e in zip(starts, ends, strict=True)])
+    k = int(np.argmax(falls))
+    i, fall, w = starts[k], falls[k], slice(starts[k], ends[k])
     return {
         "t_start": float(h.t[i]),
-        "lam_start": float(h.lam[i]),
         "fall": float(fall),
         "running_fraction": float(np.mean(h.N2[w] < 0)),
-        "ball_rate": float(np.mean(h.phidot_b[w])),
     }
 
 

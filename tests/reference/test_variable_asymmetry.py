@@ -261,17 +261,8 @@ def test_printed_polynomial_calls_a_stable_equilibrium_unstable(run9_rows):
 # ---------------------------------------------------------------------------
 def _frozen_end(v, ball, cond, altitude, z0, kick, hold_roll=False, t_end=30.0) -> dict:
     """State at the end of a 30 s frozen run from z0 with the ball displaced by ``kick``."""
-    b, init = TC.settle_start(ball, cond, altitude, z0, kick)
-    tr = six_dof(
-        v,
-        init,
-        t_end,
-        mode="frozen",
-        ball=b,
-        atmosphere=float(cond.density),
-        n_out=301,
-        hold_roll=hold_roll,
-    )
+    init, settings = TC.settle_start(ball, cond, altitude, z0, kick)
+    tr = six_dof(v, init, t_end, hold_roll=hold_roll, **settings)
     return {k: float(tr.states[k][-1]) for k in ("alpha", "beta", "phi_b", "phidot_b")}
 
 
@@ -280,11 +271,7 @@ def _settle(case: tuple) -> dict:
     """Reduced equilibria of a settle case; frozen runs from the stable branch (free and
     held roll, ball displaced by 0.3 rad) and from the unstable branch's unreduced
     equilibrium (ball displaced by 1e-3 rad)."""
-    ratio, Cm0, Cn0, h, q, lam = case
-    v = TC.thesis_vehicle(ratio, Cm0, Cn0)
-    ball = TC.thesis_ball(ratio, h, v.mass)
-    alt = TC.altitude_at_q(ratio, q)
-    cond = TC.frozen_condition(v, ball, ratio, alt, lam)
+    v, ball, alt, cond = TC.frozen_case(*case)
     eqs = VA.ball_equilibria(v, ball, cond)
     out = {"stable": [e for e in eqs if e.stable], "unstable": [e for e in eqs if not e.stable]}
     if len(out["stable"]) == 1:
@@ -336,10 +323,7 @@ def test_with_the_roll_held_the_ball_settles_on_the_predicted_position(case):
 
 
 def test_reduced_equilibria_match_the_unreduced_ones():
-    ratio, Cm0, Cn0, h, q, lam = TC.SETTLE_CASES[0]
-    v = TC.thesis_vehicle(ratio, Cm0, Cn0)
-    ball = TC.thesis_ball(ratio, h, v.mass)
-    cond = TC.frozen_condition(v, ball, ratio, TC.altitude_at_q(ratio, q), lam)
+    v, ball, _alt, cond = TC.frozen_case(*TC.SETTLE_CASES[0])
     for e in VA.ball_equilibria(v, ball, cond):
         z, ev = TC.exact_equilibrium(v, ball, cond, e)
         assert abs(TC.wrap_deg(math.degrees(z[4] - e.phi))) < 0.5
@@ -390,10 +374,7 @@ def test_mu_limit_is_where_N_turns_imaginary():
 
 
 def test_ratio_form_matches_the_equilibria_at_a_condition():
-    ratio, Cm0, Cn0, h, q, lam = TC.SETTLE_CASES[3]
-    v = TC.thesis_vehicle(ratio, Cm0, Cn0)
-    ball = TC.thesis_ball(ratio, h, v.mass)
-    cond = TC.frozen_condition(v, ball, ratio, TC.altitude_at_q(ratio, q), lam)
+    v, ball, _alt, cond = TC.frozen_case(*TC.SETTLE_CASES[3])
     bc = VA.ball_condition(v, ball, cond)
     params = VA.ratio_parameters(v, ball)
     assert abs(params.theta_TR / (bc.C + 1j * bc.D) - bc.theta_T) < 1e-14
@@ -427,11 +408,7 @@ def test_larger_ball_shrinks_the_real_N_region():
 def test_running_ball_direction_and_race_roll_torque(y):
     """N imaginary: the ball runs along sign(KHD) (= +KHλ, the corrected 4-32), against p
     for K < 0 < H, so the race friction spins the vehicle down (4-20, 4-33 with +ρhφ̇)."""
-    ratio, Cm0, Cn0, h, q, lam = TC.RUNNING_CASES[2]
-    v = TC.thesis_vehicle(ratio, Cm0, Cn0)
-    ball = TC.thesis_ball(ratio, h, v.mass)
-    alt = TC.altitude_at_q(ratio, q)
-    cond = TC.frozen_condition(v, ball, ratio, alt, lam)
+    v, ball, alt, cond = TC.frozen_case(*TC.RUNNING_CASES[2])
     rb, bc = VA.running_ball(v, ball, cond), VA.ball_condition(v, ball, cond)
     # 40 s frozen run from the ball at rest at φ = 0; mean ball rate over the second half
     tr = six_dof(
@@ -554,17 +531,7 @@ def test_flap_at_90_degrees_is_the_ball(y):
 def test_flap_stiffness_is_C_6():
 
     fk = FL.flap_stiffness()
-    printed = P.flap_K_printed(
-        S.x_b,
-        S.p,
-        S.CN_alpha,
-        S.qbar * S.S,
-        S.m,
-        sp.Symbol("rho_f", positive=True),
-        sp.Symbol("C_Nf", real=True),
-        fk["rho_g"],
-        sp.Symbol("m_f", positive=True),
-    )
+    printed = P.flap_K_printed_in_model_symbols(S, fk["rho_g"])
     assert sp.expand(fk["K"] - printed) == 0
 
 
@@ -587,10 +554,7 @@ def test_inputs_are_checked():
 
 def test_unreduced_jacobian_helper_consistency():
     """ball_state_equilibrium from BallEquilibrium.state_guess converges (q ≅ βp, r ≅ αp)."""
-    ratio, Cm0, Cn0, h, q, lam = TC.SETTLE_CASES[1]
-    v = TC.thesis_vehicle(ratio, Cm0, Cn0)
-    ball = TC.thesis_ball(ratio, h, v.mass)
-    cond = TC.frozen_condition(v, ball, ratio, TC.altitude_at_q(ratio, q), lam)
+    v, ball, _alt, cond = TC.frozen_case(*TC.SETTLE_CASES[1])
     e = VA.ball_equilibria(v, ball, cond)[1]
     args = (v, ball.parameters(), cond.velocity, cond.density, cond.roll_rate)
     z = ball_state_equilibrium(*args, e.state_guess(cond.roll_rate))

@@ -199,6 +199,20 @@ def _slender_cone_design(d_ft, bluntness, beta_psf, margin=0.06):
 PRINTED = 1e-9
 
 
+def _assert_newtonian_design(data, d_ft, bluntness, beta_psf) -> dict[str, float]:
+    """The catalogue file's length, c.g., aerodynamic coefficients, mass and I_Y are the
+    :func:`_slender_cone_design` values to the printed figures; returns the design."""
+    v, g = data.vehicle, data.geometry
+    ref = _slender_cone_design(d_ft, bluntness, beta_psf)
+    assert g["length"] == pytest.approx(ref["L"], rel=PRINTED)
+    assert g["x_cg"] == pytest.approx(ref["x_cg"], rel=PRINTED)
+    for name in ("CA", "CN_alpha", "Cm_alpha", "Cm_q"):
+        assert getattr(v.aero, name) == pytest.approx(ref[name], rel=PRINTED), name
+    assert v.mass == pytest.approx(ref["mass"], rel=PRINTED)
+    assert v.Iy == pytest.approx(ref["Iy"], rel=PRINTED)
+    return ref
+
+
 def test_rvrtv_geometry_from_the_papers():
     """Hodapp & Clark 1971 and Hodapp (unsymmetrical derivatives): 10° cone, 1.25 ft base,
     r_n/r_b = 0.0167."""
@@ -214,16 +228,10 @@ def test_rvrtv_geometry_from_the_papers():
 def test_rvrtv_values_recomputed_with_newtonian_theory():
     """The derivation in rvrtv.toml's header, redone with symrv.vehicles.newtonian."""
     data = load_vehicle_data("rvrtv")
-    v, g = data.vehicle, data.geometry
-    ref = _slender_cone_design(1.25, 0.0167, 1100.0)
-    assert g["length"] == pytest.approx(ref["L"], rel=PRINTED)
-    assert g["x_cg"] == pytest.approx(ref["x_cg"], rel=PRINTED)
+    v = data.vehicle
+    ref = _assert_newtonian_design(data, 1.25, 0.0167, 1100.0)
     assert data.extra["x_cp"] == pytest.approx(ref["x_cp"], rel=PRINTED)
-    for name in ("CA", "CN_alpha", "Cm_alpha", "Cm_q"):
-        assert getattr(v.aero, name) == pytest.approx(ref[name], rel=PRINTED), name
-    assert v.mass == pytest.approx(ref["mass"], rel=PRINTED)
     assert v.Ix == pytest.approx(ref["Ix"], rel=PRINTED)
-    assert v.Iy == pytest.approx(ref["Iy"], rel=PRINTED)
     assert v.Iz == v.Iy
     assert data.extra["ballast_mass"] == pytest.approx(ref["m_b"], rel=PRINTED)
     assert v.aero.Cm_alphadot == 0.0 and v.is_axisymmetric
@@ -271,15 +279,8 @@ def test_glover_body_given_values():
 
 def test_glover_body_values_recomputed_with_newtonian_theory():
     data = load_vehicle_data("glover_body")
-    v, g = data.vehicle, data.geometry
-    ref = _slender_cone_design(1.5, 0.1, 640.0)
-    assert g["length"] == pytest.approx(ref["L"], rel=PRINTED)
-    assert g["x_cg"] == pytest.approx(ref["x_cg"], rel=PRINTED)
-    for name in ("CA", "CN_alpha", "Cm_alpha", "Cm_q"):
-        assert getattr(v.aero, name) == pytest.approx(ref[name], rel=PRINTED), name
-    assert v.mass == pytest.approx(ref["mass"], rel=PRINTED)
-    assert v.Iy == pytest.approx(ref["Iy"], rel=PRINTED)
-    assert v.Ix == pytest.approx(0.1 * ref["Iy"], rel=PRINTED)
+    ref = _assert_newtonian_design(data, 1.5, 0.1, 640.0)
+    assert data.vehicle.Ix == pytest.approx(0.1 * ref["Iy"], rel=PRINTED)
 
 
 # ---------------------------------------------------------------- thesis

@@ -165,20 +165,25 @@ def _document(mass=GOOD_MASS, geometry=GOOD_GEOMETRY, aero=GOOD_AERO, top='name 
     return top + "\n" + mass + "\n" + geometry + "\n" + aero
 
 
+def _mass(old, new):
+    """The good document with ``old`` of its [mass_properties] replaced by ``new``."""
+    return _document(mass=GOOD_MASS.replace(old, new))
+
+
+def _geometry(*lines):
+    """The good document with a [geometry] table of ``lines``."""
+    return _document(geometry="[geometry]\n" + "".join(f"{line}\n" for line in lines))
+
+
+def _aero(*lines):
+    """The good document with an [aero] table of ``lines``."""
+    return _document(aero="[aero]\n" + "".join(f"{line}\n" for line in lines))
+
+
 BAD_CASES = {
     # id: (document, key, value text, expectation fragment)
-    "missing required key": (
-        _document(mass="[mass_properties]\nmass = 30.0\nIx = 0.3\nIy = 3.0\n"),
-        "mass_properties.Iz",
-        "None",
-        "missing",
-    ),
-    "missing reference length": (
-        _document(geometry="[geometry]\nS = 0.1\n"),
-        "geometry.d",
-        "None",
-        "missing",
-    ),
+    "missing required key": (_mass("Iz = 3.0\n", ""), "mass_properties.Iz", "None", "missing"),
+    "missing reference length": (_geometry("S = 0.1"), "geometry.d", "None", "missing"),
     "missing table": (
         'name = "bad"\n' + GOOD_MASS + GOOD_GEOMETRY,
         "aero",
@@ -186,7 +191,7 @@ BAD_CASES = {
         "the [aero] table",
     ),
     "unknown aero key": (
-        _document(aero="[aero]\nCm_alfa = -0.3\n"),
+        _aero("Cm_alfa = -0.3"),
         "aero.Cm_alfa",
         "-0.3",
         "did you mean 'Cm_alpha'?",
@@ -203,128 +208,88 @@ BAD_CASES = {
         "'x'",
         "did you mean 'source'?",
     ),
-    "wrong unit": (
-        _document(geometry='[geometry]\nd = "3 kg"\n'),
-        "geometry.d",
-        "'3 kg'",
-        "a length",
-    ),
+    "wrong unit": (_geometry('d = "3 kg"'), "geometry.d", "'3 kg'", "a length"),
     "wrong unit for inertia": (
-        _document(mass=GOOD_MASS.replace("Ix = 0.3", 'Ix = "0.3 kg*m"')),
+        _mass("Ix = 0.3", 'Ix = "0.3 kg*m"'),
         "mass_properties.Ix",
         "'0.3 kg*m'",
         "mass·length²",
     ),
     "angle unit on a constant coefficient": (
-        _document(aero='[aero]\nCm0 = "0.001 /rad"\n'),
+        _aero('Cm0 = "0.001 /rad"'),
         "aero.Cm0",
         "'0.001 /rad'",
         "dimensionless coefficient",
     ),
     "angle unit on a slope": (
-        _document(aero='[aero]\nCN_alpha = "1.8 deg"\n'),
+        _aero('CN_alpha = "1.8 deg"'),
         "aero.CN_alpha",
         "'1.8 deg'",
         "per-radian",
     ),
     "negative mass": (
-        _document(mass=GOOD_MASS.replace("mass = 30.0", 'mass = "-3 kg"')),
+        _mass("mass = 30.0", 'mass = "-3 kg"'),
         "mass_properties.mass",
         "'-3 kg'",
         "positive",
     ),
-    "negative inertia": (
-        _document(mass=GOOD_MASS.replace("Iy = 3.0", "Iy = -3.0")),
-        "mass_properties.Iy",
-        "-3.0",
-        "positive",
-    ),
-    "zero reference length": (
-        _document(geometry='[geometry]\nd = "0 ft"\n'),
-        "geometry.d",
-        "'0 ft'",
-        "positive",
-    ),
+    "negative inertia": (_mass("Iy = 3.0", "Iy = -3.0"), "mass_properties.Iy", "-3.0", "positive"),
+    "zero reference length": (_geometry('d = "0 ft"'), "geometry.d", "'0 ft'", "positive"),
     "triangle inequality": (
-        _document(mass=GOOD_MASS.replace("Ix = 0.3", "Ix = 6.5")),
+        _mass("Ix = 0.3", "Ix = 6.5"),
         "mass_properties.Ix",
         "6.5",
         "Ix < Iy + Iz",
     ),
     "non-numeric text": (
-        _document(mass=GOOD_MASS.replace("mass = 30.0", 'mass = "heavy"')),
+        _mass("mass = 30.0", 'mass = "heavy"'),
         "mass_properties.mass",
         "'heavy'",
         "a mass",
     ),
     "number without unit for a length": (
-        _document(geometry='[geometry]\nd = "0.4"\n'),
+        _geometry('d = "0.4"'),
         "geometry.d",
         "'0.4'",
         "needs a unit",
     ),
     "code in a unit string": (
-        _document(geometry="[geometry]\nd = \"1 __import__('os').system('true')\"\n"),
+        _geometry("d = \"1 __import__('os').system('true')\""),
         "geometry.d",
         "__import__",
         "not a plain 'number unit' quantity",
     ),
     "expression instead of a number": (
-        _document(geometry='[geometry]\nd = "2*0.2 m"\n'),
+        _geometry('d = "2*0.2 m"'),
         "geometry.d",
         "'2*0.2 m'",
         "a length",
     ),
     "statement separator": (
-        _document(geometry='[geometry]\nd = "1 ft; 2 ft"\n'),
+        _geometry('d = "1 ft; 2 ft"'),
         "geometry.d",
         "'1 ft; 2 ft'",
         "not a plain",
     ),
     "unknown unit": (
-        _document(geometry='[geometry]\nd = "1 furlongz"\n'),
+        _geometry('d = "1 furlongz"'),
         "geometry.d",
         "'1 furlongz'",
         "not a known unit",
     ),
-    "bool given as number": (
-        _document(aero="[aero]\nCA = true\n"),
-        "aero.CA",
-        "True",
-        "boolean",
-    ),
-    "nan": (
-        _document(aero="[aero]\nCm_q = nan\n"),
-        "aero.Cm_q",
-        "nan",
-        "finite",
-    ),
-    "array instead of number": (
-        _document(aero="[aero]\nCA = [0.1, 0.2]\n"),
-        "aero.CA",
-        "[0.1, 0.2]",
-        "coefficient",
-    ),
-    "note not a string": (
-        _document() + "\n[notes]\nmass = 3\n",
-        "notes.mass",
-        "3",
-        "a string",
-    ),
+    "bool given as number": (_aero("CA = true"), "aero.CA", "True", "boolean"),
+    "nan": (_aero("Cm_q = nan"), "aero.Cm_q", "nan", "finite"),
+    "array instead of number": (_aero("CA = [0.1, 0.2]"), "aero.CA", "[0.1, 0.2]", "coefficient"),
+    "note not a string": (_document() + "\n[notes]\nmass = 3\n", "notes.mass", "3", "a string"),
     "extra not a plain number": (
         _document() + '\n[extra]\nCM_pi2 = "0.07"\n',
         "extra.CM_pi2",
         "'0.07'",
         "plain finite",
     ),
-    "name missing": (
-        _document(top=""),
-        "name",
-        "None",
-        "non-empty string",
-    ),
+    "name missing": (_document(top=""), "name", "None", "non-empty string"),
     "half angle out of range": (
-        _document(geometry='[geometry]\nd = 0.4\nhalf_angle = "95 deg"\n'),
+        _geometry("d = 0.4", 'half_angle = "95 deg"'),
         "geometry.half_angle",
         "'95 deg'",
         "between 0 and 90 deg",
@@ -445,12 +410,12 @@ HOSTILE_CASES = {
     # id: (file content (str or bytes), dotted key in the error, fragment of the expectation)
     "non-UTF-8 bytes": (b'name = "\xff\xfe"\n', "(encoding)", "UTF-8 text"),
     "integer beyond float range": (
-        _document(mass=GOOD_MASS.replace("mass = 30.0", "mass = " + "9" * 400)),
+        _mass("mass = 30.0", "mass = " + "9" * 400),
         "mass_properties.mass",
         "finite",
     ),
     "integer beyond Python's digit limit": (
-        _document(mass=GOOD_MASS.replace("mass = 30.0", "mass = " + "9" * 5000)),
+        _mass("mass = 30.0", "mass = " + "9" * 5000),
         "(syntax)",
         "numbers of a sensible size",
     ),
@@ -476,29 +441,29 @@ HOSTILE_CASES = {
         "mass_properties.Ix",
         "strict triangle inequality",
     ),
-    "negative axial force": (_document(aero="[aero]\nCA = -0.5\n"), "aero.CA", "non-negative"),
+    "negative axial force": (_aero("CA = -0.5"), "aero.CA", "non-negative"),
     "c.g. offset outside the body": (
         _document(mass=GOOD_MASS + "z_cg = 1e300\n"),
         "mass_properties.z_cg",
         "inside the body",
     ),
     "x_cg beyond the body length": (
-        _document(geometry="[geometry]\nd = 0.4\nlength = 1.0\nx_cg = 1.5\n"),
+        _geometry("d = 0.4", "length = 1.0", "x_cg = 1.5"),
         "geometry.x_cg",
         "within the body length",
     ),
     "denormal mass": (
-        _document(mass=GOOD_MASS.replace("mass = 30.0", "mass = 5e-324")),
+        _mass("mass = 30.0", "mass = 5e-324"),
         "mass_properties.mass",
         "a physical vehicle",
     ),
     "a constant in a unit string": (
-        _document(mass=GOOD_MASS.replace("mass = 30.0", 'mass = "1 kg*pi**400"')),
+        _mass("mass = 30.0", 'mass = "1 kg*pi**400"'),
         "mass_properties.mass",
         "at most ±4",
     ),
     "the speed of light as a unit": (
-        _document(geometry='[geometry]\nd = "1e-9 c*s"\n'),
+        _geometry('d = "1e-9 c*s"'),
         "geometry.d",
         "physical constant",
     ),

@@ -120,7 +120,10 @@ def _files_of(stem: str) -> list[str]:
     return sorted(["README.md", "errata.md", f"{stem}.md", f"data/{stem}.json"])
 
 
-def _refused(exc: pytest.ExceptionInfo, *fragments: str) -> None:
+def _build_refused(fake: Fake, out: Path, *fragments: str) -> None:
+    """Building into ``out`` raises ReportOutError with one line holding every fragment."""
+    with pytest.raises(ReportOutError) as exc:
+        fake.build(out)
     message = str(exc.value)
     assert "\n" not in message
     assert "; expected " in message
@@ -163,9 +166,9 @@ def test_a_users_directory_is_refused_before_any_derivation(work, fakes):
     out = work / "reports"
     out.mkdir()
     (out / "thesis.tex").write_text("my thesis\n", encoding="utf-8")
-    with pytest.raises(ReportOutError) as exc:
-        fake.build(out)
-    _refused(exc, str(out), "is not empty and not a symrv report (no .symrv-report marker)")
+    _build_refused(
+        fake, out, str(out), "is not empty and not a symrv report (no .symrv-report marker)"
+    )
     assert fake.calls == 0
     assert _tree(out) == {"thesis.tex": "my thesis\n"}
     assert sorted(p.name for p in work.iterdir()) == ["reports"]
@@ -260,9 +263,7 @@ def test_the_working_directory_is_refused_even_when_it_is_a_report(work, fakes, 
     fake.build(out)
     before = _tree(out)
     monkeypatch.chdir(out)
-    with pytest.raises(ReportOutError) as exc:
-        fake.build(Path("."))
-    _refused(exc, "is the working directory")
+    _build_refused(fake, Path("."), "is the working directory")
     assert fake.calls == 1
     assert _tree(out) == before
 
@@ -275,9 +276,7 @@ def test_an_ancestor_of_the_working_directory_is_refused(work, fakes, monkeypatc
     monkeypatch.chdir(out / "data" / "deeper")
     before = _tree(out)
     for given in (out, Path(".."), Path("../..")):
-        with pytest.raises(ReportOutError) as exc:
-            fake.build(given)
-        _refused(exc, "contains the working directory")
+        _build_refused(fake, given, "contains the working directory")
     assert fake.calls == 1
     assert _tree(out) == before
 
@@ -287,15 +286,9 @@ def test_the_home_directory_its_ancestors_and_the_root_are_refused(work, fakes, 
     home = work / "home"
     home.mkdir()  # empty: only the rule refuses it
     monkeypatch.setenv("HOME", str(home))
-    with pytest.raises(ReportOutError) as exc:
-        fake.build(home)
-    _refused(exc, str(home), "is the home directory")
-    with pytest.raises(ReportOutError) as exc:
-        fake.build(work)
-    _refused(exc, "contains the home directory")
-    with pytest.raises(ReportOutError) as exc:
-        fake.build(Path("/"))
-    _refused(exc, "is the root of the file system")
+    _build_refused(fake, home, str(home), "is the home directory")
+    _build_refused(fake, work, "contains the home directory")
+    _build_refused(fake, Path("/"), "is the root of the file system")
     assert fake.calls == 0
     assert sorted(p.name for p in work.iterdir()) == ["home"]
 
@@ -304,9 +297,7 @@ def test_a_file_is_refused(work, fakes):
     fake = fakes()
     out = work / "reports"
     out.write_text("not a directory\n", encoding="utf-8")
-    with pytest.raises(ReportOutError) as exc:
-        fake.build(out)
-    _refused(exc, str(out), "is a regular file, not a directory")
+    _build_refused(fake, out, str(out), "is a regular file, not a directory")
     assert fake.calls == 0
     assert out.read_text(encoding="utf-8") == "not a directory\n"
     assert sorted(p.name for p in work.iterdir()) == ["reports"]
@@ -319,9 +310,7 @@ def test_a_symbolic_link_is_refused_even_to_a_report(work, fakes):
     before = _tree(target)
     link = work / "reports"
     link.symlink_to(target)
-    with pytest.raises(ReportOutError) as exc:
-        fake.build(link)
-    _refused(exc, str(link), f"is a symbolic link (to {target})")
+    _build_refused(fake, link, str(link), f"is a symbolic link (to {target})")
     assert fake.calls == 1
     assert link.is_symlink() and _tree(target) == before
 
@@ -355,10 +344,9 @@ def test_a_foreign_file_in_a_previous_report_is_refused(work, fakes, foreign, na
     else:
         (out / foreign).write_text("mine\n", encoding="utf-8")
     before = _tree(out)
-    with pytest.raises(ReportOutError) as exc:
-        fake.build(out)
-    _refused(
-        exc,
+    _build_refused(
+        fake,
+        out,
         str(out),
         f"contains {named}, which is not a file of the previous report",
         f"not listed in its {MARKER}",
@@ -376,9 +364,7 @@ def test_a_foreign_file_appearing_during_the_build_is_refused_at_the_swap(work, 
     out = work / "reports"
     fake.build(out)
     monkeypatch.setenv("SYMRV_FAKE_DROP", str(out / "notes.txt"))
-    with pytest.raises(ReportOutError) as exc:
-        fake.build(out)
-    _refused(exc, "contains notes.txt")
+    _build_refused(fake, out, "contains notes.txt")
     assert fake.calls == 2
     assert (out / "notes.txt").read_text(encoding="utf-8") == "dropped meanwhile\n"
     assert _marker(out)["files"] == _files_of("fake")
@@ -413,9 +399,7 @@ def test_a_fake_marker_is_refused(work, fakes, content):
         (out / MARKER).write_text(content, encoding="utf-8")
     before = _tree(out)
     calls = fake.calls
-    with pytest.raises(ReportOutError) as exc:
-        fake.build(out)
-    _refused(exc, str(out), f"has a {MARKER} that is not a symrv report marker")
+    _build_refused(fake, out, str(out), f"has a {MARKER} that is not a symrv report marker")
     assert fake.calls == calls
     assert _tree(out) == before
 
@@ -455,9 +439,7 @@ def test_a_report_without_marker_is_refused_otherwise(work, fakes, case):
         (out / "README.md").write_text("# My notes\n- [x](seed004_table1.md)\n", "utf-8")
         expected = "not a symrv report (no .symrv-report marker)"
     before = _tree(out)
-    with pytest.raises(ReportOutError) as exc:
-        fake.build(out)
-    _refused(exc, expected)
+    _build_refused(fake, out, expected)
     assert fake.calls == 0
     assert _tree(out) == before
 
