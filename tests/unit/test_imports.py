@@ -78,37 +78,37 @@ def test_lazy_import_defers_until_first_use():
     assert module.main is sys.modules["json.tool"].main
 
 
-def test_lazy_import_of_a_submodule_runs_no_package_above_it():
-    """Declaring ``symrv.plotting.maps`` imports neither ``symrv.plotting`` nor matplotlib."""
-    code = (
-        "import sys\n"
-        "from symrv._lazy import lazy_import\n"
-        "maps = lazy_import('symrv.plotting.maps')\n"
-        "assert 'symrv.plotting' not in sys.modules and 'matplotlib' not in sys.modules\n"
-        "assert callable(maps.plot_stability_map) and 'matplotlib' in sys.modules\n"
-    )
+def _run_fresh(*lines: str) -> None:
+    """Run ``lines`` in a new interpreter (nothing imported yet); fail with its stderr."""
+    code = "import sys\n" + "\n".join(lines) + "\n"
     run = subprocess.run(
         [sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=False
     )
     assert run.returncode == 0, run.stderr
+
+
+def test_lazy_import_of_a_submodule_runs_no_package_above_it():
+    """Declaring ``symrv.plotting.maps`` imports neither ``symrv.plotting`` nor matplotlib."""
+    _run_fresh(
+        "from symrv._lazy import lazy_import",
+        "maps = lazy_import('symrv.plotting.maps')",
+        "assert 'symrv.plotting' not in sys.modules and 'matplotlib' not in sys.modules",
+        "assert callable(maps.plot_stability_map) and 'matplotlib' in sys.modules",
+    )
 
 
 def test_the_symbolic_stage_loads_its_modules_on_first_use():
-    """``from symrv import symbolic`` imports no SymPy; ``symbolic.roll`` is the module."""
-    code = (
-        "import sys\n"
-        "from symrv import symbolic\n"
-        "assert 'sympy' not in sys.modules and 'symrv.symbolic.roll' not in sys.modules\n"
-        "import symrv.symbolic.roll as roll\n"
-        "assert symbolic.roll is roll and 'roll' in dir(symbolic)\n"
-        "try:\n"
-        "    symbolic.casadi\n"
-        "except AttributeError as e:\n"
-        "    assert 'symrv.symbolic' in str(e) and 'casadi' in str(e)\n"
-        "else:\n"
-        "    raise SystemExit('no AttributeError')\n"
+    """``from symrv import symbolic`` imports no SymPy; ``symbolic.roll`` is the module;
+    an unknown name is an AttributeError naming the package."""
+    _run_fresh(
+        "from symrv import symbolic",
+        "assert 'sympy' not in sys.modules and 'symrv.symbolic.roll' not in sys.modules",
+        "import symrv.symbolic.roll as roll",
+        "assert symbolic.roll is roll and 'roll' in dir(symbolic)",
+        "try:",
+        "    symbolic.casadi",
+        "except AttributeError as e:",
+        "    assert 'symrv.symbolic' in str(e) and 'casadi' in str(e)",
+        "else:",
+        "    raise SystemExit('no AttributeError')",
     )
-    run = subprocess.run(
-        [sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=False
-    )
-    assert run.returncode == 0, run.stderr
