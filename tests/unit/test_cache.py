@@ -414,3 +414,35 @@ def test_a_library_is_hashed_once_per_version(cache_dir, monkeypatch):
     with pytest.warns(cache.CacheWarning, match="does not match the digest"):
         assert not cache.trusted_library(library)
     assert len(hashed) == 2
+
+
+def test_a_package_loaded_on_first_use_counts_with_the_modules_read_through_it():
+    """``from symrv import symbolic`` then ``symbolic.roll.x``: the digest covers
+    symrv.symbolic.roll (a change there must invalidate what was derived from it),
+    not the symbolic modules the text never reads."""
+    text = (
+        "from symrv import symbolic\n"
+        "from symrv import symbolic as s\n"
+        "x = symbolic.roll.amplification_symbolic()\n"
+        "y = s.trim.ratio_form()\n"
+        "z = other.symbolic.reduce\n"
+    )
+    found = sources.imports_in_text(text, "symrv", sources._module_files())
+    assert {"symrv.symbolic.roll", "symrv.symbolic.trim"} <= found
+    assert "symrv.symbolic.reduce" not in found
+
+
+def test_the_digest_of_a_stage_changes_with_a_symbolic_module_it_reads(tmp_path, monkeypatch):
+    before = sources.source_digest("symrv.simulate.models")
+    files = dict(sources._module_files())
+    copy = tmp_path / "flight.py"
+    copy.write_text(files["symrv.symbolic.flight"].read_text(encoding="utf-8") + "\n# edited\n")
+    files["symrv.symbolic.flight"] = copy
+    monkeypatch.setattr(sources, "_module_files", lambda: files)
+    for cached in (sources._imports, sources.source_digest):
+        cached.cache_clear()
+    try:
+        assert sources.source_digest("symrv.simulate.models") != before
+    finally:
+        for cached in (sources._imports, sources.source_digest):
+            cached.cache_clear()
