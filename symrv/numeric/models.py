@@ -29,9 +29,10 @@ from typing import TYPE_CHECKING, Any
 import casadi
 import numpy as np
 
+from symrv import symbolic
+from symrv._lazy import lazy_import
 from symrv.cache import derived
 from symrv.model import Vehicle
-from symrv.numeric.bridge import to_casadi, to_numpy, to_sx
 from symrv.parameters import (
     BALL,
     SIX_DOF,
@@ -40,18 +41,13 @@ from symrv.parameters import (
     parameter_values,
     parameter_vector,
 )
-from symrv.symbolic.parameters import parameter_symbols
-from symrv.symbolic.six_dof import six_dof
-from symrv.symbolic.symbols import SYM
-from symrv.symbolic.two_body import (
-    EQUIVALENT_NAMES,
-    fixed_ball_body,
-    mass_substitutions,
-    two_body_equations,
-)
 
-if TYPE_CHECKING:  # SymPy is used through the bridge only
+if TYPE_CHECKING:  # SymPy is used through the bridge only, when a function is built
     import sympy as sp
+
+    from symrv.numeric import bridge
+else:
+    bridge = lazy_import("symrv.numeric.bridge")
 
 __all__ = [
     "angle_state_equilibrium",
@@ -80,7 +76,7 @@ def six_dof_function() -> casadi.Function:
         ``xdot = f(x, theta)`` with inputs ``x`` (u, v, w, p, q, r) and
         ``theta`` (layout :data:`symrv.parameters.SIX_DOF`).
     """
-    return _rhs_function(six_dof(), "six_dof")
+    return _rhs_function(symbolic.six_dof.six_dof(), "six_dof")
 
 
 @derived("the compiled vehicle + ball equations")
@@ -95,12 +91,12 @@ def two_body_function() -> casadi.Function:
         parameters followed by ``(m_b, x_b, rho_b, h_b)``
         (:func:`symrv.symbolic.two_body.two_body_equations`).
     """
-    return _rhs_function(two_body_equations(), "two_body")
+    return _rhs_function(symbolic.two_body.two_body_equations(), "two_body")
 
 
 def _rhs_function(model: Any, name: str) -> casadi.Function:
     """``xdot = f(x, theta)`` of a derived model's ``rhs`` in its ``state`` and ``parameters``."""
-    return to_casadi(
+    return bridge.to_casadi(
         {"xdot": model.rhs},
         {"x": list(model.state), "theta": list(model.parameters)},
         name=name,
@@ -289,7 +285,7 @@ def pair_state_matrix(
         [
             casadi.vertcat(
                 *[
-                    to_sx(e, dict(zip(syms, [sx[i] for i in range(len(syms))], strict=True)))
+                    bridge.to_sx(e, dict(zip(syms, [sx[i] for i in range(len(syms))], strict=True)))
                     for e in exprs
                 ]
             )
@@ -487,14 +483,19 @@ _FIXED_BALL = SIX_DOF.extend("m_b", "x_b", "rho_b", "phi_b")
 
 @derived("the compiled fixed-ball functions")
 def _fixed_ball_functions(lateral_inertia: bool):
-    S = SYM
-    params = fixed_ball_body().parameters
+    S = symbolic.symbols.SYM
+    params = symbolic.two_body.fixed_ball_body().parameters
     tau = 1 if lateral_inertia else 0
-    names = [*EQUIVALENT_NAMES, "CZ_alpha", "CY_beta"]
+    names = [*symbolic.two_body.EQUIVALENT_NAMES, "CZ_alpha", "CY_beta"]
     exprs = [
-        params.get(S[n], S[n]).xreplace({S.tau: tau}).xreplace(mass_substitutions()) for n in names
+        params.get(S[n], S[n])
+        .xreplace({S.tau: tau})
+        .xreplace(symbolic.two_body.mass_substitutions())
+        for n in names
     ]
-    return names, to_numpy(exprs, parameter_symbols(_FIXED_BALL), modules="math", cse=False)
+    return names, bridge.to_numpy(
+        exprs, symbolic.parameters.parameter_symbols(_FIXED_BALL), modules="math", cse=False
+    )
 
 
 def fixed_ball_vehicle(

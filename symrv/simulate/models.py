@@ -31,15 +31,16 @@ from __future__ import annotations
 import threading
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import casadi
 import numpy as np
 
+from symrv import symbolic
+from symrv._lazy import lazy_import
 from symrv.atmosphere import density
 from symrv.cache import derived
 from symrv.model import Vehicle
-from symrv.numeric.bridge import to_casadi
 from symrv.numeric.extrapolation import ExtrapolationIntegrator
 from symrv.numeric.models import (
     hold_roll,
@@ -57,8 +58,11 @@ from symrv.simulate.state import (
     body_velocity,
     quaternion_from_matrix,
 )
-from symrv.symbolic.flight import flight_equations
-from symrv.symbolic.parameters import layout_of
+
+if TYPE_CHECKING:  # SymPy only when a model is derived and compiled (not in the cache)
+    from symrv.numeric import bridge
+else:
+    bridge = lazy_import("symrv.numeric.bridge")
 
 __all__ = ["ATMOSPHERES", "EARTH_MODELS", "G0", "MODES", "MU_EARTH", "R_EARTH"]
 
@@ -227,13 +231,13 @@ def _flight_outputs(
 
 @derived("the compiled full flight model")
 def _full_model(earth: str, atmosphere: str) -> _Model:
-    eq = flight_equations(earth)
-    f = to_casadi(
+    eq = symbolic.flight.flight_equations(earth)
+    f = bridge.to_casadi(
         {"xdot": eq.rhs, "h": eq.altitude},
         {"x": list(eq.state), "theta": list(eq.parameters)},
         name=f"flight_{earth}",
     )
-    layout = layout_of(eq.parameters)
+    layout = symbolic.parameters.layout_of(eq.parameters)
     x, theta, par, t = _mode_symbols(len(eq.state), layout)
     h = f(x, theta)[1]
     rho = _density(h, atmosphere, par["rho"])
