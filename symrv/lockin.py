@@ -27,12 +27,10 @@ from symrv.parameters import SYMMETRIC, parameter_values
 
 if TYPE_CHECKING:
     import scipy.optimize as optimize
-    import sympy as sp
 
     from symrv.numeric import bridge
 else:
     optimize = lazy_import("scipy.optimize")
-    sp = lazy_import("sympy")
     bridge = lazy_import("symrv.numeric.bridge")
 
 __all__ = [
@@ -47,7 +45,7 @@ def _compiled():
     s = symbolic.symbols.SYM
     rr = symbolic.symbols.roll_ratio_symbols()
     lam_dot = symbolic.lockin.roll_ratio_equation(True)
-    slope = sp.diff(lam_dot, rr["lam"])
+    slope = symbolic.lockin.roll_ratio_slope(True)
     inputs = {
         "theta": list(symbolic.parameters.parameter_symbols(SYMMETRIC)),
         "flight": [s.qbar, s.V],

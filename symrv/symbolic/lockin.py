@@ -22,7 +22,7 @@ from symrv.symbolic import aero, reduce
 from symrv.symbolic import trim as trim_derivation
 from symrv.symbolic.symbols import SYM, ratio_symbols, roll_ratio_symbols
 
-__all__ = ["roll_ratio_equation", "trim_derivatives"]
+__all__ = ["roll_ratio_equation", "roll_ratio_slope", "trim_derivatives"]
 
 
 @derived("the trim derivatives (thesis Eq. 3-4)")
@@ -105,3 +105,27 @@ def roll_ratio_equation(with_trim: bool = True) -> sp.Expr:
     if with_trim:
         M_X = M_X.xreplace({s.alpha: alpha_T, s.beta: beta_T})
     return M_X / (s.Ix * p_cr) - lam * pcr_rate
+
+
+def roll_ratio_slope(with_trim: bool = True) -> sp.Expr:
+    """Derive ``∂λ̇/∂λ``, the slope whose sign decides an equilibrium's stability (thesis Eq. 3-4).
+
+    Parameters
+    ----------
+    with_trim : bool, optional
+        As in :func:`roll_ratio_equation`.
+
+    Returns
+    -------
+    sympy.Expr
+        The derivative of :func:`roll_ratio_equation` with respect to ``lam``:
+        an equilibrium ``λ̇ = 0`` is stable (lock-in) where it is negative.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.lockin import roll_ratio_slope
+    >>> from symrv.symbolic.symbols import roll_ratio_symbols
+    >>> roll_ratio_symbols()["pcr_rate"] in roll_ratio_slope(with_trim=False).free_symbols
+    True
+    """
+    return sp.diff(roll_ratio_equation(with_trim), roll_ratio_symbols()["lam"])
