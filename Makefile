@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: report test lint bench clean
+.PHONY: report test lint bench clean pdf
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -15,6 +15,11 @@ $(STAMP): pyproject.toml
 report: $(STAMP)
 	$(BIN)/symrv --progress report --out reports
 	$(BIN)/symrv --progress cache build
+
+# The derived equations as a PDF (needs pdflatex or lualatex; build/ is not tracked).
+pdf: $(STAMP)
+	mkdir -p build
+	$(BIN)/symrv derive --pdf build/derivations.pdf
 
 # Test processes: two, one per core of the CI machine (a test file runs in one process,
 # so module fixtures are built once; the derivation cache is shared between them).

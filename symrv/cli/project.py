@@ -27,21 +27,23 @@ import os
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import symrv
 from symrv._lazy import lazy_import
-from symrv.cli.common import EXIT_INTERRUPTED, add_command, json_option, output_path
+from symrv.cli.common import EXIT_FAILED, EXIT_INTERRUPTED, add_command, json_option, output_path
 
 if TYPE_CHECKING:
     from symrv import cache, io, linear, model, report, roll, simulate, stability, trim, vehicles
-    from symrv.report import latex
+    from symrv.report import latex, pdf
 else:
     cache = lazy_import("symrv.cache")
     io = lazy_import("symrv.io")
     latex = lazy_import("symrv.report.latex")  # a module of its own, not symrv.report's attribute
+    pdf = lazy_import("symrv.report.pdf")
     linear = lazy_import("symrv.linear")
     model = lazy_import("symrv.model")
     report = lazy_import("symrv.report")
@@ -97,9 +99,19 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         cmd_derive,
         "derive the reduced equations",
         description="Derive every reduced equation from the symbolic model.",
-        epilog="example: symrv derive --latex derivations.tex",
+        epilog="examples: symrv derive --latex derivations.tex; symrv derive --pdf derivations.pdf",
     )
     p.add_argument("--latex", metavar="FILE", help="write a LaTeX document of the equations")
+    p.add_argument(
+        "--pdf",
+        metavar="FILE",
+        help="compile the LaTeX document to FILE (needs pdflatex or lualatex on PATH)",
+    )
+    p.add_argument(
+        "--engine",
+        choices=("pdflatex", "lualatex"),
+        help="TeX engine for --pdf (default: the first found, in this order)",
+    )
     json_option(p)
 
     p = add_command(
@@ -157,22 +169,37 @@ def cmd_vehicles(args: argparse.Namespace) -> int:
 
 
 def cmd_derive(args: argparse.Namespace) -> int:
-    """``symrv derive``: derive every reduced equation; print it or write LaTeX.
+    """``symrv derive``: derive every reduced equation; print it, write LaTeX or a PDF.
 
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`): ``latex`` (a file or ``None``) and ``json``.
+        The parsed options (:func:`add_commands`): ``latex`` and ``pdf`` (files or
+        ``None``), ``engine`` and ``json``.
 
     Returns
     -------
     int
-        Exit status 0 (an unwritable ``--latex`` raises :class:`ValueError`).
+        Exit status 0, or 1 when the TeX engine is missing or stops on an error
+        (an unwritable ``--latex`` or ``--pdf`` raises :class:`ValueError`).
     """
     output_path(args.latex, "--latex")
+    output_path(args.pdf, "--pdf")
     sections = latex.derived_equations()
+    text = latex.document(sections)
     if args.latex:
-        io.atomic_write_text(args.latex, latex.document(sections))
+        io.atomic_write_text(args.latex, text)
+    if args.pdf:
+        with tempfile.TemporaryDirectory(prefix="symrv-derive-") as work:
+            tex = Path(work) / "derivations.tex"
+            tex.write_text(text, encoding="utf-8")
+            try:
+                build = pdf.compile_pdf(tex, args.pdf, engine=args.engine)
+            except pdf.LatexError as exc:
+                print(f"symrv derive: error: {exc}", file=sys.stderr)
+                return EXIT_FAILED
+        for width in build.overfull:
+            print(f"symrv derive: warning: a line of {args.pdf} is {width:g} pt too wide")
     if args.json:
         doc = {
             title: {
@@ -181,14 +208,15 @@ def cmd_derive(args: argparse.Namespace) -> int:
             for title, eqs in sections
         }
         print(json.dumps(doc, indent=2, sort_keys=True))
-    elif not args.latex:
+    elif not (args.latex or args.pdf):
         for title, eqs in sections:
             print(f"## {title}")
             for eq in eqs:
                 print(f"{eq.key} ({eq.source}): {eq.rhs}")
     else:
         count = sum(len(eqs) for _, eqs in sections)
-        print(f"wrote {count} derived equations to {args.latex}")
+        written = " and ".join(f for f in (args.latex, args.pdf) if f)
+        print(f"wrote {count} derived equations to {written}")
     return 0
 
 

@@ -8,8 +8,10 @@ on the expressions, so re-running gives byte-identical files.
 from __future__ import annotations
 
 import os
+import re
 import sys
-from collections.abc import Callable, Sequence
+import unicodedata
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -26,9 +28,12 @@ from symrv.symbolic.symbols import SYM, latex_names
 
 __all__ = [
     "DerivedEquation",
+    "aligned_equation",
     "derived_equations",
     "document",
     "expression_latex",
+    "standalone",
+    "text_latex",
     "write_document",
 ]
 
@@ -101,17 +106,135 @@ def expression_latex(expr: sp.Expr) -> str:
     return sp.latex(sp.factor_terms(expr), symbol_names=names)
 
 
-def _terms_latex(expr: sp.Expr) -> list[str]:
-    """LaTeX of the additive terms of ``expr`` with their signs."""
-    names = _named(expr)
+def _terms_latex(expr: sp.Expr, names: dict[sp.Symbol, str]) -> list[str]:
+    """LaTeX of the additive terms of ``expr``, each with its sign (none on the first)."""
     out = []
-    for term in sp.Add.make_args(sp.expand(expr)):
+    for term in sp.Add.make_args(expr):
         coeff, rest = term.as_coeff_Mul()
         sign = "-" if coeff < 0 else "+"
         out.append(f"{sign} {sp.latex(abs(coeff) * rest, symbol_names=names)}")
     if out and out[0].startswith("+ "):
         out[0] = out[0][2:]
     return out
+
+
+#: Text characters outside ASCII that titles and sources may use, as LaTeX that both
+#: pdfLaTeX and LuaLaTeX typeset with the document's fonts.
+_TEXT_CHARACTERS = {
+    "−": "$-$",
+    "–": "--",
+    "—": "---",
+    "§": r"\S{}",
+    "×": r"$\times$",
+    "≠": r"$\neq$",
+    "≈": r"$\approx$",
+    "≤": r"$\leq$",
+    "≥": r"$\geq$",
+    "·": r"$\cdot$",
+    "′": "$'$",
+    "°": r"$^\circ$",
+}
+_TEXT_ESCAPES = {
+    "&": r"\&",
+    "%": r"\%",
+    "#": r"\#",
+    "{": r"\{",
+    "}": r"\}",
+    "~": r"\textasciitilde{}",
+    "^": r"\textasciicircum{}",
+    "\\": r"\textbackslash{}",
+}
+_SUPERSCRIPTS = {"²": "2", "³": "3"}
+#: A symbol written in a title: a Latin or Greek letter with an optional dot above it
+#: (U+0307), a subscript after ``_`` and a superscript digit.
+_TEXT_SYMBOL = re.compile(
+    r"(?P<base>[A-Za-z\u0391-\u03a9\u03b1-\u03c9])(?P<dot>\u0307)?"
+    r"(?P<sub>_[A-Za-z0-9]+)?(?P<sup>[²³])?"
+)
+
+
+def _greek_latex(letter: str) -> str:
+    name = unicodedata.name(letter).split()[-1].lower()  # GREEK SMALL LETTER LAMDA -> lamda
+    name = {"lamda": "lambda"}.get(name, name)
+    return "\\" + (name.capitalize() if letter.isupper() else name)
+
+
+def _symbol_latex(match: re.Match[str]) -> str:
+    base, dot, sub, sup = match.group("base", "dot", "sub", "sup")
+    greek = not base.isascii()
+    if not (greek or dot or sub or sup):
+        return base
+    body = _greek_latex(base) if greek else base
+    if dot:
+        body = rf"\dot{{{body}}}"
+    if sub:
+        body += f"_{{{sub[1:]}}}"
+    if sup:
+        body += f"^{{{_SUPERSCRIPTS[sup]}}}"
+    return f"${body}$"
+
+
+def text_latex(text: str) -> str:
+    r"""Return a title or source line as LaTeX text.
+
+    ``$…$`` spans are kept as written; outside them LaTeX's special
+    characters are escaped, Greek letters, symbols with a subscript
+    (``λ_p``), a dot (``ψ̇``) or a superscript (``N²``) become inline math, and
+    the few other characters titles use (− – § × ≠ …) their LaTeX.
+
+    Parameters
+    ----------
+    text : str
+        Plain text, with optional ``$…$`` math.
+
+    Returns
+    -------
+    str
+        Text that pdfLaTeX and LuaLaTeX typeset without a Unicode font.
+
+    Raises
+    ------
+    ValueError
+        On a character outside ASCII that has no LaTeX here, or an unclosed ``$``.
+
+    Examples
+    --------
+    >>> print(text_latex("Criterion in (λ_p, G), p = −ψ̇ sin θ, N² (seed 003 §VI)"))
+    Criterion in ($\lambda_{p}$, G), p = $-\dot{\psi}$ sin $\theta$, $N^{2}$ (seed 003 \S{}VI)
+    """
+    parts = text.split("$")
+    if len(parts) % 2 == 0:
+        raise ValueError(f"unclosed $ in {text!r}")
+    out = []
+    for i, part in enumerate(parts):
+        if i % 2:
+            out.append(f"${part}$")
+            continue
+        end = 0
+        for match in _TEXT_SYMBOL.finditer(part):
+            out.append(_plain_latex(part[end : match.start()], text))
+            out.append(_symbol_latex(match))
+            end = match.end()
+        out.append(_plain_latex(part[end:], text))
+    return "".join(out).replace("$$", "")  # adjacent math spans as one
+
+
+def _plain_latex(text: str, whole: str) -> str:
+    """Text without symbols: LaTeX's special characters escaped, the others mapped."""
+    out = []
+    for c in text:
+        if c in _TEXT_ESCAPES or c == "_":
+            out.append(_TEXT_ESCAPES.get(c, r"\_"))
+        elif c in _TEXT_CHARACTERS:
+            out.append(_TEXT_CHARACTERS[c])
+        elif c.isascii():
+            out.append(c)
+        else:
+            raise ValueError(
+                f"no LaTeX for {c!r} (U+{ord(c):04X}) in {whole!r}; "
+                "write it as $…$ math or add it to symrv.report.latex._TEXT_CHARACTERS"
+            )
+    return "".join(out)
 
 
 #: LaTeX of the dimensionless symbols of the ratio forms (thesis Ch. III–IV), by name.
@@ -154,46 +277,137 @@ def _named(expr: sp.Expr) -> dict[sp.Symbol, str]:
     return names
 
 
-def _aligned(lhs: sp.Expr, rhs: sp.Expr, per_line: int = 3) -> list[str]:
-    """An ``align*`` block with a few additive terms per line.
+#: Width of a display line in the units of :func:`_width` (about one glyph of 10 pt
+#: math each): the 17 cm text of the document's 2 cm margins, less the ``\quad`` of a
+#: continued line and a margin for the estimate.
+LINE_WIDTH = 62.0
 
-    A rational function whose denominator is a sum of more than two terms is
-    written as ``lhs = N/D`` with the expanded numerator and denominator on
-    the lines that follow.
+_LATEX_TOKEN = re.compile(r"\\[A-Za-z]+|\\.|.", re.S)
+_ZERO_WIDTH = {r"\left", r"\right", r"\bigl", r"\bigr", r"\,", r"\!", r"\;", r"\displaystyle"}
+
+
+def _group(tokens: list[str], i: int) -> tuple[list[str], int]:
+    """The tokens of the ``{…}`` group (or the single token) at ``i`` and the index after it."""
+    if tokens[i] != "{":
+        return [tokens[i]], i + 1
+    depth, j = 1, i + 1
+    while depth:
+        depth += {"{": 1, "}": -1}.get(tokens[j], 0)
+        j += 1
+    return tokens[i + 1 : j - 1], j
+
+
+def _width(latex: str | list[str]) -> float:
+    """Rough printed width of inline LaTeX, in glyphs.
+
+    A fraction is as wide as its wider part, scripts count 0.7, binary
+    operators 2 (with their spacing).
     """
-    rhs = sp.sympify(rhs)
-    num, den = sp.fraction(sp.together(rhs))
-    if len(sp.Add.make_args(sp.expand(den))) > 2 and not rhs.has(sp.I):
-        names = _named(rhs)
-        head = sp.latex(lhs, symbol_names=names)
-        n_rows = _term_rows(sp.expand(num), names, per_line)
-        d_rows = _term_rows(sp.expand(den), names, per_line)
-        body = [f"{head} &= N/D,"]
-        for label, rows in (("N", n_rows), ("D", d_rows)):
-            body.append(f"{label} &= {rows[0]}")
-            body.extend(f"&\\quad {row}" for row in rows[1:])
-        return [r"\begin{align*}", " \\\\\n".join(body), r"\end{align*}"]
-    rhs = sp.expand(rhs)
-    re_part = rhs.subs(sp.I, 0)
-    im_part = sp.expand((rhs - re_part) / sp.I)
-    chunks = _terms_latex(re_part) if re_part != 0 else []
+    tokens = _LATEX_TOKEN.findall(latex) if isinstance(latex, str) else latex
+    width, i = 0.0, 0
+    while i < len(tokens):
+        t = tokens[i]
+        if t == r"\frac":
+            top, i = _group(tokens, i + 1)
+            bottom, i = _group(tokens, i)
+            width += max(_width(top), _width(bottom)) + 0.5
+            continue
+        if t in "^_":
+            script, i = _group(tokens, i + 1)
+            width += 0.7 * _width(script)
+            continue
+        if t in "{}" or t.isspace() or t in _ZERO_WIDTH:
+            pass
+        elif t in "+-=<>" or t == r"\cdot":
+            width += 2.0
+        elif t == r"\quad":
+            width += 2.0
+        else:
+            width += 1.0
+        i += 1
+    return width
+
+
+def _rows(chunks: Sequence[str], first: float) -> list[str]:
+    """Chunks packed greedily into lines of :data:`LINE_WIDTH`.
+
+    The first line has ``first`` used already (by the left-hand side).
+    """
+    rows: list[list[str]] = [[]]
+    used = first
+    for chunk in chunks:
+        w = _width(chunk)
+        if rows[-1] and used + w > LINE_WIDTH:
+            rows.append([])
+            used = 0.0
+        rows[-1].append(chunk)
+        used += w
+    return [" ".join(row) for row in rows]
+
+
+def _polynomial_chunks(expr: sp.Expr, names: dict[sp.Symbol, str]) -> list[str]:
+    """Signed terms of an expression whose denominators are free of ``i``.
+
+    The real part's terms come first, then ``+ i(…)`` around the imaginary part's.
+    """
+    expr = sp.expand(expr)
+    re_part = expr.subs(sp.I, 0)
+    im_part = sp.expand((expr - re_part) / sp.I)
+    chunks = _terms_latex(re_part, names) if re_part != 0 else []
     if im_part != 0:
-        im_terms = _terms_latex(im_part)
+        im_terms = _terms_latex(im_part, names)
         im_terms[0] = r"+ i\bigl(" + im_terms[0]
         im_terms[-1] = im_terms[-1] + r"\bigr)"
         chunks.extend(im_terms)
-    if not chunks:
-        chunks = ["0"]
-    rows = [" ".join(chunks[i : i + per_line]) for i in range(0, len(chunks), per_line)]
-    head = sp.latex(lhs, symbol_names=_named(rhs))
-    body = [f"{head} &= {rows[0]}"] + [f"&\\quad {row}" for row in rows[1:]]
+    if chunks and chunks[0].startswith("+ "):
+        chunks[0] = chunks[0][2:]
+    return chunks or ["0"]
+
+
+def aligned_equation(
+    lhs: sp.Expr, rhs: sp.Expr, names: Mapping[sp.Symbol, str] | None = None
+) -> list[str]:
+    r"""An ``align*`` block of ``lhs = rhs``, its terms broken into lines that fit the page.
+
+    A rational function whose denominator is a sum of more than two terms, or
+    contains ``i``, is written as ``lhs = N/D`` with the expanded numerator and
+    denominator on the lines that follow; a complex part is written as its
+    real part plus ``i`` times its imaginary part.
+
+    Parameters
+    ----------
+    lhs, rhs : sympy.Expr
+        The two sides.
+    names : mapping, optional
+        LaTeX of symbols outside the glossary.
+
+    Returns
+    -------
+    list of str
+        The lines of the block.
+
+    Examples
+    --------
+    >>> print("\n".join(aligned_equation(SYM.M_X, SYM.Cl0 * SYM.qbar * SYM.S * SYM.d)))
+    \begin{align*}
+    M_X &= C_{l_0} S d q'
+    \end{align*}
+    """
+    rhs = sp.sympify(rhs)
+    names = {**_named(rhs), **(names or {})}
+    head = sp.latex(lhs, symbol_names=names)
+    num, den = sp.fraction(sp.together(rhs))
+    den = sp.expand(den)
+    if len(sp.Add.make_args(den)) > 2 or den.has(sp.I):
+        body = [f"{head} &= N/D,"]
+        for label, part in (("N", num), ("D", den)):
+            rows = _rows(_polynomial_chunks(part, names), _width(label) + 2.0)
+            body.append(f"{label} &= {rows[0]}")
+            body.extend(f"&\\quad {row}" for row in rows[1:])
+    else:
+        rows = _rows(_polynomial_chunks(rhs, names), _width(head) + 2.0)
+        body = [f"{head} &= {rows[0]}"] + [f"&\\quad {row}" for row in rows[1:]]
     return [r"\begin{align*}", " \\\\\n".join(body), r"\end{align*}"]
-
-
-def _term_rows(expr: sp.Expr, names: dict[sp.Symbol, str], per_line: int) -> list[str]:
-    terms = [sp.latex(t, symbol_names=names) for t in sp.Add.make_args(expr)]
-    chunks = [terms[0]] + [t if t.startswith("-") else f"+ {t}" for t in terms[1:]]
-    return [" ".join(chunks[i : i + per_line]) for i in range(0, len(chunks), per_line)]
 
 
 def _pair_equations() -> list[DerivedEquation]:
@@ -502,6 +716,48 @@ def derived_equations() -> list[tuple[str, list[DerivedEquation]]]:
     return [(title, build()) for title, build in _SECTIONS]
 
 
+def standalone(body: Sequence[str], title: str, *, generator: str = "its symbolic model") -> str:
+    r"""Return a complete LaTeX document around ``body``.
+
+    The preamble is the one every document of symrv uses (article, 10 pt,
+    ``amsmath``, ``amssymb``, 2 cm margins): it compiles with pdfLaTeX and
+    LuaLaTeX alike.
+
+    Parameters
+    ----------
+    body : sequence of str
+        Lines of LaTeX between ``\begin{document}`` and ``\end{document}``.
+    title : str
+        The document's title (plain text, see :func:`text_latex`).
+    generator : str, optional
+        What wrote it, named in the do-not-edit header.
+
+    Returns
+    -------
+    str
+        The document source, ending in a newline.
+
+    Examples
+    --------
+    >>> print(standalone([r"$x^2$"], "A square").splitlines()[-2])
+    $x^2$
+    """
+    lines = [
+        f"% Autogenerated by symrv from {generator} - do not edit.",
+        r"\documentclass[10pt]{article}",
+        r"\usepackage{amsmath,amssymb}",
+        r"\usepackage[margin=2cm]{geometry}",
+        r"\allowdisplaybreaks",
+        rf"\title{{{text_latex(title)}}}",
+        r"\date{}",
+        r"\begin{document}",
+        r"\maketitle",
+        *body,
+        r"\end{document}",
+    ]
+    return "\n".join(lines) + "\n"
+
+
 def document(sections: Sequence[tuple[str, Sequence[DerivedEquation]]] | None = None) -> str:
     r"""Return a complete, compilable LaTeX document of the derived equations.
 
@@ -521,29 +777,19 @@ def document(sections: Sequence[tuple[str, Sequence[DerivedEquation]]] | None = 
     '\\documentclass[10pt]{article}'
     """
     sections = derived_equations() if sections is None else sections
-    lines = [
-        "% Autogenerated by symrv from its symbolic model - do not edit.",
-        r"\documentclass[10pt]{article}",
-        r"\usepackage{amsmath,amssymb}",
-        r"\usepackage[margin=2cm]{geometry}",
-        r"\allowdisplaybreaks",
-        r"\title{Equations derived by symrv}",
-        r"\date{}",
-        r"\begin{document}",
-        r"\maketitle",
+    body = [
         "Every equation below is derived by symrv from one symbolic 6-DOF rigid-body",
         "model with its aerodynamic and asymmetry terms; the reduction and its",
         "truncation rule are stated in the symrv.symbolic.reduce documentation.",
         "",
     ]
     for title, eqs in sections:
-        lines.append(rf"\section{{{title}}}")
+        body.append(rf"\section{{{text_latex(title)}}}")
         for eq in eqs:
-            lines.append(rf"\paragraph{{{eq.title}}} ({eq.source})")
-            lines.extend(_aligned(eq.lhs, eq.rhs))
-            lines.append("")
-    lines.append(r"\end{document}")
-    return "\n".join(lines) + "\n"
+            body.append(rf"\paragraph{{{text_latex(eq.title)}}} ({text_latex(eq.source)})")
+            body.extend(aligned_equation(eq.lhs, eq.rhs))
+            body.append("")
+    return standalone(body, "Equations derived by symrv")
 
 
 def write_document(path: str | os.PathLike[str]) -> Path:
