@@ -24,7 +24,7 @@ from pathlib import Path
 
 import pytest
 
-from symrv.report import build_report
+from symrv.report import build_report, pdf
 from tests.oracles.report_data import compare_reports
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -247,31 +247,34 @@ def test_interrupted_report_leaves_the_previous_one_intact(tmp_path, monkeypatch
     assert sorted(p.name for p in out.iterdir()) == sorted(previous)
 
 
-def test_derivations_pdf_is_compiled_when_a_tex_engine_exists(tmp_path, monkeypatch):
-    """With a TeX engine on PATH (a stand-in that writes a PDF), derivations.pdf is made
-    next to the .tex; with none, nothing is (tested by the full build on this machine)."""
-    from tests.oracles.tex import compile_pdf
-
+def test_a_pdf_is_moved_into_place_only_after_the_engine_succeeds(tmp_path, monkeypatch):
+    """With a stand-in pdflatex on PATH (it writes a PDF and a log), compile_pdf puts the
+    PDF beside the .tex and leaves nothing else; a stand-in that stops on an error (a
+    log line starting "! ") leaves no PDF."""
     bin_dir = tmp_path / "bin"
     bin_dir.mkdir()
     engine = bin_dir / "pdflatex"
-    engine.write_text(
-        '#!/bin/sh\nfor a; do f="$a"; done\nprintf "%%PDF-1.4 stand-in" > "${f%.tex}.pdf"\n',
-        encoding="utf-8",
+    script = (
+        '#!/bin/sh\nfor a; do f="$a"; done\nprintf "%%PDF-1.4 stand-in" > "${f%.tex}.pdf"\n'
+        'printf "%s\\n" "$LOG_LINE" > "${f%.tex}.log"\n'
     )
+    engine.write_text(script, encoding="utf-8")
     engine.chmod(0o755)
     monkeypatch.setenv("PATH", str(bin_dir))
+    monkeypatch.setenv("LOG_LINE", "Overfull \\hbox (7.5pt too wide) detected at line 3")
     tex = tmp_path / "derivations.tex"
     tex.write_text("\\documentclass{article}\\begin{document}x\\end{document}\n", encoding="utf-8")
-    pdf = compile_pdf(tex)
-    assert pdf == tmp_path / "derivations.pdf"
-    assert pdf.read_bytes().startswith(b"%PDF")
+    build = pdf.compile_pdf(tex)
+    assert build.pdf == tmp_path / "derivations.pdf"
+    assert build.pdf.read_bytes().startswith(b"%PDF")
+    assert (build.engine, build.overfull) == ("pdflatex", [7.5])
     assert sorted(p.name for p in tmp_path.iterdir()) == [
         "bin",
         "derivations.pdf",
         "derivations.tex",
     ]
-    monkeypatch.setenv("PATH", str(tmp_path / "empty"))
-    pdf.unlink()
-    assert compile_pdf(tex) is None
-    assert not pdf.exists()
+    build.pdf.unlink()
+    monkeypatch.setenv("LOG_LINE", "! Emergency stop.")
+    with pytest.raises(pdf.LatexError, match=r"pdflatex stopped: ! Emergency stop\."):
+        pdf.compile_pdf(tex)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bin", "derivations.tex"]
