@@ -10,6 +10,8 @@ happens until a name is used.
 
 from __future__ import annotations
 
+__all__ = ["Aero", "ConfigError", "FlightCondition", "Vehicle", "__version__", "load_vehicle"]
+
 import importlib
 from typing import Any
 
@@ -22,8 +24,6 @@ _EXPORTS: dict[str, str] = {
     "ConfigError": "symrv.config",
     "load_vehicle": "symrv.config",
 }
-
-__all__ = ["Aero", "ConfigError", "FlightCondition", "Vehicle", "__version__", "load_vehicle"]
 
 
 def __getattr__(name: str) -> Any:

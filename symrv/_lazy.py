@@ -29,6 +29,8 @@ time import it once.
 
 from __future__ import annotations
 
+__all__ = ["lazy_import", "submodule_loader"]
+
 import importlib
 import importlib.machinery
 import importlib.util
@@ -37,8 +39,6 @@ import sys
 import types
 from collections.abc import Callable, Iterable
 from typing import Any
-
-__all__ = ["lazy_import", "submodule_loader"]
 
 
 class _LazyModule(types.ModuleType):

@@ -28,12 +28,6 @@ float or an array of the same shape.
 
 from __future__ import annotations
 
-import difflib
-import math
-from dataclasses import dataclass
-
-import numpy as np
-
 __all__ = [
     "EXPONENTIAL_RHO0",
     "EXPONENTIAL_SCALE_HEIGHT",
@@ -49,6 +43,12 @@ __all__ = [
     "temperature",
     "us1976_kinks",
 ]
+
+import difflib
+import math
+from dataclasses import dataclass
+
+import numpy as np
 
 _FT = 0.3048  # m, exact
 _SLUG = 0.45359237 * 9.80665 / _FT  # kg, exact: 1 lbf·s²/ft

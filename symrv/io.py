@@ -10,11 +10,6 @@ never more than a given number of bytes.
 
 from __future__ import annotations
 
-import os
-import stat
-import tempfile
-from pathlib import Path
-
 __all__ = [
     "FileTooLargeError",
     "NotRegularFileError",
@@ -23,6 +18,11 @@ __all__ = [
     "atomic_write_text",
     "read_capped",
 ]
+
+import os
+import stat
+import tempfile
+from pathlib import Path
 
 
 def atomic_replace(path: Path, data: bytes, *, fsync: bool = True) -> None:

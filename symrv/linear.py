@@ -14,6 +14,8 @@ characteristic polynomial of :attr:`LinearModel.A` for any ``J_YZ``; seed
 
 from __future__ import annotations
 
+__all__ = ["LinearModel", "linear_model"]
+
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -34,8 +36,6 @@ else:
     control = lazy_import("control")
     sp = lazy_import("sympy")
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = ["LinearModel", "linear_model"]
 
 STATE_NAMES = ("alpha", "beta", "q", "r")
 #: Names of seed 004's pair coefficients, the keys of :func:`symrv.symbolic.symbols.pair_symbols`.

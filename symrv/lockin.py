@@ -14,6 +14,12 @@ pressure changes; "lock-in" is then a near-zero ``λ̇``.
 
 from __future__ import annotations
 
+__all__ = [
+    "LockIn",
+    "lock_in_equilibria",
+    "roll_ratio_rate",
+]
+
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -32,12 +38,6 @@ if TYPE_CHECKING:
 else:
     optimize = lazy_import("scipy.optimize")
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = [
-    "LockIn",
-    "lock_in_equilibria",
-    "roll_ratio_rate",
-]
 
 
 @derived("the compiled lock-in functions")

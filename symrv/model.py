@@ -49,6 +49,16 @@ names the field, the value and what was expected.
 
 from __future__ import annotations
 
+__all__ = [
+    "STANDARD_GRAVITY",
+    "Aero",
+    "FlightCondition",
+    "ParameterError",
+    "Vehicle",
+    "echo",
+    "finite_real",
+]
+
 import difflib
 import math
 import numbers
@@ -61,16 +71,6 @@ import numpy as np
 
 from symrv.atmosphere import ExponentialAtmosphere
 from symrv.atmosphere import density as air_density
-
-__all__ = [
-    "STANDARD_GRAVITY",
-    "Aero",
-    "FlightCondition",
-    "ParameterError",
-    "Vehicle",
-    "echo",
-    "finite_real",
-]
 
 #: Largest airspeed of a flight condition, m/s: 100 km/s is above any entry speed
 #: (interplanetary returns reach about 15 km/s); beyond it ½ρV² is no aerodynamics, and

@@ -34,16 +34,6 @@ Layouts
 
 from __future__ import annotations
 
-import math
-from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
-
-import numpy as np
-
-if TYPE_CHECKING:
-    from symrv.model import Vehicle
-
 __all__ = [
     "BALL",
     "SIX_DOF",
@@ -54,6 +44,16 @@ __all__ = [
     "parameter_values",
     "parameter_vector",
 ]
+
+import math
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from symrv.model import Vehicle
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,13 @@ derived kinematics (``α̇ = β̇ = 0``) and the steady transverse moments
 
 from __future__ import annotations
 
+__all__ = [
+    "RollHistory",
+    "density_expression",
+    "roll_history_quasi_steady",
+    "roll_history_three_dof",
+]
+
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -38,13 +45,6 @@ if TYPE_CHECKING:
     from symrv.numeric import bridge
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = [
-    "RollHistory",
-    "density_expression",
-    "roll_history_quasi_steady",
-    "roll_history_three_dof",
-]
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,8 @@ on a trajectory that enters at 180,000 ft.
 
 from __future__ import annotations
 
+__all__ = ["StraightEntry"]
+
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -26,8 +28,6 @@ if TYPE_CHECKING:
     import scipy.integrate as scipy_integrate
 else:
     scipy_integrate = lazy_import("scipy.integrate")
-
-__all__ = ["StraightEntry"]
 
 
 @dataclass(frozen=True)

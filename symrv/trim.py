@@ -17,6 +17,14 @@ limit.
 
 from __future__ import annotations
 
+__all__ = [
+    "TrimRatios",
+    "trim_angle",
+    "trim_from_ratios",
+    "trim_orientation",
+    "trim_ratios",
+]
+
 import warnings
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -34,14 +42,6 @@ if TYPE_CHECKING:
     from symrv.numeric import bridge
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = [
-    "TrimRatios",
-    "trim_angle",
-    "trim_from_ratios",
-    "trim_orientation",
-    "trim_ratios",
-]
 
 
 def trim_angle(vehicle: Vehicle, condition: FlightCondition) -> complex:

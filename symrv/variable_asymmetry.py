@@ -24,6 +24,21 @@ and :func:`~symrv.numeric.models.ball_state_jacobian` (unreduced, frozen
 
 from __future__ import annotations
 
+__all__ = [
+    "BallCondition",
+    "BallEquilibrium",
+    "RatioParameters",
+    "RunningBall",
+    "ball_condition",
+    "ball_equilibria",
+    "flap_equilibria",
+    "max_damping_with_real_N",
+    "ratio_equilibria",
+    "ratio_parameters",
+    "real_N_boundaries",
+    "running_ball",
+]
+
 import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
@@ -47,22 +62,6 @@ else:
     integrate = lazy_import("scipy.integrate")
     stability = lazy_import("symrv.stability")
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = [
-    "BallCondition",
-    "BallEquilibrium",
-    "RatioParameters",
-    "RunningBall",
-    "ball_condition",
-    "ball_equilibria",
-    "flap_equilibria",
-    "max_damping_with_real_N",
-    "ratio_equilibria",
-    "ratio_parameters",
-    "real_N_boundaries",
-    "running_ball",
-]
-
 
 # --- Compiled coefficients of vehicle, ball and flight ---------------------------------------
 _VEHICLE_FIELDS = tuple(

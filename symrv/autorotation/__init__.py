@@ -28,6 +28,28 @@ Each function above has its own; :func:`steady_state` finds the Magnus spin of t
 cone-cylinder (``brunk_cone_cylinder``) and :func:`stability` the roots of its cubic.
 """
 
+__all__ = [
+    "LargeAngleMoments",
+    "NoAutorotation",
+    "ReentryResult",
+    "SeriesAero",
+    "SimilarityParameters",
+    "SpinHistory",
+    "SpinStability",
+    "SteadyAutorotation",
+    "axisymmetric_inertia",
+    "descent_velocity",
+    "oscillation_fit",
+    "reentry_trajectory",
+    "routh_criteria",
+    "settled_average",
+    "similarity_parameters",
+    "simulate_large_angle",
+    "stability",
+    "steady_state",
+    "strip_coefficients",
+]
+
 from symrv.autorotation.coefficients import (
     LargeAngleMoments,
     SeriesAero,
@@ -52,25 +74,3 @@ from symrv.autorotation.steady import (
     stability,
     steady_state,
 )
-
-__all__ = [
-    "LargeAngleMoments",
-    "NoAutorotation",
-    "ReentryResult",
-    "SeriesAero",
-    "SimilarityParameters",
-    "SpinHistory",
-    "SpinStability",
-    "SteadyAutorotation",
-    "axisymmetric_inertia",
-    "descent_velocity",
-    "oscillation_fit",
-    "reentry_trajectory",
-    "routh_criteria",
-    "settled_average",
-    "similarity_parameters",
-    "simulate_large_angle",
-    "stability",
-    "steady_state",
-    "strip_coefficients",
-]

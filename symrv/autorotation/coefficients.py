@@ -15,6 +15,13 @@ small-angle model) does not carry; they accompany the vehicle:
 
 from __future__ import annotations
 
+__all__ = [
+    "LargeAngleMoments",
+    "SeriesAero",
+    "axisymmetric_inertia",
+    "strip_coefficients",
+]
+
 import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -30,13 +37,6 @@ if TYPE_CHECKING:
     import sympy as sp
 else:
     sp = lazy_import("sympy")
-
-__all__ = [
-    "LargeAngleMoments",
-    "SeriesAero",
-    "axisymmetric_inertia",
-    "strip_coefficients",
-]
 
 
 def _finite(owner: str, name: str, value: Any, positive: bool = False) -> float:

@@ -13,6 +13,8 @@
 
 from __future__ import annotations
 
+__all__ = ["SpinHistory", "oscillation_fit", "settled_average", "simulate_large_angle"]
+
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -34,8 +36,6 @@ if TYPE_CHECKING:
 else:
     signal = lazy_import("scipy.signal")
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = ["SpinHistory", "oscillation_fit", "settled_average", "simulate_large_angle"]
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,8 @@ the integrated state.
 
 from __future__ import annotations
 
+__all__ = ["ReentryResult", "reentry_trajectory"]
+
 import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -33,8 +35,6 @@ if TYPE_CHECKING:
 else:
     optimize = lazy_import("scipy.optimize")
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = ["ReentryResult", "reentry_trajectory"]
 
 #: Motion types of the re-entry comparison (those of
 #: :data:`symrv.symbolic.planar_entry.ENTRY_KINDS`, named here so that the check of the

@@ -12,6 +12,18 @@ Units: SI (kg, m, s, rad).  ``K = ρV²Sd/(2I)``, ``L = d/2V``.
 
 from __future__ import annotations
 
+__all__ = [
+    "NoAutorotation",
+    "SimilarityParameters",
+    "SpinStability",
+    "SteadyAutorotation",
+    "descent_velocity",
+    "routh_criteria",
+    "similarity_parameters",
+    "stability",
+    "steady_state",
+]
+
 import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
@@ -31,18 +43,6 @@ if TYPE_CHECKING:
 else:
     sp = lazy_import("sympy")
     optimize = lazy_import("scipy.optimize")
-
-__all__ = [
-    "NoAutorotation",
-    "SimilarityParameters",
-    "SpinStability",
-    "SteadyAutorotation",
-    "descent_velocity",
-    "routh_criteria",
-    "similarity_parameters",
-    "stability",
-    "steady_state",
-]
 
 
 def routh_criteria(law: str = "magnus") -> list[sp.Expr]:

@@ -41,19 +41,6 @@ locks and blobs), :mod:`~symrv.cache.sources` (source digests, the keys),
 (:func:`info`, :func:`clear`).
 """
 
-from symrv.cache.libraries import library_dir, library_path, record_library, trusted_library
-from symrv.cache.maintenance import CacheInfo, clear, info
-from symrv.cache.memo import derived
-from symrv.cache.sources import source_digest
-from symrv.cache.store import (
-    CacheWarning,
-    cache_dir,
-    load_bytes,
-    private_directory,
-    store_bytes,
-    warn_if_unusable,
-)
-
 __all__ = [
     "CacheInfo",
     "CacheWarning",
@@ -71,3 +58,16 @@ __all__ = [
     "trusted_library",
     "warn_if_unusable",
 ]
+
+from symrv.cache.libraries import library_dir, library_path, record_library, trusted_library
+from symrv.cache.maintenance import CacheInfo, clear, info
+from symrv.cache.memo import derived
+from symrv.cache.sources import source_digest
+from symrv.cache.store import (
+    CacheWarning,
+    cache_dir,
+    load_bytes,
+    private_directory,
+    store_bytes,
+    warn_if_unusable,
+)

@@ -7,6 +7,8 @@ SHA-256 recorded when it was compiled (:func:`trusted_library`).
 
 from __future__ import annotations
 
+__all__ = ["library_dir", "library_path", "record_library", "trusted_library"]
+
 import hashlib
 import logging
 import os
@@ -23,8 +25,6 @@ from symrv.cache.store import (
     _UntrustedError,
 )
 from symrv.io import atomic_replace
-
-__all__ = ["library_dir", "library_path", "record_library", "trusted_library"]
 
 logger = logging.getLogger("symrv.cache")
 

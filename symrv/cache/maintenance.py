@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+__all__ = ["CacheInfo", "clear", "info"]
+
 import contextlib
 import dataclasses
 import os
@@ -9,8 +11,6 @@ from pathlib import Path
 
 from symrv.cache.memo import _REGISTRY
 from symrv.cache.store import _LOCK_DIR, _OWN_FILE, _insecure, _store
-
-__all__ = ["CacheInfo", "clear", "info"]
 
 
 @dataclasses.dataclass(frozen=True)

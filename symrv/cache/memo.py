@@ -7,6 +7,8 @@ cache directory (:func:`symrv.cache.store.store_bytes`).
 
 from __future__ import annotations
 
+__all__ = ["derived"]
+
 import functools
 import hashlib
 import inspect
@@ -20,8 +22,6 @@ from typing import Any, ParamSpec, TypeVar
 
 from symrv.cache.sources import source_digest
 from symrv.cache.store import CacheWarning, _locked, _store, load_bytes, store_bytes
-
-__all__ = ["derived"]
 
 logger = logging.getLogger("symrv.cache")
 

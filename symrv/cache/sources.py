@@ -7,6 +7,8 @@ import statements) and of the versions of Python, SymPy, CasADi and NumPy.
 
 from __future__ import annotations
 
+__all__ = ["imports_in_text", "source_digest"]
+
 import functools
 import hashlib
 import platform
@@ -15,8 +17,6 @@ import sys
 from collections.abc import Mapping
 from importlib import metadata
 from pathlib import Path
-
-__all__ = ["imports_in_text", "source_digest"]
 
 #: The directory of the symrv package (this file is symrv/cache/sources.py).
 _PACKAGE_ROOT = Path(__file__).resolve().parents[1]

@@ -9,6 +9,15 @@ so once with a :class:`CacheWarning`.
 
 from __future__ import annotations
 
+__all__ = [
+    "CacheWarning",
+    "cache_dir",
+    "load_bytes",
+    "private_directory",
+    "store_bytes",
+    "warn_if_unusable",
+]
+
 import atexit
 import contextlib
 import errno
@@ -33,15 +42,6 @@ if TYPE_CHECKING:
     import platformdirs
 else:
     platformdirs = lazy_import("platformdirs")
-
-__all__ = [
-    "CacheWarning",
-    "cache_dir",
-    "load_bytes",
-    "private_directory",
-    "store_bytes",
-    "warn_if_unusable",
-]
 
 _MAGIC = b"SYMRV-CACHE 1\n"
 #: Entries larger than this are not read (a cache entry of symrv is a few MB at most).

@@ -49,6 +49,15 @@ the start of a command stay light.
 
 from __future__ import annotations
 
+__all__ = [
+    "EXIT_BAD_INPUT",
+    "EXIT_FAILED",
+    "EXIT_INTERRUPTED",
+    "EXIT_OK",
+    "build_parser",
+    "main",
+]
+
 import argparse
 import sys
 import warnings
@@ -71,15 +80,6 @@ if TYPE_CHECKING:
     from symrv import simulate
 else:
     simulate = lazy_import("symrv.simulate")
-
-__all__ = [
-    "EXIT_BAD_INPUT",
-    "EXIT_FAILED",
-    "EXIT_INTERRUPTED",
-    "EXIT_OK",
-    "build_parser",
-    "main",
-]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -15,6 +15,8 @@ Examples
 
 from __future__ import annotations
 
+__all__ = ["add_commands", "cmd_stability", "cmd_trim"]
+
 import argparse
 import json
 import math
@@ -35,8 +37,6 @@ else:
     roll = lazy_import("symrv.roll")
     stability = lazy_import("symrv.stability")
     trim = lazy_import("symrv.trim")
-
-__all__ = ["add_commands", "cmd_stability", "cmd_trim"]
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:

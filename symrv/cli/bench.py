@@ -17,6 +17,8 @@ Examples
 
 from __future__ import annotations
 
+__all__ = ["add_commands", "cmd_bench"]
+
 import argparse
 import ast
 import json
@@ -27,8 +29,6 @@ from pathlib import Path
 
 import symrv
 from symrv.cli.common import add_command, json_option
-
-__all__ = ["add_commands", "cmd_bench"]
 
 #: What runs one benchmark module without a runner: its ``main([])``, if it has one.
 _RUN_MAIN = (

@@ -17,23 +17,6 @@ Examples
 
 from __future__ import annotations
 
-import argparse
-import logging
-import sys
-import tempfile
-import textwrap
-from collections.abc import Callable, Sequence
-from pathlib import Path
-from typing import TYPE_CHECKING, Any, TypeAlias
-
-from symrv._lazy import lazy_import
-
-if TYPE_CHECKING:
-    from symrv import config, model
-else:
-    config = lazy_import("symrv.config")
-    model = lazy_import("symrv.model")
-
 __all__ = [
     "ATMOSPHERES",
     "EXIT_BAD_INPUT",
@@ -53,6 +36,23 @@ __all__ = [
     "show_progress",
     "show_warning",
 ]
+
+import argparse
+import logging
+import sys
+import tempfile
+import textwrap
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, TypeAlias
+
+from symrv._lazy import lazy_import
+
+if TYPE_CHECKING:
+    from symrv import config, model
+else:
+    config = lazy_import("symrv.config")
+    model = lazy_import("symrv.model")
 
 #: Exit status: success.
 EXIT_OK = 0

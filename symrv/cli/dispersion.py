@@ -9,6 +9,8 @@ Examples
 
 from __future__ import annotations
 
+__all__ = ["add_commands", "cmd_montecarlo"]
+
 import argparse
 import math
 import sys
@@ -21,8 +23,6 @@ if TYPE_CHECKING:
     from symrv import montecarlo
 else:
     montecarlo = lazy_import("symrv.montecarlo")
-
-__all__ = ["add_commands", "cmd_montecarlo"]
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:

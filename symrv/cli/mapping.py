@@ -14,6 +14,8 @@ Examples
 
 from __future__ import annotations
 
+__all__ = ["add_commands", "cmd_map"]
+
 import argparse
 import json
 import math
@@ -27,8 +29,6 @@ if TYPE_CHECKING:
 else:
     maps = lazy_import("symrv.maps")
     plotting = lazy_import("symrv.plotting")
-
-__all__ = ["add_commands", "cmd_map"]
 
 #: Criteria of ``symrv map`` for the help text (:func:`symrv.maps.criteria`, not imported
 #: here to keep the start-up light; tests check that the two agree).

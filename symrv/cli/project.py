@@ -20,6 +20,8 @@ Examples
 
 from __future__ import annotations
 
+__all__ = ["add_commands", "cmd_cache", "cmd_derive", "cmd_report", "cmd_vehicles"]
+
 import argparse
 import contextlib
 import json
@@ -52,8 +54,6 @@ else:
     stability = lazy_import("symrv.stability")
     trim = lazy_import("symrv.trim")
     vehicles = lazy_import("symrv.vehicles")
-
-__all__ = ["add_commands", "cmd_cache", "cmd_derive", "cmd_report", "cmd_vehicles"]
 
 #: What marks the source checkout the report is built in, relative to its root.
 _CHECKOUT_MARKS = ("pyproject.toml", "derivations/__main__.py")

@@ -10,6 +10,8 @@ Examples
 
 from __future__ import annotations
 
+__all__ = ["add_commands", "cmd_simulate"]
+
 import argparse
 import json
 import math
@@ -23,8 +25,6 @@ if TYPE_CHECKING:
     from symrv import simulate
 else:
     simulate = lazy_import("symrv.simulate")
-
-__all__ = ["add_commands", "cmd_simulate"]
 
 #: Values of ``--mode``, ``--earth`` and ``--integrator``, the default first (those of
 #: symrv.simulate.six_dof that the command offers; not imported, to keep the start-up light).

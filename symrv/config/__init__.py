@@ -67,17 +67,6 @@ SI), :mod:`~symrv.config.vehicle` (the layout above, validated into a
 (:mod:`symrv.montecarlo.study`) use the first two.
 """
 
-from symrv.config.files import ConfigError, read_toml
-from symrv.config.quantities import parse_quantity
-from symrv.config.vehicle import (
-    VehicleData,
-    load_vehicle,
-    load_vehicle_data,
-    vehicle_data_from_mapping,
-    vehicle_from_mapping,
-)
-from symrv.model import echo
-
 __all__ = [
     "ConfigError",
     "VehicleData",
@@ -89,3 +78,14 @@ __all__ = [
     "vehicle_data_from_mapping",
     "vehicle_from_mapping",
 ]
+
+from symrv.config.files import ConfigError, read_toml
+from symrv.config.quantities import parse_quantity
+from symrv.config.vehicle import (
+    VehicleData,
+    load_vehicle,
+    load_vehicle_data,
+    vehicle_data_from_mapping,
+    vehicle_from_mapping,
+)
+from symrv.model import echo

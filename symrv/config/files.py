@@ -8,6 +8,8 @@ UTF-8, valid TOML of bounded nesting. :func:`_document`, :func:`_table` and
 
 from __future__ import annotations
 
+__all__ = ["MAX_FILE_BYTES", "ConfigError", "read_toml"]
+
 import difflib
 import os
 import re
@@ -17,8 +19,6 @@ from typing import Any
 
 from symrv.io import FileTooLargeError, NotRegularFileError, read_capped
 from symrv.model import _clip, echo
-
-__all__ = ["MAX_FILE_BYTES", "ConfigError", "read_toml"]
 
 
 class ConfigError(ValueError):

@@ -9,6 +9,8 @@ dimension is checked against the expected kind (:data:`_KINDS`).
 
 from __future__ import annotations
 
+__all__ = ["parse_quantity"]
+
 import functools
 import math
 import re
@@ -24,8 +26,6 @@ if TYPE_CHECKING:
     import pint
 else:
     pint = lazy_import("pint")
-
-__all__ = ["parse_quantity"]
 
 _MAX_TEXT = 100  # characters in a quantity string
 _NUMBER = r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?"

@@ -7,6 +7,14 @@ naming the file, the key, the value found and what was expected.
 
 from __future__ import annotations
 
+__all__ = [
+    "VehicleData",
+    "load_vehicle",
+    "load_vehicle_data",
+    "vehicle_data_from_mapping",
+    "vehicle_from_mapping",
+]
+
 import difflib
 import math
 import os
@@ -20,14 +28,6 @@ from symrv import vehicles
 from symrv.config.files import ConfigError, _document, _table, _unknown, read_toml
 from symrv.config.quantities import _KINDS, parse_quantity
 from symrv.model import Aero, ParameterError, Vehicle, finite_real
-
-__all__ = [
-    "VehicleData",
-    "load_vehicle",
-    "load_vehicle_data",
-    "vehicle_data_from_mapping",
-    "vehicle_from_mapping",
-]
 
 _MASS_FIELDS: dict[str, str] = {
     "mass": "mass",

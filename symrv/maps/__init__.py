@@ -48,12 +48,6 @@ evaluation), :mod:`~symrv.maps.mapping` (:class:`StabilityMap`, the traced
 boundary).
 """
 
-from symrv.maps.axes import DEFAULT_CONDITION, Parameter
-from symrv.maps.catalogue import Criterion, criteria
-from symrv.maps.evaluator import criterion_values
-from symrv.maps.expressions import criterion_expressions, parameters
-from symrv.maps.mapping import StabilityMap, stability_map, trace_boundary
-
 __all__ = [
     "DEFAULT_CONDITION",
     "Criterion",
@@ -66,3 +60,9 @@ __all__ = [
     "stability_map",
     "trace_boundary",
 ]
+
+from symrv.maps.axes import DEFAULT_CONDITION, Parameter
+from symrv.maps.catalogue import Criterion, criteria
+from symrv.maps.evaluator import criterion_values
+from symrv.maps.expressions import criterion_expressions, parameters
+from symrv.maps.mapping import StabilityMap, stability_map, trace_boundary

@@ -9,6 +9,8 @@ condition and every vehicle field); the ratio criteria bring their own
 
 from __future__ import annotations
 
+__all__ = ["DEFAULT_CONDITION", "Parameter"]
+
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -20,8 +22,6 @@ from symrv.atmosphere import density
 from symrv.cache import derived
 from symrv.maps.catalogue import Criterion
 from symrv.model import ParameterError
-
-__all__ = ["DEFAULT_CONDITION", "Parameter"]
 
 #: Flight condition used for the parameters not mapped or fixed: seed 004's
 #: reference entry (21,600 ft/s, p_i = 18.85 rad/s) at 30 km.

@@ -6,9 +6,9 @@ spellings such as ``"max-real-eig"`` or ``"dynamic"``).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 __all__ = ["Criterion", "criteria"]
+
+from dataclasses import dataclass
 
 
 @dataclass(frozen=True)

@@ -7,6 +7,8 @@ gradient at single points, from a CasADi function of the same expression.
 
 from __future__ import annotations
 
+__all__ = ["criterion_values"]
+
 import math
 from collections.abc import Mapping
 from functools import cache
@@ -32,8 +34,6 @@ else:
     casadi = lazy_import("casadi")
     bridge = lazy_import("symrv.numeric.bridge")
     codegen = lazy_import("symrv.numeric.codegen")
-
-__all__ = ["criterion_values"]
 
 
 def _resolve_vehicle(vehicle: Vehicle | str | None, criterion: Criterion) -> Vehicle | None:

@@ -11,6 +11,8 @@ and :mod:`symrv.symbolic.roll`. Each is derived once (:func:`symrv.cache.derived
 
 from __future__ import annotations
 
+__all__ = ["criterion_expressions", "parameters"]
+
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -37,8 +39,6 @@ if TYPE_CHECKING:
 else:
     sp = lazy_import("sympy")
     stability = lazy_import("symrv.stability")
-
-__all__ = ["criterion_expressions", "parameters"]
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,8 @@ the result, draws it (:mod:`symrv.plotting.maps`) and summarises it as JSON.
 
 from __future__ import annotations
 
+__all__ = ["StabilityMap", "stability_map", "trace_boundary"]
+
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -28,8 +30,6 @@ if TYPE_CHECKING:
     from symrv.plotting import maps as plotting_maps
 else:
     plotting_maps = lazy_import("symrv.plotting.maps")
-
-__all__ = ["StabilityMap", "stability_map", "trace_boundary"]
 
 
 @dataclass(frozen=True)

@@ -38,26 +38,6 @@ for any number of workers.
 
 from __future__ import annotations
 
-from symrv.montecarlo.metrics import METRICS, LockIn, detect_lock_in, trajectory_metrics
-from symrv.montecarlo.result import MonteCarloResult, SampleFailure, dispersion_statistics
-from symrv.montecarlo.run import (
-    EXECUTORS,
-    MonteCarloFailedError,
-    MonteCarloInterrupted,
-    SampleWarning,
-    run_montecarlo,
-)
-from symrv.montecarlo.store import ResultFileWarning, chunk_digest
-from symrv.montecarlo.study import (
-    DISTRIBUTIONS,
-    LIMITS,
-    PARAMETERS,
-    Dispersion,
-    LockInCriterion,
-    MonteCarloConfig,
-    SimulationSettings,
-)
-
 __all__ = [
     "DISTRIBUTIONS",
     "EXECUTORS",
@@ -81,3 +61,23 @@ __all__ = [
     "run_montecarlo",
     "trajectory_metrics",
 ]
+
+from symrv.montecarlo.metrics import METRICS, LockIn, detect_lock_in, trajectory_metrics
+from symrv.montecarlo.result import MonteCarloResult, SampleFailure, dispersion_statistics
+from symrv.montecarlo.run import (
+    EXECUTORS,
+    MonteCarloFailedError,
+    MonteCarloInterrupted,
+    SampleWarning,
+    run_montecarlo,
+)
+from symrv.montecarlo.store import ResultFileWarning, chunk_digest
+from symrv.montecarlo.study import (
+    DISTRIBUTIONS,
+    LIMITS,
+    PARAMETERS,
+    Dispersion,
+    LockInCriterion,
+    MonteCarloConfig,
+    SimulationSettings,
+)

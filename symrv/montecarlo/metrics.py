@@ -22,6 +22,8 @@ configuration says otherwise). A normal passage through resonance spends
 
 from __future__ import annotations
 
+__all__ = ["METRICS", "LockIn", "detect_lock_in", "trajectory_metrics"]
+
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -30,8 +32,6 @@ from typing import Any
 import numpy as np
 
 from symrv.montecarlo.settings import LockInCriterion
-
-__all__ = ["METRICS", "LockIn", "detect_lock_in", "trajectory_metrics"]
 
 #: Per-sample numbers (SI: s, rad, rad/s, m, m/s) and their meaning.
 METRICS: dict[str, str] = {

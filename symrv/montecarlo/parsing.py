@@ -13,6 +13,8 @@ was expected, before any integration. The layout is in
 
 from __future__ import annotations
 
+__all__ = ["study_fields"]
+
 import difflib
 import math
 from collections.abc import Mapping
@@ -34,8 +36,6 @@ from symrv.montecarlo.sampling import (
 )
 from symrv.montecarlo.settings import _MODES, LIMITS, LockInCriterion, SimulationSettings
 from symrv.simulate import ATMOSPHERES, EARTH_MODELS, INTEGRATORS, US1976_TOP, InitialState
-
-__all__ = ["study_fields"]
 
 _TOP_LEVEL = (
     "title",

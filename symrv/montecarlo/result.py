@@ -10,6 +10,8 @@ seed.
 
 from __future__ import annotations
 
+__all__ = ["MonteCarloResult", "SampleFailure", "dispersion_statistics"]
+
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -23,8 +25,6 @@ from symrv.montecarlo.metrics import _TERMINATIONS, METRICS
 from symrv.montecarlo.settings import LockInCriterion
 from symrv.montecarlo.store import _FORMAT, _dumps, _jsonable
 from symrv.montecarlo.study import MonteCarloConfig
-
-__all__ = ["MonteCarloResult", "SampleFailure", "dispersion_statistics"]
 
 
 @dataclass(frozen=True)

@@ -57,6 +57,14 @@ A study whose every sample fails raises :class:`MonteCarloFailedError` (its
 
 from __future__ import annotations
 
+__all__ = [
+    "EXECUTORS",
+    "MonteCarloFailedError",
+    "MonteCarloInterrupted",
+    "SampleWarning",
+    "run_montecarlo",
+]
+
 import concurrent.futures as cf
 import contextlib
 import ctypes
@@ -90,14 +98,6 @@ if TYPE_CHECKING:
     import distributed
 else:
     distributed = lazy_import("distributed")  # Dask only for the "dask" executor
-
-__all__ = [
-    "EXECUTORS",
-    "MonteCarloFailedError",
-    "MonteCarloInterrupted",
-    "SampleWarning",
-    "run_montecarlo",
-]
 
 EXECUTORS = ("serial", "processes", "threads", "dask")
 

@@ -16,6 +16,8 @@ the executor.
 
 from __future__ import annotations
 
+__all__ = ["DISTRIBUTIONS", "PARAMETERS", "Dispersion"]
+
 import dataclasses
 import hashlib
 import math
@@ -27,8 +29,6 @@ import numpy as np
 from symrv.config.vehicle import _MASS_FIELDS
 from symrv.model import Aero, Vehicle
 from symrv.simulate import InitialState
-
-__all__ = ["DISTRIBUTIONS", "PARAMETERS", "Dispersion"]
 
 #: Distribution name → its parameters, in order.
 DISTRIBUTIONS: dict[str, tuple[str, ...]] = {

@@ -8,6 +8,8 @@ study-file layout of :mod:`symrv.montecarlo.study`.
 
 from __future__ import annotations
 
+__all__ = ["LIMITS", "LockInCriterion", "SimulationSettings"]
+
 import dataclasses
 import math
 from dataclasses import dataclass
@@ -17,8 +19,6 @@ import numpy as np
 
 from symrv.model import echo, finite_real
 from symrv.simulate import ATMOSPHERES
-
-__all__ = ["LIMITS", "LockInCriterion", "SimulationSettings"]
 
 _MODES = ("full", "straight", "frozen")
 

@@ -29,6 +29,8 @@ cache, a full disk), is not written: a rerun integrates it again.
 
 from __future__ import annotations
 
+__all__ = ["ResultFileWarning", "chunk_digest"]
+
 import hashlib
 import json
 import math
@@ -45,8 +47,6 @@ from symrv.io import FileTooLargeError, NotRegularFileError, atomic_write_text, 
 from symrv.montecarlo.metrics import _DWELL_RTOL, _TERMINATIONS, METRICS
 from symrv.montecarlo.settings import LockInCriterion
 from symrv.montecarlo.study import MonteCarloConfig
-
-__all__ = ["ResultFileWarning", "chunk_digest"]
 
 _FORMAT = "symrv-montecarlo/1"
 #: Format of a chunk file (2: with the digest of its records).

@@ -96,6 +96,16 @@ naming the dispersion.
 
 from __future__ import annotations
 
+__all__ = [
+    "DISTRIBUTIONS",
+    "LIMITS",
+    "PARAMETERS",
+    "Dispersion",
+    "LockInCriterion",
+    "MonteCarloConfig",
+    "SimulationSettings",
+]
+
 import dataclasses
 import hashlib
 import json
@@ -113,16 +123,6 @@ from symrv.montecarlo.parsing import study_fields
 from symrv.montecarlo.sampling import _TILTS, DISTRIBUTIONS, PARAMETERS, Dispersion, _apply
 from symrv.montecarlo.settings import LIMITS, LockInCriterion, SimulationSettings
 from symrv.simulate import US1976_TOP, InitialState
-
-__all__ = [
-    "DISTRIBUTIONS",
-    "LIMITS",
-    "PARAMETERS",
-    "Dispersion",
-    "LockInCriterion",
-    "MonteCarloConfig",
-    "SimulationSettings",
-]
 
 _FORMAT = "symrv-montecarlo/1"
 

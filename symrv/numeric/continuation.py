@@ -35,14 +35,14 @@ are treated alike; ``tol`` and the steps are fractions of the box size.
 
 from __future__ import annotations
 
+__all__ = ["Curve", "ZeroSetFunction", "grid_crossings", "trace_curve", "trace_zero_set"]
+
 import itertools
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-
-__all__ = ["Curve", "ZeroSetFunction", "grid_crossings", "trace_curve", "trace_zero_set"]
 
 #: ``f(x, y) -> (F, ∂F/∂x, ∂F/∂y)`` at one point, in the parameters' own units.
 ZeroSetFunction = Callable[[float, float], tuple[float, float, float]]

@@ -20,6 +20,8 @@ output times, so outputs are exact integration points (no interpolation).
 
 from __future__ import annotations
 
+__all__ = ["ExtrapolationIntegrator", "ExtrapolationResult"]
+
 import ctypes
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,8 +37,6 @@ if TYPE_CHECKING:
 else:
     # the C build machinery (and with the codegen package, SymPy) only when a library is built
     build = lazy_import("symrv.numeric.codegen.build")
-
-__all__ = ["ExtrapolationIntegrator", "ExtrapolationResult"]
 
 # Column count bounds: order 2K_MAX = 18.
 _K_MAX = 9

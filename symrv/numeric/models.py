@@ -23,6 +23,22 @@ Parameter vectors come from a :class:`symrv.model.Vehicle` and a density via
 
 from __future__ import annotations
 
+__all__ = [
+    "angle_state_equilibrium",
+    "angle_state_function",
+    "angle_state_jacobian",
+    "ball_state_equilibrium",
+    "ball_state_function",
+    "ball_state_jacobian",
+    "fixed_ball_vehicle",
+    "hold_roll",
+    "incidence_rates",
+    "incidence_velocity",
+    "pair_state_matrix",
+    "six_dof_function",
+    "two_body_function",
+]
+
 from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
@@ -48,22 +64,6 @@ if TYPE_CHECKING:  # SymPy is used through the bridge only, when a function is b
     from symrv.numeric import bridge
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = [
-    "angle_state_equilibrium",
-    "angle_state_function",
-    "angle_state_jacobian",
-    "ball_state_equilibrium",
-    "ball_state_function",
-    "ball_state_jacobian",
-    "fixed_ball_vehicle",
-    "hold_roll",
-    "incidence_rates",
-    "incidence_velocity",
-    "pair_state_matrix",
-    "six_dof_function",
-    "two_body_function",
-]
 
 
 @derived("the compiled 6-DOF right-hand side")

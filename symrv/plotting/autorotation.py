@@ -7,14 +7,6 @@ Like :mod:`symrv.plotting`, every function takes computed data and returns a
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from typing import Any
-
-import numpy as np
-from matplotlib.figure import Figure
-
-from symrv.plotting.common import finish_axes
-
 __all__ = [
     "plot_attitude_vs_yaw_rate",
     "plot_cg_effect",
@@ -22,6 +14,14 @@ __all__ = [
     "plot_spin_history",
     "plot_yaw_damping",
 ]
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from symrv.plotting.common import finish_axes
 
 # Grid and legend of the autorotation figures (keyword arguments of finish_axes).
 _GRID = {"alpha": 0.3}

@@ -13,6 +13,16 @@ topic modules (:mod:`symrv.plotting.maps` and the others) build on
 
 from __future__ import annotations
 
+__all__ = [
+    "figure",
+    "figure_data",
+    "figure_data_json",
+    "plot_curves",
+    "plot_region_map",
+    "plot_trajectory",
+    "save",
+]
+
 import io
 import json
 import math
@@ -30,16 +40,6 @@ from matplotlib.figure import Figure
 from matplotlib.path import Path as MPath
 
 from symrv.io import atomic_write_bytes, atomic_write_text
-
-__all__ = [
-    "figure",
-    "figure_data",
-    "figure_data_json",
-    "plot_curves",
-    "plot_region_map",
-    "plot_trajectory",
-    "save",
-]
 
 #: Significant digits kept in the plotted data (far beyond what a figure shows,
 #: and beyond the reproducibility of any integrated series).

@@ -9,13 +9,13 @@ the map, and a trajectory when one was given. Write the figure with
 
 from __future__ import annotations
 
+__all__ = ["plot_stability_map"]
+
 from typing import Any
 
 import numpy as np
 
 from symrv.plotting.common import figure, finish_axes
-
-__all__ = ["plot_stability_map"]
 
 _RESONANCE_STYLES = ("--", ":", "-.")
 

@@ -6,14 +6,14 @@ Like :mod:`symrv.plotting`, the functions take computed data and return the
 
 from __future__ import annotations
 
+__all__ = ["plot_curves_with_roots"]
+
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
 from symrv.plotting.common import LEGEND, finish_axes, plot_curves
-
-__all__ = ["plot_curves_with_roots"]
 
 
 def plot_curves_with_roots(

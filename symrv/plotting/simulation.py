@@ -6,14 +6,14 @@ Like :mod:`symrv.plotting`, the functions take computed data and return the
 
 from __future__ import annotations
 
+__all__ = ["plot_histories"]
+
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
 from symrv.plotting.common import GRID, figure, finish_axes
-
-__all__ = ["plot_histories"]
 
 
 def plot_histories(

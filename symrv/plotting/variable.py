@@ -6,6 +6,8 @@ Like :mod:`symrv.plotting`, every function takes computed data and returns a
 
 from __future__ import annotations
 
+__all__ = ["plot_equilibrium_ratios", "plot_roll_histories", "plot_stability_regions"]
+
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -15,8 +17,6 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
 from symrv.plotting.common import GRID, figure, finish_axes
-
-__all__ = ["plot_equilibrium_ratios", "plot_roll_histories", "plot_stability_regions"]
 
 _COLOURS = ("C0", "C1", "C2", "C3", "C4", "C5", "C6")
 

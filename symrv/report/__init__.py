@@ -19,17 +19,6 @@ Examples
 
 from __future__ import annotations
 
-from symrv.report.build import build_report
-from symrv.report.context import Erratum, ReportContext, ReportItem, residual, significant
-from symrv.report.directory import (
-    INDEX_HEADING,
-    MARKER,
-    MARKER_FORMAT,
-    ReportOutError,
-    check_out,
-    report_files,
-)
-
 __all__ = [
     "INDEX_HEADING",
     "MARKER",
@@ -44,3 +33,14 @@ __all__ = [
     "residual",
     "significant",
 ]
+
+from symrv.report.build import build_report
+from symrv.report.context import Erratum, ReportContext, ReportItem, residual, significant
+from symrv.report.directory import (
+    INDEX_HEADING,
+    MARKER,
+    MARKER_FORMAT,
+    ReportOutError,
+    check_out,
+    report_files,
+)

@@ -20,6 +20,8 @@ Examples
 
 from __future__ import annotations
 
+__all__ = ["build_report"]
+
 import importlib
 import shutil
 import sys
@@ -39,8 +41,6 @@ from symrv.report.directory import (
     swap,
     write_marker,
 )
-
-__all__ = ["build_report"]
 
 
 def _errata_markdown(errata: Sequence[Erratum]) -> str:

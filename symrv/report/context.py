@@ -19,6 +19,16 @@ Examples
 
 from __future__ import annotations
 
+__all__ = [
+    "FIGURE_SUFFIXES",
+    "Erratum",
+    "ReportContext",
+    "ReportItem",
+    "data_path",
+    "residual",
+    "significant",
+]
+
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -31,16 +41,6 @@ if TYPE_CHECKING:
     from symrv import plotting
 else:
     plotting = lazy_import("symrv.plotting")
-
-__all__ = [
-    "FIGURE_SUFFIXES",
-    "Erratum",
-    "ReportContext",
-    "ReportItem",
-    "data_path",
-    "residual",
-    "significant",
-]
 
 
 @dataclass(frozen=True)

@@ -20,20 +20,6 @@ Examples
 
 from __future__ import annotations
 
-import contextlib
-import json
-import os
-import re
-import secrets
-import shutil
-import stat
-import time
-import warnings
-from collections.abc import Sequence
-from pathlib import Path
-
-from symrv.io import atomic_write_text
-
 __all__ = [
     "INDEX_HEADING",
     "MARKER",
@@ -47,6 +33,20 @@ __all__ = [
     "swap",
     "write_marker",
 ]
+
+import contextlib
+import json
+import os
+import re
+import secrets
+import shutil
+import stat
+import time
+import warnings
+from collections.abc import Sequence
+from pathlib import Path
+
+from symrv.io import atomic_write_text
 
 #: Name of the marker file every report carries at its top: a JSON object
 #: ``{"generator": "symrv report", "format": 1, "files": [...]}`` whose ``files``

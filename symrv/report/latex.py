@@ -7,6 +7,17 @@ on the expressions, so re-running gives byte-identical files.
 
 from __future__ import annotations
 
+__all__ = [
+    "DerivedEquation",
+    "aligned_equation",
+    "derived_equations",
+    "document",
+    "expression_latex",
+    "standalone",
+    "text_latex",
+    "write_document",
+]
+
 import os
 import re
 import sys
@@ -25,17 +36,6 @@ from symrv.symbolic.symbols import SYM, latex_names
 # _SECTIONS: _named labels the symbols of symrv.symbolic.fixed_plane only once that
 # module is imported, so importing it earlier would change the LaTeX of the sections
 # before it.
-
-__all__ = [
-    "DerivedEquation",
-    "aligned_equation",
-    "derived_equations",
-    "document",
-    "expression_latex",
-    "standalone",
-    "text_latex",
-    "write_document",
-]
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,8 @@ Examples
 
 from __future__ import annotations
 
+__all__ = ["ENGINES", "LatexError", "PdfBuild", "compile_pdf", "find_engine", "overfull_boxes"]
+
 import os
 import re
 import shutil
@@ -21,8 +23,6 @@ import subprocess
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-
-__all__ = ["ENGINES", "LatexError", "PdfBuild", "compile_pdf", "find_engine", "overfull_boxes"]
 
 #: The engines symrv's documents are written for, in the order they are looked for.
 ENGINES = ("pdflatex", "lualatex")

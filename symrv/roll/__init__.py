@@ -34,22 +34,6 @@ The names below are re-exported here.
 
 from __future__ import annotations
 
-from symrv.roll.amplification import amplification_G, amplification_in_plane, equilibrium_B_over_E
-from symrv.roll.oscillation import RollOscillation, roll_oscillation
-from symrv.roll.torque import (
-    AmplificationParameters,
-    amplification_parameters,
-    cot_psi0,
-    damping_D,
-    equilibrium_roll_rate,
-    pdot0,
-    pdot0_in_plane,
-    resonance_roll_rate,
-    roll_acceleration,
-    spin_stiffness_B,
-    stiffness_E,
-)
-
 __all__ = [
     "AmplificationParameters",
     "RollOscillation",
@@ -68,3 +52,19 @@ __all__ = [
     "spin_stiffness_B",
     "stiffness_E",
 ]
+
+from symrv.roll.amplification import amplification_G, amplification_in_plane, equilibrium_B_over_E
+from symrv.roll.oscillation import RollOscillation, roll_oscillation
+from symrv.roll.torque import (
+    AmplificationParameters,
+    amplification_parameters,
+    cot_psi0,
+    damping_D,
+    equilibrium_roll_rate,
+    pdot0,
+    pdot0_in_plane,
+    resonance_roll_rate,
+    roll_acceleration,
+    spin_stiffness_B,
+    stiffness_E,
+)

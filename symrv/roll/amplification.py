@@ -8,6 +8,8 @@
 
 from __future__ import annotations
 
+__all__ = ["amplification_G", "amplification_in_plane", "equilibrium_B_over_E"]
+
 from collections.abc import Callable
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any
@@ -21,8 +23,6 @@ if TYPE_CHECKING:
     from symrv.numeric import bridge
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = ["amplification_G", "amplification_in_plane", "equilibrium_B_over_E"]
 
 ArrayLike = Any
 

@@ -6,6 +6,8 @@ torque-free Euler equations to first order in ``(I_Y − I_Z)`` and ``R²``.
 
 from __future__ import annotations
 
+__all__ = ["RollOscillation", "roll_oscillation"]
+
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -22,8 +24,6 @@ if TYPE_CHECKING:
     from symrv.numeric import bridge
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = ["RollOscillation", "roll_oscillation"]
 
 ArrayLike = Any
 

@@ -9,6 +9,20 @@ all vehicles.
 
 from __future__ import annotations
 
+__all__ = [
+    "AmplificationParameters",
+    "amplification_parameters",
+    "cot_psi0",
+    "damping_D",
+    "equilibrium_roll_rate",
+    "pdot0",
+    "pdot0_in_plane",
+    "resonance_roll_rate",
+    "roll_acceleration",
+    "spin_stiffness_B",
+    "stiffness_E",
+]
+
 import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -28,21 +42,6 @@ if TYPE_CHECKING:
 else:
     sp = lazy_import("sympy")
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = [
-    "AmplificationParameters",
-    "amplification_parameters",
-    "cot_psi0",
-    "damping_D",
-    "equilibrium_roll_rate",
-    "pdot0",
-    "pdot0_in_plane",
-    "resonance_roll_rate",
-    "roll_acceleration",
-    "spin_stiffness_B",
-    "stiffness_E",
-]
-
 
 #: Glossary names of the inputs of the compiled trim roll torque, in order.
 _INPUTS = (

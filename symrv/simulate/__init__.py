@@ -63,6 +63,19 @@ from __future__ import annotations
 
 # Names the single module symrv.simulate had at module level (its imports),
 # kept so that dir(symrv.simulate) still lists them; not part of the API.
+__all__ = [
+    "ATMOSPHERES",
+    "EARTH_MODELS",
+    "INTEGRATORS",
+    "MODES",
+    "US1976_TOP",
+    "Ball",
+    "InitialState",
+    "IntegrationError",
+    "Trajectory",
+    "six_dof",
+]
+
 import math as math
 import threading as threading
 from collections.abc import Callable as Callable
@@ -97,16 +110,3 @@ from symrv.simulate.state import body_velocity as body_velocity
 from symrv.simulate.state import quaternion_from_matrix as quaternion_from_matrix
 from symrv.simulate.trajectory import IntegrationError as IntegrationError
 from symrv.simulate.trajectory import Trajectory as Trajectory
-
-__all__ = [
-    "ATMOSPHERES",
-    "EARTH_MODELS",
-    "INTEGRATORS",
-    "MODES",
-    "US1976_TOP",
-    "Ball",
-    "InitialState",
-    "IntegrationError",
-    "Trajectory",
-    "six_dof",
-]

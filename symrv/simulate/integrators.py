@@ -12,6 +12,8 @@ computed before it.
 
 from __future__ import annotations
 
+__all__ = ["INTEGRATORS", "MAX_STEPS"]
+
 import threading
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -22,8 +24,6 @@ import numpy as np
 
 from symrv.simulate.models import _Model, _Run
 from symrv.simulate.trajectory import IntegrationError, _trajectory
-
-__all__ = ["INTEGRATORS", "MAX_STEPS"]
 
 INTEGRATORS = ("cvodes", "idas", "rk", "collocation", "extrapolation")
 

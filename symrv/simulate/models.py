@@ -28,6 +28,8 @@ constants and ``k_q``); the vector is filled and read only by name.
 
 from __future__ import annotations
 
+__all__ = ["ATMOSPHERES", "EARTH_MODELS", "G0", "MODES", "MU_EARTH", "R_EARTH"]
+
 import threading
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -63,8 +65,6 @@ if TYPE_CHECKING:  # SymPy only when a model is derived and compiled (not in the
     from symrv.numeric import bridge
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = ["ATMOSPHERES", "EARTH_MODELS", "G0", "MODES", "MU_EARTH", "R_EARTH"]
 
 MODES = ("full", "straight", "prescribed", "frozen")
 EARTH_MODELS = ("none", "flat", "spherical")

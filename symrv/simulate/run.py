@@ -10,6 +10,8 @@ stop events and failure reports) and
 
 from __future__ import annotations
 
+__all__ = ["MAX_N_OUT", "six_dof"]
+
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -30,8 +32,6 @@ from symrv.simulate.integrators import (
 from symrv.simulate.models import ATMOSPHERES, EARTH_MODELS, MODES, US1976_TOP, _select_model
 from symrv.simulate.state import Ball, InitialState, _check_positive, _finite, _short
 from symrv.simulate.trajectory import Trajectory, _trajectory
-
-__all__ = ["MAX_N_OUT", "six_dof"]
 
 #: Most output times of one run (13 states: about 100 MB of output).
 MAX_N_OUT = 1_000_000

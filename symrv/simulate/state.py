@@ -10,6 +10,14 @@ velocity and attitude. The helpers ``_finite``, ``_short`` (:func:`symrv.model.e
 
 from __future__ import annotations
 
+__all__ = [
+    "Ball",
+    "InitialState",
+    "body_to_ned",
+    "body_velocity",
+    "quaternion_from_matrix",
+]
+
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -18,14 +26,6 @@ import numpy as np
 
 from symrv.model import MAX_SPEED, Vehicle, echo
 from symrv.parameters import BALL
-
-__all__ = [
-    "Ball",
-    "InitialState",
-    "body_to_ned",
-    "body_velocity",
-    "quaternion_from_matrix",
-]
 
 
 def _finite(owner: str, name: str, value: Any, unit: str) -> float:

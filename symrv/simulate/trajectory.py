@@ -7,6 +7,8 @@ of a run (:class:`symrv.simulate.models._Run`) and its compiled outputs.
 
 from __future__ import annotations
 
+__all__ = ["IntegrationError", "Trajectory"]
+
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,8 +26,6 @@ else:
     # matplotlib only for figures: importing symrv.simulate (the CLI, every Monte Carlo
     # worker) does not load it
     plotting = lazy_import("symrv.plotting")
-
-__all__ = ["IntegrationError", "Trajectory"]
 
 
 class IntegrationError(RuntimeError):

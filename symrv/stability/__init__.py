@@ -60,6 +60,15 @@ from __future__ import annotations
 
 # Names the single module symrv.stability had at module level (its imports),
 # kept so that dir(symrv.stability) still lists them; not part of the API.
+__all__ = [
+    "RouthArray",
+    "epicyclic_modes",
+    "hurwitz_conditions",
+    "is_stable",
+    "quartic_roots",
+    "routh_array",
+]
+
 import cmath as cmath
 import decimal as decimal
 import fractions as fractions
@@ -79,12 +88,3 @@ import sympy as sympy
 from symrv.stability.modes import epicyclic_modes
 from symrv.stability.quartic import quartic_roots
 from symrv.stability.routh import RouthArray, hurwitz_conditions, is_stable, routh_array
-
-__all__ = [
-    "RouthArray",
-    "epicyclic_modes",
-    "hurwitz_conditions",
-    "is_stable",
-    "quartic_roots",
-    "routh_array",
-]

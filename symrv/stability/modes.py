@@ -14,6 +14,8 @@ resonance and the negative sense above it.
 
 from __future__ import annotations
 
+__all__ = ["CriticalFrequencies", "Modes", "critical_frequencies", "epicyclic_modes"]
+
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Literal
 
@@ -30,8 +32,6 @@ if TYPE_CHECKING:
     from symrv.numeric import bridge
 else:
     bridge = lazy_import("symrv.numeric.bridge")
-
-__all__ = ["CriticalFrequencies", "Modes", "critical_frequencies", "epicyclic_modes"]
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,8 @@ quartic for small roots, Newton/Bairstow polishing). Not numpy.roots.
 
 from __future__ import annotations
 
+__all__ = ["quartic_roots"]
+
 import cmath
 import itertools
 import math
@@ -18,8 +20,6 @@ from typing import Any
 import numpy as np
 
 from symrv.stability._coefficients import _float_coefficients
-
-__all__ = ["quartic_roots"]
 
 
 def _quadratic_roots(b: float, c: float) -> tuple[complex, complex]:

@@ -29,6 +29,8 @@ tolerance anywhere in the Routh array, the Hurwitz determinants or
 
 from __future__ import annotations
 
+__all__ = ["RouthArray", "hurwitz_conditions", "is_stable", "routh_array"]
+
 import fractions
 import itertools
 from collections.abc import Iterator, Sequence
@@ -39,9 +41,6 @@ import sympy
 from sympy.polys.fields import field
 
 from symrv.stability._coefficients import _coefficients, _is_zero, _to_float
-
-__all__ = ["RouthArray", "hurwitz_conditions", "is_stable", "routh_array"]
-
 
 # --------------------------------------------------------------------------- Routh array
 

@@ -38,8 +38,8 @@ costs nothing, and ``symbolic.reduce`` imports :mod:`symrv.symbolic.reduce`
 (and SymPy) the first time it is read.
 """
 
-from symrv._lazy import submodule_loader
-
 __all__: list[str] = []
+
+from symrv._lazy import submodule_loader
 
 __getattr__, __dir__ = submodule_loader(__name__, __path__)

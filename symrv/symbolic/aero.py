@@ -30,13 +30,13 @@ for the plain model.
 
 from __future__ import annotations
 
+__all__ = ["AeroLoads", "aero_loads", "symmetric_substitutions"]
+
 from dataclasses import dataclass
 
 import sympy as sp
 
 from symrv.symbolic.symbols import SYM
-
-__all__ = ["AeroLoads", "aero_loads", "symmetric_substitutions"]
 
 
 @dataclass(frozen=True)

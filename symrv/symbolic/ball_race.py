@@ -43,6 +43,22 @@ compiles and evaluates them; the flap of App. C is :mod:`symrv.symbolic.flap`.
 
 from __future__ import annotations
 
+__all__ = [
+    "CharacteristicPolynomial",
+    "EquilibriumSolution",
+    "ball_restoring_form",
+    "characteristic_polynomial",
+    "equilibrium_solution",
+    "max_damping_expression",
+    "physical_coefficients",
+    "race_roll_ratio_term",
+    "ratio_substitution",
+    "real_N_polynomial",
+    "running_rate_expression",
+    "system_angle_equation",
+    "trim_denominator",
+]
+
 from dataclasses import dataclass
 from typing import Any
 
@@ -60,22 +76,6 @@ from symrv.symbolic.reduce import geometric_axis_equation
 from symrv.symbolic.symbols import SYM as S
 from symrv.symbolic.symbols import structure_symbols
 from symrv.symbolic.two_body import fixed_ball_body, mass_substitutions
-
-__all__ = [
-    "CharacteristicPolynomial",
-    "EquilibriumSolution",
-    "ball_restoring_form",
-    "characteristic_polynomial",
-    "equilibrium_solution",
-    "max_damping_expression",
-    "physical_coefficients",
-    "race_roll_ratio_term",
-    "ratio_substitution",
-    "real_N_polynomial",
-    "running_rate_expression",
-    "system_angle_equation",
-    "trim_denominator",
-]
 
 
 def trim_denominator() -> tuple[sp.Expr, sp.Expr]:

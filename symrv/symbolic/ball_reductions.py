@@ -40,6 +40,25 @@ damping ``h_b (1/m_r + ρ_b²/I_x)`` once 4-20 is substituted.
 
 from __future__ import annotations
 
+__all__ = [
+    "BallEquation",
+    "BallForce",
+    "BallForcing",
+    "BallTrimForm",
+    "MomentEquations",
+    "StationaryBallRoll",
+    "StationaryBallTrim",
+    "ball_force",
+    "ball_forcing",
+    "ball_trim_form",
+    "moment_equations",
+    "near_steady_ball_equation",
+    "race_roll_torque",
+    "stationary_ball_roll",
+    "stationary_ball_trim",
+    "tangential_equation",
+]
+
 from dataclasses import dataclass
 
 import sympy as sp
@@ -62,25 +81,6 @@ from symrv.symbolic.two_body import (
     fixed_ball_body,
     mass_substitutions,
 )
-
-__all__ = [
-    "BallEquation",
-    "BallForce",
-    "BallForcing",
-    "BallTrimForm",
-    "MomentEquations",
-    "StationaryBallRoll",
-    "StationaryBallTrim",
-    "ball_force",
-    "ball_forcing",
-    "ball_trim_form",
-    "moment_equations",
-    "near_steady_ball_equation",
-    "race_roll_torque",
-    "stationary_ball_roll",
-    "stationary_ball_trim",
-    "tangential_equation",
-]
 
 _EX = sp.Matrix([1, 0, 0])
 

@@ -49,15 +49,6 @@ first-order perturbation expansion and the Routh criteria come from
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
-import sympy as sp
-
-from symrv.cache import derived
-from symrv.symbolic.flight import quaternion_rate, rotation_matrix
-from symrv.symbolic.linearise import linearise
-from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, rotational_acceleration
-
 __all__ = [
     "ALPHA_LAWS",
     "FP",
@@ -81,6 +72,15 @@ __all__ = [
     "steady_state_residuals",
     "two_moment_equations",
 ]
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from symrv.cache import derived
+from symrv.symbolic.flight import quaternion_rate, rotation_matrix
+from symrv.symbolic.linearise import linearise
+from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, rotational_acceleration
 
 
 class _Symbols:

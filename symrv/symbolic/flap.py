@@ -18,6 +18,8 @@ trim moment that turns with the flap.  Derived from the two-body model of
 
 from __future__ import annotations
 
+__all__ = ["FlapSolution", "flap_equilibrium_solution", "flap_stiffness", "flap_trim_form"]
+
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -29,8 +31,6 @@ from symrv.symbolic.ball_race import trim_denominator
 from symrv.symbolic.ball_reductions import ball_trim_form, near_steady_ball_equation
 from symrv.symbolic.symbols import SYM as S
 from symrv.symbolic.symbols import flap_symbols, structure_symbols
-
-__all__ = ["FlapSolution", "flap_equilibrium_solution", "flap_stiffness", "flap_trim_form"]
 
 
 @derived("the flap trim (thesis Eqs. C-1..C-3)")

@@ -28,6 +28,14 @@ no gravity, flat-Earth axes.
 
 from __future__ import annotations
 
+__all__ = [
+    "EARTH_MODELS",
+    "FlightEquations",
+    "flight_equations",
+    "quaternion_rate",
+    "rotation_matrix",
+]
+
 from dataclasses import dataclass
 
 import sympy as sp
@@ -36,14 +44,6 @@ from symrv.cache import derived
 from symrv.symbolic.parameters import parameter_symbols
 from symrv.symbolic.six_dof import body_dynamics
 from symrv.symbolic.symbols import SYM
-
-__all__ = [
-    "EARTH_MODELS",
-    "FlightEquations",
-    "flight_equations",
-    "quaternion_rate",
-    "rotation_matrix",
-]
 
 EARTH_MODELS = ("none", "flat", "spherical")
 

@@ -35,11 +35,6 @@ check of the symbolic linearisation (``tests/integration/test_linearisation.py``
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
-
-import sympy as sp
-
 __all__ = [
     "Linearisation",
     "laplace_matrix",
@@ -47,6 +42,11 @@ __all__ = [
     "taylor_coefficients",
     "taylor_polynomial",
 ]
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import sympy as sp
 
 
 @dataclass(frozen=True)

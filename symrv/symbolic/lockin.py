@@ -15,14 +15,14 @@ The equilibria and their stability are evaluated in :mod:`symrv.lockin`.
 
 from __future__ import annotations
 
+__all__ = ["roll_ratio_equation", "roll_ratio_slope", "trim_derivatives"]
+
 import sympy as sp
 
 from symrv.cache import derived
 from symrv.symbolic import aero, reduce
 from symrv.symbolic import trim as trim_derivation
 from symrv.symbolic.symbols import SYM, ratio_symbols, roll_ratio_symbols
-
-__all__ = ["roll_ratio_equation", "roll_ratio_slope", "trim_derivatives"]
 
 
 @derived("the trim derivatives (thesis Eq. 3-4)")

@@ -26,13 +26,6 @@ The numbers of a vehicle (:func:`symrv.stability.epicyclic_modes`,
 
 from __future__ import annotations
 
-import sympy as sp
-
-from symrv.cache import derived
-from symrv.symbolic import reduce
-from symrv.symbolic.pitch_yaw import quartic_in_pair_coefficients
-from symrv.symbolic.symbols import SYM, pair_symbols, quartic_symbols
-
 __all__ = [
     "approximate_modes_symbolic",
     "critical_parameters",
@@ -40,6 +33,13 @@ __all__ = [
     "perturbation_roots",
     "static_boundary",
 ]
+
+import sympy as sp
+
+from symrv.cache import derived
+from symrv.symbolic import reduce
+from symrv.symbolic.pitch_yaw import quartic_in_pair_coefficients
+from symrv.symbolic.symbols import SYM, pair_symbols, quartic_symbols
 
 _SYMBOLS = quartic_symbols()
 _z, _c, _f, _k, _l = (_SYMBOLS[n] for n in ("z", "c", "f", "k", "l"))

@@ -9,14 +9,14 @@ numbers into derived expressions.
 
 from __future__ import annotations
 
+__all__ = ["layout_of", "parameter_symbols", "symbol_values"]
+
 from collections.abc import Iterable, Mapping
 
 import sympy as sp
 
 from symrv.parameters import SIX_DOF, ParameterLayout
 from symrv.symbolic.symbols import GLOSSARY, SYM
-
-__all__ = ["layout_of", "parameter_symbols", "symbol_values"]
 
 
 def parameter_symbols(layout: ParameterLayout = SIX_DOF) -> tuple[sp.Symbol, ...]:

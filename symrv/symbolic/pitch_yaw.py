@@ -22,6 +22,13 @@ The numbers of a vehicle are in :mod:`symrv.linear`.
 
 from __future__ import annotations
 
+__all__ = [
+    "SymbolicLinearModel",
+    "characteristic_quartic",
+    "quartic_in_pair_coefficients",
+    "symbolic_linear_model",
+]
+
 from dataclasses import dataclass
 
 import sympy as sp
@@ -29,13 +36,6 @@ import sympy as sp
 from symrv.cache import derived
 from symrv.symbolic import reduce
 from symrv.symbolic.symbols import SYM, characteristic_root, pair_symbols
-
-__all__ = [
-    "SymbolicLinearModel",
-    "characteristic_quartic",
-    "quartic_in_pair_coefficients",
-    "symbolic_linear_model",
-]
 
 
 @derived("the quartic in the pair coefficients (seed 004 Eq. 7)")

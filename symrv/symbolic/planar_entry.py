@@ -26,13 +26,6 @@ The density ``ρ`` is a symbol: the numerical side sets it from the altitude.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-import sympy as sp
-
-from symrv.cache import derived
-from symrv.symbolic.fixed_plane import FP, steady_state_flap
-
 __all__ = [
     "ENTRY_KINDS",
     "ENTRY_PARAMETERS",
@@ -40,6 +33,13 @@ __all__ = [
     "flap_spin_attitude",
     "planar_entry_equations",
 ]
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from symrv.cache import derived
+from symrv.symbolic.fixed_plane import FP, steady_state_flap
 
 #: Motion types of the re-entry comparison (seed 003 §VI.D).
 ENTRY_KINDS = ("tail_first", "tumbling", "autorotative")

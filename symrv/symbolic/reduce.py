@@ -34,17 +34,6 @@ check it against the CasADi Jacobian of :mod:`symrv.symbolic.six_dof`.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
-
-import sympy as sp
-
-from symrv.cache import derived
-from symrv.symbolic.aero import aero_loads, symmetric_substitutions
-from symrv.symbolic.linearise import taylor_coefficients
-from symrv.symbolic.rigid_body import euler_residual, inertia_tensor
-from symrv.symbolic.symbols import SYM
-
 __all__ = [
     "ComplexAngleEquation",
     "KinematicRates",
@@ -60,6 +49,17 @@ __all__ = [
     "roll_equation",
     "truncate",
 ]
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from symrv.cache import derived
+from symrv.symbolic.aero import aero_loads, symmetric_substitutions
+from symrv.symbolic.linearise import taylor_coefficients
+from symrv.symbolic.rigid_body import euler_residual, inertia_tensor
+from symrv.symbolic.symbols import SYM
 
 t = sp.Symbol("t", real=True)
 TAGS = (SYM.eps, SYM.eta, SYM.sigma)

@@ -20,14 +20,14 @@ serve the full model (:mod:`symrv.symbolic.model`) and the reductions
 
 from __future__ import annotations
 
-import sympy as sp
-
 __all__ = [
     "euler_residual",
     "inertia_tensor",
     "rotational_acceleration",
     "translation_residual",
 ]
+
+import sympy as sp
 
 
 def inertia_tensor(

@@ -56,16 +56,6 @@ The numbers (``amplification_G``, ``roll_acceleration``, …) are in
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass
-
-import sympy as sp
-
-from symrv.cache import derived
-from symrv.symbolic import aero, reduce, rigid_body
-from symrv.symbolic import trim as trim_derivation
-from symrv.symbolic.symbols import SYM, amplification_symbols, roll_oscillation_symbols
-
 __all__ = [
     "AmplificationDerivation",
     "RollOscillationDerivation",
@@ -76,6 +66,16 @@ __all__ = [
     "roll_oscillation_symbolic",
     "trim_roll_symbolic",
 ]
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import sympy as sp
+
+from symrv.cache import derived
+from symrv.symbolic import aero, reduce, rigid_body
+from symrv.symbolic import trim as trim_derivation
+from symrv.symbolic.symbols import SYM, amplification_symbols, roll_oscillation_symbols
 
 
 # ---------------------------------------------------------------------------

@@ -17,6 +17,8 @@ Gravity and attitude are not part of the angular-motion model (seeds 001,
 
 from __future__ import annotations
 
+__all__ = ["SixDOF", "body_dynamics", "six_dof"]
+
 from dataclasses import dataclass
 
 import sympy as sp
@@ -27,8 +29,6 @@ from symrv.symbolic.aero import aero_loads
 from symrv.symbolic.parameters import parameter_symbols
 from symrv.symbolic.rigid_body import inertia_tensor, rotational_acceleration
 from symrv.symbolic.symbols import SYM
-
-__all__ = ["SixDOF", "body_dynamics", "six_dof"]
 
 
 @dataclass(frozen=True)

@@ -21,13 +21,13 @@ differentiation: ``C_nr`` and its cubic term ``C_nr3`` (per ``(rd/2V)³``),
 
 from __future__ import annotations
 
+__all__ = ["ST", "StripDerivatives", "strip_derivatives", "yaw_moment_exact"]
+
 from dataclasses import dataclass
 
 import sympy as sp
 
 from symrv.cache import derived
-
-__all__ = ["ST", "StripDerivatives", "strip_derivatives", "yaw_moment_exact"]
 
 
 class _Symbols:

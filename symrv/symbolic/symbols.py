@@ -43,10 +43,6 @@ stated total order in the tags and finally sets every tag to one.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-import sympy as sp
-
 __all__ = [
     "GLOSSARY",
     "SYM",
@@ -64,6 +60,10 @@ __all__ = [
     "tags",
     "trim_working_symbols",
 ]
+
+from dataclasses import dataclass
+
+import sympy as sp
 
 
 @dataclass(frozen=True)

@@ -20,13 +20,13 @@ symmetric limit.  The numbers are in :mod:`symrv.trim`.
 
 from __future__ import annotations
 
+__all__ = ["pair_trim_symbolic", "ratio_definitions", "ratio_form", "trim_symbolic"]
+
 import sympy as sp
 
 from symrv.cache import derived
 from symrv.symbolic import reduce
 from symrv.symbolic.symbols import SYM, pair_symbols, ratio_symbols, trim_working_symbols
-
-__all__ = ["pair_trim_symbolic", "ratio_definitions", "ratio_form", "trim_symbolic"]
 
 
 @derived("the quasi-steady trim (seed 001 Eq. 2)")

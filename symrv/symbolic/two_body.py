@@ -59,17 +59,6 @@ reduced equations (Eqs. 4-5..4-26) are derived from this model in
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-import sympy as sp
-
-from symrv.cache import derived
-from symrv.symbolic.aero import aero_loads
-from symrv.symbolic.linearise import linearise
-from symrv.symbolic.parameters import parameter_symbols
-from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, translation_residual
-from symrv.symbolic.symbols import SYM
-
 __all__ = [
     "EQUIVALENT_NAMES",
     "BallFrame",
@@ -86,6 +75,17 @@ __all__ = [
     "two_body_invariants",
     "two_body_system",
 ]
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from symrv.cache import derived
+from symrv.symbolic.aero import aero_loads
+from symrv.symbolic.linearise import linearise
+from symrv.symbolic.parameters import parameter_symbols
+from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, translation_residual
+from symrv.symbolic.symbols import SYM
 
 _EX = sp.Matrix([1, 0, 0])
 

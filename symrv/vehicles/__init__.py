@@ -21,10 +21,10 @@ Load one with :func:`symrv.load_vehicle`.
 
 from __future__ import annotations
 
+__all__ = ["names", "path"]
+
 import difflib
 from pathlib import Path
-
-__all__ = ["names", "path"]
 
 _DIR = Path(__file__).resolve().parent
 

@@ -62,11 +62,6 @@ Sign conventions are those of symrv (docs/api.md): :math:`C_A > 0` aft,
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
-
-import numpy as np
-
 __all__ = [
     "NewtonianCoefficients",
     "SphereCone",
@@ -78,6 +73,11 @@ __all__ = [
     "pitching_moment_slope",
     "stagnation_pressure_coefficient",
 ]
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
 
 
 def stagnation_pressure_coefficient(mach: float = math.inf, gamma: float = 1.4) -> float:

@@ -33,10 +33,6 @@ or, on the expressions, ``casadi.jacobian(to_sx(expr, symbol_map), x_sx)``.
 
 from __future__ import annotations
 
-from symrv.numeric.bridge.complex import split_complex
-from symrv.numeric.bridge.expressions import to_sx
-from symrv.numeric.bridge.functions import jacobian_function, to_casadi, to_numpy
-
 __all__ = [
     "jacobian_function",
     "split_complex",
@@ -44,3 +40,7 @@ __all__ = [
     "to_numpy",
     "to_sx",
 ]
+
+from symrv.numeric.bridge.complex import split_complex
+from symrv.numeric.bridge.expressions import to_sx
+from symrv.numeric.bridge.functions import jacobian_function, to_casadi, to_numpy

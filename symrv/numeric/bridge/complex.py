@@ -7,6 +7,8 @@ exports as two real outputs.
 
 from __future__ import annotations
 
+__all__ = ["split_complex"]
+
 from collections.abc import Callable, Iterable
 from typing import Any
 
@@ -14,9 +16,6 @@ import sympy
 from sympy.matrices import MatrixBase
 
 from symrv.numeric.bridge.expressions import _as_sympy, _is_leaf, _node_name, _short
-
-__all__ = ["split_complex"]
-
 
 _Parts = tuple[sympy.Basic, sympy.Basic]
 _ZERO = sympy.S.Zero

@@ -10,6 +10,8 @@ Python's recursion limit. The helpers shared by the walkers of the bridge
 
 from __future__ import annotations
 
+__all__ = ["to_sx"]
+
 import functools
 import math
 import operator
@@ -20,8 +22,6 @@ import casadi
 import sympy
 from sympy.core.function import AppliedUndef
 from sympy.matrices import MatrixBase
-
-__all__ = ["to_sx"]
 
 #: SymPy classes mapped one-to-one onto a CasADi function of one argument.
 _UNARY: dict[type, Callable[[Any], Any]] = {

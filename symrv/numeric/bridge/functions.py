@@ -7,6 +7,8 @@ named inputs with the converter of :mod:`symrv.numeric.bridge.expressions`;
 
 from __future__ import annotations
 
+__all__ = ["jacobian_function", "to_casadi", "to_numpy"]
+
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -16,8 +18,6 @@ import sympy
 from sympy.matrices import MatrixBase
 
 from symrv.numeric.bridge.expressions import _as_sympy, _Converter, _is_leaf, _leaves, _names
-
-__all__ = ["jacobian_function", "to_casadi", "to_numpy"]
 
 
 @dataclass(frozen=True)

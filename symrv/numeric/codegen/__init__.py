@@ -26,16 +26,6 @@ not this package's binding.
 
 from __future__ import annotations
 
-from symrv.numeric.codegen.build import (
-    CompilationError,
-    compile_cached,
-    default_cache_dir,
-    find_c_compiler,
-)
-from symrv.numeric.codegen.emit import BLOCK_SIZE
-from symrv.numeric.codegen.grid import GridEvaluator
-from symrv.numeric.codegen.ir import UnsupportedOperationError
-
 __all__ = [
     "BLOCK_SIZE",
     "CompilationError",
@@ -45,3 +35,13 @@ __all__ = [
     "default_cache_dir",
     "find_c_compiler",
 ]
+
+from symrv.numeric.codegen.build import (
+    CompilationError,
+    compile_cached,
+    default_cache_dir,
+    find_c_compiler,
+)
+from symrv.numeric.codegen.emit import BLOCK_SIZE
+from symrv.numeric.codegen.grid import GridEvaluator
+from symrv.numeric.codegen.ir import UnsupportedOperationError

@@ -11,6 +11,13 @@ a cache directory may be shared between machines.
 
 from __future__ import annotations
 
+__all__ = [
+    "CompilationError",
+    "compile_cached",
+    "default_cache_dir",
+    "find_c_compiler",
+]
+
 import ctypes
 import functools
 import hashlib
@@ -25,13 +32,6 @@ from typing import Any
 
 from symrv import cache
 from symrv.io import atomic_write_bytes
-
-__all__ = [
-    "CompilationError",
-    "compile_cached",
-    "default_cache_dir",
-    "find_c_compiler",
-]
 
 _BASE_FLAGS = (
     "-O3",

@@ -11,6 +11,8 @@ keeps representative sources).
 
 from __future__ import annotations
 
+__all__ = ["BLOCK_SIZE"]
+
 import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
@@ -21,8 +23,6 @@ from symrv.numeric.codegen.ops import _BLOCK_OPS
 
 if TYPE_CHECKING:
     from symrv.numeric.codegen.ir import _Instruction
-
-__all__ = ["BLOCK_SIZE"]
 
 # Below this many points the drivers do not start a thread team.
 _PARALLEL_MIN_POINTS = 4096

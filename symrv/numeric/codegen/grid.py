@@ -65,6 +65,8 @@ the thread count either.
 
 from __future__ import annotations
 
+__all__ = ["GridEvaluator"]
+
 import ctypes
 import math
 import os
@@ -93,8 +95,6 @@ from symrv.numeric.codegen.ir import UnsupportedOperationError, _Instruction, _r
 
 if TYPE_CHECKING:
     import sympy
-
-__all__ = ["GridEvaluator"]
 
 _KERNEL = "symrv_grid_kernel"
 # Calls with fewer points use the unspecialised block library rather than

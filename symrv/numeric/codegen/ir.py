@@ -8,14 +8,14 @@ list; :mod:`~symrv.numeric.codegen.emit` writes C from that list.
 
 from __future__ import annotations
 
+__all__ = ["UnsupportedOperationError"]
+
 from dataclasses import dataclass
 from typing import Any
 
 import casadi
 
 from symrv.numeric.codegen.ops import _BLOCK_OPS, _COMMUTATIVE, _op_name
-
-__all__ = ["UnsupportedOperationError"]
 
 
 @dataclass(frozen=True)

@@ -9,11 +9,11 @@ table, :mod:`~symrv.numeric.codegen.emit` writes C from it.
 
 from __future__ import annotations
 
+__all__: list[str] = []
+
 from dataclasses import dataclass
 
 import casadi
-
-__all__: list[str] = []
 
 
 @dataclass(frozen=True)
