@@ -9,6 +9,8 @@
   the swap at the end.
 - :mod:`symrv.report.latex` — deterministic LaTeX of every derived equation
   (``symrv derive``); not imported with the package, as it needs SymPy.
+  :mod:`symrv.report.latex_text` — titles and sources as LaTeX text.
+- :mod:`symrv.report.pdf` — a document compiled with pdfLaTeX or LuaLaTeX.
 
 Examples
 --------
