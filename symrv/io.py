@@ -25,13 +25,27 @@ import tempfile
 from pathlib import Path
 
 
-def atomic_replace(path: Path, data: bytes, *, fsync: bool = True) -> None:
+def _umask() -> int:
+    """The process's file-mode creation mask, read without changing it where possible."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as status:
+            for line in status:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError):
+        pass
+    mask = os.umask(0o022)  # no /proc: set and restore (not atomic across threads)
+    os.umask(mask)
+    return mask
+
+
+def atomic_replace(path: Path, data: bytes, *, fsync: bool = True, mode: int | None = None) -> None:
     """Write ``data`` to a new file beside ``path`` and rename it onto ``path``.
 
-    The new file is created by :func:`tempfile.mkstemp`, so it is readable and
-    writable by its owner only (mode 0600), which the cache relies on. Its
-    directory must exist. On any error the temporary file is removed and
-    ``path`` is left as it was.
+    The new file gets ``mode``, or by default the mode :func:`open` would
+    give a new file (0666 less the umask, so 0644 under the usual umask
+    022). Its directory must exist. On any error the temporary file is
+    removed and ``path`` is left as it was.
 
     Parameters
     ----------
@@ -43,6 +57,9 @@ def atomic_replace(path: Path, data: bytes, *, fsync: bool = True) -> None:
         Flush the content to the disk before the rename (a report that must
         survive a crash); the cache, whose entries carry their own digest,
         skips it.
+    mode : int, optional
+        Permission bits of the file (the cache writes its entries 0600: readable
+        and writable by their owner only).
 
     Examples
     --------
@@ -51,12 +68,13 @@ def atomic_replace(path: Path, data: bytes, *, fsync: bool = True) -> None:
     >>> from symrv.io import atomic_replace
     >>> with tempfile.TemporaryDirectory() as tmp:
     ...     path = Path(tmp) / "entry.bin"
-    ...     atomic_replace(path, b"payload", fsync=False)
+    ...     atomic_replace(path, b"payload", fsync=False, mode=0o600)
     ...     (path.read_bytes(), oct(path.stat().st_mode & 0o777))
     (b'payload', '0o600')
     """
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
+        os.fchmod(fd, (0o666 & ~_umask()) if mode is None else mode)
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
             if fsync:

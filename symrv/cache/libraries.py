@@ -71,7 +71,7 @@ def record_library(path: Path) -> None:
         A library written by symrv.
     """
     digest = hashlib.sha256(path.read_bytes()).hexdigest()
-    atomic_replace(_digest_file(path), f"{digest}\n".encode(), fsync=False)
+    atomic_replace(_digest_file(path), f"{digest}\n".encode(), fsync=False, mode=0o600)
 
 
 #: SHA-256 of each library this process has hashed, by path: (file identity, digest).

@@ -400,7 +400,7 @@ def store_bytes(name: str, payload: bytes, *, replaces: str | None = None) -> bo
         return False
     path = store.directory / name
     try:
-        atomic_replace(path, _pack(name, payload), fsync=False)
+        atomic_replace(path, _pack(name, payload), fsync=False, mode=0o600)
     except OSError as exc:
         store.fall_back(f"cannot write {path.name} ({exc.strerror or exc})")
         return False
