@@ -15,6 +15,8 @@ __all__ = ["Aero", "ConfigError", "FlightCondition", "Vehicle", "__version__", "
 import importlib
 from typing import Any
 
+from symrv._lazy import submodule_loader
+
 __version__ = "0.1.0"
 
 _EXPORTS: dict[str, str] = {
@@ -26,11 +28,15 @@ _EXPORTS: dict[str, str] = {
 }
 
 
+#: The stage packages and modules: ``symrv.vehicles`` and the like import on first use.
+_submodule, _ = submodule_loader(__name__, __path__)
+
+
 def __getattr__(name: str) -> Any:
-    """Import a public name on first use (PEP 562)."""
+    """Import a public name, or a stage, on first use (PEP 562)."""
     module = _EXPORTS.get(name)
     if module is None:
-        raise AttributeError(f"module 'symrv' has no attribute {name!r}")
+        return _submodule(name)  # or AttributeError
     value = getattr(importlib.import_module(module), name)
     globals()[name] = value
     return value

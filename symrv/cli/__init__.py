@@ -64,6 +64,7 @@ import warnings
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
+import symrv
 from symrv._lazy import lazy_import
 from symrv.cli import analysis, bench, dispersion, mapping, project, simulation
 from symrv.cli.common import (
@@ -102,6 +103,12 @@ def build_parser() -> argparse.ArgumentParser:
         description="Angular motion of rolling ballistic re-entry vehicles.",
         epilog="Run 'symrv COMMAND --help' for the options of a command.",
         formatter_class=Formatter,
+    )
+    parser.add_argument(
+        "--version",
+        action="version",
+        version=f"symrv {symrv.__version__}",
+        help="print the version",
     )
     shown = parser.add_mutually_exclusive_group()
     shown.add_argument(

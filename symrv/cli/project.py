@@ -41,6 +41,7 @@ from symrv.cli.common import EXIT_FAILED, EXIT_INTERRUPTED, add_command, json_op
 if TYPE_CHECKING:
     from symrv import cache, io, linear, model, report, roll, simulate, stability, trim, vehicles
     from symrv.report import latex, pdf
+    from symrv.vehicles import summary
 else:
     cache = lazy_import("symrv.cache")
     io = lazy_import("symrv.io")
@@ -54,6 +55,7 @@ else:
     stability = lazy_import("symrv.stability")
     trim = lazy_import("symrv.trim")
     vehicles = lazy_import("symrv.vehicles")
+    summary = lazy_import("symrv.vehicles.summary")
 
 #: What marks the source checkout the report is built in, relative to its root.
 _CHECKOUT_MARKS = ("pyproject.toml", "derivations/__main__.py")
@@ -87,10 +89,15 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         sub,
         "vehicles",
         cmd_vehicles,
-        "list the vehicle catalogue",
-        description="List the catalogue vehicles.",
-        epilog="example: symrv vehicles --json",
+        "list the vehicle catalogue, or summarise one vehicle",
+        description=(
+            "List the catalogue vehicles; with NAME (a catalogue name or a vehicle file), "
+            "print its mass properties, geometry, derived quantities, aerodynamic "
+            "coefficients and asymmetries."
+        ),
+        epilog="examples: symrv vehicles; symrv vehicles rvrtv; symrv vehicles my.toml --json",
     )
+    p.add_argument("name", nargs="?", metavar="NAME", help="a catalogue name or a vehicle file")
     json_option(p)
 
     p = add_command(
@@ -141,18 +148,20 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
 
 
 def cmd_vehicles(args: argparse.Namespace) -> int:
-    """``symrv vehicles``: list the vehicle catalogue.
+    """``symrv vehicles [NAME]``: list the vehicle catalogue, or summarise one vehicle.
 
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (:func:`add_commands`): ``json``.
+        The parsed options (:func:`add_commands`): ``name`` (or ``None``) and ``json``.
 
     Returns
     -------
     int
-        Exit status 0.
+        Exit status 0 (an unknown name or a bad file raises :class:`ValueError`).
     """
+    if args.name is not None:
+        return _vehicle_summary(args.name, args.json)
     rows = []
     for name in vehicles.names():
         v = symrv.load_vehicle(name)
@@ -165,6 +174,25 @@ def cmd_vehicles(args: argparse.Namespace) -> int:
             print(
                 f"{r['name']:<22} {r['mass_kg']:>12.4g} {r['d_m']:>10.4g} {r['Ix_over_Iy']:>8.4f}"
             )
+    return 0
+
+
+def _vehicle_summary(name: str, as_json: bool) -> int:
+    vehicle = symrv.load_vehicle(name)
+    source = None
+    if name in vehicles.names():
+        first = vehicles.path(name).read_text(encoding="utf-8").splitlines()[0]
+        source = first.lstrip("# ").strip() or None
+    if as_json:
+        doc = {
+            "name": vehicle.name,
+            "source": source,
+            "vehicle": vehicle.to_dict(),
+            "asymmetries": summary.asymmetries(vehicle),
+        }
+        print(json.dumps(doc, indent=2))
+    else:
+        print(summary.summary(vehicle, source))
     return 0
 
 
