@@ -84,7 +84,10 @@ def six_dof(
         ``"flat"`` (uniform gravity, default), ``"spherical"`` (inverse
         square, non-rotating) or ``"none"`` (no gravity); ``"full"`` only.
     integrator : str, optional
-        ``"cvodes"`` (default), ``"idas"``, ``"rk"`` or ``"collocation"``.
+        ``"cvodes"`` (default; SUNDIALS through CasADi), ``"idas"``, ``"rk"``,
+        ``"collocation"`` or ``"extrapolation"`` (symrv's compiled
+        Gragg–Bulirsch–Stoer extrapolation driver around the generated C of the
+        right-hand side, one foreign call per run; needs a C compiler).
     method : str, optional
         CVODES multistep method: ``"adams"`` (default; functional iteration,
         suits the non-stiff oscillatory motion) or ``"bdf"`` (Newton).

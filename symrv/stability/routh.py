@@ -151,6 +151,41 @@ class RouthArray:
         """The rows as a list of lists."""
         return [list(row) for row in self.rows]
 
+    def __repr__(self) -> str:
+        """Short form: numbers to 6 significant digits (the exact values are the attributes)."""
+        column = ", ".join(_shown(x) for x in self.first_column)
+        counts = (
+            f", sign_changes={self.sign_changes}, rhp_roots={self.rhp_roots}, "
+            f"imaginary_axis_roots={self.imaginary_axis_roots}"
+            if self.numeric
+            else ""
+        )
+        return f"RouthArray(degree={self.degree}, first_column=({column}){counts})"
+
+    def __str__(self) -> str:
+        """The array as a table, one row per power of s, numbers to 6 significant digits."""
+        cells = [[_shown(x) for x in row] for row in self.rows]
+        width = max(len(c) for row in cells for c in row)
+        lines = [
+            f"s^{power:<3} " + "  ".join(c.rjust(width) for c in row)
+            for power, row in zip(self.powers, cells, strict=True)
+        ]
+        if self.numeric:
+            lines.append(
+                f"{self.sign_changes} sign change(s) in the first column; roots: "
+                f"{self.rhp_roots} in the right half plane, {self.imaginary_axis_roots} on "
+                f"the imaginary axis"
+            )
+        return "\n".join(lines)
+
+
+def _shown(x: sympy.Expr) -> str:
+    """A number to 6 significant digits; anything symbolic as SymPy prints it."""
+    x = sympy.sympify(x)
+    if x.is_number and x.is_real:
+        return f"{float(x):.6g}"
+    return str(x)
+
 
 class _ExprArithmetic:
     """Routh-array arithmetic on SymPy expressions (symbolic or irrational input)."""

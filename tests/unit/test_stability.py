@@ -410,3 +410,26 @@ def test_quartic_roots_order_and_types():
     assert pair[0].imag > 0 and pair[1] == pair[0].conjugate()
     assert abs(pair[0]) > abs(pair[2])
     assert np.array_equal(quartic_roots([2, 0, 0, 0, 0]), np.zeros(4, dtype=complex))
+
+
+def test_a_numeric_array_prints_as_numbers_not_rationals():
+    """Float input is kept exact inside, but printed to 6 significant digits."""
+    array = routh_array([1.0, 0.3, 2.5, 0.1, 0.7])
+    shown = repr(array)
+    assert "/" not in shown
+    b1 = (0.3 * 2.5 - 0.1) / 0.3  # the s^2 pivot, by hand
+    c1 = (b1 * 0.1 - 0.3 * 0.7) / b1
+    assert f"first_column=(1, 0.3, {b1:.6g}, {c1:.6g}, 0.7)" in shown
+    assert "rhp_roots=0" in shown
+    table = str(array).splitlines()
+    assert [line.split()[0] for line in table[:5]] == ["s^4", "s^3", "s^2", "s^1", "s^0"]
+    assert table[2].split()[1:] == [f"{b1:.6g}", "0.7", "0"]
+    assert table[-1].startswith("0 sign change(s)")
+
+
+def test_a_symbolic_array_prints_its_expressions():
+    c = sympy.Symbol("c")
+    assert (
+        repr(routh_array([1, c, 2, 1]))
+        == "RouthArray(degree=3, first_column=(1, c, (2*c - 1)/c, 1))"
+    )
