@@ -9,6 +9,8 @@ name                          vehicle
 ============================  ===============================================
 ``rvrtv``                     Sandia RVRTV, 10° cone (Hodapp & Clark 1971;
                               Hodapp, unsymmetrical stability derivatives)
+``rvrtv_g115``                the RVRTV with seed 004's unequal static
+                              moments, −C_mα = 0.353, C_nβ = 0.267 (G = 1.15)
 ``thesis_table1``             "Example parameters" of the variable-asymmetry
                               thesis, Table I (ball in a race left out)
 ``glover_body``               Glover (1965) re-entry body, W/(C_A S) ≈ 640 psf

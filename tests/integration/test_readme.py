@@ -12,6 +12,9 @@ from __future__ import annotations
 import contextlib
 import io
 import re
+import shlex
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -75,6 +78,42 @@ def _update(path: Path, index: int, printed: str) -> None:
     m = list(_BLOCK.finditer(text))[index]
     new = f"```python\n{m['code']}```\n\n```text\n{printed.rstrip()}\n```\n"
     path.write_text(text[: m.start()] + new + text[m.end() :], encoding="utf-8")
+
+
+#: A shell example with its output: one ``.venv/bin/symrv`` command per line.
+_SHELL = re.compile(r"```sh\n(?P<code>(?:(?!```).)*)```\n\n```text\n(?P<out>.*?)```\n", re.S)
+SHELL_BLOCKS = [
+    (doc.relative_to(ROOT).as_posix(), m["code"], m["out"])
+    for doc in DOCS
+    for m in _SHELL.finditer(doc.read_text(encoding="utf-8"))
+]
+
+
+def test_the_readme_shows_a_command_with_its_output():
+    assert any(d == "README.md" for d, _c, _o in SHELL_BLOCKS)
+
+
+@pytest.mark.parametrize(("doc", "code", "shown"), SHELL_BLOCKS)
+def test_shell_example_prints_what_the_document_shows(doc, code, shown, tmp_path):
+    """The command runs as a user types it (in an empty directory) and prints what is shown;
+    a figure it writes is a PNG."""
+    printed = []
+    for line in code.strip().splitlines():
+        argv = shlex.split(line)
+        assert argv[0] == ".venv/bin/symrv", line
+        run = subprocess.run(
+            [sys.executable, "-m", "symrv.cli", *argv[1:]],
+            cwd=tmp_path,
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        assert run.returncode == 0, run.stderr
+        printed.append(run.stdout)
+    problems = compare_printed("".join(printed), shown, rtol=RTOL, atol=ATOL)
+    assert not problems, "\n".join([f"{doc}: {code}", *problems, "printed:", *printed])
+    for png in tmp_path.glob("*.png"):
+        assert png.read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
 
 
 def test_the_comparison_catches_a_changed_number_or_word():

@@ -38,6 +38,7 @@ EXPECTED_NAMES = [
     "brunk_cone_cylinder",
     "glover_body",
     "rvrtv",
+    "rvrtv_g115",
     "thesis_table1",
 ]
 
@@ -433,3 +434,13 @@ def test_catalogue_vehicles_are_physical(name):
     v = load_vehicle(name)
     assert np.all(v.principal_moments > 0.0)
     assert v.aero.CA > 0.0 and v.aero.CN_alpha > 0.0 and v.aero.Cm_q < 0.0
+
+
+def test_rvrtv_g115_is_the_rvrtv_with_seed004s_static_moments():
+    """−C_mα = 0.353, C_nβ = 0.267 (seed 004, after Eq. 34): G = p_crp/p_cry = 1.150 as printed;
+    everything else is the catalogue RVRTV."""
+    g115 = load_vehicle("rvrtv_g115")
+    base = load_vehicle("rvrtv")
+    assert g115 == base.replace(aero__Cm_alpha=-0.353, aero__Cn_beta=0.267, name="rvrtv_g115")
+    G = (-g115.aero.Cm_alpha / g115.aero.Cn_beta) ** 0.5  # I_Y = I_Z: the inertias cancel
+    assert round(G, 3) == 1.150
