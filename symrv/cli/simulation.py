@@ -29,7 +29,7 @@ else:
 #: Values of ``--mode``, ``--earth`` and ``--integrator``, the default first (those of
 #: symrv.simulate.six_dof that the command offers; not imported, to keep the start-up light).
 _MODES = ("full", "straight", "frozen")
-_EARTHS = ("flat", "spherical", "none")
+_EARTHS = ("spherical", "flat", "none")
 _INTEGRATORS = ("cvodes", "idas", "rk", "collocation", "extrapolation")
 
 

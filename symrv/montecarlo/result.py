@@ -16,15 +16,20 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from scipy.special import betaincinv
 
+from symrv._lazy import lazy_import
 from symrv.montecarlo.metrics import _TERMINATIONS, METRICS
 from symrv.montecarlo.settings import LockInCriterion
 from symrv.montecarlo.store import _FORMAT, _dumps, _jsonable
 from symrv.montecarlo.study import MonteCarloConfig
+
+if TYPE_CHECKING:
+    import scipy.stats as stats
+else:
+    stats = lazy_import("scipy.stats")  # its import costs ~0.3 s; only for the intervals
 
 
 @dataclass(frozen=True)
@@ -164,13 +169,11 @@ def _table(
 
 
 def _interval(k: int, n: int, confidence: float) -> list[float] | None:
-    """Clopper–Pearson (exact binomial) interval of a proportion ``k/n``."""
+    """Clopper–Pearson (exact binomial) interval of a proportion ``k/n`` (SciPy's binomtest)."""
     if n == 0:
         return None
-    a = 1.0 - confidence
-    low = 0.0 if k == 0 else float(betaincinv(k, n - k + 1, a / 2))
-    high = 1.0 if k == n else float(betaincinv(k + 1, n - k, 1 - a / 2))
-    return [low, high]
+    ci = stats.binomtest(k, n).proportion_ci(confidence_level=confidence, method="exact")
+    return [float(ci.low), float(ci.high)]
 
 
 def _proportion(k: int, n: int, n_failed: int, confidence: float) -> dict[str, Any]:

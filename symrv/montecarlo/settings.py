@@ -91,7 +91,7 @@ class SimulationSettings:
     atmosphere : str or float, optional
         ``"us1976"`` (default), ``"exponential"`` or a density in kg/m³.
     earth : str, optional
-        ``"flat"`` (default), ``"spherical"`` or ``"none"`` (``"full"`` mode).
+        ``"spherical"`` (default), ``"flat"`` or ``"none"`` (``"full"`` mode).
     integrator, method : str, optional
         ``"extrapolation"`` (the compiled integrator, which also runs in
         parallel threads) and ``"adams"`` (CVODES only) by default.
@@ -108,7 +108,7 @@ class SimulationSettings:
     t_end: float
     mode: str = "full"
     atmosphere: str | float = "us1976"
-    earth: str = "flat"
+    earth: str = "spherical"
     integrator: str = "extrapolation"
     method: str = "adams"
     rtol: float = 1e-8

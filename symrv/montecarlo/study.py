@@ -30,7 +30,7 @@ Layout::
     t_end = "40 s"                    # required
     mode = "straight"                 # "full" (default), "straight" or "frozen"
     atmosphere = "us1976"             # "us1976", "exponential" or a density (kg/m³)
-    earth = "flat"                    # "full" mode: "flat", "spherical", "none"
+    earth = "spherical"               # "full" mode: "spherical", "flat", "none"
     integrator = "extrapolation"      # default (compiled, thread-parallel); or "cvodes" ...
     rtol = 1e-8                       # default 1e-8 (atol likewise)
     n_out = 401                       # output times (the lock-in test's grid)

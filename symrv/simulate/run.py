@@ -44,7 +44,7 @@ def six_dof(
     *,
     mode: str = "full",
     atmosphere: str | float = "us1976",
-    earth: str = "flat",
+    earth: str = "spherical",
     integrator: str = "cvodes",
     method: str = "adams",
     rtol: float = 1e-10,
@@ -81,8 +81,10 @@ def six_dof(
         ``"us1976"`` (default, 0–81 km), ``"exponential"`` (the thesis's
         ρ0 exp(−h/H)) or a constant density in kg/m³ (0 for vacuum).
     earth : str, optional
-        ``"flat"`` (uniform gravity, default), ``"spherical"`` (inverse
-        square, non-rotating) or ``"none"`` (no gravity); ``"full"`` only.
+        ``"spherical"`` (default: inverse-square gravity of a non-rotating
+        spherical Earth, with the centrifugal relief of the curved flight
+        path), ``"flat"`` (uniform gravity over a flat Earth) or ``"none"``
+        (no gravity); ``"full"`` only.
     integrator : str, optional
         ``"cvodes"`` (default; SUNDIALS through CasADi), ``"idas"``, ``"rk"``,
         ``"collocation"`` or ``"extrapolation"`` (symrv's compiled

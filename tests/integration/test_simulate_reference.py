@@ -199,7 +199,9 @@ def test_entry_pitch_attitude_is_gamma_plus_alpha():
 
 def test_exponential_atmosphere_of_the_baseline_is_the_simulators():
     vehicle, entry = rvrtv_entry()
-    traj = six_dof(vehicle, entry, 2.0, atmosphere="exponential", n_out=5, stop_altitude=None)
+    traj = six_dof(
+        vehicle, entry, 2.0, atmosphere="exponential", earth="flat", n_out=5, stop_altitude=None
+    )
     atm = ExponentialAtmosphere()
     rho = atm.rho0 * np.exp(traj.x[:, 2] / atm.scale_height)
     np.testing.assert_allclose(traj.states["density"], rho, rtol=1e-14)

@@ -206,7 +206,7 @@ def test_a_read_only_cache_directory_is_not_used(cache_dir):
         cache_dir.mkdir(mode=0o700)
         state = store._store()
 
-        def full(path, data, fsync=True):
+        def full(path, data, fsync=True, mode=None):
             raise OSError(28, "No space left on device")
 
         original = store.atomic_replace

@@ -24,7 +24,7 @@ def test_version(capsys):
 
 
 def test_the_stages_are_attributes_of_the_package():
-    """``import symrv; symrv.vehicles.names()`` in a fresh interpreter (docs/api.md names it)."""
+    """``import symrv; symrv.vehicles.names()`` in a fresh interpreter (the API reference)."""
     code = "import symrv; print(symrv.vehicles.names()[0]); print(symrv.Vehicle.__name__)"
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
     assert run.returncode == 0, run.stderr

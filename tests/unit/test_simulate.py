@@ -226,14 +226,20 @@ def test_integrator_failure_names_time_and_state_and_keeps_the_partial_trajector
 # ---------------------------------------------------------------------------
 
 
-def test_all_integrators_agree_on_a_rolling_entry(rvrtv):
-    """Five integration methods, one answer (final state, scaled by each state's size)."""
+@pytest.mark.parametrize("earth", ["flat", "spherical"])
+def test_all_integrators_agree_on_a_rolling_entry(rvrtv, earth):
+    """Five integration methods, one answer (final state, scaled by each state's size).
+
+    Collocation is checked over the flat Earth only: its Newton iteration does not
+    converge on the Earth-centred positions of the spherical model (about 6.4e6 m).
+    """
     body = rvrtv.replace(z_cg=0.002, aero__Cm0=0.002, Jxz=0.005)
     init = entry()
-    ref = six_dof(body, init, 4.0, n_out=41, integrator="extrapolation", rtol=1e-13, atol=1e-13).x[
-        -1
-    ]
+    run = dict(n_out=41, earth=earth)
+    ref = six_dof(body, init, 4.0, integrator="extrapolation", rtol=1e-13, atol=1e-13, **run)
     scale = np.array([1e4] * 3 + [1] * 4 + [1e3] * 3 + [10] * 3)
+    if earth == "spherical":
+        scale[:3] = 1e7  # positions from the Earth's centre
     for integrator, kw, tol in [
         ("extrapolation", {"rtol": 1e-11, "atol": 1e-11}, 1e-7),
         ("cvodes", {"rtol": 1e-12, "atol": 1e-12}, 1e-8),
@@ -242,8 +248,10 @@ def test_all_integrators_agree_on_a_rolling_entry(rvrtv):
         ("rk", {"steps_per_output": 200}, 1e-8),
         ("collocation", {"steps_per_output": 50}, 1e-8),
     ]:
-        x = six_dof(body, init, 4.0, n_out=41, integrator=integrator, **kw).x[-1]
-        assert np.max(np.abs(x - ref) / scale) < tol, (integrator, kw)
+        if integrator == "collocation" and earth == "spherical":
+            continue
+        x = six_dof(body, init, 4.0, integrator=integrator, **kw, **run).x[-1]
+        assert np.max(np.abs(x - ref.x[-1]) / scale) < tol, (integrator, kw)
 
 
 def test_frozen_mode_equals_the_full_model_in_vacuum(rvrtv):
@@ -326,7 +334,12 @@ def test_spherical_earth_gravity_bends_the_path_like_a_point_mass(rvrtv):
 
 def test_compiled_outputs_equal_the_casadi_outputs(rvrtv):
     tr = six_dof(
-        rvrtv.replace(z_cg=0.003), entry(beta=0.03), 1.0, n_out=11, integrator="extrapolation"
+        rvrtv.replace(z_cg=0.003),
+        entry(beta=0.03),
+        1.0,
+        n_out=11,
+        integrator="extrapolation",
+        earth="flat",
     )
     model = _full_model("flat", "us1976")
     values = parameter_values(rvrtv.replace(z_cg=0.003), 1.0)
