@@ -32,6 +32,7 @@ __all__ = [
     "json_option",
     "one_of",
     "output_path",
+    "plot_options",
     "quantity",
     "show_progress",
     "show_warning",
@@ -143,6 +144,34 @@ def json_option(p: argparse.ArgumentParser, help: str = "print one JSON document
         Its help, when ``--json`` goes with another option.
     """
     p.add_argument("--json", action="store_true", help=help)
+
+
+def _dpi(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not 10 <= value <= 2400:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected a resolution from 10 to 2400 dpi")
+    return value
+
+
+def plot_options(p: argparse.ArgumentParser, what: str) -> None:
+    """Add ``--plot FILE`` (the format follows the suffix) and ``--dpi``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    what : str
+        What the figure shows, for the help.
+    """
+    p.add_argument(
+        "--plot", metavar="FILE", help=f"write a figure of {what} (.png, .pdf or .svg by suffix)"
+    )
+    p.add_argument(
+        "--dpi", type=_dpi, metavar="DPI", help="resolution of a PNG figure, dots per inch (default 120)"
+    )
 
 
 def one_of(choices: Sequence[str], what: str) -> dict[str, Any]:

@@ -22,7 +22,15 @@ import math
 from typing import TYPE_CHECKING, Any
 
 from symrv._lazy import lazy_import
-from symrv.cli.common import ATMOSPHERES, add_command, json_option, one_of, output_path, quantity
+from symrv.cli.common import (
+    ATMOSPHERES,
+    add_command,
+    json_option,
+    one_of,
+    output_path,
+    plot_options,
+    quantity,
+)
 
 if TYPE_CHECKING:
     from symrv import maps, plotting
@@ -104,7 +112,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--level", type=float, help="boundary level (default the criterion's)")
     p.add_argument("--atmosphere", **one_of(ATMOSPHERES, "atmosphere model for the altitude"))
-    p.add_argument("--plot", metavar="FILE", help="write a PNG of the map")
+    plot_options(p, "the map")
     json_option(p)
 
 
@@ -189,7 +197,7 @@ def cmd_map(args: argparse.Namespace) -> int:
         kwargs["level"] = args.level
     m = maps.stability_map(vehicle, args.criterion, args.x, args.y, ranges[0], ranges[1], **kwargs)
     if args.plot:
-        plotting.save(m.plot(), args.plot)
+        plotting.save(m.plot(), args.plot, dpi=args.dpi)
     doc = m.to_dict()
     if args.json:
         print(json.dumps(doc, indent=2))

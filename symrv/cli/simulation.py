@@ -19,7 +19,15 @@ from typing import TYPE_CHECKING
 
 import symrv
 from symrv._lazy import lazy_import
-from symrv.cli.common import ATMOSPHERES, add_command, json_option, one_of, output_path, quantity
+from symrv.cli.common import (
+    ATMOSPHERES,
+    add_command,
+    json_option,
+    one_of,
+    output_path,
+    plot_options,
+    quantity,
+)
 
 if TYPE_CHECKING:
     from symrv import simulate
@@ -78,7 +86,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--atol", type=float, default=1e-10, help="absolute tolerance")
     p.add_argument("--n-out", type=int, default=1001, help="number of output times")
     p.add_argument("--csv", metavar="FILE", help="write the trajectory as CSV")
-    p.add_argument("--plot", metavar="FILE", help="write a PNG plot of the trajectory")
+    plot_options(p, "the trajectory")
     json_option(p)
 
 
@@ -128,7 +136,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.csv:
         traj.to_csv(args.csv)
     if args.plot:
-        traj.plot(args.plot)
+        traj.plot(args.plot, dpi=args.dpi)
     summary = {"vehicle": vehicle.name or str(args.vehicle), **traj.to_dict()}
     if args.json:
         print(json.dumps(summary, indent=2, sort_keys=True))

@@ -268,7 +268,11 @@ def plot_trajectory(t: np.ndarray, states: Mapping[str, np.ndarray], *, title: s
 
 
 def save(
-    fig: Any, path: str | os.PathLike[str], *, data: str | os.PathLike[str] | None = None
+    fig: Any,
+    path: str | os.PathLike[str],
+    *,
+    data: str | os.PathLike[str] | None = None,
+    dpi: float | None = None,
 ) -> Path:
     """Write ``fig`` atomically, without time- or software-dependent metadata.
 
@@ -284,6 +288,9 @@ def save(
         Destination ``.png`` (or ``.pdf``, ``.svg``).
     data : path-like, optional
         Destination ``.json`` of the plotted data.
+    dpi : float, optional
+        Resolution of a PNG (and of the raster parts of a PDF or SVG), dots per
+        inch; default: the figure's.
 
     Returns
     -------
@@ -291,12 +298,14 @@ def save(
         The written figure.
     """
     fmt = Path(path).suffix.lower().lstrip(".") or "png"
+    if dpi is not None and not (isinstance(dpi, int | float) and 10 <= dpi <= 2400):
+        raise ValueError(f"save.dpi = {dpi!r}: expected a resolution from 10 to 2400 dpi")
     if fmt not in _METADATA:
         raise ValueError(f"save.path = {os.fspath(path)!r}: expected a .png, .pdf or .svg file")
     FigureCanvasAgg(fig)
     buf = io.BytesIO()
     with matplotlib.rc_context({"svg.hashsalt": "symrv"}):
-        fig.savefig(buf, format=fmt, metadata=_METADATA[fmt])
+        fig.savefig(buf, format=fmt, metadata=_METADATA[fmt], dpi=dpi or "figure")
     if data is not None:
         atomic_write_text(data, figure_data_json(fig))
     return atomic_write_bytes(path, buf.getvalue())

@@ -18,6 +18,19 @@ import numpy as np
 from symrv.plotting.common import figure, finish_axes
 
 _RESONANCE_STYLES = ("--", ":", "-.")
+#: The resonance lines' labels as mathtext.
+_MATH_LABELS = {
+    "λ_p = 1": r"$\lambda_p = 1$",
+    "Gλ_p = 1": r"$G\lambda_p = 1$",
+    "λ = 1": r"$\lambda = 1$",
+}
+
+
+def _title(m: Any) -> str:
+    """What the map shows: the vehicle (or the ratio form), the region, the fixed values."""
+    head = f"{m.vehicle}: " if m.vehicle else "ratio form: "
+    fixed = ", ".join(f"{name} = {value:.4g}" for name, value in sorted(m.fixed.items()))
+    return head + m.criterion.region + (f"\n{fixed}" if fixed else "")
 
 
 def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
@@ -42,9 +55,9 @@ def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
     else:
         fig = ax.figure
     region = m.region.astype(float)
-    if np.any(m.region):
+    if np.any(m.region):  # legend entries only for what is drawn
         ax.contourf(m.x, m.y, region, levels=[0.5, 1.5], colors=["#f4a582"], alpha=0.8)
-    ax.plot([], [], "s", color="#f4a582", label=m.criterion.region)
+        ax.plot([], [], "s", color="#f4a582", label=m.criterion.region)
     for k, curve in enumerate(m.boundaries):
         ax.plot(
             curve.points[:, 0],
@@ -57,10 +70,18 @@ def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
     for (label, field), style in zip(m.resonances.items(), _RESONANCE_STYLES * 4, strict=False):
         finite = field[np.isfinite(field)]
         if finite.size and finite.min() < 1.0 < finite.max():
+            # above the traced boundary, which they may coincide with (the static band)
             ax.contour(
-                m.x, m.y, field, levels=[1.0], colors=["b"], linewidths=0.8, linestyles=[style]
+                m.x,
+                m.y,
+                field,
+                levels=[1.0],
+                colors=["#2166ac"],
+                linewidths=1.0,
+                linestyles=[style],
+                zorder=4,
             )
-            ax.plot([], [], "b", ls=style, lw=0.8, label=label)
+            ax.plot([], [], color="#2166ac", ls=style, lw=1.0, label=_MATH_LABELS.get(label, label))
     if m.trajectory is not None:
         tx, ty = m.trajectory
         ax.plot(tx, ty, "-", color="#1b7837", lw=1.2, label="trajectory")
@@ -68,7 +89,7 @@ def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
         ax,
         xlabel=m.x_label,
         ylabel=m.y_label,
-        title=f"{m.criterion.name}" + (f" — {m.vehicle}" if m.vehicle else ""),
+        title=_title(m),
         xlim=(m.x[0], m.x[-1]),
         ylim=(m.y[0], m.y[-1]),
         legend={"fontsize": 7, "loc": "best"},

@@ -119,13 +119,15 @@ class Trajectory:
             "p_max": float(np.nanmax(s["p"])),
         }
 
-    def plot(self, path: str | Path | None = None) -> Any:
+    def plot(self, path: str | Path | None = None, *, dpi: float | None = None) -> Any:
         """Plot total angle of attack, roll rate with ±p_cr, and altitude against time.
 
         Parameters
         ----------
         path : str or pathlib.Path, optional
-            Save the figure there (PNG) as well.
+            Save the figure there as well (PNG, PDF or SVG by the suffix).
+        dpi : float, optional
+            Resolution of a PNG, dots per inch.
 
         Returns
         -------
@@ -134,7 +136,7 @@ class Trajectory:
         """
         fig = plotting.plot_trajectory(self.t, self.states, title=self.mode)
         if path is not None:
-            plotting.save(fig, path)
+            plotting.save(fig, path, dpi=dpi)
         return fig
 
 

@@ -1,0 +1,89 @@
+"""Figures for print: the file suffix picks the format, --dpi the resolution, and a map's
+title and legend say what is drawn."""
+
+from __future__ import annotations
+
+import struct
+
+import matplotlib.figure
+import pytest
+
+import symrv
+from symrv import maps, plotting
+from symrv.cli import main
+
+MAGIC = {".png": b"\x89PNG\r\n\x1a\n", ".pdf": b"%PDF-", ".svg": b"<?xml"}
+
+
+def _png_size(path) -> tuple[int, int]:
+    data = path.read_bytes()
+    return struct.unpack(">II", data[16:24])  # IHDR width, height
+
+
+@pytest.fixture(scope="module")
+def band():
+    """The seed 004 static band of rvrtv_g115 (coarse grid: the figure, not the numbers)."""
+    vehicle = symrv.load_vehicle("rvrtv_g115")
+    return maps.stability_map(vehicle, "static", "altitude", "roll_rate", (0, 6e4), (0, 40), n=41)
+
+
+@pytest.mark.parametrize("suffix", sorted(MAGIC))
+def test_the_suffix_picks_the_format(tmp_path, band, suffix):
+    path = plotting.save(band.plot(), tmp_path / f"map{suffix}")
+    assert path.read_bytes().startswith(MAGIC[suffix])
+    if suffix == ".svg":
+        assert b"<svg" in path.read_bytes()[:1000]
+
+
+def test_dpi_sets_the_png_resolution(tmp_path):
+    fig = matplotlib.figure.Figure(figsize=(4.0, 3.0), dpi=120)
+    fig.add_subplot().plot([0, 1])
+    assert _png_size(plotting.save(fig, tmp_path / "a.png")) == (480, 360)
+    assert _png_size(plotting.save(fig, tmp_path / "b.png", dpi=300)) == (1200, 900)
+    with pytest.raises(ValueError, match=r"save\.dpi = 5: expected a resolution from 10 to 2400"):
+        plotting.save(fig, tmp_path / "c.png", dpi=5)
+
+
+def test_a_map_names_its_vehicle_and_lists_only_what_it_draws(band):
+    ax = band.plot().axes[0]
+    assert ax.get_title() == "rvrtv_g115: statically unstable (ℓ < 0)"
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert labels == [
+        "statically unstable (ℓ < 0)",
+        "traced boundary",
+        r"$\lambda_p = 1$",
+        r"$G\lambda_p = 1$",
+    ]
+    symmetric = maps.stability_map(
+        symrv.load_vehicle("rvrtv"), "static", "altitude", "roll_rate", (0, 6e4), (0, 40), n=21
+    )
+    legend = symmetric.plot().axes[0].get_legend()
+    assert legend is None or "statically unstable (ℓ < 0)" not in [
+        t.get_text() for t in legend.get_texts()
+    ]
+
+
+def test_the_resonance_lines_are_drawn_above_the_boundary(band):
+    ax = band.plot().axes[0]
+    boundary = max(
+        line.get_zorder() for line in ax.get_lines() if line.get_label() == "traced boundary"
+    )
+    contours = [c for c in ax.collections if c.get_zorder() > boundary]
+    assert contours, "the λ_p = 1 lines lie under the traced boundary"
+
+
+@pytest.mark.parametrize("suffix", [".pdf", ".svg"])
+def test_map_plot_option_writes_the_format_of_its_suffix(tmp_path, suffix, capsys):
+    out = tmp_path / f"map{suffix}"
+    argv = ["map", "-", "--x", "lambda_p", "--y", "G", "--criterion", "static_ratio"]
+    assert main([*argv, "--n", "21", "--plot", str(out), "--dpi", "200"]) == 0
+    assert out.read_bytes().startswith(MAGIC[suffix])
+
+
+def test_a_bad_dpi_is_refused_before_any_work(capsys):
+    with pytest.raises(SystemExit) as exit_:
+        main(
+            ["map", "-", "--x", "lambda_p", "--y", "G", "--criterion", "static_ratio", "--dpi", "0"]
+        )
+    assert exit_.value.code == 2
+    assert "'0': expected a resolution from 10 to 2400 dpi" in capsys.readouterr().err
