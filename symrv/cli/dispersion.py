@@ -12,12 +12,20 @@ from __future__ import annotations
 __all__ = ["add_commands", "cmd_montecarlo"]
 
 import argparse
+import dataclasses
 import math
 import sys
 from typing import TYPE_CHECKING
 
 from symrv._lazy import lazy_import
-from symrv.cli.common import EXIT_FAILED, EXIT_INTERRUPTED, add_command, json_option
+from symrv.cli.common import (
+    EXIT_FAILED,
+    EXIT_INTERRUPTED,
+    add_command,
+    json_option,
+    output_path,
+    plot_options,
+)
 
 if TYPE_CHECKING:
     from symrv import montecarlo
@@ -53,6 +61,10 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("config", metavar="CONFIG.toml", help="the study's configuration file")
     p.add_argument(
+        "--samples", type=int, metavar="N", help="number of trajectories (overrides the file's)"
+    )
+    p.add_argument("--seed", type=int, metavar="S", help="random seed (overrides the file's)")
+    p.add_argument(
         "--executor",
         choices=["processes", "threads", "serial", "dask"],
         help="where samples run (default processes; dask with --scheduler)",
@@ -71,6 +83,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--out", metavar="DIR", help="write each finished chunk there; a rerun resumes from it"
     )
+    plot_options(p, "the peak total angle of attack and the convergence of P(lock-in)")
     json_option(p)
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
 
@@ -94,9 +107,15 @@ def cmd_montecarlo(args: argparse.Namespace) -> int:
     run_montecarlo = montecarlo.run_montecarlo
     MonteCarloFailedError = montecarlo.MonteCarloFailedError
     MonteCarloInterrupted = montecarlo.MonteCarloInterrupted
+    output_path(args.plot, "--plot")
+    config = args.config
+    if args.samples is not None or args.seed is not None:
+        config = montecarlo.MonteCarloConfig.from_toml(args.config)
+        changes = {"samples": args.samples, "seed": args.seed}
+        config = dataclasses.replace(config, **{k: v for k, v in changes.items() if v is not None})
     try:
         result = run_montecarlo(
-            args.config,
+            config,
             executor=args.executor,
             workers=args.workers,
             scheduler=args.scheduler,
@@ -119,6 +138,8 @@ def cmd_montecarlo(args: argparse.Namespace) -> int:
         again = "; rerun with the same --out to resume" if args.out else ""
         print(f"symrv montecarlo: interrupted{again}", file=sys.stderr)
         return EXIT_INTERRUPTED
+    if args.plot:
+        result.plot(args.plot, dpi=args.dpi)
     if args.json:
         print(result.to_json(), end="")
         return 0
@@ -158,4 +179,6 @@ def cmd_montecarlo(args: argparse.Namespace) -> int:
         print(f"  failed sample {f.index}: {f.error}: {f.message}")
     if result.out_dir is not None:
         print(f"  wrote {result.out_dir / 'result.json'}")
+    if args.plot:
+        print(f"  wrote plot to {args.plot}")
     return 0

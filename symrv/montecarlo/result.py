@@ -28,8 +28,13 @@ from symrv.montecarlo.study import MonteCarloConfig
 
 if TYPE_CHECKING:
     import scipy.stats as stats
+
+    from symrv import plotting
+    from symrv.plotting import dispersion as dispersion_plot
 else:
     stats = lazy_import("scipy.stats")  # its import costs ~0.3 s; only for the intervals
+    plotting = lazy_import("symrv.plotting")
+    dispersion_plot = lazy_import("symrv.plotting.dispersion")
 
 
 @dataclass(frozen=True)
@@ -121,6 +126,64 @@ class MonteCarloResult:
                 "samples": {k: v.tolist() for k, v in self.samples.items()},
             }
         )
+
+    def lock_in_convergence(self, points: int = 100) -> tuple[np.ndarray, ...]:
+        """The lock-in fraction of the first n samples, with its confidence band, against n.
+
+        Failed samples are left out (as in :attr:`statistics`); the band is the
+        Clopper–Pearson interval at the study's confidence level.
+
+        Parameters
+        ----------
+        points : int, optional
+            Number of sample counts, spaced evenly on a log scale from 1 to all.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            ``(n, fraction, low, high)``.
+        """
+        ok = np.isfinite(np.asarray(self.samples["t_final"], dtype=float))
+        locked = np.asarray(self.samples["locked_in"], dtype=bool)[ok]
+        total = locked.size
+        if total == 0:
+            empty = np.zeros(0)
+            return empty, empty, empty, empty
+        n = np.unique(np.geomspace(1, total, num=min(points, total)).round().astype(int))
+        hits = np.cumsum(locked)[n - 1]
+        level = self.config.confidence
+        bands = np.array([_interval(int(k), int(m), level) for k, m in zip(hits, n, strict=True)])
+        return n.astype(float), hits / n, bands[:, 0], bands[:, 1]
+
+    def plot(self, path: str | Path | None = None, *, dpi: float | None = None) -> Any:
+        """The peak total angle of attack and the convergence of P(lock-in) (two panels).
+
+        Parameters
+        ----------
+        path : str or pathlib.Path, optional
+            Save the figure there as well (PNG, PDF or SVG by the suffix).
+        dpi : float, optional
+            Resolution of a PNG, dots per inch.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            The figure (:func:`symrv.plotting.dispersion.plot_dispersion`).
+        """
+        n, fraction, low, high = self.lock_in_convergence()
+        s = self.statistics
+        title = f"{self.config.title or 'dispersion study'}: {s['completed']} samples"
+        fig = dispersion_plot.plot_dispersion(
+            self.samples["peak_total_alpha"],
+            n,
+            fraction,
+            (low, high),
+            confidence=self.config.confidence,
+            title=title,
+        )
+        if path is not None:
+            plotting.save(fig, path, dpi=dpi)
+        return fig
 
     def to_json(self) -> str:
         """:meth:`to_dict` as a JSON string (NaN as ``null``).
