@@ -170,7 +170,10 @@ def plot_options(p: argparse.ArgumentParser, what: str) -> None:
         "--plot", metavar="FILE", help=f"write a figure of {what} (.png, .pdf or .svg by suffix)"
     )
     p.add_argument(
-        "--dpi", type=_dpi, metavar="DPI", help="resolution of a PNG figure, dots per inch (default 120)"
+        "--dpi",
+        type=_dpi,
+        metavar="DPI",
+        help="resolution of a PNG figure, dots per inch (default 120)",
     )
 
 
