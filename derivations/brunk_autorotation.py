@@ -39,6 +39,7 @@ from symrv.plotting.autorotation import (
 from symrv.report import Erratum, ReportContext
 from symrv.symbolic import fixed_plane as F
 from symrv.symbolic import strip_theory as T
+from symrv.symbolic.symbols import latex_names
 from tests.oracles import brunk_cases as BC
 from tests.oracles import paper_forms_brunk as P
 
@@ -58,7 +59,11 @@ def derived_forms() -> str:
     c = F.characteristic_cubic()
     _, c3 = F.magnus_static_condition()
     st = T.strip_derivatives()
-    lx = sp.latex
+    names = latex_names()
+
+    def lx(expr: Any) -> str:  # the glossary's LaTeX (symrv.symbolic.symbols)
+        return sp.latex(expr, symbol_names=names)
+
     rows = [
         (
             "Eq. 1 (Magnus azimuth rate)",

@@ -20,7 +20,6 @@ __all__ = [
 
 import os
 import re
-import sys
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,11 +30,6 @@ from symrv import symbolic
 from symrv.io import atomic_write_text
 from symrv.report.latex_text import text_latex
 from symrv.symbolic.symbols import SYM, latex_names
-
-# The stages are imported when their section is first derived, in the order of
-# _SECTIONS: _named labels the symbols of symrv.symbolic.fixed_plane only once that
-# module is imported, so importing it earlier would change the LaTeX of the sections
-# before it.
 
 
 @dataclass(frozen=True)
@@ -116,46 +110,6 @@ def _terms_latex(expr: sp.Expr, names: dict[sp.Symbol, str]) -> list[str]:
     if out and out[0].startswith("+ "):
         out[0] = out[0][2:]
     return out
-
-
-#: LaTeX of the dimensionless symbols of the ratio forms (thesis Ch. III–IV), by name.
-_RATIO_NAMES = {
-    "lam": r"\lambda",
-    "mu": r"\mu",
-    "theta_p": r"\theta'",
-    "omega2": r"\omega^2",
-    "E_R": "E_R",
-    "E_I": "E_I",
-    "c_h": "c_h",
-}
-
-#: LaTeX of the fixed-plane theory's symbols (seed 003), by attribute of ``fixed_plane.FP``.
-_FIXED_PLANE_NAMES = {
-    "CM": r"C_{M\pi/2}",
-    "CMp": r"C_{Mp\pi/2}",
-    "Cnr": "C_{nr}",
-    "CMq": "C_{Mq}",
-    "CMpr": "C_{Mpr}",
-    "CMzo": "C_{Mzo}",
-    "I": "I",
-    "psidot": r"\dot\psi",
-    "s": r"\sin\theta",
-    "c": r"\cos\theta",
-}
-
-
-def _named(expr: sp.Expr) -> dict[sp.Symbol, str]:
-    names = _names()
-    free = sp.sympify(expr).free_symbols
-    for x in free:
-        if x not in names and x.name in _RATIO_NAMES:
-            names[x] = _RATIO_NAMES[x.name]
-    if "symrv.symbolic.fixed_plane" in sys.modules:  # only its own symbol objects
-        fp = sys.modules["symrv.symbolic.fixed_plane"].FP
-        names.update(
-            {getattr(fp, a): t for a, t in _FIXED_PLANE_NAMES.items() if getattr(fp, a) in free}
-        )
-    return names
 
 
 #: Width of a display line in the units of :func:`_width` (about one glyph of 10 pt
@@ -275,7 +229,7 @@ def aligned_equation(
     \end{align*}
     """
     rhs = sp.sympify(rhs)
-    names = {**_named(rhs), **(names or {})}
+    names = {**_names(), **(names or {})}
     head = sp.latex(lhs, symbol_names=names)
     num, den = sp.fraction(sp.together(rhs))
     den = sp.expand(den)

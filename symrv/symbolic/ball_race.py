@@ -194,7 +194,7 @@ def equilibrium_solution() -> EquilibriumSolution:
     bT, aT, H, K, Nsym = y["beta_T"], y["alpha_T"], y["H"], y["K"], y["N"]
     _C, D = trim_denominator()
     phi = y["phi"]
-    c, s = sp.symbols("c_phi s_phi", real=True)
+    c, s = y["c_phi"], y["s_phi"]
     on_circle = {sp.cos(phi): c, sp.sin(phi): s}
     theta = sp.expand(sp.expand_complex(_trim_at(phi))).xreplace(on_circle)
     beta, alpha = sp.re(theta), sp.im(theta)
@@ -350,7 +350,7 @@ def characteristic_polynomial() -> CharacteristicPolynomial:
     F = w2 * (C + sp.I * D)
     P = s**2 + y["E_R"] * s + w2 * C
     Q = y["E_I"] * s + w2 * D
-    b_e, a_e = sp.symbols("beta_e alpha_e", real=True)
+    b_e, a_e = y["beta_e"], y["alpha_e"]
     M = _linearised_equations(b_e, a_e)
     thp = y["theta_p"]
     det = sp.expand(M.det()).xreplace({b_e: thp * sp.cos(phi), a_e: thp * sp.sin(phi)})
@@ -435,7 +435,7 @@ def max_damping_expression() -> sp.Expr:
         If the polynomial is not linear in ``μ²``.
     """
     y = structure_symbols()
-    m2 = sp.Symbol("m2", positive=True)
+    m2 = y["mu2"]
     poly = real_N_polynomial().subs(y["mu"] ** 2, m2)
     if poly.has(y["mu"]) or sp.degree(poly, m2) != 1:
         raise RuntimeError("the real-N condition is not linear in mu^2")

@@ -74,6 +74,7 @@ __all__ = [
 ]
 
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 
 import sympy as sp
 
@@ -81,39 +82,19 @@ from symrv.cache import derived
 from symrv.symbolic.flight import quaternion_rate, rotation_matrix
 from symrv.symbolic.linearise import linearise
 from symrv.symbolic.rigid_body import euler_residual, inertia_tensor, rotational_acceleration
+from symrv.symbolic.symbols import (
+    SYM,
+    compiled_parameter_symbols,
+    fixed_plane_symbols,
+    fixed_plane_working_symbols,
+)
 
-
-class _Symbols:
-    """Symbols of the fixed-plane theory (Brunk 1963 nomenclature, seed 003)."""
-
-    def __init__(self) -> None:
-        self.t = sp.Symbol("t", real=True)
-        self.I = sp.Symbol("I_t", positive=True)
-        self.Iy = sp.Symbol("I_y", positive=True)
-        self.Iz = sp.Symbol("I_z", positive=True)
-        self.Ix = sp.Symbol("I_x", positive=True)
-        self.K = sp.Symbol("K", positive=True)
-        self.L = sp.Symbol("L", positive=True)
-        self.V = sp.Symbol("V", positive=True)
-        self.p = sp.Symbol("p", real=True)
-        self.q = sp.Symbol("q", real=True)
-        self.r = sp.Symbol("r", real=True)
-        self.theta = sp.Symbol("theta", real=True)
-        self.psidot = sp.Symbol("psidot", real=True)
-        self.s = sp.Symbol("s", real=True)  # sin θ
-        self.c = sp.Symbol("c", positive=True)  # cos θ (|θ| < π/2)
-        self.lam = sp.Symbol("lambda")
-        self.eps = sp.Symbol("epsilon", positive=True)
-        self.CM = sp.Symbol("C_Mpi2", real=True)  # C_Mπ/2
-        self.CMp = sp.Symbol("C_Mppi2", real=True)  # C_Mpπ/2
-        self.Cnr = sp.Symbol("C_nr", real=True)
-        self.CMq = sp.Symbol("C_Mq", real=True)
-        self.CMpr = sp.Symbol("C_Mpr", real=True)
-        self.CMzo = sp.Symbol("C_Mzo", real=True)
-
-
-#: The symbols of this module (``FP.K``, ``FP.CMp`` …).
-FP = _Symbols()
+#: The symbols of this module by Brunk's short names (``FP.K``, ``FP.CMp`` …), from the
+#: glossary (:func:`symrv.symbolic.symbols.fixed_plane_symbols`): ``FP.V``, ``FP.p``,
+#: ``FP.I``, ``FP.Ix`` are ``SYM.V``, ``SYM.p``, ``SYM.I``, ``SYM.Ix``; ``FP.q``, ``FP.r``
+#: are the fixed-plane rates ``SYM.q_fp``, ``SYM.r_fp``; ``FP.CM`` … ``FP.CMzo`` are
+#: ``SYM.CM_pi2``, ``SYM.CMp_pi2``, ``SYM.Cnr``, ``SYM.CMq``, ``SYM.CMpr``, ``SYM.CMzo``.
+FP = SimpleNamespace(**fixed_plane_symbols())
 
 #: Angle-of-attack laws of the moment coefficients: which of them are ``sin α`` times
 #: their 90° value.  ``"magnus"``: the static and Magnus moments only (the report's
@@ -214,7 +195,8 @@ def euler_fixed_plane(axisymmetric: bool = True) -> sp.Matrix:
     first = {theta.diff(t): q, psi.diff(t): psi_d, phi.diff(t): phi_d}
     res = res_fp.subs(second).subs(first).subs(first)
     # Polynomial in sin/cos of φ and θ: reduce with sin² = 1 − cos² (fast, exact).
-    th, ph = sp.Symbol("theta_", real=True), sp.Symbol("phi_", real=True)
+    w = fixed_plane_working_symbols()
+    th, ph, s2 = w["theta_"], w["phi_"], w["s2_"]
     res = res.subs({phi: ph}).subs({theta: th})
 
     def reduce(e: sp.Expr) -> sp.Expr:
@@ -222,7 +204,6 @@ def euler_fixed_plane(axisymmetric: bool = True) -> sp.Matrix:
         num, den = sp.fraction(sp.together(sp.expand(e)))
         num = sp.expand(num)
         for a in (th, ph):
-            s2 = sp.Symbol("s2_")
             num = sp.expand(sp.Poly(num, sp.sin(a)).as_expr().subs(sp.sin(a) ** 2, s2))
             sa = sp.sin(a)
             num = sp.expand(
@@ -278,11 +259,11 @@ def two_moment_equations(law: str = "magnus") -> TwoMomentEquations:
     res = euler_fixed_plane(True)
     names = ("p", "q", "r", "theta", "M_x", "M_y", "M_z")
     fn = {n: sp.Function(n, real=True)(t) for n in names}
-    dq, dr = sp.symbols("qdot rdot")
+    dq, dr = SYM.qdot_fp, SYM.rdot_fp
     plain = {fn["p"]: FP.p, fn["q"]: FP.q, fn["r"]: FP.r, fn["theta"]: FP.theta}
     res = res.subs({fn["q"].diff(t): dq, fn["r"].diff(t): dr, fn["p"].diff(t): 0})
     # Descent velocity in fixed-plane axes and the exact angle of attack.
-    v_fp = (_rz(sp.Symbol("psi")) * _ry(FP.theta)).T * sp.Matrix([0, 0, FP.V])
+    v_fp = (_rz(SYM.psi) * _ry(FP.theta)).T * sp.Matrix([0, 0, FP.V])
     v_fp = sp.simplify(v_fp)
     sin_alpha = sp.sqrt(sp.simplify(v_fp[1] ** 2 + v_fp[2] ** 2)) / FP.V
     sin_alpha = sp.simplify(sin_alpha.subs(sp.cos(FP.theta), FP.c)).subs(FP.c, sp.cos(FP.theta))
@@ -445,7 +426,7 @@ def steady_state_aligned(law: str = "magnus") -> SteadyState:
     sin_theta = sols[0]
     psidot2 = sp.solve(pitch.subs(FP.s, sin_theta), FP.psidot**2)
     if not psidot2:
-        w2 = sp.Symbol("w2", positive=True)
+        w2 = fixed_plane_working_symbols()["w2"]
         psidot2 = sp.solve(pitch.subs(FP.s, sin_theta).subs(FP.psidot, sp.sqrt(w2)), w2)
     psidot = sp.sqrt(sp.simplify(psidot2[0]))
     return SteadyState(psidot=psidot, r=psidot * FP.c, sin_theta=sp.simplify(sin_theta))
@@ -576,7 +557,7 @@ def descent_velocity_expr() -> tuple[sp.Expr, tuple[sp.Symbol, ...]]:
     tuple
         ``(V, (W, ρ, S_p, C_DC))``.
     """
-    W, rho, Sp, C = sp.symbols("W rho S_p C_DC", positive=True)
+    W, rho, Sp, C = SYM.W, SYM.rho, SYM.S_p, SYM.C_DC
     V = sp.solve(sp.Eq(W, rho * FP.V**2 * Sp * C / 2), FP.V)[0]
     return V, (W, rho, Sp, C)
 
@@ -600,7 +581,7 @@ def similarity_forms(law: str = "magnus") -> dict[str, sp.Expr]:
         ``magnus_yaw`` (ω̂), ``magnus_sin`` (sin θ), ``flap_yaw`` (r L) and
         ``flap_relation`` (Eq. 4, zero on the steady state).
     """
-    mu, ph, wh = sp.symbols("mu phat omegahat", real=True)
+    mu, ph, wh = SYM.mu_fp, SYM.phat, SYM.omegahat
     sub = {FP.K: mu / FP.L**2, FP.p: ph / FP.L, FP.psidot: wh / FP.L}
     mag = steady_state_magnus(law)
     flap = steady_state_flap(law)
@@ -708,13 +689,17 @@ def large_angle_equations() -> LargeAngleEquations:
     Returns
     -------
     LargeAngleEquations
-        State, right-hand side, parameter order ``PARAMETER_NAMES`` and outputs.
+        State, right-hand side, parameter order ``PARAMETER_NAMES`` and outputs.  The
+        parameters are :func:`symrv.symbolic.symbols.compiled_parameter_symbols` (``CM``
+        is ``FP.CM``; ``m`` is the real ``SYM.m_real``), the state the glossary's
+        ``x_E`` … ``e3``, ``u, v, w`` and the body-axis ``p, q, r``.
     """
-    sy = {n: sp.Symbol(n, real=True) for n in PARAMETER_NAMES}
-    pos = sp.Matrix(sp.symbols("x_E y_E z_E", real=True))
-    e = sp.Matrix(sp.symbols("e0 e1 e2 e3", real=True))
-    vel = sp.Matrix(sp.symbols("u v w", real=True))
-    om = sp.Matrix(sp.symbols("p q r", real=True))
+    par = compiled_parameter_symbols()
+    sy = {n: par[n] for n in PARAMETER_NAMES}
+    pos = sp.Matrix([SYM.x_E, SYM.y_E, SYM.z_E])
+    e = sp.Matrix([SYM.e0, SYM.e1, SYM.e2, SYM.e3])
+    vel = sp.Matrix([SYM.u, SYM.v, SYM.w])
+    om = sp.Matrix([SYM.p, SYM.q, SYM.r])  # body axes
     u, v, w = vel
     p = om[0]
     C = rotation_matrix(e)

@@ -126,7 +126,7 @@ def flap_equilibrium_solution() -> FlapSolution:
     bT, aT, CTf, phi_f, Nf = y["beta_T"], y["alpha_T"], y["C_Tf"], y["phi_f"], y["N_f"]
     C, D = trim_denominator()
     phi = y["phi"]
-    c, s = sp.symbols("c_phi s_phi", real=True)
+    c, s = y["c_phi"], y["s_phi"]
     trim = bT + sp.I * aT + flap_trim_form()["structure"]
     theta = sp.expand(sp.expand_trig(sp.expand(sp.expand_complex(trim)))).xreplace(
         {sp.cos(phi): c, sp.sin(phi): s}
@@ -189,19 +189,15 @@ def flap_stiffness() -> dict[str, sp.Expr]:
         ``−ρ_f C_Nf q'S/(ρ m_f)``, model symbols plus ``rho_f``, ``C_Nf``,
         ``m_f``.
     """
-    rho_f = sp.Symbol("rho_f", positive=True)
-    CNf = sp.Symbol("C_Nf", real=True)
-    m_f = sp.Symbol("m_f", positive=True)
+    rho_f, CNf, m_f = S.rho_f, S.C_Nf, S.m_f
     be = near_steady_ball_equation()
     R22 = be.R_22.xreplace({S.CY0: 0, S.CZ0: 0})
     aero = CNf * S.qbar * S.S * (S.alpha * sp.cos(S.phi_b) - S.beta * sp.sin(S.phi_b))
-    R_f = sp.expand(R22 - rho_f * aero / (S.rho_b * m_f)).xreplace(
-        {S.rho_b: sp.Symbol("rho_g", positive=True)}
-    )
+    R_f = sp.expand(R22 - rho_f * aero / (S.rho_b * m_f)).xreplace({S.rho_b: S.rho_g})
     K_f = sp.expand(R_f.coeff(S.alpha).coeff(sp.cos(S.phi_b)))
     return {
         "K": K_f,
         "K_ball": be.K,
         "increment": sp.expand(K_f - be.K),
-        "rho_g": sp.Symbol("rho_g", positive=True),
+        "rho_g": S.rho_g,
     }

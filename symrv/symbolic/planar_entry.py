@@ -40,6 +40,7 @@ import sympy as sp
 
 from symrv.cache import derived
 from symrv.symbolic.fixed_plane import FP, steady_state_flap
+from symrv.symbolic.symbols import SYM, compiled_parameter_symbols
 
 #: Motion types of the re-entry comparison (seed 003 §VI.D).
 ENTRY_KINDS = ("tail_first", "tumbling", "autorotative")
@@ -80,7 +81,8 @@ class PlanarEntryEquations:
     alpha : sympy.Expr
         Angle of attack.
     parameters : tuple of sympy.Symbol
-        In the order :data:`ENTRY_PARAMETERS`.
+        In the order :data:`ENTRY_PARAMETERS`
+        (:func:`symrv.symbolic.symbols.compiled_parameter_symbols`).
     density : sympy.Symbol
         The air density ``rho`` (set from the altitude by the caller).
     """
@@ -105,7 +107,7 @@ def flap_spin_attitude() -> sp.Expr:
     -------
     sympy.Expr
         ``sin θ_ss`` in the symbols of :data:`symrv.symbolic.fixed_plane.FP`
-        (``K``, ``L``, ``I_t``, ``I_x``, ``C_Mπ/2``, ``C_nr``, ``C_Mpr``, ``C_Mzo``).
+        (``K``, ``L``, ``I``, ``Ix``, ``C_Mπ/2``, ``C_nr``, ``C_Mpr``, ``C_Mzo``).
 
     Examples
     --------
@@ -149,21 +151,19 @@ def planar_entry_equations(kind: str) -> PlanarEntryEquations:
     """
     if kind not in ENTRY_KINDS:
         raise ValueError(f"planar_entry_equations.kind = {kind!r}: expected one of {ENTRY_KINDS}")
-    par = {n: sp.Symbol(n, real=True) for n in ENTRY_PARAMETERS}
-    h, gamma = sp.symbols("h gamma", real=True)
-    V = sp.Symbol("V", positive=True)
-    rho = sp.Symbol("rho", positive=True)
+    par = {n: compiled_parameter_symbols()[n] for n in ENTRY_PARAMETERS}
+    h, gamma, V, rho = SYM.h, SYM.gamma, SYM.V, SYM.rho
     m, S, d, I, g = (par[n] for n in ("m", "S", "d", "I", "g"))  # noqa: E741
     state: tuple[sp.Symbol, ...] = (h, V, gamma)
     extra: list[sp.Expr] = []
     if kind == "tail_first":
         alpha: sp.Expr = sp.pi
     elif kind == "tumbling":
-        theta, q = sp.symbols("theta q", real=True)
+        theta, q = SYM.theta, SYM.q  # pitch attitude and body pitch rate
         state = (*state, theta, q)
         alpha = theta - gamma
     else:
-        spin = {
+        spin = {  # FP.CM … FP.CMzo are these parameters already
             FP.K: rho * V**2 * S * d / (2 * I),
             FP.L: d / (2 * V),
             FP.I: I,

@@ -24,33 +24,17 @@ from __future__ import annotations
 __all__ = ["ST", "StripDerivatives", "strip_derivatives", "yaw_moment_exact"]
 
 from dataclasses import dataclass
+from types import SimpleNamespace
 
 import sympy as sp
 
 from symrv.cache import derived
+from symrv.symbolic.symbols import strip_theory_symbols
 
-
-class _Symbols:
-    """Symbols of the strip theory (seed 003 App. I)."""
-
-    def __init__(self) -> None:
-        self.x = sp.Symbol("x", real=True)
-        self.x_n = sp.Symbol("x_n", positive=True)
-        self.x_b = sp.Symbol("x_b", positive=True)
-        self.d = sp.Symbol("d", positive=True)
-        self.V = sp.Symbol("V", positive=True)
-        self.rho = sp.Symbol("rho", positive=True)
-        self.S = sp.Symbol("S", positive=True)
-        self.CDC = sp.Symbol("C_DC", positive=True)
-        self.eta = sp.Symbol("eta", positive=True)
-        self.CFp = sp.Symbol("C_Fp", real=True)
-        self.phat = sp.Symbol("phat", real=True)
-        self.qhat = sp.Symbol("qhat", real=True)
-        self.rhat = sp.Symbol("rhat", real=True)
-
-
-#: The strip-theory symbols.
-ST = _Symbols()
+#: The strip-theory symbols by their short names (``ST.x_b``, ``ST.CDC`` …), from the
+#: glossary (:func:`symrv.symbolic.symbols.strip_theory_symbols`): ``ST.x_b`` is
+#: ``SYM.x_base``, ``ST.eta`` is ``SYM.eta_fl``; ``d, V, rho, S`` are the glossary's.
+ST = SimpleNamespace(**strip_theory_symbols())
 
 
 @dataclass(frozen=True)

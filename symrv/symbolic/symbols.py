@@ -17,6 +17,13 @@ Conventions (seeds 001, 002, 004; docs/api.md)
   diagonal.
 * ``y_cg, z_cg``: position of the c.g. relative to the geometric axis.
 * Rate derivatives are per ``(q d / 2V)`` etc.
+* Seed 003 (Brunk 1963, large angles) keeps its own notation where its
+  quantities are not those above: the moments at α = 90° (``CM_pi2``,
+  ``CMp_pi2``, ``Cnr``, ``CMq``, ``CMpr``, ``CMzo``, the spellings of
+  :class:`symrv.autorotation.LargeAngleMoments`, not the small-angle
+  ``Cm_alpha``, ``Cn_r``, ``Cm_q``) and the rates about the non-rolling
+  fixed-plane axes (``q_fp``, ``r_fp``).  Its ``V``, ``p``, ``I``, ``I_X`` are
+  the glossary's (:func:`fixed_plane_symbols`).
 
 Bookkeeping tags
 ----------------
@@ -49,6 +56,9 @@ __all__ = [
     "SymbolInfo",
     "amplification_symbols",
     "characteristic_root",
+    "compiled_parameter_symbols",
+    "fixed_plane_symbols",
+    "fixed_plane_working_symbols",
     "flap_symbols",
     "latex_names",
     "pair_symbols",
@@ -56,6 +66,7 @@ __all__ = [
     "ratio_symbols",
     "roll_oscillation_symbols",
     "roll_ratio_symbols",
+    "strip_theory_symbols",
     "structure_symbols",
     "tags",
     "trim_working_symbols",
@@ -82,8 +93,9 @@ class SymbolInfo:
         What the symbol means and where it comes from.
     positive : bool
         Whether the symbol is declared positive to SymPy.
-    real : bool
-        Whether the symbol is declared real to SymPy.
+    real : bool or None
+        Whether the symbol is declared real to SymPy; ``None`` declares
+        nothing (an unknown of a solve, a root of a polynomial).
     """
 
     name: str
@@ -91,12 +103,14 @@ class SymbolInfo:
     unit: str
     description: str
     positive: bool = False
-    real: bool = True
+    real: bool | None = True
 
     def symbol(self) -> sp.Symbol:
         """Return the SymPy symbol with the declared assumptions."""
         if self.positive:
             return sp.Symbol(self.name, positive=True)
+        if self.real is None:
+            return sp.Symbol(self.name)
         return sp.Symbol(self.name, real=self.real)
 
 
@@ -209,6 +223,205 @@ _ENTRIES: tuple[SymbolInfo, ...] = (
     SymbolInfo("F_Y", "F_Y", "N", "external (aerodynamic) force along Y"),
     SymbolInfo("F_Z", "F_Z", "N", "external (aerodynamic) force along Z"),
     SymbolInfo("tau", r"\tau", "1", "tag: lateral inertia m_r rho_b^2 of a ball in the race"),
+    # --- ratio forms (seed 001 Eqs. 3-5; thesis Ch. III-IV, App. C) -------------
+    SymbolInfo("lam", r"\lambda", "1", "roll-rate ratio p/p_cr (seed 001 Eq. 5)", positive=True),
+    SymbolInfo("mu", r"\mu", "1", "damping parameter of the ratio form (seed 001 Eq. 5)"),
+    SymbolInfo(
+        "theta_p",
+        r"\theta'",
+        "rad",
+        "signed trim at a ball equilibrium, beta + i alpha = theta' e^(i phi)",
+    ),
+    SymbolInfo(
+        "omega2",
+        r"\omega^2",
+        "1/s**2",
+        "omega^2 = F at p = 0 of the angle equation thetaddot + E thetadot + F theta",
+        positive=True,
+    ),
+    SymbolInfo("E_R", "E_R", "1/s", "real part of the damping coefficient E of that equation"),
+    SymbolInfo("E_I", "E_I", "1/s", "imaginary part of the damping coefficient E"),
+    SymbolInfo(
+        "c_h", "c_h", "m/s", "race damping per unit reduced mass, h_b/m_r (4-22)", positive=True
+    ),
+    # --- flap (thesis App. C) ------------------------------------------------------
+    SymbolInfo("m_f", "m_{f}", "kg", "flap mass (in place of the ball's m_b)", positive=True),
+    SymbolInfo(
+        "rho_g",
+        r"\rho_{g}",
+        "m",
+        "flap radius of gyration about X (in place of the ball's race radius rho_b)",
+        positive=True,
+    ),
+    SymbolInfo(
+        "rho_f", r"\rho_{f}", "m", "radius of the flap surface's normal force (C-6)", positive=True
+    ),
+    SymbolInfo(
+        "C_Nf", "C_{Nf}", "1/rad", "flap surface normal-force coefficient, > 0 into the wind (C-6)"
+    ),
+    # --- time, attitude and flight path (seed 003) ---------------------------------
+    SymbolInfo("t", "t", "s", "time"),
+    SymbolInfo("psi", r"\psi", "rad", "azimuth of the body axis about the vertical (Euler angle)"),
+    SymbolInfo(
+        "theta",
+        r"\theta",
+        "rad",
+        "elevation of the body axis above the horizontal, nose up; alpha = pi/2 + theta "
+        "in vertical descent (seed 003), alpha = theta - gamma in the planar re-entry",
+    ),
+    SymbolInfo("psidot", r"\dot\psi", "rad/s", "azimuth rate d psi / d t"),
+    SymbolInfo("h", "h", "m", "altitude (planar re-entry)"),
+    SymbolInfo("gamma", r"\gamma", "rad", "flight-path angle, negative down (planar re-entry)"),
+    # --- fixed-plane two-moment theory (seed 003, Brunk 1963) ----------------------
+    # Its own notation: the moments at alpha = 90 deg in non-rolling axes.  V, p, I,
+    # Ix are the glossary's (the same quantities, the same assumptions).
+    SymbolInfo(
+        "K_fp",
+        "K",
+        "1/s**2",
+        "Brunk's K = rho V^2 S d/(2 I), so that q'S d = I K",
+        positive=True,
+    ),
+    SymbolInfo("L_fp", "L", "s", "Brunk's L = d/(2 V), so that p d/2V = L p", positive=True),
+    SymbolInfo(
+        "q_fp",
+        "q",
+        "rad/s",
+        "pitch rate about the fixed-plane (non-rolling) y axis, thetadot; not the body-axis "
+        "q, from which it differs by the roll angle phi",
+    ),
+    SymbolInfo(
+        "r_fp",
+        "r",
+        "rad/s",
+        "yaw rate about the fixed-plane z axis, psidot cos theta; not the body-axis r",
+    ),
+    SymbolInfo("qdot_fp", r"\dot q", "rad/s**2", "d q_fp / d t (an unknown)", real=None),
+    SymbolInfo("rdot_fp", r"\dot r", "rad/s**2", "d r_fp / d t (an unknown)", real=None),
+    # (sin theta)^2 printed as \sin\theta^{2} would read sin(theta^2): hence the parentheses
+    SymbolInfo("sin_theta", r"(\sin\theta)", "1", "sin theta of a steady spin, as a variable"),
+    SymbolInfo(
+        "cos_theta",
+        r"(\cos\theta)",
+        "1",
+        "cos theta of a steady spin, as a variable (> 0: |theta| < pi/2)",
+        positive=True,
+    ),
+    SymbolInfo(
+        "lambda_fp",
+        r"\lambda",
+        "1/s",
+        "root of the characteristic cubic of the linearised fixed-plane equations",
+        real=None,
+    ),
+    SymbolInfo(
+        "eps_fp",
+        r"\epsilon",
+        "1",
+        "tag: small theta_s, K and Ix of the approximate cubic roots (seed 003 Eqs. 7-8)",
+        positive=True,
+    ),
+    SymbolInfo(
+        "CM_pi2",
+        r"C_{M\pi/2}",
+        "1",
+        "pitching moment at alpha = 90 deg, > 0 nose up (Brunk's C_M pi/2; not Cm_alpha)",
+    ),
+    SymbolInfo(
+        "CMp_pi2",
+        r"C_{Mp\pi/2}",
+        "1/rad",
+        "Magnus moment at alpha = 90 deg per p d/2V, > 0 for a classical Magnus force "
+        "ahead of the c.g. (its yawing moment about z is -C_Mp pi/2 p d/2V)",
+    ),
+    SymbolInfo(
+        "Cnr",
+        "C_{nr}",
+        "1/rad",
+        "yaw damping at alpha = 90 deg per r_fp d/2V (< 0); not the small-angle Cn_r",
+    ),
+    SymbolInfo(
+        "CMq",
+        "C_{Mq}",
+        "1/rad",
+        "pitch damping at alpha = 90 deg per q_fp d/2V (< 0); not the small-angle Cm_q",
+    ),
+    SymbolInfo(
+        "CMpr", "C_{Mpr}", "1/rad**2", "pitching moment per (p d/2V)(r_fp d/2V) at alpha = 90 deg"
+    ),
+    SymbolInfo("CMzo", "C_{Mzo}", "1", "fixed-plane yawing moment of a flap (Brunk's C_Mzo)"),
+    SymbolInfo(
+        "mu_fp",
+        r"\mu",
+        "1",
+        "similarity (density) parameter K L^2 = rho S d^3/(8 I); not the mu of the ratio form",
+    ),
+    SymbolInfo("phat", r"\hat p", "rad", "nondimensional roll rate p d/2V"),
+    SymbolInfo("qhat", r"\hat q", "rad", "nondimensional fixed-plane pitch rate q_fp d/2V"),
+    SymbolInfo("rhat", r"\hat r", "rad", "nondimensional fixed-plane yaw rate r_fp d/2V"),
+    SymbolInfo("omegahat", r"\hat\omega", "rad", "nondimensional azimuth rate psidot d/2V"),
+    SymbolInfo("W", "W", "N", "weight of the body in vertical descent", positive=True),
+    SymbolInfo("S_p", "S_{p}", "m**2", "planform area (length times diameter)", positive=True),
+    SymbolInfo(
+        "C_DC",
+        "C_{DC}",
+        "1",
+        "cross-flow drag coefficient (of the body; of a section in the strip theory)",
+        positive=True,
+    ),
+    # --- strip theory at alpha = 90 deg (seed 003 App. I) ---------------------------
+    SymbolInfo("x_axial", "x", "m", "axial station of a section, from the c.g. toward the nose"),
+    SymbolInfo("x_n", "x_n", "m", "distance of the nose ahead of the c.g.", positive=True),
+    SymbolInfo(
+        "x_base",
+        "x_b",
+        "m",
+        "distance of the base behind the c.g. (the base is at x = -x_b); not the race x_b",
+        positive=True,
+    ),
+    SymbolInfo(
+        "eta_fl",
+        r"\eta",
+        "1",
+        "finite-length factor of the cross-flow drag (Fig. 10); not the tag eta",
+        positive=True,
+    ),
+    SymbolInfo(
+        "C_Fp", "C_{Fp}", "1/rad", "section Magnus force coefficient per p d/2V (> 0 classical)"
+    ),
+    # --- large-angle 6-DOF series and planar re-entry (seed 003 App. II, §VI.D) ----
+    SymbolInfo("CN1", "C_{N1}", "1/rad", "normal-force series CN1 alpha + CN3 alpha^3 + ..."),
+    SymbolInfo("CN3", "C_{N3}", "1/rad**3", "normal-force series, cubic term"),
+    SymbolInfo("CN5", "C_{N5}", "1/rad**5", "normal-force series, fifth-power term"),
+    SymbolInfo(
+        "Cx0", "C_{x0}", "1", "axial-force series Cx0 + Cx2 alpha^2 (force Q S C_x along X)"
+    ),
+    SymbolInfo("Cx2", "C_{x2}", "1/rad**2", "axial-force series, quadratic term"),
+    SymbolInfo("CNp1", "C_{Np1}", "1/rad", "Magnus-force series in phat: linear term"),
+    SymbolInfo("CNp3", "C_{Np3}", "1/rad**3", "Magnus-force series in phat: cubic term"),
+    SymbolInfo("CNp5", "C_{Np5}", "1/rad**5", "Magnus-force series in phat: fifth-power term"),
+    SymbolInfo("a3", "a_3", "1/rad**2", "sin alpha fit alpha + a3 alpha^3 + a5 alpha^5: CN3/CN1"),
+    SymbolInfo("a5", "a_5", "1/rad**4", "sin alpha fit: CN5/CN1"),
+    SymbolInfo("sCnr", "s_{nr}", "1", "law flag: 1 scales Cnr by the sin alpha fit, 0 not"),
+    SymbolInfo("sCMq", "s_{Mq}", "1", "law flag of CMq"),
+    SymbolInfo("sCMpr", "s_{Mpr}", "1", "law flag of CMpr"),
+    SymbolInfo("sCMzo", "s_{Mzo}", "1", "law flag of CMzo"),
+    SymbolInfo("CN_pi2", r"C_{N\pi/2}", "1", "normal-force coefficient at alpha = 90 deg"),
+    SymbolInfo("CA_pi", r"C_{A\pi}", "1", "axial-force coefficient at alpha = 180 deg"),
+    # --- real parameters of the compiled seed 003 models (compiled_parameter_symbols) -
+    # m, I, Ix, d, S, rho, g0, k_q above are positive; with positive symbols SymPy orders
+    # some products of the large-angle 6-DOF and of the planar re-entry otherwise (p d for
+    # d p), their compiled right-hand sides round differently and the CVODES histories
+    # move by up to ~1e-8 relative.  These models are compiled, never simplified, so their
+    # parameter vectors keep these real symbols, named apart from the glossary's.
+    SymbolInfo("m_real", "m", "kg", "vehicle mass, real parameter of the compiled models"),
+    SymbolInfo("I_real", "I", "kg*m**2", "transverse inertia I, real compiled parameter"),
+    SymbolInfo("Ix_real", "I_X", "kg*m**2", "axial inertia I_X, real compiled parameter"),
+    SymbolInfo("d_real", "d", "m", "reference length, real compiled parameter"),
+    SymbolInfo("S_real", "S", "m**2", "reference area, real compiled parameter"),
+    SymbolInfo("rho_real", r"\rho", "kg/m**3", "air density, real compiled 6-DOF parameter"),
+    SymbolInfo("g_real", "g", "m/s**2", "uniform gravity, real compiled parameter"),
+    SymbolInfo("k_q_real", "k_q", "1/s", "quaternion norm-control gain, real compiled parameter"),
 )
 
 GLOSSARY: dict[str, SymbolInfo] = {e.name: e for e in _ENTRIES}
@@ -266,8 +479,9 @@ def ratio_symbols() -> dict[str, sp.Symbol]:
         Name → symbol (``lam`` positive; the others real).
     """
     return {
-        "lam": sp.Symbol("lam", positive=True),
-        **_named("mu alpha_TR beta_TR delta_alpha delta_beta", real=True),
+        "lam": SYM.lam,
+        "mu": SYM.mu,
+        **_named("alpha_TR beta_TR delta_alpha delta_beta", real=True),
     }
 
 
@@ -337,7 +551,7 @@ def roll_ratio_symbols() -> dict[str, sp.Symbol]:
         ``lam`` (``λ = p/p_cr``, positive; the ``lam`` of :func:`ratio_symbols`)
         and ``pcr_rate`` (``ṗ_cr/p_cr``, 1/s, real).
     """
-    return {"lam": sp.Symbol("lam", positive=True), "pcr_rate": sp.Symbol("pcr_rate", real=True)}
+    return {"lam": SYM.lam, "pcr_rate": sp.Symbol("pcr_rate", real=True)}
 
 
 def amplification_symbols() -> dict[str, sp.Symbol]:
@@ -428,7 +642,11 @@ def structure_symbols() -> dict[str, sp.Symbol]:
         mass); ``rho_b`` (race radius); ``s`` (Laplace variable); ``phi``
         (ball angle); ``C_Tf``, ``phi_f``, ``N_f`` (flap, App. C);
         ``beta_TR``, ``alpha_TR`` (``θ_T (C + iD)``), ``h_a``, ``h_b``
-        (``h_0 = h_a + h_b λ²``).
+        (``h_0 = h_a + h_b λ²``); the working symbols ``c_phi``, ``s_phi``
+        (``cos φ``, ``sin φ`` on the unit circle), ``beta_e``, ``alpha_e``
+        (an equilibrium's ``β``, ``α``) and ``mu2`` (``μ²``, positive).
+        ``lam``, ``mu``, ``rho_b``, ``phi``, ``omega2``, ``c_h``, ``theta_p``,
+        ``E_R``, ``E_I`` are the glossary's.
 
     Examples
     --------
@@ -446,8 +664,15 @@ def structure_symbols() -> dict[str, sp.Symbol]:
         "rho_b": SYM.rho_b,
         "phi": SYM.phi_b,
         "s": sp.Symbol("s"),
-        **_named("omega2 c_h", positive=True),
-        **_named("beta_T alpha_T H K N theta_p E_R E_I C_Tf phi_f N_f h_a h_b", real=True),
+        "omega2": SYM.omega2,
+        "c_h": SYM.c_h,
+        **_named("beta_T alpha_T H K N", real=True),
+        "theta_p": SYM.theta_p,
+        "E_R": SYM.E_R,
+        "E_I": SYM.E_I,
+        **_named("C_Tf phi_f N_f h_a h_b", real=True),
+        **_named("c_phi s_phi beta_e alpha_e", real=True),
+        "mu2": sp.Symbol("mu2", positive=True),
     }
 
 
@@ -460,3 +685,145 @@ def flap_symbols() -> tuple[sp.Symbol, sp.Symbol]:
         ``(C_Mf, phi_f)``, both real.
     """
     return sp.Symbol("C_Mf", real=True), sp.Symbol("phi_f", real=True)
+
+
+def fixed_plane_symbols() -> dict[str, sp.Symbol]:
+    """Symbols of the fixed-plane two-moment theory (seed 003), by Brunk's short names.
+
+    The keys are the attributes of :data:`symrv.symbolic.fixed_plane.FP`.  Where
+    the quantity is the glossary's it is the glossary's symbol, with the same
+    assumptions: ``t``, ``V`` (positive), ``p`` (the axial spin ``φ̇ − ψ̇ sin θ``
+    is the roll rate about the body X axis, which the fixed-plane x axis is),
+    ``I`` (``= I_Y = I_Z``, positive), ``Ix``, ``Iy``, ``Iz``.  The rates
+    ``q``, ``r`` are about the non-rolling y, z axes, not the body's, hence
+    ``q_fp``, ``r_fp``; the coefficients are Brunk's moments at α = 90°, not the
+    small-angle derivatives (module docstring).
+
+    Returns
+    -------
+    dict
+        ``t, I, Iy, Iz, Ix, K, L, V, p, q, r, theta, psidot, s`` (``sin θ``),
+        ``c`` (``cos θ``, positive), ``lam`` (a root of the cubic), ``eps``
+        (the tag of the approximate roots), ``CM, CMp, Cnr, CMq, CMpr, CMzo``.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.symbols import SYM, fixed_plane_symbols
+    >>> fp = fixed_plane_symbols()
+    >>> fp["V"] is SYM.V, fp["q"].name, fp["CM"].name
+    (True, 'q_fp', 'CM_pi2')
+    """
+    glossary = {
+        "t": "t",
+        "I": "I",
+        "Iy": "Iy",
+        "Iz": "Iz",
+        "Ix": "Ix",
+        "K": "K_fp",
+        "L": "L_fp",
+        "V": "V",
+        "p": "p",
+        "q": "q_fp",
+        "r": "r_fp",
+        "theta": "theta",
+        "psidot": "psidot",
+        "s": "sin_theta",
+        "c": "cos_theta",
+        "lam": "lambda_fp",
+        "eps": "eps_fp",
+        "CM": "CM_pi2",
+        "CMp": "CMp_pi2",
+        "Cnr": "Cnr",
+        "CMq": "CMq",
+        "CMpr": "CMpr",
+        "CMzo": "CMzo",
+    }
+    return {key: SYM[name] for key, name in glossary.items()}
+
+
+def fixed_plane_working_symbols() -> dict[str, sp.Symbol]:
+    """Working symbols of the fixed-plane derivations (seed 003), in no result.
+
+    Returns
+    -------
+    dict
+        ``theta_``, ``phi_`` (real: θ(t), φ(t) frozen while Euler's equations
+        are reduced), ``s2_`` (``sin²`` of either, no assumptions) and ``w2``
+        (``ψ̇²`` of the aligned spin, positive).
+    """
+    return {
+        **_named("theta_ phi_", real=True),
+        "s2_": sp.Symbol("s2_"),
+        **_named("w2", positive=True),
+    }
+
+
+def strip_theory_symbols() -> dict[str, sp.Symbol]:
+    """Symbols of the strip theory at α = 90° (seed 003 App. I), by its short names.
+
+    The keys are the attributes of :data:`symrv.symbolic.strip_theory.ST`;
+    ``d``, ``V``, ``rho``, ``S`` are the glossary's, ``x_b`` is ``x_base``
+    (the race station ``x_b`` is another quantity) and ``eta`` is ``eta_fl``
+    (``eta`` is the asymmetry tag).
+
+    Returns
+    -------
+    dict
+        ``x`` (station), ``x_n``, ``x_b`` (positive), ``d``, ``V``, ``rho``,
+        ``S``, ``CDC`` (positive), ``eta`` (positive), ``CFp``, ``phat``,
+        ``qhat``, ``rhat`` (real).
+    """
+    glossary = {
+        "x": "x_axial",
+        "x_n": "x_n",
+        "x_b": "x_base",
+        "d": "d",
+        "V": "V",
+        "rho": "rho",
+        "S": "S",
+        "CDC": "C_DC",
+        "eta": "eta_fl",
+        "CFp": "C_Fp",
+        "phat": "phat",
+        "qhat": "qhat",
+        "rhat": "rhat",
+    }
+    return {key: SYM[name] for key, name in glossary.items()}
+
+
+def compiled_parameter_symbols() -> dict[str, sp.Symbol]:
+    """Parameters of the compiled seed 003 models, by their names in the parameter vectors.
+
+    The names are those of :data:`symrv.symbolic.fixed_plane.PARAMETER_NAMES` (the
+    large-angle 6-DOF) and :data:`symrv.symbolic.planar_entry.ENTRY_PARAMETERS` (the
+    planar re-entry).  The mass properties, size, density, gravity and gain are the
+    real ``m_real`` … ``k_q_real`` (their glossary entries say why), the moments at
+    α = 90° are those of :func:`fixed_plane_symbols` (``CM``, ``CMp`` are ``CM_pi2``,
+    ``CMp_pi2``), and every other name is the glossary symbol of that name.
+
+    Returns
+    -------
+    dict
+        Parameter name → symbol.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.symbols import SYM, compiled_parameter_symbols
+    >>> par = compiled_parameter_symbols()
+    >>> par["m"].name, par["CM"] is par["CM_pi2"] is SYM.CM_pi2
+    ('m_real', True)
+    """
+    real = {n: f"{n}_real" for n in ("m", "I", "Ix", "d", "S", "rho", "g", "k_q")}
+    glossary = {
+        **real,
+        "CM": "CM_pi2",
+        "CMp": "CMp_pi2",
+        **{
+            n: n
+            for n in (
+                "CN1 CN3 CN5 Cx0 Cx2 CNp1 CNp3 CNp5 a3 a5 CM_pi2 CMp_pi2 Cnr CMq CMpr CMzo "
+                "sCnr sCMq sCMpr sCMzo CN_pi2 CA_pi"
+            ).split()
+        },
+    }
+    return {key: SYM[name] for key, name in glossary.items()}
