@@ -69,14 +69,18 @@ _KINDS: dict[str, _Kind] = {
     # an angle per time: "3 Hz" or "18 1/s" would be ambiguous (cycles or radians?)
     "angular_rate": _Kind("an angular rate", "radian/s", "1080 deg/s", (1,)),
     "time": _Kind("a time", "s", "40 s"),
+    "pressure": _Kind("a pressure", "Pa", "500 psf"),
     "density": _Kind("a density", "kg/m**3", "0.0027 slug/ft**3"),
 }
 
 
 @functools.lru_cache(maxsize=1)
 def _registry() -> Any:
-    """The pint UnitRegistry, created on first use."""
-    return pint.UnitRegistry()
+    """The pint UnitRegistry, created on first use, with ``rev`` (a turn) and ``psf``."""
+    ureg = pint.UnitRegistry()
+    ureg.define("rev = turn")
+    ureg.define("psf = pound_force / foot ** 2")
+    return ureg
 
 
 #: Exponents of units in a unit string (``ft**2``, ``s^-1``).
@@ -121,9 +125,11 @@ def parse_quantity(value: object, kind: str) -> float:
     kind : str
         Expected dimension: ``"mass"``, ``"length"``, ``"area"``,
         ``"inertia"``, ``"angle"``, ``"coefficient"``, ``"per_radian"``,
-        ``"speed"``, ``"angular_rate"``, ``"time"`` or ``"density"``. An
-        angular rate is an angle per time (``"deg/s"``, ``"turn/s"``,
-        ``"rpm"``): ``Hz`` and ``1/s`` are ambiguous and refused.
+        ``"speed"``, ``"angular_rate"``, ``"time"``, ``"density"`` or
+        ``"pressure"``. An angular rate is an angle per time (``"deg/s"``,
+        ``"rev/s"``, ``"rpm"``): ``Hz`` and ``1/s`` are ambiguous and refused.
+        ``"kft"`` and ``"psf"`` are understood; a pint ``Quantity`` is read as
+        its magnitude and unit.
 
     Returns
     -------
@@ -156,6 +162,11 @@ def parse_quantity(value: object, kind: str) -> float:
         if out is None:
             raise ValueError(f"{expected}; the number must be finite (and within ±1.8e308)")
         return out
+    if _is_quantity(value):  # a pint Quantity (of any registry): read as "number unit"
+        magnitude = finite_real(value.magnitude)
+        if magnitude is None:
+            raise ValueError(f"{expected}; the magnitude must be a finite real number")
+        value = f"{magnitude!r} {value.units}"
     if not isinstance(value, str):
         raise ValueError(expected)
     if len(value) > _MAX_TEXT:
@@ -180,6 +191,15 @@ def parse_quantity(value: object, kind: str) -> float:
     if not math.isfinite(out):
         raise ValueError(f"{expected}; the value must be finite")
     return out
+
+
+def _is_quantity(value: object) -> bool:
+    """Whether ``value`` is a pint Quantity (duck-typed: pint is not imported for it)."""
+    return (
+        type(value).__name__ == "Quantity"
+        and hasattr(value, "magnitude")
+        and hasattr(value, "units")
+    )
 
 
 @derived("a unit conversion", log=False)

@@ -7,6 +7,7 @@ import pickle
 import textwrap
 from pathlib import Path
 
+import pint
 import pytest
 
 import symrv
@@ -554,3 +555,27 @@ def test_error_values_are_echoed_short():
     assert echo(list(range(10**6))) == "<a list of 1000000 items>"
     assert len(echo("x" * 10_000)) == 80
     assert echo(1.5) == "1.5"
+
+
+@pytest.mark.parametrize(
+    ("text", "kind", "si"),
+    [
+        ("3 rev/s", "angular_rate", 3 * 2 * math.pi),
+        ("180 rpm", "angular_rate", 180 * 2 * math.pi / 60),
+        ("100 kft", "length", 100_000 * 0.3048),
+        ("500 psf", "pressure", 500 * 4.4482216152605 / 0.3048**2),
+        ("2 psi", "pressure", 2 * 4.4482216152605 / 0.0254**2),
+    ],
+)
+def test_the_units_flight_dynamicists_use(text, kind, si):
+    assert parse_quantity(text, kind) == pytest.approx(si, rel=1e-12)
+
+
+def test_a_pint_quantity_is_read_as_its_magnitude_and_unit():
+    ureg = pint.UnitRegistry()  # another registry than symrv's
+    assert parse_quantity(ureg.Quantity(180_000, "ft"), "length") == pytest.approx(54_864.0)
+    assert parse_quantity(ureg.Quantity(3, "turn/s"), "angular_rate") == pytest.approx(6 * math.pi)
+    with pytest.raises(ValueError, match=r"a length .*'kilogram' has dimension \[mass\]"):
+        parse_quantity(ureg.Quantity(3, "kg"), "length")
+    with pytest.raises(ValueError, match="magnitude must be a finite real number"):
+        parse_quantity(ureg.Quantity(float("nan"), "m"), "length")
