@@ -7,7 +7,7 @@ of a run (:class:`symrv.simulate.models._Run`) and its compiled outputs.
 
 from __future__ import annotations
 
-__all__ = ["IntegrationError", "Trajectory"]
+__all__ = ["UNITS", "IntegrationError", "Trajectory"]
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -46,6 +46,41 @@ class IntegrationError(RuntimeError):
         self.state = state
         self.trajectory = trajectory
         super().__init__(message)
+
+
+#: SI unit of every named history of a :class:`Trajectory` ("1": dimensionless).
+UNITS = {
+    "t": "s",
+    "alpha": "1",
+    "beta": "1",
+    "total_alpha": "rad",
+    "p": "rad/s",
+    "q": "rad/s",
+    "r": "rad/s",
+    "altitude": "m",
+    "velocity": "m/s",
+    "dynamic_pressure": "Pa",
+    "p_cr": "rad/s",
+    "lambda": "1",
+    "density": "kg/m^3",
+    "x": "m",
+    "y": "m",
+    "z": "m",
+    "u": "m/s",
+    "v": "m/s",
+    "w": "m/s",
+    "e0": "1",
+    "e1": "1",
+    "e2": "1",
+    "e3": "1",
+    "quaternion_norm": "1",
+    "flight_path_angle": "rad",
+    "phi": "rad",
+    "theta": "rad",
+    "psi": "rad",
+    "phi_b": "rad",
+    "phidot_b": "rad/s",
+}
 
 
 @dataclass(frozen=True)
@@ -88,7 +123,10 @@ class Trajectory:
         return {k: float(v[-1]) for k, v in self.states.items()}
 
     def to_csv(self, path: str | Path) -> Path:
-        """Write ``t`` and every named state as CSV (SI units), atomically.
+        """Write ``t`` and every named state as CSV, atomically; each header names its SI unit.
+
+        The header row reads ``t [s],alpha [1],...,p [rad/s],...`` (:data:`UNITS`;
+        ``[1]`` for a dimensionless state).
 
         Parameters
         ----------
@@ -102,7 +140,7 @@ class Trajectory:
         """
         names = ["t", *self.states]
         columns = [self.t, *self.states.values()]
-        lines = [",".join(names)]
+        lines = [",".join(f"{name} [{UNITS[name]}]" for name in names)]
         lines += [",".join(repr(float(c[i])) for c in columns) for i in range(self.t.size)]
         return atomic_write_text(path, "\n".join(lines) + "\n")
 

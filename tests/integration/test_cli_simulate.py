@@ -55,8 +55,13 @@ def test_simulate_json_matches_the_api(tmp_path):
     # at the integrator's tolerance
     for name in ("altitude", "velocity", "alpha", "p", "q", "r"):
         assert doc["final"][name] == pytest.approx(traj.states[name][-1], rel=1e-7, abs=1e-9)
-    data = np.genfromtxt(tmp_path / "r.csv", delimiter=",", names=True)
-    np.testing.assert_allclose(data["altitude"], traj.states["altitude"], rtol=1e-9)
+    header, *rows = (tmp_path / "r.csv").read_text(encoding="utf-8").splitlines()
+    columns = header.split(",")
+    assert columns[:3] == ["t [s]", "alpha [1]", "beta [1]"] or columns[0] == "t [s]"
+    assert {"altitude [m]", "velocity [m/s]", "p [rad/s]", "dynamic_pressure [Pa]"} <= set(columns)
+    data = np.array([[float(x) for x in row.split(",")] for row in rows])
+    altitude = data[:, columns.index("altitude [m]")]
+    np.testing.assert_allclose(altitude, traj.states["altitude"], rtol=1e-9)
 
 
 def test_simulate_text_and_plot(tmp_path):

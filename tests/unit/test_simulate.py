@@ -10,9 +10,10 @@ import pytest
 import symrv
 from symrv import simulate as S
 from symrv.parameters import parameter_values
-from symrv.simulate import InitialState, IntegrationError, six_dof
+from symrv.simulate import Ball, InitialState, IntegrationError, six_dof
 from symrv.simulate.integrators import _Stepper
 from symrv.simulate.models import _full_model
+from symrv.simulate.trajectory import UNITS
 
 FT = 0.3048
 
@@ -270,11 +271,12 @@ def test_frozen_mode_equals_the_full_model_in_vacuum(rvrtv):
 def test_trajectory_csv_and_plot(rvrtv, tmp_path):
     tr = six_dof(rvrtv, entry(), 1.0, n_out=11)
     path = tr.to_csv(tmp_path / "run.csv")
-    data = np.genfromtxt(path, delimiter=",", names=True)
-    assert data.shape == (11,)
-    np.testing.assert_array_equal(data["t"], tr.t)
-    np.testing.assert_array_equal(data["alpha"], tr.states["alpha"])
-    np.testing.assert_array_equal(data["lambda"], tr.states["lambda"])
+    names = [h.split(" [")[0] for h in path.read_text(encoding="utf-8").splitlines()[0].split(",")]
+    data = np.loadtxt(path, delimiter=",", skiprows=1)
+    assert data.shape == (11, len(names))
+    np.testing.assert_array_equal(data[:, names.index("t")], tr.t)
+    np.testing.assert_array_equal(data[:, names.index("alpha")], tr.states["alpha"])
+    np.testing.assert_array_equal(data[:, names.index("lambda")], tr.states["lambda"])
     fig = tr.plot(tmp_path / "run.png")
     assert (tmp_path / "run.png").stat().st_size > 1000
     assert len(fig.axes) == 3
@@ -408,3 +410,20 @@ def test_max_steps_must_be_a_positive_integer():
     rv, start = _absurd(p=1.0)
     with pytest.raises(ValueError, match="max_steps"):
         six_dof(rv, start, 1.0, max_steps=0)
+
+
+def test_every_named_history_has_its_unit_in_the_csv(rvrtv, tmp_path):
+    """Each mode's histories (with a ball, over a flat Earth) are in UNITS, and the CSV
+    header names them with their units."""
+    init = InitialState(altitude=50_000.0, velocity=6000.0, flight_path_angle=-0.3, alpha=0.05)
+    ball = Ball(mass=0.3, station=-0.2, radius=0.1, damping=1.0)
+    runs = [
+        six_dof(rvrtv, init, 0.1, mode="full"),
+        six_dof(rvrtv, init, 0.1, mode="full", earth="flat"),
+        six_dof(rvrtv, init, 0.1, mode="frozen"),
+        six_dof(rvrtv, init, 0.1, mode="straight", ball=ball),
+    ]
+    for run in runs:
+        assert set(run.states) <= set(UNITS)
+        header = run.to_csv(tmp_path / "run.csv").read_text(encoding="utf-8").splitlines()[0]
+        assert header.split(",") == [f"{n} [{UNITS[n]}]" for n in ["t", *run.states]]
