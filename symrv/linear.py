@@ -14,7 +14,7 @@ characteristic polynomial of :attr:`LinearModel.A` for any ``J_YZ``; seed
 
 from __future__ import annotations
 
-__all__ = ["LinearModel", "linear_model"]
+__all__ = ["Damping", "LinearModel", "damping", "linear_model"]
 
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
@@ -58,6 +58,54 @@ def _compiled():
     }
     inputs = {"theta": list(symbolic.parameters.parameter_symbols()), "flight": [s.qbar, s.V, s.p]}
     return bridge.to_casadi(outputs, inputs, name="linear_model")
+
+
+@dataclass(frozen=True)
+class Damping:
+    """Natural frequency, damping ratio and amplitude time of each root.
+
+    Attributes
+    ----------
+    roots : numpy.ndarray
+        The roots ``m = σ + iω``, 1/s.
+    wn : numpy.ndarray
+        Natural frequencies ``|m|``, rad/s.
+    zeta : numpy.ndarray
+        Damping ratios ``−σ/|m|`` (negative: growing).
+    t_half : numpy.ndarray
+        Time to half amplitude ``ln 2/(−σ)``, s (NaN where the mode grows or is neutral).
+    t_double : numpy.ndarray
+        Time to double amplitude ``ln 2/σ``, s (NaN where the mode decays or is neutral).
+    """
+
+    roots: np.ndarray
+    wn: np.ndarray
+    zeta: np.ndarray
+    t_half: np.ndarray
+    t_double: np.ndarray
+
+
+def damping(roots: np.ndarray) -> Damping:
+    """The :class:`Damping` of a set of roots (``control.damp``'s ω_n and ζ, and amplitude times).
+
+    Parameters
+    ----------
+    roots : array_like of complex
+        Roots ``σ + iω``, 1/s.
+
+    Returns
+    -------
+    Damping
+        In the order of ``roots``.
+    """
+    m = np.asarray(roots, dtype=complex)
+    wn = np.abs(m)
+    sigma = m.real
+    with np.errstate(divide="ignore", invalid="ignore"):
+        zeta = np.where(wn > 0, -sigma / wn, np.nan)
+        t_half = np.where(sigma < 0, np.log(2.0) / -sigma, np.nan)
+        t_double = np.where(sigma > 0, np.log(2.0) / sigma, np.nan)
+    return Damping(roots=m, wn=wn, zeta=zeta, t_half=t_half, t_double=t_double)
 
 
 @dataclass(frozen=True)
@@ -105,6 +153,25 @@ class LinearModel:
         """
         ev = np.linalg.eigvals(self.A)
         return ev[np.lexsort((ev.real, ev.imag))]
+
+    def damp(self) -> Damping:
+        """Natural frequency, damping ratio and amplitude time of each root (as ``control.damp``).
+
+        Returns
+        -------
+        Damping
+            Per root of :meth:`eigenvalues`, in its order.
+
+        Examples
+        --------
+        >>> import symrv
+        >>> from symrv.linear import linear_model
+        >>> cond = symrv.FlightCondition(velocity=6000.0, density=0.02, roll_rate=10.0)
+        >>> d = linear_model(symrv.load_vehicle("rvrtv"), cond).damp()
+        >>> bool(all(0 < z < 1 for z in d.zeta))
+        True
+        """
+        return damping(self.eigenvalues())
 
     def charpoly(self, *, inertia_coupling: bool = True) -> np.ndarray:
         """Coefficients ``[1, c, f, k, ℓ]`` of the characteristic quartic (seed 004 Eq. 7).

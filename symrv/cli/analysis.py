@@ -103,6 +103,11 @@ def _number(x: Any) -> float | str:
         return str(x)
 
 
+def _finite_or_none(x: float) -> float | None:
+    """A float for JSON: NaN (a quantity that does not apply) as null."""
+    return float(x) if math.isfinite(x) else None
+
+
 def _fmt_complex(z: complex) -> str:
     sign = "-" if z.imag < 0 else "+"
     return f"{z.real:.6g} {sign} {abs(z.imag):.6g}i"
@@ -157,11 +162,24 @@ def cmd_stability(args: argparse.Namespace) -> int:
         ("p_crp", "p_cry", "G", "lambda_p", "lambda_y", "mu_p", "mu_y"),
     )
     first = [_number(e) for e in routh.first_column]
+    damp = linear.damping(roots)
     doc = {
         "vehicle": vehicle.name or str(args.vehicle),
         "condition": info,
         "quartic": quartic,
-        "roots": [{"re": float(z.real), "im": float(z.imag)} for z in roots],
+        "roots": [
+            {
+                "re": float(z.real),
+                "im": float(z.imag),
+                "wn": float(wn),
+                "zeta": _finite_or_none(zeta),
+                "t_half": _finite_or_none(th),
+                "t_double": _finite_or_none(td),
+            }
+            for z, wn, zeta, th, td in zip(
+                roots, damp.wn, damp.zeta, damp.t_half, damp.t_double, strict=True
+            )
+        ],
         "routh": {
             "first_column": first,
             "sign_changes": routh.sign_changes,
@@ -178,9 +196,19 @@ def cmd_stability(args: argparse.Namespace) -> int:
         return 0
     print("characteristic quartic m⁴ + c m³ + f m² + k m + ℓ (seed 004 Eq. 7):")
     print("  " + "  ".join(f"{n} = {a:.10g}" for n, a in zip("cfkℓ", quartic[1:], strict=True)))
-    print("roots:")
+    print("roots, ω_n, ζ and the time to half (t½) or double (t×2) amplitude:")
+    d = damp
     for j, z in enumerate(roots, 1):
-        print(f"  m{j} = {_fmt_complex(z)} 1/s")
+        if d.roots[j - 1].real < 0:
+            amplitude = f"t½ = {d.t_half[j - 1]:.4g} s"
+        elif d.roots[j - 1].real > 0:
+            amplitude = f"t×2 = {d.t_double[j - 1]:.4g} s"
+        else:
+            amplitude = "neutral"
+        print(
+            f"  m{j} = {_fmt_complex(z)} 1/s  ω_n = {d.wn[j - 1]:.6g} rad/s  "
+            f"ζ = {d.zeta[j - 1]:.4g}  {amplitude}"
+        )
     column = ", ".join(f"{e:.6g}" if isinstance(e, float) else e for e in first)
     print(f"Routh first column (m⁴ … m⁰): {column}")
     if stable:

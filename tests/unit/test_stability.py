@@ -11,11 +11,14 @@ from __future__ import annotations
 import dataclasses
 import fractions
 
+import control
 import numpy as np
 import pytest
 import sympy
 from scipy.optimize import linear_sum_assignment
 
+import symrv
+from symrv.linear import linear_model
 from symrv.stability import RouthArray, hurwitz_conditions, is_stable, quartic_roots, routh_array
 
 c, f, k, ell = sympy.symbols("c f k l")
@@ -433,3 +436,19 @@ def test_a_symbolic_array_prints_its_expressions():
         repr(routh_array([1, c, 2, 1]))
         == "RouthArray(degree=3, first_column=(1, c, (2*c - 1)/c, 1))"
     )
+
+
+def test_damping_agrees_with_python_control():
+    """ω_n and ζ of every root against control.damp of the same state space (its own
+    eigenvalue and damping code), and the amplitude times from σ by hand."""
+    cond = symrv.FlightCondition(velocity=6000.0, density=0.02, roll_rate=10.0)
+    model = linear_model(symrv.load_vehicle("rvrtv_g115"), cond)
+    ours = model.damp()
+    wn, zeta, poles = control.damp(model.to_statespace(), doprint=False)
+    order = np.lexsort((poles.real, poles.imag))
+    ref = np.lexsort((ours.roots.real, ours.roots.imag))
+    np.testing.assert_allclose(ours.wn[ref], wn[order], rtol=1e-9)
+    np.testing.assert_allclose(ours.zeta[ref], zeta[order], rtol=1e-8)
+    sigma = ours.roots.real
+    np.testing.assert_allclose(ours.t_half, np.where(sigma < 0, np.log(2) / -sigma, np.nan))
+    assert np.all(np.isnan(ours.t_double[sigma < 0]))
