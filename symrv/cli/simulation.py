@@ -14,7 +14,6 @@ __all__ = ["add_commands", "cmd_simulate"]
 
 import argparse
 import json
-import math
 from typing import TYPE_CHECKING
 
 import symrv
@@ -141,20 +140,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(summary, indent=2, sort_keys=True))
     else:
-        f = summary["final"]
-        print(
-            f"{summary['vehicle']}: {summary['mode']} run ended by {summary['termination']} "
-            f"at t = {summary['t_final']:.3f} s"
-        )
-        print(
-            f"  altitude {f['altitude']:.1f} m, speed {f['velocity']:.2f} m/s, "
-            f"roll rate {f['p']:.4f} rad/s, total angle of attack "
-            f"{math.degrees(f['total_alpha']):.4f} deg"
-        )
-        print(
-            f"  peak total angle of attack {math.degrees(summary['max_total_alpha']):.4f} deg; "
-            f"roll rate range [{summary['p_min']:.4f}, {summary['p_max']:.4f}] rad/s"
-        )
+        print(traj.summary(summary["vehicle"]))
         for what, path in (("csv", args.csv), ("plot", args.plot)):
             if path:
                 print(f"  wrote {what} to {path}")

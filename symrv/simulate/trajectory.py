@@ -9,6 +9,7 @@ from __future__ import annotations
 
 __all__ = ["UNITS", "IntegrationError", "Trajectory"]
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -156,6 +157,56 @@ class Trajectory:
             "p_min": float(np.nanmin(s["p"])),
             "p_max": float(np.nanmax(s["p"])),
         }
+
+    def summary(self, name: str = "") -> str:
+        """Three lines: how the run ended, the final state, the extremes.
+
+        Parameters
+        ----------
+        name : str, optional
+            The vehicle's name, to start the first line.
+
+        Returns
+        -------
+        str
+            What ``symrv simulate`` prints.
+        """
+        d = self.to_dict()
+        f = d["final"]
+        head = f"{name}: " if name else ""
+        return "\n".join(
+            [
+                f"{head}{d['mode']} run ended by {d['termination']} at t = {d['t_final']:.3f} s",
+                f"  altitude {f['altitude']:.1f} m, speed {f['velocity']:.2f} m/s, "
+                f"roll rate {f['p']:.4f} rad/s, total angle of attack "
+                f"{math.degrees(f['total_alpha']):.4f} deg",
+                f"  peak total angle of attack {math.degrees(d['max_total_alpha']):.4f} deg; "
+                f"roll rate range [{d['p_min']:.4f}, {d['p_max']:.4f}] rad/s",
+            ]
+        )
+
+    def to_dataframe(self) -> Any:
+        """The histories as a :class:`pandas.DataFrame` indexed by ``t`` (pandas is optional).
+
+        Returns
+        -------
+        pandas.DataFrame
+            One column per named history, its unit in :attr:`DataFrame.attrs` ``["units"]``.
+
+        Raises
+        ------
+        ModuleNotFoundError
+            When pandas is not installed (``pip install pandas``).
+        """
+        try:
+            import pandas as pd  # optional: only for this export
+        except ModuleNotFoundError as exc:
+            raise ModuleNotFoundError(
+                "Trajectory.to_dataframe needs pandas: pip install pandas", name="pandas"
+            ) from exc
+        frame = pd.DataFrame(self.states, index=pd.Index(self.t, name="t"))
+        frame.attrs["units"] = {n: UNITS[n] for n in ["t", *self.states]}
+        return frame
 
     def plot(self, path: str | Path | None = None, *, dpi: float | None = None) -> Any:
         """Plot total angle of attack, roll rate with ±p_cr, and altitude against time.

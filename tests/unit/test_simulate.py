@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -427,3 +428,19 @@ def test_every_named_history_has_its_unit_in_the_csv(rvrtv, tmp_path):
         assert set(run.states) <= set(UNITS)
         header = run.to_csv(tmp_path / "run.csv").read_text(encoding="utf-8").splitlines()[0]
         assert header.split(",") == [f"{n} [{UNITS[n]}]" for n in ["t", *run.states]]
+
+
+def test_summary_and_dataframe(rvrtv, monkeypatch):
+    tr = six_dof(rvrtv, entry(), 1.0, n_out=11)
+    lines = tr.summary("rvrtv").splitlines()
+    assert lines[0] == "rvrtv: full run ended by t_end at t = 1.000 s"
+    peak = math.degrees(np.nanmax(tr.states["total_alpha"]))
+    assert f"peak total angle of attack {peak:.4f} deg" in lines[2]
+    frame = tr.to_dataframe()
+    assert list(frame.columns) == list(tr.states) and frame.index.name == "t"
+    np.testing.assert_array_equal(frame.index.to_numpy(), tr.t)
+    np.testing.assert_array_equal(frame["p"].to_numpy(), tr.states["p"])
+    assert frame.attrs["units"]["p"] == "rad/s"
+    monkeypatch.setitem(sys.modules, "pandas", None)  # as if pandas were not installed
+    with pytest.raises(ModuleNotFoundError, match="needs pandas: pip install pandas"):
+        tr.to_dataframe()
