@@ -61,7 +61,6 @@ __all__ = [
 
 import difflib
 import math
-import numbers
 import reprlib
 from collections.abc import Mapping
 from dataclasses import KW_ONLY, dataclass, field, fields
@@ -71,6 +70,7 @@ import numpy as np
 
 from symrv.atmosphere import ExponentialAtmosphere
 from symrv.atmosphere import density as air_density
+from symrv.units import _is_real, finite_real, si_value
 
 #: Largest airspeed of a flight condition, m/s: 100 km/s is above any entry speed
 #: (interplanetary returns reach about 15 km/s); beyond it ½ρV² is no aerodynamics, and
@@ -161,42 +161,15 @@ class ParameterError(ValueError):
         return (type(self), (self.owner, self.field, self.value, self.expected))
 
 
-def _is_real(value: object) -> bool:
-    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
-
-
-def finite_real(value: object) -> float | None:
-    """``float(value)`` for a finite real number, ``None`` for anything else.
-
-    Booleans are no numbers; an integer beyond the float range is not finite
-    (``float`` would raise ``OverflowError``).
-
-    Parameters
-    ----------
-    value : object
-        A value read from a file or given by a caller.
-
-    Returns
-    -------
-    float or None
-
-    Examples
-    --------
-    >>> from symrv.model import finite_real
-    >>> finite_real(3), finite_real(True), finite_real(10**400), finite_real("1")
-    (3.0, None, None, None)
-    """
-    if not _is_real(value):
-        return None
-    try:
-        out = float(value)
-    except OverflowError:  # an integer beyond the float range
-        return None
-    return out if math.isfinite(out) else None
-
-
 def _real(owner: str, name: str, value: object, unit: str = "") -> float:
-    """Return ``value`` as a finite float or raise :class:`ParameterError`."""
+    """Return ``value`` as a finite float in ``unit``, or raise :class:`ParameterError`.
+
+    ``value`` is a number in ``unit``, a ``"number unit"`` string or a pint quantity.
+    """
+    try:
+        value = si_value(value, unit)
+    except ValueError as exc:
+        raise ParameterError(owner, name, value, str(exc)) from None
     out = finite_real(value)
     if out is None:
         suffix = f" ({unit})" if unit else ""

@@ -61,7 +61,7 @@ the file, the key, the value found and what was expected.
 
 The modules: :mod:`~symrv.config.files` (reading a TOML file within limits,
 :class:`ConfigError`, the checks of tables and keys),
-:mod:`~symrv.config.quantities` (:func:`parse_quantity`: ``"number unit"`` to
+:mod:`symrv.units` (:func:`parse_quantity`: ``"number unit"`` to
 SI), :mod:`~symrv.config.vehicle` (the layout above, validated into a
 :class:`~symrv.model.Vehicle`). Monte Carlo study files
 (:mod:`symrv.montecarlo.study`) use the first two.
@@ -80,7 +80,6 @@ __all__ = [
 ]
 
 from symrv.config.files import ConfigError, read_toml
-from symrv.config.quantities import parse_quantity
 from symrv.config.vehicle import (
     VehicleData,
     load_vehicle,
@@ -89,3 +88,4 @@ from symrv.config.vehicle import (
     vehicle_from_mapping,
 )
 from symrv.model import echo
+from symrv.units import parse_quantity

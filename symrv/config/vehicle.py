@@ -26,8 +26,8 @@ from typing import Any
 
 from symrv import vehicles
 from symrv.config.files import ConfigError, _document, _table, _unknown, read_toml
-from symrv.config.quantities import _KINDS, parse_quantity
 from symrv.model import Aero, ParameterError, Vehicle, finite_real
+from symrv.units import _KINDS, parse_quantity
 
 _MASS_FIELDS: dict[str, str] = {
     "mass": "mass",

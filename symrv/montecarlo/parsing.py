@@ -24,7 +24,6 @@ from typing import Any
 from symrv import vehicles
 from symrv.config import ConfigError, load_vehicle, parse_quantity
 from symrv.config.files import _document, _table, _unknown
-from symrv.config.quantities import _KINDS
 from symrv.model import ParameterError, Vehicle, echo
 from symrv.montecarlo.sampling import (
     _INITIAL_KINDS,
@@ -36,6 +35,7 @@ from symrv.montecarlo.sampling import (
 )
 from symrv.montecarlo.settings import _MODES, LIMITS, LockInCriterion, SimulationSettings
 from symrv.simulate import ATMOSPHERES, EARTH_MODELS, INTEGRATORS, US1976_TOP, InitialState
+from symrv.units import _KINDS
 
 _TOP_LEVEL = (
     "title",

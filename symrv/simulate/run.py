@@ -285,7 +285,7 @@ def _validate(
         if atmosphere == "us1976" and initial.altitude > US1976_TOP and mode != "prescribed":
             raise ValueError(
                 f"InitialState.altitude = {initial.altitude!r}: the us1976 atmosphere ends at "
-                f"{US1976_TOP:.0f} m; use atmosphere='exponential' above it"
+                f"{US1976_TOP:.0f} m; the exponential atmosphere goes above it"
             )
         atm_key, rho_value = atmosphere, 1.0
     else:

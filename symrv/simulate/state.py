@@ -26,9 +26,14 @@ import numpy as np
 
 from symrv.model import MAX_SPEED, Vehicle, echo
 from symrv.parameters import BALL
+from symrv.units import si_value
 
 
 def _finite(owner: str, name: str, value: Any, unit: str) -> float:
+    try:
+        value = si_value(value, unit)
+    except ValueError as exc:
+        raise ValueError(f"{owner}.{name} = {_short(value)}: expected {exc}") from None
     try:
         x = float(value)
     except (TypeError, ValueError):

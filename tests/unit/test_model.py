@@ -7,6 +7,7 @@ import math
 import pickle
 
 import numpy as np
+import pint
 import pytest
 from numpy.testing import assert_allclose
 
@@ -72,7 +73,7 @@ def test_aero_replace_unknown_field():
         Aero().replace(Cm_alfa=1.0)
 
 
-@pytest.mark.parametrize("bad", [math.nan, math.inf, "0.1", True, None, 1j])
+@pytest.mark.parametrize("bad", [math.nan, math.inf, "fast", "0.1 m", True, None, 1j])
 def test_aero_rejects_non_finite_or_non_numeric(bad):
     with pytest.raises(ParameterError) as info:
         Aero(Cm_alpha=bad)
@@ -145,7 +146,7 @@ def test_vehicle_replace_unknown_field_suggests():
         ("S", -1.0, "positive"),
         ("mass", math.nan, "finite"),
         ("z_cg", math.inf, "finite"),
-        ("Jxy", "0", "real number"),
+        ("Jxy", "0", "a string needs a unit"),
         ("mass", True, "real number"),
     ],
 )
@@ -346,3 +347,20 @@ def test_parameter_errors_echo_huge_values_short(value, shown):
         FlightCondition(velocity=value, density=1.0, roll_rate=0.0)
     assert str(info.value).startswith(f"FlightCondition.velocity = {shown}: expected")
     assert info.value.value is value
+
+
+def test_physical_fields_take_unit_strings_and_pint_quantities():
+    """The Python API takes what the command line and the files take (SI numbers stay SI)."""
+    ureg = pint.UnitRegistry()
+    cond = FlightCondition(velocity="21600 ft/s", density=ureg.Quantity(0.0018, "kg/m^3"),
+                           roll_rate="3 rev/s")  # fmt: skip
+    assert cond.velocity == pytest.approx(21600 * 0.3048)
+    assert cond.density == pytest.approx(0.0018)
+    assert cond.roll_rate == pytest.approx(6 * math.pi)
+    v = Vehicle("75 lb", "0.2 slug*ft^2", 2.5, 2.5, d="1.25 ft")
+    assert v.mass == pytest.approx(75 * 0.45359237)
+    assert v.Ix == pytest.approx(0.2 * 14.59390294 * 0.3048**2, rel=1e-8)
+    assert v.d == pytest.approx(0.381)
+    assert Aero(Cm_alpha="-0.3").Cm_alpha == -0.3  # a coefficient needs no unit
+    with pytest.raises(ParameterError, match=r"Vehicle.mass = '75 ft'.*dimension \[length\]"):
+        Vehicle("75 ft", 1.0, 2.5, 2.5, d=0.3)

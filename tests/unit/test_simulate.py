@@ -48,7 +48,7 @@ def entry(**changes):
         ("q", float("inf"), "InitialState.q = inf"),
         ("altitude", -10.0, "InitialState.altitude = -10.0: expected an altitude ≥ 0"),
         ("velocity", 0.0, "InitialState.velocity = 0.0: expected a speed > 0"),
-        ("p", "fast", "InitialState.p = 'fast': expected a real number in rad/s"),
+        ("p", "fast", "InitialState.p = 'fast': expected an angular rate"),
         ("alpha", 0.9, "alpha² + beta² < 1"),
         ("alpha", 1e200, "alpha² + beta² < 1"),  # the square overflows: OverflowError before
         ("velocity", 1e200, "expected a speed > 0 and ≤ 100000 m/s"),

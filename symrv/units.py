@@ -1,4 +1,10 @@
-"""Quantities of a vehicle or study file: ``"number unit"`` strings to SI numbers.
+"""Physical quantities: ``"number unit"`` strings and pint quantities to SI numbers.
+
+Every physical input of symrv — a vehicle or study file's field, a command-line
+option, an argument of the Python API (``InitialState(altitude="180000 ft")``,
+``FlightCondition(velocity=ureg.Quantity(21600, "ft/s"), ...)``) — goes through
+:func:`parse_quantity`; :func:`si_value` picks the kind from the SI unit a field
+is documented in.
 
 A number is taken as SI; a string must match ``number unit-expression``, where
 the unit expression contains only letters, digits, spaces, ``*``, ``/``, ``^``
@@ -9,18 +15,20 @@ dimension is checked against the expected kind (:data:`_KINDS`).
 
 from __future__ import annotations
 
-__all__ = ["parse_quantity"]
+__all__ = ["UNIT_KINDS", "finite_real", "parse_quantity", "si_value"]
 
 import functools
 import math
+import numbers
 import re
 from dataclasses import dataclass
 from importlib import resources
 from typing import TYPE_CHECKING, Any
 
+import numpy as np
+
 from symrv._lazy import lazy_import
 from symrv.cache import derived
-from symrv.model import finite_real
 
 if TYPE_CHECKING:
     import pint
@@ -72,6 +80,88 @@ _KINDS: dict[str, _Kind] = {
     "pressure": _Kind("a pressure", "Pa", "500 psf"),
     "density": _Kind("a density", "kg/m**3", "0.0027 slug/ft**3"),
 }
+
+
+#: The kind of a field documented in an SI unit (the units the data model states).
+UNIT_KINDS: dict[str, str] = {
+    "m": "length",
+    "m/s": "speed",
+    "rad/s": "angular_rate",
+    "rad": "angle",
+    "kg": "mass",
+    "kg·m²": "inertia",
+    "m²": "area",
+    "kg/m³": "density",
+    "s": "time",
+    "Pa": "pressure",
+    "": "coefficient",
+}
+
+
+def _is_real(value: object) -> bool:
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+
+
+def finite_real(value: object) -> float | None:
+    """``float(value)`` for a finite real number, ``None`` for anything else.
+
+    Booleans are no numbers; an integer beyond the float range is not finite
+    (``float`` would raise ``OverflowError``).
+
+    Parameters
+    ----------
+    value : object
+        A value read from a file or given by a caller.
+
+    Returns
+    -------
+    float or None
+
+    Examples
+    --------
+    >>> from symrv.units import finite_real
+    >>> finite_real(3), finite_real(True), finite_real(10**400), finite_real("1")
+    (3.0, None, None, None)
+    """
+    if not _is_real(value):
+        return None
+    try:
+        out = float(value)
+    except OverflowError:  # an integer beyond the float range
+        return None
+    return out if math.isfinite(out) else None
+
+
+def si_value(value: object, unit: str) -> object:
+    """A ``"number unit"`` string or a pint quantity in the SI ``unit``; anything else as is.
+
+    Parameters
+    ----------
+    value : object
+        A number (SI), a string such as ``"180000 ft"`` or a pint ``Quantity``.
+    unit : str
+        The SI unit the field is documented in (a key of :data:`UNIT_KINDS`).
+
+    Returns
+    -------
+    object
+        The SI float for a string or quantity; ``value`` itself otherwise (the
+        caller checks that it is a finite number).
+
+    Raises
+    ------
+    ValueError
+        For a string or quantity of another dimension, or not a quantity.
+
+    Examples
+    --------
+    >>> from symrv.units import si_value
+    >>> round(si_value("180000 ft", "m"), 3), si_value(2.0, "m")
+    (54864.0, 2.0)
+    """
+    if isinstance(value, str) or _is_quantity(value):
+        return parse_quantity(value, UNIT_KINDS.get(unit, "coefficient"))
+    return value
 
 
 @functools.lru_cache(maxsize=1)
@@ -145,7 +235,7 @@ def parse_quantity(value: object, kind: str) -> float:
 
     Examples
     --------
-    >>> from symrv.config import parse_quantity
+    >>> from symrv.units import parse_quantity
     >>> round(parse_quantity("1.25 ft", "length"), 6)
     0.381
     >>> round(parse_quantity("0.7 /deg", "per_radian"), 4)  # per degree to per radian
