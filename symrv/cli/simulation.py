@@ -14,6 +14,7 @@ __all__ = ["add_commands", "cmd_simulate"]
 
 import argparse
 import json
+import math
 from typing import TYPE_CHECKING
 
 import symrv
@@ -27,6 +28,7 @@ from symrv.cli.common import (
     plot_options,
     quantity,
 )
+from symrv.io import read_capped
 
 if TYPE_CHECKING:
     from symrv import simulate
@@ -35,7 +37,9 @@ else:
 
 #: Values of ``--mode``, ``--earth`` and ``--integrator``, the default first (those of
 #: symrv.simulate.six_dof that the command offers; not imported, to keep the start-up light).
-_MODES = ("full", "straight", "frozen")
+_MODES = ("full", "straight", "frozen", "prescribed")
+#: The largest --history file read, bytes.
+_HISTORY_LIMIT = 16 * 2**20
 _EARTHS = ("spherical", "flat", "none")
 _INTEGRATORS = ("cvodes", "idas", "rk", "collocation", "extrapolation")
 
@@ -85,6 +89,14 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--atol", type=float, default=1e-10, help="absolute tolerance")
     p.add_argument("--n-out", type=int, default=1001, help="number of output times")
     p.add_argument("--csv", metavar="FILE", help="write the trajectory as CSV")
+    p.add_argument(
+        "--history",
+        metavar="FILE.csv",
+        help=(
+            "--mode prescribed: the q'(t) and V(t) history, a CSV with columns "
+            "'t [s]', 'dynamic_pressure [Pa]' and 'velocity [m/s]' (the --csv of a run will do)"
+        ),
+    )
     plot_options(p, "the trajectory")
     json_option(p)
 
@@ -106,6 +118,9 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     """
     output_path(args.csv, "--csv")
     output_path(args.plot, "--plot")
+    if (args.mode == "prescribed") != (args.history is not None):
+        raise ValueError("--history FILE.csv goes with --mode prescribed, and it needs one")
+    history = _read_history(args.history) if args.history else None
     vehicle = symrv.load_vehicle(args.vehicle)
     initial = simulate.InitialState(
         altitude=quantity(args.altitude, "length", "--altitude"),
@@ -131,6 +146,11 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         rtol=args.rtol,
         atol=args.atol,
         n_out=args.n_out,
+        **(
+            {}
+            if history is None
+            else {"dynamic_pressure": history[:2], "velocity_history": history[2]}
+        ),
     )
     if args.csv:
         traj.to_csv(args.csv)
@@ -145,3 +165,41 @@ def cmd_simulate(args: argparse.Namespace) -> int:
             if path:
                 print(f"  wrote {what} to {path}")
     return 0
+
+
+def _read_history(path: str) -> tuple[list[float], list[float], list[float]]:
+    """``(t, q', V)`` from a history CSV (the ``--csv`` of a run will do).
+
+    The columns ``t [s]``, ``dynamic_pressure [Pa]`` and ``velocity [m/s]`` are read;
+    others are ignored; the units, when given, must be these.
+    """
+    text = read_capped(path, _HISTORY_LIMIT).decode("utf-8", errors="strict")
+    lines = [line for line in text.splitlines() if line.strip()]
+    if len(lines) < 3:
+        raise ValueError(f"{path}: expected a header and at least two rows of a history")
+    header = [h.strip() for h in lines[0].split(",")]
+    wanted = {"t": "s", "dynamic_pressure": "Pa", "velocity": "m/s"}
+    columns = {}
+    for i, h in enumerate(header):
+        name, _, unit = h.partition(" [")
+        if name in wanted:
+            if unit and unit.rstrip("]") != wanted[name]:
+                raise ValueError(
+                    f"{path}: column {h!r}: expected the unit [{wanted[name]}] (SI numbers)"
+                )
+            columns[name] = i
+    missing = [f"{n} [{u}]" for n, u in wanted.items() if n not in columns]
+    if missing:
+        raise ValueError(f"{path}: header {lines[0]!r}: no column {', '.join(missing)}")
+    values: dict[str, list[float]] = {n: [] for n in wanted}
+    for k, line in enumerate(lines[1:], 2):
+        cells = line.split(",")
+        for name, i in columns.items():
+            try:
+                x = float(cells[i])
+            except (IndexError, ValueError):
+                x = math.nan
+            if not math.isfinite(x):
+                raise ValueError(f"{path}:{k}: {header[i]} = {line!r}: expected a finite number")
+            values[name].append(x)
+    return values["t"], values["dynamic_pressure"], values["velocity"]

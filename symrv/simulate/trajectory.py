@@ -177,7 +177,8 @@ class Trajectory:
         return "\n".join(
             [
                 f"{head}{d['mode']} run ended by {d['termination']} at t = {d['t_final']:.3f} s",
-                f"  altitude {f['altitude']:.1f} m, speed {f['velocity']:.2f} m/s, "
+                ("  " if math.isnan(f["altitude"]) else f"  altitude {f['altitude']:.1f} m, ")
+                + f"speed {f['velocity']:.2f} m/s, "
                 f"roll rate {f['p']:.4f} rad/s, total angle of attack "
                 f"{math.degrees(f['total_alpha']):.4f} deg",
                 f"  peak total angle of attack {math.degrees(d['max_total_alpha']):.4f} deg; "

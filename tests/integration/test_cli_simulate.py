@@ -131,3 +131,42 @@ def test_derive_checks_its_latex_path_before_deriving():
     assert out.returncode == 2
     (line,) = out.stderr.strip().splitlines()
     assert line.startswith("symrv derive: error: --latex /proc/x.tex: cannot write in /proc")
+
+
+def test_prescribed_mode_reads_the_history_a_run_wrote(tmp_path):
+    """A full run's --csv is a q'(t), V(t) history; the prescribed mode flown on it gives the
+    full run's angle-of-attack history to the size of the effects it leaves out (gravity and
+    the turning of the flight path: a few per cent over 2 s)."""
+    history = tmp_path / "full.csv"
+    common = ["rvrtv_g115", *ARGS, "--n-out", "41"]
+    full = _symrv("simulate", *common, "--csv", str(history), "--json")
+    assert full.returncode == 0, full.stderr
+    out = _symrv("simulate", *common, "--mode", "prescribed", "--history", str(history), "--json")
+    assert out.returncode == 0, out.stderr
+    a, b = json.loads(full.stdout), json.loads(out.stdout)
+    assert b["mode"] == "prescribed"
+    assert b["max_total_alpha"] == pytest.approx(a["max_total_alpha"], rel=0.05)
+    assert b["final"]["velocity"] == pytest.approx(a["final"]["velocity"], rel=1e-6)
+
+
+@pytest.mark.parametrize(
+    ("content", "words"),
+    [
+        ("t [s],velocity [m/s]\n0,1\n1,1\n", "no column dynamic_pressure [Pa]"),
+        ("t [s],dynamic_pressure [psf],velocity [m/s]\n0,1,1\n1,1,1\n", "expected the unit [Pa]"),
+        ("t,dynamic_pressure,velocity\n0,1,1\n1,x,1\n", ":3: dynamic_pressure"),
+        ("t,dynamic_pressure,velocity\n0,1,1\n", "at least two rows"),
+    ],
+)
+def test_a_bad_history_is_one_line_naming_the_file(tmp_path, content, words):
+    path = tmp_path / "h.csv"
+    path.write_text(content, encoding="utf-8")
+    out = _symrv("simulate", "rvrtv", *ARGS, "--mode", "prescribed", "--history", str(path))
+    assert out.returncode == 2
+    assert len(out.stderr.strip().splitlines()) == 1
+    assert str(path) in out.stderr and words in out.stderr
+
+
+def test_history_and_prescribed_mode_go_together():
+    out = _symrv("simulate", "rvrtv", *ARGS, "--mode", "prescribed")
+    assert out.returncode == 2 and "--history FILE.csv goes with --mode prescribed" in out.stderr
