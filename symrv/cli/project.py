@@ -214,7 +214,7 @@ def cmd_derive(args: argparse.Namespace) -> int:
     output_path(args.latex, "--latex")
     output_path(args.pdf, "--pdf")
     sections = latex.derived_equations()
-    text = latex.document(sections)
+    text = latex.document(sections) if (args.latex or args.pdf) else ""
     if args.latex:
         io.atomic_write_text(args.latex, text)
     if args.pdf:
