@@ -185,6 +185,13 @@ def six_dof(
         dynamic_pressure=dynamic_pressure,
         velocity_history=velocity_history,
     )
+    if integrator == "collocation" and mode == "full" and earth == "spherical":
+        # positions from the Earth's centre (6.4e6 m): their residuals are exact to about
+        # 1e-7 m in double precision, so the Newton tolerance follows (1e-8 over a flat Earth)
+        integrator_options = {
+            "rootfinder_options": {"abstol": 1e-6, "max_iter": 50},
+            **(integrator_options or {}),
+        }
     opts = _solver_options(
         integrator,
         method,

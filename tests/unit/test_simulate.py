@@ -232,8 +232,8 @@ def test_integrator_failure_names_time_and_state_and_keeps_the_partial_trajector
 def test_all_integrators_agree_on_a_rolling_entry(rvrtv, earth):
     """Five integration methods, one answer (final state, scaled by each state's size).
 
-    Collocation is checked over the flat Earth only: its Newton iteration does not
-    converge on the Earth-centred positions of the spherical model (about 6.4e6 m).
+    Over the spherical Earth collocation's Newton tolerance follows the Earth-centred
+    positions (6.4e6 m); its 50 steps per output then agree to 5e-8.
     """
     body = rvrtv.replace(z_cg=0.002, aero__Cm0=0.002, Jxz=0.005)
     init = entry()
@@ -251,7 +251,7 @@ def test_all_integrators_agree_on_a_rolling_entry(rvrtv, earth):
         ("collocation", {"steps_per_output": 50}, 1e-8),
     ]:
         if integrator == "collocation" and earth == "spherical":
-            continue
+            tol = 1e-7
         x = six_dof(body, init, 4.0, integrator=integrator, **kw, **run).x[-1]
         assert np.max(np.abs(x - ref.x[-1]) / scale) < tol, (integrator, kw)
 
