@@ -255,7 +255,7 @@ def plot_trajectory(t: np.ndarray, states: Mapping[str, np.ndarray], *, title: s
     axes[0].plot(t, np.degrees(states["total_alpha"]), "k-", lw=0.8)
     axes[1].plot(t, states["p"], "k-", lw=1.0, label="p")
     if np.any(np.isfinite(states["p_cr"])):
-        axes[1].plot(t, states["p_cr"], "b--", lw=0.8, label="±p_cr")
+        axes[1].plot(t, states["p_cr"], "b--", lw=0.8, label=r"$\pm p_{cr}$")
         axes[1].plot(t, -states["p_cr"], "b--", lw=0.8)
     h = states["altitude"]
     if np.any(np.isfinite(h)):

@@ -109,6 +109,8 @@ class Trajectory:
         Names of the integrated states (columns of :attr:`x`).
     x : numpy.ndarray
         Integrated states, shape ``(len(t), n)``.
+    caption : str
+        What the run is: vehicle, mode and initial condition (the title of :meth:`plot`).
     """
 
     t: np.ndarray
@@ -117,6 +119,7 @@ class Trajectory:
     termination: str
     state_names: tuple[str, ...]
     x: np.ndarray = field(repr=False)
+    caption: str = field(default="", compare=False)
 
     @property
     def final(self) -> dict[str, float]:
@@ -224,7 +227,7 @@ class Trajectory:
         matplotlib.figure.Figure
             The figure.
         """
-        fig = plotting.plot_trajectory(self.t, self.states, title=self.mode)
+        fig = plotting.plot_trajectory(self.t, self.states, title=self.caption or self.mode)
         if path is not None:
             plotting.save(fig, path, dpi=dpi)
         return fig

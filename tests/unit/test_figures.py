@@ -11,6 +11,7 @@ import pytest
 import symrv
 from symrv import maps, plotting
 from symrv.cli import main
+from symrv.simulate import InitialState, six_dof
 
 MAGIC = {".png": b"\x89PNG\r\n\x1a\n", ".pdf": b"%PDF-", ".svg": b"<?xml"}
 
@@ -87,3 +88,13 @@ def test_a_bad_dpi_is_refused_before_any_work(capsys):
         )
     assert exit_.value.code == 2
     assert "'0': expected a resolution from 10 to 2400 dpi" in capsys.readouterr().err
+
+
+def test_a_trajectory_figure_says_what_was_flown():
+    start = InitialState(altitude="180000 ft", velocity="21600 ft/s", flight_path_angle="-20.6 deg",
+                         alpha=0.05, p="3 rev/s")  # fmt: skip
+    fig = six_dof(symrv.load_vehicle("rvrtv_g115"), start, 0.5, n_out=11).plot()
+    assert fig.axes[0].get_title() == (
+        "rvrtv_g115, full mode\nh0 = 54.86 km, V0 = 6583.7 m/s, γ0 = -20.6°, p0 = 18.85 rad/s"
+    )
+    assert [t.get_text() for t in fig.axes[1].get_legend().get_texts()] == ["p", r"$\pm p_{cr}$"]
