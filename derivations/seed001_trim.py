@@ -63,7 +63,7 @@ def fig3(ctx: ReportContext, mu: float = 0.1) -> None:
         lam,
         {"mass or aerodynamic asymmetry": phi_a, "inertia asymmetry": phi_i},
         xlabel="roll-rate ratio λ = p/p_cr",
-        ylabel="orientation φ [deg]",
+        ylabel="orientation φ, deg",
         title=f"Seed 001 Fig. 3b: trim orientation (μ = {mu})",
     )
     ctx.add_figure(
@@ -154,7 +154,7 @@ def roll_histories(ctx: ReportContext) -> None:
                     f"| {err:.3f} |"
                 )
         ax.invert_xaxis()
-        ax.set_xlabel("altitude [kft]")
+        ax.set_xlabel("altitude, 1000 ft")
         ax.set_ylabel("roll rate p [rad/s]")
         ax.set_title(f"RVRTV roll histories, {orient} asymmetries, z_cg/d = 0.00333", fontsize=10)
         ax.grid(True, lw=0.3)

@@ -235,7 +235,7 @@ def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
     )
     fig = plot_roll_histories(
         {f"Run {r}": (hs[r].t, hs[r].p) for r in RUNS_FIG7},
-        ylabel="p [rad/s]",
+        ylabel="roll rate p, rad/s",
         extra={"p_cr (system)": (hs[4].t, hs[4].p_cr)},
         title="Fig. 8: roll rate",
         hlines=(0.0,),

@@ -183,6 +183,6 @@ def plot_roll_histories(
     for y0 in hlines:
         ax.axhline(y0, color="0.5", lw=0.5)
     legend = {"fontsize": 7, "loc": "best"}
-    finish_axes(ax, xlabel="t [s]", ylabel=ylabel, title=title, grid=GRID, legend=legend)
+    finish_axes(ax, xlabel="time, s", ylabel=ylabel, title=title, grid=GRID, legend=legend)
     fig.tight_layout()
     return fig
