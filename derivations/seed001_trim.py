@@ -155,7 +155,7 @@ def roll_histories(ctx: ReportContext) -> None:
                 )
         ax.invert_xaxis()
         ax.set_xlabel("altitude, 1000 ft")
-        ax.set_ylabel("roll rate p [rad/s]")
+        ax.set_ylabel("roll rate p, rad/s")
         ax.set_title(f"RVRTV roll histories, {orient} asymmetries, z_cg/d = 0.00333", fontsize=10)
         ax.grid(True, lw=0.3)
         ax.legend(fontsize=7)

@@ -3,6 +3,8 @@ title and legend say what is drawn."""
 
 from __future__ import annotations
 
+import json
+import re
 import struct
 
 import matplotlib.figure
@@ -98,3 +100,17 @@ def test_a_trajectory_figure_says_what_was_flown():
         "rvrtv_g115, full mode\nh0 = 54.86 km, V0 = 6583.7 m/s, γ0 = -20.6°, p0 = 18.85 rad/s"
     )
     assert [t.get_text() for t in fig.axes[1].get_legend().get_texts()] == ["p", r"$\pm p_{cr}$"]
+
+
+def test_every_report_figure_labels_its_axes_quantity_comma_unit(request):
+    """One label style across the report ("roll rate p, rad/s", not "p [rad/s]"), read from
+    the plotted data the report keeps beside each figure."""
+    data = sorted((request.config.rootpath / "reports" / "data").glob("*.json"))
+    assert len(data) > 10
+    bracketed = []
+    for path in data:
+        for ax in json.loads(path.read_text(encoding="utf-8"))["axes"]:
+            for key in ("xlabel", "ylabel"):
+                if re.search(r"\[[^\]]+\]$", ax.get(key) or ""):
+                    bracketed.append(f"{path.name}: {key} {ax[key]!r}")
+    assert not bracketed
