@@ -26,6 +26,13 @@ _MATH_LABELS = {
 }
 
 
+def _display(unit: str, label: str, values: np.ndarray) -> tuple[float, str]:
+    """Scale and label of an axis as printed: lengths of kilometres in km."""
+    if unit == "m" and np.nanmax(np.abs(values)) >= 5_000.0 and label.endswith(", m"):
+        return 1e-3, label[: -len(", m")] + ", km"
+    return 1.0, label
+
+
 def _title(m: Any) -> str:
     """What the map shows: the vehicle (or the ratio form), the region, the fixed values."""
     head = f"{m.vehicle}: " if m.vehicle else "ratio form: "
@@ -54,14 +61,17 @@ def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
         ax = fig.axes[0]
     else:
         fig = ax.figure
+    sx, x_label = _display(m.x_unit, m.x_label, m.x)
+    sy, y_label = _display(m.y_unit, m.y_label, m.y)
+    x, y = m.x * sx, m.y * sy
     region = m.region.astype(float)
     if np.any(m.region):  # legend entries only for what is drawn
-        ax.contourf(m.x, m.y, region, levels=[0.5, 1.5], colors=["#f4a582"], alpha=0.8)
+        ax.contourf(x, y, region, levels=[0.5, 1.5], colors=["#f4a582"], alpha=0.8)
         ax.plot([], [], "s", color="#f4a582", label=m.criterion.region)
     for k, curve in enumerate(m.boundaries):
         ax.plot(
-            curve.points[:, 0],
-            curve.points[:, 1],
+            curve.points[:, 0] * sx,
+            curve.points[:, 1] * sy,
             "k-",
             lw=1.2,
             zorder=3,
@@ -72,8 +82,8 @@ def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
         if finite.size and finite.min() < 1.0 < finite.max():
             # above the traced boundary, which they may coincide with (the static band)
             ax.contour(
-                m.x,
-                m.y,
+                x,
+                y,
                 field,
                 levels=[1.0],
                 colors=["#2166ac"],
@@ -84,14 +94,21 @@ def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
             ax.plot([], [], color="#2166ac", ls=style, lw=1.0, label=_MATH_LABELS.get(label, label))
     if m.trajectory is not None:
         tx, ty = m.trajectory
-        ax.plot(tx, ty, "-", color="#1b7837", lw=1.2, label="trajectory")
+        ax.plot(
+            np.asarray(tx) * sx,
+            np.asarray(ty) * sy,
+            "-",
+            color="#1b7837",
+            lw=1.2,
+            label="trajectory",
+        )
     finish_axes(
         ax,
-        xlabel=m.x_label,
-        ylabel=m.y_label,
+        xlabel=x_label,
+        ylabel=y_label,
         title=_title(m),
-        xlim=(m.x[0], m.x[-1]),
-        ylim=(m.y[0], m.y[-1]),
+        xlim=(x[0], x[-1]),
+        ylim=(y[0], y[-1]),
         legend={"fontsize": 7, "loc": "best"},
     )
     fig.tight_layout()

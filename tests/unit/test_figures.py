@@ -8,6 +8,7 @@ import re
 import struct
 
 import matplotlib.figure
+import numpy as np
 import pytest
 
 import symrv
@@ -114,3 +115,11 @@ def test_every_report_figure_labels_its_axes_quantity_comma_unit(request):
                 if re.search(r"\[[^\]]+\]$", ax.get(key) or ""):
                     bracketed.append(f"{path.name}: {key} {ax[key]!r}")
     assert not bracketed
+
+
+def test_a_map_over_altitude_prints_kilometres(band):
+    """The grid is in SI (m); the printed axis reads km, the boundary scaled with it."""
+    ax = band.plot().axes[0]
+    assert ax.get_xlabel() == "altitude h, km" and ax.get_xlim() == (0.0, 60.0)
+    boundary = next(line for line in ax.get_lines() if line.get_label() == "traced boundary")
+    np.testing.assert_allclose(boundary.get_xdata(), band.boundaries[0].points[:, 0] / 1000)
