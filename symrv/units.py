@@ -160,7 +160,9 @@ def si_value(value: object, unit: str) -> object:
     (54864.0, 2.0)
     """
     if isinstance(value, str) or _is_quantity(value):
-        return parse_quantity(value, UNIT_KINDS.get(unit, "coefficient"))
+        if unit not in UNIT_KINDS:
+            raise ValueError(f"a number in {unit} (no unit conversion for this field)")
+        return parse_quantity(value, UNIT_KINDS[unit])
     return value
 
 

@@ -143,7 +143,7 @@ class MonteCarloResult:
         tuple of numpy.ndarray
             ``(n, fraction, low, high)``.
         """
-        ok = np.isfinite(np.asarray(self.samples["t_final"], dtype=float))
+        ok = ~np.asarray(self.samples["failed"], dtype=bool)
         locked = np.asarray(self.samples["locked_in"], dtype=bool)[ok]
         total = locked.size
         if total == 0:

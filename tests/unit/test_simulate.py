@@ -444,3 +444,9 @@ def test_summary_and_dataframe(rvrtv, monkeypatch):
     monkeypatch.setitem(sys.modules, "pandas", None)  # as if pandas were not installed
     with pytest.raises(ModuleNotFoundError, match="needs pandas: pip install pandas"):
         tr.to_dataframe()
+
+
+def test_a_unit_string_for_a_field_without_a_conversion_is_refused():
+    with pytest.raises(ValueError, match=r"Ball.damping = '1 N\*s': expected a number in N\*s"):
+        Ball(mass=0.3, station=-0.2, radius=0.1, damping="1 N*s")
+    assert InitialState(altitude="1 km", velocity="1 km/s").velocity == 1000.0
