@@ -24,6 +24,8 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
+from symrv.io import atomic_write_bytes
+
 #: The engines symrv's documents are written for, in the order they are looked for.
 ENGINES = ("pdflatex", "lualatex")
 
@@ -180,7 +182,5 @@ def compile_pdf(
             built = source.with_suffix(".pdf")
             if not built.exists() or _ERROR.search(log):
                 raise LatexError(f"{tex}: {name} stopped: {_first_error(log)}")
-        temporary = target.with_name(f".{target.name}.{os.getpid()}.tmp")
-        shutil.copyfile(built, temporary)
-        temporary.replace(target)
+        atomic_write_bytes(target, built.read_bytes())
     return PdfBuild(pdf=target, engine=name, log=log)
