@@ -347,14 +347,22 @@ class Aero:
         return {name: getattr(self, name) for name in self.field_names()}
 
     @property
+    def unequal_pairs(self) -> tuple[tuple[str, str], ...]:
+        """The ``(pitch-plane field, yaw-plane field)`` pairs off the axisymmetric relation.
+
+        The relation is the yaw field's ``None`` default (``Cn_beta = −Cm_alpha`` …).
+        """
+        return tuple(
+            (source, name)
+            for name, (source, sign) in _AERO_DERIVED.items()
+            if getattr(self, name) != sign * getattr(self, source) + 0.0
+        )
+
+    @property
     def is_axisymmetric(self) -> bool:
         """True if the yaw-plane terms are axisymmetric and the constant terms vanish."""
-        pairs = all(
-            getattr(self, name) == sign * getattr(self, source) + 0.0
-            for name, (source, sign) in _AERO_DERIVED.items()
-        )
         constants = all(getattr(self, name) == 0.0 for name in ("Cl0", "Cm0", "Cn0", "CY0", "CZ0"))
-        return pairs and constants
+        return not self.unequal_pairs and constants
 
 
 # --------------------------------------------------------------------------- Vehicle

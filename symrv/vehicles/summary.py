@@ -78,16 +78,7 @@ def asymmetries(vehicle: Vehicle) -> list[str]:
     for name in ("Cl0", "Cm0", "Cn0", "CY0", "CZ0"):
         if getattr(a, name):
             found.append(f"trim coefficient {name} = {getattr(a, name):.4g}")
-    pairs = (
-        ("CY_beta", "CZ_alpha"),
-        ("Cn_beta", "Cm_alpha", -1.0),
-        ("Cn_r", "Cm_q"),
-        ("Cn_betadot", "Cm_alphadot", -1.0),
-        ("Cn_p_alpha", "Cm_p_beta"),
-    )
-    for yaw, pitch, *sign in pairs:
-        if getattr(a, yaw) != (sign[0] if sign else 1.0) * getattr(a, pitch) + 0.0:
-            found.append(f"unequal pitch/yaw derivatives {pitch}, {yaw}")
+    found += [f"unequal pitch/yaw derivatives {pitch}, {yaw}" for pitch, yaw in a.unequal_pairs]
     return found
 
 
