@@ -59,21 +59,24 @@ _METADATA = {
 }
 
 
-def figure(width: float = 6.0, height: float = 4.0) -> Any:
-    """Return a new figure with one axes, on the Agg canvas (no display needed).
+def figure(width: float = 6.0, height: float = 4.0, rows: int = 1) -> Any:
+    """Return a new figure with ``rows`` axes above each other, on the Agg canvas.
 
     Parameters
     ----------
     width, height : float
         Size in inches.
+    rows : int, optional
+        Number of axes, stacked (no display needed).
 
     Returns
     -------
     matplotlib.figure.Figure
-        The figure; ``fig.axes[0]`` is its axes.
+        The figure; ``fig.axes`` are its axes, top first.
     """
     fig = Figure(figsize=(width, height), dpi=120)
-    fig.add_subplot(1, 1, 1)
+    for k in range(rows):
+        fig.add_subplot(rows, 1, k + 1)
     return fig
 
 

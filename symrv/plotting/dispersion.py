@@ -48,10 +48,8 @@ def plot_dispersion(
     matplotlib.figure.Figure
         The two-panel figure.
     """
-    fig = figure(6.4, 6.0)
-    hist = fig.axes[0]
-    hist.set_subplotspec(fig.add_gridspec(2, 1)[0])
-    conv = fig.add_subplot(2, 1, 2)
+    fig = figure(6.4, 6.0, rows=2)
+    hist, conv = fig.axes
     values = np.degrees(np.asarray(peak_total_alpha, dtype=float))
     values = values[np.isfinite(values)]
     if values.size:
