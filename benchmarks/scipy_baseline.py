@@ -87,16 +87,15 @@ def _entry_attitude(initial) -> np.ndarray:
     """Body → NED matrix of an initial state.
 
     Wind axes: heading χ, flight-path angle γ, bank μ about the velocity
-    (``R_z(χ) R_y(γ) R_x(μ)``); body from wind: sideslip ``asin(v/V)`` about
-    −z, then ``atan2(w, u)`` about y.
+    (``R_z(χ) R_y(γ) R_x(μ)``); body from wind: the sideslip angle β about
+    −z, then the angle of attack α about y.
     """
-    u, _, w = _body_velocity(initial)
     turns = (
         (2, initial.heading),
         (1, initial.flight_path_angle),
         (0, initial.bank),
-        (2, -math.asin(initial.beta)),
-        (1, math.atan2(w, u)),
+        (2, -initial.beta),
+        (1, initial.alpha),
     )
     C = np.eye(3)
     for axis, angle in turns:
@@ -105,8 +104,11 @@ def _entry_attitude(initial) -> np.ndarray:
 
 
 def _body_velocity(initial) -> np.ndarray:
+    # the angles' definitions, α = atan2(w, u) and β = asin(v/V), solved for (u, v, w)
     a, b = initial.alpha, initial.beta
-    return initial.velocity * np.array([math.sqrt(1.0 - a * a - b * b), b, a])
+    return initial.velocity * np.array(
+        [math.cos(a) * math.cos(b), math.sin(b), math.sin(a) * math.cos(b)]
+    )
 
 
 def euler_from_matrix(C: np.ndarray) -> tuple[float, float, float]:

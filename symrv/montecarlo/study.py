@@ -24,7 +24,7 @@ Layout::
     altitude = "180000 ft"            # required, length
     velocity = "21600 ft/s"           # required, speed
     flight_path_angle = "-20.6 deg"   # optional (default 0): γ, heading, bank,
-    p = "1080 deg/s"                  #   alpha (w/V), beta (v/V), p, q, r
+    p = "1080 deg/s"                  #   alpha, beta (angles), p, q, r
 
     [simulation]                      # six_dof settings
     t_end = "40 s"                    # required

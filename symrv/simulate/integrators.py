@@ -14,6 +14,7 @@ from __future__ import annotations
 
 __all__ = ["INTEGRATORS", "MAX_STEPS"]
 
+import math
 import threading
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -222,6 +223,7 @@ class _StopEvents:
     i_total_alpha: int
     stop_altitude: float | None  # None: no altitude event (or a mode without altitude)
     max_total_alpha: float | None
+    angle_state: bool = False  # the state is (w/V, v/V, ...): the model ends where u = 0
 
     @classmethod
     def of(
@@ -234,7 +236,12 @@ class _StopEvents:
             names.index("total_alpha"),
             stop_altitude if run.mode in ("full", "straight") else None,
             max_total_alpha,
+            run.mode != "full",
         )
+
+    def beyond_model(self, row: np.ndarray) -> bool:
+        """Whether an output row lies where the angle-state model ends (90° incidence, u = 0)."""
+        return self.angle_state and not row[self.i_total_alpha] < 0.5 * math.pi
 
     def __call__(self, row: np.ndarray) -> list[tuple[str, float]]:
         g = []
@@ -369,20 +376,26 @@ def _cut_non_finite(
     finite = np.all(np.isfinite(block), axis=1)
     for row, yj in enumerate(y):
         finite[row] &= all(np.isfinite(value) for _, value in events(yj))
-    if finite.all():
+    inside = np.array([not events.beyond_model(yj) for yj in y], dtype=bool)
+    if finite.all() and inside.all():
         return block, t_block, y, None
-    # diverged: a NaN or inf is no stop event, it is a failure
-    j = int(np.argmin(finite))
+    # diverged: a NaN or inf is no stop event, it is a failure; so is a body turned to
+    # 90° incidence, where the incidence state (w/V, v/V) has no forward speed u left
+    j = int(np.argmin(finite & inside))
     t_bad = float(t_block[j])
+    if finite[j]:
+        message = (
+            f"the incidence reached 90 deg (u = 0) by t = {t_bad:.9g} s, where the "
+            "angle-state model (w/V, v/V) ends: use mode='full' for a body that tumbles"
+        )
+    else:
+        message = (
+            f"the state became non-finite (NaN or inf) by t = {t_bad:.9g} s: the "
+            "integration diverged (for 'rk' and 'collocation', more steps_per_output)"
+        )
     block, t_block, y = block[:j], t_block[:j], y[:j]
     x_last = block[-1] if j else x_start
-    failure = (
-        f"the state became non-finite (NaN or inf) by t = {t_bad:.9g} s: the "
-        "integration diverged (for 'rk' and 'collocation', more steps_per_output)",
-        float(t_block[-1]) if j else t_start,
-        x_last,
-        None,
-    )
+    failure = (message, float(t_block[-1]) if j else t_start, x_last, None)
     return block, t_block, y, failure
 
 

@@ -89,9 +89,9 @@ FROZEN = SIX_DOF.extend("V", "p", "altitude")
 
 _STATE_NAMES = {
     "full": ("x", "y", "z", "e0", "e1", "e2", "e3", "u", "v", "w", "p", "q", "r"),
-    "straight": ("altitude", "velocity", "alpha", "beta", "p", "q", "r"),
-    "prescribed": ("alpha", "beta", "p", "q", "r"),
-    "frozen": ("alpha", "beta", "q", "r"),
+    "straight": ("altitude", "velocity", "w_over_V", "v_over_V", "p", "q", "r"),
+    "prescribed": ("w_over_V", "v_over_V", "p", "q", "r"),
+    "frozen": ("w_over_V", "v_over_V", "q", "r"),
 }
 
 
@@ -182,9 +182,7 @@ def _mode_model(
 
 
 def _flight_outputs(
-    alpha: Any,
-    beta: Any,
-    total_alpha: Any,
+    direction: tuple[Any, Any, Any],
     p: Any,
     q: Any,
     r: Any,
@@ -197,8 +195,8 @@ def _flight_outputs(
 
     Parameters
     ----------
-    alpha, beta, total_alpha : casadi.SX
-        Incidence ``w/V``, ``v/V`` and the total angle of attack.
+    direction : tuple of casadi.SX
+        ``(u, v, w)/V``, the body-axis direction of the velocity.
     p, q, r : casadi.SX
         Body rates.
     h, V, rho : casadi.SX
@@ -209,8 +207,15 @@ def _flight_outputs(
     Returns
     -------
     dict
-        Output name → expression (``dynamic_pressure = ρV²/2``).
+        Output name → expression: the angle of attack ``α = atan2(w, u)``, the
+        sideslip angle ``β = asin(v/V)``, the total angle of attack
+        ``atan2((v² + w²)^½, u)`` (well conditioned at small angles, unlike
+        ``acos(u/V)``), the rates, ``dynamic_pressure = ρV²/2``, ...
     """
+    u, v, w = direction
+    alpha = casadi.atan2(w, u)
+    beta = casadi.asin(casadi.fmin(casadi.fmax(v, -1), 1))
+    total_alpha = casadi.atan2(casadi.sqrt(v**2 + w**2), u)
     qbar = 0.5 * rho * V**2
     p_cr, lam = _critical(par, qbar, p, V)
     return {
@@ -264,9 +269,8 @@ def _full_model(earth: str, atmosphere: str) -> _Model:
         gamma = casadi.asin(casadi.dot(pos, vE) / (casadi.norm_2(pos) * V))
     else:
         gamma = casadi.asin(-vE[2] / V)
-    total_alpha = casadi.acos(casadi.fmin(vel[0] / V, 1))
     out = {
-        **_flight_outputs(vel[2] / V, vel[1] / V, total_alpha, w[0], w[1], w[2], h, V, rho, par),
+        **_flight_outputs((vel[0] / V, vel[1] / V, vel[2] / V), w[0], w[1], w[2], h, V, rho, par),
         "flight_path_angle": gamma,
         "x": pos[0],
         "y": pos[1],
@@ -315,9 +319,9 @@ def _angle_rhs(alpha, beta, p, q, r, V, rho, par, ball=None, held=False):
     return rates if ball is None else (*rates, xdot[6], xdot[7])
 
 
-def _angle_outputs(alpha, beta, p, q, r, h, V, rho, par):
-    total_alpha = casadi.asin(casadi.fmin(casadi.sqrt(alpha**2 + beta**2), 1))
-    return _flight_outputs(alpha, beta, total_alpha, p, q, r, h, V, rho, par)
+def _angle_outputs(w_V, v_V, p, q, r, h, V, rho, par):
+    u_V = casadi.sqrt(casadi.fmax(1 - w_V**2 - v_V**2, 0))
+    return _flight_outputs((u_V, v_V, w_V), p, q, r, h, V, rho, par)
 
 
 @derived("the compiled straight-entry model")
@@ -467,16 +471,16 @@ def _select_model(
         model = _straight_model(atm_key, with_ball)
         values["gamma"] = initial.flight_path_angle
         i = initial
-        x0 = np.array([i.altitude, i.velocity, i.alpha, i.beta, i.p, i.q, i.r, *ball_x0])
+        x0 = np.array([i.altitude, i.velocity, *i.incidence, i.p, i.q, i.r, *ball_x0])
     elif mode == "frozen":
         if atm_key != "constant":
             values["rho"] = float(density(initial.altitude, atm_key))
         model = _frozen_model(with_ball, held)
         values.update(V=initial.velocity, p=initial.p, altitude=initial.altitude)
-        x0 = np.array([initial.alpha, initial.beta, initial.q, initial.r, *ball_x0])
+        x0 = np.array([*initial.incidence, initial.q, initial.r, *ball_x0])
     else:
         model = _prescribed_model(
             *_prescribed_tables(dynamic_pressure, velocity_history, initial.velocity, t_end)
         )
-        x0 = np.array([initial.alpha, initial.beta, initial.p, initial.q, initial.r])
+        x0 = np.array([*initial.incidence, initial.p, initial.q, initial.r])
     return _Run(model, model.parameters.vector(values), x0, mode, with_ball)

@@ -76,7 +76,9 @@ class InitialState:
     heading : float, optional
         Azimuth of the velocity from north, rad (``"full"`` mode).
     alpha, beta : float, optional
-        Incidence ``w/V`` and ``v/V``; ``α² + β² < 1``.
+        Angle of attack ``α = atan2(w, u)`` and sideslip angle
+        ``β = asin(v/V)``, rad, each within ±90° (the body-axis velocity is
+        ``V (cos α cos β, sin β, sin α cos β)``, :func:`body_velocity`).
     p, q, r : float, optional
         Body rates, rad/s.
     bank : float, optional
@@ -108,11 +110,25 @@ class InitialState:
                 f"InitialState.velocity = {self.velocity!r}: expected a speed > 0 and "
                 f"≤ {MAX_SPEED:g} m/s"
             )
-        if math.hypot(self.alpha, self.beta) >= 1:
-            raise ValueError(
-                f"InitialState.alpha, beta = {self.alpha!r}, {self.beta!r}: expected "
-                "alpha² + beta² < 1 (alpha = w/V, beta = v/V)"
-            )
+        for name in ("alpha", "beta"):
+            if not abs(getattr(self, name)) < 0.5 * math.pi:
+                raise ValueError(
+                    f"InitialState.{name} = {getattr(self, name)!r}: expected an angle "
+                    "between -90 deg and 90 deg (-pi/2 and pi/2 rad)"
+                )
+
+    @property
+    def incidence(self) -> tuple[float, float]:
+        """``(w/V, v/V) = (sin α cos β, sin β)``: the incidence state of the angle modes.
+
+        Examples
+        --------
+        >>> import math
+        >>> w_V, v_V = InitialState(30e3, 5e3, alpha=math.radians(10)).incidence
+        >>> round(math.degrees(math.asin(w_V)), 9), v_V
+        (10.0, 0.0)
+        """
+        return math.sin(self.alpha) * math.cos(self.beta), math.sin(self.beta)
 
 
 @dataclass(frozen=True)
@@ -216,7 +232,7 @@ def _rz(a: float) -> np.ndarray:
 
 
 def body_velocity(initial: InitialState) -> np.ndarray:
-    """Body-axis velocity ``(u, v, w)`` of an initial state (``α = w/V``, ``β = v/V``).
+    """Body-axis velocity ``(u, v, w)`` of an initial state (``α = atan2(w, u)``, ``β = asin(v/V)``).
 
     Parameters
     ----------
@@ -226,10 +242,10 @@ def body_velocity(initial: InitialState) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        ``V ((1 − α² − β²)^½, β, α)``.
+        ``V (cos α cos β, sin β, sin α cos β)``.
     """
     a, b, V = initial.alpha, initial.beta, initial.velocity
-    return V * np.array([math.sqrt(1 - a * a - b * b), b, a])
+    return V * np.array([math.cos(a) * math.cos(b), math.sin(b), math.sin(a) * math.cos(b)])
 
 
 def body_to_ned(initial: InitialState) -> np.ndarray:
@@ -249,9 +265,7 @@ def body_to_ned(initial: InitialState) -> np.ndarray:
     numpy.ndarray
         3×3 matrix ``C`` with ``v_NED = C v_b``.
     """
-    u, v, w = body_velocity(initial)
-    V = initial.velocity
-    a, b = math.atan2(w, u), math.asin(v / V)
+    a, b = initial.alpha, initial.beta
     ca, sa, cb, sb = math.cos(a), math.sin(a), math.cos(b), math.sin(b)
     wind_to_body = np.array([[ca * cb, -ca * sb, -sa], [sb, cb, 0.0], [sa * cb, -sa * sb, ca]])
     wind_to_ned = _rz(initial.heading) @ _ry(initial.flight_path_angle) @ _rx(initial.bank)

@@ -52,8 +52,8 @@ class IntegrationError(RuntimeError):
 #: SI unit of every named history of a :class:`Trajectory` ("1": dimensionless).
 UNITS = {
     "t": "s",
-    "alpha": "1",
-    "beta": "1",
+    "alpha": "rad",
+    "beta": "rad",
     "total_alpha": "rad",
     "p": "rad/s",
     "q": "rad/s",
@@ -93,8 +93,9 @@ class Trajectory:
     t : numpy.ndarray
         Output times, s.
     states : dict of str to numpy.ndarray
-        Named histories: ``alpha`` (w/V), ``beta`` (v/V),
-        ``total_alpha`` (angle between the velocity and the body axis),
+        Named histories: ``alpha`` (angle of attack ``atan2(w, u)``),
+        ``beta`` (sideslip angle ``asin(v/V)``), ``total_alpha`` (angle
+        between the velocity and the body axis),
         ``p``, ``q``, ``r``, ``altitude``, ``velocity``,
         ``dynamic_pressure``, ``p_cr`` (critical roll rate
         ``[−C_mα q'Sd/(I − I_X)]^½``, NaN where statically unstable),
@@ -129,7 +130,7 @@ class Trajectory:
     def to_csv(self, path: str | Path) -> Path:
         """Write ``t`` and every named state as CSV, atomically; each header names its SI unit.
 
-        The header row reads ``t [s],alpha [1],...,p [rad/s],...`` (:data:`UNITS`;
+        The header row reads ``t [s],alpha [rad],...,p [rad/s],...`` (:data:`UNITS`;
         ``[1]`` for a dimensionless state).
 
         Parameters

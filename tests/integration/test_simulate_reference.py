@@ -151,15 +151,10 @@ def test_initial_state_follows_the_documented_convention(initial):
     v_b = x0[7:10]
     V = initial.velocity
     assert np.linalg.norm(e) == pytest.approx(1.0, abs=1e-15)
-    np.testing.assert_allclose(
-        v_b,
-        [
-            V * math.sqrt(1 - initial.alpha**2 - initial.beta**2),
-            V * initial.beta,
-            V * initial.alpha,
-        ],
-        rtol=1e-15,
-    )
+    # the angles by their definitions: α = atan2(w, u), β = asin(v/V)
+    assert math.atan2(v_b[2], v_b[0]) == pytest.approx(initial.alpha, abs=1e-15)
+    assert math.asin(v_b[1] / V) == pytest.approx(initial.beta, abs=1e-15)
+    assert np.linalg.norm(v_b) == pytest.approx(V, rel=1e-15)
     # velocity along (cos γ cos χ, cos γ sin χ, −sin γ) in north-east-down axes
     np.testing.assert_allclose(C @ v_b, V * velocity_direction(initial), atol=1e-12 * V)
     np.testing.assert_allclose(x0[:3], [0.0, 0.0, -initial.altitude], atol=0)
@@ -190,9 +185,9 @@ def test_bank_turns_the_body_about_the_velocity():
 
 
 def test_entry_pitch_attitude_is_gamma_plus_alpha():
-    # wings-level entry, heading north: the body pitch attitude is γ + asin(α)
+    # wings-level entry, heading north: the body pitch attitude is γ + α
     _, entry = rvrtv_entry()
-    theta = entry.flight_path_angle + math.asin(entry.alpha)
+    theta = entry.flight_path_angle + entry.alpha
     expected = [math.cos(theta / 2), 0.0, math.sin(theta / 2), 0.0]
     np.testing.assert_allclose(initial_state_vector(entry)[3:7], expected, atol=1e-15)
 

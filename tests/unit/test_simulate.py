@@ -49,8 +49,9 @@ def entry(**changes):
         ("altitude", -10.0, "InitialState.altitude = -10.0: expected an altitude ≥ 0"),
         ("velocity", 0.0, "InitialState.velocity = 0.0: expected a speed > 0"),
         ("p", "fast", "InitialState.p = 'fast': expected an angular rate"),
-        ("alpha", 0.9, "alpha² + beta² < 1"),
-        ("alpha", 1e200, "alpha² + beta² < 1"),  # the square overflows: OverflowError before
+        ("alpha", 1.6, "InitialState.alpha = 1.6: expected an angle between -90 deg and 90"),
+        ("alpha", "100 deg", "InitialState.alpha = 1.74532925199"),  # echoed in rad
+        ("beta", -1e200, "InitialState.beta = -1e+200: expected an angle between"),
         ("velocity", 1e200, "expected a speed > 0 and ≤ 100000 m/s"),
         ("q", 10**400, "InitialState.q = <an integer of 401 digits>: expected a finite"),
         # beyond the 4300 digits Python prints: still described, not a str() failure
@@ -163,7 +164,9 @@ def test_first_output_reproduces_the_initial_state(rvrtv):
     assert s["beta"][0] == pytest.approx(init.beta, rel=1e-14)
     assert s["flight_path_angle"][0] == pytest.approx(init.flight_path_angle, rel=1e-14)
     assert (s["p"][0], s["q"][0], s["r"][0]) == (init.p, init.q, init.r)
-    assert s["total_alpha"][0] == pytest.approx(math.asin(math.hypot(0.02, init.alpha)), rel=1e-12)
+    # the angle between the velocity and the body axis: cos α_t = cos α cos β
+    total = math.acos(math.cos(init.alpha) * math.cos(0.02))
+    assert s["total_alpha"][0] == pytest.approx(total, rel=1e-12)
 
 
 # ---------------------------------------------------------------------------
@@ -206,21 +209,26 @@ def test_divergence_event_on_a_statically_unstable_body(rvrtv):
 def test_integrator_failure_names_time_and_state_and_keeps_the_partial_trajectory(
     rvrtv, integrator
 ):
-    # Without the divergence stop an unstable body turns past α² + β² = 1, where the
-    # angle-state model has no real solution and every integrator must fail.
+    # Without the divergence stop an unstable body turns to 90° incidence, where the
+    # angle-state model (w/V, v/V) ends (u = 0): every integrator must fail, by the
+    # state leaving the model's domain or by a non-finite right-hand side beyond it,
+    # and none may return a run that sat at u = 0 as if it had ended well.
     unstable = rvrtv.replace(aero__Cm_alpha=0.3, aero__Cn_beta=-0.3)
     init = InitialState(altitude=30000.0, velocity=3000.0, alpha=0.01)
     with pytest.raises(IntegrationError) as info:
         six_dof(unstable, init, 20.0, mode="frozen", max_total_alpha=None, integrator=integrator)
     err = info.value
-    assert "failed at t = " in str(err) and "alpha=" in str(err)
+    assert "failed at t = " in str(err) and "w_over_V=" in str(err)
+    assert any(
+        words in str(err) for words in ("incidence reached 90 deg", "non-finite", "step size")
+    ), str(err)
     part = err.trajectory
     assert part.termination == "failure"
     assert 0 < err.t < 20.0
     assert part.t[-1] == pytest.approx(err.t)
     assert part.t.size >= 2 and np.all(np.diff(part.t) > 0)
     assert abs(part.states["alpha"][-1]) > 0.3  # it got far before failing
-    assert set(err.state) == {"alpha", "beta", "q", "r"}
+    assert set(err.state) == {"w_over_V", "v_over_V", "q", "r"}
 
 
 # ---------------------------------------------------------------------------

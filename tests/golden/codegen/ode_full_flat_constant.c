@@ -53,21 +53,21 @@
 
 casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-casadi_real casadi_fmin(casadi_real x, casadi_real y) {
-/* Pre-c99 compatibility */
-#if __STDC_VERSION__ < 199901L
-  return x<y ? x : y;
-#else
-  return fmin(x, y);
-#endif
-}
-
 casadi_real casadi_fmax(casadi_real x, casadi_real y) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
   return x>y ? x : y;
 #else
   return fmax(x, y);
+#endif
+}
+
+casadi_real casadi_fmin(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x<y ? x : y;
+#else
+  return fmin(x, y);
 #endif
 }
 
@@ -557,7 +557,7 @@ CASADI_SYMBOL_EXPORT int symrv_ode_work_bytes(casadi_int *sz_arg, casadi_int* sz
 /* symrv_out:(x[13],theta[31],t)->(y[27]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
   a00=arg[0]? arg[0][9] : 0;
   a01=arg[0]? arg[0][7] : 0;
   a02=casadi_sq(a01);
@@ -568,135 +568,142 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a02=(a02+a04);
   a04=sqrt(a02);
   a05=(a00/a04);
-  if (res[0]!=0) res[0][0]=a05;
-  a05=(a03/a04);
-  if (res[0]!=0) res[0][1]=a05;
-  a05=(a01/a04);
-  a06=1.;
-  a05=casadi_fmin(a05,a06);
-  a05=acos(a05);
-  if (res[0]!=0) res[0][2]=a05;
-  a05=arg[0]? arg[0][10] : 0;
-  if (res[0]!=0) res[0][3]=a05;
-  a07=arg[0]? arg[0][11] : 0;
-  if (res[0]!=0) res[0][4]=a07;
-  a07=arg[0]? arg[0][12] : 0;
-  if (res[0]!=0) res[0][5]=a07;
-  a07=arg[0]? arg[0][2] : 0;
-  a08=(-a07);
-  if (res[0]!=0) res[0][6]=a08;
+  a06=(a01/a04);
+  a07=atan2(a05,a06);
+  if (res[0]!=0) res[0][0]=a07;
+  a07=(a03/a04);
+  a08=-1.;
+  a09=casadi_fmax(a07,a08);
+  a10=1.;
+  a09=casadi_fmin(a09,a10);
+  a09=asin(a09);
+  if (res[0]!=0) res[0][1]=a09;
+  a07=casadi_sq(a07);
+  a05=casadi_sq(a05);
+  a07=(a07+a05);
+  a07=sqrt(a07);
+  a07=atan2(a07,a06);
+  if (res[0]!=0) res[0][2]=a07;
+  a07=arg[0]? arg[0][10] : 0;
+  if (res[0]!=0) res[0][3]=a07;
+  a06=arg[0]? arg[0][11] : 0;
+  if (res[0]!=0) res[0][4]=a06;
+  a06=arg[0]? arg[0][12] : 0;
+  if (res[0]!=0) res[0][5]=a06;
+  a06=arg[0]? arg[0][2] : 0;
+  a05=(-a06);
+  if (res[0]!=0) res[0][6]=a05;
   if (res[0]!=0) res[0][7]=a04;
-  a08=5.0000000000000000e-01;
+  a05=5.0000000000000000e-01;
   a09=arg[1]? arg[1][11] : 0;
-  a08=(a08*a09);
-  a08=(a08*a02);
-  if (res[0]!=0) res[0][8]=a08;
+  a05=(a05*a09);
+  a05=(a05*a02);
+  if (res[0]!=0) res[0][8]=a05;
   if (res[0]!=0) res[0][9]=a09;
   a09=0.;
   a02=arg[1]? arg[1][15] : 0;
-  a02=(a02*a08);
-  a08=arg[1]? arg[1][10] : 0;
-  a02=(a02*a08);
-  a08=arg[1]? arg[1][9] : 0;
-  a02=(a02*a08);
-  a08=arg[1]? arg[1][2] : 0;
-  a10=arg[1]? arg[1][3] : 0;
-  a08=(a08+a10);
-  a10=2.;
-  a08=(a08/a10);
-  a10=arg[1]? arg[1][1] : 0;
-  a08=(a08-a10);
-  a02=(a02/a08);
+  a02=(a02*a05);
+  a05=arg[1]? arg[1][10] : 0;
+  a02=(a02*a05);
+  a05=arg[1]? arg[1][9] : 0;
+  a02=(a02*a05);
+  a05=arg[1]? arg[1][2] : 0;
+  a11=arg[1]? arg[1][3] : 0;
+  a05=(a05+a11);
+  a11=2.;
+  a05=(a05/a11);
+  a11=arg[1]? arg[1][1] : 0;
+  a05=(a05-a11);
+  a02=(a02/a05);
   a02=(-a02);
-  a08=(a09<a02);
+  a05=(a09<a02);
   a02=casadi_fmax(a02,a09);
   a02=sqrt(a02);
-  a02=(a08?a02:0);
-  a08=(!a08);
+  a02=(a05?a02:0);
+  a05=(!a05);
   a09=casadi_nan;
-  a08=(a08?a09:0);
-  a02=(a02+a08);
+  a05=(a05?a09:0);
+  a02=(a02+a05);
   if (res[0]!=0) res[0][10]=a02;
-  a05=(a05/a02);
-  if (res[0]!=0) res[0][11]=a05;
-  a05=arg[0]? arg[0][4] : 0;
+  a07=(a07/a02);
+  if (res[0]!=0) res[0][11]=a07;
+  a07=arg[0]? arg[0][4] : 0;
   a02=arg[0]? arg[0][3] : 0;
-  a08=casadi_sq(a02);
-  a09=casadi_sq(a05);
-  a08=(a08+a09);
+  a05=casadi_sq(a02);
+  a09=casadi_sq(a07);
+  a05=(a05+a09);
   a09=arg[0]? arg[0][5] : 0;
-  a10=casadi_sq(a09);
-  a08=(a08+a10);
-  a10=arg[0]? arg[0][6] : 0;
-  a11=casadi_sq(a10);
-  a08=(a08+a11);
-  a11=sqrt(a08);
-  a11=(a05/a11);
-  a12=sqrt(a08);
-  a12=(a10/a12);
-  a13=(a11*a12);
-  a14=sqrt(a08);
-  a14=(a02/a14);
-  a15=sqrt(a08);
-  a15=(a09/a15);
-  a16=(a14*a15);
-  a13=(a13-a16);
-  a13=(2.*a13);
-  a16=(a13*a01);
-  a17=(a15*a12);
-  a18=(a14*a11);
-  a17=(a17+a18);
-  a17=(2.*a17);
-  a18=(a17*a03);
-  a16=(a16+a18);
-  a18=casadi_sq(a14);
-  a19=casadi_sq(a11);
-  a18=(a18-a19);
-  a19=casadi_sq(a15);
-  a18=(a18-a19);
-  a19=casadi_sq(a12);
+  a11=casadi_sq(a09);
+  a05=(a05+a11);
+  a11=arg[0]? arg[0][6] : 0;
+  a12=casadi_sq(a11);
+  a05=(a05+a12);
+  a12=sqrt(a05);
+  a12=(a07/a12);
+  a13=sqrt(a05);
+  a13=(a11/a13);
+  a14=(a12*a13);
+  a15=sqrt(a05);
+  a15=(a02/a15);
+  a16=sqrt(a05);
+  a16=(a09/a16);
+  a17=(a15*a16);
+  a14=(a14-a17);
+  a14=(2.*a14);
+  a17=(a14*a01);
+  a18=(a16*a13);
+  a19=(a15*a12);
   a18=(a18+a19);
-  a19=(a18*a00);
-  a16=(a16+a19);
-  a16=(a16/a04);
-  a16=(-a16);
-  a16=asin(a16);
-  if (res[0]!=0) res[0][12]=a16;
-  a16=arg[0]? arg[0][0] : 0;
-  if (res[0]!=0) res[0][13]=a16;
-  a16=arg[0]? arg[0][1] : 0;
-  if (res[0]!=0) res[0][14]=a16;
-  if (res[0]!=0) res[0][15]=a07;
+  a18=(2.*a18);
+  a19=(a18*a03);
+  a17=(a17+a19);
+  a19=casadi_sq(a15);
+  a20=casadi_sq(a12);
+  a19=(a19-a20);
+  a20=casadi_sq(a16);
+  a19=(a19-a20);
+  a20=casadi_sq(a13);
+  a19=(a19+a20);
+  a20=(a19*a00);
+  a17=(a17+a20);
+  a17=(a17/a04);
+  a17=(-a17);
+  a17=asin(a17);
+  if (res[0]!=0) res[0][12]=a17;
+  a17=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][13]=a17;
+  a17=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][14]=a17;
+  if (res[0]!=0) res[0][15]=a06;
   if (res[0]!=0) res[0][16]=a02;
-  if (res[0]!=0) res[0][17]=a05;
+  if (res[0]!=0) res[0][17]=a07;
   if (res[0]!=0) res[0][18]=a09;
-  if (res[0]!=0) res[0][19]=a10;
-  a08=sqrt(a08);
-  if (res[0]!=0) res[0][20]=a08;
+  if (res[0]!=0) res[0][19]=a11;
+  a05=sqrt(a05);
+  if (res[0]!=0) res[0][20]=a05;
   if (res[0]!=0) res[0][21]=a01;
   if (res[0]!=0) res[0][22]=a03;
   if (res[0]!=0) res[0][23]=a00;
-  a00=(a11*a15);
-  a03=(a14*a12);
+  a00=(a12*a16);
+  a03=(a15*a13);
   a00=(a00+a03);
   a00=(2.*a00);
-  a14=casadi_sq(a14);
-  a11=casadi_sq(a11);
-  a14=(a14+a11);
   a15=casadi_sq(a15);
-  a14=(a14-a15);
   a12=casadi_sq(a12);
-  a14=(a14-a12);
-  a00=atan2(a00,a14);
+  a15=(a15+a12);
+  a16=casadi_sq(a16);
+  a15=(a15-a16);
+  a13=casadi_sq(a13);
+  a15=(a15-a13);
+  a00=atan2(a00,a15);
   if (res[0]!=0) res[0][24]=a00;
-  a13=(-a13);
-  a00=-1.;
-  a13=casadi_fmax(a13,a00);
-  a13=casadi_fmin(a13,a06);
-  a13=asin(a13);
-  if (res[0]!=0) res[0][25]=a13;
-  a17=atan2(a17,a18);
-  if (res[0]!=0) res[0][26]=a17;
+  a14=(-a14);
+  a14=casadi_fmax(a14,a08);
+  a14=casadi_fmin(a14,a10);
+  a14=asin(a14);
+  if (res[0]!=0) res[0][25]=a14;
+  a18=atan2(a18,a19);
+  if (res[0]!=0) res[0][26]=a18;
   return 0;
 }
 
@@ -951,7 +958,7 @@ SYMRV_EXPORT int symrv_outputs(const double* x, const double* theta, const doubl
   const casadi_real* arg[3];
   casadi_real* res[1];
   casadi_int iw[0 + 1];
-  casadi_real w[20 + 1];
+  casadi_real w[21 + 1];
   for (long long i = 0; i < n; ++i) {
     arg[0] = x + i * 13;
     arg[1] = theta;
