@@ -364,7 +364,7 @@ def errata(ctx: ReportContext) -> None:
     product = sp.factor(sp.expand(tr.E - omega2))
     Mq = _to_model(PG.M_q)
     F_alpha = _to_model(PG.F_alpha)
-    glover_form = sp.factor(-F_alpha * Mq / (s.m * s.V * s.I))
+    glover_form = sp.factor(-F_alpha * Mq / (s.m * s.V * s.It))
     ctx.add_erratum(
         Erratum(
             key="seed000-eq13-M-sigma",

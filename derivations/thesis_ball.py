@@ -744,7 +744,7 @@ def printed_H_difference(corrected: bool) -> float:
         printed = printed + (m_r - S.m_b) * S.rho_b * S.CA / (m_t * bt.C_Mtheta * S.d) / (
             C**2 + D**2
         )
-    fixed = {S.I: 4.7, S.Ix: 0.47, S.m: 43.0, S.d: 1.07, S.CN_alpha: 0.7}
+    fixed = {S.It: 4.7, S.Ix: 0.47, S.m: 43.0, S.d: 1.07, S.CN_alpha: 0.7}
     return max_relative_difference(bt.H, printed, fixed=fixed)
 
 

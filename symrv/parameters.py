@@ -193,7 +193,7 @@ BALL = ParameterLayout(("m_b", "x_b", "rho_b", "h_b"))
 #: Vehicle + ball (:mod:`symrv.symbolic.two_body`).
 TWO_BODY = SIX_DOF.extend(*BALL)
 #: The 6-DOF parameters and those of the symmetric forms: ``I = I_Y = I_Z``, ``CN_alpha``.
-SYMMETRIC = SIX_DOF.extend("I", "CN_alpha")
+SYMMETRIC = SIX_DOF.extend("It", "CN_alpha")
 
 
 def parameter_values(vehicle: Vehicle, density: float) -> dict[str, float]:
@@ -234,7 +234,7 @@ def parameter_values(vehicle: Vehicle, density: float) -> dict[str, float]:
     for name in _AERO:
         values[name] = float(getattr(a, name))
     if vehicle.Iy == vehicle.Iz:
-        values["I"] = vehicle.Iy
+        values["It"] = vehicle.Iy
     return values
 
 

@@ -258,7 +258,7 @@ def trim_ratios(vehicle: Vehicle, condition: FlightCondition) -> TrimRatios:
             "qbar": condition.dynamic_pressure,
             "V": condition.velocity,
             "p": abs(condition.roll_rate),
-            "I": vehicle.Iy,
+            "It": vehicle.Iy,
         }
     )
     sign = -1.0 if condition.roll_rate < 0 else 1.0

@@ -65,7 +65,7 @@ else:
 
 # --- Compiled coefficients of vehicle, ball and flight ---------------------------------------
 _VEHICLE_FIELDS = tuple(
-    "m Ix I d S CA CN_alpha Cm_alpha Cm_q Cm_p_beta Cm0 Cn0 CY0 CZ0 y_cg z_cg".split()
+    "m Ix It d S CA CN_alpha Cm_alpha Cm_q Cm_p_beta Cm0 Cn0 CY0 CZ0 y_cg z_cg".split()
 )
 _BALL_FIELDS = ("m_b", "x_b", "rho_b", "h_b")
 _FLIGHT_FIELDS = ("qbar", "V", "p")
@@ -118,7 +118,7 @@ def _vehicle_values(vehicle: Vehicle) -> list[float]:
             "I_Y = I_Z, axisymmetric aerodynamics and no alphadot damping"
         )
     # the mass properties and geometry by name; the rest are the aerodynamic coefficients
-    body = {"m": vehicle.mass, "Ix": vehicle.Ix, "I": vehicle.Iy, "d": vehicle.d, "S": vehicle.S}
+    body = {"m": vehicle.mass, "Ix": vehicle.Ix, "It": vehicle.Iy, "d": vehicle.d, "S": vehicle.S}
     values = {**body, "y_cg": vehicle.y_cg, "z_cg": vehicle.z_cg}
     values |= {n: getattr(a, n) for n in _VEHICLE_FIELDS if n not in values}
     return [float(values[n]) for n in _VEHICLE_FIELDS]

@@ -144,7 +144,7 @@ def simulate_large_angle(
     a3, a5 = series.CN3 / series.CN1, series.CN5 / series.CN1
     values = {
         "m": vehicle.mass,
-        "I": I,
+        "It": I,
         "Ix": Ix,
         "d": vehicle.d,
         "S": float(vehicle.S),

@@ -188,7 +188,7 @@ def reentry_trajectory(
         "m": vehicle.mass,
         "S": float(vehicle.S),
         "d": vehicle.d,
-        "I": I,
+        "It": I,
         "Ix": Ix,
         "g": STANDARD_GRAVITY,
         "CN_pi2": _finite("reentry_trajectory", "CN_pi2", CN_pi2),

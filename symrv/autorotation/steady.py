@@ -77,7 +77,7 @@ def routh_criteria(law: str = "magnus") -> list[sp.Expr]:
 # ---------------------------------------------------------------------------
 # Compiled derived forms
 # ---------------------------------------------------------------------------
-_PARAMS = ("I", "Ix", "K", "L", "CM", "CMp", "Cnr", "CMq", "CMpr", "CMzo")
+_PARAMS = ("It", "Ix", "K", "L", "CM", "CMp", "Cnr", "CMq", "CMpr", "CMzo")
 
 
 @derived("the compiled autorotation functions (seed 003)")

@@ -109,7 +109,7 @@ def _build_vehicle(name: str) -> _Built:
         outputs = {f"coeff_{n}": r[f"coeff_{n}"] for n in "cfkl"}
         return _Built(outputs, params, _vehicle_resonances(), _max_real_part)
     if name == "lock_in":
-        symmetric = {s.I: s.Iy, s.CN_alpha: -s.CZ_alpha}
+        symmetric = {s.It: s.Iy, s.CN_alpha: -s.CZ_alpha}
         p_cr = symbolic.trim.ratio_definitions()["p_cr"]
         expr = (
             symbolic.lockin.roll_ratio_equation(True)
@@ -121,7 +121,7 @@ def _build_vehicle(name: str) -> _Built:
             {"value": expr}, {**params, **_extra_vehicle_parameters(name)}, _vehicle_resonances()
         )
     if name == "roll_torque":
-        symmetric = {s.I: s.Iy, s.CN_alpha: -s.CZ_alpha}
+        symmetric = {s.It: s.Iy, s.CN_alpha: -s.CZ_alpha}
         expr = (
             symbolic.roll.quasi_steady_pdot().xreplace(symmetric).xreplace(_vehicle_substitutions())
         )

@@ -45,7 +45,7 @@ else:
 
 #: Glossary names of the inputs of the compiled trim roll torque, in order.
 _INPUTS = (
-    "m Ix I d S qbar V p CA CN_alpha Cm_alpha Cm_q Cm_alphadot Cm_p_beta "
+    "m Ix It d S qbar V p CA CN_alpha Cm_alpha Cm_q Cm_alphadot Cm_p_beta "
     "Cl_p Cl0 Cm0 Cn0 CY0 CZ0 y_cg z_cg Jxy Jxz"
 ).split()
 
@@ -81,7 +81,7 @@ def _values(vehicle: Vehicle, condition: FlightCondition) -> list[float]:
     numbers = {
         "m": vehicle.mass,
         "Ix": vehicle.Ix,
-        "I": vehicle.Iy,
+        "It": vehicle.Iy,
         "d": vehicle.d,
         "S": vehicle.S,
         "qbar": condition.dynamic_pressure,

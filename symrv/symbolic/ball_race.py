@@ -513,9 +513,9 @@ def system_angle_equation() -> dict[str, sp.Expr]:
     """
     eq = geometric_axis_equation()
     params = fixed_ball_body().parameters
-    vehicle = {S.Iy: S.I, S.Iz: S.I, S.Jxy: 0, S.Jxz: 0, S.Jyz: 0, S.tau: 0}
+    vehicle = {S.Iy: S.It, S.Iz: S.It, S.Jxy: 0, S.Jxz: 0, S.Jyz: 0, S.tau: 0}
     reps = {
-        S.I: params[S.Iy].xreplace(vehicle),
+        S.It: params[S.Iy].xreplace(vehicle),
         S.Ix: params[S.Ix].xreplace(vehicle),
         S.m: params[S.m],
         S.Cm_alpha: params[S.Cm_alpha],

@@ -93,7 +93,7 @@ def _rates() -> tuple[sp.Matrix, sp.Matrix]:
 def _principal_symmetric_inertia() -> sp.Matrix:
     """The thesis's vehicle: principal axes, ``I_Y = I_Z = I`` (thesis Eq. 4-1)."""
     S = SYM
-    return inertia_tensor(S.Ix, S.I, S.I)
+    return inertia_tensor(S.Ix, S.It, S.It)
 
 
 def _race_force(frame: BallFrame) -> sp.Matrix:
@@ -336,7 +336,7 @@ class StationaryBallTrim:
 def _thesis_vehicle() -> dict[sp.Symbol, sp.Expr]:
     """The thesis's vehicle: principal axes, ``I_Y = I_Z = I`` (thesis Eq. 4-1)."""
     S = SYM
-    return {S.Iy: S.I, S.Iz: S.I, S.Jxy: 0, S.Jxz: 0, S.Jyz: 0}
+    return {S.Iy: S.It, S.Iz: S.It, S.Jxy: 0, S.Jxz: 0, S.Jyz: 0}
 
 
 @derived("the stationary-ball trim (thesis Eqs. 4-16, 4-17)")

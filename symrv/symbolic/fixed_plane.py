@@ -91,7 +91,7 @@ from symrv.symbolic.symbols import (
 
 #: The symbols of this module by Brunk's short names (``FP.K``, ``FP.CMp`` …), from the
 #: glossary (:func:`symrv.symbolic.symbols.fixed_plane_symbols`): ``FP.V``, ``FP.p``,
-#: ``FP.I``, ``FP.Ix`` are ``SYM.V``, ``SYM.p``, ``SYM.I``, ``SYM.Ix``; ``FP.q``, ``FP.r``
+#: ``FP.It``, ``FP.Ix`` are ``SYM.V``, ``SYM.p``, ``SYM.It``, ``SYM.Ix``; ``FP.q``, ``FP.r``
 #: are the fixed-plane rates ``SYM.q_fp``, ``SYM.r_fp``; ``FP.CM`` … ``FP.CMzo`` are
 #: ``SYM.CM_pi2``, ``SYM.CMp_pi2``, ``SYM.Cnr``, ``SYM.CMq``, ``SYM.CMpr``, ``SYM.CMzo``.
 FP = SimpleNamespace(**fixed_plane_symbols())
@@ -180,7 +180,7 @@ def euler_fixed_plane(axisymmetric: bool = True) -> sp.Matrix:
     R = _rx(phi)
     omega_b = frame_rates(C_fp * R, t)
     omega_b_dot = omega_b.diff(t)
-    Iy, Iz = (FP.I, FP.I) if axisymmetric else (FP.Iy, FP.Iz)
+    Iy, Iz = (FP.It, FP.It) if axisymmetric else (FP.Iy, FP.Iz)
     inertia = inertia_tensor(FP.Ix, Iy, Iz)
     M_fp = sp.Matrix([Mx, My, Mz])
     res_fp = R * euler_residual(inertia, omega_b, omega_b_dot, R.T * M_fp)
@@ -273,7 +273,7 @@ def two_moment_equations(law: str = "magnus") -> TwoMomentEquations:
         return sin_alpha if name in scaled else sp.Integer(1)
 
     My = (
-        FP.I
+        FP.It
         * FP.K
         * (
             FP.CM * f("CM")
@@ -282,7 +282,7 @@ def two_moment_equations(law: str = "magnus") -> TwoMomentEquations:
         )
     )
     Mz = (
-        FP.I
+        FP.It
         * FP.K
         * (-FP.CMp * f("CMp") * FP.L * FP.p + FP.Cnr * f("Cnr") * FP.L * FP.r + FP.CMzo * f("CMzo"))
     )
@@ -292,7 +292,7 @@ def two_moment_equations(law: str = "magnus") -> TwoMomentEquations:
     return TwoMomentEquations(
         state=(FP.theta, FP.q, FP.r),
         rhs=rhs,
-        moments=sp.Matrix([My, Mz]) / FP.I,
+        moments=sp.Matrix([My, Mz]) / FP.It,
         sin_alpha=sin_alpha,
     )
 
@@ -641,7 +641,7 @@ class LargeAngleEquations:
 
 PARAMETER_NAMES = (
     "m",
-    "I",
+    "It",
     "Ix",
     "d",
     "S",
@@ -744,7 +744,7 @@ def large_angle_equations() -> LargeAngleEquations:
             * ez
         )
     )
-    inertia = inertia_tensor(sy["Ix"], sy["I"], sy["I"])
+    inertia = inertia_tensor(sy["Ix"], sy["It"], sy["It"])
     om_dot = rotational_acceleration(inertia, om, moment)
     vel_dot = force / sy["m"] - om.cross(vel)
     e_dot = quaternion_rate(e, om, sy["k_q"])

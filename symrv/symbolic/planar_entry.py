@@ -53,7 +53,7 @@ ENTRY_PARAMETERS = (
     "m",
     "S",
     "d",
-    "I",
+    "It",
     "Ix",
     "g",
     "CN_pi2",
@@ -153,7 +153,7 @@ def planar_entry_equations(kind: str) -> PlanarEntryEquations:
         raise ValueError(f"planar_entry_equations.kind = {kind!r}: expected one of {ENTRY_KINDS}")
     par = {n: compiled_parameter_symbols()[n] for n in ENTRY_PARAMETERS}
     h, gamma, V, rho = SYM.h, SYM.gamma, SYM.V, SYM.rho
-    m, S, d, I, g = (par[n] for n in ("m", "S", "d", "I", "g"))  # noqa: E741
+    m, S, d, I, g = (par[n] for n in ("m", "S", "d", "It", "g"))  # noqa: E741
     state: tuple[sp.Symbol, ...] = (h, V, gamma)
     extra: list[sp.Expr] = []
     if kind == "tail_first":
@@ -166,7 +166,7 @@ def planar_entry_equations(kind: str) -> PlanarEntryEquations:
         spin = {  # FP.CM … FP.CMzo are these parameters already
             FP.K: rho * V**2 * S * d / (2 * I),
             FP.L: d / (2 * V),
-            FP.I: I,
+            FP.It: I,
             FP.Ix: par["Ix"],
             FP.CM: par["CM_pi2"],
             FP.Cnr: par["Cnr"],

@@ -564,7 +564,7 @@ def symmetric_vehicle_substitutions() -> dict[sp.Symbol, sp.Expr]:
     """
     s = SYM
     subs = dict(symmetric_substitutions())
-    subs.update({s.Iy: s.I, s.Iz: s.I, s.Jyz: 0})
+    subs.update({s.Iy: s.It, s.Iz: s.It, s.Jyz: 0})
     return subs
 
 
@@ -762,7 +762,7 @@ def roll_equation() -> RollEquation:
     s = SYM
     a = s.amp
     omega = sp.Matrix([s.p, a * s.q, a * s.r])
-    inertia = inertia_tensor(s.Ix, s.I, s.I, s.eta * s.Jxy, s.eta * s.Jxz, 0)
+    inertia = inertia_tensor(s.Ix, s.It, s.It, s.eta * s.Jxy, s.eta * s.Jxz, 0)
     moment = sp.Matrix([s.M_X, s.M_Y, s.M_Z])
     wdot = inertia.inv() * (moment - omega.cross(inertia * omega))
     pdot = wdot[0]

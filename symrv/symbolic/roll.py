@@ -239,7 +239,7 @@ def trim_roll_symbolic(drag: bool = False, second_order: bool = True) -> TrimRol
     >>> from symrv.symbolic.roll import trim_roll_symbolic
     >>> from symrv.symbolic.symbols import SYM
     >>> tr = trim_roll_symbolic()
-    >>> sp.simplify(tr.B - SYM.p**2 * (1 - SYM.Ix / SYM.I))  # Glover's Eq. 12
+    >>> sp.simplify(tr.B - SYM.p**2 * (1 - SYM.Ix / SYM.It))  # Glover's Eq. 12
     0
     """
     s = SYM
@@ -589,8 +589,8 @@ def quasi_steady_pdot() -> sp.Expr:
     M_X = roll.M_X.xreplace(sym).xreplace({s.alpha: alpha_T, s.beta: beta_T})
     steady = {
         s.M_X: M_X,
-        s.M_Y: -(s.I - s.Ix) * s.p * r_T,
-        s.M_Z: (s.I - s.Ix) * s.p * q_T,
+        s.M_Y: -(s.It - s.Ix) * s.p * r_T,
+        s.M_Z: (s.It - s.Ix) * s.p * q_T,
         s.q: q_T,
         s.r: r_T,
     }

@@ -22,7 +22,7 @@ Conventions (seeds 001, 002, 004; docs/api.md)
   ``CMp_pi2``, ``Cnr``, ``CMq``, ``CMpr``, ``CMzo``, the spellings of
   :class:`symrv.autorotation.LargeAngleMoments`, not the small-angle
   ``Cm_alpha``, ``Cn_r``, ``Cm_q``) and the rates about the non-rolling
-  fixed-plane axes (``q_fp``, ``r_fp``).  Its ``V``, ``p``, ``I``, ``I_X`` are
+  fixed-plane axes (``q_fp``, ``r_fp``).  Its ``V``, ``p``, ``It``, ``I_X`` are
   the glossary's (:func:`fixed_plane_symbols`).
 
 Bookkeeping tags
@@ -120,7 +120,7 @@ _ENTRIES: tuple[SymbolInfo, ...] = (
     SymbolInfo("Ix", "I_X", "kg*m**2", "axial moment of inertia", positive=True),
     SymbolInfo("Iy", "I_Y", "kg*m**2", "pitch moment of inertia", positive=True),
     SymbolInfo("Iz", "I_Z", "kg*m**2", "yaw moment of inertia", positive=True),
-    SymbolInfo("I", "I", "kg*m**2", "lateral moment of inertia, I = I_Y = I_Z", positive=True),
+    SymbolInfo("It", "I", "kg*m**2", "transverse moment of inertia, I = I_Y = I_Z", positive=True),
     SymbolInfo("Jxy", "J_{XY}", "kg*m**2", "product of inertia +∫xy dm"),
     SymbolInfo("Jxz", "J_{XZ}", "kg*m**2", "product of inertia +∫xz dm"),
     SymbolInfo("Jyz", "J_{YZ}", "kg*m**2", "product of inertia +∫yz dm"),
@@ -415,7 +415,7 @@ _ENTRIES: tuple[SymbolInfo, ...] = (
     # move by up to ~1e-8 relative.  These models are compiled, never simplified, so their
     # parameter vectors keep these real symbols, named apart from the glossary's.
     SymbolInfo("m_real", "m", "kg", "vehicle mass, real parameter of the compiled models"),
-    SymbolInfo("I_real", "I", "kg*m**2", "transverse inertia I, real compiled parameter"),
+    SymbolInfo("It_real", "I", "kg*m**2", "transverse inertia I, real compiled parameter"),
     SymbolInfo("Ix_real", "I_X", "kg*m**2", "axial inertia I_X, real compiled parameter"),
     SymbolInfo("d_real", "d", "m", "reference length, real compiled parameter"),
     SymbolInfo("S_real", "S", "m**2", "reference area, real compiled parameter"),
@@ -694,7 +694,7 @@ def fixed_plane_symbols() -> dict[str, sp.Symbol]:
     the quantity is the glossary's it is the glossary's symbol, with the same
     assumptions: ``t``, ``V`` (positive), ``p`` (the axial spin ``φ̇ − ψ̇ sin θ``
     is the roll rate about the body X axis, which the fixed-plane x axis is),
-    ``I`` (``= I_Y = I_Z``, positive), ``Ix``, ``Iy``, ``Iz``.  The rates
+    ``It`` (``I = I_Y = I_Z``, positive), ``Ix``, ``Iy``, ``Iz``.  The rates
     ``q``, ``r`` are about the non-rolling y, z axes, not the body's, hence
     ``q_fp``, ``r_fp``; the coefficients are Brunk's moments at α = 90°, not the
     small-angle derivatives (module docstring).
@@ -702,7 +702,7 @@ def fixed_plane_symbols() -> dict[str, sp.Symbol]:
     Returns
     -------
     dict
-        ``t, I, Iy, Iz, Ix, K, L, V, p, q, r, theta, psidot, s`` (``sin θ``),
+        ``t, It, Iy, Iz, Ix, K, L, V, p, q, r, theta, psidot, s`` (``sin θ``),
         ``c`` (``cos θ``, positive), ``lam`` (a root of the cubic), ``eps``
         (the tag of the approximate roots), ``CM, CMp, Cnr, CMq, CMpr, CMzo``.
 
@@ -715,7 +715,7 @@ def fixed_plane_symbols() -> dict[str, sp.Symbol]:
     """
     glossary = {
         "t": "t",
-        "I": "I",
+        "It": "It",
         "Iy": "Iy",
         "Iz": "Iz",
         "Ix": "Ix",
@@ -813,7 +813,7 @@ def compiled_parameter_symbols() -> dict[str, sp.Symbol]:
     >>> par["m"].name, par["CM"] is par["CM_pi2"] is SYM.CM_pi2
     ('m_real', True)
     """
-    real = {n: f"{n}_real" for n in ("m", "I", "Ix", "d", "S", "rho", "g", "k_q")}
+    real = {n: f"{n}_real" for n in ("m", "It", "Ix", "d", "S", "rho", "g", "k_q")}
     glossary = {
         **real,
         "CM": "CM_pi2",

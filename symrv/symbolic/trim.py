@@ -67,7 +67,7 @@ def ratio_definitions() -> dict[str, sp.Expr]:
     Jxz/(I - Ix)
     """
     s = SYM
-    chi_I = s.I - s.Ix
+    chi_I = s.It - s.Ix
     p_cr = sp.sqrt(-s.Cm_alpha * s.qbar * s.S * s.d / chi_I)  # p > 0
     rho = 2 * s.qbar / s.V**2
     mu = (
@@ -122,7 +122,7 @@ def ratio_form() -> sp.Expr:
     p_pos = w["p_pos"]
     pos = {
         s.Cm_alpha: -w["mCma"],
-        s.I: s.Ix + w["dI"],
+        s.It: s.Ix + w["dI"],
         s.p: p_pos,
     }
     defs = {k: v.xreplace(pos) for k, v in ratio_definitions().items()}

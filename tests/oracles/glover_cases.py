@@ -146,7 +146,7 @@ def physical(expr: sp.Expr) -> sp.Expr:
     """
     cma, cmq, chi, cna, ca = sp.symbols("Cma_abs Cmq_abs chi CNa_pos CA_pos", positive=True)
     x_pos = sp.Symbol("B_over_E_pos", positive=True)
-    reps = {s.Cm_alpha: -cma, s.Cm_q: -cmq, s.Ix: chi * s.I, s.CN_alpha: cna, s.CA: ca}
+    reps = {s.Cm_alpha: -cma, s.Cm_q: -cmq, s.Ix: chi * s.It, s.CN_alpha: cna, s.CA: ca}
     reps.update({x: x_pos for x in sp.sympify(expr).free_symbols if x.name == "B_over_E"})
     return sp.sympify(expr).xreplace(reps)
 

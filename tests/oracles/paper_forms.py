@@ -59,7 +59,7 @@ def seed004_pair() -> dict[str, sp.Expr]:
 
 def seed001_complex() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """Seed 001 Eq. 1: Ā, B̄, C̄ (HC-EQ-1 [T])."""
-    q, S, V, m, d, Iv, Ix, p = s.qbar, s.S, s.V, s.m, s.d, s.I, s.Ix, s.p
+    q, S, V, m, d, Iv, Ix, p = s.qbar, s.S, s.V, s.m, s.d, s.It, s.Ix, s.p
     CNa = s.CN_alpha
     A = -(
         q * S / (m * V) * (s.CA - CNa)
@@ -87,7 +87,7 @@ def seed001_complex() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
 def _thesis_shorthand():
     """Thesis notation: I' = I/(QSd), M' = mV/(QS), δY = −y_cg, δZ = −z_cg."""
     QS = s.qbar * s.S
-    Ip = s.I / (QS * s.d)
+    Ip = s.It / (QS * s.d)
     Mp = s.m * s.V / QS
     dY, dZ = -s.y_cg, -s.z_cg
     return QS, Ip, Mp, dY, dZ
@@ -101,7 +101,7 @@ def thesis_principal(printed_sign: bool = False) -> tuple[sp.Expr, sp.Expr, sp.E
     gives the first G_P term with the OCR's ``+`` sign.
     """
     _, Ip, Mp, dY, dZ = _thesis_shorthand()
-    d, V, p, Ix, Iv = s.d, s.V, s.p, s.Ix, s.I
+    d, V, p, Ix, Iv = s.d, s.V, s.p, s.Ix, s.It
     CN, CM, CMd, CMp = s.CN_alpha, s.Cm_alpha, s.Cm_q, s.Cm_p_beta
     E_P = -CMd * d / (2 * V * Ip) + CN / Mp + I * p * (2 - Ix / Iv)
     F_P = (
@@ -123,7 +123,7 @@ def thesis_principal(printed_sign: bool = False) -> tuple[sp.Expr, sp.Expr, sp.E
 def thesis_geometric(beta_J: sp.Symbol, alpha_J: sp.Symbol) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """Thesis Eq. 2-23: E, F, G with θ_J = β_J + iα_J (TH-EQ-2-23 [R])."""
     _, Ip, Mp, dY, dZ = _thesis_shorthand()
-    d, V, p, Ix, Iv = s.d, s.V, s.p, s.Ix, s.I
+    d, V, p, Ix, Iv = s.d, s.V, s.p, s.Ix, s.It
     CN, CM, CMd, CMp = s.CN_alpha, s.Cm_alpha, s.Cm_q, s.Cm_p_beta
     theta_J = beta_J + I * alpha_J
     E = -d * CMd / (2 * V * Ip) + CN / Mp + I * p * (2 - Ix / Iv)
@@ -151,7 +151,7 @@ def thesis_geometric(beta_J: sp.Symbol, alpha_J: sp.Symbol) -> tuple[sp.Expr, sp
 
 def seed001_roll(M_X: sp.Expr) -> sp.Expr:
     """Seed 001 Eq. 6 as reconstructed (HC-EQ-6 [R])."""
-    Ix, Iv, p, q, r = s.Ix, s.I, s.p, s.q, s.r
+    Ix, Iv, p, q, r = s.Ix, s.It, s.p, s.q, s.r
     return (M_X + (s.Jxy * (s.M_Y - Ix * p * r) + s.Jxz * (s.M_Z + Ix * p * q)) / Iv) / Ix
 
 
@@ -322,17 +322,17 @@ def thesis_particular_solution(lam, mu_t, Cno, Cmo, Cxo, dY, dZ, CMt, bJ, aJ):
 
 def thesis_mu() -> sp.Expr:
     """Thesis Eq. 3-1 μ = p_cr[d(C_Mpθ + C_Mθ̇)/(2V C_Mθ) − (I − I_x)C_Nθ/(m d V C_Mθ)], p > 0."""
-    p_cr = sp.sqrt(-s.Cm_alpha * s.qbar * s.S * s.d / (s.I - s.Ix))
+    p_cr = sp.sqrt(-s.Cm_alpha * s.qbar * s.S * s.d / (s.It - s.Ix))
     return p_cr * (
         s.d * (s.Cm_p_beta + s.Cm_q) / (2 * s.V * s.Cm_alpha)
-        - (s.I - s.Ix) * s.CN_alpha / (s.m * s.d * s.V * s.Cm_alpha)
+        - (s.It - s.Ix) * s.CN_alpha / (s.m * s.d * s.V * s.Cm_alpha)
     )
 
 
 def thesis_roll_ratio(lam, pcr_rate):
     """Thesis Eq. 3-2 (TH-EQ-3-2), δY, δZ per unit d, in the glossary symbols (p > 0)."""
     QS = s.qbar * s.S
-    p_cr = sp.sqrt(-s.Cm_alpha * QS * s.d / (s.I - s.Ix))
+    p_cr = sp.sqrt(-s.Cm_alpha * QS * s.d / (s.It - s.Ix))
     Ixp = s.Ix / (QS * s.d)
     dY, dZ = -s.y_cg / s.d, -s.z_cg / s.d
     CN = s.CN_alpha

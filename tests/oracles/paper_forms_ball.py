@@ -45,8 +45,8 @@ def thesis_moments_body(tangential_sign: int = 1) -> sp.Matrix:
     return sp.Matrix(
         [
             s.pdot * s.Ix + rho * Ft,
-            s.qdot * s.I - s.p * s.r * (s.I - s.Ix) + k * x * Ft * c - (x * Fn - rho * Fx) * sn,
-            s.rdot * s.I + s.p * s.q * (s.I - s.Ix) + k * x * Ft * sn + (x * Fn - rho * Fx) * c,
+            s.qdot * s.It - s.p * s.r * (s.It - s.Ix) + k * x * Ft * c - (x * Fn - rho * Fx) * sn,
+            s.rdot * s.It + s.p * s.q * (s.It - s.Ix) + k * x * Ft * sn + (x * Fn - rho * Fx) * c,
         ]
     )
 
@@ -59,14 +59,14 @@ def thesis_moments_ball_frame(tangential_sign: int = -1) -> sp.Matrix:
     """
     c, sn = _cs()
     x, rho = s.x_b, s.rho_b
-    dI = s.I - s.Ix
+    dI = s.It - s.Ix
     return sp.Matrix(
         [
             s.Ix * s.pdot + rho * s.Fb_t,
-            s.I * (s.qdot * c + s.rdot * sn)
+            s.It * (s.qdot * c + s.rdot * sn)
             + tangential_sign * x * s.Fb_t
             - s.p * dI * (s.r * c - s.q * sn),
-            s.I * (-s.qdot * sn + s.rdot * c)
+            s.It * (-s.qdot * sn + s.rdot * c)
             + s.p * dI * (s.r * sn + s.q * c)
             + x * s.Fb_n
             - rho * s.Fb_x,
@@ -127,9 +127,9 @@ def thesis_G_Pb() -> sp.Expr:
     m, x, rho, p, q, r = s.m_r, s.x_b, s.rho_b, s.p, s.q, s.r
     e = c + I * sn
     return (
-        m * p * x**2 * (q + I * r) / s.I
-        - m * x * rho * p**2 * e / s.I
-        - m * rho**2 * p * (q * c + r * sn) * e / s.I
+        m * p * x**2 * (q + I * r) / s.It
+        - m * x * rho * p**2 * e / s.It
+        - m * rho**2 * p * (q * c + r * sn) * e / s.It
     )
 
 
@@ -143,7 +143,7 @@ def system_pitch_stiffness() -> sp.Expr:
 
 def inertia_IA() -> sp.Expr:
     """I_A = I + m x² (thesis Eq. 4-16 list)."""
-    return s.I + MR * s.x_b**2
+    return s.It + MR * s.x_b**2
 
 
 def thesis_p_cr_squared() -> sp.Expr:

@@ -16,7 +16,7 @@ with the signs the report's *stated relations* require:
 * Eqs. 3-8 and BR-EQ-9 as in docs/equations.md.
 
 Glossary: C_Mπ/2 → FP.CM, C_Mpπ/2 → FP.CMp, C_nr → FP.Cnr, C_Mq → FP.CMq,
-C_Mpr → FP.CMpr, C_Mzo → FP.CMzo, I → FP.I, I_x → FP.Ix, θ_ss → FP.theta,
+C_Mpr → FP.CMpr, C_Mzo → FP.CMzo, I → FP.It, I_x → FP.Ix, θ_ss → FP.theta,
 ψ̇_ss → FP.psidot.
 """
 
@@ -34,7 +34,7 @@ PSF = LBF / FT**2
 
 def J() -> sp.Expr:
     """Effective inertia ratio ``I_x/I − K L² C_Mpr`` of Eq. 2 and Eq. 6."""
-    return FP.Ix / FP.I - FP.K * FP.L**2 * FP.CMpr
+    return FP.Ix / FP.It - FP.K * FP.L**2 * FP.CMpr
 
 
 def eq1_yaw_rate(sign: int = 1) -> sp.Expr:
@@ -72,17 +72,17 @@ def eq3_yaw_rate() -> sp.Expr:
 
 def eq4_attitude() -> sp.Expr:
     """Eq. 4, first form: ``sin θ = K C_Mπ/2 / (ψ̇² (1 − I_x/I))``."""
-    return FP.K * FP.CM / (FP.psidot**2 * (1 - FP.Ix / FP.I))
+    return FP.K * FP.CM / (FP.psidot**2 * (1 - FP.Ix / FP.It))
 
 
 def eq4_velocity_free() -> sp.Expr:
     """Eq. 4 with Eq. 3: ``sin θ/cos²θ = K L² C_Mπ/2 C_nr² / ((1 − I_x/I) C_Mzo²)`` (RHS)."""
-    return FP.K * FP.L**2 * FP.CM * FP.Cnr**2 / ((1 - FP.Ix / FP.I) * FP.CMzo**2)
+    return FP.K * FP.L**2 * FP.CM * FP.Cnr**2 / ((1 - FP.Ix / FP.It) * FP.CMzo**2)
 
 
 def eq5_flat_spin() -> sp.Expr:
     """Eq. 5, very flat spins: ``tan θ ≈ K C_Mπ/2 / (r_ss² (1 − I_x/I))``."""
-    return FP.K * FP.CM / (FP.r**2 * (1 - FP.Ix / FP.I))
+    return FP.K * FP.CM / (FP.r**2 * (1 - FP.Ix / FP.It))
 
 
 def eq6_static(CMp: float, Cnr: float, J_value: float) -> bool:
@@ -108,8 +108,8 @@ def br_eq0_elevation() -> sp.Expr:
     """
     qdot, M = sp.symbols("qdot M_theta")
     return (
-        FP.I * qdot
-        + FP.I * FP.psidot**2 * sp.sin(FP.theta) * sp.cos(FP.theta)
+        FP.It * qdot
+        + FP.It * FP.psidot**2 * sp.sin(FP.theta) * sp.cos(FP.theta)
         - FP.Ix * FP.p * FP.psidot * sp.cos(FP.theta)
         - M
     )

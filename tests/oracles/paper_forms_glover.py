@@ -153,7 +153,7 @@ def equivalent_vehicle() -> dict[sp.Symbol, sp.Expr]:
         g_X: -s.CA * s.qbar * s.S / W,
         M: s.m,
         I_X: s.Ix,
-        I_t: s.I,
+        I_t: s.It,
         q_D: s.qbar,
         V: s.V,
         S: s.S,
@@ -168,7 +168,7 @@ def equivalent_vehicle() -> dict[sp.Symbol, sp.Expr]:
 # --- seed 001 (Hodapp & Clark 1971) ------------------------------------------
 def seed001_p_cr_squared() -> sp.Expr:
     """HC-EQ-5 [T]: ``p_cr² = −C_mα q'S d/(I − I_X)``."""
-    return -s.Cm_alpha * s.qbar * s.S * s.d / (s.I - s.Ix)
+    return -s.Cm_alpha * s.qbar * s.S * s.d / (s.It - s.Ix)
 
 
 def seed001_mu_magnitude() -> sp.Expr:
@@ -180,9 +180,9 @@ def seed001_mu_magnitude() -> sp.Expr:
     num = (
         -sp.sqrt(rho)
         * s.S
-        * ((s.CA - s.CN_alpha) / (2 * s.m) + s.d**2 / 4 * (s.Cm_q + s.Cm_p_beta) / (s.I - s.Ix))
+        * ((s.CA - s.CN_alpha) / (2 * s.m) + s.d**2 / 4 * (s.Cm_q + s.Cm_p_beta) / (s.It - s.Ix))
     )
-    return num / sp.sqrt(-s.Cm_alpha * s.S * s.d / (2 * (s.I - s.Ix)))
+    return num / sp.sqrt(-s.Cm_alpha * s.S * s.d / (2 * (s.It - s.Ix)))
 
 
 def seed001_trim(lam, mu, beta_TR, alpha_TR, delta_beta=0, delta_alpha=0):

@@ -42,7 +42,7 @@ def _random_points(n: int, seed: int):
     rng = np.random.default_rng(seed)
     for _ in range(n):
         yield {
-            FP.I: rng.uniform(0.5, 2.0),
+            FP.It: rng.uniform(0.5, 2.0),
             FP.Ix: rng.uniform(0.01, 0.3),
             FP.K: rng.uniform(0.1, 3),
             FP.L: rng.uniform(1e-3, 0.05),
@@ -80,7 +80,7 @@ def test_fixed_plane_euler_equations_match_steady_coning_dynamics_br_eq0():
     symrv's p = φ̇ − ψ̇ sin θ carries +I_x p ψ̇ cos θ (docs/equations.md's p the opposite sign)."""
     eq = F.two_moment_equations()
     qdot = eq.rhs[1] - eq.moments[0]  # inertial part of q̇
-    derived = FP.I * (-qdot.subs(FP.r, FP.psidot * sp.cos(FP.theta)))
+    derived = FP.It * (-qdot.subs(FP.r, FP.psidot * sp.cos(FP.theta)))
     typed = P.br_eq0_elevation().subs({sp.Symbol("qdot"): 0, sp.Symbol("M_theta"): 0})
     # same equation with p → −p (sign of the axial spin) and the moments moved across
     assert _close(derived, typed.subs(FP.p, -FP.p))
@@ -98,7 +98,7 @@ def test_roll_angle_drops_out_only_for_axisymmetric_bodies():
     dphi = gen.diff(phi)
     assert all(sp.simplify(e.subs(FP.Iz, FP.Iy)) == 0 for e in dphi)
     assert any(sp.simplify(e) != 0 for e in dphi)
-    assert sp.simplify(gen.subs({FP.Iy: FP.I, FP.Iz: FP.I}) - sym) == sp.zeros(3, 1)
+    assert sp.simplify(gen.subs({FP.Iy: FP.It, FP.Iz: FP.It}) - sym) == sp.zeros(3, 1)
 
 
 def test_sin_alpha_is_cos_theta_in_vertical_descent():
@@ -158,7 +158,7 @@ def test_magnus_attitude_stated_sign_relations_br_t():
     ∝ C_nr and ∝ 1/C_Mpπ/2; a large negative Magnus moment gives nose-down with C_Mπ/2 > 0."""
     s = F.steady_state_magnus().sin_theta
     assert sp.simplify(s.diff(FP.CM) - FP.K * FP.Cnr**2 / (FP.CMp**2 * FP.p**2)) == 0
-    num = {FP.I: 1, FP.Ix: 0.1, FP.K: 1.0, FP.L: 0.01, FP.CMpr: 0, FP.CM: 0, FP.p: 5, FP.Cnr: -14}
+    num = {FP.It: 1, FP.Ix: 0.1, FP.K: 1.0, FP.L: 0.01, FP.CMpr: 0, FP.CM: 0, FP.p: 5, FP.Cnr: -14}
     assert float(s.subs({**num, FP.CMp: -8})) < 0 < float(s.subs({**num, FP.CMp: 8}))
     assert sp.simplify(s.diff(FP.CMpr) * FP.CMp / FP.Cnr) == FP.K * FP.L**2
     assert sp.simplify(s - s.subs(FP.p, -FP.p)) == 0
@@ -188,7 +188,7 @@ def test_flap_spin_eqs_3_4_5():
     e = data.extra
     rho = atmosphere.density(0.0)
     V = e["descent_velocity_sl_fps"] * FT
-    f5 = sp.lambdify([FP.K, FP.CM, FP.r, FP.Ix, FP.I], P.eq5_flat_spin())
+    f5 = sp.lambdify([FP.K, FP.CM, FP.r, FP.Ix, FP.It], P.eq5_flat_spin())
     for CM in (0.02, 0.2, 1.0, 4.45):
         aero = A.LargeAngleMoments(Cnr=e["Cnr_sub"], CMq=e["CMq_sub"], CM_pi2=CM, CMzo=-3.02)
         ss = A.steady_state(b, aero, rho, V, None)
@@ -203,7 +203,7 @@ def test_special_case_p_equals_minus_psidot_sin_theta():
     ss = F.steady_state_aligned()
     assert sp.simplify(P.eq2a_special_case().subs(sp.sin(FP.theta), ss.sin_theta)) == 0
     w2 = ss.psidot**2
-    pt = {FP.I: 1, FP.Ix: 0.1, FP.K: 1, FP.L: 0.01, FP.CMpr: 0, FP.Cnr: -14, FP.CMp: 20}
+    pt = {FP.It: 1, FP.Ix: 0.1, FP.K: 1, FP.L: 0.01, FP.CMpr: 0, FP.Cnr: -14, FP.CMp: 20}
     assert float(w2.subs({**pt, FP.CM: 1})) > 0
     assert float((ss.psidot**2).subs({**pt, FP.CM: -1})) < 0
 
@@ -347,8 +347,8 @@ def test_static_condition_eq6():
     typed = -FP.K * FP.L * FP.Cnr * FP.p**2 * (FP.CMp**2 - FP.Cnr**2 * Jx**2) / FP.Cnr**2
     assert sp.simplify(c3_coeff - typed) == 0
     rng = np.random.default_rng(2)
-    f = sp.lambdify([FP.K, FP.L, FP.Cnr, FP.p, FP.CMp, FP.Ix, FP.I, FP.CMpr], c3_coeff)
-    g = sp.lambdify([FP.Cnr, FP.CMp, FP.Ix, FP.I, FP.K, FP.L, FP.CMpr], s0.subs(FP.p, 1))
+    f = sp.lambdify([FP.K, FP.L, FP.Cnr, FP.p, FP.CMp, FP.Ix, FP.It, FP.CMpr], c3_coeff)
+    g = sp.lambdify([FP.Cnr, FP.CMp, FP.Ix, FP.It, FP.K, FP.L, FP.CMpr], s0.subs(FP.p, 1))
     for _ in range(200):
         K, L = rng.uniform(0.1, 2), rng.uniform(1e-3, 0.05)
         Cnr, CMp = rng.uniform(-30, 10), rng.uniform(-5, 5)
@@ -549,7 +549,7 @@ def test_six_dof_casadi_integrator_matches_scipy():
     f = casadi.Function("f", [dae["x"], dae["p"]], [dae["ode"]])
     vals = dict(
         m=body.mass,
-        I=body.Iy,
+        It=body.Iy,
         Ix=body.Ix,
         d=body.d,
         S=body.S,

@@ -408,7 +408,7 @@ def test_seed001_truncation_is_complex_aoa_equation(seed001):
 
 def test_x3_B_over_E_is_lambda_squared(glover, first_order):
     """X-3: Glover's B/E ≡ λ² with p_cr² = E/(1 − χ); without the Eq. 13 product, seed 001's λ²."""
-    chi = s.Ix / s.I
+    chi = s.Ix / s.It
     assert sp.cancel(glover.B / glover.E - s.p**2 / (glover.E / (1 - chi))) == 0
     assert sp.cancel(first_order.B / first_order.E - s.p**2 / PG.seed001_p_cr_squared()) == 0
 
@@ -475,7 +475,7 @@ def _values(vehicle, cond):
         s.p: cond.roll_rate,
         s.m: vehicle.mass,
         s.Ix: vehicle.Ix,
-        s.I: vehicle.Iy,
+        s.It: vehicle.Iy,
         s.d: vehicle.d,
         s.S: vehicle.S,
         s.y_cg: vehicle.y_cg,

@@ -19,7 +19,7 @@ from tests.oracles.compare import assert_equal_at_random_points
 LAM, PCR_RATE = roll_ratio_symbols()["lam"], roll_ratio_symbols()["pcr_rate"]
 REGION = {
     s.Cm_alpha: -sp.Symbol("mCma", positive=True),
-    s.I: s.Ix + sp.Symbol("dI", positive=True),
+    s.It: s.Ix + sp.Symbol("dI", positive=True),
 }
 
 

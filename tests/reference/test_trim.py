@@ -139,7 +139,7 @@ def test_trim_angle_equals_complex_equation_and_ratios(p):
         xi, rel=1e-12
     )
     vals = symbol_values(parameter_values(vehicle, RHO))
-    vals.update({s.qbar: cond.dynamic_pressure, s.V: V, s.p: p, s.I: vehicle.Iy})
+    vals.update({s.qbar: cond.dynamic_pressure, s.V: V, s.p: p, s.It: vehicle.Iy})
     assert complex(trim_derivation.trim_symbolic().subs(vals)) == pytest.approx(xi, rel=1e-12)
 
 
@@ -201,7 +201,7 @@ def test_thesis_eq3_1_particular_solution():
     G0 = eq.C.subs({s.CY0: 0, s.CZ0: 0, s.Cm_q: 0, s.Cm_p_beta: 0, s.pdot: 0})
     G0 = G0.subs(s.CN_alpha, 0)
     xi = G0 / eq.B.subs(s.pdot, 0)
-    lam = s.p / sp.sqrt(-s.Cm_alpha * s.qbar * s.S * s.d / (s.I - s.Ix))
+    lam = s.p / sp.sqrt(-s.Cm_alpha * s.qbar * s.S * s.d / (s.It - s.Ix))
     b_ref, a_ref = P.thesis_particular_solution(
         lam,
         P.thesis_mu(),
@@ -216,7 +216,7 @@ def test_thesis_eq3_1_particular_solution():
     )
     region = {
         s.Cm_alpha: -sp.Symbol("mCma", positive=True),
-        s.I: s.Ix + sp.Symbol("dI", positive=True),
+        s.It: s.Ix + sp.Symbol("dI", positive=True),
     }
     assert_equal_at_random_points(xi.subs(region), (b_ref + sp.I * a_ref).subs(region), seed=31)
 
@@ -244,8 +244,8 @@ def test_thesis_principal_axis_formulation_equals_seed001_products_of_inertia():
         trim_derivation.trim_symbolic()
         .subs(
             {
-                s.Jxy: (s.I - s.Ix) * beta_J,
-                s.Jxz: (s.I - s.Ix) * alpha_J,
+                s.Jxy: (s.It - s.Ix) * beta_J,
+                s.Jxz: (s.It - s.Ix) * alpha_J,
                 s.Cm0: 0,
                 s.Cn0: 0,
                 s.y_cg: 0,
@@ -266,7 +266,7 @@ def test_thesis_principal_axis_formulation_equals_seed001_products_of_inertia():
     thesis = (eq.C.subs(principal_trim) / eq.B).subs(rates_off)
     region = {
         s.Cm_alpha: -sp.Symbol("mCma", positive=True),
-        s.I: s.Ix + sp.Symbol("dI", positive=True),
+        s.It: s.Ix + sp.Symbol("dI", positive=True),
     }
     assert_symbolically_equal(hc.subs(region), thesis.subs(region))
     assert_equal_at_random_points(hc.subs(region), thesis.subs(region), seed=12)

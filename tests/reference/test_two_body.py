@@ -306,7 +306,7 @@ def test_moment_equations_hold_on_the_full_model():
     f = TB.ball_frame()
     Fb = tb.ball_force
     comps = [(Fb.T * e)[0] for e in (sp.Matrix([1, 0, 0]), f.n, f.t)]
-    M0 = BR.moment_equations().body.xreplace({s.I: s.Iy})
+    M0 = BR.moment_equations().body.xreplace({s.It: s.Iy})
     rhs = tb.rhs
     M0 = M0.xreplace({s.Fb_x: comps[0], s.Fb_n: comps[1], s.Fb_t: comps[2]})
     M0 = M0.xreplace({s.pdot: rhs[3], s.qdot: rhs[4], s.rdot: rhs[5]})
@@ -316,7 +316,7 @@ def test_moment_equations_hold_on_the_full_model():
     ad = (vd[2] * V - s.w * Vd) / V**2
     bd = (vd[1] * V - s.v * Vd) / V**2
     M_aero = aero_loads(s.w / V, s.v / V, s.p, s.q, s.r, ad, bd, V, tagged=False).moment
-    printed = PB.thesis_moments_body(tangential_sign=+1).xreplace({s.I: s.Iy})
+    printed = PB.thesis_moments_body(tangential_sign=+1).xreplace({s.It: s.Iy})
     printed = printed.xreplace({s.Fb_x: comps[0], s.Fb_n: comps[1], s.Fb_t: comps[2]})
     printed = printed.xreplace({s.pdot: rhs[3], s.qdot: rhs[4], s.rdot: rhs[5]})
     fn = sp.lambdify(_symbols(), M0 - M_aero, "numpy", cse=True)
@@ -365,7 +365,7 @@ def _theta_model(expr):
 
 
 # random points for the trim: a statically stable system, I_A > I_x
-_TRIM_REGION = {s.I: s.Ix + sp.Symbol("dI", positive=True)}
+_TRIM_REGION = {s.It: s.Ix + sp.Symbol("dI", positive=True)}
 
 
 def test_stationary_trim_eqs_4_16_4_17_without_corrections():
@@ -451,7 +451,7 @@ def test_fixed_ball_is_seed001_cg_offset_plus_product_of_inertia(p, phi):
             s.qbar: cond.dynamic_pressure,
             s.V: cond.velocity,
             s.p: p,
-            s.I: veh.Iy,
+            s.It: veh.Iy,
             s.m_b: m_b,
             s.x_b: x_b,
             s.rho_b: rho_b,

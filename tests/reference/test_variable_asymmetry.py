@@ -132,7 +132,7 @@ def test_H_against_the_printed_form(y):
     # the c.g. shift is m_b ρ/m_t (thesis text after 4-14), not m_r ρ/m_t
     C, D = 1 - y["lam"] ** 2, y["mu"] * y["lam"]
     corrected = printed + (m_r - S.m_b) * S.rho_b * S.CA / (m_t * bt.C_Mtheta * S.d) / (C**2 + D**2)
-    fixed = {S.I: 4.7, S.Ix: 0.47, S.m: 43.0, S.d: 1.07, S.CN_alpha: 0.7}
+    fixed = {S.It: 4.7, S.Ix: 0.47, S.m: 43.0, S.d: 1.07, S.CN_alpha: 0.7}
     assert max_relative_difference(bt.H, corrected, fixed=fixed) < 1e-12
     assert 1e-3 < max_relative_difference(bt.H, printed, fixed=fixed) < 0.1
 
@@ -145,7 +145,7 @@ def test_system_stiffness_is_omega2_times_C_plus_iD():
     mu = bt.mu.xreplace(mass_substitutions())
     target = sae["omega2"] * ((1 - lam**2) + sp.I * mu * lam)
     fixed = {
-        S.I: 4.7,
+        S.It: 4.7,
         S.Ix: 0.47,
         S.m: 43.0,
         S.d: 1.07,

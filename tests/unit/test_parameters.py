@@ -99,7 +99,7 @@ def test_parameter_values_name_every_vehicle_field():
         assert values[name] == expected, name
         assert theta[SIX_DOF.index(name)] == expected, name
     assert values["CN_alpha"] == vehicle.aero.CN_alpha
-    assert ("I" in values) == (vehicle.Iy == vehicle.Iz)
+    assert ("It" in values) == (vehicle.Iy == vehicle.Iz)
     assert symbol_values(values)[SYM.Cl0] == 0.00031
 
 
