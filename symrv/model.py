@@ -57,6 +57,7 @@ __all__ = [
     "Vehicle",
     "echo",
     "finite_real",
+    "real_value",
 ]
 
 import difflib
@@ -161,27 +162,58 @@ class ParameterError(ValueError):
         return (type(self), (self.owner, self.field, self.value, self.expected))
 
 
-def _real(owner: str, name: str, value: object, unit: str = "") -> float:
-    """Return ``value`` as a finite float in ``unit``, or raise :class:`ParameterError`.
+def real_value(
+    owner: str, name: str, value: object, unit: str = "", *, positive: bool = False
+) -> float:
+    """The one check of a physical input: ``value`` as a finite float in the SI ``unit``.
 
-    ``value`` is a number in ``unit``, a ``"number unit"`` string or a pint quantity.
+    Every field of the data model and every physical argument of the simulator
+    and the autorotation theory goes through it, so that all of them take the
+    same inputs and word their errors alike.
+
+    Parameters
+    ----------
+    owner, name : str
+        The class or function and its field or argument (for the message).
+    value : object
+        A number in ``unit``, a ``"number unit"`` string or a pint quantity.
+    unit : str, optional
+        The SI unit the input is documented in (a key of
+        :data:`symrv.units.UNIT_KINDS`; ``""`` for a dimensionless number).
+    positive : bool, optional
+        Refuse a value ≤ 0.
+
+    Returns
+    -------
+    float
+        The value in SI.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``owner.name``, the value and what was expected.
+
+    Examples
+    --------
+    >>> from symrv.model import real_value
+    >>> round(real_value("InitialState", "altitude", "180000 ft", "m"), 9)
+    54864.0
+    >>> real_value("Ball", "mass", "-1 lb", "kg", positive=True)
+    Traceback (most recent call last):
+    ...
+    symrv.model.ParameterError: Ball.mass = '-1 lb': expected a positive finite number (kg)
     """
     try:
-        value = si_value(value, unit)
+        si = si_value(value, unit)
     except ValueError as exc:
         raise ParameterError(owner, name, value, str(exc)) from None
-    out = finite_real(value)
+    out = finite_real(si)
+    suffix = f" ({unit})" if unit else ""
     if out is None:
-        suffix = f" ({unit})" if unit else ""
-        expected = "a finite number" if _is_real(value) else "a real number"
+        expected = "a finite number" if _is_real(si) else "a real number"
         raise ParameterError(owner, name, value, f"{expected}{suffix}")
-    return out
-
-
-def _positive(owner: str, name: str, value: object, unit: str) -> float:
-    out = _real(owner, name, value, unit)
-    if not out > 0.0:
-        raise ParameterError(owner, name, value, f"a positive finite number ({unit})")
+    if positive and not out > 0.0:
+        raise ParameterError(owner, name, value, f"a positive finite number{suffix}")
     return out
 
 
@@ -284,7 +316,7 @@ class Aero:
                     raise ParameterError("Aero", f.name, value, "a real number")
                 derived.add(f.name)
                 continue
-            object.__setattr__(self, f.name, _real("Aero", f.name, value))
+            object.__setattr__(self, f.name, real_value("Aero", f.name, value))
         for name in derived:
             source, sign = _AERO_DERIVED[name]
             object.__setattr__(self, name, sign * getattr(self, source) + 0.0)
@@ -437,11 +469,13 @@ class Vehicle:
         own = "Vehicle"
         for name in ("mass", "Ix", "Iy", "Iz", "d"):
             object.__setattr__(
-                self, name, _positive(own, name, getattr(self, name), _VEHICLE_UNITS[name])
+                self,
+                name,
+                real_value(own, name, getattr(self, name), _VEHICLE_UNITS[name], positive=True),
             )
         for name in ("Jxy", "Jxz", "Jyz", "y_cg", "z_cg"):
             object.__setattr__(
-                self, name, _real(own, name, getattr(self, name), _VEHICLE_UNITS[name])
+                self, name, real_value(own, name, getattr(self, name), _VEHICLE_UNITS[name])
             )
         if self.S is None:
             area = 0.25 * math.pi * (self.d * self.d)  # a product overflows to inf, ** raises
@@ -450,7 +484,7 @@ class Vehicle:
             object.__setattr__(self, "S", area)
             object.__setattr__(self, "defaulted", frozenset({"S"}))
         else:
-            object.__setattr__(self, "S", _positive(own, "S", self.S, "m²"))
+            object.__setattr__(self, "S", real_value(own, "S", self.S, "m²", positive=True))
             object.__setattr__(self, "defaulted", frozenset())
         if not isinstance(self.aero, Aero):
             raise ParameterError(own, "aero", self.aero, "an Aero instance")
@@ -652,17 +686,17 @@ class FlightCondition:
 
     def __post_init__(self) -> None:
         own = "FlightCondition"
-        speed = _positive(own, "velocity", self.velocity, "m/s")
+        speed = real_value(own, "velocity", self.velocity, "m/s", positive=True)
         if speed > MAX_SPEED:
             raise ParameterError(own, "velocity", self.velocity, f"a speed ≤ {MAX_SPEED:g} m/s")
         object.__setattr__(self, "velocity", speed)
-        rho = _real(own, "density", self.density, "kg/m³")
+        rho = real_value(own, "density", self.density, "kg/m³")
         if not 0.0 <= rho <= MAX_DENSITY:
             raise ParameterError(
                 own, "density", self.density, f"a density from 0 to {MAX_DENSITY:g} kg/m³"
             )
         object.__setattr__(self, "density", rho)
-        p = _real(own, "roll_rate", self.roll_rate, "rad/s")
+        p = real_value(own, "roll_rate", self.roll_rate, "rad/s")
         if abs(p) > MAX_ROLL_RATE:
             raise ParameterError(own, "roll_rate", self.roll_rate, f"|p| ≤ {MAX_ROLL_RATE:g} rad/s")
         object.__setattr__(self, "roll_rate", p)
@@ -699,7 +733,7 @@ class FlightCondition:
         -------
         FlightCondition
         """
-        h = _real("FlightCondition", "altitude", h, "m")
+        h = real_value("FlightCondition", "altitude", h, "m")
         return cls(
             velocity=velocity, density=float(air_density(h, atmosphere)), roll_rate=roll_rate
         )

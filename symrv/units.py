@@ -15,7 +15,7 @@ dimension is checked against the expected kind (:data:`_KINDS`).
 
 from __future__ import annotations
 
-__all__ = ["UNIT_KINDS", "finite_real", "parse_quantity", "si_value"]
+__all__ = ["UNIT_KINDS", "finite_real", "parse_quantity", "quantity_example", "si_value"]
 
 import functools
 import math
@@ -96,6 +96,28 @@ UNIT_KINDS: dict[str, str] = {
     "Pa": "pressure",
     "": "coefficient",
 }
+
+
+def quantity_example(kind: str) -> str:
+    """A unit string of a kind, for messages and help texts (``"length"`` → ``"1.25 ft"``).
+
+    Parameters
+    ----------
+    kind : str
+        A kind of :data:`UNIT_KINDS` (``"length"``, ``"angular_rate"``, ...).
+
+    Returns
+    -------
+    str
+        An example the parser takes.
+
+    Examples
+    --------
+    >>> from symrv.units import quantity_example
+    >>> quantity_example("angular_rate")
+    '1080 deg/s'
+    """
+    return _KINDS[kind].example
 
 
 def _is_real(value: object) -> bool:

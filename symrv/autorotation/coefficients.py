@@ -26,28 +26,15 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
 from symrv import symbolic
 from symrv._lazy import lazy_import
 from symrv.cache import derived
-from symrv.model import Vehicle
+from symrv.model import Vehicle, real_value
 
 if TYPE_CHECKING:
     import sympy as sp
 else:
     sp = lazy_import("sympy")
-
-
-def _finite(owner: str, name: str, value: Any, positive: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise TypeError(f"{owner}.{name}: expected a real number, got {value!r}")
-    x = float(value)
-    if not math.isfinite(x):
-        raise ValueError(f"{owner}.{name} = {value!r}: expected a finite number")
-    if positive and x <= 0:
-        raise ValueError(f"{owner}.{name} = {value!r}: expected a positive number")
-    return x
 
 
 def axisymmetric_inertia(vehicle: Vehicle, *, rtol: float = 1e-9) -> tuple[float, float]:
@@ -162,7 +149,7 @@ class LargeAngleMoments:
 
     def __post_init__(self) -> None:
         for n in _MOMENT_FIELDS:
-            object.__setattr__(self, n, _finite("LargeAngleMoments", n, getattr(self, n)))
+            object.__setattr__(self, n, real_value("LargeAngleMoments", n, getattr(self, n)))
         if self.alpha_law not in ("magnus", "all"):
             raise ValueError(
                 f"LargeAngleMoments.alpha_law = {self.alpha_law!r}: expected 'magnus' or "
@@ -224,7 +211,7 @@ class SeriesAero:
 
     def __post_init__(self) -> None:
         for n in ("CN1", "CN3", "CN5", "Cx0", "Cx2", "CNp1", "CNp3", "CNp5"):
-            object.__setattr__(self, n, _finite("SeriesAero", n, getattr(self, n)))
+            object.__setattr__(self, n, real_value("SeriesAero", n, getattr(self, n)))
         if self.CN1 == 0.0:
             raise ValueError("SeriesAero.CN1 = 0.0: the sin α fit needs C_Nα ≠ 0 (Table I/II)")
 
@@ -290,14 +277,22 @@ def strip_coefficients(
     >>> round(c["CMq"] / c["Cnr"], 12)  # strip theory: C_Mq = 2 C_nr
     2.0
     """
-    for n, v in (("length", length), ("d", d), ("S", S), ("C_DC", C_DC), ("eta", eta)):
-        _finite("strip_coefficients", n, v, positive=True)
-    xb = _finite("strip_coefficients", "x_cg_from_base", x_cg_from_base)
+    length, d, S, C_DC, eta = (
+        real_value("strip_coefficients", n, v, unit, positive=True)
+        for n, v, unit in (
+            ("length", length, "m"),
+            ("d", d, "m"),
+            ("S", S, "m²"),
+            ("C_DC", C_DC, ""),
+            ("eta", eta, ""),
+        )
+    )
+    xb = real_value("strip_coefficients", "x_cg_from_base", x_cg_from_base, "m")
     if not 0.0 < xb < length:
         raise ValueError(
             f"strip_coefficients.x_cg_from_base = {x_cg_from_base!r} m: expected "
             f"a station inside the body, 0 < x < length = {length!r} m"
         )
     names, f = _strip_compiled()
-    values = f(length - xb, xb, d, S, C_DC, eta, _finite("strip_coefficients", "C_Fp", C_Fp))
+    values = f(length - xb, xb, d, S, C_DC, eta, real_value("strip_coefficients", "C_Fp", C_Fp))
     return {n: float(v) for n, v in zip(names, values, strict=True)}

@@ -23,9 +23,9 @@ import numpy as np
 
 from symrv import atmosphere, symbolic
 from symrv._lazy import lazy_import
-from symrv.autorotation.coefficients import LargeAngleMoments, _finite, axisymmetric_inertia
+from symrv.autorotation.coefficients import LargeAngleMoments, axisymmetric_inertia
 from symrv.cache import derived
-from symrv.model import STANDARD_GRAVITY, Vehicle
+from symrv.model import STANDARD_GRAVITY, Vehicle, real_value
 from symrv.quasi_steady import density_expression
 
 if TYPE_CHECKING:
@@ -178,11 +178,11 @@ def reentry_trajectory(
     if kind == "autorotative":
         _check_flap_spin(spin)
     Ix, I = axisymmetric_inertia(vehicle)  # noqa: E741 - the report's transverse inertia
-    V0 = _finite("reentry_trajectory", "velocity0", velocity0, positive=True)
-    h0 = _finite("reentry_trajectory", "altitude0", altitude0)
-    g0 = _finite("reentry_trajectory", "gamma0", gamma0)
-    M_end = _finite("reentry_trajectory", "mach_end", mach_end, positive=True)
-    dt = _finite("reentry_trajectory", "output_step", output_step, positive=True)
+    V0 = real_value("reentry_trajectory", "velocity0", velocity0, "m/s", positive=True)
+    h0 = real_value("reentry_trajectory", "altitude0", altitude0, "m")
+    g0 = real_value("reentry_trajectory", "gamma0", gamma0, "rad")
+    M_end = real_value("reentry_trajectory", "mach_end", mach_end, positive=True)
+    dt = real_value("reentry_trajectory", "output_step", output_step, "s", positive=True)
     moments = spin if kind == "autorotative" else None
     values = {
         "m": vehicle.mass,
@@ -191,10 +191,10 @@ def reentry_trajectory(
         "It": I,
         "Ix": Ix,
         "g": STANDARD_GRAVITY,
-        "CN_pi2": _finite("reentry_trajectory", "CN_pi2", CN_pi2),
-        "CA_pi": _finite("reentry_trajectory", "CA_pi", CA_pi),
-        "CM_pi2": moments.CM_pi2 if moments else _finite("reentry_trajectory", "CM_pi2", CM_pi2),
-        "CMq": moments.CMq if moments else _finite("reentry_trajectory", "CMq", CMq),
+        "CN_pi2": real_value("reentry_trajectory", "CN_pi2", CN_pi2),
+        "CA_pi": real_value("reentry_trajectory", "CA_pi", CA_pi),
+        "CM_pi2": moments.CM_pi2 if moments else real_value("reentry_trajectory", "CM_pi2", CM_pi2),
+        "CMq": moments.CMq if moments else real_value("reentry_trajectory", "CMq", CMq),
         "Cnr": moments.Cnr if moments else 0.0,
         "CMpr": moments.CMpr if moments else 0.0,
         "CMzo": moments.CMzo if moments else 0.0,

@@ -32,9 +32,9 @@ import numpy as np
 
 from symrv import symbolic
 from symrv._lazy import lazy_import
-from symrv.autorotation.coefficients import LargeAngleMoments, _finite, axisymmetric_inertia
+from symrv.autorotation.coefficients import LargeAngleMoments, axisymmetric_inertia
 from symrv.cache import derived
-from symrv.model import STANDARD_GRAVITY, Vehicle
+from symrv.model import STANDARD_GRAVITY, Vehicle, real_value
 from symrv.stability import hurwitz_conditions, is_stable, routh_array
 
 if TYPE_CHECKING:
@@ -219,10 +219,10 @@ class NoAutorotation:
 
 
 def _validate_condition(density: Any, velocity: Any, roll_rate: Any) -> tuple[float, float, Any]:
-    rho = _finite("steady_state", "density", density, positive=True)
-    V = _finite("steady_state", "velocity", velocity, positive=True)
+    rho = real_value("steady_state", "density", density, "kg/m³", positive=True)
+    V = real_value("steady_state", "velocity", velocity, "m/s", positive=True)
     if roll_rate is not None:
-        roll_rate = _finite("steady_state", "roll_rate", roll_rate)
+        roll_rate = real_value("steady_state", "roll_rate", roll_rate, "rad/s")
     return rho, V, roll_rate
 
 
@@ -436,10 +436,10 @@ def descent_velocity(mass: float, density: float, planform_area: float, C_DC: fl
     >>> round(descent_velocity(booster.mass, 0.6527, 3.97 * booster.d**2, 1.15), 1)
     95.4
     """
-    m = _finite("descent_velocity", "mass", mass, positive=True)
-    rho = _finite("descent_velocity", "density", density, positive=True)
-    Sp = _finite("descent_velocity", "planform_area", planform_area, positive=True)
-    C = _finite("descent_velocity", "C_DC", C_DC, positive=True)
+    m = real_value("descent_velocity", "mass", mass, "kg", positive=True)
+    rho = real_value("descent_velocity", "density", density, "kg/m³", positive=True)
+    Sp = real_value("descent_velocity", "planform_area", planform_area, "m²", positive=True)
+    C = real_value("descent_velocity", "C_DC", C_DC, positive=True)
     return float(_descent_compiled()(m * STANDARD_GRAVITY, rho, Sp, C))
 
 
@@ -508,8 +508,8 @@ def similarity_parameters(
     >>> round(similarity_parameters(cone, 0.0948, 75.0, roll_rate=98.3).spin_ratio, 4)
     0.0999
     """
-    rho = _finite("similarity_parameters", "density", density, positive=True)
-    V = _finite("similarity_parameters", "velocity", velocity, positive=True)
+    rho = real_value("similarity_parameters", "density", density, "kg/m³", positive=True)
+    V = real_value("similarity_parameters", "velocity", velocity, "m/s", positive=True)
     Ix, I = axisymmetric_inertia(vehicle)  # noqa: E741 - the report's transverse inertia
     d = vehicle.d
     L = d / (2.0 * V)

@@ -22,6 +22,7 @@ from symrv.atmosphere import density
 from symrv.cache import derived
 from symrv.maps.catalogue import Criterion
 from symrv.model import ParameterError
+from symrv.units import UNIT_KINDS, quantity_example, si_value
 
 #: Flight condition used for the parameters not mapped or fixed: seed 004's
 #: reference entry (21,600 ft/s, p_i = 18.85 rad/s) at 30 km.
@@ -187,10 +188,10 @@ def _check_axis(field: str, rng: Any, n: Any, p: Parameter) -> tuple[float, floa
             )
         rng = p.default_range
     try:
-        lo, hi = (float(v) for v in rng)
+        lo, hi = (float(si_value(v, p.unit)) for v in rng)
     except (TypeError, ValueError):
         raise ParameterError(
-            "stability_map", field, rng, f"a pair (lo, hi) of finite numbers{unit}"
+            "stability_map", field, rng, f"a pair (lo, hi) of finite numbers{unit}{_or(p)}"
         ) from None
     if not (math.isfinite(lo) and math.isfinite(hi)):
         raise ParameterError("stability_map", field, rng, f"finite lo and hi{unit}")
@@ -203,13 +204,23 @@ def _check_axis(field: str, rng: Any, n: Any, p: Parameter) -> tuple[float, floa
     return lo, hi, int(n)
 
 
-def _finite(name: str, value: Any) -> float:
+def _or(p: Parameter, plural: bool = True) -> str:
+    """``" or quantities such as '1.25 ft'"`` for a parameter with a unit kind."""
+    kind = UNIT_KINDS.get(p.unit)
+    if not p.unit or kind is None:
+        return ""
+    what = "quantities" if plural else "a quantity"
+    return f" or {what} such as {quantity_example(kind)!r}"
+
+
+def _finite(name: str, value: Any, p: Parameter | None = None) -> float:
+    """A fixed value (of parameter ``p``, in its SI unit, a unit string or a quantity)."""
+    unit = "" if p is None else p.unit
+    expected = "a finite number" + (f" ({unit}){_or(p, False)}" if p is not None and unit else "")
     try:
-        out = float(value)
+        out = float(si_value(value, unit))
     except (TypeError, ValueError):
-        raise ParameterError(
-            "stability_map", f"fixed[{name!r}]", value, "a finite number"
-        ) from None
+        raise ParameterError("stability_map", f"fixed[{name!r}]", value, expected) from None
     if not math.isfinite(out):
-        raise ParameterError("stability_map", f"fixed[{name!r}]", value, "a finite number")
+        raise ParameterError("stability_map", f"fixed[{name!r}]", value, expected)
     return out

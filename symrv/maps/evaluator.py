@@ -68,9 +68,8 @@ class _Evaluator:
         self.table = _parameter_table(criterion)
         self.atmosphere = atmosphere
         self.grid = _grid_evaluator(criterion.name, backend, resonances, threads)
-        self.fixed = {
-            _parameter(k, self.table, criterion).name: _finite(k, v) for k, v in fixed.items()
-        }
+        parameters = {k: _parameter(k, self.table, criterion) for k in fixed}
+        self.fixed = {parameters[k].name: _finite(k, v, parameters[k]) for k, v in fixed.items()}
         self.base = self._base_inputs(vehicle)
 
     def _base_inputs(self, vehicle: Vehicle | None) -> dict[str, float]:

@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from symrv.model import Vehicle
+from symrv.model import Vehicle, real_value
 from symrv.simulate.integrators import (
     INTEGRATORS,
     MAX_STEPS,
@@ -31,7 +31,7 @@ from symrv.simulate.integrators import (
     _StopEvents,
 )
 from symrv.simulate.models import ATMOSPHERES, EARTH_MODELS, MODES, US1976_TOP, _select_model
-from symrv.simulate.state import Ball, InitialState, _check_positive, _finite, _short
+from symrv.simulate.state import Ball, InitialState, _check_positive, _short
 from symrv.simulate.trajectory import Trajectory, _trajectory
 
 #: Most output times of one run (13 states: about 100 MB of output).
@@ -274,7 +274,7 @@ def _validate(
     ):
         if value not in valid:
             raise ValueError(f"six_dof: {name} = {value!r}: expected one of {', '.join(valid)}")
-    t_end = _check_positive("t_end", t_end)
+    t_end = _check_positive("t_end", t_end, "s")
     rtol = _check_positive("rtol", rtol)
     atol = _check_positive("atol", atol)
     quaternion_gain = _check_positive("quaternion_gain", quaternion_gain)
@@ -291,9 +291,9 @@ def _validate(
             f"six_dof: n_out = {_short(n_out)}: expected from 2 to {MAX_N_OUT:_} output times"
         )
     if max_total_alpha is not None:
-        max_total_alpha = _check_positive("max_total_alpha", max_total_alpha)
+        max_total_alpha = _check_positive("max_total_alpha", max_total_alpha, "rad")
     if stop_altitude is not None:
-        stop_altitude = _finite("six_dof", "stop_altitude", stop_altitude, "m")
+        stop_altitude = real_value("six_dof", "stop_altitude", stop_altitude, "m")
 
     if isinstance(atmosphere, str):
         if atmosphere not in ATMOSPHERES:
@@ -308,7 +308,7 @@ def _validate(
             )
         atm_key, rho_value = atmosphere, 1.0
     else:
-        rho_value = _finite("six_dof", "atmosphere", atmosphere, "kg/m³")
+        rho_value = real_value("six_dof", "atmosphere", atmosphere, "kg/m³")
         if rho_value < 0:
             raise ValueError(f"six_dof: atmosphere = {atmosphere!r}: expected a density ≥ 0 kg/m³")
         atm_key = "constant"

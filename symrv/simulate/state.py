@@ -4,8 +4,9 @@
 :class:`Ball` (a mass in a circular race, thesis Ch. IV) check their
 fields on construction; :func:`body_velocity`, :func:`body_to_ned` and
 :func:`quaternion_from_matrix` turn an initial state into body-axis
-velocity and attitude. The helpers ``_finite``, ``_short`` (:func:`symrv.model.echo`) and
-``_check_positive`` word the validation errors of the whole simulator.
+velocity and attitude. Every number is checked by :func:`symrv.model.real_value`,
+the data model's own check, so the simulator takes what the model takes (SI
+numbers, unit strings, pint quantities) and words its errors alike.
 """
 
 from __future__ import annotations
@@ -24,29 +25,8 @@ from typing import Any
 
 import numpy as np
 
-from symrv.model import MAX_SPEED, Vehicle, echo
+from symrv.model import MAX_SPEED, Vehicle, echo, real_value
 from symrv.parameters import BALL
-from symrv.units import si_value
-
-
-def _finite(owner: str, name: str, value: Any, unit: str) -> float:
-    try:
-        value = si_value(value, unit)
-    except ValueError as exc:
-        raise ValueError(f"{owner}.{name} = {_short(value)}: expected {exc}") from None
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"{owner}.{name} = {_short(value)}: expected a real number in {unit}"
-        ) from None
-    except OverflowError:  # an integer beyond the float range
-        x = math.inf
-    if isinstance(value, bool) or not math.isfinite(x):
-        raise ValueError(
-            f"{owner}.{name} = {_short(value)}: expected a finite real number in {unit}"
-        )
-    return x
 
 
 def _short(value: Any, limit: int = 60) -> str:
@@ -54,11 +34,8 @@ def _short(value: Any, limit: int = 60) -> str:
     return echo(value, limit)
 
 
-def _check_positive(name: str, value: Any) -> float:
-    x = _finite("six_dof", name, value, "")
-    if x <= 0:
-        raise ValueError(f"six_dof: {name} = {value!r}: expected a number > 0")
-    return x
+def _check_positive(name: str, value: Any, unit: str = "") -> float:
+    return real_value("six_dof", name, value, unit, positive=True)
 
 
 @dataclass(frozen=True)
@@ -99,7 +76,7 @@ class InitialState:
     def __post_init__(self) -> None:
         units = {"altitude": "m", "velocity": "m/s", "p": "rad/s", "q": "rad/s", "r": "rad/s"}
         for name in self.__dataclass_fields__:
-            value = _finite("InitialState", name, getattr(self, name), units.get(name, "rad"))
+            value = real_value("InitialState", name, getattr(self, name), units.get(name, "rad"))
             object.__setattr__(self, name, value)
         if self.altitude < 0:
             raise ValueError(
@@ -178,7 +155,7 @@ class Ball:
             value = getattr(self, name)
             if name == "body_radius" and value is None:
                 continue
-            object.__setattr__(self, name, _finite("Ball", name, value, unit))
+            object.__setattr__(self, name, real_value("Ball", name, value, unit))
         if self.mass <= 0:
             raise ValueError(f"Ball.mass = {self.mass!r}: expected a mass > 0 kg")
         if self.radius <= 0:
@@ -232,7 +209,7 @@ def _rz(a: float) -> np.ndarray:
 
 
 def body_velocity(initial: InitialState) -> np.ndarray:
-    """Body-axis velocity ``(u, v, w)`` of an initial state (``α = atan2(w, u)``, ``β = asin(v/V)``).
+    """Body-axis velocity ``(u, v, w)`` of an initial state from its angles ``α``, ``β``.
 
     Parameters
     ----------

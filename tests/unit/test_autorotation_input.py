@@ -107,8 +107,8 @@ def test_autorotative_reentry_needs_a_flap_spin(body):
 
 def test_bad_numbers_are_named():
     """Field name and value in every message (docs/api.md)."""
-    with pytest.raises(TypeError, match=r"LargeAngleMoments\.Cnr"):
-        A.LargeAngleMoments(Cnr="-5", CMq=-5)  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match=r"LargeAngleMoments\.Cnr = 'fast': expected a"):
+        A.LargeAngleMoments(Cnr="fast", CMq=-5)  # type: ignore[arg-type]
     with pytest.raises(ValueError, match=r"Cnr = 0\.0"):
         A.LargeAngleMoments(Cnr=0.0, CMq=-5)
     with pytest.raises(ValueError, match=r"LargeAngleMoments\.CM_pi2 = nan"):

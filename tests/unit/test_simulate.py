@@ -83,8 +83,8 @@ def test_an_output_grid_beyond_its_bounds_is_refused_before_allocating(rvrtv, n_
     [
         ({"atmosphere": "martian"}, "atmosphere = 'martian': expected one of us1976, exponential"),
         ({"atmosphere": -1.0}, "atmosphere = -1.0: expected a density ≥ 0"),
-        ({"rtol": 0.0}, "rtol = 0.0: expected a number > 0"),
-        ({"atol": -1e-9}, "atol = -1e-09: expected a number > 0"),
+        ({"rtol": 0.0}, "six_dof.rtol = 0.0: expected a positive finite number"),
+        ({"atol": -1e-9}, "six_dof.atol = -1e-09: expected a positive finite number"),
         ({"rtol": float("nan")}, "rtol = nan"),
         ({"integrator": "euler"}, "integrator = 'euler': expected one of cvodes"),
         ({"mode": "bogus"}, "mode = 'bogus'"),
