@@ -156,8 +156,8 @@ def _dpi(text: str) -> float:
     return value
 
 
-def plot_options(p: argparse.ArgumentParser, what: str) -> None:
-    """Add ``--plot FILE`` (the format follows the suffix) and ``--dpi``.
+def plot_options(p: argparse.ArgumentParser, what: str, *, units: bool = False) -> None:
+    """Add ``--plot FILE`` (the format follows the suffix), ``--dpi`` and, if asked, ``--units``.
 
     Parameters
     ----------
@@ -165,6 +165,9 @@ def plot_options(p: argparse.ArgumentParser, what: str) -> None:
         The command's parser.
     what : str
         What the figure shows, for the help.
+    units : bool, optional
+        Add ``--units si|imperial``, the unit system of a figure with
+        dimensional axes (:mod:`symrv.plotting.units`).
     """
     p.add_argument(
         "--plot", metavar="FILE", help=f"write a figure of {what} (.png, .pdf or .svg by suffix)"
@@ -175,6 +178,13 @@ def plot_options(p: argparse.ArgumentParser, what: str) -> None:
         metavar="DPI",
         help="resolution of a PNG figure, dots per inch (default 120)",
     )
+    if units:
+        p.add_argument(
+            "--units",
+            **one_of(
+                ("si", "imperial"), "unit system of the figure (imperial: ft, kft, ft/s, psf)"
+            ),
+        )
 
 
 def one_of(choices: Sequence[str], what: str) -> dict[str, Any]:

@@ -112,7 +112,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--level", type=float, help="boundary level (default the criterion's)")
     p.add_argument("--atmosphere", **one_of(ATMOSPHERES, "atmosphere model for the altitude"))
-    plot_options(p, "the map")
+    plot_options(p, "the map", units=True)
     json_option(p)
 
 
@@ -197,7 +197,7 @@ def cmd_map(args: argparse.Namespace) -> int:
         kwargs["level"] = args.level
     m = maps.stability_map(vehicle, args.criterion, args.x, args.y, ranges[0], ranges[1], **kwargs)
     if args.plot:
-        plotting.save(m.plot(), args.plot, dpi=args.dpi)
+        plotting.save(m.plot(units=args.units), args.plot, dpi=args.dpi)
     doc = m.to_dict()
     if args.json:
         print(json.dumps(doc, indent=2))

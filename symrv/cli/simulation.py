@@ -109,7 +109,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
             "'t [s]', 'dynamic_pressure [Pa]' and 'velocity [m/s]' (the --csv of a run will do)"
         ),
     )
-    plot_options(p, "the trajectory")
+    plot_options(p, "the trajectory", units=True)
     json_option(p)
 
 
@@ -167,7 +167,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.csv:
         traj.to_csv(args.csv)
     if args.plot:
-        traj.plot(args.plot, dpi=args.dpi)
+        traj.plot(args.plot, dpi=args.dpi, units=args.units)
     summary = {"vehicle": vehicle.name or str(args.vehicle), **traj.to_dict()}
     if args.json:
         print(json.dumps(summary, indent=2, sort_keys=True))

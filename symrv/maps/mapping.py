@@ -62,7 +62,9 @@ class StabilityMap:
     vehicle : str or None
         Vehicle name (vehicle criteria).
     fixed : dict of str to float
-        Fixed parameter values given.
+        Fixed parameter values given, SI.
+    fixed_units : dict of str to str
+        Their SI units (``""`` for a ratio or coefficient).
     trajectory : tuple of numpy.ndarray or None
         ``(x, y)`` of a trajectory to overlay.
     tol : float
@@ -85,6 +87,7 @@ class StabilityMap:
     y_label: str
     vehicle: str | None = None
     fixed: dict[str, float] = field(default_factory=dict)
+    fixed_units: dict[str, str] = field(default_factory=dict)
     trajectory: tuple[np.ndarray, np.ndarray] | None = None
     tol: float = 1e-10
 
@@ -100,20 +103,23 @@ class StabilityMap:
         ok = np.isfinite(self.values)
         return float(self.region[ok].mean()) if ok.any() else math.nan
 
-    def plot(self, ax: Any = None) -> Any:
+    def plot(self, ax: Any = None, *, units: str = "si") -> Any:
         """Draw the map: region shaded, traced boundaries, resonance lines, trajectory.
 
         Parameters
         ----------
         ax : matplotlib.axes.Axes, optional
             Axes to draw into; a new figure otherwise.
+        units : str, optional
+            ``"si"`` (default; altitude in km) or ``"imperial"`` (ft/s, kft, psf,
+            ...) for the axes and the fixed values of the title.
 
         Returns
         -------
         matplotlib.figure.Figure
             The figure (write it with :func:`symrv.plotting.save`).
         """
-        return plotting_maps.plot_stability_map(self, ax=ax)
+        return plotting_maps.plot_stability_map(self, ax=ax, units=units)
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-able summary: axes, criterion, region fractions, boundary points, units.
@@ -313,6 +319,7 @@ def stability_map(
         y_label=py.label,
         vehicle=None if veh is None else (veh.name or "vehicle"),
         fixed=dict(ev.fixed),
+        fixed_units={name: ev.table[name].unit for name in ev.fixed},
         trajectory=traj,
         tol=float(tol),
     )

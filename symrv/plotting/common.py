@@ -40,6 +40,7 @@ from matplotlib.figure import Figure
 from matplotlib.path import Path as MPath
 
 from symrv.io import atomic_write_bytes, atomic_write_text
+from symrv.plotting.units import display
 
 #: Significant digits kept in the plotted data (far beyond what a figure shows,
 #: and beyond the reproducibility of any integrated series).
@@ -233,11 +234,13 @@ def plot_region_map(
     return fig
 
 
-def plot_trajectory(t: np.ndarray, states: Mapping[str, np.ndarray], *, title: str = "") -> Any:
+def plot_trajectory(
+    t: np.ndarray, states: Mapping[str, np.ndarray], *, title: str = "", units: str = "si"
+) -> Any:
     """Three stacked panels of a simulated trajectory against time.
 
     Total angle of attack (deg); roll rate with ``±p_cr`` (rad/s); altitude
-    (km) where it is known.
+    (km, or kft in imperial units) where it is known.
 
     Parameters
     ----------
@@ -247,6 +250,8 @@ def plot_trajectory(t: np.ndarray, states: Mapping[str, np.ndarray], *, title: s
         Named histories (``total_alpha``, ``p``, ``p_cr``, ``altitude``).
     title : str, optional
         Figure title.
+    units : str, optional
+        ``"si"`` (default) or ``"imperial"`` (:mod:`symrv.plotting.units`).
 
     Returns
     -------
@@ -261,11 +266,12 @@ def plot_trajectory(t: np.ndarray, states: Mapping[str, np.ndarray], *, title: s
         axes[1].plot(t, states["p_cr"], "b--", lw=0.8, label=r"$\pm p_{cr}$")
         axes[1].plot(t, -states["p_cr"], "b--", lw=0.8)
     h = states["altitude"]
+    scale, h_unit = display("m", [1e6], units)  # km or kft whatever the range
     if np.any(np.isfinite(h)):
-        axes[2].plot(t, h / 1000.0, "k-", lw=1.0)
+        axes[2].plot(t, h * scale, "k-", lw=1.0)
     finish_axes(axes[0], ylabel="total angle of attack, deg", title=title)
     finish_axes(axes[1], ylabel="roll rate, rad/s", legend=LEGEND)
-    finish_axes(axes[2], xlabel="time, s", ylabel="altitude, km")
+    finish_axes(axes[2], xlabel="time, s", ylabel=f"altitude, {h_unit}")
     fig.tight_layout()
     return fig
 

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from symrv.plotting.common import figure, finish_axes
+from symrv.plotting.units import check_units, display, relabel
 
 _RESONANCE_STYLES = ("--", ":", "-.")
 #: The resonance lines' labels as mathtext.
@@ -26,21 +27,18 @@ _MATH_LABELS = {
 }
 
 
-def _display(unit: str, label: str, values: np.ndarray) -> tuple[float, str]:
-    """Scale and label of an axis as printed: lengths of kilometres in km."""
-    if unit == "m" and np.nanmax(np.abs(values)) >= 5_000.0 and label.endswith(", m"):
-        return 1e-3, label[: -len(", m")] + ", km"
-    return 1.0, label
-
-
-def _title(m: Any) -> str:
+def _title(m: Any, units: str) -> str:
     """What the map shows: the vehicle (or the ratio form), the region, the fixed values."""
     head = f"{m.vehicle}: " if m.vehicle else "ratio form: "
-    fixed = ", ".join(f"{name} = {value:.4g}" for name, value in sorted(m.fixed.items()))
+    shown = []
+    for name, value in sorted(m.fixed.items()):
+        scale, unit = display(m.fixed_units.get(name, ""), value, units)
+        shown.append(f"{name} = {value * scale:.4g}" + (f" {unit}" if unit else ""))
+    fixed = ", ".join(shown)
     return head + m.criterion.region + (f"\n{fixed}" if fixed else "")
 
 
-def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
+def plot_stability_map(stability_map: Any, ax: Any = None, *, units: str = "si") -> Any:
     """Draw a stability map (seed 004 Eq. 40 map style).
 
     Parameters
@@ -49,6 +47,9 @@ def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
         The computed map.
     ax : matplotlib.axes.Axes, optional
         Axes to draw into; a new figure otherwise.
+    units : str, optional
+        Unit system of the axes and the title's fixed values: ``"si"`` (lengths
+        of kilometres in km) or ``"imperial"`` (ft, kft, ft/s, psf, ...).
 
     Returns
     -------
@@ -56,13 +57,15 @@ def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
         The figure.
     """
     m = stability_map
+    units = check_units(units)
     if ax is None:
         fig = figure()
         ax = fig.axes[0]
     else:
         fig = ax.figure
-    sx, x_label = _display(m.x_unit, m.x_label, m.x)
-    sy, y_label = _display(m.y_unit, m.y_label, m.y)
+    sx, x_unit = display(m.x_unit, m.x, units)
+    sy, y_unit = display(m.y_unit, m.y, units)
+    x_label, y_label = relabel(m.x_label, m.x_unit, x_unit), relabel(m.y_label, m.y_unit, y_unit)
     x, y = m.x * sx, m.y * sy
     region = m.region.astype(float)
     if np.any(m.region):  # legend entries only for what is drawn
@@ -106,7 +109,7 @@ def plot_stability_map(stability_map: Any, ax: Any = None) -> Any:
         ax,
         xlabel=x_label,
         ylabel=y_label,
-        title=_title(m),
+        title=_title(m, units),
         xlim=(x[0], x[-1]),
         ylim=(y[0], y[-1]),
         legend={"fontsize": 7, "loc": "best"},

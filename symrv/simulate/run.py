@@ -209,17 +209,7 @@ def six_dof(
         run, stepper, outputs, events, checked.t_end, n_out, chunk, max_steps
     )
     trajectory = _trajectory(t, x, run, termination, outputs)
-    return dataclasses.replace(trajectory, caption=_caption(vehicle, initial, mode))
-
-
-def _caption(vehicle: Vehicle, initial: InitialState, mode: str) -> str:
-    """What a figure of the run is of: vehicle, mode and initial condition."""
-    start = [] if mode == "prescribed" else [f"h0 = {initial.altitude / 1000:.4g} km"]
-    start += [f"V0 = {initial.velocity:.5g} m/s"]
-    if mode in ("full", "straight"):
-        start.append(f"γ0 = {math.degrees(initial.flight_path_angle):.3g}°")
-    start.append(f"p0 = {initial.p:.4g} rad/s")
-    return f"{vehicle.name or 'vehicle'}, {mode} mode\n" + ", ".join(start)
+    return dataclasses.replace(trajectory, vehicle_name=vehicle.name or "vehicle", initial=initial)
 
 
 @dataclass(frozen=True)

@@ -22,11 +22,14 @@ from symrv.io import atomic_write_text
 
 if TYPE_CHECKING:
     from symrv import plotting
+    from symrv.plotting import units as plotting_units
     from symrv.simulate.models import _Run
+    from symrv.simulate.state import InitialState
 else:
     # matplotlib only for figures: importing symrv.simulate (the CLI, every Monte Carlo
     # worker) does not load it
     plotting = lazy_import("symrv.plotting")
+    plotting_units = lazy_import("symrv.plotting.units")
 
 
 class IntegrationError(RuntimeError):
@@ -110,8 +113,10 @@ class Trajectory:
         Names of the integrated states (columns of :attr:`x`).
     x : numpy.ndarray
         Integrated states, shape ``(len(t), n)``.
-    caption : str
-        What the run is: vehicle, mode and initial condition (the title of :meth:`plot`).
+    vehicle_name : str
+        The vehicle flown (``""`` when not known).
+    initial : InitialState or None
+        The initial state of the run (:meth:`caption`).
     """
 
     t: np.ndarray
@@ -120,7 +125,33 @@ class Trajectory:
     termination: str
     state_names: tuple[str, ...]
     x: np.ndarray = field(repr=False)
-    caption: str = field(default="", compare=False)
+    vehicle_name: str = field(default="", compare=False)
+    initial: InitialState | None = field(default=None, compare=False, repr=False)
+
+    def caption(self, units: str = "si") -> str:
+        """What the run is: vehicle, mode and initial condition (the title of :meth:`plot`).
+
+        Parameters
+        ----------
+        units : str, optional
+            ``"si"`` (altitude in km, speed in m/s) or ``"imperial"`` (kft, ft/s).
+
+        Returns
+        -------
+        str
+            Two lines; the mode alone when the run's start is not known.
+        """
+        i = self.initial
+        if i is None:
+            return self.mode
+        h_scale, h_unit = plotting_units.display("m", [1e6], units)
+        v_scale, v_unit = plotting_units.display("m/s", None, units)
+        start = [] if self.mode == "prescribed" else [f"h0 = {i.altitude * h_scale:.4g} {h_unit}"]
+        start += [f"V0 = {i.velocity * v_scale:.5g} {v_unit}"]
+        if self.mode in ("full", "straight"):
+            start.append(f"γ0 = {math.degrees(i.flight_path_angle):.3g}°")
+        start.append(f"p0 = {i.p:.4g} rad/s")
+        return f"{self.vehicle_name or 'vehicle'}, {self.mode} mode\n" + ", ".join(start)
 
     @property
     def final(self) -> dict[str, float]:
@@ -213,7 +244,9 @@ class Trajectory:
         frame.attrs["units"] = {n: UNITS[n] for n in ["t", *self.states]}
         return frame
 
-    def plot(self, path: str | Path | None = None, *, dpi: float | None = None) -> Any:
+    def plot(
+        self, path: str | Path | None = None, *, dpi: float | None = None, units: str = "si"
+    ) -> Any:
         """Plot total angle of attack, roll rate with ±p_cr, and altitude against time.
 
         Parameters
@@ -222,13 +255,15 @@ class Trajectory:
             Save the figure there as well (PNG, PDF or SVG by the suffix).
         dpi : float, optional
             Resolution of a PNG, dots per inch.
+        units : str, optional
+            ``"si"`` (default; altitude in km) or ``"imperial"`` (altitude in kft).
 
         Returns
         -------
         matplotlib.figure.Figure
             The figure.
         """
-        fig = plotting.plot_trajectory(self.t, self.states, title=self.caption or self.mode)
+        fig = plotting.plot_trajectory(self.t, self.states, title=self.caption(units), units=units)
         if path is not None:
             plotting.save(fig, path, dpi=dpi)
         return fig

@@ -123,3 +123,78 @@ def test_a_map_over_altitude_prints_kilometres(band):
     assert ax.get_xlabel() == "altitude h, km" and ax.get_xlim() == (0.0, 60.0)
     boundary = next(line for line in ax.get_lines() if line.get_label() == "traced boundary")
     np.testing.assert_allclose(boundary.get_xdata(), band.boundaries[0].points[:, 0] / 1000)
+
+
+def test_a_map_in_imperial_units_prints_kft_and_its_fixed_values_in_feet():
+    """One unit system per figure: the axes and the title's fixed values alike."""
+    m = maps.stability_map(
+        symrv.load_vehicle("rvrtv_g115"),
+        "static",
+        "altitude",
+        "velocity",
+        ("0 kft", "200 kft"),
+        ("10000 ft/s", "25000 ft/s"),
+        n=21,
+        fixed={"roll_rate": 18.85, "Cm_alpha": -0.3},
+    )
+    ax = m.plot(units="imperial").axes[0]
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("altitude h, kft", "velocity V, ft/s")
+    np.testing.assert_allclose(ax.get_xlim(), (0.0, 200.0), rtol=1e-12)
+    np.testing.assert_allclose(ax.get_ylim(), (10000.0, 25000.0), rtol=1e-12)
+    assert ax.get_title().endswith("\nCm_alpha = -0.3, roll_rate = 18.85 rad/s")
+    si = m.plot().axes[0]  # the default: SI, altitude in km
+    assert (si.get_xlabel(), si.get_ylabel()) == ("altitude h, km", "velocity V, m/s")
+    np.testing.assert_allclose(si.get_ylim(), (3048.0, 7620.0), rtol=1e-12)
+    fixed = maps.stability_map(
+        "rvrtv_g115", "static", "altitude", "roll_rate", n=9, fixed={"velocity": "21600 ft/s"}
+    )
+    assert fixed.plot(units="imperial").axes[0].get_title().endswith("velocity = 2.16e+04 ft/s")
+    assert fixed.plot().axes[0].get_title().endswith("velocity = 6584 m/s")
+    with pytest.raises(ValueError, match="units = 'cgs': expected one of si, imperial"):
+        m.plot(units="cgs")
+
+
+def test_a_trajectory_in_imperial_units_prints_kft_and_ft_per_s():
+    start = InitialState(altitude="180000 ft", velocity="21600 ft/s", flight_path_angle="-20.6 deg",
+                         alpha=0.05, p=18.85)  # fmt: skip
+    traj = six_dof(symrv.load_vehicle("rvrtv_g115"), start, 0.5, n_out=11)
+    fig = traj.plot(units="imperial")
+    assert fig.axes[0].get_title() == (
+        "rvrtv_g115, full mode\nh0 = 180 kft, V0 = 21600 ft/s, γ0 = -20.6°, p0 = 18.85 rad/s"
+    )
+    assert fig.axes[2].get_ylabel() == "altitude, kft"
+    (line,) = fig.axes[2].get_lines()
+    np.testing.assert_allclose(line.get_ydata(), traj.states["altitude"] / 304.8, rtol=1e-12)
+
+
+def test_the_units_option_reaches_the_figures(tmp_path, monkeypatch, capsys):
+    drawn = {}
+
+    def keep(fig, path, dpi=None):
+        drawn[str(path)] = fig
+        return path
+
+    monkeypatch.setattr(plotting, "save", keep)
+    argv = ["map", "rvrtv_g115", "--x", "altitude", "--y", "roll-rate", "--criterion", "static"]
+    argv += ["--n", "9"]
+    assert main([*argv, "--plot", str(tmp_path / "m.pdf"), "--units", "imperial"]) == 0
+    assert drawn[str(tmp_path / "m.pdf")].axes[0].get_xlabel() == "altitude h, kft"
+    run = ["simulate", "rvrtv", "--altitude", "30 km", "--velocity", "5 km/s", "--t-end", "0.2"]
+    assert (
+        main([*run, "--mode", "frozen", "--plot", str(tmp_path / "t.svg"), "--units", "imperial"])
+        == 0
+    )
+    traj_fig = next(f for p, f in drawn.items() if p.endswith("t.svg"))
+    assert "V0 = 16404 ft/s" in traj_fig.axes[0].get_title()
+
+
+def test_the_units_option_offers_the_plotting_unit_systems():
+    import argparse
+
+    from symrv.cli.common import plot_options
+    from symrv.plotting.units import UNIT_SYSTEMS
+
+    parser = argparse.ArgumentParser()
+    plot_options(parser, "a figure", units=True)
+    (option,) = [a for a in parser._actions if a.dest == "units"]
+    assert tuple(option.choices) == UNIT_SYSTEMS and option.default == UNIT_SYSTEMS[0]
