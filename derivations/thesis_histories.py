@@ -217,7 +217,10 @@ def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
         {f"Run {r}": (hs[r].t, hs[r].lam) for r in RUNS_FIG7},
         ylabel="λ = p/p_cr (system)",
         extra={"|μ| (Run 4)": (hs[4].t, np.abs(hs[4].mu))},
-        title="Fig. 7: roll-rate ratio and damping parameter",
+        title=(
+            "Thesis Fig. 7: thesis_table1 on the Table I entry (25,000 ft/s, γ = −20°, "
+            "175,000 ft)\nroll-rate ratio and damping parameter, Runs 13, 4, 11, 7, 8"
+        ),
         hlines=(1.0, -1.0),
     )
     ctx.add_figure(
@@ -237,7 +240,10 @@ def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
         {f"Run {r}": (hs[r].t, hs[r].p) for r in RUNS_FIG7},
         ylabel="roll rate p, rad/s",
         extra={"p_cr (system)": (hs[4].t, hs[4].p_cr)},
-        title="Fig. 8: roll rate",
+        title=(
+            "Thesis Fig. 8: thesis_table1 on the Table I entry (25,000 ft/s, γ = −20°, "
+            "175,000 ft)\nroll rate, Runs 13, 4, 11, 7, 8"
+        ),
         hlines=(0.0,),
     )
     ctx.add_figure(
@@ -250,7 +256,10 @@ def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
     fig = plot_roll_histories(
         {f"Run {r}": (hs[r].t, hs[r].lam) for r in RUNS_FIG9},
         ylabel="λ = p/p_cr (system)",
-        title="Fig. 9: resident C_no with no ball, m_b/m_v = 0.01 and 0.03",
+        title=(
+            "Thesis Fig. 9: thesis_table1 on the Table I entry\nresident C_no with no ball, "
+            "m_b/m_v = 0.01 and 0.03 (Runs 12, 5, 9)"
+        ),
         hlines=(1.0,),
     )
     ctx.add_figure(

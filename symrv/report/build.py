@@ -82,7 +82,9 @@ def _index_markdown(items: Sequence[ReportItem], elapsed: float) -> str:
         lines += [f"## {group}", ""]
         for item in groups[group]:
             desc = f" — {item.description}" if item.description else ""
-            data = f" ([plotted data]({item.data}))" if item.data else ""
+            extra = [f"[PDF]({item.vector})"] if item.vector and item.vector != item.path else []
+            extra += [f"[plotted data]({item.data})"] if item.data else []
+            data = f" ({', '.join(extra)})" if extra else ""
             lines.append(f"- [{item.title}]({item.path}){data}{desc}")
         lines.append("")
     lines += ["## Errata", "", "- [Disagreements with the papers](errata.md)", ""]

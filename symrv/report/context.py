@@ -59,6 +59,8 @@ class ReportItem:
         What the file shows and how it compares with the paper.
     data : str
         Path of the figure's plotted data (``data/<stem>.json``), empty for other files.
+    vector : str
+        Path of the figure's PDF beside its PNG (for print), empty for other files.
     """
 
     path: str
@@ -66,6 +68,7 @@ class ReportItem:
     group: str
     description: str = ""
     data: str = ""
+    vector: str = ""
 
 
 @dataclass(frozen=True)
@@ -145,7 +148,9 @@ class ReportContext:
     def add_figure(
         self, fig: Any, relpath: str, *, title: str, group: str, description: str = ""
     ) -> Path:
-        """Write a figure (PNG) and its plotted data atomically, and index both.
+        """Write a figure (PNG, and a PDF beside it) and its plotted data atomically; index them.
+
+        The PNG is for the screen, the PDF (vector, same stem) for print.
 
         Parameters
         ----------
@@ -159,11 +164,15 @@ class ReportContext:
         Returns
         -------
         pathlib.Path
-            The written PNG; the data are in ``data/<stem>.json`` (:func:`data_path`).
+            The written PNG; the data are in ``data/<stem>.json`` (:func:`data_path`),
+            the PDF is ``<stem>.pdf``.
         """
         data = data_path(relpath)
+        vector = Path(relpath).with_suffix(".pdf").as_posix()
         path = plotting.save(fig, self.out / relpath, data=self.out / data)
-        self.items.append(ReportItem(relpath, title, group, description, data))
+        if path.suffix.lower() != ".pdf":
+            plotting.save(fig, self.out / vector)
+        self.items.append(ReportItem(relpath, title, group, description, data, vector))
         return path
 
     def add_erratum(self, erratum: Erratum) -> None:

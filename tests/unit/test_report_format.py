@@ -53,16 +53,17 @@ def test_residual_is_a_bound_below_it_and_a_value_above():
         residual(1e-14, bound=0.0)
 
 
-def test_add_figure_writes_png_and_data_and_indexes_them_on_one_line(tmp_path):
+def test_add_figure_writes_png_pdf_and_data_and_indexes_them_on_one_line(tmp_path):
     ctx = ReportContext(out=tmp_path)
     fig = plotting.plot_curves(np.arange(3.0), {"y": np.arange(3.0)}, xlabel="x, m", ylabel="y")
     ctx.add_figure(fig, "f.png", title="F", group="g", description="what it shows")
     assert data_path("f.png") == "data/f.json"
     assert (tmp_path / "f.png").read_bytes()[:4] == b"\x89PNG"
+    assert (tmp_path / "f.pdf").read_bytes()[:5] == b"%PDF-"  # the print copy, vector
     doc = json.loads((tmp_path / "data" / "f.json").read_text(encoding="utf-8"))
     assert doc["axes"][0]["xlabel"] == "x, m"
     (line,) = [ln for ln in _index_markdown(ctx.items, 0.0).splitlines() if "](f.png)" in ln]
-    assert line == "- [F](f.png) ([plotted data](data/f.json)) — what it shows"
+    assert line == "- [F](f.png) ([PDF](f.pdf), [plotted data](data/f.json)) — what it shows"
 
 
 def test_a_figure_cannot_be_indexed_without_its_data(tmp_path):
