@@ -71,24 +71,24 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--altitude", required=True, help="initial altitude (m or e.g. '180000 ft')")
     p.add_argument("--velocity", required=True, help="initial speed (m/s or e.g. '21600 ft/s')")
     p.add_argument(
-        "--roll-rate", default="0", help="initial roll rate p (rad/s, or e.g. '3 rev/s')"
+        "--roll-rate", default="0", help="initial roll rate p (rad/s or e.g. '3 rev/s')"
     )
     p.add_argument(
-        "--pitch-rate", default="0", help="initial pitch rate q (rad/s, or e.g. '5 deg/s')"
+        "--pitch-rate", default="0", help="initial pitch rate q (rad/s or e.g. '5 deg/s')"
     )
-    p.add_argument("--yaw-rate", default="0", help="initial yaw rate r (rad/s, or e.g. '5 deg/s')")
+    p.add_argument("--yaw-rate", default="0", help="initial yaw rate r (rad/s or e.g. '5 deg/s')")
     p.add_argument(
         "--gamma",
         default="0",
-        help="flight-path angle, negative descending (rad, or e.g. '-20.6 deg')",
+        help="flight-path angle, negative descending (rad or e.g. '-20.6 deg')",
     )
     p.add_argument(
-        "--alpha", default="0", help="initial angle of attack atan2(w, u) (rad, or e.g. '10 deg')"
+        "--alpha", default="0", help="initial angle of attack atan2(w, u) (rad or e.g. '10 deg')"
     )
     p.add_argument(
-        "--beta", default="0", help="initial sideslip angle asin(v/V) (rad, or e.g. '2 deg')"
+        "--beta", default="0", help="initial sideslip angle asin(v/V) (rad or e.g. '2 deg')"
     )
-    p.add_argument("--t-end", default="40", help="final time (s, or e.g. '1 min'; default 40 s)")
+    p.add_argument("--t-end", default="40", help="final time (s or e.g. '1 min'; default 40 s)")
     p.add_argument("--mode", **one_of(_MODES, "trajectory mode"))
     p.add_argument(
         "--atmosphere",
