@@ -706,7 +706,7 @@ def ball_trim_form() -> BallTrimForm:
     --------
     >>> from symrv.symbolic.ball_reductions import ball_trim_form
     >>> ball_trim_form().I_A
-    (I*m + I*m_b + m*m_b*x_b**2)/(m + m_b)
+    (It*m + It*m_b + m*m_b*x_b**2)/(m + m_b)
     """
     S = SYM
     lam, mu = _ratio_lam_mu()

@@ -757,7 +757,7 @@ def roll_equation() -> RollEquation:
     --------
     >>> from symrv.symbolic.reduce import roll_equation
     >>> roll_equation().pdot_generic
-    M_X/Ix - Jxy*p*r/I + Jxz*p*q/I + Jxy*M_Y/(I*Ix) + Jxz*M_Z/(I*Ix)
+    M_X/Ix - Jxy*p*r/It + Jxz*p*q/It + Jxy*M_Y/(It*Ix) + Jxz*M_Z/(It*Ix)
     """
     s = SYM
     a = s.amp

@@ -158,7 +158,7 @@ def rotational_acceleration(inertia: sp.Matrix, omega: sp.Matrix, moment: sp.Mat
     >>> from symrv.symbolic.symbols import SYM as S
     >>> omega = sp.Matrix([S.p, S.q, 0])
     >>> rotational_acceleration(inertia_tensor(S.Ix, S.It, S.It), omega, sp.zeros(3, 1)).T
-    Matrix([[0, 0, (-I*p*q + Ix*p*q)/I]])
+    Matrix([[0, 0, (-It*p*q + Ix*p*q)/It]])
     """
     adj = inertia.adjugate()
     det = inertia.det()

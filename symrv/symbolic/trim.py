@@ -64,7 +64,7 @@ def ratio_definitions() -> dict[str, sp.Expr]:
     --------
     >>> from symrv.symbolic.trim import ratio_definitions
     >>> ratio_definitions()["delta_alpha"]
-    Jxz/(I - Ix)
+    Jxz/(It - Ix)
     """
     s = SYM
     chi_I = s.It - s.Ix

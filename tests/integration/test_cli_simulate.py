@@ -77,7 +77,7 @@ def test_simulate_text_and_plot(tmp_path):
         (["--altitude", "-100"], "InitialState.altitude = -100.0: expected an altitude ≥ 0 m"),
         (["--velocity", "7 kg"], "--velocity '7 kg': expected a speed"),
         (["--atmosphere", "venus"], "--atmosphere 'venus': expected a density"),
-        (["--rtol", "0"], "rtol = 0.0: expected a number > 0"),
+        (["--rtol", "0"], "six_dof.rtol = 0.0: expected a positive finite number"),
         (["--alpha", "nan"], "InitialState.alpha = nan"),
     ],
 )
