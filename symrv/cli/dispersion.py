@@ -145,11 +145,17 @@ def cmd_montecarlo(args: argparse.Namespace) -> int:
         return 0
     s = result.statistics
     title = result.config.title or str(args.config)
-    rate = s["samples"] / result.elapsed * 60.0 if result.elapsed > 0 else math.inf
+    computed = result.samples_computed
+    rate = f" ({computed / result.elapsed * 60.0:.0f} per minute)" if result.elapsed > 0 else ""
+    integrated = (
+        f"{computed} samples integrated in {result.elapsed:.1f} s{rate}"
+        if computed
+        else ("nothing integrated")
+    )
+    resumed = f", {result.chunks_loaded} chunks resumed" if result.chunks_loaded else ""
     print(
         f"{title}: {s['samples']} samples (seed {result.config.seed}), {s['completed']} "
-        f"completed, {s['failed']} failed; {result.chunks_computed} chunks integrated, "
-        f"{result.chunks_loaded} resumed, {result.elapsed:.1f} s ({rate:.0f} per minute)"
+        f"completed, {s['failed']} failed; {integrated}{resumed}"
     )
     level = f"{100 * s['confidence']:g} %"
     for label, key in (("roll lock-in", "lock_in"), ("divergence", "divergence")):

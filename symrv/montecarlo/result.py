@@ -91,6 +91,8 @@ class MonteCarloResult:
         :func:`dispersion_statistics` of the samples.
     chunks_computed, chunks_loaded : int
         Chunks integrated by this run and loaded from ``out_dir``.
+    samples_computed : int
+        Samples integrated by this run (not those resumed), for its rate.
     elapsed : float
         Wall time of the run, s.
     out_dir : pathlib.Path or None
@@ -103,6 +105,7 @@ class MonteCarloResult:
     statistics: dict[str, Any]
     chunks_computed: int = 0
     chunks_loaded: int = 0
+    samples_computed: int = 0
     elapsed: float = field(default=0.0, compare=False)
     out_dir: Path | None = field(default=None, compare=False)
 

@@ -513,6 +513,12 @@ def run_montecarlo(
         store.begin()
 
     done = n - len(pending)
+    if progress and store is not None and loaded:
+        print(
+            f"{config.title or 'montecarlo'}: resuming from {store.dir}: {loaded} of "
+            f"{len(chunks)} chunks ({done} of {n} samples) already done",
+            file=sys.stderr,
+        )
     not_kept: list[int] = []
     with (
         _InterruptGuard(at_once=executor != "serial") as guard,
@@ -522,7 +528,7 @@ def run_montecarlo(
             unit="traj",
             desc=config.title or "montecarlo",
             file=sys.stderr,
-            disable=not progress,
+            disable=not progress or not tasks,  # nothing to integrate: no bar
             dynamic_ncols=True,
         ) as bar,
     ):
@@ -569,6 +575,7 @@ def run_montecarlo(
         statistics=_jsonable(statistics),
         chunks_computed=len(tasks),
         chunks_loaded=loaded,
+        samples_computed=len(pending),
         elapsed=time.perf_counter() - started,
         out_dir=Path(out_dir) if out_dir is not None else None,
     )

@@ -6,6 +6,7 @@ import copy
 import json
 import math
 import os
+import re
 import shutil
 import signal
 import time
@@ -904,12 +905,23 @@ def test_cli_montecarlo_json(tmp_path, capsys):
     doc = json.loads(captured.out)
     assert doc["statistics"]["samples"] == 6 and doc["seed"] == 3
     assert captured.out == (out / "result.json").read_text()
+    # a rerun resumes: it says so on stderr, draws no bar and rates only what it integrated
+    status = main(["montecarlo", str(path), "--executor", "serial", "--out", str(out)])
+    captured = capsys.readouterr()
+    assert status == 0 and "nothing integrated, 2 chunks resumed" in captured.out
+    assert "per minute" not in captured.out
+    assert "roll lock-in probability" in captured.out
+    assert (
+        captured.err == f"cli: resuming from {out}: 2 of 2 chunks (6 of 6 samples) already done\n"
+    )
+    (out / "chunks" / "chunk-000001.json").unlink()
     status = main(
         ["montecarlo", str(path), "--executor", "serial", "--no-progress", "--out", str(out)]
     )
     text = capsys.readouterr().out
-    assert status == 0 and "0 chunks integrated, 2 resumed" in text
-    assert "roll lock-in probability" in text
+    assert status == 0 and re.search(
+        r"; 3 samples integrated in [\d.]+ s \(\d+ per minute\), 1 chunks resumed", text
+    )
 
 
 def test_cli_montecarlo_bad_input_exits_2_with_one_line(tmp_path, capsys):
