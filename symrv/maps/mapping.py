@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from symrv._lazy import lazy_import
-from symrv.maps.axes import Parameter, _check_axis, _finite
+from symrv.maps.axes import DEFAULT_CONDITION, Parameter, _check_axis, _finite
 from symrv.maps.catalogue import Criterion
 from symrv.maps.evaluator import _Evaluator, _resolve_vehicle
 from symrv.maps.expressions import _criterion_axes
@@ -63,8 +63,13 @@ class StabilityMap:
         Vehicle name (vehicle criteria).
     fixed : dict of str to float
         Fixed parameter values given, SI.
-    fixed_units : dict of str to str
-        Their SI units (``""`` for a ratio or coefficient).
+    held : dict of str to float
+        The inputs neither mapped nor fixed, at their default values, SI (the
+        flight condition of :data:`symrv.maps.axes.DEFAULT_CONDITION`, the
+        defaults of a ratio form); the vehicle's own fields are not listed.
+    parameter_units : dict of str to str
+        The SI units of the fixed and held parameters (``""`` for a ratio or
+        coefficient).
     trajectory : tuple of numpy.ndarray or None
         ``(x, y)`` of a trajectory to overlay.
     tol : float
@@ -87,7 +92,8 @@ class StabilityMap:
     y_label: str
     vehicle: str | None = None
     fixed: dict[str, float] = field(default_factory=dict)
-    fixed_units: dict[str, str] = field(default_factory=dict)
+    held: dict[str, float] = field(default_factory=dict)
+    parameter_units: dict[str, str] = field(default_factory=dict)
     trajectory: tuple[np.ndarray, np.ndarray] | None = None
     tol: float = 1e-10
 
@@ -302,6 +308,7 @@ def stability_map(
     if trace:
         boundaries = tuple(_trace(ev, px, py, xs, ys, values, lev, tol))
     traj = _trajectory_xy(trajectory, px, py) if trajectory is not None else None
+    held = _held(ev, crit, {px.name, py.name})
     return StabilityMap(
         criterion=crit,
         x_name=px.name,
@@ -319,10 +326,27 @@ def stability_map(
         y_label=py.label,
         vehicle=None if veh is None else (veh.name or "vehicle"),
         fixed=dict(ev.fixed),
-        fixed_units={name: ev.table[name].unit for name in ev.fixed},
+        held=held,
+        parameter_units={name: ev.table[name].unit for name in [*ev.fixed, *held]},
         trajectory=traj,
         tol=float(tol),
     )
+
+
+def _held(ev: _Evaluator, crit: Criterion, mapped: set[str]) -> dict[str, float]:
+    """The inputs a map holds at their defaults: neither mapped nor fixed (for its title)."""
+    given = mapped | set(ev.fixed)
+    held: dict[str, float] = {}
+    if crit.space == "vehicle":
+        for name, value in DEFAULT_CONDITION.items():
+            if name == "altitude" and "density" in given:
+                continue  # the density is given: no altitude sets it
+            if name not in given:
+                held[name] = float(value)
+    for p in ev.table.values():
+        if p.default is not None and p.name not in given:
+            held[p.name] = float(p.default)
+    return held
 
 
 def _trace(

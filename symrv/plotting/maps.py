@@ -28,14 +28,18 @@ _MATH_LABELS = {
 
 
 def _title(m: Any, units: str) -> str:
-    """What the map shows: the vehicle (or the ratio form), the region, the fixed values."""
+    """What the map shows: vehicle (or ratio form), region, and the inputs held fixed.
+
+    The fixed values given and the defaults of the inputs neither mapped nor fixed
+    (the flight condition, a ratio form's parameters), three to a line, in ``units``.
+    """
     head = f"{m.vehicle}: " if m.vehicle else "ratio form: "
     shown = []
-    for name, value in sorted(m.fixed.items()):
-        scale, unit = display(m.fixed_units.get(name, ""), value, units)
-        shown.append(f"{name} = {value * scale:.4g}" + (f" {unit}" if unit else ""))
-    fixed = ", ".join(shown)
-    return head + m.criterion.region + (f"\n{fixed}" if fixed else "")
+    for name, value in sorted({**m.held, **m.fixed}.items()):
+        scale, unit = display(m.parameter_units.get(name, ""), value, units)
+        shown.append(f"{name} = {value * scale:.5g}" + (f" {unit}" if unit else ""))
+    lines = [", ".join(shown[i : i + 3]) for i in range(0, len(shown), 3)]
+    return "\n".join([head + m.criterion.region, *lines])
 
 
 def plot_stability_map(stability_map: Any, ax: Any = None, *, units: str = "si") -> Any:

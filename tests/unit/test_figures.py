@@ -50,7 +50,7 @@ def test_dpi_sets_the_png_resolution(tmp_path):
 
 def test_a_map_names_its_vehicle_and_lists_only_what_it_draws(band):
     ax = band.plot().axes[0]
-    assert ax.get_title() == "rvrtv_g115: statically unstable (ℓ < 0)"
+    assert ax.get_title() == "rvrtv_g115: statically unstable (ℓ < 0)\nvelocity = 6583.7 m/s"
     labels = [t.get_text() for t in ax.get_legend().get_texts()]
     assert labels == [
         "statically unstable (ℓ < 0)",
@@ -148,8 +148,16 @@ def test_a_map_in_imperial_units_prints_kft_and_its_fixed_values_in_feet():
     fixed = maps.stability_map(
         "rvrtv_g115", "static", "altitude", "roll_rate", n=9, fixed={"velocity": "21600 ft/s"}
     )
-    assert fixed.plot(units="imperial").axes[0].get_title().endswith("velocity = 2.16e+04 ft/s")
-    assert fixed.plot().axes[0].get_title().endswith("velocity = 6584 m/s")
+    assert fixed.plot(units="imperial").axes[0].get_title().endswith("velocity = 21600 ft/s")
+    assert fixed.plot().axes[0].get_title().endswith("velocity = 6583.7 m/s")
+    # not mapped, not fixed: the title gives the default the map held it at
+    held = maps.stability_map("rvrtv_g115", "static", "altitude", "roll_rate", n=9)
+    assert held.held == {"velocity": 21600 * 0.3048}
+    assert held.plot(units="imperial").axes[0].get_title() == (
+        "rvrtv_g115: statically unstable (ℓ < 0)\nvelocity = 21600 ft/s"
+    )
+    ratio = maps.stability_map(None, "static_ratio", "lambda_p", "G", n=9)
+    assert ratio.plot().axes[0].get_title().endswith("\nmu_p = 0.14142, mu_y = 0.14142")
     with pytest.raises(ValueError, match="units = 'cgs': expected one of si, imperial"):
         m.plot(units="cgs")
 
