@@ -70,9 +70,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("vehicle", help="catalogue name (symrv vehicles) or TOML file")
     p.add_argument("--altitude", required=True, help="initial altitude (m or e.g. '180000 ft')")
     p.add_argument("--velocity", required=True, help="initial speed (m/s or e.g. '21600 ft/s')")
-    p.add_argument(
-        "--roll-rate", default="0", help="initial roll rate p (rad/s or e.g. '3 rev/s')"
-    )
+    p.add_argument("--roll-rate", default="0", help="initial roll rate p (rad/s or e.g. '3 rev/s')")
     p.add_argument(
         "--pitch-rate", default="0", help="initial pitch rate q (rad/s or e.g. '5 deg/s')"
     )

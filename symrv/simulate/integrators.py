@@ -386,7 +386,7 @@ def _cut_non_finite(
     if finite[j]:
         message = (
             f"the incidence reached 90 deg (u = 0) by t = {t_bad:.9g} s, where the "
-            "angle-state model (w/V, v/V) ends: use mode='full' for a body that tumbles"
+            "angle-state model (w/V, v/V) ends; the full mode follows a body that tumbles"
         )
     else:
         message = (

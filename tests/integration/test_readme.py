@@ -96,7 +96,7 @@ def test_the_readme_shows_a_command_with_its_output():
 @pytest.mark.parametrize(("doc", "code", "shown"), SHELL_BLOCKS)
 def test_shell_example_prints_what_the_document_shows(doc, code, shown, tmp_path):
     """The command runs as a user types it (in an empty directory) and prints what is shown;
-    a figure it writes is a PNG."""
+    a figure it writes is in the format of its suffix."""
     printed = []
     for line in code.strip().splitlines():
         argv = shlex.split(line)
@@ -112,8 +112,10 @@ def test_shell_example_prints_what_the_document_shows(doc, code, shown, tmp_path
         printed.append(run.stdout)
     problems = compare_printed("".join(printed), shown, rtol=RTOL, atol=ATOL)
     assert not problems, "\n".join([f"{doc}: {code}", *problems, "printed:", *printed])
-    for png in tmp_path.glob("*.png"):
-        assert png.read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
+    magic = {".png": b"\x89PNG\r\n\x1a\n", ".pdf": b"%PDF-", ".svg": b"<?xml"}
+    for figure in tmp_path.iterdir():
+        if figure.suffix in magic:
+            assert figure.read_bytes().startswith(magic[figure.suffix]), figure.name
 
 
 def test_the_comparison_catches_a_changed_number_or_word():
