@@ -68,7 +68,9 @@ def run(ctx: ReportContext) -> None:
         v, "static", "altitude", "roll_rate", (0.0, 60e3), (0.0, 40.0), n=121, trajectory=entry
     )
     fig = m.plot()
-    fig.axes[0].set_title("ℓ < 0: RVRTV with G = 1.15 (seed 004 Table 1 asymmetry)", fontsize=10)
+    held = fig.axes[0].get_title().split("\n")[1:]  # the condition the map held (velocity)
+    title = "\n".join(["ℓ < 0: RVRTV with G = 1.15 (seed 004 Table 1 asymmetry)", *held])
+    fig.axes[0].set_title(title, fontsize=10)
     ctx.add_figure(
         fig,
         "map_rvrtv_static.png",
