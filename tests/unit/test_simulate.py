@@ -458,3 +458,22 @@ def test_a_unit_string_for_a_field_without_a_conversion_is_refused():
     with pytest.raises(ValueError, match=r"Ball.damping = '1 N\*s': expected a number in N\*s"):
         Ball(mass=0.3, station=-0.2, radius=0.1, damping="1 N*s")
     assert InitialState(altitude="1 km", velocity="1 km/s").velocity == 1000.0
+
+
+def test_the_full_mode_flies_over_a_spherical_earth_by_default(rvrtv):
+    """The default Earth of mode "full" is the spherical one: the curved path's centrifugal
+    relief V²/r keeps the entry higher than over a flat Earth, by about ½ (V²/r) t² cos²γ."""
+    init = InitialState(altitude=54864.0, velocity=6583.7, flight_path_angle="-20.6 deg")
+    t_end = 10.0
+    default = six_dof(rvrtv, init, t_end, n_out=3)
+    spherical = six_dof(rvrtv, init, t_end, n_out=3, earth="spherical")
+    flat = six_dof(rvrtv, init, t_end, n_out=3, earth="flat")
+    np.testing.assert_array_equal(default.states["altitude"], spherical.states["altitude"])
+    relief = (
+        init.velocity**2 / (S.R_EARTH + init.altitude)
+        - S.MU_EARTH / (S.R_EARTH + init.altitude) ** 2
+        + S.G0
+    )  # the spherical model's upward acceleration beyond the flat one's
+    expected = 0.5 * relief * t_end**2 * math.cos(init.flight_path_angle) ** 2
+    gained = default.states["altitude"][-1] - flat.states["altitude"][-1]
+    assert gained == pytest.approx(expected, rel=0.05)  # 296.9 m against 302.2 m
