@@ -11,14 +11,20 @@ from __future__ import annotations
 
 import contextlib
 import io
+import json
 import re
 import shlex
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
+from symrv import plotting
+from symrv.cli import main
+from symrv.plotting import figure_data
+from symrv.report.context import data_path
 from tests.oracles.printed import compare_printed, last_digit_unit
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -129,3 +135,45 @@ def test_the_comparison_catches_a_changed_number_or_word():
     assert last_digit_unit("7.77231e-06") == pytest.approx(1e-11)
     assert compare_printed(shown.replace("altitude", "divergence"), shown, rtol=RTOL)
     assert compare_printed(shown + " 1.0", shown, rtol=RTOL)
+
+
+def _boundaries(axes: dict) -> list[np.ndarray]:
+    """The traced boundary curves of a map's plotted data (the first is labelled, the rest not)."""
+    lines = axes["lines"]
+    start = next(i for i, line in enumerate(lines) if line["label"] == "traced boundary")
+    out = []
+    for line in lines[start:]:
+        if line["label"] not in ("traced boundary", "") or not line["x"]:
+            break
+        out.append(np.column_stack([line["x"], line["y"]]).astype(float))
+    return out
+
+
+def test_the_readme_map_picture_is_what_its_command_draws(monkeypatch, capsys):
+    """The picture under "Stability maps" is the report's; the README's map command must draw
+    the same band: axes, legend (the report adds the entry trajectory) and traced boundaries."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    (picture,) = re.findall(r"!\[[^\]]*\]\((reports/[^)]+\.png)\)", readme)
+    shown = json.loads((ROOT / "reports" / data_path(picture.removeprefix("reports/"))).read_text())
+    (command,) = [c for d, c, _o in SHELL_BLOCKS if d == "README.md" and " map " in c]
+    drawn = {}
+    monkeypatch.setattr(plotting, "save", lambda fig, path, **kw: drawn.setdefault("fig", fig))
+    assert main(shlex.split(command)[1:]) == 0
+    capsys.readouterr()
+    (ours,) = figure_data(drawn["fig"])["axes"]
+    (theirs,) = shown["axes"]
+    for key in ("xlabel", "ylabel", "xlim", "ylim"):
+        assert ours[key] == theirs[key], key
+    assert set(ours["legend"]) <= set(theirs["legend"]) <= set(ours["legend"]) | {"trajectory"}
+    mine, report = _boundaries(ours), _boundaries(theirs)
+    assert len(mine) == len(report) == 2
+    for a in mine:  # each of our curves lies on one of the report's (y of x, both monotone)
+        errors = []
+        for b in report:
+            b = b[np.argsort(b[:, 0])]
+            inside = (a[:, 0] >= b[0, 0]) & (a[:, 0] <= b[-1, 0])
+            if inside.sum() > 10:
+                errors.append(
+                    np.max(np.abs(np.interp(a[inside, 0], b[:, 0], b[:, 1]) - a[inside, 1]))
+                )
+        assert errors and min(errors) < 0.05, errors  # rad/s, of a 40 rad/s axis
