@@ -687,7 +687,7 @@ def run(ctx: ReportContext) -> None:
             (
                 "motion",
                 "max q′, lb/ft²",
-                "at, 1000 ft",
+                "at, kft",
                 "max ρ^½V³ × 10⁻⁸",
                 "max α, deg",
                 "max decel, g",

@@ -154,7 +154,7 @@ def roll_histories(ctx: ReportContext) -> None:
                     f"| {err:.3f} |"
                 )
         ax.invert_xaxis()
-        ax.set_xlabel("altitude, 1000 ft")
+        ax.set_xlabel("altitude, kft")
         ax.set_ylabel("roll rate p, rad/s")
         ax.set_title(f"RVRTV roll histories, {orient} asymmetries, z_cg/d = 0.00333", fontsize=10)
         ax.grid(True, lw=0.3)

@@ -138,7 +138,7 @@ def plot_reentry(
         ax[0, 2].plot(r["heating"] / 1e8, r["altitude_kft"], style, label=name)
     legend = {"fontsize": 7}
     finish_axes(
-        ax[0, 0], xlabel="velocity, ft/s", ylabel="altitude, 1000 ft", grid=_GRID, legend=legend
+        ax[0, 0], xlabel="velocity, ft/s", ylabel="altitude, kft", grid=_GRID, legend=legend
     )
     finish_axes(ax[0, 1], xlabel="dynamic pressure, lb/ft²", grid=_GRID, legend=legend)
     finish_axes(ax[0, 2], xlabel="ρ^½ V³ × 10⁻⁸", grid=_GRID, legend=legend)

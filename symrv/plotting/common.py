@@ -17,6 +17,7 @@ __all__ = [
     "figure",
     "figure_data",
     "figure_data_json",
+    "math_subscripts",
     "plot_curves",
     "plot_region_map",
     "plot_trajectory",
@@ -27,6 +28,7 @@ import io
 import json
 import math
 import os
+import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -276,6 +278,71 @@ def plot_trajectory(
     return fig
 
 
+#: A one-letter symbol (Latin or Greek) with a subscript: ``p_cr``, ``λ_p``, ``δ_α``, ``C_{Mq}``
+#: (a Greek subscript is one letter: ``μ_pμ_y`` is two symbols).
+_SUBSCRIPT = re.compile(r"([A-Za-zΑ-Ωα-ω])_(\{[^{}$]*\}|[A-Za-z0-9]+|[Α-Ωα-ω])")
+
+
+def _subscripts_outside_math(text: str) -> str:
+    out, done, last = [], 0, -1
+    for m in _SUBSCRIPT.finditer(text):
+        before = text[m.start() - 1] if m.start() else ""
+        if m.start() != last and (before.isalnum() or before == "_"):
+            continue  # inside a word or identifier: thesis_table1, Cm_alpha, roll_rate
+        sub = m.group(2).strip("{}")
+        sub = rf"\mathrm{{{sub}}}" if len(sub) > 1 else sub  # words upright, symbols italic
+        out += [text[done : m.start()], f"${m.group(1)}_{{{sub}}}$"]
+        done = last = m.end()
+    return "".join([*out, text[done:]])
+
+
+def math_subscripts(text: str) -> str:
+    r"""Typeset the subscripts of a figure text as mathtext: ``p_cr`` → ``$p_{\mathrm{cr}}$``.
+
+    A one-letter symbol (Latin or Greek) followed by ``_`` and a subscript becomes
+    mathtext; a subscript of several letters is set upright. Identifiers are left
+    as they are (``Cm_alpha``, ``rvrtv_g115``: the ``_`` follows a longer word), and
+    so is text already between ``$`` signs.
+
+    Parameters
+    ----------
+    text : str
+        A title, axis label or legend entry.
+
+    Returns
+    -------
+    str
+        The text with its subscripts as mathtext.
+
+    Examples
+    --------
+    >>> from symrv.plotting import math_subscripts
+    >>> print(math_subscripts("λ = p/p_cr, μ_pμ_y = 0.02"))
+    λ = p/$p_{\mathrm{cr}}$, $μ_{p}$$μ_{y}$ = 0.02
+    >>> print(math_subscripts(r"rvrtv_g115: Cm_alpha = -0.3, $G\lambda_p = 1$"))
+    rvrtv_g115: Cm_alpha = -0.3, $G\lambda_p = 1$
+    """
+    parts = re.split(r"(\$[^$]*\$)", text)
+    return "".join(p if k % 2 else _subscripts_outside_math(p) for k, p in enumerate(parts))
+
+
+def _typeset(fig: Any) -> None:
+    """Apply :func:`math_subscripts` to the titles, labels, legends and texts of a figure."""
+    texts = [*fig.texts]
+    if getattr(fig, "_suptitle", None) is not None:
+        texts.append(fig._suptitle)
+    for ax in fig.axes:
+        texts += [ax.title, ax._left_title, ax._right_title, ax.xaxis.label, ax.yaxis.label]
+        texts += ax.texts
+        legend = ax.get_legend()
+        if legend is not None:
+            texts += legend.get_texts()
+    for t in texts:
+        text = t.get_text()
+        if "_" in text:
+            t.set_text(math_subscripts(text))
+
+
 def save(
     fig: Any,
     path: str | os.PathLike[str],
@@ -312,6 +379,7 @@ def save(
     if fmt not in _METADATA:
         raise ValueError(f"save.path = {os.fspath(path)!r}: expected a .png, .pdf or .svg file")
     FigureCanvasAgg(fig)
+    _typeset(fig)
     buf = io.BytesIO()
     with matplotlib.rc_context({"svg.hashsalt": "symrv"}):
         fig.savefig(buf, format=fmt, metadata=_METADATA[fmt], dpi=dpi or "figure")

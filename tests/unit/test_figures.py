@@ -206,3 +206,35 @@ def test_the_units_option_offers_the_plotting_unit_systems():
     plot_options(parser, "a figure", units=True)
     (option,) = [a for a in parser._actions if a.dest == "units"]
     assert tuple(option.choices) == UNIT_SYSTEMS and option.default == UNIT_SYSTEMS[0]
+
+
+def test_every_report_figure_sets_its_subscripts_as_mathtext(request):
+    """ "λ_p" printed with its underscore is not for print: every title, label and legend of
+    the report's figures has its subscripts typeset (read from the plotted data)."""
+    plain = re.compile(r"(?<![\w$])[A-Za-zΑ-Ωα-ω]_[A-Za-z0-9{Α-Ωα-ω]")
+    found = []
+    for path in sorted((request.config.rootpath / "reports" / "data").glob("*.json")):
+        doc = json.loads(path.read_text(encoding="utf-8"))
+        for ax in doc["axes"]:
+            for text in [ax.get("title"), ax.get("xlabel"), ax.get("ylabel"), *ax["legend"]]:
+                outside = re.sub(r"\$[^$]*\$", "", text or "")
+                if plain.search(outside):
+                    found.append(f"{path.name}: {text!r}")
+    assert not found, "\n".join(found)
+
+
+def test_save_typesets_subscripts_and_leaves_identifiers(tmp_path):
+    fig = plotting.figure()
+    ax = fig.axes[0]
+    ax.plot([0, 1], [0, 1], label="p_cr (system)")
+    plotting.common.finish_axes(
+        ax,
+        xlabel="altitude h, km",
+        ylabel="θ_ss, deg",
+        title="rvrtv_g115: m_b/m_v = 0.01, δ_α",
+        legend={},
+    )
+    plotting.save(fig, tmp_path / "f.svg")
+    assert ax.get_ylabel() == "$θ_{\\mathrm{ss}}$, deg"
+    assert ax.get_title() == "rvrtv_g115: $m_{b}$/$m_{v}$ = 0.01, $δ_{α}$"
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["$p_{\\mathrm{cr}}$ (system)"]
