@@ -17,6 +17,7 @@ DERIVATIONS: tuple[str, ...] = (
     "derivations.reductions",
     "derivations.linearisation",
     "derivations.seed004_stability",
+    "derivations.seed004_printed",
     "derivations.seed001_trim",
     "derivations.seed000_roll",
     "derivations.simulator_checks",
