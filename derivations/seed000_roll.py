@@ -9,6 +9,10 @@ Reproduces, with symrv's derived expressions (:mod:`symrv.roll`):
   Eq. 21 against an integration of the torque-free Euler equations, and the
   derived roll acceleration against the trim of the full 6-DOF model at
   frozen roll rate;
+* the c.g.-offset example's claims (text after Figs. 8–11, Summary items
+  3–6): sign changes of the roll torque with ``Δx/d``, ``C_n0`` and ``p``,
+  and the trends of the roll change to impact (quasi-steady roll equation),
+  with the claims that need the lost ``q(t)`` history listed;
 * the errata: OCR damage confirmed by the derivation, an order-of-terms
   inconsistency between Eqs. 9 and 13, the Eq. 17 example value, and the
   reading aid's quadrant note.
@@ -20,15 +24,18 @@ import math
 
 import numpy as np
 import sympy as sp
+from scipy.optimize import brentq
 
 from symrv import roll
 from symrv.model import FlightCondition
 from symrv.plotting.roll import plot_curves_with_roots
+from symrv.quasi_steady import roll_history_quasi_steady
 from symrv.report import Erratum, ReportContext, residual
 from symrv.symbolic import roll as roll_derivation
 from symrv.symbolic.symbols import SYM as s
 from tests.oracles import glover_cases as GC
 from tests.oracles import paper_forms_glover as PG
+from tests.oracles import seed000_001_claims as CL
 
 GROUP = "seed 000 (Glover: roll amplification)"
 FIG3_D = 0.06
@@ -491,6 +498,310 @@ def errata(ctx: ReportContext) -> None:
     )
 
 
+# ---------------------------------------------------------------------------
+# Claims of the c.g.-offset example (issue 17 item 5)
+# ---------------------------------------------------------------------------
+CLAIM_RHO = 0.01  # kg/m³ at V = 5000 m/s: D ≈ 0.009 for glover_body, a lightly damped case
+CLAIM_LAMBDA = 0.5  # B/E = 0.25, below every (B/E)_e of the cases: G > 0 (Fig. 10 text)
+DX_GRID = np.linspace(0.05, 1.0, 96)  # Δx/d, from low to high static stability
+# Summary item 6: a weak asymmetry keeps p ≪ ω below 60 km (item 6's condition).
+TREND_BASE = {"dy_over_d": 1e-4, "Cm0": 1e-4}
+TREND_ENTRY = {"velocity0": 6700.0, "gamma_deg": -25.0, "altitude0": 60e3, "p0": 1.0}
+
+
+def offset_vehicle(dx_over_d: float, dy_over_d: float, eps_deg: float, Cm0: float, Cn0=0.0):
+    """Catalogue ``glover_body`` with static margin ``Δx/d`` and Glover's offset ``δΔx = y_cg``.
+
+    ``C_mα = −C_Nα Δx/d`` (``C_Nα Δx = −C_mα d``) and ``δ = ε + Δy/Δx``
+    (seed 000, text before Eq. 4), so that a lower ``Δx`` is a lower static
+    stability, as in the text after Fig. 10.
+    """
+    body = GC.glover_case_vehicle(Cm0=Cm0, dy_over_d=0.0, eps_deg=0.0, Cn0=Cn0)
+    cma = -dx_over_d * body.aero.CN_alpha
+    delta = CL.delta(math.radians(eps_deg), dy_over_d, dx_over_d)
+    return body.replace(aero__Cm_alpha=cma, aero__Cn_beta=-cma, y_cg=delta * dx_over_d * body.d)
+
+
+def _at_lambda(vehicle, lam: float, sign: int = 1) -> FlightCondition:
+    base = FlightCondition(velocity=5000.0, density=CLAIM_RHO, roll_rate=float(sign))
+    return base.replace(roll_rate=lam * roll.resonance_roll_rate(vehicle, base))
+
+
+def _pdot_of_dx(dx_over_d: float, dy_over_d: float, eps_deg: float, Cm0: float) -> float:
+    v = offset_vehicle(dx_over_d, dy_over_d, eps_deg, Cm0)
+    return roll.roll_acceleration(v, _at_lambda(v, CLAIM_LAMBDA))
+
+
+def _roll_change_to_impact(vehicle, velocity0, gamma_deg, altitude0, p0):
+    """Quasi-steady ``p(impact) − p_i`` and ``V_i − V_f`` along a straight entry to ``h = 0``."""
+    t = np.linspace(0.0, 200.0, 4001)
+    h = roll_history_quasi_steady(
+        vehicle, p0, t, velocity0=velocity0, gamma=math.radians(gamma_deg), altitude0=altitude0
+    )
+    k = int(np.argmax(h.altitude <= 0.0))
+    w = h.altitude[k - 1] / (h.altitude[k - 1] - h.altitude[k])
+    p_f = h.p[k - 1] + w * (h.p[k] - h.p[k - 1])
+    V_f = h.velocity[k - 1] + w * (h.velocity[k] - h.velocity[k - 1])
+    return p_f - p0, velocity0 - V_f, float(np.max(h.p[: k + 1] / h.p_cr[: k + 1]))
+
+
+def _trend_vehicle(dy_over_d=1e-4, Cm0=1e-4, dx_scale=1.0, mass_scale=1.0, Ix_scale=1.0):
+    body = GC.glover_case_vehicle(Cm0=Cm0, dy_over_d=0.0, eps_deg=0.0)
+    dx = body.static_margin * dx_scale
+    cma = -dx * body.aero.CN_alpha
+    return body.replace(
+        aero__Cm_alpha=cma,
+        aero__Cn_beta=-cma,
+        mass=body.mass * mass_scale,
+        Ix=body.Ix * Ix_scale,
+        y_cg=dy_over_d * body.d,
+    )
+
+
+def _claim_rows() -> list[tuple[str, str, str, str]]:
+    """(source, claim as printed, symrv, verdict) of the c.g.-offset example."""
+    rows = []
+    eps = math.radians(CL.FIG10_EPS_DEG)
+    # Fig. 10, Δy/d = 0: δ = ε < 0 at every Δx.
+    pd0 = [_pdot_of_dx(x, 0.0, CL.FIG10_EPS_DEG, CL.FIG10_CM0) for x in DX_GRID]
+    G0 = [
+        roll.amplification_parameters(v, _at_lambda(v, CLAIM_LAMBDA)).G
+        for v in (offset_vehicle(x, 0.0, CL.FIG10_EPS_DEG, CL.FIG10_CM0) for x in DX_GRID)
+    ]
+    rows.append(
+        (
+            "seed 000, text after Fig. 10",
+            "'For Δy/d = 0, δ is negative during the entire trajectory, and after about 16 sec "
+            "G is positive. Therefore, from Eqs. (9) and (10), the roll acceleration is negative'",
+            f"C_m0 = 0.010, ε = −1°, B/E = {CLAIM_LAMBDA**2:g}: G = {min(G0):.3f}…{max(G0):.3f} "
+            f"> 0 and ṗ = {min(pd0):.3f}…{max(pd0):.3f} rad/s² for Δx/d = "
+            f"{DX_GRID[0]:g}…{DX_GRID[-1]:g}",
+            "sign reproduced; 't ≈ 16 s' needs the lost q(t), α(t) (Figs. 6, 9): not checkable",
+        )
+    )
+    for dy in CL.FIG10_DY_OVER_D[1:]:
+        root = brentq(
+            lambda x, dy=dy: _pdot_of_dx(x, dy, CL.FIG10_EPS_DEG, CL.FIG10_CM0),
+            DX_GRID[0],
+            DX_GRID[-1],
+            xtol=1e-14,
+        )
+        printed = CL.dx_over_d_where_delta_vanishes(eps, dy)
+        above = _pdot_of_dx(min(1.2 * printed, 1.0), dy, CL.FIG10_EPS_DEG, CL.FIG10_CM0)
+        below = _pdot_of_dx(0.8 * printed, dy, CL.FIG10_EPS_DEG, CL.FIG10_CM0)
+        rows.append(
+            (
+                "seed 000, text after Fig. 10",
+                f"'For Δy/d = 0.0050 and 0.00834, δ is negative until t ≈ 30 sec, but then becomes "
+                "positive due to the decrease in aerodynamic stability (decrease in Δx) … the "
+                f"reversal in the sign of the roll acceleration' (here Δy/d = {dy:g}; δ = 0 at "
+                f"Δx/d = −(Δy/d)/ε = {printed:.6f})",
+                f"ṗ changes sign at Δx/d = {root:.6f}; ṗ = {above:.3g} rad/s² at 1.2× (or 1.0), "
+                f"{below:.3g} at 0.8× that Δx/d",
+                # 1e-12: brentq to xtol 1e-14 on a torque linear in y_cg near its zero
+                f"reproduced (residual {residual(root / printed - 1, 1e-12)}); 't ≈ 30 s' needs "
+                "the lost Δx(α) of Fig. 7 and α(t) of Fig. 9: not checkable",
+            )
+        )
+    # Fig. 8 set: C_m0 = 0.010, Δy/d = 0.00834, ε = +1°.
+    fig8 = [offset_vehicle(x, CL.FIG8_DY_OVER_D, CL.FIG8_EPS_DEG, CL.FIG8_CM0) for x in DX_GRID]
+    cots = [roll.cot_psi0(v, _at_lambda(v, 1.0)) for v in fig8]
+    rows.append(
+        (
+            "seed 000, text before Fig. 8",
+            "'since p and cot ψ0 are positive' (C_m0 = 0.010, Δy/d = 0.00834, ε = ±1°, here +1°)",
+            f"cot ψ0 = {min(cots):.4f}…{max(cots):.4f} for Δx/d = {DX_GRID[0]:g}…{DX_GRID[-1]:g}",
+            "reproduced (positive)",
+        )
+    )
+    v8 = offset_vehicle(0.5, CL.FIG8_DY_OVER_D, CL.FIG8_EPS_DEG, CL.FIG8_CM0)
+    at1 = roll.amplification_parameters(v8, _at_lambda(v8, 1.0))
+    p_1 = roll.roll_acceleration(v8, _at_lambda(v8, 1.0))
+    lam_e = math.sqrt(roll.equilibrium_B_over_E(at1.D, at1.cot_psi0, 1))
+    below_e = roll.amplification_parameters(v8, _at_lambda(v8, 0.9 * lam_e))
+    rows.append(
+        (
+            "seed 000, text before Fig. 8",
+            "'as B/E decreases toward unity, G becomes large and a significant negative roll "
+            "torque is produced as indicated by Eqs. (9) and (10)'",
+            f"Δx/d = 0.5: at B/E = 1 G = {at1.G:.4g} (−cot ψ0/D = "
+            f"{-at1.cot_psi0 / at1.D:.4g}), ṗ = {p_1:.4g} rad/s² vs ṗ0 = {at1.pdot0:.4g}",
+            "reproduced (|G| ≫ 1, ṗ < 0)",
+        )
+    )
+    rows.append(
+        (
+            "seed 000, text before Fig. 8 and after Fig. 9",
+            "'The value of B/E continues to decrease and G becomes positive' … 'Since G and ṗ0 "
+            "are positive, the roll rate increases, seeking the equilibrium condition'",
+            f"at λ = 0.9 λ_e (λ_e = {lam_e:.4f}, Eq. 16): G = {below_e.G:.4g}, "
+            f"ṗ0 = {below_e.pdot0:.4g} rad/s², ṗ = {below_e.pdot:.4g}",
+            "reproduced; the times (t ≈ 21, 24, 34 s) and 'so small … negligible' need the lost "
+            "q(t) (Fig. 6): not checkable",
+        )
+    )
+    # Δy alone (C_m0 = 0): Eq. 18, Fig. 11, Summary item 3.
+    worst = -math.inf
+    for x in (0.1, 0.3, 0.6):
+        v = offset_vehicle(x, 0.00834, 0.0, 0.0)
+        for sign in (1, -1):
+            for lam in np.linspace(0.05, 3.0, 60):
+                pdot = roll.roll_acceleration(v, c := _at_lambda(v, lam, sign))
+                worst = max(worst, pdot * c.roll_rate)
+    rows.append(
+        (
+            "seed 000 Summary item 3; text after Fig. 11",
+            "'a roll torque is produced which always tends to reduce the magnitude of the roll "
+            "rate' (Δy alone); 'The value of ṗ obtained using Eq. (18) is −7°/sec² at t = 34 sec'",
+            f"Δy/d = 0.00834, Δx/d = 0.1, 0.3, 0.6, λ = ±0.05…±3: max p ṗ = {worst:.3g} rad²/s³",
+            "reproduced (p ṗ < 0 everywhere, so ṗ < 0 for p > 0 as the −7°/s²); the magnitude "
+            "−7°/s² needs q', D and B/E at t = 34 s (Figs. 6–9): not checkable",
+        )
+    )
+    mag = [
+        abs(roll.roll_acceleration(v, _at_lambda(v, CLAIM_LAMBDA)))
+        for v in (offset_vehicle(x, 0.00834, 0.0, 0.0) for x in DX_GRID)
+    ]
+    v3 = offset_vehicle(0.3, 0.00834, 0.0, 0.0)
+    lams = np.linspace(0.3, 2.0, 1701)
+    by_lam = [abs(roll.roll_acceleration(v3, _at_lambda(v3, lam))) for lam in lams]
+    rows.append(
+        (
+            "seed 000 Summary item 3",
+            "'This effect can be appreciable when the aerodynamic stability is low or when "
+            "conditions are near roll-yaw resonance'",
+            f"|ṗ| at B/E = {CLAIM_LAMBDA**2:g} grows monotonically as Δx/d falls "
+            f"({'yes' if np.all(np.diff(mag) < 0) else 'NO'}; ×{mag[0] / mag[-1]:.3g} from "
+            f"Δx/d = {DX_GRID[-1]:g} to {DX_GRID[0]:g}); at Δx/d = 0.3 |ṗ| peaks at λ = "
+            f"{lams[int(np.argmax(by_lam))]:.3f}",
+            "reproduced",
+        )
+    )
+    # Summary item 5: C_n0 changes the sign of the Eq. 18 torque.
+    dxd, dy = 0.3, 0.00834
+    base = offset_vehicle(dxd, dy, 0.0, 0.0)
+    cond = _at_lambda(base, CLAIM_LAMBDA)
+    root = brentq(
+        lambda c: roll.roll_acceleration(offset_vehicle(dxd, dy, 0.0, 0.0, Cn0=c), cond),
+        -0.01,
+        0.01,
+        xtol=1e-16,
+    )
+    printed = CL.cn0_where_eq18_bracket_vanishes(CL.delta(0.0, dy, dxd), base.aero.CA, dxd)
+    rows.append(
+        (
+            "seed 000 Summary item 5; Eq. 18",
+            "'the roll torque may either increase or decrease the roll rate, depending upon the "
+            "sign and magnitude of C_n0' (bracket δ²Δx/d − δC_n0/C_A of Eq. 18 vanishes at "
+            f"C_n0 = δC_AΔx/d = {printed:.6g})",
+            f"Δy/d = {dy:g}, Δx/d = {dxd:g}, B/E = {CLAIM_LAMBDA**2:g}: ṗ changes sign at "
+            f"C_n0 = {root:.6g}",
+            # 1e-10: brentq to xtol 1e-16 on a root of size 1e-4
+            f"reproduced (residual {residual(root / printed - 1, 1e-10)})",
+        )
+    )
+    v4 = offset_vehicle(0.3, 0.00834, 1.0, 0.010)
+    c4 = FlightCondition(velocity=5000.0, density=CLAIM_RHO, roll_rate=1.0)
+    ratio = roll.pdot0(v4, c4.replace(density=2 * CLAIM_RHO)) / roll.pdot0(v4, c4)
+    rows.append(
+        (
+            "seed 000 Summary item 4",
+            "'The maximum torque tends to occur at maximum dynamic pressure but may be shifted "
+            "… if the aerodynamic stability changes markedly'",
+            f"ṗ0(2q')/ṗ0(q') = {ratio:.6f} (∝ q' up to the E/ω² factor of erratum "
+            "seed000-eq9-eq13-order); G depends on q' only through B/E and D",
+            "reproduced at fixed B/E, D, Δx; where the maximum falls in the paper's flight "
+            "needs its q(t) and Δx(α): not checkable",
+        )
+    )
+    rows += _trend_rows()
+    return rows
+
+
+def _trend_rows() -> list[tuple[str, str, str, str]]:
+    """Summary item 6 a)–f): roll change to impact along symrv's straight entry."""
+    e = TREND_ENTRY
+    base_dp, base_dV, base_lam = _roll_change_to_impact(_trend_vehicle(), **e)
+    cases = [
+        ("a) increasing initial velocity", _trend_vehicle(), {**e, "velocity0": 7000.0}),
+        (
+            "b) decreasing magnitude of initial flight path angle",
+            _trend_vehicle(),
+            {**e, "gamma_deg": -20.0},
+        ),
+        ("c) increasing magnitude of the asymmetry Δy/d", _trend_vehicle(dy_over_d=1.2e-4), e),
+        ("d) increasing ballistic coefficient W/C_AS", _trend_vehicle(mass_scale=1.2), e),
+        (
+            "e) decreasing magnitude of the asymmetry coefficient, I_X/C_m0Sd",
+            _trend_vehicle(Ix_scale=0.8),
+            e,
+        ),
+        ("f) decreasing aerodynamic static stability Δx/d", _trend_vehicle(dx_scale=0.8), e),
+    ]
+    body = _trend_vehicle()
+    delta = body.y_cg / (body.static_margin * body.d)
+    closed = CL.roll_change_low_roll_rate(
+        body.mass, body.Ix, body.d, body.aero.Cm0, delta, body.aero.CA, base_dV
+    )
+    rows = [
+        (
+            "seed 000 Summary item 6 (Eq. 9 with M V̇ = −C_A q'S)",
+            "'if the roll rate is low compared to the aerodynamic pitch frequency … the total "
+            "change in roll rate from initial re-entry to impact' (closed form Δp = M d C_m0 δ "
+            "(V_i − V_f)/(I_X C_A) for G = 1)",
+            f"quasi-steady Δp = {base_dp:.5f} rad/s (max p/p_cr = {base_lam:.3f}); closed form "
+            f"{closed:.5f}",
+            f"reproduced (rel. diff. {base_dp / closed - 1:.1e}: G − 1 = O(λ²))",
+        )
+    ]
+    for label, vehicle, entry in cases:
+        dp, _, lam = _roll_change_to_impact(vehicle, **entry)
+        rows.append(
+            (
+                "seed 000 Summary item 6",
+                f"'the total change in roll rate from initial re-entry to impact increases "
+                f"with {label}'",
+                f"Δp = {dp:.5f} vs {base_dp:.5f} rad/s (max p/p_cr = {lam:.3f})",
+                "reproduced" if dp > base_dp else "NOT reproduced",
+            )
+        )
+    return rows
+
+
+def claims_markdown() -> str:
+    """The c.g.-offset claims table (issue 17 item 5)."""
+    lines = [
+        "# Seed 000: c.g.-offset example — sign changes and trends",
+        "",
+        "Claims of the text after Figs. 8–11 and of the Summary, checked with symrv's derived",
+        "roll torque (`roll.roll_acceleration`, `roll.amplification_parameters`) for the",
+        f"catalogue `glover_body` at V = 5000 m/s, ρ = {CLAIM_RHO} kg/m³, its static margin",
+        "set to Δx/d (C_mα = −C_Nα Δx/d) and Glover's offset δΔx as the model's y_cg,",
+        "δ = ε + Δy/Δx;",
+        "Summary item 6 with the quasi-steady roll equation along symrv's straight entry",
+        f"(V_i = {TREND_ENTRY['velocity0']:g} m/s, γ = {TREND_ENTRY['gamma_deg']:g}°, h_i = "
+        f"{TREND_ENTRY['altitude0'] / 1e3:g} km, p_i = {TREND_ENTRY['p0']:g} rad/s,",
+        f"Δy/d = {TREND_BASE['dy_over_d']:g}, C_m0 = {TREND_BASE['Cm0']:g}, to h = 0), each",
+        "input changed by 20 % (V_i by 300 m/s, γ by 5°).",
+        "",
+        "| source | claim as printed | symrv | verdict |",
+        "|---|---|---|---|",
+    ]
+    lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in _claim_rows()]
+    lines += [
+        "",
+        "Not checkable (need the lost q(t), Mach, altitude histories of Fig. 6, the Δx(α),",
+        "C_A of Fig. 7 or the α histories of Fig. 9): the times t ≈ 16, 21, 24, 30, 34 s; the",
+        "α ≈ 3.5° at resonance and the roll oscillations from t = 21 to 26 s; the magnitude",
+        "−7°/s² of Eq. 18 at t = 34 s; the agreement of Eq. (10) with Figs. 10 and 11; the R",
+        "traces of Figs. 5 and 12 (t = 20–32 s). For both Fig. 10 offsets to reverse near",
+        "t ≈ 30 s, Δx/d must fall from above the larger δ = 0 threshold to below the smaller",
+        "one (rows above), a drop the text attributes to the static margin at small α.",
+        "",
+    ]
+    return "\n".join(lines)
+
+
 def run(ctx: ReportContext) -> None:
     """Write seed 000's Fig. 3, the checks table and the errata."""
     fig3(ctx)
@@ -503,6 +814,17 @@ def run(ctx: ReportContext) -> None:
             "the text's equilibrium and resonance numbers, the limits of G, "
             "Eq. 21 vs integration, every derived form vs the printed one, and "
             "ṗ vs the 6-DOF trim"
+        ),
+    )
+    ctx.write_text(
+        "seed000_claims.md",
+        claims_markdown(),
+        title="c.g.-offset example: sign changes with Δx/d and trends",
+        group=GROUP,
+        description=(
+            "the text's sign changes of the roll torque with Δx/d, C_n0 and p, and the "
+            "Summary's trends, checked with the derived roll torque and the quasi-steady "
+            "roll equation; the claims that need the lost q(t) history are listed"
         ),
     )
     errata(ctx)

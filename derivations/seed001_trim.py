@@ -6,13 +6,17 @@
   the z axis;
 * seed 001 Figs. 4–7 — roll histories of the RVRTV along the reference
   entry for in-plane and out-of-plane asymmetries, quasi-steady theory and
-  3-angular-DOF integration overlaid.
+  3-angular-DOF integration overlaid;
+* the roll-rate reduction at first resonance caused by the mass asymmetry
+  ``z_cg/d = 0.00333`` alone (text before the RVRTV paragraph: "less than a
+  1.8 rad/sec"), quasi-steady theory and 3-DOF integration.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import sympy as sp
+from scipy.optimize import brentq
 
 import symrv
 from symrv import plotting, trim
@@ -21,6 +25,7 @@ from symrv.report import Erratum, ReportContext
 from symrv.symbolic import lockin as lockin_derivation
 from symrv.symbolic.symbols import ratio_symbols
 from tests.oracles import paper_forms as P
+from tests.oracles import seed000_001_claims as CL
 
 FT = 0.3048
 GROUP = "seed 001 (products of inertia) and seed 002 (thesis Ch. III)"
@@ -127,7 +132,7 @@ def roll_histories(ctx: ReportContext) -> None:
         ax = fig.axes[0]
         pcr_drawn = False
         for k, (label, veh) in enumerate(vehicles.items()):
-            for p0 in (5.0, 15.0, 45.0):
+            for p0 in HISTORY_ROLL_RATES:
                 qs = roll_history_quasi_steady(veh, p0, t, **entry)
                 dof = roll_history_three_dof(veh, p0, t, **entry)
                 h = dof.altitude / FT / 1000
@@ -184,6 +189,106 @@ def roll_histories(ctx: ReportContext) -> None:
         title="Roll-history comparison table",
         group=GROUP,
         description="final roll rates and the largest difference of the two methods",
+    )
+
+
+HISTORY_ROLL_RATES = (5.0, 15.0, 45.0)  # the initial roll rates of roll_histories()
+
+
+def first_resonance_drop(history) -> tuple[float, float]:
+    """Roll-rate reduction at first resonance and the time of first resonance.
+
+    First resonance is the first crossing of ``λ = p/p_cr = 1`` (seed 001,
+    footnote to "first resonance"); the reduction is ``p_i`` minus the mean
+    roll rate over the first subresonant stretch ``0.8 ≥ λ ≥ 0.6`` after it
+    (the mean removes the nutation-driven roll oscillation of the 3-DOF
+    integration; all of it lies before the peak dynamic pressure).
+
+    Parameters
+    ----------
+    history : symrv.quasi_steady.RollHistory
+        A roll history with ``p > p_cr`` at entry.
+
+    Returns
+    -------
+    tuple of float
+        ``(p_i − mean p, t of first resonance)``; ``(nan, nan)`` without a crossing.
+    """
+    lam = history.p / history.p_cr
+    if lam[0] <= 1.0 or not np.any(lam <= 1.0):
+        return float("nan"), float("nan")
+    k = int(np.argmax(lam <= 1.0))
+    n = np.arange(lam.size)
+    after = (n > k) & (lam <= 0.8) & (lam >= 0.6) & (n < np.argmax(history.p_cr))
+    return float(history.p[0] - history.p[after].mean()), float(history.t[k])
+
+
+def _mass_asymmetry_drop(p0: float, method) -> tuple[float, float]:
+    rv = symrv.load_vehicle("rvrtv")
+    veh = rv.replace(z_cg=CL.SEED001_ZCG_OVER_D * rv.d)
+    t = np.linspace(0.0, 20.0, 4001)
+    return first_resonance_drop(method(veh, p0, t, **CL.SEED001_ENTRY))
+
+
+def first_resonance_markdown() -> str:
+    """The table of the seed-001 bound on the first-resonance roll-rate reduction."""
+    bound = CL.SEED001_FIRST_RESONANCE_DROP_BOUND
+    rows = []
+    for p0 in HISTORY_ROLL_RATES:
+        qs, t_qs = _mass_asymmetry_drop(p0, roll_history_quasi_steady)
+        dof, _ = _mass_asymmetry_drop(p0, roll_history_three_dof)
+        if np.isnan(qs):
+            rows.append(f"| {p0:g} | — | no first resonance (p_i < p_cr at entry) | — | — |")
+            continue
+        verdict = "reproduced" if 0 < max(qs, dof) < bound else "NOT reproduced"
+        rows.append(f"| {p0:g} | {t_qs:.2f} | {qs:.3f} | {dof:.3f} | {verdict} |")
+    limits = {}
+    for name, method, bracket in (
+        ("quasi-steady", roll_history_quasi_steady, (45.0, 70.0)),
+        ("3-DOF", roll_history_three_dof, (40.0, 60.0)),
+    ):
+        limits[name] = brentq(
+            lambda p0, m=method: _mass_asymmetry_drop(p0, m)[0] - bound, *bracket, xtol=0.05
+        )
+    rv = symrv.load_vehicle("rvrtv")
+    return "\n".join(
+        [
+            "# Seed 001: roll-rate reduction at first resonance by the mass asymmetry alone",
+            "",
+            "Claim (seed 001, paragraph before the RVRTV description): 'This particular mass",
+            f"asymmetry [z_cg/d = {CL.SEED001_ZCG_OVER_D}] would cause less than a {bound} rad/sec "
+            "reduction in roll",
+            "rate at first resonance for the reentry conditions and initial roll rates used for",
+            "Figs. 4 and 5'. symrv: catalogue RVRTV with only z_cg, the paper's entry (21,600 fps,",
+            "−20.6°, 180,000 ft), quasi-steady theory (seed 001 Eqs. 3–6) and 3-angular-DOF",
+            "integration from zero angles; reduction = p_i − mean p over 0.8 ≥ λ ≥ 0.6 after the",
+            "first λ = 1 crossing. The paper does not print its initial roll rates; these are the",
+            "ones of the roll-history figures of this report.",
+            "",
+            "| p_i [rad/s] | t of first resonance [s] | reduction, quasi-steady [rad/s] | "
+            "reduction, 3-DOF [rad/s] | verdict (0 < reduction < 1.8) |",
+            "|---|---|---|---|---|",
+            *rows,
+            "",
+            "The reduction grows with p_i (first resonance at higher q'); it reaches "
+            f"{bound} rad/s",
+            f"at p_i = {limits['quasi-steady']:.1f} rad/s (quasi-steady) and "
+            f"{limits['3-DOF']:.1f} rad/s (3-DOF, whose",
+            "angle of attack lags the trim and stays larger after resonance), so the printed",
+            "bound holds for the paper's",
+            "initial roll rates if they are below about "
+            f"{min(limits.values()):.0f} rad/s; p_cr at entry is "
+            f"{_entry_p_cr(rv):.2f} rad/s,",
+            "so an initial roll rate must exceed it for the vehicle to pass first resonance.",
+            "",
+        ]
+    )
+
+
+def _entry_p_cr(rv) -> float:
+    veh = rv.replace(z_cg=CL.SEED001_ZCG_OVER_D * rv.d)
+    return float(
+        roll_history_quasi_steady(veh, 1.0, np.array([0.0, 0.1]), **CL.SEED001_ENTRY).p_cr[0]
     )
 
 
@@ -247,8 +352,18 @@ def errata(ctx: ReportContext) -> None:
 
 
 def run(ctx: ReportContext) -> None:
-    """Write the seed-001 and thesis trim figures and the roll histories."""
+    """Write the seed-001 and thesis trim figures, the roll histories and the drop bound."""
     errata(ctx)
     fig3(ctx)
     thesis_fig3(ctx)
     roll_histories(ctx)
+    ctx.write_text(
+        "seed001_first_resonance.md",
+        first_resonance_markdown(),
+        title="Roll-rate reduction at first resonance (mass asymmetry alone)",
+        group=GROUP,
+        description=(
+            "the printed bound 'less than a 1.8 rad/sec reduction in roll rate at first "
+            "resonance' for z_cg/d = 0.00333, quasi-steady theory and 3-DOF integration"
+        ),
+    )
