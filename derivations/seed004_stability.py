@@ -7,7 +7,10 @@ Reproduces, with symrv's derived expressions:
   trajectory;
 * Fig. 3 — 2G/(G² − Gμ_pμ_y + 1) vs G for μ_pμ_y = 0, 0.01, 0.05, 0.1;
 * the statically unstable region in (λ_p, G) (ℓ < 0, Eqs. 40–42);
-* the Routh array of the quartic (Eq. 39) in LaTeX.
+* the Routh array of the quartic (Eq. 39) in LaTeX;
+* Eqs. 25–26, 43 and 44–45 derived, against the printed forms and numpy's quartic roots,
+  and the real slow pair between the resonances;
+* the biased-average example of symmetric-model data reduction (text after Eq. 34).
 """
 
 from __future__ import annotations
@@ -17,14 +20,18 @@ import sympy as sp
 
 import symrv
 from symrv import plotting
+from symrv.linear import linear_model
 from symrv.numeric.codegen import GridEvaluator
-from symrv.report import Erratum, ReportContext, significant
+from symrv.report import Erratum, ReportContext, residual, significant
 from symrv.report.latex import aligned_equation, standalone
 from symrv.stability import hurwitz_conditions, modes, routh_array
 from symrv.symbolic import modes as modes_derivation
 from symrv.symbolic.pitch_yaw import quartic_in_pair_coefficients
+from symrv.symbolic.symbols import SYM
 from symrv.trajectory import StraightEntry
 from tests.oracles import paper_forms as P
+from tests.oracles import paper_forms_seed004 as P4
+from tests.oracles.compare import max_relative_difference
 
 FT = 0.3048
 GROUP = "seed 004 (unsymmetrical stability derivatives)"
@@ -231,6 +238,25 @@ def errata(ctx: ReportContext) -> None:
             ),
         )
     )
+    w43 = modes_derivation.slow_frequency_near_resonance()
+    ctx.add_erratum(
+        Erratum(
+            key="seed004-eq43-ocr",
+            source="seed 004 Eq. 43 (slow frequency near resonance), OCR",
+            printed="garbled: legible fragments 'ω_s = ±p{', '(1 − λ_p²)', "
+            "'(I_Z − I_X)(I_Y − I_X)', 'G', '(I_Y − I_X)'",
+            derived=f"ω_s² ≈ ℓ/(−D_αD_β) undamped = {w43['omega_s2']}",
+            evidence=(
+                "symrv.symbolic.modes.slow_frequency_near_resonance expands the exact undamped "
+                "slow root ω_s² = Λ/2 − ½(Λ² − 4Γ)^½ with B_α, B_β small and writes the derived "
+                "pair coefficients through λ_p and G (Eqs. 12-16); the fragments fit this form, "
+                "whose sign changes exactly at λ_p = 1 and Gλ_p = 1 as the text says. Against "
+                "numpy's roots of Eq. 7 its error is (B_α + B_β)/(−D_αD_β) to first order: "
+                "4-10 % at the resonances for G = 1.15 (seed004_forms.md), because at each "
+                "resonance only one B vanishes."
+            ),
+        )
+    )
     ctx.add_erratum(
         Erratum(
             key="seed004-G-definition",
@@ -311,3 +337,257 @@ def run(ctx: ReportContext) -> None:
     band_figure(ctx)
     instability_map(ctx)
     errata(ctx)
+    ctx.write_text(
+        "seed004_forms.md",
+        forms_report(),
+        title="Eqs. 25-26, 43, 44-45 and the real slow pair",
+        group=GROUP,
+        description="derived vs printed forms, vs numpy roots of the quartic",
+    )
+    ctx.write_text(
+        "seed004_biased_average.md",
+        biased_average_report(),
+        title="Biased averages of symmetric-model data reduction",
+        group=GROUP,
+        description="G = 1.15 example after Eq. 34: printed vs symrv vs residual",
+    )
+
+
+def _slow_root_of_printed_quartic(B_a: float, B_b: float, D_a: float, D_b: float) -> complex:
+    """The slow root of the printed undamped Eq. 7 (numpy)."""
+    f = B_a + B_b - D_a * D_b
+    return complex(min(np.roots([1.0, 0.0, f, 0.0, B_a * B_b]), key=abs))
+
+
+def forms_report() -> str:
+    """Eqs. 25-26, 43, 44-45 derived vs printed, and the real slow pair vs numpy roots."""
+    Lam, Q, Gam = sp.symbols("Lambda Q Gamma")
+    r = modes_derivation.resolvent_root()
+    w43 = modes_derivation.slow_frequency_near_resonance()
+    b = modes_derivation.binomial_frequencies()
+    x = {v.name: v for v in w43["omega_s2"].free_symbols}
+    s = SYM
+    printed43 = P4.eq43_slow_frequency(s.p, x["lambda_p"], x["G"], s.Ix, s.Iy, s.Iz) ** 2
+    printed44 = P4.eqs44_45_binomial(b["omega_0"], b["Delta_omega"], b["omega_A"])
+    checks = [
+        ("Eq. 25 resolvent cubic", r["cubic"], P4.eq25_resolvent_cubic(r["symbol"], Lam, Q, Gam)),
+        ("Eq. 26 perturbation root", r["a"], P4.eq26_resolvent_root(Lam, Q, Gam)),
+        ("Eq. 43 ω_s² (OCR reading)", w43["omega_s2"], printed43),
+        ("Eq. 44 ω_f", b["omega_f"], printed44["omega_f"]),
+        ("Eq. 45 ω_s", b["omega_s"], printed44["omega_s"]),
+    ]
+    lines = [
+        "# Seed 004 Eqs. 25-26, 43, 44-45, derived",
+        "",
+        "Derived by symrv.symbolic.modes (resolvent_root, slow_frequency_near_resonance,",
+        "binomial_frequencies) from the model's quartic; compared with the printed forms",
+        "(symbolic difference, and the largest relative difference at 200 seeded points).",
+        "",
+        "| form | derived − printed (simplified) | max rel. difference |",
+        "|---|---|---|",
+    ]
+    for name, derived, printed in checks:
+        diff = sp.simplify(sp.together(sp.expand(derived - printed)))
+        # relative to the terms' magnitudes: round-off of O(10) terms, < 1e-12
+        # Γ = ω_f²ω_s² > 0 at the random points (Eq. 26 holds its square root)
+        positive = {Gam: sp.Symbol("Gamma_pos", positive=True)}
+        rel = max_relative_difference(
+            derived.xreplace(positive), printed.xreplace(positive), seed=4
+        )
+        lines.append(f"| {name} | {diff} | {residual(rel)} |")
+    lines += [
+        "",
+        "Derived forms:",
+        "",
+        f"* Eq. 25: `{r['cubic']} = 0` (from b = (Λ + a)²/4 and Q² = 4a(b − Γ), Eqs. 21-22)",
+        f"* Eq. 26: `a ≈ {r['a']}`",
+        f"* Eq. 43: `ω_s² ≈ {w43['omega_s2_pair']}` = `{w43['omega_s2']}`",
+        f"* Eqs. 44-45: `ω_f ≈ {b['omega_f']}`, `ω_s ≈ {b['omega_s']}`",
+        "",
+    ]
+    lines += _eq43_table() + _real_pair_table()
+    return "\n".join(lines)
+
+
+def _eq43_table() -> list[str]:
+    """Eq. 43 against numpy's slow root of the printed undamped quartic near resonance."""
+    w43 = modes_derivation.slow_frequency_near_resonance()["omega_s2"]
+    x = {v.name: v for v in w43.free_symbols}
+    s = SYM
+    f43 = sp.lambdify((s.p, x["lambda_p"], x["G"], s.Ix, s.Iy, s.Iz), w43, "numpy")
+    p, G, Ix, Iy = 18.85, 1.15, vehicle_g115().Ix, vehicle_g115().Iy
+    lines = [
+        "## Eq. 43 near the resonances (RVRTV inertias, G = 1.15, p = 18.85 rad/s, undamped)",
+        "",
+        "Exact: numpy's slow root m of the printed Eq. 7 with the printed Eqs. 8-9, ω_s² = −m².",
+        "Eq. 43 keeps only −D_αD_β of Λ; its first-order error is (B_α + B_β)/(−D_αD_β).",
+        "",
+        "| λ_p | ω_s² exact | ω_s² Eq. 43 | rel. error | (B_α + B_β)/(−D_αD_β) |",
+        "|---|---|---|---|---|",
+    ]
+    for lam in (0.85, 0.86, 0.88, 0.93, 0.98, 0.99, 1.01, 1.03):
+        c = {k: float(v) for k, v in P4.eqs8_9_stiffness(p, lam, G, Ix, Iy, Iy).items()}
+        m = _slow_root_of_printed_quartic(c["B_alpha"], c["B_beta"], c["D_alpha"], c["D_beta"])
+        exact = float(np.real(-(m**2)))
+        approx = float(f43(p, lam, G, Ix, Iy, Iy))
+        law = (c["B_alpha"] + c["B_beta"]) / (-c["D_alpha"] * c["D_beta"])
+        lines.append(
+            f"| {lam:.2f} | {exact:.5g} | {approx:.5g} | {approx / exact - 1:.2e} | {law:.2e} |"
+        )
+    lines += [
+        "",
+        "ω_s² < 0 (a real slow pair) exactly for 1/G = 0.870 < λ_p < 1, in both columns.",
+        "",
+    ]
+    return lines
+
+
+def _real_pair_table() -> list[str]:
+    """epicyclic_modes' real slow pair between the resonances vs numpy roots."""
+    vehicle = vehicle_g115()
+    lines = [
+        "## The real slow pair between the resonances (epicyclic_modes)",
+        "",
+        "RVRTV with G = 1.15, V = 6500 m/s, p midway between p_cry and p_crp. Exact: numpy's",
+        "real roots of the quartic (linear_model.charpoly); symrv: Modes.lambda_s_plus and",
+        "lambda_s_minus of the 'exact' (eigenvalues) and 'approx' (λ_s ± (−ω_s²)^½, Eqs. 32, 34)",
+        "methods; omega_s stays 0 there, as before.",
+        "",
+        "| ρ [kg/m³] | ℓ | roots (numpy) | exact λ_s± | residual | approx λ_s± | rel. to spread |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for rho in (1e-4, 1e-2, 0.3):
+        base = symrv.FlightCondition(velocity=6500.0, density=rho, roll_rate=1.0)
+        cf = modes.critical_frequencies(vehicle, base)
+        cond = base.replace(roll_rate=0.5 * (cf.p_crp + cf.p_cry))
+        poly = linear_model(vehicle, cond).charpoly()
+        roots = np.roots(poly)
+        scale = np.max(np.abs(roots))
+        real = np.sort(roots[np.abs(roots.imag) <= 1e-9 * scale].real)
+        ex = modes.epicyclic_modes(vehicle, cond, "exact")
+        ap = modes.epicyclic_modes(vehicle, cond, "approx")
+        res = max(abs(ex.lambda_s_plus - real[1]), abs(ex.lambda_s_minus - real[0])) / scale
+        spread = real[1] - real[0]
+        rel = max(abs(ap.lambda_s_plus - real[1]), abs(ap.lambda_s_minus - real[0])) / spread
+        # eigenvalues vs polynomial roots: round-off, 1e-12 of the largest root
+        lines.append(
+            f"| {rho:g} | {poly[-1]:.4g} | {real[1]:.6g}, {real[0]:.6g} | "
+            f"{ex.lambda_s_plus:.6g}, {ex.lambda_s_minus:.6g} | {residual(res)} | "
+            f"{ap.lambda_s_plus:.6g}, {ap.lambda_s_minus:.6g} | {rel:.1e} |"
+        )
+    lines += [
+        "",
+        "ℓ < 0 ⇔ lambda_s_plus > 0: the static divergence of Eq. 39 ('one of the slow",
+        "transient vectors diverges exponentially while the other converges at a higher",
+        "rate', after Eq. 43). Denser air (larger μ_pμ_y) closes the unstable band (Fig. 3).",
+        "",
+    ]
+    return lines
+
+
+def _density_for_slow_frequency(vehicle, condition, omega_s: float) -> float:
+    """Density (same V, p) at which the exact sub-resonant |ω_s| equals ``omega_s``."""
+    from scipy.optimize import brentq
+
+    cf = modes.critical_frequencies(vehicle, condition)
+    rho_edge = condition.density * (condition.roll_rate / cf.p_cry) ** 2
+
+    def miss(rho: float) -> float:
+        return abs(modes.epicyclic_modes(vehicle, condition.replace(density=rho)).omega_s) - omega_s
+
+    lo = hi = rho_edge * 1.0001
+    while miss(hi) < 0:
+        lo, hi = hi, 2 * hi
+    return brentq(miss, lo, hi, xtol=1e-15, rtol=1e-14)
+
+
+def biased_average_report() -> str:
+    """Seed 004's G = 1.15 example: printed vs symrv vs residual."""
+    ex = P4.BIASED_AVERAGE_EXAMPLE
+    table = {row[0]: row for row in P.SEED004_TABLE1}
+    vehicle = vehicle_g115()
+    traj = StraightEntry(vehicle, 21600 * FT, np.radians(-20.6), 180000 * FT)
+    bias = modes_derivation.apparent_static_slope()["bias"]
+
+    def apparent(veh, h_ft: float) -> tuple[float, float]:
+        cond = traj.condition(h_ft * FT, 18.85)
+        rho = _density_for_slow_frequency(veh, cond, abs(table[h_ft][4]))
+        return modes.apparent_static_slope(veh, cond.replace(density=rho)), rho
+
+    C, rho = apparent(vehicle, 75e3)
+    G = modes.critical_frequencies(vehicle, traj.condition(75e3 * FT, 18.85)).G
+    over_r = 100 * (round(C, 3) / ex["Cn_beta"] - 1)
+    under_r = 100 * (1 - round(C, 3) / ex["minus_Cm_alpha"])
+    over = 100 * (C / ex["Cn_beta"] - 1)
+    under = 100 * (1 - C / ex["minus_Cm_alpha"])
+    rows = [
+        ("G", ex["G"], G, 4),
+        ("(−C_mα + C_nβ)/2", ex["average"], 0.5 * (ex["Cn_beta"] + ex["minus_Cm_alpha"]), 3),
+        ("apparent −C_mα = C_nβ (Nelson)", ex["apparent"], C, 3),
+        ("overestimate of C_nβ = 0.267 [%]", ex["overestimate_percent"], over_r, 1),
+        ("  (of the unrounded slope)", ex["overestimate_percent"], over, 1),
+        ("underestimate of −C_mα = 0.353 [%]", ex["underestimate_percent"], under_r, 1),
+        ("  (of the unrounded slope)", ex["underestimate_percent"], under, 1),
+    ]
+    lines = [
+        "# Seed 004: biased averages from a symmetric-vehicle data reduction",
+        "",
+        "Seed 004, after Eqs. 31-34: 'consider evaluating the static moment slope",
+        "coefficients of a vehicle with G = 1.15 and (−C_mα + C_nβ)/2 = 0.31 using Nelson's",
+        "analytical model ... This would yield the incorrect average −C_mα = C_nβ = 0.327,",
+        "which overestimates the minimum static margin by 22.5% (C_nβ = 0.267) and",
+        "underestimates the maximum static margin by 7.4% (C_mα = −0.353).'",
+        "",
+        "symrv (symrv.symbolic.modes.apparent_static_slope, derived): Nelson's model",
+        "(B_α = B_β, so ω_A = 0) reads the vehicle's ω_0 of Eq. 34 as ω_0² = B − D_αD_β/4;",
+        "solving for −C_mα = C_nβ = C with the derived pair coefficients (I_Z = I_Y) gives",
+        f"C − (−C_mα + C_nβ)/2 = `{bias}` = −ω_A I_Y/(q'Sd): the ω_A term the model ignores,",
+        "which grows as q'/p².",
+        "",
+        "The text gives no flight condition. At the paper's own Table 1 point of 75,000 ft",
+        f"(p = 18.85 rad/s, |ω_s| = {abs(table[75e3][4])} rad/s from its numerical roots) symrv",
+        "fits the dynamic pressure to that ω_s (exact roots, catalogue RVRTV, density",
+        f"{rho:.5g} kg/m³ at the trajectory's speed; the paper's vehicle mass properties are not",
+        "published) and evaluates the apparent slope there:",
+        "",
+        "| quantity | printed | symrv | residual (symrv − printed) |",
+        "|---|---|---|---|",
+    ]
+    for name, printed, derived, digits in rows:
+        shown = digits + 1  # one digit beyond the print, to show the residual
+        lines.append(
+            f"| {name} | {printed} | {derived:.{shown}f} | {derived - printed:+.{shown}f} |"
+        )
+    lines += [
+        "",
+        "The printed percentages are those of the printed, rounded 0.327 (0.327/0.267 = 1.2247);",
+        "the unrounded slope gives 22.4 % and 7.4 %, within the ±0.19 and ±0.14 points that",
+        "the print's ±0.0005 on 0.327 allows.",
+        "",
+        "The same reduction at the other sub-resonant Table 1 points (|ω_s| printed there):",
+        "",
+        "| h [ft] | printed ω_s magnitude [rad/s] | apparent C |",
+        "|---|---|---|",
+    ]
+    for h_ft in (100e3, 75e3, 50e3, 25e3, 5e3):
+        Ch, _ = apparent(vehicle, h_ft)
+        lines.append(f"| {h_ft:,.0f} | {abs(table[h_ft][4])} | {Ch:.4f} |")
+    lines += [
+        "",
+        "Only 75,000 ft gives the printed 0.327. Sensitivity to the unpublished inertia ratio",
+        "(75,000 ft, ω_s refitted):",
+        "",
+        "| I_X/I_Y | apparent C |",
+        "|---|---|",
+    ]
+    for chi in (0.05, vehicle.Ix / vehicle.Iy, 0.15):
+        Cc, _ = apparent(vehicle.replace(Ix=chi * vehicle.Iy), 75e3)
+        lines.append(f"| {chi:.4f} | {Cc:.4f} |")
+    lines += [
+        "",
+        "0.327 to the printed digits for I_X/I_Y between about 0.07 and 0.15 (slender",
+        "re-entry vehicles: ≈ 0.1). tests/reference/test_seed004_forms.py pins the",
+        "reproduction.",
+        "",
+    ]
+    return "\n".join(lines)

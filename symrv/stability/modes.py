@@ -9,12 +9,22 @@ quartic roots or from the closed-form approximations, and
 :func:`critical_frequencies` the critical roll rates and ratios.
 Frequencies are signed as in seed 004 Eqs. 44–45: the fast vector turns in
 the positive (roll) sense, the slow one in the positive sense below
-resonance and the negative sense above it.
+resonance and the negative sense above it.  Between the resonances the slow
+pair is real (seed 004 Eq. 43): :attr:`Modes.lambda_s_plus` and
+:attr:`Modes.lambda_s_minus` are its two rates.  :func:`apparent_static_slope`
+is the biased average static-moment slope a symmetric-vehicle data reduction
+infers (seed 004, after Eq. 34).
 """
 
 from __future__ import annotations
 
-__all__ = ["CriticalFrequencies", "Modes", "critical_frequencies", "epicyclic_modes"]
+__all__ = [
+    "CriticalFrequencies",
+    "Modes",
+    "apparent_static_slope",
+    "critical_frequencies",
+    "epicyclic_modes",
+]
 
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Literal
@@ -46,12 +56,22 @@ class Modes:
         Fast mode damping rate and frequency (ω_f > 0).
     lambda_s, omega_s : float
         Slow mode damping rate and signed frequency (> 0 below resonance,
-        < 0 above; 0 with a real root pair between the resonances).
+        < 0 above; 0 with a real root pair between the resonances, where
+        ``lambda_s`` is the mean of the two real roots).
     method : str
         ``"exact"`` or ``"approx"``.
     terms : dict
         For ``"approx"``: ``lambda_0, dlambda, lambda_A, omega_0, domega,
-        omega_A``; for ``"exact"``: the four roots.
+        omega_A, omega_s2``; for ``"exact"``: the four roots.
+    lambda_s_plus, lambda_s_minus : float
+        The rates (1/s) of the two slow vectors, ``λ_s ± κ_s``.  Between the
+        undamped resonances ``ω_s²`` is negative (seed 004 Eq. 43) and the
+        slow pair ``m₂, m₃`` is real: ``κ_s = (−ω_s²)^½`` and
+        ``lambda_s_plus`` is the larger root (the growth rate: positive for
+        the static divergence of ``ℓ < 0``), ``lambda_s_minus`` the smaller
+        (the vector that "converges exponentially at a higher rate").
+        Elsewhere the slow pair is a complex conjugate pair and both equal
+        ``lambda_s``.  NaN when not computed.
     """
 
     lambda_f: float
@@ -60,6 +80,13 @@ class Modes:
     omega_s: float
     method: str
     terms: dict[str, complex]
+    lambda_s_plus: float = float("nan")
+    lambda_s_minus: float = float("nan")
+
+    @property
+    def slow_pair_real(self) -> bool:
+        """True between the resonances, where the slow roots are real (seed 004 Eq. 43)."""
+        return bool(self.lambda_s_plus != self.lambda_s_minus)
 
 
 #: Pair coefficients the closed-form approximations depend on (seed 004 Eqs. 31-34).
@@ -106,7 +133,10 @@ def epicyclic_modes(
     Returns
     -------
     Modes
-        ``lambda_f, omega_f, lambda_s, omega_s``.
+        ``lambda_f, omega_f, lambda_s, omega_s`` and the slow vectors' rates
+        ``lambda_s_plus``, ``lambda_s_minus``: between the resonances, where
+        the slow roots are real, ``omega_s = 0`` and these two are the roots
+        (``"exact"``) or ``λ_s ± (−ω_s²)^½`` of Eqs. 32, 34 (``"approx"``).
 
     Examples
     --------
@@ -116,6 +146,21 @@ def epicyclic_modes(
     >>> m = epicyclic_modes(symrv.load_vehicle("rvrtv"), condition)
     >>> round(m.lambda_f, 4), round(m.omega_f, 4), round(m.lambda_s, 4), round(m.omega_s, 4)
     (-0.3504, 62.888, -0.3504, 27.1048)
+    >>> m.slow_pair_real, m.lambda_s_plus == m.lambda_s_minus == m.lambda_s
+    (False, True)
+
+    Between the resonances of an unsymmetrical vehicle (``G = 1.15``, roll rate
+    between ``p_cry`` and ``p_crp``, thin air) the slow pair is real, and one
+    root is positive: static divergence.
+
+    >>> from symrv.stability.modes import critical_frequencies
+    >>> g115 = symrv.load_vehicle("rvrtv").replace(aero__Cm_alpha=-0.353, aero__Cn_beta=0.267)
+    >>> thin = symrv.FlightCondition(velocity=6500.0, density=1e-4, roll_rate=1.0)
+    >>> cf = critical_frequencies(g115, thin)
+    >>> inside = thin.replace(roll_rate=0.5 * (cf.p_crp + cf.p_cry))
+    >>> m = epicyclic_modes(g115, inside)
+    >>> m.slow_pair_real, m.omega_s, m.lambda_s_minus < 0 < m.lambda_s_plus
+    (True, 0.0, True)
     """
     lm = linear_model(vehicle, condition)
     if method == "approx":
@@ -126,18 +171,21 @@ def epicyclic_modes(
         sgn = 1.0 if t["omega_0"] >= t["domega"] else -1.0
         omega_f2 = (t["omega_0"] + t["domega"]) ** 2 + t["omega_A"]
         omega_s2 = (t["omega_0"] - t["domega"]) ** 2 + t["omega_A"]
+        lambda_s = t["lambda_0"] + t["dlambda"] + t["lambda_A"]
         if omega_s2 < 0:
             # between the resonances: a real root pair λ_s ± |ω_s| (seed 004 Eq. 43)
-            omega_s = 0.0
+            omega_s, kappa_s = 0.0, float(np.sqrt(-omega_s2))
         else:
-            omega_s = sgn * np.sqrt(omega_s2)
+            omega_s, kappa_s = sgn * np.sqrt(omega_s2), 0.0
         return Modes(
             lambda_f=t["lambda_0"] - t["dlambda"] - t["lambda_A"],
             omega_f=float(np.sqrt(omega_f2)),
-            lambda_s=t["lambda_0"] + t["dlambda"] + t["lambda_A"],
+            lambda_s=lambda_s,
             omega_s=float(omega_s),
             method="approx",
             terms={**t, "omega_s2": omega_s2},
+            lambda_s_plus=lambda_s + kappa_s,
+            lambda_s_minus=lambda_s - kappa_s,
         )
     if method != "exact":
         raise ValueError(f"method must be 'exact' or 'approx', got {method!r}")
@@ -151,6 +199,7 @@ def epicyclic_modes(
         fast, slow = sorted(upper, key=lambda i: -abs(ev[i].imag))
         lam_f, w_f = ev[fast].real, abs(ev[fast].imag)
         lam_s = ev[slow].real
+        slow_rates = (lam_s, lam_s)
         if condition.roll_rate == 0:
             w_s = abs(ev[slow].imag)  # planar modes: no rotation sense (ω_0 ± 0)
         else:
@@ -163,6 +212,7 @@ def epicyclic_modes(
         fast = upper[0]
         lam_f, w_f = ev[fast].real, abs(ev[fast].imag)
         lam_s, w_s = 0.5 * (reals[0] + reals[1]), 0.0
+        slow_rates = (reals[1], reals[0])
     return Modes(
         lambda_f=float(lam_f),
         omega_f=float(w_f),
@@ -170,6 +220,8 @@ def epicyclic_modes(
         omega_s=float(w_s),
         method="exact",
         terms={f"m{j + 1}": complex(x) for j, x in enumerate(ev)},
+        lambda_s_plus=float(slow_rates[0]),
+        lambda_s_minus=float(slow_rates[1]),
     )
 
 
@@ -279,3 +331,65 @@ def critical_frequencies(vehicle: Vehicle, condition: FlightCondition) -> Critic
         mu_p=mu_p,
         mu_y=mu_y,
     )
+
+
+@derived("the compiled apparent static-moment slope (seed 004)")
+def _apparent_slope_function():
+    s = symbolic.symbols.SYM
+    r = symbolic.modes.apparent_static_slope()
+    inputs = {"theta": list(symbolic.parameters.parameter_symbols()), "flight": [s.qbar, s.V, s.p]}
+    outputs = {"C_apparent": r["C_apparent"], "C_average": r["C_average"]}
+    return bridge.to_casadi(outputs, inputs, name="apparent_static_slope")
+
+
+def apparent_static_slope(vehicle: Vehicle, condition: FlightCondition) -> float:
+    """The static-moment slope a symmetric-vehicle data reduction infers (seed 004, after Eq. 34).
+
+    Seed 004's biased averages: Nelson's model for symmetrical rolling
+    vehicles reads the vehicle's ``ω_0`` (Eq. 34, which contains ``ω_A``)
+    as ``ω_0² = B − D_αD_β/4`` and so returns ``−C_mα = C_nβ = C`` above the
+    true average ``(−C_mα + C_nβ)/2``; derived in
+    :func:`symrv.symbolic.modes.apparent_static_slope`.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle, with equal lateral inertias ``I_Y = I_Z`` (the
+        symmetric model's assumption).
+    condition : FlightCondition
+        Frozen speed, density and roll rate (``p ≠ 0``: ``ω_A`` diverges as
+        ``p → 0``).
+
+    Returns
+    -------
+    float
+        The inferred slope ``C`` (per rad).
+
+    Raises
+    ------
+    ValueError
+        If ``I_Y ≠ I_Z`` or ``p = 0``.
+
+    Examples
+    --------
+    >>> import symrv
+    >>> from symrv.stability.modes import apparent_static_slope
+    >>> rv = symrv.load_vehicle("rvrtv")
+    >>> cond = symrv.FlightCondition(velocity=5000.0, density=0.1, roll_rate=18.85)
+    >>> round(apparent_static_slope(rv, cond), 12) == round(-rv.aero.Cm_alpha, 12)  # no bias
+    True
+    >>> g115 = rv.replace(aero__Cm_alpha=-0.353, aero__Cn_beta=0.267)
+    >>> apparent_static_slope(g115, cond) > 0.31  # biased above the average
+    True
+    """
+    if vehicle.Iy != vehicle.Iz:
+        raise ValueError(
+            f"the symmetric data-reduction model needs I_Y = I_Z (got {vehicle.Iy}, {vehicle.Iz})"
+        )
+    if condition.roll_rate == 0:
+        raise ValueError("the symmetric model's ω_A term diverges at p = 0")
+    out = _apparent_slope_function()(
+        theta=parameter_vector(vehicle, condition.density),
+        flight=[condition.dynamic_pressure, condition.velocity, condition.roll_rate],
+    )
+    return float(out["C_apparent"])

@@ -4,8 +4,12 @@ From the characteristic quartic of :mod:`symrv.symbolic.pitch_yaw`:
 
 * the depressed quartic ``z⁴ + Λz² + Qz + Γ`` by the substitution
   ``m = z − c/4`` (Eqs. 19–20, :func:`depressed_quartic`);
-* the first-order perturbation of its roots in ``Q`` (aerodynamic damping
-  secondary, Eq. 26): ``λ_{f,s} = −c/4 ± Q/(2(Λ² − 4Γ)^½)``,
+* Ferrari's resolvent cubic (Eq. 25) from the perfect-square conditions
+  (Eqs. 21–22), and its perturbation root in ``Q²`` (aerodynamic damping
+  secondary, Eq. 26): ``a ≈ −Λ + 2Γ^½ + Q²/(4Γ^½(−Λ + 2Γ^½))``
+  (:func:`resolvent_root`);
+* the first-order perturbation of the quartic's roots in ``Q``:
+  ``λ_{f,s} = −c/4 ± Q/(2(Λ² − 4Γ)^½)``,
   ``ω_{f,s}² = Λ/2 ± ½(Λ² − 4Γ)^½`` (Eqs. 27–30), by implicit
   differentiation of the quartic (:func:`perturbation_roots`);
 * the factored forms ``λ_0, Δλ, λ_A, ω_0, Δω, ω_A`` (Eqs. 31–34) as the
@@ -17,7 +21,13 @@ From the characteristic quartic of :mod:`symrv.symbolic.pitch_yaw`:
   (Eqs. 8–11) that tie them to the derived coefficients
   (:func:`critical_parameters`);
 * the static-instability boundary ``ℓ = 0`` as a quartic in ``λ_p``
-  (Eqs. 40–42, :func:`static_boundary`).
+  (Eqs. 40–42, :func:`static_boundary`);
+* the slow frequency near the resonances (Eq. 43,
+  :func:`slow_frequency_near_resonance`) and the binomial forms of the
+  frequencies outside them (Eqs. 44–45, :func:`binomial_frequencies`);
+* the static-moment slope a symmetric-vehicle data reduction infers from an
+  unsymmetrical vehicle's motion (the biased average of the text after
+  Eq. 34, :func:`apparent_static_slope`).
 
 The numbers of a vehicle (:func:`symrv.stability.epicyclic_modes`,
 :func:`symrv.stability.modes.critical_frequencies`) are in
@@ -27,10 +37,14 @@ The numbers of a vehicle (:func:`symrv.stability.epicyclic_modes`,
 from __future__ import annotations
 
 __all__ = [
+    "apparent_static_slope",
     "approximate_modes_symbolic",
+    "binomial_frequencies",
     "critical_parameters",
     "depressed_quartic",
     "perturbation_roots",
+    "resolvent_root",
+    "slow_frequency_near_resonance",
     "static_boundary",
 ]
 
@@ -44,6 +58,10 @@ from symrv.symbolic.symbols import SYM, pair_symbols, quartic_symbols
 _SYMBOLS = quartic_symbols()
 _z, _c, _f, _k, _l = (_SYMBOLS[n] for n in ("z", "c", "f", "k", "l"))
 _Lam, _Q, _Gam = (_SYMBOLS[n] for n in ("Lambda", "Q", "Gamma"))
+# Ferrari's parameters a, b (seed 004 Eqs. 21-25) and the frequency parts ω_0, Δω, ω_A
+# (Eqs. 31-34) as plain symbols, for the forms written in them (Eqs. 25-26, 44-45).
+_a, _b = sp.symbols("a b")
+_w0, _dw, _wA = sp.symbols("omega_0 Delta_omega omega_A")
 
 
 @derived("the depressed quartic (seed 004 Eq. 20)")
@@ -259,4 +277,208 @@ def static_boundary() -> dict[str, sp.Expr]:
         "G": G,
         "mu_p": mup,
         "mu_y": muy,
+    }
+
+
+@derived("the resolvent cubic and its perturbation root (seed 004 Eqs. 21-26)")
+def resolvent_root() -> dict[str, sp.Expr]:
+    """Derive seed 004 Eqs. 21–26: Ferrari's resolvent cubic and its perturbation root.
+
+    ``z⁴ + Λz² = −Qz − Γ`` with ``az² + b`` added to both sides (Eq. 21):
+    the left side ``z⁴ + (Λ + a)z² + b`` is a perfect square when its
+    discriminant in ``z²`` vanishes, ``b = (Λ + a)²/4``; the right side
+    ``az² − Qz + b − Γ`` when ``Q² = 4a(b − Γ)`` (Eq. 22).  Eliminating ``b``
+    gives the resolvent cubic ``R(a) = a³ + 2Λa² + (Λ² − 4Γ)a − Q²`` (Eq. 25).
+    At ``Q = 0`` its roots are ``0`` and ``−Λ ± 2Γ^½``; with aerodynamic
+    damping secondary, ``Q²`` is the small parameter and the root
+    ``a₀ = −Λ + 2Γ^½`` moves by ``Q²/R′(a₀)`` to first order (Eq. 26).
+
+    Returns
+    -------
+    dict
+        ``cubic`` (Eq. 25, monic in ``a``), ``b`` (Eq. 21), ``a0`` (the
+        ``Q = 0`` root), ``a`` (Eq. 26, first order in ``Q²``), in ``Λ, Q, Γ``;
+        ``symbol``, the symbol ``a``.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.modes import resolvent_root
+    >>> r = resolvent_root()
+    >>> r["cubic"].coeff(r["symbol"], 3), r["a0"]
+    (1, 2*sqrt(Gamma) - Lambda)
+    """
+    w = sp.Symbol("w")  # z²
+    left = w**2 + (_Lam + _a) * w + _b  # z⁴ + (Λ + a)z² + b
+    right = _a * _z**2 - _Q * _z + (_b - _Gam)  # az² − Qz + b − Γ
+    (b_square,) = sp.solve(sp.discriminant(left, w), _b)
+    cubic = sp.expand(-sp.discriminant(right, _z).subs(_b, b_square))  # 4a(b − Γ) − Q²
+    cubic = sp.expand(cubic / sp.Poly(cubic, _a).LC())
+    s2 = sp.Symbol("Q2")  # Q² as the small parameter
+    R = cubic.subs(_Q**2, s2)
+    a0 = -_Lam + 2 * sp.sqrt(_Gam)
+    assert sp.simplify(R.subs({s2: 0, _a: a0})) == 0  # a₀ is a root at Q = 0
+    da = sp.factor(sp.simplify(-sp.diff(R, s2) / sp.diff(R, _a)).subs({s2: 0, _a: a0}))
+    return {"cubic": cubic, "b": b_square, "a0": a0, "a": a0 + da * _Q**2, "symbol": _a}
+
+
+@derived("the slow frequency near resonance (seed 004 Eq. 43)")
+def slow_frequency_near_resonance() -> dict[str, sp.Expr]:
+    """Derive seed 004 Eq. 43: the undamped slow frequency near the resonances.
+
+    Undamped (``A_α = A_β = E_α = E_β = 0``, so ``c = k = Q = 0``) the slow
+    root of the quartic is exactly ``ω_s² = Λ/2 − ½(Λ² − 4Γ)^½``
+    (:func:`perturbation_roots`) with ``Λ = B_α + B_β − D_αD_β``,
+    ``Γ = B_αB_β``.  Near the resonances ``B_α``, ``B_β`` are small (tag
+    ``τ``); to the first order that does not vanish, ``τ²``,
+    ``ω_s² = B_αB_β/(−D_αD_β)``.  The derived pair coefficients (``J_YZ =
+    0``) written through ``λ_p = p/p_crp`` and ``G = p_crp/p_cry``
+    (:func:`critical_parameters`, Eqs. 12–16) give Eq. 43 as a function of
+    ``G``, ``λ_p`` and the inertias: negative (``ω_s`` imaginary, a real
+    root pair) between the undamped resonances ``λ_p = 1`` and ``Gλ_p = 1``,
+    zero on them, positive outside.
+
+    Returns
+    -------
+    dict
+        ``omega_s2_pair`` (``B_αB_β/(−D_αD_β)`` in the pair symbols) and
+        ``omega_s2`` (the same in ``p``, ``lambda_p``, ``G`` and ``I_X, I_Y,
+        I_Z``).
+
+    Examples
+    --------
+    >>> from symrv.symbolic.modes import slow_frequency_near_resonance
+    >>> slow_frequency_near_resonance()["omega_s2_pair"]
+    -B_alpha*B_beta/(D_alpha*D_beta)
+    """
+    s = SYM
+    P = pair_symbols()
+    tau = _SYMBOLS["tau"]
+    undamped = {P[n]: 0 for n in ("A_alpha", "A_beta", "E_alpha", "E_beta")}
+    near = {P["B_alpha"]: tau * P["B_alpha"], P["B_beta"]: tau * P["B_beta"]}
+    quartic = {
+        k: v.xreplace(undamped).xreplace(near)
+        for k, v in quartic_in_pair_coefficients(False).items()
+    }
+    dq = depressed_quartic()
+    sub = {_c: quartic["c"], _f: quartic["f"], _k: quartic["k"], _l: quartic["l"]}
+    Lam, Q, Gam = (sp.expand(dq[n].xreplace(sub)) for n in ("Lambda", "Q", "Gamma"))
+    assert Q == 0  # undamped: the slow root is exactly the Q = 0 one
+    w2 = perturbation_roots()["omega_s2"].xreplace({_Lam: Lam, _Gam: Gam})
+    # −D_αD_β > 0 (D_α, D_β of opposite signs, Eqs. 1-2): expand with D_α = d_a > 0,
+    # D_β = −d_b < 0, so that the square root at τ = 0 is d_a d_b.
+    d_a, d_b = sp.symbols("d_a d_b", positive=True)
+    signs = {P["D_alpha"]: d_a, P["D_beta"]: -d_b}
+    series = sp.series(w2.xreplace(signs), tau, 0, 3).removeO()
+    assert sp.simplify(series.coeff(tau, 1)) == 0 and series.coeff(tau, 0) == 0
+    pair_form = sp.simplify(series.coeff(tau, 2)).xreplace({d_a: P["D_alpha"], d_b: -P["D_beta"]})
+    # the derived pair coefficients through λ_p and G (Eqs. 12-16)
+    pair = reduce.pitch_yaw_equations().coefficients
+    model = {P[n]: pair[n].subs(s.Jyz, 0) for n in ("B_alpha", "B_beta", "D_alpha", "D_beta")}
+    cp = critical_parameters()
+    lam, G = _SYMBOLS["lambda_p"], _SYMBOLS["G"]
+    # −C_mα, C_nβ, I_Z − I_X, I_Y − I_X, p, q' as positive symbols (a stable vehicle, p > 0;
+    # ω_s² depends on p² only)
+    mCm, Cn, dIz, dIy, pp, qq = sp.symbols("mCm Cn dIz dIy p_pos q_pos", positive=True)
+    positive = {
+        s.Cm_alpha: -mCm,
+        s.Cn_beta: Cn,
+        s.Iz: s.Ix + dIz,
+        s.Iy: s.Ix + dIy,
+        s.p: pp,
+        s.qbar: qq,
+    }
+    (mCm_of_lam,) = sp.solve(cp["lambda_p"].xreplace(positive) - lam, mCm)  # Eqs. 13, 15
+    (Cn_of_G,) = sp.solve(cp["G"].xreplace(positive) - G, Cn)  # Eq. 12
+    expr = pair_form.xreplace(model).xreplace(positive)
+    expr = expr.subs(Cn, Cn_of_G).subs(mCm, mCm_of_lam)
+    expr = sp.factor(sp.simplify(expr)).xreplace({dIz: s.Iz - s.Ix, dIy: s.Iy - s.Ix, pp: s.p})
+    return {"omega_s2_pair": pair_form, "omega_s2": expr}
+
+
+@derived("the binomial frequency forms (seed 004 Eqs. 44-45)")
+def binomial_frequencies() -> dict[str, sp.Expr]:
+    """Derive seed 004 Eqs. 44–45: the frequencies of Eqs. 33–34 expanded in ``ω_A``.
+
+    The signed frequency of each mode is the branch of ``[(ω_0 ± Δω)² +
+    ω_A]^½`` that tends to ``ω_0 ± Δω`` as ``ω_A → 0``, i.e. ``x(1 +
+    ω_A/x²)^½`` with ``x = ω_0 ± Δω``; expanded to first order in ``ω_A``
+    (tag ``τ``) by the binomial theorem: ``ω ≈ x + ω_A/(2x)``.  The sign of
+    ``ω_s`` is that of ``ω_0 − Δω``: negative super-resonant, positive
+    sub-resonant (the text after Eq. 45).
+
+    Returns
+    -------
+    dict
+        ``omega_f``, ``omega_s`` in the symbols ``omega_0``, ``Delta_omega``,
+        ``omega_A`` (returned under those keys), and ``omega_f_pair``,
+        ``omega_s_pair``: the same with ``ω_0, Δω, ω_A`` of
+        :func:`approximate_modes_symbolic` (pair symbols).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from symrv.symbolic.modes import binomial_frequencies
+    >>> b = binomial_frequencies()
+    >>> x = b["omega_0"] - b["Delta_omega"]
+    >>> sp.simplify(b["omega_s"] - x - b["omega_A"] / (2 * x))
+    0
+    """
+    tau = _SYMBOLS["tau"]
+    out: dict[str, sp.Expr] = {"omega_0": _w0, "Delta_omega": _dw, "omega_A": _wA}
+    parts = approximate_modes_symbolic()
+    to_pair = {_w0: parts["omega_0"], _dw: parts["domega"], _wA: parts["omega_A"]}
+    for label, x in (("f", _w0 + _dw), ("s", _w0 - _dw)):
+        signed = x * sp.sqrt(1 + tau * _wA / x**2)
+        first = sp.series(signed, tau, 0, 2).removeO().subs(tau, 1)
+        out[f"omega_{label}"] = x + sp.simplify(first - x)
+        out[f"omega_{label}_pair"] = out[f"omega_{label}"].xreplace(to_pair)
+    return out
+
+
+@derived("the apparent static-moment slope of a symmetric data reduction (seed 004)")
+def apparent_static_slope() -> dict[str, sp.Expr]:
+    """The static-moment slope a symmetric-vehicle data reduction infers (seed 004, after Eq. 34).
+
+    Seed 004 (the paragraph on biased averages after Eqs. 31–34): a data
+    reduction model developed for symmetrical rolling vehicles (Nelson's,
+    ``B_α = B_β``, so ``λ_A = ω_A = 0``) reads the measured ``ω_0`` as
+    ``ω_0² = B − D_αD_β/4``.  The vehicle's ``ω_0`` is that of Eq. 34 with
+    its own ``B_α ≠ B_β`` (and ``ω_A < 0``).  Both with equal lateral
+    inertias ``I_Z = I_Y`` (Nelson's model, and seed 004's example vehicle);
+    equating the two ``ω_0²``, with the symmetric model's ``B_α``, ``B_β``
+    evaluated at ``−C_mα = C_nβ = C`` (derived pair coefficients, ``J_YZ =
+    0``), gives ``C``: the biased average, above ``(−C_mα + C_nβ)/2`` by the
+    ``−ω_A`` the model ignores (``I_Z`` is replaced by ``I_Y``).
+
+    Returns
+    -------
+    dict
+        ``C_apparent`` (the inferred ``−C_mα = C_nβ``), ``C_average``
+        (``(−C_mα + C_nβ)/2``) and ``bias`` (their difference) in the
+        glossary symbols.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.modes import apparent_static_slope
+    >>> from symrv.symbolic.symbols import SYM
+    >>> r = apparent_static_slope()
+    >>> r["bias"].subs(SYM.Cn_beta, -SYM.Cm_alpha)  # a symmetric vehicle: no bias
+    0
+    """
+    s = SYM
+    P = pair_symbols()
+    pair = reduce.pitch_yaw_equations().coefficients
+    names = ("B_alpha", "B_beta", "D_alpha", "D_beta")
+    model = {P[n]: pair[n].subs({s.Jyz: 0, s.Iz: s.Iy}) for n in names}
+    omega_0 = approximate_modes_symbolic()["omega_0"]
+    C = sp.Symbol("C_sym")
+    symmetric = {k: v.subs({s.Cm_alpha: -C, s.Cn_beta: C}) for k, v in model.items()}
+    vehicle_w02 = sp.expand(omega_0**2).xreplace(model)
+    symmetric_w02 = sp.expand(omega_0**2).xreplace(symmetric)
+    (C_apparent,) = sp.solve(sp.together(symmetric_w02 - vehicle_w02), C)
+    C_average = (s.Cn_beta - s.Cm_alpha) / 2
+    return {
+        "C_apparent": C_apparent,
+        "C_average": C_average,
+        "bias": sp.factor(sp.simplify(C_apparent - C_average)),
     }
