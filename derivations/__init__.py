@@ -24,6 +24,7 @@ DERIVATIONS: tuple[str, ...] = (
     "derivations.thesis_ball",
     "derivations.thesis_histories",
     "derivations.brunk_autorotation",
+    "derivations.brunk_claims",
     "derivations.maps_report",
     "derivations.benchmarks_report",
 )
