@@ -332,7 +332,9 @@ def _straight_model(atmosphere: str, ball: bool = False) -> _Model:
     rho = _density(h, atmosphere, par["rho"])
     extra = (x[7], x[8]) if ball else None
     rates = _angle_rhs(alpha, beta, p, q, r, V, rho, par, extra)
-    Vdot = -par["CA"] * 0.5 * rho * V**2 * par["S"] / par["m"]
+    # the drag decelerates vehicle and ball together
+    mass = par["m"] + par["m_b"] if ball else par["m"]
+    Vdot = -par["CA"] * 0.5 * rho * V**2 * par["S"] / mass
     xdot = casadi.vertcat(V * casadi.sin(par["gamma"]), Vdot, *rates)
     out = _angle_outputs(alpha, beta, p, q, r, h, V, rho, par)
     if ball:

@@ -57,6 +57,20 @@ def test_a_vanishing_ball_leaves_the_motion_unchanged(body):
     assert light.state_names[-2:] == ("phi_b", "phidot_b")
 
 
+def test_the_drag_of_a_straight_entry_decelerates_vehicle_and_ball_together(body):
+    """Speed and altitude follow the system's mass: a vehicle carrying a 1 kg ball flies the
+    straight entry's V(h) of a vehicle 1 kg heavier without one (the speed equation does not
+    depend on the angles)."""
+    init = InitialState(altitude=40e3, velocity=6000.0, flight_path_angle="-20 deg", p=15.0)
+    kw = dict(mode="straight", atmosphere="exponential", rtol=1e-11, atol=1e-11, n_out=21)
+    ball = Ball(mass=1.0, station=-0.1, radius=0.1, damping=0.05)
+    carried = six_dof(body, init, 10.0, ball=ball, **kw)
+    heavier = six_dof(body.replace(mass=body.mass + ball.mass), init, 10.0, **kw)
+    lighter = six_dof(body, init, 10.0, **kw)
+    np.testing.assert_allclose(carried.states["velocity"], heavier.states["velocity"], rtol=1e-9)
+    assert abs(carried.states["velocity"][-1] - lighter.states["velocity"][-1]) > 10.0  # m/s
+
+
 def test_the_ball_settles_along_the_trim_direction(body):
     """Thesis Eq. 4-24: at a ball equilibrium tan φ = α/β (the ball along the total angle
     of attack, or opposite to it), the trim asymmetry's own direction being arbitrary."""
