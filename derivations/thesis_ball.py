@@ -44,6 +44,7 @@ from symrv.symbolic.symbols import SYM as S
 from symrv.symbolic.symbols import structure_symbols
 from tests.oracles import paper_forms_ball as PB
 from tests.oracles import paper_forms_variable as P
+from tests.oracles import thesis_cases as TC
 from tests.oracles.compare import max_relative_difference, symbolic_difference
 from tests.oracles.thesis_cases import (
     RUN9,
@@ -1180,6 +1181,7 @@ def assumptions_section() -> str:
 
 def run(ctx: ReportContext) -> None:
     """Write the variable-asymmetry section: Figs. 5–6, Run 9, checks, errata."""
+    issue17, mu_rows, sr_rows = issue17_section()
     parts = [
         "# Thesis Ch. IV–VI, App. C: a ball in a race and a rotating flap",
         "",
@@ -1191,6 +1193,7 @@ def run(ctx: ReportContext) -> None:
         assumptions_section(),
         checks_section(),
         mu_limits_section(),
+        issue17,
         fig56(ctx),
         run9_section(ctx),
         polynomial_section(),
@@ -1208,4 +1211,182 @@ def run(ctx: ReportContext) -> None:
         ),
     )
     errata(ctx)
+    issue17_errata(ctx, mu_rows, sr_rows)
     two_body_errata(ctx)
+
+
+# ---------------------------------------------------------------------------
+# Issue 17 items 7-8: μ_max at λ = 2.5 and the super-resonant Table II points
+# ---------------------------------------------------------------------------
+def _pct(a: float, b: float) -> str:
+    return f"{100 * (a / b - 1):+.1f} %"
+
+
+def mu_limit_rows() -> list[tuple[str, str, str, str, str]]:
+    """(quantity, printed, symrv, residual, verdict) of the μ limits and real-N ends."""
+    k = TC.fitted_inertia_scale()
+    ky = TC.catalogue_ky_ft() * math.sqrt(k)
+    rows = []
+    for ratio, mu in P.MAX_MU_REAL_N_AT_2P5.items():
+        cat = TC.mu_limit(ratio)
+        rows.append(
+            (
+                f"μ_max(λ = 2.5), m_b/m_v = {ratio:g}, catalogue k_y",
+                f"{mu}",
+                f"{cat:.3f}",
+                _pct(cat, mu),
+                "not reproduced (assumed inertia)",
+            )
+        )
+    for ratio, mu in P.MAX_MU_REAL_N_AT_2P5.items():
+        fit = TC.mu_limit(ratio, k)
+        verdict = "FIT (input)" if ratio == 0.01 else "prediction: 10.4 % over, one-figure print"
+        rows.append(
+            (
+                f"μ_max(λ = 2.5), m_b/m_v = {ratio:g}, k_y = {ky:.3f} ft (fit)",
+                f"{mu}",
+                f"{fit:.3f}",
+                _pct(fit, mu),
+                verdict,
+            )
+        )
+    for ratio, mu, lam in TC.REAL_N_ENDS:
+        cat, fit = TC.real_N_end(ratio, mu), TC.real_N_end(ratio, mu, k)
+        rows.append(
+            (
+                f"real-N end λ, m_b/m_v = {ratio:g}, μ = {mu:g}: catalogue / fit",
+                f"{lam}",
+                f"{cat:.3f} / {fit:.3f}",
+                f"{_pct(cat, lam)} / {_pct(fit, lam)}",
+                "prediction (not fitted)",
+            )
+        )
+    base = TC.mu_limit(0.01)
+    for ratio in (0.01, 0.03):
+        v = thesis_vehicle(ratio, 0.001, 0.0, resident_offset=False)
+        ball = thesis_ball(ratio / (1 - ratio), 1.0, v.mass)  # m_b = ratio × (m_v + m_b)
+        alt = float(VA.max_damping_with_real_N(2.5, VA.ratio_parameters(v, ball)))
+        rows.append(
+            (
+                f"μ_max(0.{round(100 * ratio):02d}) with m_b = ratio × m_t",
+                "—",
+                f"{alt:.3f}",
+                _pct(alt, TC.mu_limit(ratio)) + " vs m_b = ratio × m_v",
+                "mass basis: small",
+            )
+        )
+    other = TC.mu_limit(0.01, Cl_p=-0.5, Cm_p_beta=0.3, Cn_p_alpha=0.3, Cm_q=-5.0, Cn_r=-5.0)
+    rows.append(
+        (
+            "μ_max(0.01) with C_lp = −0.5, C_Mpθ = 0.3, C_Mθ̇ = −5",
+            "—",
+            f"{other:.3f}",
+            _pct(other, base) + " vs catalogue",
+            "these inputs do not enter",
+        )
+    )
+    return rows
+
+
+def critical_h_scale(run: int, index: int) -> float:
+    """Factor on Table II's h above which the point's unreduced equilibrium is stable."""
+    return brentq(lambda s: TC.point_growth(run, index, h_scale=s)[0], 1.0, 100.0, xtol=1e-3)
+
+
+def super_resonant_rows() -> list[tuple[str, str, str, str, str]]:
+    rows = []
+    for run, i in TC.SUPER_RESONANT_LOW_MU:
+        lams, mus, *_rest, h = P.TABLE2[run]
+        ex, red = TC.point_growth(run, i)
+        ex0, _ = TC.point_growth(run, i, h_scale=1e-3)
+        rows.append(
+            (
+                f"Run {run}, λ = {lams[i]}, μ = {mus[i]}, h = {h}",
+                "held (stable)",
+                f"max Re {ex:.2f}/s (polynomial {red:.2f}/s); h × 0.001: {ex0:.2f}/s; stable for "
+                f"h × {critical_h_scale(run, i):.2f}",
+                f"{ex:+.2f}/s",
+                "unstable as read",
+            )
+        )
+    return rows
+
+
+def _table(rows) -> list[str]:
+    out = ["| quantity | printed | symrv | residual | verdict |", "|---|---|---|---|---|"]
+    return out + ["| " + " | ".join(r) + " |" for r in rows]
+
+
+def issue17_section() -> tuple[str, list, list]:
+    mu_rows, sr_rows = mu_limit_rows(), super_resonant_rows()
+    cmq = TC.point_growth(4, 0, cmq_scale=8.0)[0]
+    v = thesis_vehicle(0.01, 0.001, 0.0, resident_offset=False)
+    rp = VA.ratio_parameters(v, thesis_ball(0.01, 1.0, v.mass))
+    share = rp.h_b * 6.25 / (rp.h_a + rp.h_b * 6.25)
+    lines = [
+        "## μ_max at λ = 2.5 and the super-resonant Table II points",
+        "",
+        "μ_max² = |θ_TR|²C²/(λ²(h_0² − |θ_TR|²)) with h_0 = h_a + h_b λ² depends on "
+        "C_Mo/C_Mθ, (m_b/m_t)(ρ/d)C_xo/C_Mθ and m_r x ρ/(I_A − I_x) only: C_lp, C_Mpθ, "
+        "C_Mθ̇, V, Q do not enter (last row), the race must be in feet (μ_max table above), "
+        "and m_b = ratio × m_v against ratio × m_t moves it by under 1 % (Eq. 4-1: F = (m_b + "
+        f"m_v)s̈, so m_v is the vehicle alone). At λ = 2.5 h_b λ² is {share:.0%} of h_0, so μ_max ≈ "
+        "|θ_TR||C|/(λ h_b λ²) ∝ I − I_x: the one open input of size is the transverse "
+        "radius of gyration k_y, which Table I does not give (only I/I_x = 10). The "
+        f"catalogue's k_y = {TC.catalogue_ky_ft():.3f} ft gives limits 19 % and 27 % high; "
+        "the k_y FITTED to the Fig. 5 limit predicts the three other Ch. VI numbers within "
+        "−7 % to +10.4 %.",
+        "",
+        *_table(mu_rows),
+        "",
+        "Super-resonant points (λ > 1, μ ≤ 0.1) that Table II plots as held: the unreduced "
+        "two-body Jacobian (roll rate held, N > 0 branch) and the derived polynomial agree "
+        "that they are unstable, through an oscillatory pair. The "
+        "growth survives h → 0 (h × 0.001), so it is not the race friction's dissipation nor "
+        "the quasi-steady truncation (the unreduced equations show it); more race damping "
+        "(factor in the table) or more vehicle damping (Run 4 with C_Mθ̇ × 8: max Re "
+        f"{cmq:.2f}/s) stabilise it. The sub-resonant points and Run 3's high-μ points are "
+        "stable (Figs. 5–6 tables). The race damping enters as h/m_b and h ρ²/I_x, with "
+        "m_v and I assumed (Table I gives neither): a lighter vehicle than the catalogue's "
+        "42.9 kg, at the same h, would hold these points.",
+        "",
+        *_table(sr_rows),
+        "",
+    ]
+    return "\n".join(lines), mu_rows, sr_rows
+
+
+def issue17_errata(ctx: ReportContext, mu_rows, sr_rows) -> None:
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-ch6-mu-limits",
+            source="thesis Ch. VI (largest μ with a real N at λ = 2.5: .6 for m_b/m_v = .01, "
+            ".2 for .03)",
+            printed="μ = .6 (Fig. 5), μ = .2 (Fig. 6)",
+            derived=f"{mu_rows[0][2]} and {mu_rows[1][2]} with the catalogue k_y = "
+            f"{TC.catalogue_ky_ft():.3f} ft; {mu_rows[2][2]} (fit) and {mu_rows[3][2]} with k_y "
+            "fitted to .6",
+            evidence=(
+                "μ_max depends on C_Mo/C_Mθ, ρ/d, m_b/m_t and m_r xρ/(I_A − I_x) only (C_lp, "
+                "C_Mpθ, C_Mθ̇ change nothing); the race in feet is the only reading of "
+                "its size; the vehicle's k_y is not in Table I and sets μ_max. The fitted k_y "
+                f"predicts the real-N ends {mu_rows[4][2]} (printed 1.4) and {mu_rows[5][2]} "
+                "(printed 0.8): the printed numbers are reproduced to about 10 %, not better, "
+                "by one unstated inertia"
+            ),
+        )
+    )
+    ctx.add_erratum(
+        Erratum(
+            key="thesis-table2-super-resonant-held",
+            source="thesis Table II, Figs. 5–6 (Runs 1, 4, 6, 7 above resonance, μ ≤ 0.1)",
+            printed="ball held at the equilibrium (plotted points)",
+            derived="unstable: " + "; ".join(f"{r[0]}: {r[3]}" for r in sr_rows),
+            evidence=(
+                "unreduced two-body Jacobian and derived polynomial agree; the growth persists "
+                "with h × 0.001 (not dissipation-induced, not the quasi-steady truncation) "
+                "and vanishes above the h factors listed in thesis_ball.md or with more "
+                "vehicle damping; h acts through h/m_b and hρ²/I_x with m_v, I unstated"
+            ),
+        )
+    )

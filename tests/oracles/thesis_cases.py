@@ -300,3 +300,91 @@ def initial_roll_rate() -> float:
     alt = altitude_at_mu(v, ball, ratio, mu)
     cond = trajectory(ratio).condition(alt, 1.0)
     return lam * VA.ball_condition(v, ball, cond).p_cr
+
+
+# ---------------------------------------------------------------------------
+# Issue 17 items 7-8: μ_max at λ = 2.5 and the stability of the Table II points
+# ---------------------------------------------------------------------------
+#: Transverse radius of gyration of the catalogue vehicle thesis_table1 (solid-cone
+#: I_x, I = 10 I_x), ft; Table I gives I/I_x only, so k_y is an assumption.
+def catalogue_ky_ft() -> float:
+    """k_y = (I/m_v)^½ of thesis_table1, ft."""
+    v = symrv.load_vehicle("thesis_table1")
+    return math.sqrt(v.Iy / v.mass) / FT
+
+
+def mu_limit(
+    mass_ratio: float,
+    inertia_scale: float = 1.0,
+    lam: float = 2.5,
+    **aero: float,
+) -> float:
+    """Largest μ with a real N at ``lam`` (Figs. 5–6: C_Mo = 0.001 alone, the race at
+    x = −2.5 ft, ρ = 1 ft), the vehicle's I and I_x scaled by ``inertia_scale`` and
+    its aerodynamic fields replaced by ``aero`` (e.g. ``Cl_p``)."""
+    v = thesis_vehicle(mass_ratio, 0.001, 0.0, inertia_scale=inertia_scale, resident_offset=False)
+    if aero:
+        v = v.replace(**{f"aero__{k}": val for k, val in aero.items()})
+    ball = thesis_ball(mass_ratio, 1.0, v.mass)
+    return float(VA.max_damping_with_real_N(lam, VA.ratio_parameters(v, ball)))
+
+
+def real_N_end(mass_ratio: float, mu: float, inertia_scale: float = 1.0) -> float:
+    """The (single) end point λ of the real-N region at ``mu`` (Figs. 5–6 curves)."""
+    v = thesis_vehicle(mass_ratio, 0.001, 0.0, inertia_scale=inertia_scale, resident_offset=False)
+    b = VA.real_N_boundaries(mu, VA.ratio_parameters(v, thesis_ball(mass_ratio, 1.0, v.mass)), 3.0)
+    if b.size != 1:
+        raise ValueError(f"{b.size} end points at μ = {mu}")
+    return float(b[0])
+
+
+def fitted_inertia_scale(mass_ratio: float = 0.01, target: float | None = None) -> float:
+    """FIT: the scale of the catalogue I, I_x (k_y ∝ its square root) that makes
+    :func:`mu_limit` the thesis's printed value for ``mass_ratio`` (0.6 for 0.01)."""
+    if target is None:
+        target = P.MAX_MU_REAL_N_AT_2P5[mass_ratio]
+    return brentq(lambda k: mu_limit(mass_ratio, k) - target, 0.3, 3.0, xtol=1e-12)
+
+
+#: Ch. VI statements on the real-N end points read off the figures, (m_b/m_v, μ, λ):
+#: Fig. 5 "no equilibrium condition exists after λ = 1.4 if μ = 1" (Run 4 text) and
+#: Run 7 (m_b/m_v = 0.03) "ball equilibrium solutions are lost again at λ = −.8 and
+#: μ = .5" (N² is even in λ).
+REAL_N_ENDS = ((0.01, 1.0, 1.4), (0.03, 0.5, 0.8))
+
+
+def table2_point(run: int, index: int):
+    """(vehicle, ball, frozen condition) of the ``index``-th Table II point of ``run``."""
+    lams, mus, Cm0, Cn0, ratio, h = P.TABLE2[run]
+    v = thesis_vehicle(ratio, Cm0, Cn0)
+    ball = thesis_ball(ratio, h, v.mass)
+    alt = altitude_at_mu(v, ball, ratio, mus[index])
+    if alt is None:
+        return None
+    return v, ball, frozen_condition(v, ball, ratio, alt, lams[index])
+
+
+def point_growth(run: int, index: int, h_scale: float = 1.0, cmq_scale: float = 1.0):
+    """Largest real part (1/s) of the unreduced Jacobian and of the derived polynomial's
+    roots at a Table II point (N > 0 branch, roll rate held), with the race damping h
+    scaled by ``h_scale`` and the vehicle's C_Mθ̇ by ``cmq_scale``; None if the μ is not
+    reached on the entry or N is imaginary."""
+    case = table2_point(run, index)
+    if case is None:
+        return None
+    v, ball, cond = case
+    cmq = v.aero.Cm_q * cmq_scale
+    v = v.replace(aero__Cm_q=cmq, aero__Cn_r=cmq)
+    b = Ball(
+        mass=ball.mass, station=ball.station, radius=ball.radius, damping=ball.damping * h_scale
+    )
+    eqs = VA.ball_equilibria(v, b, cond)
+    if not eqs:
+        return None
+    _z, ev = exact_equilibrium(v, b, cond, eqs[1])
+    return float(ev.real.max()), float(eqs[1].roots.real.max())
+
+
+#: Table II points above resonance at low μ (λ > 1, μ ≤ 0.1) that the thesis plots as
+#: held ball equilibria: (run, index into the run's λ, μ).
+SUPER_RESONANT_LOW_MU = ((1, 2), (4, 0), (6, 0), (7, 0), (7, 1))

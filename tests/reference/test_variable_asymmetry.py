@@ -22,7 +22,6 @@ import numpy as np
 import pytest
 import sympy as sp
 from scipy.integrate import quad
-from scipy.optimize import brentq
 
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition
@@ -347,18 +346,33 @@ def _mu_limit(
 
 
 def test_largest_mu_with_real_N_at_lambda_2p5():
-    """Ch. VI: 0.6 (m_b/m_v = 0.01) against 0.2 (0.03), 'about 3'.  With the race in feet and
-    the catalogue inertia (I = 4.666 kg·m², k_y = 1.08 ft): 0.71 and 0.25, a factor 2.8; with
-    I × 0.836 (k_y = 0.99 ft) the 0.01 limit is the thesis's 0.6."""
-    a = _mu_limit(0.01, -2.5 * P.FT, P.FT)
-    b = _mu_limit(0.03, -2.5 * P.FT, P.FT)
+    """Ch. VI: 0.6 (m_b/m_v = 0.01) against 0.2 (0.03), 'about 3'.  The catalogue inertia
+    (k_y = 1.08 ft, an assumption: Table I gives I/I_x only) puts both limits 15–30 % high;
+    k_y FITTED to the 0.6 predicts the 0.03 limit to 10.4 % (the print has one figure) and
+    the Ch. VI real-N end points (λ = 1.4 at μ = 1, λ = 0.8 at μ = 0.5), not used in the
+    fit, within 10 % (issue 17 item 7; erratum thesis-ch6-mu-limits)."""
+    a, b = TC.mu_limit(0.01), TC.mu_limit(0.03)
     assert 2.5 < a / b < 3.5
-    assert a == pytest.approx(0.6, rel=0.25) and b == pytest.approx(0.2, rel=0.3)
-    k = brentq(lambda k: _mu_limit(0.01, -2.5 * P.FT, P.FT, k) - 0.6, 0.3, 3.0, xtol=1e-10)
-    assert 0.8 < k < 0.9
-    assert _mu_limit(0.03, -2.5 * P.FT, P.FT, k) == pytest.approx(0.2, rel=0.15)
+    assert 1.15 < a / 0.6 < 1.25 and 1.2 < b / 0.2 < 1.3  # the documented discrepancy
+    k = TC.fitted_inertia_scale(0.01)  # FIT to the 0.01 limit
+    assert TC.mu_limit(0.01, k) == pytest.approx(0.6, rel=1e-9)
+    assert 0.95 < TC.catalogue_ky_ft() * math.sqrt(k) < 1.05  # k_y ≈ 0.99 ft
+    # predictions from the fit, on printed numbers not used to fit it
+    assert TC.mu_limit(0.03, k) == pytest.approx(0.2, rel=0.11)
+    assert round(TC.mu_limit(0.03, k), 1) == 0.2
+    for ratio, mu, lam in TC.REAL_N_ENDS:
+        assert TC.real_N_end(ratio, mu, k) == pytest.approx(lam, rel=0.10)
     # other readings of the units do not give limits of this size
     assert not np.isfinite(_mu_limit(0.01, -2.5 * 0.0254, 0.0254))
+
+
+def test_mu_limit_does_not_depend_on_roll_damping_magnus_or_pitch_damping():
+    """μ_max is a function of θ_TR, h_a, h_b only: C_lp, C_Mpθ, C_Mθ̇ cannot be the cause
+    of the item-7 discrepancy, the inertia does."""
+    base = TC.mu_limit(0.01)
+    other = TC.mu_limit(0.01, Cl_p=-0.5, Cm_p_beta=0.3, Cn_p_alpha=0.3, Cm_q=-5.0, Cn_r=-5.0)
+    assert other == pytest.approx(base, rel=1e-12)
+    assert TC.mu_limit(0.01, 0.8) < 0.9 * base
 
 
 def test_mu_limit_is_where_N_turns_imaginary():
