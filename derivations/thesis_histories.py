@@ -32,7 +32,7 @@ from derivations import thesis_ball as TB
 from symrv import variable_asymmetry as VA
 from symrv.model import FlightCondition
 from symrv.plotting.variable import plot_roll_histories
-from symrv.report import ReportContext
+from symrv.report import Erratum, ReportContext
 from symrv.simulate import InitialState, six_dof
 from tests.oracles import paper_forms_variable as P
 from tests.oracles.thesis_cases import (
@@ -67,13 +67,16 @@ class History:
 
 
 @lru_cache(maxsize=16)
-def history(run: int) -> History:
-    """Fly a Table II run along the Table I entry with the ball's degree of freedom."""
+def history(run: int, p0_scale: float = 1.0) -> History:
+    """Fly a Table II run along the Table I entry with the ball's degree of freedom.
+
+    ``p0_scale`` multiplies the assumed initial roll rate (a sensitivity check).
+    """
     v, ball, _ratio = _system(run)
     init = InitialState(
         altitude=P.TRAJECTORY["altitude_ft"] * FT,
         velocity=P.TRAJECTORY["velocity_fps"] * FT,
-        p=initial_roll_rate(),
+        p=p0_scale * initial_roll_rate(),
         flight_path_angle=math.radians(P.TRAJECTORY["gamma_deg"]),
     )
     tr = six_dof(
@@ -209,19 +212,64 @@ def running_direction(run: int, fall: dict[str, float]) -> tuple[int, int]:
     return int(np.sign(rate)), 0 if rb is None else rb.direction
 
 
+def lockin_torque_sign_change(h: History) -> tuple[float, float]:
+    """(t, altitude in ft) where the lock-in torque requirement ``λ ṗ_cr/p_cr`` (thesis
+    Eq. 3-2's last term) turns from positive to negative, from the history's p_cr."""
+    req = h.lam * np.gradient(h.p_cr, h.t) / h.p_cr
+    k = int(np.flatnonzero((req[:-1] > 0) & (req[1:] <= 0))[0])
+    f = req[k] / (req[k] - req[k + 1])
+    t = h.t[k] + f * (h.t[k + 1] - h.t[k])
+    return float(t), float(np.interp(t, h.t, h.altitude) / FT)
+
+
+def max_q_altitude_ft(run: int) -> float:
+    """Altitude (ft) of maximum dynamic pressure on a straight drag-only entry
+    (Allen–Eggers): ρ* = m sin|γ|/(H C_A S) in the B-1 atmosphere
+    ρ = 0.0027 exp(−0.000045 Z) slug/ft³, m of vehicle and ball."""
+    v, ball, _ = _system(run)
+    m = v.mass + (0.0 if ball is None else ball.mass)
+    scale_height = FT / 0.000045
+    rho_star = (
+        m * math.sin(math.radians(-P.TRAJECTORY["gamma_deg"])) / (scale_height * v.S * v.aero.CA)
+    )
+    rho0 = 0.0027 * 14.59390 / FT**3
+    return math.log(rho0 / rho_star) / 0.000045
+
+
+def mean_rate(h: History, t0: float, t1: float) -> float:
+    """Mean dλ/dt over ``t0 < t < t1``."""
+    w = (h.t > t0) & (h.t < t1)
+    return float((h.lam[w][-1] - h.lam[w][0]) / (h.t[w][-1] - h.t[w][0]))
+
+
+def reduced_running_torques(t: float, lam: float) -> dict[float, float]:
+    """Race-friction roll torque (N·m) of the running ball of the reduced theory
+    (:func:`symrv.variable_asymmetry.running_ball`) for Run 4's ball (h = 0.3) and
+    Run 11's (h = 1.0) at the same frozen condition: Run 4's altitude at ``t``, λ."""
+    h4 = history(4)
+    out = {}
+    for run in (4, 11):
+        v, ball, ratio = _system(run)
+        c = TB.trajectory(ratio).condition(float(np.interp(t, h4.t, h4.altitude)), 1.0)
+        p_cr = VA.ball_condition(v, ball, c).p_cr
+        rb = VA.running_ball(v, ball, FlightCondition(c.velocity, c.density, lam * p_cr))
+        out[run_parameters(run)[3]] = math.nan if rb is None else rb.roll_torque
+    return out
+
+
 # ---------------------------------------------------------------------------
 # Report section
 # ---------------------------------------------------------------------------
 def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
     fig = plot_roll_histories(
-        {f"Run {r}": (hs[r].t, hs[r].lam) for r in RUNS_FIG7},
-        ylabel="λ = p/p_cr (system)",
+        {f"Run {r}": (hs[r].t, np.abs(hs[r].lam)) for r in RUNS_FIG7},
+        ylabel="|λ| = |p/p_cr| (system)",
         extra={"|μ| (Run 4)": (hs[4].t, np.abs(hs[4].mu))},
         title=(
             "Thesis Fig. 7: thesis_table1 on the Table I entry (25,000 ft/s, γ = −20°, "
             "175,000 ft)\nroll-rate ratio and damping parameter, Runs 13, 4, 11, 7, 8"
         ),
-        hlines=(1.0, -1.0),
+        hlines=(1.0,),
     )
     ctx.add_figure(
         fig,
@@ -229,7 +277,8 @@ def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
         title="Fig. 7: λ and μ against time, Runs 13, 4, 11, 7, 8",
         group=GROUP,
         description=(
-            "6-DOF with the ball's degree of freedom along the Table I entry. Run 13 "
+            "6-DOF with the ball's degree of freedom along the Table I entry; |λ| as "
+            "the thesis plots it ('Figure 7 gives the value of |λ| versus time'). Run 13 "
             "(resident C_mo only) passes λ = 1; Runs 4/11 hold λ near 1 until the "
             "ball loses its equilibrium and runs; Run 7 is spun through zero; Run 8 "
             "locks and unlocks repeatedly — the behaviour the thesis describes "
@@ -274,6 +323,67 @@ def _figures(ctx: ReportContext, hs: dict[int, History]) -> None:
     )
 
 
+def _issue_rows(hs: dict[int, History], d4: dict, d11: dict, lost4: tuple, lam8: float) -> list:
+    """Rows of the issue-17 item-10 table: item, thesis, symrv, verdict."""
+    torques = reduced_running_torques(d4["t_start"], 2.3)
+    v4, b4, _ = _system(4)
+    params = VA.ratio_parameters(v4, b4)
+    (edge1,) = VA.real_N_boundaries(1.0, params)
+    (edge_lost,) = VA.real_N_boundaries(lost4[2], params)
+    mu24 = float(np.interp(P.RUN4_SPIN_DOWN_TIME, hs[4].t, hs[4].mu))
+    lam8_high = float(np.interp(P.RUN8_LOCK[1], history(8, 1.3).t, history(8, 1.3).lam))
+    t_req, alt_req = lockin_torque_sign_change(hs[4])
+    alt_q = max_q_altitude_ft(4)
+    before, after = mean_rate(hs[4], 10.0, 15.0), mean_rate(hs[4], t_req - 1.0, t_req + 3.0)
+    h7 = hs[7]
+    neg = (h7.t > 15.0) & (h7.lam < 0)
+    t8 = float(hs[8].t[np.flatnonzero((hs[8].t > 8.0) & (hs[8].lam < P.RUN8_LOCK[0]))[0]])
+    lam7_start, lam7_peak = float(np.abs(h7.lam[neg][0])), float(np.max(np.abs(h7.lam[neg])))
+    return [
+        "| Run 11 vs Run 4 spin-down | 'a larger h provides a larger torque when the ball "
+        "is moving, thus driving the roll rate down more rapidly in 11 than 4' | Run 4 falls "
+        f"{d4['fall']:.2f} in 3 s from t = {d4['t_start']:.1f} s, Run 11 {d11['fall']:.2f} from "
+        f"{d11['t_start']:.1f} s. Reduced running ball (4-20, 4-32 corrected, with its inertia) "
+        f"at Run 4's condition, λ = 2.3: friction torque {torques[0.3]:.2f} N·m (h = 0.3), "
+        f"{torques[1.0]:.2f} N·m (h = 1.0) | explained, not fixed: 4-33's ρhφ̇ grows with h "
+        "only at a fixed φ̇, but the driven ball's rate falls with h (hφ̇ → KHD-limit as "
+        "h → 0, → K√(H²D² − θ_T²) as h → ∞), so the lighter race damping spins the "
+        "vehicle down faster in the model itself; the thesis's ordering is not reproduced |",
+        "| Loss of ball equilibrium | 'no equilibrium condition exists after λ = 1.4 if "
+        "μ = 1' (from Fig. 5), 'at about t = 24' | Reduced real-N edge at μ = 1: λ = "
+        f"{edge1:.2f}. Simulated loss at λ = {lost4[1]:.2f}, μ = {lost4[2]:.2f} (t = "
+        f"{lost4[0]:.1f} s), where the edge is λ = {edge_lost:.2f}; symrv's μ at t = 24 s is "
+        f"{mu24:.2f} and reaches {np.nanmax(hs[4].mu):.2f} only at the ground | explained: "
+        f"the loss lies on the reduced boundary (residual {lost4[1] - edge_lost:+.3f}); "
+        f"the edge at μ = 1 is {edge1 - 1.4:+.2f} from the thesis's 1.4. The λ ≈ 2.1 comes "
+        "from the μ(t) of the assumed vehicle (m_v, I, d, C_Mpθ unpublished), lower than "
+        "the thesis's μ ≈ 1 near t = 24 s |",
+        f"| Run 8 at t = 9 s | ball equilibrium 'for λ = {P.RUN8_LOCK[0]} at t = "
+        f"{P.RUN8_LOCK[1]:.0f}', λ̇ > 0, lost at t = 10.5, regained at 12.5 | λ = {lam8:.3f} "
+        f"at 9 s ({lam8_high:.3f} with p_0 × 1.3): locked since t ≈ 7.5 s with λ̇ < 0, "
+        f"first reaching {P.RUN8_LOCK[0]} at t = {t8:.1f} s "
+        f"| unresolved: residual {lam8 - P.RUN8_LOCK[0]:+.2f}. λ at 9 s is the lock-in "
+        "value, insensitive to the unpublished p_0; it moves with the unpublished C_lp and "
+        "I, but no single choice tried (C_lp 0 to −0.1, I × 0.25 to 1) gives the thesis's "
+        "capture-spin-up-release sequence, so no fit is claimed |",
+        "| Fig. 7 ordinate | 'Figure 7 gives the value of |λ| versus time' | thesis_fig7.png "
+        f"plots |λ| (was signed λ). Run 7 after its reversal: |λ| from {lam7_start:.2f} rises to "
+        f"{lam7_peak:.2f} | fixed |",
+        "| Lock-in torque requirement at max Q | λ̇ = … − λṗ_cr/p_cr (3-2, 4-33): 'When "
+        "ṗ_cr goes negative the increase in λ becomes more apparent because the available roll "
+        "torque is positive'; Run 7: '|λ| begins to increase after t = 15 due to a decrease "
+        f"in ṗ_cr' | λṗ_cr/p_cr of Run 4 changes sign + → − at t = {t_req:.2f} s, "
+        f"{alt_req:,.0f} ft; maximum Q (Allen–Eggers, ρ* = m sin|γ|/(H C_A S)) at "
+        f"{alt_q:,.0f} ft. Run 4's mean λ̇: {before:.4f}/s over 10–15 s, {after:.4f}/s "
+        f"around the sign change | shown: residual {alt_req - alt_q:+,.0f} ft "
+        f"({100 * (alt_req - alt_q) / alt_q:+.1f} %); λ̇ grows ×{after / before:.0f} |",
+        "| Eq. 2-24 (roll, geometric axes) | I'_x ṗ = δZ(C_Nθ(β − β_J) − C_zo) − δY(C_Nθ(α − "
+        "α_J) − C_yo) + C_lp pd/2V + C_lo | derived (reduce.geometric_axis_roll_equation): "
+        "δZ(C_Nθ(β − β_J) − C_yo) − δY(C_Nθ(α − α_J) − C_zo) + … | matches with the trim "
+        "pairing of the thesis's Eq. 3-2; the printed pairing is an erratum |",
+    ]
+
+
 def run(ctx: ReportContext) -> None:
     hs = {r: history(r) for r in RUNS_FIG7 + RUNS_FIG9}
     _figures(ctx, hs)
@@ -289,6 +399,7 @@ def run(ctx: ReportContext) -> None:
     cyc8 = lock_unlock_cycles(hs[8])
     lam8 = float(np.interp(P.RUN8_LOCK[1], hs[8].t, hs[8].lam))
     eq9 = {r: longest_hold(hs[r], 0.75, 0.3) for r in RUNS_FIG9}
+    issue = _issue_rows(hs, d4, d11, lost4, lam8)
     lines = [
         "# Thesis Figs. 7–9: roll-rate histories with the ball in its race",
         "",
@@ -337,6 +448,12 @@ def run(ctx: ReportContext) -> None:
         + ", ".join(f"Run {r} {eq9[r][0]:.1f} s ({eq9[r][1]:.3f})" for r in RUNS_FIG9)
         + " |",
         "",
+        "## The points of issue 17 item 10",
+        "",
+        "| Item | Thesis (printed) | symrv | Residual / verdict |",
+        "|---|---|---|---|",
+        *issue,
+        "",
         "Table II's λ at its μ points against the simulated λ where the system's μ takes that "
         "value on the descent. Below resonance the histories pass through the thesis's "
         "points; above it (Runs 4 and 7, λ = 1.75 at μ = 0.08) they do not: there the N > 0 "
@@ -368,6 +485,19 @@ def run(ctx: ReportContext) -> None:
         "equilibrium and so on the assumed vehicle and p_0.",
         "",
     ]
+    ctx.add_erratum(
+        Erratum(
+            "thesis-2-24-trim-pairing",
+            "seed 002 (thesis) Eq. 2-24",
+            "I'_x ṗ = δZ(C_Nθ(β − β_J) − C_zo) − δY(C_Nθ(α − α_J) − C_yo) + C_lp pd/2V + C_lo",
+            "I'_x ṗ = δZ(C_Nθ(β − β_J) − C_yo) − δY(C_Nθ(α − α_J) − C_zo) + C_lp pd/2V + C_lo",
+            "symrv.symbolic.reduce.geometric_axis_roll_equation (the model's roll equation in "
+            "principal axes with α_P = α − α_J, β_P = β − β_J) pairs the side-force trim C_yo "
+            "with δZ and the normal-force trim C_zo with δY, as the thesis's own Eq. 3-2 "
+            "('Equation (2-24) may be written in terms of roll-rate ratio as') does; the "
+            "printed 2-24 exchanges them (tests/reference/test_thesis_roll_geometric.py).",
+        )
+    )
     ctx.write_text(
         "thesis_histories.md",
         "\n".join(lines),

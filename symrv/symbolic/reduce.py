@@ -41,6 +41,7 @@ __all__ = [
     "RollEquation",
     "complex_aoa_equation",
     "geometric_axis_equation",
+    "geometric_axis_roll_equation",
     "kinematic_rates",
     "kinematic_relations",
     "linearised_pitch_yaw",
@@ -776,3 +777,37 @@ def roll_equation() -> RollEquation:
     M_X = _present(loads.moment[0])
     pdot_aero = sp.expand(generic.subs(s.M_X, M_X))
     return RollEquation(pdot_generic=generic, pdot=pdot_aero, M_X=M_X)
+
+
+@derived("the geometric-axis roll equation (thesis Eq. 2-24)")
+def geometric_axis_roll_equation() -> sp.Expr:
+    """Derive the thesis's roll equation about the geometric axes (2-24), ``ṗ``.
+
+    The thesis's transformation of the principal-axis roll equation (2-21):
+    that equation is :func:`roll_equation` with ``J_XY = J_XZ = 0`` and
+    axisymmetric aerodynamics, written in the principal-axis angles; with
+    ``θ_P = θ − θ_J`` (``θ_J = β_J + iα_J``, Eq. 2-22) the angles are
+    ``α_P = α − α_J`` and ``β_P = β − β_J``, while ``p``, the c.g. offsets
+    and the trim forces stay as they are (the thesis: "the value of p in the
+    two sets of equations is the same"; the lateral axes of both systems are
+    "virtually identical" for small ``θ_J``).
+
+    Returns
+    -------
+    sympy.Expr
+        ``ṗ`` in the geometric-axis angles ``α``, ``β`` and the symbols
+        ``β_J``, ``α_J`` of :func:`principal_axis_angles`.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.reduce import geometric_axis_roll_equation, principal_axis_angles
+    >>> beta_J, alpha_J = principal_axis_angles()
+    >>> geometric_axis_roll_equation().coeff(alpha_J)
+    -CN_alpha*S*qbar*y_cg/Ix
+    """
+    s = SYM
+    beta_J, alpha_J = principal_axis_angles()
+    principal = roll_equation().pdot.xreplace({s.Jxy: 0, s.Jxz: 0})
+    principal = principal.xreplace(symmetric_substitutions())
+    shifted = principal.xreplace({s.alpha: s.alpha - alpha_J, s.beta: s.beta - beta_J})
+    return sp.expand(shifted)

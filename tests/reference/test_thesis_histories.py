@@ -26,7 +26,7 @@ pytestmark = pytest.mark.slow
 
 
 @lru_cache(maxsize=16)
-def _history(run: int) -> SimpleNamespace:
+def _history(run: int, p0_scale: float = 1.0) -> SimpleNamespace:
     """A Table II run flown along the Table I entry (six_dof straight mode with the ball);
     λ, p_cr, μ and N² of the system at every output (NaN without a ball; N² for p > 0)."""
     v, ball, _ratio = TC.history_system(run)
@@ -34,7 +34,7 @@ def _history(run: int) -> SimpleNamespace:
     init = InitialState(
         altitude=t["altitude_ft"] * P.FT,
         velocity=t["velocity_fps"] * P.FT,
-        p=TC.initial_roll_rate(),
+        p=p0_scale * TC.initial_roll_rate(),
         flight_path_angle=math.radians(t["gamma_deg"]),
     )
     tr = six_dof(
@@ -217,3 +217,77 @@ def test_table2_points_below_resonance(run, lam, mu):
     simulated = _lambda_at_mu(_history(run), mu)
     assert math.isfinite(simulated)
     assert simulated == pytest.approx(lam, abs=0.05)
+
+
+def test_run4_spins_down_faster_than_run11_as_the_reduced_running_ball_says():
+    # "a larger h provides a larger torque when the ball is moving, thus driving the roll
+    # rate down more rapidly in 11 than 4": not so in the model. The reduced running ball
+    # (4-20, 4-32 corrected) at one frozen condition gives the smaller friction torque for
+    # the larger h, and the simulated Run 4 falls further than Run 11
+    fall4, fall11 = _largest_fall(_history(4)), _largest_fall(_history(11))
+    assert fall4["fall"] > fall11["fall"] + 0.3
+    h4 = _history(4)
+    torque = {}
+    for run in (4, 11):
+        v, ball, ratio = TC.history_system(run)
+        alt = float(np.interp(fall4["t_start"], h4.t, h4.altitude))
+        c = TC.trajectory(ratio).condition(alt, 1.0)
+        p_cr = VA.ball_condition(v, ball, c).p_cr
+        rb = VA.running_ball(v, ball, FlightCondition(c.velocity, c.density, 2.3 * p_cr))
+        torque[run] = rb.roll_torque
+        # the overdamped limit hφ̇ = K√(H²D² − θ_T²)ρ/c_h·h does not depend on h
+        torque[run, "over"] = ball.radius * ball.damping * rb.rate_overdamped
+    assert torque[4] < torque[11] < 0.0  # both against the roll, h = 0.3 the larger
+    assert abs(torque[4]) > 1.3 * abs(torque[11])
+    assert torque[4, "over"] == pytest.approx(torque[11, "over"], rel=1e-9)
+
+
+def test_run4_equilibrium_is_lost_on_the_reduced_real_N_boundary():
+    # "From Figure 5 it is seen that no equilibrium condition exists after λ = 1.4 if μ = 1"
+    v, ball, _ratio = TC.history_system(4)
+    params = VA.ratio_parameters(v, ball)
+    (edge_at_1,) = VA.real_N_boundaries(1.0, params)
+    assert edge_at_1 == pytest.approx(P.RUN4_RUNNING_LAMBDA, abs=0.2)
+    # the simulated loss is where (λ, μ) crosses that boundary at the history's own μ,
+    # which is below 1 on this vehicle (so the loss comes at a larger λ)
+    h = _history(4)
+    _t, lam, mu = _equilibrium_lost(h)
+    (edge,) = VA.real_N_boundaries(mu, params)
+    assert lam == pytest.approx(edge, abs=0.05)
+    assert float(np.interp(P.RUN4_SPIN_DOWN_TIME, h.t, h.mu)) < 0.8
+    assert lam > edge_at_1 + 0.3
+
+
+def test_run8_lambda_at_9s_is_the_lock_in_value_not_the_thesis_value():
+    # "run to the ball equilibrium condition for λ = .81 at t = 9": symrv's λ at 9 s is the
+    # lock-in value, insensitive to the unpublished p_0, and about 0.1 above the thesis's
+    lam = [float(np.interp(P.RUN8_LOCK[1], h.t, h.lam)) for h in (_history(8), _history(8, 1.3))]
+    assert lam[0] == pytest.approx(lam[1], abs=0.02)
+    assert lam[0] - P.RUN8_LOCK[0] == pytest.approx(0.11, abs=0.03)
+
+
+def test_run7_abs_lambda_rises_after_its_reversal():
+    # Fig. 7 plots |λ|; Run 7: "This condition persists although |λ| begins to increase"
+    h = _history(7)
+    neg = (h.t > 15.0) & (h.lam < 0)
+    mag = np.abs(h.lam[neg])
+    assert mag[0] < 0.2
+    assert mag.max() > mag[0] + 0.5
+
+
+def test_lock_in_torque_requirement_changes_sign_at_maximum_dynamic_pressure():
+    # 3-2: λ̇ = … − λṗ_cr/p_cr; "When ṗ_cr goes negative the increase in λ becomes more
+    # apparent". The requirement's sign change against the Allen–Eggers altitude of
+    # maximum Q, ρ* = m sin|γ|/(H C_A S) in the B-1 atmosphere (an independent path)
+    h = _history(4)
+    req = h.lam * np.gradient(h.p_cr, h.t) / h.p_cr
+    k = int(np.flatnonzero((req[:-1] > 0) & (req[1:] <= 0))[0])
+    assert np.all(req[(h.t > 1.0) & (h.t < h.t[k] - 0.5)] > 0)
+    alt_ft = h.altitude[k] / P.FT
+    v, ball, _ = TC.history_system(4)
+    rho_star = (v.mass + ball.mass) * math.sin(math.radians(20.0)) * 0.000045 / (P.FT * v.S * 0.07)
+    rho0 = 0.0027 * 14.5939029 / P.FT**3  # slug/ft³ in kg/m³
+    assert alt_ft == pytest.approx(math.log(rho0 / rho_star) / 0.000045, abs=600.0)
+    # λ rises faster once the requirement is negative
+    slope = lambda a, b: np.polyfit(h.t[(h.t > a) & (h.t < b)], h.lam[(h.t > a) & (h.t < b)], 1)[0]  # noqa: E731
+    assert slope(h.t[k] - 1.0, h.t[k] + 3.0) > 5 * slope(10.0, 15.0) > 0
