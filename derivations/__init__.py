@@ -23,6 +23,7 @@ DERIVATIONS: tuple[str, ...] = (
     "derivations.simulator_checks",
     "derivations.thesis_ball",
     "derivations.thesis_histories",
+    "derivations.thesis_reduced",
     "derivations.brunk_autorotation",
     "derivations.brunk_claims",
     "derivations.maps_report",

@@ -46,6 +46,7 @@ __all__ = [
     "BallForcing",
     "BallTrimForm",
     "MomentEquations",
+    "QuasiSteadyBallSystem",
     "StationaryBallRoll",
     "StationaryBallTrim",
     "ball_force",
@@ -53,6 +54,7 @@ __all__ = [
     "ball_trim_form",
     "moment_equations",
     "near_steady_ball_equation",
+    "quasi_steady_ball_system",
     "race_roll_torque",
     "stationary_ball_roll",
     "stationary_ball_trim",
@@ -65,7 +67,7 @@ import sympy as sp
 
 from symrv.cache import derived
 from symrv.symbolic.aero import aero_loads, symmetric_substitutions
-from symrv.symbolic.linearise import taylor_coefficients, taylor_polynomial
+from symrv.symbolic.linearise import linearise, taylor_coefficients, taylor_polynomial
 from symrv.symbolic.reduce import (
     kinematic_relations,
     linearised_pitch_yaw,
@@ -743,4 +745,136 @@ def ball_trim_form() -> BallTrimForm:
     theta_T = AB_T / (Cr + sp.I * Di)
     return BallTrimForm(
         theta_T=theta_T, AB_T=AB_T, H=H, h0=h0, p_cr=p_cr, mu=mu_def, C_Mtheta=C_Mtheta, I_A=I_A
+    )
+
+
+# ===========================================================================
+# The reduced characteristic polynomial derived from the two-body equations
+# (issue 17 item 9; thesis Eqs. 4-29/4-30)
+# ===========================================================================
+@dataclass(frozen=True)
+class QuasiSteadyBallSystem:
+    """Vehicle + ball linearised at frozen speed and roll rate (thesis Eqs. 4-29/4-30).
+
+    The residuals of :func:`~symrv.symbolic.two_body.two_body_system` with
+    the race force eliminated by ball Newton (``F_b = m_b a_b``, App. A-1),
+    written in the incidence ``α = w/V``, ``β = v/V`` at frozen ``V`` and
+    linearised in Laplace form ``M(s) = M0 + s M1 + s² M2`` about a general
+    state (the state symbols themselves are the operating point).
+
+    Attributes
+    ----------
+    residual : sympy.Matrix
+        Nine residuals: vehicle Newton (3), vehicle Euler (3), ball Newton
+        along ``t``, and the definitions of ``α̇``, ``β̇``.
+    coordinates : tuple of sympy.Symbol
+        ``(α, β, q, r, φ_b)`` (dynamic) then ``(u̇, v̇, ẇ, ṗ)`` (algebraic
+        at frozen ``V`` and ``p``).
+    M0, M1, M2 : sympy.Matrix
+        The Laplace coefficient matrices (9 × 9) at the general point; the
+        tag ``eta`` marks the ball's load on the vehicle, ``sigma`` the
+        drag deceleration in ``α̇``, ``β̇``.
+    steps : tuple of str
+        The assumptions, in the order applied.
+    """
+
+    residual: sp.Matrix
+    coordinates: tuple[sp.Symbol, ...]
+    M0: sp.Matrix
+    M1: sp.Matrix
+    M2: sp.Matrix
+    steps: tuple[str, ...]
+
+
+@derived("the quasi-steady linear two-body system (thesis Eqs. 4-29/4-30)")
+def quasi_steady_ball_system(hold_roll: bool = False) -> QuasiSteadyBallSystem:
+    """Derive the linearised vehicle + ball equations at frozen ``V`` and ``p``.
+
+    Steps, each explicit:
+
+    1. the two-body equations (vehicle Newton ``m a_v = F − η F_b``, Euler
+       ``I ω̇ + ω × I ω = M − η s × F_b``, ball Newton) with the race force
+       eliminated by the ball's own Newton equation, ``F_b = m_b a_b`` (its
+       ``t`` component is the ball equation ``m_b t·a_b + h_b φ̇_b = 0``);
+       the tag ``eta`` marks the ball's load on the vehicle;
+    2. frozen speed: ``u = V(1 − α² − β²)^½``, ``v = Vβ``, ``w = Vα``, and
+       ``α̇ = (ẇV − wV̇)/V²``, ``β̇ = (v̇V − vV̇)/V²`` with ``V̇ = (u u̇ + v v̇
+       + w ẇ)/V`` (the drag-deceleration part ``wV̇``, ``vV̇`` tagged
+       ``sigma``), ``u̇, v̇, ẇ`` algebraic unknowns;
+    3. quasi-steady roll: ``p`` is a constant parameter (``δp = 0``, the
+       roll-rate-ratio dynamics of 4-33 decoupled); ``ṗ`` is the algebraic
+       unknown of the roll row (the race-friction roll of 4-20 acts on the
+       ball through ``ρ_b ṗ``), or, with ``hold_roll``, ``ṗ = 0`` and the
+       roll row dropped (a holding torque);
+    4. linearisation about a general state in Laplace form
+       (:func:`symrv.symbolic.linearise.laplace_matrix`).
+
+    Parameters
+    ----------
+    hold_roll : bool, optional
+        Hold ``ṗ = 0`` by a roll torque (the roll row is replaced by ``ṗ =
+        0``).
+
+    Returns
+    -------
+    QuasiSteadyBallSystem
+        Residuals, coordinates and ``M0, M1, M2``.
+
+    Examples
+    --------
+    >>> from symrv.symbolic.ball_reductions import quasi_steady_ball_system
+    >>> system = quasi_steady_ball_system()
+    >>> system.coordinates
+    (alpha, beta, q, r, phi_b, udot, vdot, wdot, pdot)
+    >>> system.M2.shape, system.M2[7, 4]
+    ((9, 9), 0)
+    """
+    S = SYM
+    eta, sigma = S.eta, S.sigma
+    V = S.V
+    u = V * sp.sqrt(1 - S.alpha**2 - S.beta**2)
+    vel = sp.Matrix([u, V * S.beta, V * S.alpha])
+    vel_dot = sp.Matrix([S.udot, S.vdot, S.wdot])
+    omega, omega_dot = _rates()
+    f = ball_frame()
+    loads = aero_loads(S.alpha, S.beta, S.p, S.q, S.r, S.alphadot, S.betadot, V, tagged=False)
+    a_v = vel_dot + omega.cross(vel)
+    a_b = ball_acceleration(a_v, omega, omega_dot, f)
+    F_b = S.m_b * a_b
+    newton = S.m * a_v - loads.force + eta * F_b
+    inertia = inertia_tensor(S.Ix, S.Iy, S.Iz, S.Jxy, S.Jxz, S.Jyz)
+    euler = euler_residual(inertia, omega, omega_dot, loads.moment - eta * f.s.cross(F_b))
+    ball = S.m_b * (a_b.T * f.t)[0] + S.h_b * S.phidot_b
+    Vdot = (vel.T * vel_dot)[0] / V
+    rates = [
+        S.alphadot * V**2 - (S.wdot * V - sigma * vel[2] * Vdot),
+        S.betadot * V**2 - (S.vdot * V - sigma * vel[1] * Vdot),
+    ]
+    roll = S.pdot if hold_roll else euler[0]
+    residual = sp.Matrix([*newton, roll, euler[1], euler[2], ball, *rates])
+    dyn = (S.alpha, S.beta, S.q, S.r, S.phi_b)
+    alg = (S.udot, S.vdot, S.wdot, S.pdot)
+    d1 = (S.alphadot, S.betadot, S.qdot, S.rdot, S.phidot_b)
+    dummies = [sp.Dummy(f"z{i}") for i in range(12)]
+    coords = [
+        [*dyn, *alg],
+        [*d1, *dummies[:4]],
+        [*dummies[4:8], S.phiddot_b, *dummies[8:12]],
+    ]
+    levels = [linearise(residual, list(c)).A for c in coords]
+    steps = (
+        "race force eliminated by ball Newton, F_b = m_b a_b (tag eta on its load on the vehicle)",
+        "frozen speed V: u = V(1 - alpha^2 - beta^2)^(1/2), v = V beta, w = V alpha "
+        "(drag deceleration in alphadot, betadot tagged sigma)",
+        "quasi-steady roll: p a constant parameter (delta p = 0); "
+        + ("pdot = 0 (roll held by a torque)" if hold_roll else "pdot from the roll row"),
+        "linearised about a general state (Laplace form M0 + s M1 + s^2 M2)",
+    )
+    return QuasiSteadyBallSystem(
+        residual=residual,
+        coordinates=(*dyn, *alg),
+        M0=levels[0],
+        M1=levels[1],
+        M2=levels[2],
+        steps=steps,
     )
