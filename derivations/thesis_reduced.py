@@ -20,7 +20,7 @@ import sympy as sp
 
 from symrv import variable_asymmetry as VA
 from symrv.numeric.models import _ball_theta
-from symrv.report import Erratum, ReportContext, significant
+from symrv.report import Erratum, ReportContext, residual, significant
 from symrv.symbolic import ball_reductions as T
 from symrv.symbolic.symbols import SYM as S
 from symrv.symbolic.two_body import two_body_equations
@@ -166,9 +166,10 @@ def run(ctx: ReportContext) -> None:
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rs:
+        derived = residual(r["err_derived"], 1e-9)  # round-off: a bound, not its digits
         lines.append(
             f"| {r['run']} | {r['lam']:g} | {r['mu']:.3f} | {r['theta_deg']:.2f} | "
-            f"{r['err_handset']:.3f} | {r['err_printed']:.3f} | {r['err_derived']:.1e} | "
+            f"{r['err_handset']:.3f} | {r['err_printed']:.3f} | {derived} | "
             f"{r['err_nodrag']:.3f} | {yn[r['stable_exact']]} | {yn[r['stable_handset']]} | "
             f"{yn[r['stable_derived']]} | {yn[r['stable_nodrag']]} |"
         )
@@ -187,8 +188,9 @@ def run(ctx: ReportContext) -> None:
         "a weak fit (7 points, 2 mass ratios); the error grows with μ and is not small at "
         "m_b/m_v = 0.01.  Which hand-set step (near-steady ball equation q ≅ βp, r ≅ αp; "
         "quasi-steady forcing Fθ(φ)) carries it is not yet separated.",
-        "* derived system with every term: round-off (≤ "
-        f"{max(r['err_derived'] for r in rs):.1e}): the quasi-steady step (p a parameter, "
+        "* derived system with every term: round-off ("
+        f"{residual(max(r['err_derived'] for r in rs), 1e-9)}): the quasi-steady step "
+        "(p a parameter, "
         "ṗ from the roll row) is exactly the unreduced model's frozen roll.",
         f"* derived system with the thesis's kinematics (σ = 0): error ≈ {significant(c_d, 2)} "
         f"θ_eq^{significant(k_d, 2)} (θ_eq in rad), a rough fit: the dropped term wV̇/V² is "
@@ -229,7 +231,7 @@ def run(ctx: ReportContext) -> None:
             evidence=(
                 f"Run {worst['run']}, λ = {worst['lam']:g}: printed roots off the unreduced "
                 f"eigenvalues by {worst['err_printed']:.0%}; derived by "
-                f"{worst['err_derived']:.0e}"
+                f"{residual(worst['err_derived'], 1e-9)} (round-off)"
             ),
         )
     )

@@ -788,7 +788,10 @@ class QuasiSteadyBallSystem:
 
 @derived("the quasi-steady linear two-body system (thesis Eqs. 4-29/4-30)")
 def quasi_steady_ball_system(hold_roll: bool = False) -> QuasiSteadyBallSystem:
-    """Derive the linearised vehicle + ball equations at frozen ``V`` and ``p``.
+    """Derive the linearised vehicle + ball equations at frozen ``V`` and ``p`` (thesis Ch. IV).
+
+    The system the thesis reduces by hand to its Eq. 4-30 (the characteristic
+    equation of the ball equilibrium, from Eqs. 4-1 to 4-28), here derived.
 
     Steps, each explicit:
 
