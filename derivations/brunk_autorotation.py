@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 from scipy.interpolate import CubicSpline
+from scipy.optimize import brentq
 
 from symrv import atmosphere
 from symrv import autorotation as A
@@ -133,7 +134,8 @@ def surviving_numbers() -> tuple[list[tuple[str, str, str, str]], dict[str, floa
             "≈ 3.15 rad/s (r₀ = −3.15)",
             f"ψ̇_ss = {ss.psidot:.4f} rad/s (fixed-plane r = {ss.r:.3f}), "
             f"θ_ss = {math.degrees(ss.theta):.1f}°",
-            "C_Mpπ/2 = 7.796 (needs 7.792 … 7.817), C_nr = −14.1, V = 313 ft/s",
+            "FIT: C_Mpπ/2 = 7.796 picked so that 3.15 comes out (any of 7.792 … 7.817 does); "
+            "C_nr = −14.1, V = 313 ft/s",
         )
     )
     ser = BC.booster_series(e)
@@ -181,7 +183,10 @@ def surviving_numbers() -> tuple[list[tuple[str, str, str, str]], dict[str, floa
                 f"r₀ = {ce[f'table_IV_r0_{case}']} rad/s (Table IV)",
                 f"r_ss = {s.r:.3f}, ψ̇_ss = {s.psidot:.3f} rad/s, "
                 f"θ_ss = {math.degrees(s.theta):.2f}°",
-                "Table I/V inputs (vehicle file)",
+                "Table I/V inputs (vehicle file)"
+                if case == 1
+                else "FIT: C_nr, C_Mq inferred from Table V's approximate λ, C_Mpπ/2 so "
+                "that r_ss = 51.02 comes out (vehicle file)",
             )
         )
         rows.append(
@@ -189,7 +194,10 @@ def surviving_numbers() -> tuple[list[tuple[str, str, str, str]], dict[str, floa
                 f"Table V case {case}: λ₁ approx / exact",
                 f"{pr['lambda1'][0]} / {pr['lambda1'][1]}",
                 f"{st.approximate[0].real:.4f} / {st.roots[0].real:.4f}",
-                "KL at US 1976 density",
+                "KL at US 1976 density"
+                if case == 1
+                else "FIT: the approximate λ reproduce the inputs' inference (not a check); "
+                "the exact roots are derived",
             )
         )
         rows.append(
@@ -297,6 +305,91 @@ def six_dof_comparisons() -> tuple[list[tuple[str, ...]], dict[str, Any]]:
             label = f"booster {kind}, sea level" + (", translation frozen" if frozen else "")
             rows.append((label, *_settled_cells(avg, th)))
     return rows, hist
+
+
+def fig21_departure() -> tuple[list[tuple[str, str, str, str]], dict[str, Any]]:
+    """§VI.C, Fig. 21 (pd/2V = 0.1, α₀ = 90°, r₀ = 0, 20,000 ft, 313 ft/s): the linear
+    verdict, the 6-DOF with translation free and frozen, and the drag-balanced steady spin.
+
+    Rows (case, printed, symrv, verdict) and the numbers for the erratum.
+    """
+    _, b, e = BC.booster()
+    aero, ser = BC.booster_aero(e, "magnus"), BC.booster_series(e)
+    rho = atmosphere.density(e["descent_altitude_ft"] * FT)
+    V = e["descent_velocity_fps"] * FT
+    p = 0.1 * 2 * V / b.d
+    ss = A.steady_state(b, aero, rho, V, p)
+    st = A.stability(b, aero, ss)
+    start = {"theta0": 0.0, "r0": 0.0, "p0": p, "velocity0": V, "t_end": 60.0, "n_out": 6001}
+    free = A.simulate_large_angle(b, aero, ser, rho, **start)
+    heavy, g = BC.translation(b, frozen=True)
+    frozen = A.simulate_large_angle(heavy, aero, ser, rho, gravity=g, **start)
+    Cx_pi = ser.Cx0 + ser.Cx2 * math.pi**2
+    V_tail = math.sqrt(2 * b.mass * 9.80665 / (rho * b.S * Cx_pi))
+
+    def drag_excess(v: float) -> float:  # drag/weight − 1 on the steady spin at speed v, p fixed
+        a = A.steady_state(b, aero, rho, v, p).alpha
+        CN = ser.CN1 * a + ser.CN3 * a**3 + ser.CN5 * a**5
+        D = 0.5 * rho * v**2 * b.S * (CN * math.sin(a) - (ser.Cx0 + ser.Cx2 * a**2) * math.cos(a))
+        return D / (b.mass * 9.80665) - 1.0
+
+    Vb = float(brentq(drag_excess, 95.0, 110.0, xtol=1e-10))
+    sb = A.steady_state(b, aero, rho, Vb, p)
+    stb = A.stability(b, aero, sb)
+    kw = dict(BC.run_start(sb, Vb), t_end=150.0, n_out=1501)
+    bal_free = A.simulate_large_angle(b, aero, ser, rho, **kw)
+    bal_frozen = A.simulate_large_angle(heavy, aero, ser, rho, gravity=g, **kw)
+    deg = math.degrees
+    v = {
+        "theta_ss": deg(ss.theta),
+        "roots": st.roots,
+        "t_stop": free.t[-1],
+        "alpha_stop": deg(free.states["alpha"][-1]),
+        "V_stop": free.states["speed"][-1],
+        "V_tail": V_tail,
+        "frozen_alpha_max": deg(frozen.states["alpha"].max()),
+        "frozen_theta_end": deg(frozen.states["theta"][-1]),
+        "Vb": Vb,
+        "theta_b": deg(sb.theta),
+        "roots_b": stb.roots,
+        "bal_t_stop": bal_free.t[-1],
+        "bal_frozen_theta_end": deg(bal_frozen.states["theta"][-1]),
+        "termination": free.termination,
+        "bal_termination": bal_free.termination,
+    }
+    rows = [
+        (
+            f"two-moment cubic at the steady spin (θ_ss = {v['theta_ss']:.1f}°, V = 313 ft/s)",
+            "unstable in α; 'appears to correspond to a real root'",
+            f"roots {st.roots[0].real:.4f}, {_c(st.roots[1])}: stable",
+            "differs (linear theory stable)",
+        ),
+        (
+            "6-DOF, translation free, from α₀ = 90°, r₀ = 0",
+            "unstable: θ → 90°, the spin rate → the roll rate (roll momentum conserved)",
+            f"departs to tail-first descent; termination '{free.termination}' at "
+            f"t = {v['t_stop']:.2f} s (α = {v['alpha_stop']:.1f}°, V = {v['V_stop']:.1f} m/s; "
+            f"tail-first terminal speed √(2mg/ρSC_x(π)) = {V_tail:.1f}); p conserved",
+            "agrees",
+        ),
+        (
+            "6-DOF, translation frozen (angular motion only), same start",
+            "(the report restricted its initial-stability study to the angular motion)",
+            f"swings to α = {v['frozen_alpha_max']:.1f}° and returns; θ(60 s) = "
+            f"{v['frozen_theta_end']:.1f}°, towards θ_ss; termination '{frozen.termination}'",
+            "differs (stable)",
+        ),
+        (
+            f"steady spin whose drag carries the weight (V = {Vb:.1f} m/s, θ_ss = "
+            f"{v['theta_b']:.1f}°, same p)",
+            "—",
+            f"cubic {stb.roots[0].real:.4f}, {_c(stb.roots[1])}; 6-DOF free: departs, "
+            f"'{bal_free.termination}' at t = {v['bal_t_stop']:.1f} s; frozen: θ(150 s) = "
+            f"{v['bal_frozen_theta_end']:.2f}°",
+            "the instability is the translation coupling",
+        ),
+    ]
+    return rows, v
 
 
 def _settled_cells(avg: dict[str, float], th: Any) -> tuple[str, ...]:
@@ -606,6 +699,7 @@ def run(ctx: ReportContext) -> None:
     rows, vals = surviving_numbers()
     t3 = table_iii()
     six, hist = six_dof_comparisons()
+    f21, v21 = fig21_departure()
     fits = damping_fits()
     f19 = fig19(ctx)
     f20 = fig20(ctx)
@@ -653,6 +747,26 @@ def run(ctx: ReportContext) -> None:
         "with θ and turns with ψ), which tilts the relative wind by about a degree; with the "
         "translation frozen (mass × 10⁶, g / 10⁶) the 6-DOF returns to the two-moment steady "
         "state within 0.2 %. The two-moment theory neglects exactly this translation (§V).",
+        "",
+        "## Fig. 21: the Magnus spin at pd/2V = 0.1 (α₀ = 90°, r₀ = 0, 20,000 ft)",
+        "",
+        _table(("case", "printed (§VI.C)", "symrv", "verdict"), f21),
+        "The 6-DOF holds the roll rate p (no rolling moment), not pd/2V: as the body pitches "
+        "up its drag falls, the descent speed rises, pd/2V falls and the steady attitude "
+        "(Eq. 2) rises -- a coupling of the attitude with the descent speed that the "
+        "two-moment theory (constant V and pd/2V) and its cubic leave out. The run ends in "
+        "tail-first descent; at α = π the cross-flow axes that carry the moments are "
+        "undefined and the sin α fit gives σ(π) ≠ 0, so the right-hand side is "
+        "discontinuous there: in diagnosis runs without the stop, CVODES "
+        "(CV_TOO_MUCH_WORK at 35.80 s) and SciPy's DOP853 (steps of 5e-10 s at 35.80 s) "
+        "both stall at α = 180°. "
+        "`simulate_large_angle` ends such a run with termination 'axial_flow' when the "
+        "axis comes within 1° of the wind (the transient of the frozen run passes within "
+        f"{180 - v21['frozen_alpha_max']:.1f}° and returns).",
+        "",
+        "## Fitted inputs (FIT: picked so that a printed number comes out; not checks)",
+        "",
+        *[f"- {veh} `{key}`: {what}" for (veh, key), what in BC.FITTED_INPUTS.items()],
         "",
         "## Table V last column: θ damping and frequency from 6-DOF histories",
         "",
@@ -717,6 +831,27 @@ def run(ctx: ReportContext) -> None:
         "numbers, 6-DOF comparisons, figures and re-entry maxima.",
     )
     _errata(ctx, vals, re, six, fits, f20)
+    ctx.add_erratum(
+        Erratum(
+            key="brunk-fig21-pd01-instability",
+            source="Brunk 1963 §VI.C (Fig. 21)",
+            printed="from α₀ = 90°, r₀ = 0 the Magnus motion 'becomes unstable in α' for "
+            "pd/2V = 0.1; 'the instability appears to correspond to a real root'",
+            derived="the two-moment theory has no such root: its cubic at the steady spin "
+            f"(θ_ss = {v21['theta_ss']:.1f}°) has roots {v21['roots'][0].real:.4f}, "
+            f"{_c(v21['roots'][1])}, and the angular motion alone (translation frozen) "
+            f"returns towards θ_ss (θ(60 s) = {v21['frozen_theta_end']:.1f}°); the departure "
+            "is real in the 6-DOF with translation free, a coupling of attitude and descent "
+            "speed at constant roll rate",
+            evidence=f"6-DOF, translation free: tail-first descent, stop '{v21['termination']}' "
+            f"at t = {v21['t_stop']:.2f} s, V = {v21['V_stop']:.1f} m/s (tail-first terminal "
+            f"speed {v21['V_tail']:.1f}); started on the steady spin whose drag carries the "
+            f"weight (V = {v21['Vb']:.1f} m/s, θ_ss = {v21['theta_b']:.1f}°, cubic stable) it "
+            f"still departs (stop at {v21['bal_t_stop']:.1f} s), frozen it stays "
+            f"(θ(150 s) = {v21['bal_frozen_theta_end']:.2f}°); stop time = SciPy DOP853 event "
+            "on the same right-hand side to 1e-5 s (tests).",
+        )
+    )
 
 
 def _errata(

@@ -5,7 +5,10 @@
   compiled through :mod:`symrv.numeric.bridge` and integrated by CasADi's CVODES.  (The
   simulator :func:`symrv.simulate.six_dof` integrates the linear
   :class:`~symrv.model.Aero` model, which cannot carry the power series in α nor moments
-  about the cross-flow axes.)
+  about the cross-flow axes.)  A run ends early, with ``termination = "axial_flow"``,
+  when the body axis comes within ``axial_margin`` of the relative wind: the body has
+  left the flat spin (seed 003 §VI.C, Fig. 21), and at α = 0 or π the cross-flow axes
+  that carry the moments are undefined (the right-hand side is discontinuous there).
 * :func:`settled_average` -- time averages once the spin has settled (Fig. 15).
 * :func:`oscillation_fit` -- a curve fit of the damping and frequency of a decaying
   oscillation (Table V).
@@ -13,10 +16,17 @@
 
 from __future__ import annotations
 
-__all__ = ["SpinHistory", "oscillation_fit", "settled_average", "simulate_large_angle"]
+__all__ = [
+    "AXIAL_FLOW_MARGIN",
+    "TERMINATIONS",
+    "SpinHistory",
+    "oscillation_fit",
+    "settled_average",
+    "simulate_large_angle",
+]
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -30,12 +40,29 @@ from symrv.cache import derived
 from symrv.model import STANDARD_GRAVITY, Vehicle
 
 if TYPE_CHECKING:
-    from scipy import signal
+    from scipy import optimize, signal
 
     from symrv.numeric import bridge
 else:
+    optimize = lazy_import("scipy.optimize")
     signal = lazy_import("scipy.signal")
     bridge = lazy_import("symrv.numeric.bridge")
+
+#: Default closest approach (rad) of the body axis to the relative wind before a run of
+#: :func:`simulate_large_angle` ends with ``termination = "axial_flow"``.  The cross-flow
+#: axes are undefined at α = 0 and π, where the moments C_Mπ/2 σ(α) ê_y and
+#: −C_Mpπ/2 σ(α)(pd/2V) ê_z flip direction with a finite size (σ(π) ≠ 0): CVODES cannot
+#: step through.  1°: the transients from α₀ = 90°, r₀ = 0 of the booster (Figs. 21-23)
+#: pass within 2.7° of the wind and return to the flat spin; a body that departs passes
+#: 1° on its way to α = π.
+AXIAL_FLOW_MARGIN = math.radians(1.0)
+#: ``SpinHistory.termination`` values: the run reached ``t_end``, or axial flow.
+TERMINATIONS = ("t_end", "axial_flow")
+#: Output intervals per CVODES call.
+CHUNK = 500
+#: CVODES steps allowed per output interval: ample for a smooth run (a few hundred at
+#: most), and a call that runs into a discontinuity of the right-hand side fails quickly.
+MAX_STEPS = 100_000
 
 
 @dataclass(frozen=True)
@@ -49,10 +76,18 @@ class SpinHistory:
     states : dict of numpy.ndarray
         ``theta``, ``psi``, ``r_fp``, ``q_fp``, ``p_axial``, ``alpha``, ``speed``,
         ``altitude``, ``qn`` (quaternion norm) and the 13 raw states.
+    termination : str
+        Why the run ended (:data:`TERMINATIONS`): ``"t_end"``, or ``"axial_flow"`` when
+        the body axis came within the run's ``axial_margin`` of the relative wind (the
+        last sample is that time, off the uniform grid).
+    message : str
+        What happened, in words (empty for ``"t_end"``).
     """
 
     t: np.ndarray
     states: Mapping[str, np.ndarray]
+    termination: str = "t_end"
+    message: str = ""
 
 
 @derived("the compiled large-angle 6-DOF (seed 003)")
@@ -91,6 +126,7 @@ def simulate_large_angle(
     atol: float = 1e-10,
     gravity: float = STANDARD_GRAVITY,
     k_q: float = 1.0,
+    axial_margin: float = AXIAL_FLOW_MARGIN,
 ) -> SpinHistory:
     """Integrate the large-angle 6-DOF of seed 003 App. II at constant air density.
 
@@ -121,11 +157,23 @@ def simulate_large_angle(
         Gravity, m/s².
     k_q : float
         Quaternion norm-control gain, 1/s.
+    axial_margin : float
+        The run ends (``termination = "axial_flow"``) at the first time the angle between
+        the body axis and the relative wind, ``min(α, π − α)``, falls to this (rad;
+        :data:`AXIAL_FLOW_MARGIN`), located between output times by Brent's method.
 
     Returns
     -------
     SpinHistory
-        The motion history.
+        The motion history, to ``t_end`` or to the axial-flow stop.
+
+    Raises
+    ------
+    ValueError
+        If ``axial_margin`` is not in (0, π/2), the start is already within it, or
+        ``t_end <= 0`` or ``n_out < 2``.
+    RuntimeError
+        If CVODES fails before ``t_end`` and before axial flow.
 
     Examples
     --------
@@ -136,11 +184,16 @@ def simulate_large_angle(
     >>> series = SeriesAero(CN1=7.55, CN3=-1.25, CN5=0.057)
     >>> h = simulate_large_angle(cone, moments, series, 0.0948, theta0=0.1427, r0=-26.66,
     ...                          p0=98.3, velocity0=75.0, t_end=1.0, n_out=101)
-    >>> round(float(h.states["r_fp"][-1]), 2)
-    -26.66
+    >>> round(float(h.states["r_fp"][-1]), 2), h.termination
+    (-26.66, 't_end')
     """
     Ix, I = axisymmetric_inertia(vehicle)  # noqa: E741 - the report's transverse inertia
-    dae, f_out, names, state_names, parameter_names = _six_dof_function()
+    if not 0.0 < axial_margin < 0.5 * math.pi:
+        raise ValueError(
+            f"simulate_large_angle: axial_margin = {axial_margin!r} rad; expected 0 < "
+            "axial_margin < π/2"
+        )
+    _, f_out, names, state_names, parameter_names = _six_dof_function()
     a3, a5 = series.CN3 / series.CN1, series.CN5 / series.CN1
     values = {
         "m": vehicle.mass,
@@ -175,21 +228,126 @@ def simulate_large_angle(
     quat = [c, 0.0, s, 0.0]
     vel = [-velocity0 * math.sin(theta0), 0.0, velocity0 * math.cos(theta0)]
     x0 = np.array([0.0, 0.0, 0.0, *quat, *vel, p0, q0, r0])
-    grid = np.linspace(0.0, float(t_end), int(n_out))
-    F = casadi.integrator(
-        "brunk_6dof",
-        "cvodes",
-        dae,
-        0.0,
-        grid[1:],
-        {"abstol": atol, "reltol": rtol, "max_num_steps": 10_000_000},
-    )
-    sol = F(x0=x0, p=par)
-    X = np.hstack([x0[:, None], np.array(sol["xf"])])
+    n = int(n_out) - 1
+    if n < 1 or not t_end > 0.0:
+        raise ValueError(
+            f"simulate_large_angle: t_end = {t_end!r}, n_out = {n_out!r}; expected t_end > 0 "
+            "and n_out >= 2"
+        )
+    dt = float(t_end) / n
+    alpha_row = names.index("alpha")
+
+    def gap(X: np.ndarray) -> np.ndarray:
+        # angle between the body axis and the relative wind, less the margin (> 0: flat-spin side)
+        P = np.tile(par[:, None], (1, X.shape[1]))
+        alpha = np.array(f_out.map(X.shape[1])(X, P))[alpha_row]
+        return np.minimum(alpha, math.pi - alpha) - axial_margin
+
+    if gap(x0[:, None])[0] <= 0.0:
+        raise ValueError(
+            f"simulate_large_angle: the start (θ0 = {theta0!r} rad in vertical descent) is "
+            f"within axial_margin = {axial_margin!r} rad of axial flow"
+        )
+    opts = {
+        "abstol": atol,
+        "reltol": rtol,
+        "max_num_steps": MAX_STEPS,
+        "disable_internal_warnings": True,
+    }
+    t, X, stop = _integrate(x0, par, dt, n, gap, opts)
     Y = np.array(f_out.map(X.shape[1])(X, np.tile(par[:, None], (1, X.shape[1]))))
     states = {n: Y[i] for i, n in enumerate(names)}
     states.update({n: X[i] for i, n in enumerate(state_names)})
-    return SpinHistory(t=grid, states=states)
+    if stop is None:
+        return SpinHistory(t=t, states=states)
+    a = float(states["alpha"][-1])
+    message = (
+        f"axial flow at t = {t[-1]:.3f} s: the body axis came within "
+        f"{math.degrees(axial_margin):g}° of the relative wind (α = {math.degrees(a):.2f}°, "
+        f"θ = {math.degrees(float(states['theta'][-1])):.2f}°, speed "
+        f"{float(states['speed'][-1]):.2f} m/s): the body has left the flat spin for "
+        f"{'a tail-first' if a > 0.5 * math.pi else 'a nose-first'} descent, where the "
+        "cross-flow axes that carry the moments are undefined and the sin α fit "
+        f"(σ = {_sin_fit(a, a3, a5):.3f} vs sin α = {math.sin(a):.3f}) no longer holds"
+    )
+    return SpinHistory(t=t, states=states, termination="axial_flow", message=message)
+
+
+def _sin_fit(alpha: float, a3: float, a5: float) -> float:
+    """The report's fit σ(α) of sin α (:func:`symrv.symbolic.fixed_plane.sin_fit`), numeric."""
+    return alpha + a3 * alpha**3 + a5 * alpha**5
+
+
+@derived("the compiled large-angle 6-DOF, time-scaled (seed 003)")
+def _scaled_six_dof() -> dict[str, Any]:
+    """The CVODES problem of :func:`_six_dof_function` as ``dx/ds = T f(x)``, ``p = [par, T]``."""
+    dae = _six_dof_function()[0]
+    T = casadi.SX.sym("T")
+    return {"x": dae["x"], "p": casadi.vertcat(dae["p"], T), "ode": T * dae["ode"]}
+
+
+def _integrate(
+    x0: np.ndarray,
+    par: np.ndarray,
+    dt: float,
+    n: int,
+    gap: Callable[[np.ndarray], np.ndarray],
+    opts: dict[str, Any],
+) -> tuple[np.ndarray, np.ndarray, float | None]:
+    """Output every ``dt`` for ``n`` steps, or up to the first zero of ``gap``.
+
+    Chunks of :data:`CHUNK` outputs; after each, ``gap`` of the outputs is checked and a
+    sign change is located by Brent's method on one integration from the last output
+    before it.  A chunk that CVODES cannot finish is repeated output by output, so that a
+    zero of ``gap`` before the failure still ends the run.  Returns the times, the states
+    (columns) and the stop time (None: ``t_end`` reached).
+    """
+    dae = _scaled_six_dof()
+    one = casadi.integrator("brunk_6dof_to", "cvodes", dae, 0.0, 1.0, opts)
+    many: dict[int, Any] = {}
+
+    def step(x: np.ndarray, tau: float) -> np.ndarray:
+        return np.array(one(x0=x, p=[*par, tau])["xf"]).ravel()
+
+    times, cols, done, x = [0.0], [x0], 0, x0
+    while done < n:
+        m = min(CHUNK, n - done)
+        if m not in many:
+            grid = np.arange(1, m + 1) / m
+            many[m] = casadi.integrator("brunk_6dof", "cvodes", dae, 0.0, grid, opts)
+        try:
+            X = np.array(many[m](x0=x, p=[*par, m * dt])["xf"])
+        except RuntimeError:
+            X = np.empty((x.size, 0))
+            for k in range(m):
+                try:
+                    X = np.hstack([X, step(X[:, -1] if k else x, dt)[:, None]])
+                except RuntimeError as exc:
+                    t_fail = (done + k) * dt
+                    raise RuntimeError(
+                        f"simulate_large_angle: CVODES could not integrate beyond t = "
+                        f"{t_fail:.6g} s (rtol {opts['reltol']:g}, atol {opts['abstol']:g}) "
+                        "before the body axis reached axial flow"
+                    ) from exc
+                if gap(X[:, -1:])[0] <= 0.0:
+                    break
+        hit = np.nonzero(gap(X) <= 0.0)[0]
+        k = int(hit[0]) if hit.size else X.shape[1]
+        times += [(done + j + 1) * dt for j in range(k)]
+        cols += list(X[:, :k].T)
+        done += k
+        x = cols[-1]
+        if hit.size:
+            start = x
+
+            def g(tau: float, start: np.ndarray = start) -> float:
+                return float(gap(step(start, tau)[:, None])[0])
+
+            tau = optimize.brentq(g, 1e-9 * dt, dt, xtol=1e-12, rtol=1e-14)
+            times.append(done * dt + tau)
+            cols.append(step(start, tau))
+            return np.array(times), np.array(cols).T, times[-1]
+    return np.array(times), np.array(cols).T, None
 
 
 def settled_average(history: SpinHistory, t_from: float) -> dict[str, float]:

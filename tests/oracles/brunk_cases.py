@@ -15,7 +15,8 @@ bodies, coefficients, flight conditions and starts of the 6-DOF runs:
   carries the weight, the start of the 6-DOF runs;
 * :func:`run_start` and :func:`translation` — the start of a 6-DOF run on a
   steady state, and the body and gravity of a run with translation free or
-  frozen.
+  frozen;
+* :data:`FITTED_INPUTS` — the inputs that were picked to reproduce a printed number.
 
 What the report and the tests compute from these cases (the steady states,
 the runs, the settled averages) each computes for itself.
@@ -33,6 +34,16 @@ from symrv.model import STANDARD_GRAVITY, Vehicle
 from tests.oracles import paper_forms_brunk as P
 
 FT = P.FT
+
+#: Inputs picked so that a printed number comes out -- fits, not checks: (vehicle file,
+#: [extra] key) → the printed number the value was chosen to reproduce.  A test or a
+#: report row that recovers that number from these inputs is labelled FIT.
+FITTED_INPUTS = {
+    ("brunk_booster", "CMp_pi2_sub"): "r_ss ≈ 3.15 rad/s at 20,000 ft, pd/2V = 0.3 (§VI.C)",
+    ("brunk_cone_cylinder", "Cnr_3"): "Table V case 3, approximate λ₁ = −0.2933",
+    ("brunk_cone_cylinder", "CMq_3"): "Table V case 3, approximate Re λ₂,₃ = −0.1469",
+    ("brunk_cone_cylinder", "CMp_pi2_3"): "Table V case 3, r_ss = 51.02 rad/s",
+}
 
 #: Mass factor of the runs with translation frozen; gravity is divided by it, so the
 #: rotational equations are unchanged while the c.g. hardly moves.

@@ -286,8 +286,9 @@ def test_approximate_roots_eqs_7_8_within_3_percent(case, law):
 def test_table_v_root_values_and_structure():
     """Table V: case 1 exact Im λ₂,₃ = 27.0 (ours ≈ ψ̇_ss = 26.94; 0.5 %: printed 3 figures),
     Re λ₂,₃ ≈ λ₁/2 when C_Mq = C_nr, Im λ₂,₃ ≈ r_ss (1.1 %: r_ss = ψ̇ cos θ), approximations
-    −0.0840/−0.0420 within 2 % (the 1963 atmosphere); case 3 exact −0.2935, −0.1468 ± 51.00i
-    within 0.3 % (its inputs are inferred from the approximation column, see the vehicle file)."""
+    −0.0840/−0.0420 within 2 % (the 1963 atmosphere); case 3 (FIT: its C_nr, C_Mq and
+    C_Mpπ/2 are inferred from the approximation column and r_ss, BC.FITTED_INPUTS; the exact
+    roots derived from them are the check) exact −0.2935, −0.1468 ± 51.00i within 0.3 %."""
     e = load_vehicle_data("brunk_cone_cylinder").extra
     body, aero, _, rho, V, p = BC.cone_case(1)
     ss = A.steady_state(body, aero, rho, V, p)
@@ -305,6 +306,12 @@ def test_table_v_root_values_and_structure():
     assert st.roots[1].real == pytest.approx(e["table_V_lambda23_re_exact_3"], rel=3e-3)
     assert st.roots[1].imag == pytest.approx(e["table_V_lambda23_im_exact_3"], rel=3e-3)
     assert st.stable and st.static_stable and st.dynamic_stable
+
+
+def test_fitted_inputs_are_in_the_vehicle_files():
+    """The FIT labels name [extra] keys that exist, so that they cannot go stale."""
+    for vehicle, key in BC.FITTED_INPUTS:
+        assert key in load_vehicle_data(vehicle).extra, (vehicle, key)
 
 
 def test_routh_verdicts_agree_with_roots():
@@ -379,10 +386,12 @@ def test_booster_descent_velocities_228_and_313_fps():
         )
 
 
-def test_booster_magnus_rate_3_15_at_20000_ft():
-    """§VI.C / Table VI: ψ̇_ss = (C_Mpπ/2/C_nr) p = 3.15 rad/s at 20,000 ft, V = 313 ft/s,
-    pd/2V = 0.3 with C_nr = −14.1 needs C_Mpπ/2 ∈ [7.792, 7.817); the vehicle file's 7.796
-    (assumed, a Table II fragment) gives 3.15, with Table VI's sign (r₀ = −3.15)."""
+def test_fit_booster_magnus_rate_3_15_at_20000_ft():
+    """FIT, not a check (BC.FITTED_INPUTS): §VI.C / Table VI: ψ̇_ss = (C_Mpπ/2/C_nr) p =
+    3.15 rad/s at 20,000 ft, V = 313 ft/s, pd/2V = 0.3 with C_nr = −14.1 needs
+    C_Mpπ/2 ∈ [7.792, 7.817); the vehicle file's 7.796 (assumed, a Table II fragment, picked
+    so that 3.15 comes out) gives 3.15, with Table VI's sign (r₀ = −3.15)."""
+    assert ("brunk_booster", "CMp_pi2_sub") in BC.FITTED_INPUTS
     data, b = _booster()
     e = data.extra
     V = e["descent_velocity_fps"] * FT
@@ -686,6 +695,7 @@ def test_magnus_spin_from_zero_yaw_rate_first_yaws_the_wrong_way_br_t6():
     h = A.simulate_large_angle(
         b, aero, ser, rho, theta0=0.0, r0=0.0, p0=p, velocity0=V, t_end=30.0, n_out=3001
     )
+    assert h.termination == "t_end"  # passes within 5° of the wind (α ≈ 175° at 2.9 s), returns
     psi = np.degrees(np.unwrap(h.states["psi"]))
     early = h.t < 12.0
     assert 130.0 <= psi[early].max() <= 150.0
