@@ -175,3 +175,39 @@ def translation(body: Vehicle, frozen: bool) -> tuple[Vehicle, float]:
     if frozen:
         return body.replace(mass=FROZEN_MASS_FACTOR * body.mass), FROZEN_GRAVITY
     return body, STANDARD_GRAVITY
+
+
+def six_dof_parameters(
+    body: Vehicle, aero: A.LargeAngleMoments, series: A.SeriesAero, rho: float, names: Any
+) -> list[float]:
+    """The large-angle 6-DOF's parameters in the order ``names``, written out from the inputs.
+
+    For a second integration path of the same right-hand side (SciPy against CasADi's
+    cvodes): the values by name as the report's 6-DOF (seed 003 App. II) takes them, the
+    strip-theory switches ``s*`` off.
+    """
+    values = dict(
+        m=body.mass,
+        It=body.Iy,
+        Ix=body.Ix,
+        d=body.d,
+        S=body.S,
+        rho=rho,
+        g=STANDARD_GRAVITY,
+        **{n: getattr(series, n) for n in ("CN1", "CN3", "CN5", "Cx0", "Cx2")},
+        **{n: getattr(series, n) for n in ("CNp1", "CNp3", "CNp5")},
+        a3=series.CN3 / series.CN1,
+        a5=series.CN5 / series.CN1,
+        CM=aero.CM_pi2,
+        CMp=aero.CMp_pi2,
+        Cnr=aero.Cnr,
+        CMq=aero.CMq,
+        CMpr=aero.CMpr,
+        CMzo=aero.CMzo,
+        k_q=1.0,
+        sCnr=0.0,
+        sCMq=0.0,
+        sCMpr=0.0,
+        sCMzo=0.0,
+    )
+    return [values[n] for n in names]

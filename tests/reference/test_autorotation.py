@@ -556,31 +556,7 @@ def test_six_dof_casadi_integrator_matches_scipy():
     )
     dae, f_out, names, _, _ = AM._six_dof_function()
     f = casadi.Function("f", [dae["x"], dae["p"]], [dae["ode"]])
-    vals = dict(
-        m=body.mass,
-        It=body.Iy,
-        Ix=body.Ix,
-        d=body.d,
-        S=body.S,
-        rho=rho,
-        g=9.80665,
-        **{n: getattr(series, n) for n in ("CN1", "CN3", "CN5", "Cx0", "Cx2")},
-        **{n: getattr(series, n) for n in ("CNp1", "CNp3", "CNp5")},
-        a3=series.CN3 / series.CN1,
-        a5=series.CN5 / series.CN1,
-        CM=aero.CM_pi2,
-        CMp=aero.CMp_pi2,
-        Cnr=aero.Cnr,
-        CMq=aero.CMq,
-        CMpr=aero.CMpr,
-        CMzo=aero.CMzo,
-        k_q=1.0,
-        sCnr=0.0,
-        sCMq=0.0,
-        sCMpr=0.0,
-        sCMzo=0.0,
-    )
-    par = np.array([vals[n] for n in F.PARAMETER_NAMES])
+    par = np.array(BC.six_dof_parameters(body, aero, series, rho, F.PARAMETER_NAMES))
     x0 = np.array(
         [
             h.states[n][0]

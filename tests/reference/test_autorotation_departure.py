@@ -116,31 +116,7 @@ def test_fig21_departure_ends_in_tail_first_descent_with_a_named_termination():
 
     dae, f_out, names, _, _ = AM._six_dof_function()
     f = casadi.Function("f", [dae["x"], dae["p"]], [dae["ode"]])
-    vals = dict(
-        m=b.mass,
-        It=b.Iy,
-        Ix=b.Ix,
-        d=b.d,
-        S=b.S,
-        rho=rho,
-        g=9.80665,
-        **{n: getattr(ser, n) for n in ("CN1", "CN3", "CN5", "Cx0", "Cx2")},
-        **{n: getattr(ser, n) for n in ("CNp1", "CNp3", "CNp5")},
-        a3=ser.CN3 / ser.CN1,
-        a5=ser.CN5 / ser.CN1,
-        CM=aero.CM_pi2,
-        CMp=aero.CMp_pi2,
-        Cnr=aero.Cnr,
-        CMq=aero.CMq,
-        CMpr=aero.CMpr,
-        CMzo=aero.CMzo,
-        k_q=1.0,
-        sCnr=0.0,
-        sCMq=0.0,
-        sCMpr=0.0,
-        sCMzo=0.0,
-    )
-    par = np.array([vals[n] for n in F.PARAMETER_NAMES])
+    par = np.array(BC.six_dof_parameters(b, aero, ser, rho, F.PARAMETER_NAMES))
     x0 = np.array([h.states[n][0] for n in STATE])
     ia = names.index("alpha")
 
