@@ -69,6 +69,10 @@ def _montecarlo(study: Path, *options: str) -> list[str]:
 
 
 def _start(study: Path, out: Path, *options: str) -> subprocess.Popen:
+    # a child inherits an ignored SIGINT: the test process must not have one
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler, signal.getsignal(
+        signal.SIGINT
+    )
     cmd = _montecarlo(study, "--out", str(out), *options)
     # a session of its own: a signal to its process group is what a terminal's Ctrl-C sends
     return subprocess.Popen(

@@ -786,6 +786,11 @@ def test_an_interrupt_inside_the_integrator_is_not_a_sample_failure(
 ):
     import symrv.simulate
 
+    # the test process must take SIGINT as Python does by default; if an earlier test left it
+    # ignored, say so here rather than as a missing interrupt
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler, signal.getsignal(
+        signal.SIGINT
+    )
     # one worker thread: the samples are integrated in order; sample 6 (chunk 1) is interrupted
     cfg = study(samples=8, chunk_size=4, simulation={"t_end": 1.0, "n_out": 11})
     out = tmp_path / "mc"
