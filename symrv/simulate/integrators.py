@@ -239,9 +239,11 @@ class _StopEvents:
             run.mode != "full",
         )
 
-    def beyond_model(self, row: np.ndarray) -> bool:
-        """Whether an output row lies where the angle-state model ends (90° incidence, u = 0)."""
-        return self.angle_state and not row[self.i_total_alpha] < 0.5 * math.pi
+    def inside_model(self, y: np.ndarray) -> np.ndarray:
+        """Per output row: whether it lies where the model holds (angle state: below 90°)."""
+        if not self.angle_state:
+            return np.ones(y.shape[0], dtype=bool)
+        return y[:, self.i_total_alpha] < 0.5 * math.pi  # False at 90° (u = 0) and for NaN
 
     def __call__(self, row: np.ndarray) -> list[tuple[str, float]]:
         g = []
@@ -376,7 +378,7 @@ def _cut_non_finite(
     finite = np.all(np.isfinite(block), axis=1)
     for row, yj in enumerate(y):
         finite[row] &= all(np.isfinite(value) for _, value in events(yj))
-    inside = np.array([not events.beyond_model(yj) for yj in y], dtype=bool)
+    inside = events.inside_model(y)
     if finite.all() and inside.all():
         return block, t_block, y, None
     # diverged: a NaN or inf is no stop event, it is a failure; so is a body turned to

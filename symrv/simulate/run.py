@@ -31,7 +31,7 @@ from symrv.simulate.integrators import (
     _StopEvents,
 )
 from symrv.simulate.models import ATMOSPHERES, EARTH_MODELS, MODES, US1976_TOP, _select_model
-from symrv.simulate.state import Ball, InitialState, _check_positive, _short
+from symrv.simulate.state import Ball, InitialState, _short
 from symrv.simulate.trajectory import Trajectory, _trajectory
 
 #: Most output times of one run (13 states: about 100 MB of output).
@@ -264,10 +264,10 @@ def _validate(
     ):
         if value not in valid:
             raise ValueError(f"six_dof: {name} = {value!r}: expected one of {', '.join(valid)}")
-    t_end = _check_positive("t_end", t_end, "s")
-    rtol = _check_positive("rtol", rtol)
-    atol = _check_positive("atol", atol)
-    quaternion_gain = _check_positive("quaternion_gain", quaternion_gain)
+    t_end = real_value("six_dof", "t_end", t_end, "s", positive=True)
+    rtol = real_value("six_dof", "rtol", rtol, positive=True)
+    atol = real_value("six_dof", "atol", atol, positive=True)
+    quaternion_gain = real_value("six_dof", "quaternion_gain", quaternion_gain, positive=True)
     for name, value in (
         ("n_out", n_out),
         ("chunk", chunk),
@@ -281,7 +281,9 @@ def _validate(
             f"six_dof: n_out = {_short(n_out)}: expected from 2 to {MAX_N_OUT:_} output times"
         )
     if max_total_alpha is not None:
-        max_total_alpha = _check_positive("max_total_alpha", max_total_alpha, "rad")
+        max_total_alpha = real_value(
+            "six_dof", "max_total_alpha", max_total_alpha, "rad", positive=True
+        )
     if stop_altitude is not None:
         stop_altitude = real_value("six_dof", "stop_altitude", stop_altitude, "m")
 

@@ -34,10 +34,6 @@ def _short(value: Any, limit: int = 60) -> str:
     return echo(value, limit)
 
 
-def _check_positive(name: str, value: Any, unit: str = "") -> float:
-    return real_value("six_dof", name, value, unit, positive=True)
-
-
 @dataclass(frozen=True)
 class InitialState:
     """Initial flight state (SI, radians).
